@@ -1,0 +1,143 @@
+"""Surface objects (Appendix C.2.3): polygonal meshes and spline surfaces.
+
+A surface remembers the volume and the threshold band it was reconstructed
+from (design note 7), so the metrics can recover the isovalue τ.
+"""
+
+import numpy as np
+
+from rqs.objects.base import RQSObject
+
+# Eq. 3.11: the uniform cubic B-spline basis (around a contour, parameter u).
+BSPLINE_BASIS = np.array(
+    [[-1, 3, -3, 1], [3, -6, 3, 0], [-3, 0, 3, 0], [1, 4, 1, 0]], dtype=float
+) / 6.0
+
+# Eq. 3.10: the Catmull-Rom basis (between slices, parameter v).
+CATMULL_ROM_BASIS = np.array(
+    [[-1, 3, -3, 1], [2, -5, 4, -1], [-1, 0, 1, 0], [0, 2, 0, 0]], dtype=float
+) / 2.0
+
+
+class Surface(RQSObject):
+    kind = "surface"
+    name = "surface"
+
+    def __init__(self, low=None, high=None, volume=None):
+        self.low = low
+        self.high = high
+        self.volume = volume
+
+
+class MeshSurface(Surface):
+    """A polygonal mesh: triangles or quadrilaterals, or closed line loops.
+
+    vertices  (N, 3) float64 world coordinates
+    faces     (M, k) int64 vertex indices, k = 3 or 4, counter-clockwise seen
+              from outside the band (the surface normal points out)
+    loops     list of int arrays, closed polylines (rawcon's contours)
+    normals   (N, 3) unit vertex normals, or None
+    vertex_data  per-vertex arrays by name (e.g. the error of pdpImage)
+    vertex_band  (N,) int8: 0 if the vertex was interpolated to the low end
+              of the band, 1 if to the high end; None if not known
+    """
+
+    name = "mesh"
+
+    def __init__(self, vertices, faces=None, loops=None, normals=None,
+                 vertex_data=None, vertex_band=None, low=None, high=None, volume=None):
+        super().__init__(low, high, volume)
+        self.vertices = np.ascontiguousarray(vertices, dtype=np.float64).reshape(-1, 3)
+        if faces is None:
+            faces = np.zeros((0, 3), dtype=np.int64)
+        faces = np.asarray(faces, dtype=np.int64)
+        self.faces = faces.reshape(-1, faces.shape[1] if faces.ndim == 2 else 3)
+        self.loops = [np.asarray(loop, dtype=np.int64) for loop in (loops or [])]
+        self.normals = None if normals is None else np.asarray(normals, dtype=np.float64)
+        self.vertex_data = dict(vertex_data or {})
+        self.vertex_band = None if vertex_band is None else np.asarray(vertex_band, dtype=np.int8)
+
+    @property
+    def polygon_count(self):
+        return len(self.faces) + len(self.loops)
+
+    def triangles(self):
+        """(T, 3) triangles; each quad (a, b, c, d) splits into (a, b, c), (a, c, d)."""
+        if self.faces.shape[1] == 3:
+            return self.faces
+        quads = self.faces
+        return np.concatenate([quads[:, [0, 1, 2]], quads[:, [0, 2, 3]]]).reshape(-1, 3)
+
+    def triangle_areas(self):
+        tri = self.triangles()
+        v = self.vertices
+        cross = np.cross(v[tri[:, 1]] - v[tri[:, 0]], v[tri[:, 2]] - v[tri[:, 0]])
+        return 0.5 * np.linalg.norm(cross, axis=1)
+
+    def area(self):
+        return float(self.triangle_areas().sum())
+
+    def enclosed_volume(self):
+        """Signed volume by the divergence theorem: Σ (v0 · (v1 × v2)) / 6."""
+        tri = self.triangles()
+        v = self.vertices
+        return float(np.einsum("ij,ij->i", v[tri[:, 0]], np.cross(v[tri[:, 1]], v[tri[:, 2]])).sum() / 6.0)
+
+    def boundary_edge_count(self):
+        """Edges used by exactly one polygon (0 for a closed surface)."""
+        faces = self.faces
+        if len(faces) == 0:
+            return 0
+        k = faces.shape[1]
+        edges = np.stack([faces, np.roll(faces, -1, axis=1)], axis=2).reshape(-1, 2)
+        edges.sort(axis=1)
+        _, counts = np.unique(edges, axis=0, return_counts=True)
+        return int((counts == 1).sum())
+
+    def bounds(self):
+        """(min xyz, max xyz) of the vertices; zeros for an empty mesh."""
+        if len(self.vertices) == 0:
+            return np.zeros(3), np.zeros(3)
+        return self.vertices.min(axis=0), self.vertices.max(axis=0)
+
+
+class SplineSurface(Surface):
+    """Bicubic patches of 4×4 control points (Eq. 3.9–3.11).
+
+    patches  (P, 4, 4, 3): patches[p, m, n] is control point P_{i+m-1, j+n-1},
+             m along u (around the contour, B-spline basis Ψ),
+             n along v (between slices, Catmull-Rom basis Φ).
+    """
+
+    name = "spline"
+
+    def __init__(self, patches, basis_u=BSPLINE_BASIS, basis_v=CATMULL_ROM_BASIS,
+                 low=None, high=None, volume=None):
+        super().__init__(low, high, volume)
+        self.patches = np.asarray(patches, dtype=np.float64).reshape(-1, 4, 4, 3)
+        self.basis_u = np.asarray(basis_u, dtype=np.float64)
+        self.basis_v = np.asarray(basis_v, dtype=np.float64)
+
+    @property
+    def npatches(self):
+        return len(self.patches)
+
+    @staticmethod
+    def _weights(basis, t):
+        """Basis weights [t³ t² t 1]·M and their derivative [3t² 2t 1 0]·M, each (N, 4)."""
+        t = np.asarray(t, dtype=np.float64)
+        one, zero = np.ones_like(t), np.zeros_like(t)
+        powers = np.stack([t**3, t**2, t, one], axis=1)
+        dpowers = np.stack([3 * t**2, 2 * t, one, zero], axis=1)
+        return powers @ basis, dpowers @ basis
+
+    def evaluate(self, patch, u, v):
+        """Points I(u, v) and partials ∂I/∂u, ∂I/∂v on the given patches, each (N, 3)."""
+        patch = np.asarray(patch, dtype=np.int64)
+        wu, dwu = self._weights(self.basis_u, u)
+        wv, dwv = self._weights(self.basis_v, v)
+        ctrl = self.patches[patch]  # (N, 4, 4, 3)
+        points = np.einsum("nm,nk,nmkc->nc", wu, wv, ctrl)
+        du = np.einsum("nm,nk,nmkc->nc", dwu, wv, ctrl)
+        dv = np.einsum("nm,nk,nmkc->nc", wu, dwv, ctrl)
+        return points, du, dv
