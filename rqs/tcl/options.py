@@ -1,0 +1,122 @@
+"""Option parsing for RQS commands: `cmd fixed... ?-opt value? ?-flag?`.
+
+    spec = {"-low": DOUBLE, "-high": DOUBLE, "-status": FLAG,
+            "-world": points(2), "-npts": INT}
+    opts = parse_options(argv, spec, start=2)   # {"-low": 0.0, "-status": True}
+
+Only the options given appear in the result; callers supply defaults.
+Errors follow Tcl's wording: `bad option "-x": must be -a, -b, or -c`
+and `value for "-low" missing`.  An option may be abbreviated to any
+unique prefix, as with Tcl_GetIndexFromObj.
+"""
+
+from rqs.tcl.errors import TclError
+
+
+class Kind:
+    """How many words an option takes and how each is converted."""
+
+    def __init__(self, nargs, convert, describe):
+        self.nargs = nargs
+        self.convert = convert
+        self.describe = describe
+
+
+def _double(word):
+    from rqs.tcl.values import get_double
+
+    return get_double(word)
+
+
+def _int(word):
+    from rqs.tcl.values import get_int
+
+    return get_int(word)
+
+
+def _bool(word):
+    from rqs.tcl.values import get_bool
+
+    return get_bool(word)
+
+
+def _str(word):
+    return word
+
+
+FLAG = Kind(0, None, "")
+DOUBLE = Kind(1, _double, "a floating-point number")
+INT = Kind(1, _int, "an integer")
+BOOL = Kind(1, _bool, "a boolean")
+STR = Kind(1, _str, "a string")
+
+
+def parse_point(word, sizes=(3,), default_w=None):
+    """A point datatype (C.1): a list of numbers whose length is in `sizes`."""
+    from rqs.tcl.values import get_double, split_list
+
+    items = split_list(word)
+    if len(items) not in sizes:
+        want = " or ".join(str(n) for n in sizes)
+        raise TclError(f'expected a point of {want} numbers but got "{word}"')
+    coords = [get_double(x) for x in items]
+    if default_w is not None and len(coords) == 3:
+        coords.append(default_w)
+    return coords
+
+
+POINT = Kind(1, parse_point, "a point {x y z}")
+
+
+def points(n):
+    """An option followed by n points, e.g. -world {x y z} {x y z}."""
+    return Kind(n, parse_point, f"{n} points")
+
+
+def choice(*words):
+    """An option whose value is one of `words` (unique prefixes accepted)."""
+
+    def convert(word):
+        return match_choice(word, words, "value")
+
+    return Kind(1, convert, "one of " + ", ".join(words))
+
+
+def choice_list(names):
+    names = list(names)
+    if len(names) == 1:
+        return names[0]
+    if len(names) == 2:
+        return f"{names[0]} or {names[1]}"
+    return ", ".join(names[:-1]) + ", or " + names[-1]
+
+
+def match_choice(word, names, what="option"):
+    """Exact match or unique prefix of one of `names`, else Tcl's 'bad ...' error."""
+    if word in names:
+        return word
+    matches = [n for n in names if word and n.startswith(word)]
+    if len(matches) == 1:
+        return matches[0]
+    adjective = "ambiguous" if len(matches) > 1 else "bad"
+    raise TclError(f'{adjective} {what} "{word}": must be {choice_list(sorted(names))}')
+
+
+def parse_options(argv, spec, start=1):
+    """Parse argv[start:] as options of `spec`; returns {option: value}."""
+    result = {}
+    i = start
+    while i < len(argv):
+        name = match_choice(argv[i], list(spec))
+        kind = spec[name]
+        if kind.nargs == 0:
+            result[name] = True
+            i += 1
+            continue
+        if i + kind.nargs >= len(argv):
+            raise TclError(f'value for "{name}" missing')
+        words = argv[i + 1 : i + 1 + kind.nargs]
+        values = [kind.convert(w) for w in words]
+        result[name] = values[0] if kind.nargs == 1 else values
+        i += 1 + kind.nargs
+    return result
