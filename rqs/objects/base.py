@@ -6,6 +6,7 @@ is also a widget-style command (as in Tk): `sph0 radius` calls
 """
 
 from rqs.tcl.errors import TclError
+from rqs.tcl.options import choice_list
 
 
 class RQSObject:
@@ -27,13 +28,3 @@ class RQSObject:
         if method is None:
             raise TclError(f'bad option "{argv[1]}": must be {choice_list(names)}')
         return method(self, interp, handle, argv[2:])
-
-
-def choice_list(names):
-    """Tcl's enumeration of valid choices: 'a, b, or c'."""
-    names = list(names)
-    if len(names) == 1:
-        return names[0]
-    if len(names) == 2:
-        return f"{names[0]} or {names[1]}"
-    return ", ".join(names[:-1]) + ", or " + names[-1]
