@@ -1,0 +1,647 @@
+"""Tcl values: strings with cached internal forms (design note "Tcl values").
+
+Every Tcl value is a string.  Inside the interpreter a value is one of these
+Python objects, each standing for its string form:
+
+    str        the string itself
+    int        a Tcl integer (arbitrary precision); string form str(i)
+    float      a Tcl double; string form format_double(x)
+    TclList    a list: .items is a Python list of values; string form cached
+    TclDict    a dict: .d is an ordered Python dict str -> value; string cached
+
+(bool is never stored; a Python bool given to `to_str` gives "1"/"0".)
+
+Conversions never change the value they read.  `to_list(v)` and `to_dict(v)`
+return the *internal* list/dict of a TclList/TclDict (or a fresh or cached
+parse of a string): callers must treat it as read-only and build a new list
+(`make_list(items)`) to return a changed value.
+
+In-place update (O(1) amortized `lappend`, `dict incr`, `lset`): a command that
+changes the value held by a variable asks the interpreter for it with
+`interp.update_list(name)` / `interp.update_dict(name)`.  These return the
+TclList/TclDict stored in the variable, converted and copied first if any other
+reference to it exists (CPython reference count), so it may be mutated.  After
+mutating `.items` / `.d`, call `.invalidate()` to drop the cached string.
+
+API (all raise rqs.tcl.errors.TclError with tclsh's exact messages):
+
+    to_str(v) -> str
+    to_list(v) -> list of values          ("unmatched open brace in list", ...)
+    make_list(pylist) -> TclList          (takes ownership of pylist)
+    to_dict(v) -> dict str -> value       ("missing value to go with key")
+    make_dict(pydict) -> TclDict          (takes ownership of pydict)
+    to_int(v) -> int                      ('expected integer but got "x"')
+    to_double(v) -> float                 ('expected floating-point number but got "x"')
+    to_bool(v) -> bool                    ('expected boolean value but got "x"')
+    to_number(v) -> int | float | None    (None when v is not a number)
+    format_double(x) -> str               (Tcl 8.6: "1.0", "1e+20", "Inf", "NaN")
+    to_index(v, length) -> int            (end, end-N, N+M; may be out of range)
+    split_list(s) -> list[str], join_list(items) -> str (Tcl quoting)
+    get_int, get_double, get_bool         aliases of to_int, to_double, to_bool
+    quote_element(s, first=False) -> str  one list element as Tcl quotes it
+    backslash_subst(s) -> str             Tcl's backslash substitution of s
+
+Command registration: built-in command functions are `func(interp, argv)`
+where argv is a list of *values* (argv[0] the command name) and the return
+value is a value or None (the empty string).  Modules `rqs.tcl.cmd_*` expose
+`COMMANDS = {name: func}`; rqs.tcl.builtins registers them.  Functions given
+to the public `interp.register(name, func)` receive argv as list[str]
+instead (docs/internals.md) and may return str, int, float, a Python list
+(made a Tcl list) or None.
+"""
+
+import math
+import re
+
+from rqs.tcl.errors import TclError
+
+__all__ = [
+    "TclList", "TclDict", "to_str", "to_list", "make_list", "to_dict", "make_dict",
+    "to_int", "to_double", "to_bool", "to_number", "format_double", "to_index",
+    "split_list", "join_list", "get_int", "get_double", "get_bool", "quote_element",
+    "backslash_subst", "is_true_string",
+]
+
+
+class TclList:
+    """A list value: `items` (list of values) with a lazily built string form."""
+
+    __slots__ = ("items", "_s")
+
+    def __init__(self, items, s=None):
+        self.items = items
+        self._s = s
+
+    def string(self):
+        s = self._s
+        if s is None:
+            s = self._s = join_list(self.items)
+        return s
+
+    def invalidate(self):
+        self._s = None
+
+    def __repr__(self):
+        return f"TclList({self.items!r})"
+
+
+class TclDict:
+    """A dict value: `d` (ordered dict str -> value), string form cached."""
+
+    __slots__ = ("d", "_s")
+
+    def __init__(self, d, s=None):
+        self.d = d
+        self._s = s
+
+    def string(self):
+        s = self._s
+        if s is None:
+            parts = []
+            first = True
+            for k, v in self.d.items():
+                parts.append(quote_element(k, first))
+                parts.append(quote_element(to_str(v)))
+                first = False
+            s = self._s = " ".join(parts)
+        return s
+
+    def invalidate(self):
+        self._s = None
+
+    def __repr__(self):
+        return f"TclDict({self.d!r})"
+
+
+# ---------------------------------------------------------------- strings
+
+def to_str(v):
+    t = type(v)
+    if t is str:
+        return v
+    if t is int:
+        return str(v)
+    if t is float:
+        return format_double(v)
+    if t is TclList or t is TclDict:
+        return v.string()
+    if t is bool:
+        return "1" if v else "0"
+    if v is None:
+        return ""
+    if isinstance(v, (list, tuple)):
+        return join_list([to_str(x) for x in v])
+    return str(v)
+
+
+def format_double(x):
+    """Tcl 8.6 double formatting: shortest round-trip digits (as Python's repr
+    finds them), fixed notation for decimal exponents -4..16, else d.ddde+N."""
+    if x != x:
+        return "NaN"
+    if x == math.inf:
+        return "Inf"
+    if x == -math.inf:
+        return "-Inf"
+    r = repr(x)
+    sign = ""
+    if r[0] == "-":
+        sign = "-"
+        r = r[1:]
+    if "e" in r:
+        mant, e = r.split("e")
+        digits = mant.replace(".", "")
+        exp = int(e)
+    else:
+        ip, fp = r.split(".")
+        if ip != "0":
+            digits = ip + fp
+            exp = len(ip) - 1
+        else:
+            stripped = fp.lstrip("0")
+            if not stripped:
+                return sign + "0.0"
+            exp = -(len(fp) - len(stripped)) - 1
+            digits = stripped
+    digits = digits.rstrip("0") or "0"
+    if exp < -4 or exp > 16:
+        s = digits[0]
+        if len(digits) > 1:
+            s += "." + digits[1:]
+        return f"{sign}{s}e{exp:+d}"
+    if exp < 0:
+        return sign + "0." + "0" * (-exp - 1) + digits
+    if len(digits) <= exp + 1:
+        return sign + digits + "0" * (exp + 1 - len(digits)) + ".0"
+    return sign + digits[: exp + 1] + "." + digits[exp + 1:]
+
+
+# ---------------------------------------------------------------- backslashes
+
+_SIMPLE_ESC = {"a": "\a", "b": "\b", "f": "\f", "n": "\n", "r": "\r", "t": "\t", "v": "\v"}
+_HEX = "0123456789abcdefABCDEF"
+_TCL_SPACE = " \t\n\v\f\r"
+
+
+def backslash_seq(s, i):
+    """Decode the backslash sequence starting at s[i] == '\\'.
+
+    Returns (replacement, index after the sequence), following Tcl 8.6's
+    Tcl_UtfBackslash: \\xHH (1-2 digits), \\uHHHH (1-4), \\UHHHHHHHH (1-8),
+    \\ooo (1-3 octal), backslash-newline plus following blanks -> one space.
+    """
+    n = len(s)
+    j = i + 1
+    if j >= n:
+        return "\\", j
+    c = s[j]
+    if c in _SIMPLE_ESC:
+        return _SIMPLE_ESC[c], j + 1
+    if c == "x" or c == "u" or c == "U":
+        maxd = 2 if c == "x" else (4 if c == "u" else 8)
+        k = j + 1
+        while k < n and k - j - 1 < maxd and s[k] in _HEX:
+            k += 1
+        if k == j + 1:
+            return c, j + 1
+        val = int(s[j + 1:k], 16)
+        if c == "U" and val > 0x10FFFF:
+            # Tcl stops before the digit that makes the value too large
+            k2 = j + 1
+            val = 0
+            while k2 < k and val * 16 + int(s[k2], 16) <= 0x10FFFF:
+                val = val * 16 + int(s[k2], 16)
+                k2 += 1
+            k = k2
+            if k == j + 1:
+                return c, j + 1
+        if 0xD800 <= val <= 0xDFFF:
+            val = 0xFFFD
+        return chr(val), k
+    if c == "\n":
+        k = j + 1
+        while k < n and s[k] in " \t":
+            k += 1
+        return " ", k
+    if "0" <= c <= "7":
+        k = j
+        while k < n and k - j < 3 and "0" <= s[k] <= "7":
+            k += 1
+        return chr(int(s[j:k], 8) & 0xFF), k
+    return c, j + 1
+
+
+def backslash_subst(s):
+    """Replace every backslash sequence of s (Tcl's `subst -nocommands -novariables`)."""
+    if "\\" not in s:
+        return s
+    out = []
+    i = 0
+    n = len(s)
+    while i < n:
+        k = s.find("\\", i)
+        if k < 0:
+            out.append(s[i:])
+            break
+        out.append(s[i:k])
+        rep, i = backslash_seq(s, k)
+        out.append(rep)
+    return "".join(out)
+
+
+# ---------------------------------------------------------------- lists
+
+def _list_error(msg, code):
+    return TclError(msg, f"TCL VALUE LIST {code}")
+
+
+def parse_list(s):
+    """Split a string into its list elements (str), as Tcl's TclFindElement."""
+    items = []
+    n = len(s)
+    i = 0
+    while True:
+        while i < n and s[i] in _TCL_SPACE:
+            i += 1
+        if i >= n:
+            return items
+        c = s[i]
+        if c == "{":
+            depth = 1
+            j = i + 1
+            while j < n:
+                ch = s[j]
+                if ch == "\\":
+                    j += 2
+                    continue
+                if ch == "{":
+                    depth += 1
+                elif ch == "}":
+                    depth -= 1
+                    if depth == 0:
+                        break
+                j += 1
+            if j >= n:
+                raise _list_error("unmatched open brace in list", "BRACE")
+            items.append(s[i + 1:j])
+            j += 1
+            if j < n and s[j] not in _TCL_SPACE:
+                k = j
+                while k < n and s[k] not in _TCL_SPACE and k < j + 20:
+                    k += 1
+                raise _list_error(
+                    f'list element in braces followed by "{s[j:k]}" instead of space', "JUNK")
+            i = j
+        elif c == '"':
+            j = i + 1
+            while j < n and s[j] != '"':
+                if s[j] == "\\":
+                    j += 1
+                j += 1
+            if j >= n:
+                raise _list_error("unmatched open quote in list", "QUOTE")
+            items.append(backslash_subst(s[i + 1:j]))
+            j += 1
+            if j < n and s[j] not in _TCL_SPACE:
+                k = j
+                while k < n and s[k] not in _TCL_SPACE and k < j + 20:
+                    k += 1
+                raise _list_error(
+                    f'list element in quotes followed by "{s[j:k]}" instead of space', "JUNK")
+            i = j
+        else:
+            j = i
+            has_bs = False
+            while j < n and s[j] not in _TCL_SPACE:
+                if s[j] == "\\":
+                    has_bs = True
+                    j += 1
+                j += 1
+            if j > n:
+                j = n
+            word = s[i:j]
+            items.append(backslash_subst(word) if has_bs else word)
+            i = j
+
+
+_list_cache = {}
+
+
+def to_list(v):
+    """The elements of value v (read-only: do not mutate the result)."""
+    t = type(v)
+    if t is TclList:
+        return v.items
+    if t is str:
+        r = _list_cache.get(v)
+        if r is None:
+            if not v:
+                return []
+            r = parse_list(v)
+            if len(_list_cache) > 2000:
+                _list_cache.clear()
+            _list_cache[v] = r
+        return r
+    if t is TclDict:
+        out = []
+        for k, x in v.d.items():
+            out.append(k)
+            out.append(x)
+        return out
+    if t is int or t is float:
+        return [v]
+    return parse_list(to_str(v))
+
+
+def make_list(items):
+    return TclList(items)
+
+
+def split_list(s):
+    return [to_str(x) for x in to_list(s)]
+
+
+_PLAIN = re.compile(r'[^ \t\n\v\f\r{}\[\]$\\";]*\Z')
+
+
+def quote_element(s, first=False):
+    """One list element as Tcl's TclScanElement/TclConvertElement quote it."""
+    if not s:
+        return "{}"
+    if _PLAIN.match(s):
+        if s[0] == "#" and first:
+            return "{" + s + "}"
+        return s
+    return _quote_complex(s, first)
+
+
+def _quote_complex(s, first):
+    require_escape = False
+    prefer_escape = False
+    prefer_brace = False
+    forbid_none = False
+    nesting = 0
+    n = len(s)
+    i = 0
+    while i < n:
+        c = s[i]
+        if c == "{":
+            nesting += 1
+        elif c == "}":
+            nesting -= 1
+            if nesting < 0:
+                require_escape = True
+        elif c == "]" or c == '"':
+            forbid_none = True
+            prefer_escape = True
+        elif c in "[$; \f\n\r\t\v":
+            forbid_none = True
+            prefer_brace = True
+        elif c == "\\":
+            if i == n - 1:
+                require_escape = True
+            elif s[i + 1] == "\n":
+                require_escape = True
+                i += 1
+            else:
+                if s[i + 1] in "{}\\":
+                    i += 1
+                forbid_none = True
+                prefer_brace = True
+        i += 1
+    if nesting != 0:
+        require_escape = True
+    if require_escape or (forbid_none and prefer_escape and not prefer_brace):
+        return _escape_element(s, first)
+    if forbid_none:
+        return "{" + s + "}"
+    if s[0] == "{" or s[0] == '"' or (s[0] == "#" and first):
+        return "{" + s + "}"
+    return s
+
+
+_ESC_MAP = {"\f": "\\f", "\n": "\\n", "\r": "\\r", "\t": "\\t", "\v": "\\v"}
+
+
+def _escape_element(s, first):
+    out = []
+    start = 0
+    if s[0] == "#" and first:
+        out.append("\\#")
+        start = 1
+    for c in s[start:]:
+        if c in "][$; \\\"{}":
+            out.append("\\" + c)
+        elif c in _ESC_MAP:
+            out.append(_ESC_MAP[c])
+        else:
+            out.append(c)
+    return "".join(out)
+
+
+def join_list(items):
+    """The string form of a list of values, quoted as Tcl does."""
+    if not items:
+        return ""
+    parts = []
+    first = True
+    for x in items:
+        parts.append(quote_element(to_str(x), first))
+        first = False
+    return " ".join(parts)
+
+
+# ---------------------------------------------------------------- dicts
+
+def to_dict(v):
+    """The key -> value mapping of v (read-only: do not mutate the result)."""
+    t = type(v)
+    if t is TclDict:
+        return v.d
+    items = to_list(v)
+    if len(items) % 2:
+        raise TclError("missing value to go with key", "TCL VALUE DICTIONARY")
+    d = {}
+    for i in range(0, len(items), 2):
+        d[to_str(items[i])] = items[i + 1]
+    return d
+
+
+def make_dict(d):
+    return TclDict(d)
+
+
+# ---------------------------------------------------------------- numbers
+
+_INT_RE = re.compile(
+    r"[ \t\n\v\f\r]*([+-]?)(?:0[xX]([0-9a-fA-F]+)|0[oO]([0-7]+)|0[bB]([01]+)"
+    r"|(0[0-7]*)|([1-9][0-9]*))[ \t\n\v\f\r]*\Z")
+_DBL_RE = re.compile(
+    r"[ \t\n\v\f\r]*[+-]?(?:[0-9]+\.?[0-9]*(?:[eE][+-]?[0-9]+)?|\.[0-9]+(?:[eE][+-]?[0-9]+)?)"
+    r"[ \t\n\v\f\r]*\Z")
+_SPECIAL_RE = re.compile(
+    r"[ \t\n\v\f\r]*([+-]?)(inf(?:inity)?|nan)[ \t\n\v\f\r]*\Z", re.IGNORECASE)
+
+
+def parse_int(s):
+    """The integer a Tcl integer string denotes, or None."""
+    if s.isdigit() and s.isascii():
+        if s[0] != "0" or len(s) == 1:
+            return int(s)
+        return int(s, 8) if not ("8" in s or "9" in s) else None
+    m = _INT_RE.match(s)
+    if m is None:
+        return None
+    sign, hx, oc, bn, oc0, dec = m.groups()
+    if dec is not None:
+        r = int(dec)
+    elif hx is not None:
+        r = int(hx, 16)
+    elif oc is not None:
+        r = int(oc, 8)
+    elif bn is not None:
+        r = int(bn, 2)
+    else:
+        r = int(oc0, 8)
+    return -r if sign == "-" else r
+
+
+def parse_number(s):
+    """int or float a Tcl number string denotes, or None."""
+    r = parse_int(s)
+    if r is not None:
+        return r
+    if _DBL_RE.match(s):
+        try:
+            return float(s)
+        except ValueError:
+            return None
+    m = _SPECIAL_RE.match(s)
+    if m:
+        sign, word = m.groups()
+        if word.lower().startswith("inf"):
+            return -math.inf if sign == "-" else math.inf
+        return math.nan
+    return None
+
+
+def to_number(v):
+    t = type(v)
+    if t is int or t is float:
+        return v
+    if t is str:
+        return parse_number(v)
+    if t is bool:
+        return int(v)
+    return parse_number(to_str(v))
+
+
+def to_int(v):
+    t = type(v)
+    if t is int:
+        return v
+    s = v if t is str else to_str(v)
+    r = parse_int(s)
+    if r is None:
+        raise TclError(f'expected integer but got "{s}"', "TCL VALUE NUMBER")
+    return r
+
+
+def to_double(v):
+    t = type(v)
+    if t is float:
+        return v
+    if t is int:
+        return float(v)
+    s = v if t is str else to_str(v)
+    r = parse_number(s)
+    if r is None:
+        raise TclError(f'expected floating-point number but got "{s}"', "TCL VALUE NUMBER")
+    try:
+        return float(r)
+    except OverflowError:
+        return math.inf if r > 0 else -math.inf
+
+
+_TRUE = ("true", "yes", "on")
+_FALSE = ("false", "no", "off")
+
+
+def _bool_word(s):
+    """True/False for Tcl's boolean words (unique prefixes allowed), else None."""
+    w = s.lower()
+    if not w:
+        return None
+    for word in _TRUE:
+        if word.startswith(w) and not (w == "o"):
+            return True
+    for word in _FALSE:
+        if word.startswith(w) and not (w == "o"):
+            return False
+    return None
+
+
+def to_bool(v):
+    t = type(v)
+    if t is int:
+        return v != 0
+    if t is float:
+        return v != 0.0
+    s = v if t is str else to_str(v)
+    if s == "1":
+        return True
+    if s == "0":
+        return False
+    b = _bool_word(s)
+    if b is not None and s == s.strip():
+        return b
+    r = parse_number(s)
+    if r is not None:
+        if r != r:
+            raise TclError(f'expected boolean value but got "{s}"', "TCL VALUE NUMBER")
+        return r != 0
+    raise TclError(f'expected boolean value but got "{s}"', "TCL VALUE NUMBER")
+
+
+def is_true_string(s):
+    """Whether s is one of Tcl's boolean *words* (not numbers), as `string is boolean`."""
+    return _bool_word(s) is not None
+
+
+get_int = to_int
+get_double = to_double
+get_bool = to_bool
+
+
+# ---------------------------------------------------------------- indices
+
+_INDEX_RE = re.compile(
+    r"[ \t\n\v\f\r]*(?:(end)|([+-]?[0-9a-fA-FxXoObB]+))"
+    r"(?:([+-])([+-]?[0-9a-fA-FxXoObB]+))?[ \t\n\v\f\r]*\Z")
+
+
+def to_index(v, length):
+    """Resolve a Tcl index (N, end, end-N, end+N, N+M, N-M) against a list length.
+
+    The result may lie outside 0..length-1; callers decide what that means.
+    """
+    t = type(v)
+    if t is int:
+        return v
+    s = v if t is str else to_str(v)
+    m = _INDEX_RE.match(s)
+    if m is not None:
+        end, base, op, off = m.groups()
+        if end:
+            b = length - 1
+        else:
+            b = parse_int(base)
+        if b is not None:
+            if op is None:
+                return b
+            o = parse_int(off)
+            if o is not None:
+                return b + o if op == "+" else b - o
+    raise TclError(
+        f'bad index "{s}": must be integer?[+-]integer? or end?[+-]integer?',
+        "TCL VALUE INDEX")
