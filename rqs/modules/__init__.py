@@ -1,0 +1,21 @@
+"""Built-in plugins: one file per reconstruction algorithm or metric.
+
+`BUILTIN` maps each name a user may give to `load_module` onto the plugin
+files it installs and the init name the dissertation used for it (Sec. 5.2.3:
+`load_module march.so InstallMarch`, `load_module rqs.so InstallRQS`).
+Importing this package imports no plugin (and so no numpy).
+"""
+
+# name -> (plugin modules in rqs.modules, the dissertation's init function)
+BUILTIN = {
+    "march": (("march",), "InstallMarch"),
+    "track": (("track",), "InstallTrack"),
+    "rawcon": (("rawcon",), "InstallRawcon"),
+    "tricon": (("tricon",), "InstallTricon"),
+    "splcon": (("splcon",), "InstallSplcon"),
+    "gsap": (("gsap",), "InstallGsap"),
+    "vp": (("vp",), "InstallVp"),
+    "pdp": (("pdp",), "InstallPdp"),
+    "ivp": (("ivp",), "InstallIvp"),
+    "rqs": (("gsap", "vp", "pdp", "ivp"), "InstallRQS"),
+}

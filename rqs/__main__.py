@@ -1,0 +1,3 @@
+from rqs.shell import main
+
+raise SystemExit(main())

@@ -1,0 +1,235 @@
+"""The rqs command line: REPL, batch runner and one-shot scripts (design note 2).
+
+    rqs                      interactive shell (prompt `rqs> `) on a terminal;
+                             a script piped on stdin runs in batch
+    rqs FILE ?arg ...?       run FILE with argv0, argv, argc set as tclsh sets them
+    rqs -c SCRIPT ?arg ...?  run one script
+    rqs --version | --help
+
+In batch an uncaught error prints ::errorInfo to stderr and exits 1, as
+tclsh does; `exit N` exits N.  Start-up imports no numpy, scipy or moderngl:
+the object and GL commands load their implementations on first use.
+"""
+
+import os
+import sys
+
+from rqs import __version__
+
+PROMPT = "rqs> "
+CONTINUATION_PROMPT = "> "
+
+USAGE = """\
+usage: rqs [FILE [arg ...]]
+       rqs -c SCRIPT [arg ...]
+       rqs --version | --help
+
+Without FILE, rqs reads commands from a terminal with the prompt `rqs> `
+(~/.rqsrc is sourced first), or runs a script piped on its standard input.
+Modules: load_module march | track | rawcon | tricon | splcon | rqs.so ...
+Plugins on RQS_MODULE_PATH (colon-separated directories) load by file name.
+"""
+
+
+def make_interp(argv0, args, interactive=False):
+    """A Tcl interpreter with the RQS base commands (objects, GL, modules)."""
+    from rqs.modules import loader
+    from rqs.tcl.interp import Interp
+    from rqs.tcl.values import join_list
+
+    import rqs.gl
+    import rqs.objects
+
+    interp = Interp()
+    loader.install(interp)
+    rqs.objects.install(interp)
+    rqs.gl.install(interp)
+    interp.set_var("::argv0", argv0)
+    interp.set_var("::argv", join_list(list(args)))
+    interp.set_var("::argc", str(len(args)))
+    interp.set_var("::tcl_interactive", "1" if interactive else "0")
+    return interp
+
+
+def _report_error(interp, error):
+    info = error.errorinfo or error.message
+    sys.stdout.flush()
+    sys.stderr.write(info + "\n")
+    sys.stderr.flush()
+
+
+def _run(interp, action):
+    """Run a batch action; return the process exit status."""
+    from rqs.tcl.errors import TclError, TclExit
+
+    try:
+        action()
+    except TclExit as done:
+        return _finish(interp, done.code)
+    except TclError as error:
+        _report_error(interp, error)
+        return _finish(interp, 1)
+    except KeyboardInterrupt:
+        sys.stderr.write("interrupted\n")
+        return _finish(interp, 130)
+    return _finish(interp, 0)
+
+
+def _finish(interp, code):
+    flush = getattr(interp, "flush_channels", None)
+    if flush is not None:
+        flush()
+    sys.stdout.flush()
+    return code
+
+
+def run_file(path, args):
+    interp = make_interp(path, args)
+    return _run(interp, lambda: interp.eval_file(path))
+
+
+def run_script(script, args, argv0="rqs"):
+    interp = make_interp(argv0, args)
+    return _run(interp, lambda: interp.eval(script))
+
+
+def is_complete(script):
+    from rqs.tcl.parser import info_complete
+
+    return info_complete(script)
+
+
+class Completer:
+    """Tab completion of command names, object handles and $variables."""
+
+    def __init__(self, interp):
+        self.interp = interp
+        self.matches = []
+
+    def candidates(self, text):
+        if text.startswith("$"):
+            names = self.interp.eval("info vars").split()
+            return ["$" + n for n in names if n.startswith(text[1:])]
+        return [n for n in self.interp.command_names() if n.startswith(text)]
+
+    def complete(self, text, state):
+        if state == 0:
+            self.matches = sorted(set(self.candidates(text)))
+        return self.matches[state] if state < len(self.matches) else None
+
+
+def _history_path():
+    return os.environ.get("RQS_HISTORY") or os.path.join(os.path.expanduser("~"), ".rqs_history")
+
+
+def _setup_readline(interp):
+    try:
+        import readline
+    except ImportError:  # no line editing on this Python; the REPL still works
+        return None
+    path = _history_path()
+    try:
+        readline.read_history_file(path)
+    except OSError:
+        pass
+    readline.set_history_length(2000)
+    completer = Completer(interp)
+    readline.set_completer(completer.complete)
+    readline.set_completer_delims(" \t\n;[]{}\"")
+    readline.parse_and_bind("tab: complete")
+    return readline
+
+
+def _save_history(readline):
+    if readline is None:
+        return
+    try:
+        readline.write_history_file(_history_path())
+    except OSError as exc:
+        sys.stderr.write(f"rqs: could not save history: {exc}\n")
+
+
+def _source_rqsrc(interp):
+    from rqs.tcl.errors import TclError
+
+    path = os.path.join(os.path.expanduser("~"), ".rqsrc")
+    if os.path.isfile(path):
+        try:
+            interp.eval_file(path)
+        except TclError as error:
+            sys.stderr.write(f"error in {path}: {error.message}\n")
+
+
+def repl():
+    """The interactive loop: read until `info complete`, eval, print."""
+    from rqs.tcl.errors import TclError, TclExit
+
+    interp = make_interp("rqs", [], interactive=True)
+    readline = _setup_readline(interp)
+    try:
+        _source_rqsrc(interp)
+    except TclExit as done:
+        return done.code
+    buffer = ""
+    code = 0
+    while True:
+        try:
+            line = input(CONTINUATION_PROMPT if buffer else PROMPT)
+        except EOFError:
+            sys.stdout.write("\n")
+            break
+        except KeyboardInterrupt:  # Ctrl-C at the prompt drops the partial command
+            sys.stdout.write("\n")
+            buffer = ""
+            continue
+        buffer += line + "\n"
+        if not is_complete(buffer):
+            continue
+        script, buffer = buffer, ""
+        try:
+            result = interp.eval(script)
+        except TclExit as done:
+            code = done.code
+            break
+        except TclError as error:
+            sys.stdout.flush()
+            sys.stderr.write(error.message + "\n")
+            sys.stderr.flush()
+            continue
+        except KeyboardInterrupt:
+            sys.stdout.flush()
+            sys.stderr.write("interrupted\n")
+            recover = getattr(interp, "reset_after_interrupt", None)
+            if recover is not None:
+                recover()
+            continue
+        if result != "":
+            sys.stdout.write(result + "\n")
+        sys.stdout.flush()
+    _save_history(readline)
+    return _finish(interp, code)
+
+
+def main(argv=None):
+    argv = sys.argv[1:] if argv is None else argv
+    if argv and argv[0] in ("--version", "-version"):
+        print(f"rqs {__version__} (Tcl 8.6 language, pure Python)")
+        return 0
+    if argv and argv[0] in ("--help", "-h", "-help"):
+        sys.stdout.write(USAGE)
+        return 0
+    if argv and argv[0] == "-c":
+        if len(argv) < 2:
+            sys.stderr.write("rqs: -c needs a script\n" + USAGE)
+            return 2
+        return run_script(argv[1], argv[2:])
+    if argv:
+        return run_file(argv[0], argv[1:])
+    if sys.stdin.isatty():
+        return repl()
+    script = sys.stdin.read()
+    return run_script(script, [], argv0="rqs")
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
