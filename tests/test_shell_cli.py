@@ -1,0 +1,76 @@
+"""The rqs command line: batch runs compared with tclsh, -c, stdin, start-up weight."""
+
+import os
+import shutil
+import subprocess
+import sys
+
+import pytest
+
+TCLSH = shutil.which("tclsh")
+needs_tclsh = pytest.mark.skipif(TCLSH is None, reason="tclsh not installed")
+
+
+def run(args, stdin=None, cwd=None, env=None):
+    return subprocess.run(args, input=stdin, capture_output=True, text=True,
+                          cwd=cwd, env=env, timeout=60)
+
+
+def rqs(*args, stdin=None, cwd=None, env=None):
+    return run([sys.executable, "-m", "rqs", *args], stdin=stdin, cwd=cwd, env=env)
+
+
+def same_as_tclsh(tmp_path, script, *args):
+    path = tmp_path / "script.tcl"
+    path.write_text(script)
+    ours = rqs("script.tcl", *args, cwd=tmp_path)
+    theirs = run([TCLSH, "script.tcl", *args], cwd=tmp_path)
+    assert (ours.stdout, ours.stderr, ours.returncode) == \
+        (theirs.stdout, theirs.stderr, theirs.returncode)
+    return ours
+
+
+@needs_tclsh
+def test_argv_like_tclsh(tmp_path):
+    same_as_tclsh(tmp_path, "puts $argv0\nputs $argv\nputs $argc\n", "a b", "c")
+
+
+@needs_tclsh
+def test_uncaught_error_prints_errorinfo_and_exits_1(tmp_path):
+    result = same_as_tclsh(tmp_path, "proc p {x} {\n  error \"bad $x\"\n}\nputs before\np 1\nputs after\n")
+    assert result.returncode == 1 and "(procedure \"p\" line 2)" in result.stderr
+
+
+@needs_tclsh
+def test_exit_status(tmp_path):
+    assert same_as_tclsh(tmp_path, "puts -nonewline bye\nexit 3\n").returncode == 3
+
+
+@needs_tclsh
+def test_missing_script_file(tmp_path):
+    ours = rqs("nonexistent.tcl", cwd=tmp_path)
+    theirs = run([TCLSH, "nonexistent.tcl"], cwd=tmp_path)
+    assert (ours.stderr, ours.returncode) == (theirs.stderr, theirs.returncode)
+
+
+def test_dash_c_and_stdin():
+    assert rqs("-c", "puts [expr {6 * 7}]").stdout == "42\n"
+    piped = rqs(stdin="set x 5\nputs [incr x]\n")
+    assert (piped.stdout, piped.returncode) == ("6\n", 0)
+    failed = rqs(stdin="puts one\nerror two\nputs three\n")
+    assert failed.stdout == "one\n" and failed.returncode == 1
+    assert failed.stderr.startswith("two\n    while executing")
+
+
+def test_version_and_help():
+    assert rqs("--version").stdout.startswith("rqs ")
+    assert "usage: rqs" in rqs("--help").stdout
+
+
+def test_startup_imports_no_numerics():
+    code = (
+        "import sys; from rqs.shell import main; main(['-c', 'puts ok']); "
+        "print(sorted(m for m in ('numpy', 'scipy', 'moderngl') if m in sys.modules))"
+    )
+    result = run([sys.executable, "-c", code])
+    assert result.stdout == "ok\n[]\n", result.stderr
