@@ -1,0 +1,597 @@
+"""Analytic function objects (Appendix A.1, Appendix C.2.1, design note 9).
+
+Each function F: R³ → R has an isosurface F = τ; the dissertation's surfaces
+are the τ = 0 ones.  Arrays of points are (N, 3) float64 and every method is
+vectorised, so modules can evaluate millions of points at once:
+
+    value(p) -> (N,)          F(p)
+    gradient(p) -> (N, 3)     ∇F(p)
+    distance(p, tau) -> (N,)  unsigned distance from p to the isosurface F = τ
+    world -> (2, 3)           the domain box (min row, max row)
+    min(), max()              extremes of F over the world box (exact)
+    area()                    area of the τ = 0 surface (App. A closed forms)
+
+Functions:
+
+    Sphere        F = (x−a)² + (y−b)² + (z−c)² − r²                      (App. A.1)
+    Cylinder      F = (x−a)² + (y−b)² − r²                               (App. A.1)
+    Hyperboloid   F = (x−a)² + (y−b)² − (r(z−c)/h)²                      (App. A.1)
+    Torus         F = (√((x−a)² + (y−b)²) − R)² + (z−c)² − r²            (beyond App. A)
+    MarschnerLobb F = (1 − sin(πz/2) + α(1 + cos(2π f_M cos(πρ/2)))) / (2(1 + α)),
+                  ρ = √(x² + y²), coordinates relative to the reference point
+                  (Marschner and Lobb 1994; α = 0.25, f_M = 6 on [−1, 1]³)
+
+Every function here is a sum of a term in ρ (or x, y) and a term in z, and
+each term's range over an interval is known in closed form, so min and max
+over the world box are exact (no sampling).
+"""
+
+import math
+
+import numpy as np
+
+from rqs.objects.base import RQSObject
+from rqs.objects.datatypes import (POINT3, WORLD, format_number, format_point,
+                                   format_points, parse_point3)
+from rqs.tcl.errors import TclError
+from rqs.tcl.options import DOUBLE, parse_options
+from rqs.tcl.values import get_double, join_list
+
+DEFAULT_WORLD = ((-1.0, -1.0, -1.0), (1.0, 1.0, 1.0))
+
+
+def as_points(p):
+    """Any array of points as a contiguous (N, 3) float64 array."""
+    return np.ascontiguousarray(p, dtype=np.float64).reshape(-1, 3)
+
+
+# ---------------------------------------------------------------- interval helpers
+
+def square_range(lo, hi, c):
+    """Range of (t − c)² for t in [lo, hi]."""
+    near = min(max(c, lo), hi) - c
+    far = max(abs(lo - c), abs(hi - c))
+    return near * near, far * far
+
+
+def radial_range(world, a, b):
+    """Range of ρ = √((x−a)² + (y−b)²) over the box's xy rectangle (connected, so all between)."""
+    (x0, y0, _), (x1, y1, _) = world
+    nx, fx = square_range(x0, x1, a)
+    ny, fy = square_range(y0, y1, b)
+    return math.sqrt(nx + ny), math.sqrt(fx + fy)
+
+
+def cos_range(lo, hi):
+    """Range of cos(θ) for θ in [lo, hi] (exact: extremes at multiples of π or the ends)."""
+    values = [math.cos(lo), math.cos(hi)]
+    k = math.ceil(lo / math.pi)
+    if k * math.pi <= hi:
+        values.append(1.0 if k % 2 == 0 else -1.0)
+        if (k + 1) * math.pi <= hi:
+            values.append(1.0 if (k + 1) % 2 == 0 else -1.0)
+    return min(values), max(values)
+
+
+# ---------------------------------------------------------------- base class
+
+class Function(RQSObject):
+    """Base of the analytic functions.
+
+    `options` maps each creation/configure option to (parameter, kind);
+    `defaults` gives each parameter's default.  `params` holds the current
+    values; `configure` changes them atomically (validate first, then commit).
+    """
+
+    kind = "function"
+    prefix = "f"
+    default_tau = 0.0  # the isovalue `distance` uses when none is given (App. A: τ = 0)
+    options = {}
+    defaults = {}
+
+    def __init__(self, **params):
+        merged = dict(self.defaults)
+        merged.update(params)
+        self.params = self.validated(merged)
+
+    # -- parameters
+
+    def validated(self, params):
+        """Check and normalise a full parameter dict; raise TclError if unusable."""
+        out = dict(params)
+        for name in ("radius", "height", "tube"):
+            if name in out:
+                out[name] = float(out[name])
+                if not math.isfinite(out[name]) or out[name] < 0:
+                    raise TclError(f"{self.name} {name} must be a finite number >= 0, "
+                                   f"not {format_number(out[name])}")
+        if "point" in out:
+            out["point"] = tuple(float(c) for c in out["point"])
+        lo, hi = (tuple(float(c) for c in p) for p in out["world"])
+        if not all(math.isfinite(c) for c in lo + hi) or not all(l < h for l, h in zip(lo, hi)):
+            raise TclError(f"{self.name} world must have min < max on every axis, not "
+                           f"{format_points(lo, hi)}")
+        out["world"] = (lo, hi)
+        return out
+
+    def configure(self, **params):
+        merged = dict(self.params)
+        merged.update(params)
+        self.params = self.validated(merged)
+
+    @property
+    def world(self):
+        return np.array(self.params["world"], dtype=np.float64)
+
+    @property
+    def center(self):
+        return np.array(self.params.get("point", (0.0, 0.0, 0.0)), dtype=np.float64)
+
+    def range(self):
+        return self.min(), self.max()
+
+    def area(self):
+        raise TclError(f"the {self.name} function has no closed-form surface area")
+
+    def distance(self, p, tau=0.0):
+        raise NotImplementedError
+
+    # -- Tcl widget (C.2.1)
+
+    @classmethod
+    def parse(cls, argv, start):
+        """Options of the creation command or `configure` as a {param: value} dict."""
+        spec = {opt: kind for opt, (_, kind) in cls.options.items()}
+        opts = parse_options(argv, spec, start)
+        return {cls.options[opt][0]: value for opt, value in opts.items()}
+
+    def format_param(self, name):
+        value = self.params[name]
+        if name == "world":
+            return format_points(*value)
+        if name == "point":
+            return format_point(value)
+        return format_number(value)
+
+    def _w_name(self, interp, handle, args):
+        self._no_args(handle, "name", args)
+        return self.name
+
+    def _w_param(name):
+        def method(self, interp, handle, args):
+            self._no_args(handle, name, args)
+            return self.format_param(name)
+        return method
+
+    def _w_min(self, interp, handle, args):
+        self._no_args(handle, "min", args)
+        return format_number(self.min())
+
+    def _w_max(self, interp, handle, args):
+        self._no_args(handle, "max", args)
+        return format_number(self.max())
+
+    def _w_range(self, interp, handle, args):
+        self._no_args(handle, "range", args)
+        return join_list([format_number(v) for v in self.range()])
+
+    def _w_area(self, interp, handle, args):
+        self._no_args(handle, "area", args)
+        return format_number(self.area())
+
+    def _w_value(self, interp, handle, args):
+        if len(args) != 1:
+            raise TclError(f'wrong # args: should be "{handle} value point"')
+        return format_number(self.value(np.array(parse_point3(args[0])))[0])
+
+    def _w_distance(self, interp, handle, args):
+        if len(args) not in (1, 2):
+            raise TclError(f'wrong # args: should be "{handle} distance point ?tau?"')
+        tau = get_double(args[1]) if len(args) == 2 else self.default_tau
+        return format_number(self.distance(np.array(parse_point3(args[0])), tau)[0])
+
+    def _w_configure(self, interp, handle, args):
+        if not args:
+            items = []
+            for opt, (param, _) in self.options.items():
+                items.append(f"{opt} {self.format_param(param)}" if param == "world"
+                             else join_list([opt, self.format_param(param)]))
+            return join_list(items)
+        if len(args) == 1 and args[0] in self.options:
+            # As Tk: `configure -opt` reports that one option.
+            param = self.options[args[0]][0]
+            return join_list([args[0], self.format_param(param)])
+        self.configure(**self.parse(args, 0))
+        return ""
+
+    @staticmethod
+    def _no_args(handle, sub, args):
+        if args:
+            raise TclError(f'wrong # args: should be "{handle} {sub}"')
+
+    common_subcommands = {
+        "name": _w_name, "world": _w_param("world"), "min": _w_min, "max": _w_max,
+        "range": _w_range, "area": _w_area, "value": _w_value, "distance": _w_distance,
+        "configure": _w_configure,
+    }
+
+
+def _subcommands(*params):
+    table = dict(Function.common_subcommands)
+    for name in params:
+        table[name] = Function._w_param(name)
+    return table
+
+
+_SPHERE_OPTIONS = {"-radius": ("radius", DOUBLE), "-point": ("point", POINT3),
+                   "-world": ("world", WORLD)}
+
+
+class Sphere(Function):
+    """F = (x−a)² + (y−b)² + (z−c)² − r² (App. A.1).  F = τ is the sphere of radius √(r² + τ)."""
+
+    name = "sphere"
+    prefix = "sph"
+    options = _SPHERE_OPTIONS
+    defaults = {"radius": 1.0, "point": (0.0, 0.0, 0.0), "world": DEFAULT_WORLD}
+    subcommands = _subcommands("radius", "point")
+
+    def value(self, p):
+        d = as_points(p) - self.center
+        return np.einsum("ij,ij->i", d, d) - self.params["radius"] ** 2
+
+    def gradient(self, p):
+        return 2.0 * (as_points(p) - self.center)
+
+    def level_radius(self, tau):
+        """Radius of the isosurface F = τ; NaN when it is empty (r² + τ < 0)."""
+        s = self.params["radius"] ** 2 + tau
+        return math.sqrt(s) if s >= 0 else math.nan
+
+    def distance(self, p, tau=0.0):
+        """D = |‖p − c‖ − √(r² + τ)| (App. A.1, Fig. A.1); inf where the level set is empty."""
+        s = self.level_radius(tau)
+        d = np.linalg.norm(as_points(p) - self.center, axis=1)
+        return np.full(len(d), math.inf) if s != s else np.abs(d - s)
+
+    def _extreme(self, which):
+        (lo, hi) = self.params["world"]
+        c = self.params["point"]
+        total = sum(square_range(lo[i], hi[i], c[i])[which] for i in range(3))
+        return total - self.params["radius"] ** 2
+
+    def min(self):
+        return self._extreme(0)
+
+    def max(self):
+        return self._extreme(1)
+
+    def area(self):
+        """4πr² (App. A.1)."""
+        return 4.0 * math.pi * self.params["radius"] ** 2
+
+
+class Cylinder(Function):
+    """F = (x−a)² + (y−b)² − r² (App. A.1), the axis parallel to z; the z of -point is ignored."""
+
+    name = "cylinder"
+    prefix = "cyl"
+    options = _SPHERE_OPTIONS
+    defaults = Sphere.defaults
+    subcommands = _subcommands("radius", "point")
+
+    def value(self, p):
+        d = as_points(p)[:, :2] - self.center[:2]
+        return np.einsum("ij,ij->i", d, d) - self.params["radius"] ** 2
+
+    def gradient(self, p):
+        g = 2.0 * (as_points(p) - self.center)
+        g[:, 2] = 0.0
+        return g
+
+    def distance(self, p, tau=0.0):
+        """D = |√((x−a)² + (y−b)²) − √(r² + τ)| (App. A.1, Fig. A.2)."""
+        s = self.params["radius"] ** 2 + tau
+        d = np.linalg.norm(as_points(p)[:, :2] - self.center[:2], axis=1)
+        return np.full(len(d), math.inf) if s < 0 else np.abs(d - math.sqrt(s))
+
+    def _extreme(self, which):
+        a, b, _ = self.params["point"]
+        rho = radial_range(self.params["world"], a, b)[which]
+        return rho * rho - self.params["radius"] ** 2
+
+    def min(self):
+        return self._extreme(0)
+
+    def max(self):
+        return self._extreme(1)
+
+    def height(self):
+        """The cylinder's height: the world box's z extent (design note 9)."""
+        lo, hi = self.params["world"]
+        return hi[2] - lo[2]
+
+    def area(self):
+        """2πrh with h the world's z extent (App. A.1, design note 9)."""
+        return 2.0 * math.pi * self.params["radius"] * self.height()
+
+
+class Hyperboloid(Function):
+    """F = (x−a)² + (y−b)² − (r(z−c)/h)² (App. A.1).
+
+    τ < 0: two sheets; τ = 0: the double cone with apex (a, b, c) and radius r
+    at z = c ± h; τ > 0: one sheet.
+    """
+
+    name = "hyperboloid"
+    prefix = "hyp"
+    options = {"-radius": ("radius", DOUBLE), "-point": ("point", POINT3),
+               "-height": ("height", DOUBLE), "-world": ("world", WORLD)}
+    defaults = {"radius": 1.0, "point": (0.0, 0.0, 0.0), "height": 1.0, "world": DEFAULT_WORLD}
+    subcommands = _subcommands("radius", "point", "height")
+
+    def validated(self, params):
+        out = super().validated(params)
+        if out["height"] <= 0 or out["radius"] <= 0:
+            raise TclError("hyperboloid radius and height must both be > 0")
+        return out
+
+    @property
+    def slope(self):
+        """k = r/h, so F = ρ² − k²(z − c)²."""
+        return self.params["radius"] / self.params["height"]
+
+    def value(self, p):
+        d = as_points(p) - self.center
+        k = self.slope
+        return d[:, 0] ** 2 + d[:, 1] ** 2 - (k * d[:, 2]) ** 2
+
+    def gradient(self, p):
+        g = 2.0 * (as_points(p) - self.center)
+        g[:, 2] *= -self.slope ** 2
+        return g
+
+    def distance(self, p, tau=0.0):
+        """Distance to F = τ in the meridian plane (ρ, w = z − c), where F = τ is ρ² − k²w² = τ.
+
+        τ = 0: the cone's closed form of App. A.1, min(|−hρ + rw|, |hρ + rw|)/√(h² + r²).
+        Otherwise the closest point (ρ', w') satisfies the Lagrange conditions
+        ρ' = ρ/(1 − μ), w' = w/(1 + μk²); on μ ∈ (−1/k², 1) the constraint
+        g(μ) = ρ²/(1−μ)² − k²w²/(1+μk²)² − τ is strictly increasing, so its one
+        root there (found by bisection to machine precision) is the closest point
+        in the same quadrant, which is where the closest point lies by symmetry.
+        The point is then put exactly on the curve from whichever coordinate is
+        well conditioned, so the distance is accurate to about 1e-12.
+        """
+        d = as_points(p) - self.center
+        rho = np.hypot(d[:, 0], d[:, 1])
+        w = d[:, 2]
+        r, h = self.params["radius"], self.params["height"]
+        if tau == 0.0:
+            norm = math.hypot(h, r)
+            return np.minimum(np.abs(-h * rho + r * w), np.abs(h * rho + r * w)) / norm
+        return hyperbola_distance(rho, w, self.slope, tau)
+
+    def _extreme(self, which):
+        a, b, c = self.params["point"]
+        (lo, hi) = self.params["world"]
+        rho = radial_range(self.params["world"], a, b)
+        zz = square_range(lo[2], hi[2], c)
+        k2 = self.slope ** 2
+        # min F = min ρ² − k² max (z−c)²; max F = max ρ² − k² min (z−c)².
+        return rho[which] ** 2 - k2 * zz[1 - which]
+
+    def min(self):
+        return self._extreme(0)
+
+    def max(self):
+        return self._extreme(1)
+
+    def area(self):
+        """2πr√(r² + h²): the double cone between z = c − h and z = c + h (App. A.1)."""
+        r, h = self.params["radius"], self.params["height"]
+        return 2.0 * math.pi * r * math.hypot(r, h)
+
+
+def hyperbola_distance(rho, w, k, tau, iterations=200):
+    """Distance from (ρ ≥ 0, w) to the curve ρ'² − k²w'² = τ (τ ≠ 0), vectorised.
+
+    See Hyperboloid.distance for the method.
+    """
+    rho = np.asarray(rho, dtype=np.float64)
+    w = np.asarray(w, dtype=np.float64)
+    k2 = k * k
+    lo = np.full(rho.shape, -1.0 / k2)
+    hi = np.ones(rho.shape)
+    P2, W2 = rho * rho, k2 * w * w
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
+        for _ in range(iterations):
+            mid = 0.5 * (lo + hi)
+            g = P2 / (1.0 - mid) ** 2 - W2 / (1.0 + mid * k2) ** 2 - tau
+            up = g < 0
+            # g is increasing: a negative value means the root is above mid.
+            lo = np.where(up, mid, lo)
+            hi = np.where(up, hi, mid)
+            if np.all(hi - lo <= 4e-16 * np.maximum(1.0, np.abs(lo))):
+                break
+        mu = 0.5 * (lo + hi)
+        sign = np.where(w < 0, -1.0, 1.0)
+        # Candidate A: w' from the Lagrange condition, ρ' from the curve.
+        wa = w / (1.0 + mu * k2)
+        ra2 = tau + k2 * wa * wa
+        ra = np.sqrt(np.where(ra2 >= 0, ra2, np.nan))
+        da = np.hypot(ra - rho, wa - w)
+        # Candidate B: ρ' from the Lagrange condition, w' from the curve.
+        rb = rho / (1.0 - mu)
+        wb2 = (rb * rb - tau) / k2
+        wb = sign * np.sqrt(np.where(wb2 >= 0, wb2, np.nan))
+        db = np.hypot(rb - rho, wb - w)
+    da = np.where(np.isfinite(da), da, np.inf)
+    db = np.where(np.isfinite(db), db, np.inf)
+    return np.minimum(da, db)
+
+
+class Torus(Function):
+    """F = (√((x−a)² + (y−b)²) − R)² + (z−c)² − r², axis parallel to z.
+
+    -radius is R (centre of the tube to the axis), -tube is r (the tube's
+    radius).  F = τ is the torus of tube radius √(r² + τ); its distance is
+    exact while that radius is below R (a ring torus).
+    """
+
+    name = "torus"
+    prefix = "tor"
+    options = {"-radius": ("radius", DOUBLE), "-tube": ("tube", DOUBLE),
+               "-point": ("point", POINT3), "-world": ("world", WORLD)}
+    defaults = {"radius": 0.6, "tube": 0.3, "point": (0.0, 0.0, 0.0), "world": DEFAULT_WORLD}
+    subcommands = _subcommands("radius", "tube", "point")
+
+    def _parts(self, p):
+        d = as_points(p) - self.center
+        rho = np.hypot(d[:, 0], d[:, 1])
+        return d, rho
+
+    def value(self, p):
+        d, rho = self._parts(p)
+        return (rho - self.params["radius"]) ** 2 + d[:, 2] ** 2 - self.params["tube"] ** 2
+
+    def gradient(self, p):
+        d, rho = self._parts(p)
+        R = self.params["radius"]
+        # ∂/∂x (ρ − R)² = 2(ρ − R)(x − a)/ρ; on the axis (ρ = 0) take the limit along x.
+        with np.errstate(invalid="ignore", divide="ignore"):
+            scale = np.where(rho > 0, 2.0 * (rho - R) / rho, 0.0)
+        g = np.empty_like(d)
+        g[:, 0] = scale * d[:, 0]
+        g[:, 1] = scale * d[:, 1]
+        g[:, 2] = 2.0 * d[:, 2]
+        return g
+
+    def distance(self, p, tau=0.0):
+        """D = |√((ρ − R)² + (z − c)²) − √(r² + τ)|: distance to the core circle minus the tube."""
+        d, rho = self._parts(p)
+        s = self.params["tube"] ** 2 + tau
+        core = np.hypot(rho - self.params["radius"], d[:, 2])
+        return np.full(len(core), math.inf) if s < 0 else np.abs(core - math.sqrt(s))
+
+    def _extreme(self, which):
+        a, b, c = self.params["point"]
+        (lo, hi) = self.params["world"]
+        R = self.params["radius"]
+        r0, r1 = radial_range(self.params["world"], a, b)
+        ends = ((r0 - R) ** 2, (r1 - R) ** 2)
+        rr = (0.0 if r0 <= R <= r1 else min(ends), max(ends))
+        zz = square_range(lo[2], hi[2], c)
+        return rr[which] + zz[which] - self.params["tube"] ** 2
+
+    def min(self):
+        return self._extreme(0)
+
+    def max(self):
+        return self._extreme(1)
+
+    def area(self):
+        """4π²Rr (Pappus)."""
+        return 4.0 * math.pi ** 2 * self.params["radius"] * self.params["tube"]
+
+
+class MarschnerLobb(Function):
+    """The Marschner–Lobb test signal (Marschner and Lobb 1994), values in [0, 1].
+
+    F = (1 − sin(πz/2) + α(1 + ρ_r(√(x² + y²)))) / (2(1 + α)),
+    ρ_r(s) = cos(2π f_M cos(πs/2)), coordinates relative to -point.
+    The usual isovalue is τ = 0.5.  Its isosurface has no closed-form area.
+    """
+
+    name = "marschner-lobb"
+    prefix = "ml"
+    options = {"-alpha": ("alpha", DOUBLE), "-fm": ("fm", DOUBLE),
+               "-point": ("point", POINT3), "-world": ("world", WORLD)}
+    defaults = {"alpha": 0.25, "fm": 6.0, "point": (0.0, 0.0, 0.0), "world": DEFAULT_WORLD}
+    subcommands = _subcommands("alpha", "fm", "point")
+
+    def validated(self, params):
+        out = super().validated(params)
+        out["alpha"], out["fm"] = float(out["alpha"]), float(out["fm"])
+        if not (math.isfinite(out["alpha"]) and out["alpha"] > -1 and math.isfinite(out["fm"])):
+            raise TclError("marschner-lobb alpha must be > -1 and fm finite")
+        return out
+
+    def value(self, p):
+        d = as_points(p) - self.center
+        a, fm = self.params["alpha"], self.params["fm"]
+        s = np.hypot(d[:, 0], d[:, 1])
+        rho_r = np.cos(2.0 * math.pi * fm * np.cos(0.5 * math.pi * s))
+        return (1.0 - np.sin(0.5 * math.pi * d[:, 2]) + a * (1.0 + rho_r)) / (2.0 * (1.0 + a))
+
+    def gradient(self, p):
+        d = as_points(p) - self.center
+        a, fm = self.params["alpha"], self.params["fm"]
+        s = np.hypot(d[:, 0], d[:, 1])
+        inner = 2.0 * math.pi * fm * np.cos(0.5 * math.pi * s)
+        # d ρ_r/ds = sin(inner) · 2π f_M · sin(πs/2) · π/2
+        drho = np.sin(inner) * 2.0 * math.pi * fm * np.sin(0.5 * math.pi * s) * 0.5 * math.pi
+        k = a / (2.0 * (1.0 + a))
+        with np.errstate(invalid="ignore", divide="ignore"):
+            radial = np.where(s > 0, k * drho / s, 0.0)
+        g = np.empty_like(d)
+        g[:, 0] = radial * d[:, 0]
+        g[:, 1] = radial * d[:, 1]
+        g[:, 2] = -0.5 * math.pi * np.cos(0.5 * math.pi * d[:, 2]) / (2.0 * (1.0 + a))
+        return g
+
+    def _extreme(self, which):
+        a, fm = self.params["alpha"], self.params["fm"]
+        px, py, pz = self.params["point"]
+        (lo, hi) = self.params["world"]
+        s0, s1 = radial_range(self.params["world"], px, py)
+        t = cos_range(0.5 * math.pi * s0, 0.5 * math.pi * s1)            # cos(πs/2)
+        u = 2.0 * math.pi * fm
+        rho = cos_range(*sorted((u * t[0], u * t[1])))                     # ρ_r
+        # sin θ = cos(θ − π/2) over θ = π(z − c)/2.
+        sz = cos_range(0.5 * math.pi * (lo[2] - pz) - 0.5 * math.pi,
+                       0.5 * math.pi * (hi[2] - pz) - 0.5 * math.pi)
+        scale = 2.0 * (1.0 + a)
+        if which == 0:
+            return (1.0 - sz[1] + a * (1.0 + (rho[0] if a >= 0 else rho[1]))) / scale
+        return (1.0 - sz[0] + a * (1.0 + (rho[1] if a >= 0 else rho[0]))) / scale
+
+    def min(self):
+        return self._extreme(0)
+
+    def max(self):
+        return self._extreme(1)
+
+    default_tau = 0.5
+
+    def distance(self, p, tau=0.0, iterations=100):
+        """Local closest point on F = τ by Hartmann's foot-point iteration.
+
+        Alternate a Newton step onto the surface, q ← q − (F(q) − τ)∇F/|∇F|²,
+        with a tangential step that moves q to the projection of p on the
+        tangent plane at q, until p − q is parallel to the normal (to 1e-10).
+        This is a local minimum of the distance near p's own Newton foot point,
+        not certified global: F oscillates (f_M ripples), so another sheet can
+        be closer.  Points where the iteration fails give NaN.
+        """
+        p = as_points(p)
+        q = p.copy()
+        with np.errstate(invalid="ignore", divide="ignore", over="ignore"):
+            for _ in range(iterations):
+                for _ in range(3):
+                    g = self.gradient(q)
+                    q = q - ((self.value(q) - tau) / np.einsum("ij,ij->i", g, g))[:, None] * g
+                g = self.gradient(q)
+                n = g / np.linalg.norm(g, axis=1)[:, None]
+                v = p - q
+                step = v - np.einsum("ij,ij->i", v, n)[:, None] * n
+                q = q + step
+                if np.nanmax(np.linalg.norm(step, axis=1), initial=0.0) < 1e-10:
+                    break
+            for _ in range(3):
+                g = self.gradient(q)
+                q = q - ((self.value(q) - tau) / np.einsum("ij,ij->i", g, g))[:, None] * g
+        return np.linalg.norm(p - q, axis=1)
+
+
+FUNCTION_CLASSES = {cls.prefix: cls for cls in (Sphere, Cylinder, Hyperboloid, Torus, MarschnerLobb)}

@@ -1,0 +1,327 @@
+"""Volume objects (Appendix C.2.2, Sec. 2.2, design notes 5 and 6).
+
+A volume is a node-centred rectilinear grid of width × height × depth samples
+(Sec. 2.2.1).  Node (i, j, k) lies at
+
+    world_min + (i·dx, j·dy, k·dz),   dx = (xmax − xmin)/(width − 1), ...
+
+(App. C.2.2's voxelWidth; an axis with one node has spacing 0 and that node
+at world_min).  `data` is indexed [z, y, x] so x varies fastest, as in VDF;
+it is uint8 for "byte" volumes and float32 for "float" volumes.
+
+Byte volumes sampled from a function are quantized as Sec. 2.2 (design
+note 6): v' = floor((v − min)/(max − min) · 255), clamped to 0..255, with
+min and max of the sampled values; the volume keeps `scale = (min, max)` so
+a byte level converts back to function units.
+"""
+
+import math
+import os
+
+import numpy as np
+
+from rqs.objects.base import RQSObject
+from rqs.tcl.errors import TclError
+
+DTYPES = {"byte": np.uint8, "float": np.float32}
+LEVELS = 255  # N of Sec. 2.2: byte values 0..255
+
+# Points per block when sampling a function or resampling a volume, so the
+# (N, 3) float64 coordinate arrays stay around 50 MB whatever the grid size.
+BLOCK_POINTS = 1 << 21
+
+
+def available_memory():
+    """Bytes of memory available to allocate (MemAvailable), or None if unknown."""
+    try:
+        with open("/proc/meminfo") as f:
+            for line in f:
+                if line.startswith("MemAvailable:"):
+                    return int(line.split()[1]) * 1024
+    except OSError:
+        pass
+    try:
+        return os.sysconf("SC_AVPHYS_PAGES") * os.sysconf("SC_PAGE_SIZE")
+    except (ValueError, OSError, AttributeError):
+        return None
+
+
+def check_dimensions(dtype, width, height, depth, extra_bytes_per_voxel=0):
+    """Refuse non-positive dimensions or a size that would exhaust memory, before allocating."""
+    if dtype not in DTYPES:
+        raise TclError(f'bad volume type "{dtype}": must be byte or float')
+    for label, n in (("width", width), ("height", height), ("depth", depth)):
+        if n <= 0:
+            raise TclError(f"volume {label} must be a positive integer, not {n}")
+    voxels = width * height * depth
+    need = voxels * (np.dtype(DTYPES[dtype]).itemsize + extra_bytes_per_voxel)
+    avail = available_memory()
+    if avail is not None and need > 0.8 * avail:
+        raise TclError(f"a {dtype} volume of {width}x{height}x{depth} needs about "
+                       f"{_human(need)} but only {_human(avail)} of memory is available")
+    return voxels
+
+
+def _human(n):
+    for unit in ("bytes", "KiB", "MiB", "GiB", "TiB", "PiB"):
+        if n < 1024 or unit == "PiB":
+            return f"{n:.0f} {unit}" if unit == "bytes" else f"{n:.1f} {unit}"
+        n /= 1024.0
+
+
+def quantize(values, vmin=None, vmax=None):
+    """Sec. 2.2 / design note 6: floor((v − min)/(max − min)·255) clamped to 0..255, as uint8.
+
+    min and max default to those of `values`; a constant field maps to 0.
+    Returns (bytes, (min, max)).
+    """
+    values = np.asarray(values, dtype=np.float64)
+    if vmin is None:
+        vmin = float(values.min()) if values.size else 0.0
+    if vmax is None:
+        vmax = float(values.max()) if values.size else 0.0
+    span = vmax - vmin
+    if span > 0:
+        q = np.floor((values - vmin) / span * LEVELS)
+    else:
+        q = np.zeros_like(values)
+    return np.clip(q, 0, LEVELS).astype(np.uint8), (float(vmin), float(vmax))
+
+
+class Volume(RQSObject):
+    """A byte or float volume: data[z, y, x], world (2, 3), bad value, optional byte scale."""
+
+    kind = "volume"
+    name = "volume"
+    prefix = "vol"
+
+    def __init__(self, dtype, width, height, depth, world=None, bad=0.0, data=None):
+        check_dimensions(dtype, width, height, depth)
+        self.dtype = dtype
+        self.bad = float(bad)
+        self.scale = None
+        if data is None:
+            data = np.zeros((depth, height, width), dtype=DTYPES[dtype])
+        self.data = np.ascontiguousarray(data, dtype=DTYPES[dtype]).reshape(depth, height, width)
+        self._dims = (width, height, depth)
+        self.world_is_default = world is None
+        self.world = self.default_world() if world is None else np.array(world, dtype=np.float64)
+
+    # -- construction
+
+    @classmethod
+    def from_array(cls, data, dtype=None, world=None, bad=0.0, scale=None):
+        """A volume holding `data` (indexed [z, y, x]); dtype from the array if not given."""
+        data = np.asarray(data)
+        if dtype is None:
+            dtype = "byte" if data.dtype == np.uint8 else "float"
+        depth, height, width = data.shape
+        vol = cls(dtype, width, height, depth, world=world, bad=bad, data=data)
+        vol.scale = scale
+        return vol
+
+    @classmethod
+    def from_function(cls, function, dtype, width, height, depth, world=None, bad=0.0):
+        """Sample a function (or a volume, trilinearly) at the nodes; world defaults to its world."""
+        vol = cls(dtype, width, height, depth,
+                  world=function.world if world is None else world, bad=bad)
+        vol.sample(function)
+        return vol
+
+    def default_world(self):
+        """Design note 5: {0 0 0}..{w−1 h−1 d−1} when no world is given."""
+        w, h, d = self.shape
+        return np.array([[0.0, 0.0, 0.0], [w - 1.0, h - 1.0, d - 1.0]])
+
+    # -- geometry
+
+    @property
+    def shape(self):
+        """(width, height, depth)."""
+        return self._dims
+
+    @property
+    def origin(self):
+        return self.world[0]
+
+    @property
+    def spacing(self):
+        """(dx, dy, dz) = (max − min)/(n − 1) per axis (C.2.2); 0 for a one-node axis."""
+        n = np.array(self.shape, dtype=np.float64)
+        span = self.world[1] - self.world[0]
+        with np.errstate(invalid="ignore", divide="ignore"):
+            return tuple(float(s) for s in np.where(n > 1, span / np.maximum(n - 1, 1), 0.0))
+
+    def node_coordinates(self, axis):
+        """World coordinates of the nodes along axis 0 (x), 1 (y) or 2 (z)."""
+        n = self.shape[axis]
+        return self.world[0, axis] + np.arange(n, dtype=np.float64) * self.spacing[axis]
+
+    def require_data(self):
+        if self.data is None:
+            raise TclError(f'volume "{getattr(self, "handle", "volume")}" has no data: '
+                           f'it was destroyed (use "create" to reallocate it)')
+        return self.data
+
+    # -- sampling
+
+    def sample(self, function):
+        """Fill the grid from F at its nodes: float32 for float, quantized (note 6) for byte.
+
+        `function` is anything with value((N, 3)) -> (N,): an analytic function
+        or another Volume (trilinear resampling, Sec. 6.1.3).  A byte volume
+        resampled from a byte volume stays in the source's byte units (rounded
+        to the nearest level) and keeps its scale; otherwise byte volumes are
+        quantized with the min and max of the samples.
+        """
+        values = self._sample_values(function)
+        source_is_byte = isinstance(function, Volume) and function.dtype == "byte"
+        if self.dtype == "float":
+            self.data = values.astype(np.float32)
+            self.scale = function.scale if isinstance(function, Volume) else None
+        elif source_is_byte:
+            self.data = np.clip(np.floor(values + 0.5), 0, LEVELS).astype(np.uint8)
+            self.scale = function.scale
+        else:
+            finite = values[np.isfinite(values)]
+            if finite.size == 0:
+                raise TclError("cannot quantize: the function has no finite value on the grid")
+            self.data, self.scale = quantize(np.nan_to_num(values, nan=finite.min(),
+                                                            posinf=finite.max(),
+                                                            neginf=finite.min()))
+        self.data = self.data.reshape(self.shape[::-1])
+
+    def _sample_values(self, function):
+        """F at every node as float64, [z, y, x], evaluated in blocks of slices."""
+        w, h, d = self.shape
+        xs, ys, zs = (self.node_coordinates(a) for a in range(3))
+        out = np.empty((d, h, w), dtype=np.float64)
+        per_slice = max(1, w * h)
+        step = max(1, BLOCK_POINTS // per_slice)
+        yy, xx = np.meshgrid(ys, xs, indexing="ij")
+        plane = np.stack([xx.ravel(), yy.ravel()], axis=1)
+        for k0 in range(0, d, step):
+            k1 = min(d, k0 + step)
+            n = k1 - k0
+            pts = np.empty((n * per_slice, 3))
+            pts[:, :2] = np.tile(plane, (n, 1))
+            pts[:, 2] = np.repeat(zs[k0:k1], per_slice)
+            out[k0:k1] = np.asarray(function.value(pts), dtype=np.float64).reshape(n, h, w)
+        return out
+
+    # -- values
+
+    def value(self, p):
+        """Trilinear interpolation at points p (N, 3) (C.2.2 `value`); `bad` outside the grid.
+
+        With fractional index (u, v, s) in cell (i, j, k) the value is
+        Σ over the 8 corners of f[k+c, j+b, i+a] · (a ? u : 1−u)(b ? v : 1−v)(c ? s : 1−s).
+        """
+        data = self.require_data()
+        p = np.ascontiguousarray(p, dtype=np.float64).reshape(-1, 3)
+        dims = np.array(self.shape)
+        lo = self.world[0]
+        span = self.world[1] - lo
+        idx = np.empty_like(p)
+        inside = np.ones(len(p), dtype=bool)
+        for a in range(3):
+            n = dims[a]
+            tol = 1e-9 * max(abs(span[a]), 1.0)
+            if n > 1:
+                t = (p[:, a] - lo[a]) / span[a] * (n - 1)
+                inside &= (t >= -1e-9 * (n - 1)) & (t <= (n - 1) * (1 + 1e-9))
+                idx[:, a] = np.clip(t, 0.0, n - 1)
+            else:
+                inside &= (p[:, a] >= lo[a] - tol) & (p[:, a] <= self.world[1, a] + tol)
+                idx[:, a] = 0.0
+        inside &= np.all(np.isfinite(p), axis=1)
+        result = np.full(len(p), self.bad, dtype=np.float64)
+        if not inside.any():
+            return result
+        q = idx[inside]
+        base = np.minimum(np.floor(q).astype(np.int64), np.maximum(dims - 2, 0))
+        frac = q - base
+        i0, j0, k0 = base[:, 0], base[:, 1], base[:, 2]
+        i1 = np.minimum(i0 + 1, dims[0] - 1)
+        j1 = np.minimum(j0 + 1, dims[1] - 1)
+        k1 = np.minimum(k0 + 1, dims[2] - 1)
+        u, v, s = frac[:, 0], frac[:, 1], frac[:, 2]
+        f = data.astype(np.float64, copy=False) if data.dtype != np.uint8 else data
+        c00 = f[k0, j0, i0] * (1 - u) + f[k0, j0, i1] * u
+        c10 = f[k0, j1, i0] * (1 - u) + f[k0, j1, i1] * u
+        c01 = f[k1, j0, i0] * (1 - u) + f[k1, j0, i1] * u
+        c11 = f[k1, j1, i0] * (1 - u) + f[k1, j1, i1] * u
+        result[inside] = (c00 * (1 - v) + c10 * v) * (1 - s) + (c01 * (1 - v) + c11 * v) * s
+        return result
+
+    def min(self):
+        return float(self.require_data().min())
+
+    def max(self):
+        return float(self.require_data().max())
+
+    def range(self):
+        return self.min(), self.max()
+
+    # -- units (design note 6)
+
+    def to_function_units(self, level):
+        """A byte level in the function's units: min + level/255·(max − min); unchanged without a scale."""
+        if self.scale is None:
+            return level
+        fmin, fmax = self.scale
+        return fmin + np.asarray(level, dtype=np.float64) / LEVELS * (fmax - fmin) \
+            if not np.isscalar(level) else fmin + float(level) / LEVELS * (fmax - fmin)
+
+    def from_function_units(self, v):
+        """A function value as a (fractional) byte level: (v − min)/(max − min)·255."""
+        if self.scale is None:
+            return v
+        fmin, fmax = self.scale
+        if fmax == fmin:
+            return 0.0 if np.isscalar(v) else np.zeros_like(np.asarray(v, dtype=np.float64))
+        if np.isscalar(v):
+            return (float(v) - fmin) / (fmax - fmin) * LEVELS
+        return (np.asarray(v, dtype=np.float64) - fmin) / (fmax - fmin) * LEVELS
+
+    # -- lifetime (C.2.2 create, destroy, clear)
+
+    def create(self, width, height, depth):
+        """(Re)allocate as zeros; a default world follows the new dimensions."""
+        check_dimensions(self.dtype, width, height, depth)
+        self.data = None  # release the old array before allocating the new one
+        self.data = np.zeros((depth, height, width), dtype=DTYPES[self.dtype])
+        self._dims = (width, height, depth)
+        self.scale = None
+        if self.world_is_default:
+            self.world = self.default_world()
+
+    def destroy(self):
+        self.data = None
+        self.scale = None
+
+    def clear(self):
+        """Every voxel := bad (clamped and rounded into 0..255 for a byte volume)."""
+        data = self.require_data()
+        if self.dtype == "byte":
+            bad = self.bad if math.isfinite(self.bad) else 0.0
+            data.fill(int(min(LEVELS, max(0, math.floor(bad + 0.5)))))
+        else:
+            data.fill(self.bad)
+        self.scale = None
+
+    def set_world(self, world):
+        world = np.array(world, dtype=np.float64).reshape(2, 3)
+        for a, n in enumerate(self.shape):
+            lo, hi = world[:, a]
+            if not (math.isfinite(lo) and math.isfinite(hi)) or hi < lo or (n > 1 and hi == lo):
+                raise TclError("volume world must have min < max on every axis with more than "
+                               "one node (min <= max otherwise)")
+        self.world = world
+        self.world_is_default = False
+
+    def replace(self, other):
+        """Take over another volume's contents (used after reading a file into a fresh one)."""
+        self.dtype, self.data, self._dims = other.dtype, other.data, other._dims
+        self.world, self.world_is_default = other.world, other.world_is_default
+        self.scale, self.bad = other.scale, other.bad
