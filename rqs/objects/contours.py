@@ -338,3 +338,53 @@ def volume_contours(volume_or_array, low=DEFAULT_LOW, high=DEFAULT_HIGH, npts=0,
             curves = [resample_closed(c, npts) for c in curves]
         out.append([to_world(c, z, spacing, origin) for c in curves])
     return out
+
+
+# ----------------------------------------------------------------------------
+# the shared Tcl command line of rawcon, tricon and splcon (App. C.3)
+# ----------------------------------------------------------------------------
+
+
+def parse_band_command(interp, argv, default_npts):
+    """`cmd volumeName ?-low v? ?-high v? ?-npts n? ?-status?` -> (volume, low, high, npts, status).
+
+    status is None or a function writing one progress line to the
+    interpreter's stderr.  Every bad argument raises TclError before any
+    work is done, so no object is created or changed.
+    """
+    import sys
+
+    from rqs.objects.registry import get_volume
+    from rqs.tcl.errors import TclError
+    from rqs.tcl.options import DOUBLE, FLAG, INT, parse_options
+
+    name = argv[0]
+    if len(argv) < 2:
+        raise TclError(
+            f'wrong # args: should be "{name} volumeName ?-low value? ?-high value? '
+            f'?-npts value? ?-status?"'
+        )
+    volume = get_volume(interp, argv[1])
+    opts = parse_options(argv, {"-low": DOUBLE, "-high": DOUBLE, "-npts": INT, "-status": FLAG}, start=2)
+    low = opts.get("-low", DEFAULT_LOW)
+    high = opts.get("-high", DEFAULT_HIGH)
+    npts = opts.get("-npts", default_npts)
+    if np.isnan(low) or np.isnan(high):
+        raise TclError(f"{name}: the thresholds must be numbers, got -low {low} -high {high}")
+    if low > high:
+        raise TclError(f"{name}: -low {low} is greater than -high {high}: the threshold band is empty")
+    try:
+        check_npts(npts)
+    except ValueError as exc:
+        raise TclError(f"{name}: {exc}") from None
+    if getattr(volume, "data", None) is None:
+        raise TclError(f'{name}: volume "{argv[1]}" has no data')
+    status = None
+    if opts.get("-status"):
+        stream = getattr(interp, "stderr", None) or sys.stderr
+
+        def status(line):
+            stream.write(f"{name}: {line}\n")
+            stream.flush()
+
+    return volume, low, high, npts, status
