@@ -94,9 +94,9 @@ def run_script(script, args, argv0="rqs"):
 
 
 def is_complete(script):
-    from rqs.tcl.parser import info_complete
+    from rqs.tcl.parser import is_complete as complete
 
-    return info_complete(script)
+    return complete(script)
 
 
 class Completer:
