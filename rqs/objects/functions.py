@@ -564,34 +564,82 @@ class MarschnerLobb(Function):
 
     default_tau = 0.5
 
-    def distance(self, p, tau=0.0, iterations=100):
-        """Local closest point on F = τ by Hartmann's foot-point iteration.
+    def distance(self, p, tau=0.0, iterations=50):
+        """Distance to the part of F = τ inside the world box, numerically.
 
-        Alternate a Newton step onto the surface, q ← q − (F(q) − τ)∇F/|∇F|²,
-        with a tangential step that moves q to the projection of p on the
-        tangent plane at q, until p − q is parallel to the normal (to 1e-10).
-        This is a local minimum of the distance near p's own Newton foot point,
-        not certified global: F oscillates (f_M ripples), so another sheet can
-        be closer.  Points where the iteration fails give NaN.
+        No closed form exists.  A dense set of points on the isosurface is made
+        once per (parameters, τ): F is sampled on a 129³ grid over the world,
+        every grid edge that crosses τ gives a point by linear interpolation,
+        and two Newton steps q ← q − (F(q) − τ)∇F/|∇F|² put it on the surface.
+        Each query starts from its nearest such point (a KD-tree) and is refined
+        by Hartmann's foot-point iteration: a tangential step to the projection
+        of p on the tangent plane at q, then Newton steps back onto the
+        surface, until p − q is parallel to the normal (to 1e-10).  The start
+        is within about one grid spacing of the global closest point, so the
+        refinement finds it unless two sheets are that close; the result is
+        documented as accurate to 1e-10 where the iteration converges.
+        Points with no isosurface in the box give inf.
         """
         p = as_points(p)
-        q = p.copy()
+        samples, tree = self._surface_samples(tau)
+        if tree is None:
+            return np.full(len(p), math.inf)
+        _, nearest = tree.query(p)
+        q = samples[nearest].copy()
         with np.errstate(invalid="ignore", divide="ignore", over="ignore"):
             for _ in range(iterations):
-                for _ in range(3):
-                    g = self.gradient(q)
-                    q = q - ((self.value(q) - tau) / np.einsum("ij,ij->i", g, g))[:, None] * g
                 g = self.gradient(q)
                 n = g / np.linalg.norm(g, axis=1)[:, None]
                 v = p - q
                 step = v - np.einsum("ij,ij->i", v, n)[:, None] * n
-                q = q + step
-                if np.nanmax(np.linalg.norm(step, axis=1), initial=0.0) < 1e-10:
+                # A tangent step never longer than the sample spacing keeps q on its sheet.
+                length = np.linalg.norm(step, axis=1)
+                step *= np.minimum(1.0, self._spacing / np.maximum(length, 1e-300))[:, None]
+                q = self._newton(q + step, tau, 3)
+                if np.nanmax(length, initial=0.0) < 1e-10:
                     break
-            for _ in range(3):
-                g = self.gradient(q)
-                q = q - ((self.value(q) - tau) / np.einsum("ij,ij->i", g, g))[:, None] * g
-        return np.linalg.norm(p - q, axis=1)
+            better = np.linalg.norm(p - q, axis=1)
+        start = np.linalg.norm(p - samples[nearest], axis=1)
+        # Keep the refined point only where it is a real improvement on the start.
+        return np.where(np.isfinite(better) & (better <= start + 1e-12), better, start)
+
+    def _newton(self, q, tau, steps):
+        for _ in range(steps):
+            g = self.gradient(q)
+            q = q - ((self.value(q) - tau) / np.einsum("ij,ij->i", g, g))[:, None] * g
+        return q
+
+    def _surface_samples(self, tau, n=129):
+        key = (tuple(sorted(self.params.items())), float(tau))
+        cache = getattr(self, "_sample_cache", None)
+        if cache is not None and cache[0] == key:
+            return cache[1], cache[2]
+        from scipy.spatial import cKDTree
+
+        lo, hi = self.world
+        axes = [np.linspace(lo[a], hi[a], n) for a in range(3)]
+        self._spacing = float(max((hi - lo) / (n - 1)))
+        Z, Y, X = np.meshgrid(axes[2], axes[1], axes[0], indexing="ij")
+        grid = np.stack([X.ravel(), Y.ravel(), Z.ravel()], axis=1)
+        f = self.value(grid).reshape(n, n, n) - tau
+        pts = []
+        coords = grid.reshape(n, n, n, 3)
+        for axis in range(3):
+            a = [slice(None)] * 3
+            b = [slice(None)] * 3
+            a[axis], b[axis] = slice(0, -1), slice(1, None)
+            fa, fb = f[tuple(a)], f[tuple(b)]
+            cross = (fa <= 0) != (fb <= 0)
+            t = (fa[cross] / (fa[cross] - fb[cross]))[:, None]
+            pa, pb = coords[tuple(a)][cross], coords[tuple(b)][cross]
+            pts.append(pa + t * (pb - pa))
+        samples = np.concatenate(pts)
+        with np.errstate(invalid="ignore", divide="ignore", over="ignore"):
+            samples = self._newton(samples, tau, 2)
+        samples = samples[np.all(np.isfinite(samples), axis=1)]
+        tree = cKDTree(samples) if len(samples) else None
+        self._sample_cache = (key, samples, tree)
+        return samples, tree
 
 
 FUNCTION_CLASSES = {cls.prefix: cls for cls in (Sphere, Cylinder, Hyperboloid, Torus, MarschnerLobb)}

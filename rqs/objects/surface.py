@@ -28,6 +28,28 @@ class Surface(RQSObject):
         self.high = high
         self.volume = volume
 
+    # -- Tcl widget: `surf0 name`, `surf0 threshold`; C.2.3's commands cover the rest.
+
+    def _w_name(self, interp, handle, args):
+        _no_args(handle, "name", args)
+        return self.name
+
+    def _w_threshold(self, interp, handle, args):
+        from rqs.objects.datatypes import format_number
+        from rqs.tcl.values import join_list
+
+        _no_args(handle, "threshold", args)
+        return join_list(["" if v is None else format_number(v) for v in (self.low, self.high)])
+
+    subcommands = {"name": _w_name, "threshold": _w_threshold}
+
+
+def _no_args(handle, sub, args):
+    from rqs.tcl.errors import TclError
+
+    if args:
+        raise TclError(f'wrong # args: should be "{handle} {sub}"')
+
 
 class MeshSurface(Surface):
     """A polygonal mesh: triangles or quadrilaterals, or closed line loops.
@@ -100,6 +122,46 @@ class MeshSurface(Surface):
             return np.zeros(3), np.zeros(3)
         return self.vertices.min(axis=0), self.vertices.max(axis=0)
 
+    # -- Tcl widget
+
+    def _w_stats(self, interp, handle, args):
+        """The mstats list (C.2.3)."""
+        from rqs.objects.commands import mesh_stats
+
+        _no_args(handle, "stats", args)
+        return mesh_stats(self)
+
+    def _w_write(self, interp, handle, args):
+        """`surf0 write FILE ?-format ply|obj|stl?` (format from the extension by default)."""
+        from rqs.objects import meshio
+        from rqs.tcl.errors import TclError
+        from rqs.tcl.options import choice, parse_options
+
+        if not args:
+            raise TclError(f'wrong # args: should be "{handle} write fileName ?-format ply|obj|stl?"')
+        opts = parse_options(args, {"-format": choice(*meshio.FORMATS)}, 1)
+        meshio.write_mesh(self, args[0], opts.get("-format"))
+        return ""
+
+    def _w_data(self, interp, handle, args):
+        """`surf0 data`: names of the per-vertex arrays; `surf0 data NAME`: their {min max}."""
+        from rqs.objects.datatypes import format_number
+        from rqs.tcl.errors import TclError
+        from rqs.tcl.values import join_list
+
+        if not args:
+            return join_list(sorted(self.vertex_data))
+        if len(args) != 1:
+            raise TclError(f'wrong # args: should be "{handle} data ?name?"')
+        if args[0] not in self.vertex_data:
+            raise TclError(f'"{handle}" has no vertex data "{args[0]}"')
+        values = np.asarray(self.vertex_data[args[0]], dtype=np.float64)
+        if values.size == 0:
+            return ""
+        return join_list([format_number(np.nanmin(values)), format_number(np.nanmax(values))])
+
+    subcommands = dict(Surface.subcommands, stats=_w_stats, write=_w_write, data=_w_data)
+
 
 class SplineSurface(Surface):
     """Bicubic patches of 4×4 control points (Eq. 3.9–3.11).
@@ -121,6 +183,12 @@ class SplineSurface(Surface):
     @property
     def npatches(self):
         return len(self.patches)
+
+    def _w_npatches(self, interp, handle, args):
+        _no_args(handle, "npatches", args)
+        return str(self.npatches)
+
+    subcommands = dict(Surface.subcommands, npatches=_w_npatches)
 
     @staticmethod
     def _weights(basis, t):

@@ -21,7 +21,11 @@ import os
 import numpy as np
 
 from rqs.objects.base import RQSObject
+from rqs.objects.datatypes import format_number, format_points, parse_point3
 from rqs.tcl.errors import TclError
+from rqs.tcl.options import STR as STRING
+from rqs.tcl.options import choice, parse_options
+from rqs.tcl.values import get_double, get_int, join_list
 
 DTYPES = {"byte": np.uint8, "float": np.float32}
 LEVELS = 255  # N of Sec. 2.2: byte values 0..255
@@ -174,10 +178,11 @@ class Volume(RQSObject):
         to the nearest level) and keeps its scale; otherwise byte volumes are
         quantized with the min and max of the samples.
         """
-        values = self._sample_values(function)
         source_is_byte = isinstance(function, Volume) and function.dtype == "byte"
+        # A float volume is sampled straight into float32; bytes need float64 for min/max.
+        values = self._sample_values(function, np.float32 if self.dtype == "float" else np.float64)
         if self.dtype == "float":
-            self.data = values.astype(np.float32)
+            self.data = values
             self.scale = function.scale if isinstance(function, Volume) else None
         elif source_is_byte:
             self.data = np.clip(np.floor(values + 0.5), 0, LEVELS).astype(np.uint8)
@@ -191,11 +196,11 @@ class Volume(RQSObject):
                                                             neginf=finite.min()))
         self.data = self.data.reshape(self.shape[::-1])
 
-    def _sample_values(self, function):
-        """F at every node as float64, [z, y, x], evaluated in blocks of slices."""
+    def _sample_values(self, function, dtype=np.float64):
+        """F at every node, [z, y, x], evaluated in blocks of slices."""
         w, h, d = self.shape
         xs, ys, zs = (self.node_coordinates(a) for a in range(3))
-        out = np.empty((d, h, w), dtype=np.float64)
+        out = np.empty((d, h, w), dtype=dtype)
         per_slice = max(1, w * h)
         step = max(1, BLOCK_POINTS // per_slice)
         yy, xx = np.meshgrid(ys, xs, indexing="ij")
@@ -206,7 +211,7 @@ class Volume(RQSObject):
             pts = np.empty((n * per_slice, 3))
             pts[:, :2] = np.tile(plane, (n, 1))
             pts[:, 2] = np.repeat(zs[k0:k1], per_slice)
-            out[k0:k1] = np.asarray(function.value(pts), dtype=np.float64).reshape(n, h, w)
+            out[k0:k1] = np.asarray(function.value(pts)).reshape(n, h, w)
         return out
 
     # -- values
@@ -246,7 +251,7 @@ class Volume(RQSObject):
         j1 = np.minimum(j0 + 1, dims[1] - 1)
         k1 = np.minimum(k0 + 1, dims[2] - 1)
         u, v, s = frac[:, 0], frac[:, 1], frac[:, 2]
-        f = data.astype(np.float64, copy=False) if data.dtype != np.uint8 else data
+        f = data  # gathered samples promote to float64 below; no copy of the grid
         c00 = f[k0, j0, i0] * (1 - u) + f[k0, j0, i1] * u
         c10 = f[k0, j1, i0] * (1 - u) + f[k0, j1, i1] * u
         c01 = f[k1, j0, i0] * (1 - u) + f[k1, j0, i1] * u
@@ -325,3 +330,107 @@ class Volume(RQSObject):
         self.dtype, self.data, self._dims = other.dtype, other.data, other._dims
         self.world, self.world_is_default = other.world, other.world_is_default
         self.scale, self.bad = other.scale, other.bad
+
+    # -- Tcl widget (C.2.2)
+
+    def _w_name(self, interp, handle, args):
+        _no_args(handle, "name", args)
+        return self.name
+
+    def _w_dim(axis, label):
+        def method(self, interp, handle, args):
+            _no_args(handle, label, args)
+            return str(self.shape[axis])
+        return method
+
+    def _w_voxel(axis, label):
+        def method(self, interp, handle, args):
+            _no_args(handle, label, args)
+            return format_number(self.spacing[axis])
+        return method
+
+    def _w_bad(self, interp, handle, args):
+        if len(args) > 1:
+            raise TclError(f'wrong # args: should be "{handle} bad ?value?"')
+        if args:
+            self.bad = get_double(args[0])
+        return format_number(self.bad)
+
+    def _w_world(self, interp, handle, args):
+        if len(args) not in (0, 2):
+            raise TclError(f'wrong # args: should be "{handle} world ?point point?"')
+        if args:
+            self.set_world([parse_point3(a) for a in args])
+        return format_points(*self.world)
+
+    def _w_clear(self, interp, handle, args):
+        _no_args(handle, "clear", args)
+        self.clear()
+        return ""
+
+    def _w_value(self, interp, handle, args):
+        if len(args) != 1:
+            raise TclError(f'wrong # args: should be "{handle} value point"')
+        return format_number(self.value(np.array(parse_point3(args[0])))[0])
+
+    def _w_min(self, interp, handle, args):
+        _no_args(handle, "min", args)
+        return format_number(self.min())
+
+    def _w_max(self, interp, handle, args):
+        _no_args(handle, "max", args)
+        return format_number(self.max())
+
+    def _w_range(self, interp, handle, args):
+        _no_args(handle, "range", args)
+        return join_list([format_number(v) for v in self.range()])
+
+    def _w_create(self, interp, handle, args):
+        if len(args) != 3:
+            raise TclError(f'wrong # args: should be "{handle} create width height depth"')
+        dims = [get_int(a) for a in args]
+        self.create(*dims)
+        return ""
+
+    def _w_destroy(self, interp, handle, args):
+        _no_args(handle, "destroy", args)
+        self.destroy()
+        return ""
+
+    def _w_scale(self, interp, handle, args):
+        """{min max} of the function values a byte volume was quantized from; empty if none."""
+        _no_args(handle, "scale", args)
+        if self.scale is None:
+            return ""
+        return join_list([format_number(v) for v in self.scale])
+
+    def _w_write(self, interp, handle, args):
+        usage = f'wrong # args: should be "{handle} write -vdf|-raw fileName ?-byteorder big|little?"'
+        if len(args) < 2:
+            raise TclError(usage)
+        opts = parse_options(args, {"-vdf": STRING, "-raw": STRING,
+                                    "-byteorder": choice("big", "little")}, 0)
+        if ("-vdf" in opts) == ("-raw" in opts):
+            raise TclError(usage)
+        from rqs.objects import vdf
+
+        if "-vdf" in opts:
+            vdf.write_vdf(self, opts["-vdf"], opts.get("-byteorder", "big"))
+        else:
+            vdf.write_raw(self, opts["-raw"], opts.get("-byteorder", "little"))
+        return ""
+
+    subcommands = {
+        "name": _w_name,
+        "width": _w_dim(0, "width"), "height": _w_dim(1, "height"), "depth": _w_dim(2, "depth"),
+        "voxelWidth": _w_voxel(0, "voxelWidth"), "voxelHeight": _w_voxel(1, "voxelHeight"),
+        "voxelDepth": _w_voxel(2, "voxelDepth"),
+        "bad": _w_bad, "world": _w_world, "clear": _w_clear, "value": _w_value,
+        "min": _w_min, "max": _w_max, "range": _w_range, "create": _w_create,
+        "destroy": _w_destroy, "scale": _w_scale, "write": _w_write,
+    }
+
+
+def _no_args(handle, sub, args):
+    if args:
+        raise TclError(f'wrong # args: should be "{handle} {sub}"')

@@ -1,0 +1,283 @@
+"""Mesh files: PLY (through the plyfile library), OBJ and STL (own code).
+
+    PLY  binary little-endian.  vertex: x y z (double), nx ny nz (double) when
+         the mesh has normals, `band` (char) when it knows vertex bands, and one
+         property per 1-D per-vertex data array (e.g. the error of pdpImage),
+         with the array's own type; 2-D arrays become NAME_0, NAME_1, ...
+         face: vertex_indices (list uchar int).  Line loops (rawcon) are a
+         `loop` element with vertex_indices.  The threshold band is kept in
+         comments `rqs low V` / `rqs high V`.  Everything reads back.
+    OBJ  text: v (shortest round-trip digits, so coordinates are exact),
+         vn when there are normals, f (1-based), l for line loops (closed by
+         repeating the first index).  Reading accepts v/vt/vn face forms and
+         negative indices.
+    STL  binary: triangles only (quads are split, loops dropped), float32
+         coordinates (so about 7 significant digits survive).  Reading accepts
+         binary and ASCII and merges exactly equal vertices.
+
+Errors (unreadable files, malformed content, unknown formats) are TclErrors
+that name the file.
+"""
+
+import os
+import struct
+
+import numpy as np
+
+from rqs.objects.surface import MeshSurface
+from rqs.tcl.errors import TclError
+
+FORMATS = ("ply", "obj", "stl")
+
+
+def mesh_format(path, fmt=None):
+    """The format named by `fmt`, or by the file's extension."""
+    if fmt is None:
+        fmt = os.path.splitext(path)[1].lstrip(".").lower()
+    if fmt not in FORMATS:
+        raise TclError(f'cannot tell the mesh format of "{path}": use a .ply, .obj or .stl name '
+                       f'or -format ply|obj|stl')
+    return fmt
+
+
+def write_mesh(mesh, path, fmt=None):
+    writer = {"ply": write_ply, "obj": write_obj, "stl": write_stl}[mesh_format(path, fmt)]
+    try:
+        writer(mesh, path)
+    except OSError as err:
+        raise TclError(f'couldn\'t write mesh file "{path}": {err.strerror or err}') from None
+
+
+def read_mesh(path, fmt=None):
+    reader = {"ply": read_ply, "obj": read_obj, "stl": read_stl}[mesh_format(path, fmt)]
+    if not os.path.isfile(path):
+        raise TclError(f'couldn\'t read mesh file "{path}": no such file')
+    try:
+        return reader(path)
+    except TclError:
+        raise
+    except OSError as err:
+        raise TclError(f'couldn\'t read mesh file "{path}": {err.strerror or err}') from None
+    except Exception as err:  # a malformed file the parsers reject in their own way
+        raise TclError(f'mesh file "{path}" is malformed: {err}') from None
+
+
+# ---------------------------------------------------------------- PLY
+
+def _ply_type(array):
+    kind = np.asarray(array).dtype
+    for dt, name in ((np.float64, "f8"), (np.float32, "f4"), (np.uint8, "u1"), (np.int8, "i1"),
+                     (np.int16, "i2"), (np.uint16, "u2"), (np.int32, "i4"), (np.uint32, "u4")):
+        if kind == dt:
+            return name
+    if kind == np.bool_:
+        return "u1"
+    return "f8" if kind.kind == "f" else "i4"
+
+
+def write_ply(mesh, path):
+    from plyfile import PlyData, PlyElement
+
+    n = len(mesh.vertices)
+    columns = [("x", "f8", mesh.vertices[:, 0]), ("y", "f8", mesh.vertices[:, 1]),
+               ("z", "f8", mesh.vertices[:, 2])]
+    if mesh.normals is not None:
+        columns += [(c, "f8", mesh.normals[:, i]) for i, c in enumerate(("nx", "ny", "nz"))]
+    if mesh.vertex_band is not None:
+        columns.append(("band", "i1", mesh.vertex_band))
+    for name, values in mesh.vertex_data.items():
+        values = np.asarray(values)
+        if values.shape[:1] != (n,):
+            continue  # not per-vertex
+        cols = values.reshape(n, -1)
+        names = [name] if values.ndim == 1 else [f"{name}_{i}" for i in range(cols.shape[1])]
+        columns += [(nm, _ply_type(values), cols[:, i]) for i, nm in enumerate(names)]
+    vertex = np.empty(n, dtype=[(c, t) for c, t, _ in columns])
+    for c, _, values in columns:
+        vertex[c] = values
+    elements = [PlyElement.describe(vertex, "vertex")]
+    faces = np.empty(len(mesh.faces), dtype=[("vertex_indices", "i4", (mesh.faces.shape[1],))])
+    faces["vertex_indices"] = mesh.faces
+    elements.append(PlyElement.describe(faces, "face", len_types={"vertex_indices": "u1"},
+                                        val_types={"vertex_indices": "i4"}))
+    if mesh.loops:
+        loops = np.empty(len(mesh.loops), dtype=[("vertex_indices", object)])
+        loops["vertex_indices"] = [np.asarray(l, dtype=np.int32) for l in mesh.loops]
+        elements.append(PlyElement.describe(loops, "loop", len_types={"vertex_indices": "u4"},
+                                            val_types={"vertex_indices": "i4"}))
+    comments = ["written by rqs"]
+    for field in ("low", "high"):
+        value = getattr(mesh, field)
+        if value is not None:
+            comments.append(f"rqs {field} {float(value)!r}")
+    PlyData(elements, text=False, byte_order="<", comments=comments).write(path)
+
+
+def _faces_from_lists(lists, nverts, path):
+    """Polygons as an (M, k) array: k = 3 or 4 when all agree, else fans of triangles."""
+    lists = [np.asarray(f, dtype=np.int64) for f in lists]
+    if not lists:
+        return np.zeros((0, 3), dtype=np.int64)
+    sizes = {len(f) for f in lists}
+    if min(sizes) < 3:
+        raise TclError(f'mesh file "{path}" has a face with fewer than 3 vertices')
+    if len(sizes) == 1 and sizes <= {3, 4}:
+        faces = np.stack(lists)
+    else:
+        faces = np.array([[f[0], f[i], f[i + 1]] for f in lists for i in range(1, len(f) - 1)],
+                         dtype=np.int64)
+    if faces.size and (faces.min() < 0 or faces.max() >= nverts):
+        raise TclError(f'mesh file "{path}" has a face index outside its {nverts} vertices')
+    return faces
+
+
+def read_ply(path):
+    from plyfile import PlyData
+
+    try:
+        ply = PlyData.read(path)
+    except Exception as err:
+        raise TclError(f'mesh file "{path}" is not a readable PLY file: {err}') from None
+    names = [e.name for e in ply.elements]
+    if "vertex" not in names:
+        raise TclError(f'PLY file "{path}" has no vertex element')
+    vert = ply["vertex"].data
+    props = list(vert.dtype.names)
+    for c in ("x", "y", "z"):
+        if c not in props:
+            raise TclError(f'PLY file "{path}" lacks the vertex property "{c}"')
+    vertices = np.stack([vert[c].astype(np.float64) for c in ("x", "y", "z")], axis=1)
+    normals = None
+    if all(c in props for c in ("nx", "ny", "nz")):
+        normals = np.stack([vert[c].astype(np.float64) for c in ("nx", "ny", "nz")], axis=1)
+    band = vert["band"].astype(np.int8) if "band" in props else None
+    skip = {"x", "y", "z", "nx", "ny", "nz", "band"}
+    data = {p: np.array(vert[p]) for p in props if p not in skip}
+    faces = np.zeros((0, 3), dtype=np.int64)
+    if "face" in names:
+        face = ply["face"].data
+        key = "vertex_indices" if "vertex_indices" in face.dtype.names else face.dtype.names[0]
+        faces = _faces_from_lists(list(face[key]), len(vertices), path)
+    loops = []
+    if "loop" in names:
+        loops = [np.asarray(l, dtype=np.int64) for l in ply["loop"].data["vertex_indices"]]
+    low = high = None
+    for comment in ply.comments:
+        words = comment.split()
+        if len(words) == 3 and words[0] == "rqs" and words[1] in ("low", "high"):
+            try:
+                value = float(words[2])
+            except ValueError:
+                continue
+            if words[1] == "low":
+                low = value
+            else:
+                high = value
+    return MeshSurface(vertices, faces, loops=loops, normals=normals, vertex_data=data,
+                       vertex_band=band, low=low, high=high)
+
+
+# ---------------------------------------------------------------- OBJ
+
+def write_obj(mesh, path):
+    lines = ["# written by rqs"]
+    lines += [f"v {x!r} {y!r} {z!r}" for x, y, z in mesh.vertices.tolist()]
+    if mesh.normals is not None:
+        lines += [f"vn {x!r} {y!r} {z!r}" for x, y, z in mesh.normals.tolist()]
+        lines += ["f " + " ".join(f"{i + 1}//{i + 1}" for i in face) for face in mesh.faces.tolist()]
+    else:
+        lines += ["f " + " ".join(str(i + 1) for i in face) for face in mesh.faces.tolist()]
+    for loop in mesh.loops:
+        idx = [str(i + 1) for i in loop.tolist()]
+        lines.append("l " + " ".join(idx + idx[:1]))
+    with open(path, "w") as f:
+        f.write("\n".join(lines) + "\n")
+
+
+def read_obj(path):
+    vertices, normals, faces, loops = [], [], [], []
+    with open(path, "r", errors="replace") as f:
+        for number, line in enumerate(f, 1):
+            words = line.split()
+            if not words or words[0].startswith("#"):
+                continue
+            try:
+                if words[0] == "v":
+                    vertices.append([float(w) for w in words[1:4]])
+                    if len(vertices[-1]) != 3:
+                        raise ValueError("a vertex needs 3 coordinates")
+                elif words[0] == "vn":
+                    normals.append([float(w) for w in words[1:4]])
+                elif words[0] in ("f", "l"):
+                    idx = []
+                    for w in words[1:]:
+                        i = int(w.split("/")[0])
+                        idx.append(i - 1 if i > 0 else len(vertices) + i)
+                    if words[0] == "f":
+                        faces.append(idx)
+                    else:
+                        if len(idx) > 1 and idx[0] == idx[-1]:
+                            idx = idx[:-1]
+                        loops.append(np.array(idx, dtype=np.int64))
+            except ValueError as err:
+                raise TclError(f'OBJ file "{path}" line {number}: {err}') from None
+    n = len(vertices)
+    faces = _faces_from_lists(faces, n, path)
+    for loop in loops:
+        if loop.size and (loop.min() < 0 or loop.max() >= n):
+            raise TclError(f'OBJ file "{path}" has a line index outside its {n} vertices')
+    vn = np.array(normals, dtype=np.float64) if normals and len(normals) == n else None
+    return MeshSurface(np.array(vertices, dtype=np.float64).reshape(-1, 3), faces,
+                       loops=loops, normals=vn)
+
+
+# ---------------------------------------------------------------- STL
+
+STL_RECORD = np.dtype([("normal", "<f4", (3,)), ("v", "<f4", (3, 3)), ("attr", "<u2")])
+
+
+def write_stl(mesh, path):
+    tri = mesh.triangles()
+    v = mesh.vertices[tri]  # (T, 3, 3)
+    n = np.cross(v[:, 1] - v[:, 0], v[:, 2] - v[:, 0])
+    length = np.linalg.norm(n, axis=1)
+    n = np.divide(n, length[:, None], out=np.zeros_like(n), where=length[:, None] > 0)
+    records = np.zeros(len(tri), dtype=STL_RECORD)
+    records["normal"] = n
+    records["v"] = v
+    with open(path, "wb") as f:
+        f.write(b"binary STL written by rqs".ljust(80, b" "))
+        f.write(struct.pack("<I", len(tri)))
+        f.write(records.tobytes())
+
+
+def read_stl(path):
+    with open(path, "rb") as f:
+        blob = f.read()
+    if len(blob) >= 84:
+        count = struct.unpack("<I", blob[80:84])[0]
+        if len(blob) == 84 + 50 * count:
+            records = np.frombuffer(blob, dtype=STL_RECORD, count=count, offset=84)
+            return _merged(records["v"].astype(np.float64).reshape(-1, 3))
+    text = blob.decode("ascii", errors="replace")
+    if not text.lstrip().startswith("solid"):
+        raise TclError(f'STL file "{path}" is neither binary STL (size 84 + 50·count) nor ASCII STL')
+    coords = []
+    for line in text.splitlines():
+        words = line.split()
+        if words and words[0] == "vertex":
+            try:
+                coords.append([float(w) for w in words[1:4]])
+            except ValueError:
+                raise TclError(f'STL file "{path}" has a malformed vertex line: {line.strip()}') from None
+    if len(coords) % 3:
+        raise TclError(f'STL file "{path}" has {len(coords)} vertices, not a multiple of 3')
+    return _merged(np.array(coords, dtype=np.float64).reshape(-1, 3))
+
+
+def _merged(corners):
+    """Triangles (3 corners each) with exactly equal corners merged into shared vertices."""
+    if len(corners) == 0:
+        return MeshSurface(np.zeros((0, 3)), np.zeros((0, 3), dtype=np.int64))
+    vertices, inverse = np.unique(corners, axis=0, return_inverse=True)
+    return MeshSurface(vertices, inverse.reshape(-1, 3).astype(np.int64))
