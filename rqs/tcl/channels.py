@@ -1,0 +1,447 @@
+"""Tcl channels: stdin, stdout, stderr and files, per interpreter.
+
+The table lives in `interp.assoc["rqs.tcl.channels"]` (`channel_table(interp)`).
+File channels are named `file3`, `file4`, ... taking the lowest free number
+as tclsh does (its names are file descriptor numbers).
+
+A file channel reads raw bytes, decodes them with its encoding and applies its
+input translation (auto: CR LF and CR become LF) into a text buffer; output is
+translated (`crlf`, `cr`), encoded and buffered (`-buffering full|line|none`,
+4096 bytes).  The standard channels write to `interp.stdout` / `interp.stderr`
+(text files the tests may swap) and read `interp.stdin` (or sys.stdin).
+
+Pending output is flushed by `flush`, `close`, a seek, and at interpreter exit
+(a finalizer on the table), as Tcl flushes its channels when it exits.
+"""
+
+import codecs
+import errno
+import io
+import os
+import sys
+import weakref
+
+from .errors import TclError
+
+_ASSOC_KEY = "rqs.tcl.channels"
+
+# Tcl_ErrnoMsg texts for the errors file commands meet most.
+_ERRNO_TEXT = {
+    errno.ENOENT: "no such file or directory",
+    errno.EACCES: "permission denied",
+    errno.EPERM: "not owner",
+    errno.EEXIST: "file already exists",
+    errno.EISDIR: "illegal operation on a directory",
+    errno.ENOTDIR: "not a directory",
+    errno.ENOTEMPTY: "directory not empty",
+    errno.EROFS: "read-only file system",
+    errno.ENOSPC: "no space left on device",
+    errno.EBADF: "bad file number",
+    errno.ESPIPE: "invalid seek",
+    errno.EINVAL: "invalid argument",
+    errno.EXDEV: "cross-domain link",
+    errno.ELOOP: "too many levels of symbolic links",
+    errno.ENAMETOOLONG: "file name too long",
+}
+
+
+def posix_message(exc):
+    """The lower-case message Tcl gives for an OSError."""
+    code = exc.errno
+    if code in _ERRNO_TEXT:
+        return _ERRNO_TEXT[code]
+    return (exc.strerror or str(exc)).lower()
+
+
+def posix_errorcode(exc):
+    name = errno.errorcode.get(exc.errno, "EUNKNOWN")
+    return f"POSIX {name} {{{posix_message(exc)}}}"
+
+
+# Encodings: Tcl names -> Python codec names.
+_ENCODINGS = {
+    "utf-8": "utf-8", "iso8859-1": "latin-1", "ascii": "ascii", "binary": "latin-1",
+    "unicode": "utf-16-le", "utf-16": "utf-16", "cp1252": "cp1252",
+    "iso8859-15": "iso8859-15", "iso8859-2": "iso8859-2", "cp437": "cp437",
+    "identity": "latin-1", "utf-16le": "utf-16-le", "utf-16be": "utf-16-be",
+}
+
+
+def _tcl_lenient(err):
+    """Decode errors: each bad byte stands for itself (as Tcl's UTF-8 decoder)."""
+    if isinstance(err, UnicodeDecodeError):
+        return err.object[err.start:err.end].decode("latin-1"), err.end
+    return "?" * (err.end - err.start), err.end
+
+
+codecs.register_error("rqs-tcl", _tcl_lenient)
+
+
+def python_encoding(name):
+    """The Python codec for a Tcl encoding name; raises 'unknown encoding'."""
+    codec = _ENCODINGS.get(name)
+    if codec is None:
+        raise TclError(f'unknown encoding "{name}"', f"TCL LOOKUP ENCODING {name}")
+    return codec
+
+
+_TRANSLATIONS = ("auto", "binary", "cr", "lf", "crlf", "platform")
+
+
+class Channel:
+    """A channel.  Subclasses implement the raw byte or text transport."""
+
+    def __init__(self, name, readable, writable):
+        self.name = name
+        self.readable = readable
+        self.writable = writable
+        self.buffering = "full"
+        self.buffersize = 4096
+        self.encoding = "utf-8"
+        self.blocking = True
+        self.in_translation = "auto"
+        self.out_translation = "lf"
+        self.eofchar = ""
+        self.at_eof = False
+        self.text = ""              # decoded, translated input not yet read
+        self.pending_cr = False     # a CR at a chunk end, waiting for a LF
+
+    # -- output ---------------------------------------------------------
+    def write(self, s):
+        if not self.writable:
+            raise TclError(f'channel "{self.name}" wasn\'t opened for writing')
+        if self.out_translation == "crlf":
+            s = s.replace("\n", "\r\n")
+        elif self.out_translation == "cr":
+            s = s.replace("\n", "\r")
+        self._write_text(s)
+
+    def _write_text(self, s):
+        raise NotImplementedError
+
+    def flush(self):
+        pass
+
+    # -- input ----------------------------------------------------------
+    def _check_readable(self):
+        if not self.readable:
+            raise TclError(f'channel "{self.name}" wasn\'t opened for reading')
+
+    def _translate(self, s, final):
+        """Apply the input translation to freshly decoded text."""
+        mode = self.in_translation
+        if mode in ("lf", "binary"):
+            return s
+        if self.pending_cr:
+            s = "\r" + s
+            self.pending_cr = False
+        if mode in ("auto", "crlf") and s.endswith("\r") and not final:
+            self.pending_cr = True
+            s = s[:-1]
+        if mode == "auto":
+            return s.replace("\r\n", "\n").replace("\r", "\n")
+        if mode == "crlf":
+            return s.replace("\r\n", "\n")
+        return s.replace("\r", "\n")
+
+    def _fill(self):
+        """Read more input into self.text; return False at end of file."""
+        raise NotImplementedError
+
+    def gets(self):
+        """One line without its terminator, or None at end of file."""
+        self._check_readable()
+        start = 0
+        while True:
+            k = self.text.find("\n", start)
+            if k >= 0:
+                line = self.text[:k]
+                self.text = self.text[k + 1:]
+                return line
+            start = len(self.text)
+            if not self._fill():
+                self.at_eof = True
+                if self.text:
+                    line, self.text = self.text, ""
+                    return line
+                return None
+
+    def read(self, count=None):
+        """Up to `count` characters (all remaining when None)."""
+        self._check_readable()
+        if count is None:
+            while self._fill():
+                pass
+            self.at_eof = True
+            data, self.text = self.text, ""
+            return data
+        while len(self.text) < count:
+            if not self._fill():
+                self.at_eof = True
+                break
+        data, self.text = self.text[:count], self.text[count:]
+        return data
+
+    def eof(self):
+        return self.at_eof
+
+    def seek(self, offset, origin):
+        raise TclError(f'error during seek on "{self.name}": invalid argument',
+                       "POSIX EINVAL {invalid argument}")
+
+    def tell(self):
+        return -1
+
+    def close(self):
+        self.flush()
+
+    # -- configuration --------------------------------------------------
+    def translation_value(self):
+        if self.readable and self.writable:
+            return [self.in_translation, self.out_translation]
+        return self.in_translation if self.readable else self.out_translation
+
+    def eofchar_value(self):
+        if self.readable and self.writable:
+            return [self.eofchar, self.eofchar]
+        return self.eofchar
+
+
+class FileChannel(Channel):
+    """A channel on an open file descriptor."""
+
+    def __init__(self, name, fd, readable, writable, path):
+        super().__init__(name, readable, writable)
+        self.raw = io.FileIO(fd, "r+" if readable and writable else ("r" if readable else "w"),
+                             closefd=True)
+        self.path = path
+        self.wbuf = bytearray()
+        self.decoder = None
+
+    def _codec(self):
+        return python_encoding(self.encoding)
+
+    def _write_text(self, s):
+        self.wbuf += s.encode(self._codec(), "rqs-tcl")
+        if self.buffering == "none" or len(self.wbuf) >= self.buffersize or \
+                (self.buffering == "line" and "\n" in s):
+            self.flush()
+
+    def flush(self):
+        if self.wbuf:
+            data = bytes(self.wbuf)
+            self.wbuf.clear()
+            try:
+                self.raw.write(data)
+            except OSError as e:
+                raise TclError(f'error writing "{self.name}": {posix_message(e)}',
+                               posix_errorcode(e)) from None
+
+    def _fill(self):
+        self.flush()
+        if self.decoder is None:
+            self.decoder = codecs.getincrementaldecoder(self._codec())("rqs-tcl")
+        try:
+            chunk = self.raw.read(self.buffersize)
+        except OSError as e:
+            raise TclError(f'error reading "{self.name}": {posix_message(e)}',
+                           posix_errorcode(e)) from None
+        final = not chunk
+        decoded = self.decoder.decode(chunk or b"", final)
+        self.text += self._translate(decoded, final)
+        return not final
+
+    def _reset_input(self):
+        self.text = ""
+        self.pending_cr = False
+        self.decoder = None
+        self.at_eof = False
+
+    def seek(self, offset, origin):
+        self.flush()
+        whence = {"start": 0, "current": 1, "end": 2}[origin]
+        if whence == 1:
+            offset = self.tell() + offset
+            whence = 0
+        try:
+            self.raw.seek(offset, whence)
+        except OSError as e:
+            raise TclError(f'error during seek on "{self.name}": {posix_message(e)}',
+                           posix_errorcode(e)) from None
+        self._reset_input()
+
+    def tell(self):
+        try:
+            pos = self.raw.tell()
+        except OSError:
+            return -1
+        if self.text or self.pending_cr:
+            # Approximate: the buffered text re-encoded (exact unless CRs were dropped).
+            pos -= len(self.text.encode(self._codec(), "rqs-tcl")) + self.pending_cr
+        return pos + len(self.wbuf)
+
+    def close(self):
+        try:
+            self.flush()
+        finally:
+            self.raw.close()
+
+
+class StdChannel(Channel):
+    """stdin, stdout or stderr: text streams looked up on the interpreter."""
+
+    def __init__(self, interp, name):
+        super().__init__(name, name == "stdin", name != "stdin")
+        self._interp = weakref.ref(interp)
+        self.buffering = {"stdin": "line", "stdout": "line", "stderr": "none"}[name]
+        if name == "stdin":
+            self.in_translation = "auto"
+
+    def _stream(self):
+        interp = self._interp()
+        stream = getattr(interp, self.name, None) if interp is not None else None
+        if stream is None:
+            stream = getattr(sys, self.name)
+        return stream
+
+    def _write_text(self, s):
+        stream = self._stream()
+        stream.write(s)
+        if self.buffering == "none" or (self.buffering == "line" and "\n" in s):
+            stream.flush()
+
+    def flush(self):
+        if self.writable:
+            self._stream().flush()
+
+    def _fill(self):
+        line = self._stream().readline()
+        if not line:
+            return False
+        self.text += self._translate(line, False)
+        return True
+
+    def tell(self):
+        return -1
+
+
+class ChannelTable:
+    """The channels of one interpreter, by name."""
+
+    def __init__(self, interp):
+        self.channels = {}
+        for name in ("stdin", "stdout", "stderr"):
+            self.channels[name] = StdChannel(interp, name)
+        weakref.finalize(self, _flush_all, self.channels)
+
+    def get(self, name):
+        chan = self.channels.get(name)
+        if chan is None:
+            raise TclError(f'can not find channel named "{name}"',
+                           f"TCL LOOKUP CHANNEL {name}")
+        return chan
+
+    def new_name(self):
+        k = 3
+        while f"file{k}" in self.channels:
+            k += 1
+        return f"file{k}"
+
+    def add(self, chan):
+        self.channels[chan.name] = chan
+        return chan.name
+
+    def remove(self, name):
+        self.channels.pop(name, None)
+
+
+def _flush_all(channels):
+    for chan in list(channels.values()):
+        try:
+            chan.flush()
+        except Exception:       # at exit nothing can be reported
+            pass
+
+
+def channel_table(interp):
+    """The interpreter's channel table (created on first use)."""
+    table = interp.assoc.get(_ASSOC_KEY)
+    if table is None:
+        table = interp.assoc[_ASSOC_KEY] = ChannelTable(interp)
+    return table
+
+
+def get_channel(interp, name):
+    return channel_table(interp).get(name)
+
+
+def flush_all(interp):
+    """Flush every channel of `interp` (the shell calls this before exiting)."""
+    table = interp.assoc.get(_ASSOC_KEY)
+    if table is not None:
+        _flush_all(table.channels)
+
+
+# ---------------------------------------------------------------- open
+
+_ACCESS = {
+    "r": (os.O_RDONLY, True, False),
+    "r+": (os.O_RDWR, True, True),
+    "w": (os.O_WRONLY | os.O_CREAT | os.O_TRUNC, False, True),
+    "w+": (os.O_RDWR | os.O_CREAT | os.O_TRUNC, True, True),
+    "a": (os.O_WRONLY | os.O_CREAT | os.O_APPEND, False, True),
+    "a+": (os.O_RDWR | os.O_CREAT | os.O_APPEND, True, True),
+}
+_POSIX_FLAGS = ["RDONLY", "WRONLY", "RDWR", "APPEND", "BINARY", "CREAT", "EXCL",
+                "NOCTTY", "NONBLOCK", "TRUNC"]
+
+
+def parse_access(access, to_list):
+    """(os flags, readable, writable, binary) for an `open` access argument."""
+    binary = False
+    if access and access[0].islower() or access in _ACCESS:
+        mode = access
+        if mode.endswith("b") and mode[:-1] in _ACCESS:
+            mode = mode[:-1]
+            binary = True
+        elif len(mode) == 3 and mode[1] == "b" and (mode[0] + mode[2]) in _ACCESS:
+            mode = mode[0] + mode[2]
+            binary = True
+        if mode not in _ACCESS:
+            raise TclError(f'illegal access mode "{access}"')
+        flags, readable, writable = _ACCESS[mode]
+        return flags, readable, writable, binary
+    flags = 0
+    base = None
+    for word in to_list(access):
+        if word not in _POSIX_FLAGS:
+            raise TclError(f'invalid access mode "{word}": must be RDONLY, WRONLY, RDWR, '
+                           "APPEND, BINARY, CREAT, EXCL, NOCTTY, NONBLOCK, or TRUNC")
+        if word in ("RDONLY", "WRONLY", "RDWR"):
+            base = word
+        elif word == "BINARY":
+            binary = True
+        else:
+            flags |= getattr(os, "O_" + word)
+    if base is None:
+        raise TclError("access mode must include either RDONLY, WRONLY, or RDWR")
+    flags |= getattr(os, "O_" + base)
+    return flags, base != "WRONLY", base != "RDONLY", binary
+
+
+def open_file(interp, path, access, permissions, to_list):
+    """Open `path` as a new file channel and return its name."""
+    flags, readable, writable, binary = parse_access(access, to_list)
+    try:
+        fd = os.open(path, flags, permissions)
+    except OSError as e:
+        raise TclError(f'couldn\'t open "{path}": {posix_message(e)}',
+                       posix_errorcode(e)) from None
+    table = channel_table(interp)
+    chan = FileChannel(table.new_name(), fd, readable, writable, path)
+    if not readable:
+        chan.in_translation = "auto"
+    if binary:
+        chan.encoding = "binary"
+        chan.in_translation = chan.out_translation = "lf"
+    return table.add(chan)

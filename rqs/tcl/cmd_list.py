@@ -1,0 +1,609 @@
+"""List commands: list llength lindex lrange linsert lreplace lsearch lsort
+lset lreverse lrepeat lassign concat join split.
+
+Every command follows tclsh 8.6: the same results, the same list quoting
+(through rqs.tcl.values) and the same error messages.  `lsort` is a stable
+sort (as Tcl's merge sort); `-unique` keeps the last of equal elements.
+"""
+
+import functools
+import math
+
+from .errors import TclError
+from .values import (TclList, to_str, to_list, make_list, to_int, to_double,
+                     to_index, join_list)
+from .cmd_string import string_match
+
+
+def _wrong(usage):
+    return TclError(f'wrong # args: should be "{usage}"')
+
+
+def _call_prefix(interp, prefix, args):
+    """Call the command prefix `prefix` (a list value) with extra `args`."""
+    return interp.call_command(list(to_list(prefix)) + list(args))
+
+
+# ---------------------------------------------------------------- basics
+
+def cmd_list(interp, argv):
+    """list ?arg ...?"""
+    return make_list(list(argv[1:]))
+
+
+def cmd_llength(interp, argv):
+    """llength list"""
+    if len(argv) != 2:
+        raise _wrong("llength list")
+    return len(to_list(argv[1]))
+
+
+def index_path(value, indices):
+    """The element of `value` reached by the index list `indices` (lindex)."""
+    for idx in indices:
+        items = to_list(value)
+        i = to_index(idx, len(items))
+        if i < 0 or i >= len(items):
+            return ""
+        value = items[i]
+    return value
+
+
+def cmd_lindex(interp, argv):
+    """lindex list ?index ...?"""
+    if len(argv) < 2:
+        raise _wrong("lindex list ?index ...?")
+    if len(argv) == 2:
+        return argv[1]
+    if len(argv) == 3:
+        idx = argv[2]
+        if type(idx) is int:
+            return index_path(argv[1], [idx])
+        return index_path(argv[1], to_list(idx))
+    return index_path(argv[1], argv[2:])
+
+
+def cmd_concat(interp, argv):
+    """concat ?arg ...?: join the trimmed arguments with single spaces."""
+    parts = []
+    for arg in argv[1:]:
+        s = to_str(arg).strip(" \t\n\r\v\f")
+        if s:
+            parts.append(s)
+    return " ".join(parts)
+
+
+def cmd_join(interp, argv):
+    """join list ?joinString?"""
+    if len(argv) not in (2, 3):
+        raise _wrong("join list ?joinString?")
+    sep = to_str(argv[2]) if len(argv) == 3 else " "
+    return sep.join(to_str(x) for x in to_list(argv[1]))
+
+
+def cmd_split(interp, argv):
+    """split string ?splitChars?"""
+    if len(argv) not in (2, 3):
+        raise _wrong("split string ?splitChars?")
+    s = to_str(argv[1])
+    chars = to_str(argv[2]) if len(argv) == 3 else " \n\t\r"
+    if not s:
+        return make_list([])
+    if not chars:
+        return make_list(list(s))
+    out = []
+    start = 0
+    for i, c in enumerate(s):
+        if c in chars:
+            out.append(s[start:i])
+            start = i + 1
+    out.append(s[start:])
+    return make_list(out)
+
+
+# ---------------------------------------------------------------- ranges
+
+def cmd_lrange(interp, argv):
+    """lrange list first last"""
+    if len(argv) != 4:
+        raise _wrong("lrange list first last")
+    items = to_list(argv[1])
+    n = len(items)
+    first = max(to_index(argv[2], n), 0)
+    last = min(to_index(argv[3], n), n - 1)
+    if first > last:
+        return ""
+    if first == 0 and last == n - 1:
+        return argv[1] if type(argv[1]) is TclList else make_list(list(items))
+    return make_list(items[first:last + 1])
+
+
+def cmd_linsert(interp, argv):
+    """linsert list index ?element ...?"""
+    if len(argv) < 3:
+        raise _wrong("linsert list index ?element ...?")
+    items = to_list(argv[1])
+    n = len(items)
+    # "end" means after the last element for linsert
+    i = to_index(argv[2], n + 1) if "end" in to_str(argv[2]) else to_index(argv[2], n)
+    i = min(max(i, 0), n)
+    return make_list(items[:i] + list(argv[3:]) + items[i:])
+
+
+def cmd_lreplace(interp, argv):
+    """lreplace list first last ?element ...?"""
+    if len(argv) < 4:
+        raise _wrong("lreplace list first last ?element ...?")
+    items = to_list(argv[1])
+    n = len(items)
+    first = min(max(to_index(argv[2], n), 0), n)
+    last = to_index(argv[3], n)
+    if last < first:
+        last = first - 1
+    last = min(last, n - 1)
+    return make_list(items[:first] + list(argv[4:]) + items[last + 1:])
+
+
+def cmd_lreverse(interp, argv):
+    """lreverse list"""
+    if len(argv) != 2:
+        raise _wrong("lreverse list")
+    return make_list(list(reversed(to_list(argv[1]))))
+
+
+def cmd_lrepeat(interp, argv):
+    """lrepeat count ?value ...?"""
+    if len(argv) < 2:
+        raise _wrong("lrepeat count ?value ...?")
+    count = to_int(argv[1])
+    if count < 0:
+        raise TclError(f'bad count "{to_str(argv[1])}": must be integer >= 0')
+    return make_list(list(argv[2:]) * count)
+
+
+def cmd_lassign(interp, argv):
+    """lassign list ?varName ...?: returns the unassigned elements."""
+    if len(argv) < 2:
+        raise _wrong("lassign list ?varName ...?")
+    items = to_list(argv[1])
+    names = argv[2:]
+    for k, name in enumerate(names):
+        interp.set_value(to_str(name), items[k] if k < len(items) else "")
+    return make_list(list(items[len(names):]))
+
+
+# ---------------------------------------------------------------- lset
+
+def _lset_path(value, indices, new):
+    """A copy of list `value` with the element at `indices` replaced by `new`."""
+    items = list(to_list(value))
+    i = to_index(indices[0], len(items))
+    if i < 0 or i > len(items):
+        raise TclError("list index out of range", "TCL OPERATION LSET BADINDEX")
+    if len(indices) > 1:
+        if i == len(items):
+            raise TclError("list index out of range", "TCL OPERATION LSET BADINDEX")
+        new = _lset_path(items[i], indices[1:], new)
+    if i == len(items):
+        items.append(new)
+    else:
+        items[i] = new
+    return make_list(items)
+
+
+def cmd_lset(interp, argv):
+    """lset listVar ?index? ?index ...? value"""
+    if len(argv) < 3:
+        raise _wrong("lset listVar ?index? ?index ...? value")
+    name = to_str(argv[1])
+    new = argv[-1]
+    if len(argv) == 3:
+        indices = []
+    elif len(argv) == 4:
+        idx = argv[2]
+        indices = [idx] if type(idx) is int else list(to_list(idx))
+    else:
+        indices = list(argv[2:-1])
+    current = interp.get_value(name)      # raises "can't read" when unset
+    if not indices:
+        return interp.set_value(name, new)
+    if len(indices) == 1:
+        # Fast path: mutate the variable's own list in place.
+        del current
+        lst = interp.update_list(name)
+        items = lst.items
+        i = to_index(indices[0], len(items))
+        if i < 0 or i > len(items):
+            raise TclError("list index out of range", "TCL OPERATION LSET BADINDEX")
+        if i == len(items):
+            items.append(new)
+        else:
+            items[i] = new
+        lst.invalidate()
+        return lst
+    result = _lset_path(current, indices, new)
+    del current
+    return interp.set_value(name, result)
+
+
+# ---------------------------------------------------------------- comparison
+
+def dictionary_compare(left, right):
+    """Tcl's DictionaryCompare: case-insensitive, digit runs compared as numbers,
+    case and leading zeros as tie-breakers.  Returns <0, 0 or >0."""
+    secondary = 0
+    i = j = 0
+    nl, nr = len(left), len(right)
+    while True:
+        if i < nl and j < nr and left[i].isdigit() and right[j].isdigit() \
+                and left[i].isascii() and right[j].isascii():
+            zeros = 0
+            while j + 1 < nr and right[j] == "0" and right[j + 1].isdigit():
+                j += 1
+                zeros -= 1
+            while i + 1 < nl and left[i] == "0" and left[i + 1].isdigit():
+                i += 1
+                zeros += 1
+            if secondary == 0:
+                secondary = zeros
+            diff = 0
+            while True:
+                if diff == 0:
+                    diff = ord(left[i]) - ord(right[j])
+                i += 1
+                j += 1
+                rd = j < nr and right[j].isdigit() and right[j].isascii()
+                ld = i < nl and left[i].isdigit() and left[i].isascii()
+                if not rd:
+                    if ld:
+                        return 1
+                    if diff:
+                        return diff
+                    break
+                elif not ld:
+                    return -1
+            continue
+        if i >= nl or j >= nr:
+            diff = (ord(left[i]) if i < nl else 0) - (ord(right[j]) if j < nr else 0)
+            break
+        cl, cr = left[i], right[j]
+        diff = ord(cl.lower()[0]) - ord(cr.lower()[0])
+        if diff:
+            return diff
+        if secondary == 0:
+            if cl.isupper() and cr.islower():
+                secondary = -1
+            elif cr.isupper() and cl.islower():
+                secondary = 1
+        i += 1
+        j += 1
+    if diff == 0:
+        diff = secondary
+    return diff
+
+
+def _real_key(v):
+    x = to_double(v)
+    if math.isnan(x):
+        raise TclError("floating point value is Not a Number")
+    return x
+
+
+def _sort_key(kind, nocase):
+    """A key function mapping an element value to a comparable key."""
+    if kind == "integer":
+        return to_int
+    if kind == "real":
+        return _real_key
+    if kind == "dictionary":
+        return lambda v: functools.cmp_to_key(dictionary_compare)(to_str(v))
+    if nocase:
+        return lambda v: to_str(v).lower()
+    return to_str
+
+
+def _sublist_element(value, indices):
+    """The element at nested `indices` of `value`, with lsort's error message."""
+    for idx in indices:
+        items = to_list(value)
+        i = to_index(idx, len(items))
+        if i < 0 or i >= len(items):
+            raise TclError(f'element {to_str(idx)} missing from sublist "{to_str(value)}"')
+        value = items[i]
+    return value
+
+
+# ---------------------------------------------------------------- lsort
+
+_LSORT_OPTIONS = ["-ascii", "-command", "-decreasing", "-dictionary", "-increasing",
+                  "-index", "-indices", "-integer", "-nocase", "-real", "-stride",
+                  "-unique"]
+
+
+def _match_option(word, options, what="option"):
+    """Resolve `word` against `options` allowing unique prefixes."""
+    if word in options:
+        return word
+    hits = [o for o in options if o.startswith(word)] if word else []
+    if len(hits) == 1:
+        return hits[0]
+    if len(options) == 1:
+        choices = options[0]
+    else:
+        choices = ", ".join(options[:-1]) + (", or " if len(options) > 2 else " or ") + options[-1]
+    kind = "ambiguous " + what if len(hits) > 1 else "bad " + what
+    raise TclError(f'{kind} "{word}": must be {choices}')
+
+
+def cmd_lsort(interp, argv):
+    """lsort ?-option value ...? list"""
+    if len(argv) < 2:
+        raise _wrong("lsort ?-option value ...? list")
+    kind = "ascii"
+    nocase = decreasing = unique = want_indices = False
+    command = None
+    index = None
+    stride = 1
+    i = 1
+    last = len(argv) - 1
+    while i < last:
+        opt = _match_option(to_str(argv[i]), _LSORT_OPTIONS)
+        if opt in ("-ascii", "-dictionary", "-integer", "-real"):
+            kind = opt[1:]
+        elif opt == "-nocase":
+            nocase = True
+        elif opt == "-increasing":
+            decreasing = False
+        elif opt == "-decreasing":
+            decreasing = True
+        elif opt == "-unique":
+            unique = True
+        elif opt == "-indices":
+            want_indices = True
+        elif opt == "-command":
+            if i + 1 >= last:
+                raise TclError('"-command" option must be followed by comparison command')
+            i += 1
+            command = argv[i]
+            kind = "command"
+        elif opt == "-index":
+            if i + 1 >= last:
+                raise TclError('"-index" option must be followed by list index')
+            i += 1
+            index = list(to_list(argv[i]))
+            for idx in index:
+                to_index(idx, 0)
+        elif opt == "-stride":
+            if i + 1 >= last:
+                raise TclError('"-stride" option must be followed by stride length')
+            i += 1
+            stride = to_int(argv[i])
+            if stride < 2:
+                raise TclError("stride length must be at least 2")
+        i += 1
+    items = to_list(argv[last])
+    if stride > 1:
+        if len(items) % stride:
+            raise TclError("list size must be a multiple of the stride length")
+        if index:
+            first = to_index(index[0], stride)
+            if first < 0 or first >= stride:
+                raise TclError('when used with "-stride", the leading "-index" value must be within the group')
+            index = [first] + index[1:]
+        else:
+            index = [0]
+        groups = [items[k:k + stride] for k in range(0, len(items), stride)]
+        elements = [make_list(g) for g in groups]
+    else:
+        groups = None
+        elements = items
+    if index:
+        keys_src = [_sublist_element(e, index) for e in elements]
+    else:
+        keys_src = elements
+    order = list(range(len(elements)))
+    if kind == "command":
+        def compare(a, b):
+            result = _call_prefix(interp, command, [keys_src[a], keys_src[b]])
+            try:
+                return to_int(result)
+            except TclError:
+                raise TclError("-compare command returned non-integer result") from None
+        order.sort(key=functools.cmp_to_key(compare), reverse=decreasing)
+        cmp_equal = lambda a, b: compare(a, b) == 0
+    else:
+        keyf = _sort_key(kind, nocase)
+        keys = [keyf(k) for k in keys_src]
+        order.sort(key=keys.__getitem__, reverse=decreasing)
+        cmp_equal = lambda a, b: keys[a] == keys[b]
+    if unique:
+        kept = []
+        for pos in order:
+            if kept and cmp_equal(kept[-1], pos):
+                kept[-1] = pos
+            else:
+                kept.append(pos)
+        order = kept
+    if want_indices:
+        if groups is not None:
+            return make_list([k * stride + m for k in order for m in range(stride)])
+        return make_list(order)
+    if groups is not None:
+        return make_list([x for k in order for x in groups[k]])
+    return make_list([elements[k] for k in order])
+
+
+# ---------------------------------------------------------------- lsearch
+
+_LSEARCH_OPTIONS = ["-all", "-ascii", "-bisect", "-decreasing", "-dictionary", "-exact",
+                    "-glob", "-increasing", "-index", "-inline", "-integer", "-nocase",
+                    "-not", "-real", "-regexp", "-sorted", "-start", "-subindices"]
+
+
+def cmd_lsearch(interp, argv):
+    """lsearch ?-option value ...? list pattern"""
+    usage = "lsearch ?-option value ...? list pattern"
+    if len(argv) < 3:
+        raise _wrong(usage)
+    mode = "glob"
+    kind = "ascii"
+    nocase = want_all = inline = negate = decreasing = subindices = bisect = False
+    start = None
+    index = None
+    i = 1
+    last = len(argv) - 2
+    while i < last:
+        opt = _match_option(to_str(argv[i]), _LSEARCH_OPTIONS)
+        if opt in ("-exact", "-glob", "-regexp", "-sorted"):
+            mode = opt[1:]
+        elif opt in ("-ascii", "-dictionary", "-integer", "-real"):
+            kind = opt[1:]
+        elif opt == "-all":
+            want_all = True
+        elif opt == "-inline":
+            inline = True
+        elif opt == "-not":
+            negate = True
+        elif opt == "-nocase":
+            nocase = True
+        elif opt == "-increasing":
+            decreasing = False
+        elif opt == "-decreasing":
+            decreasing = True
+        elif opt == "-subindices":
+            subindices = True
+        elif opt == "-bisect":
+            bisect = True
+            mode = "sorted"
+        elif opt == "-start":
+            if i + 1 >= last:
+                raise TclError("missing starting index")
+            i += 1
+            start = argv[i]
+        elif opt == "-index":
+            if i + 1 >= last:
+                raise TclError('"-index" option must be followed by list index')
+            i += 1
+            index = list(to_list(argv[i]))
+            for idx in index:
+                to_index(idx, 0)
+        i += 1
+    if subindices and index is None:
+        raise TclError("-subindices cannot be used without -index option")
+    if bisect and (want_all or negate):
+        raise TclError("-bisect is not compatible with -all or -not")
+    items = to_list(argv[-2])
+    pattern = argv[-1]
+    n = len(items)
+    first = 0
+    if start is not None:
+        first = max(to_index(start, n), 0)
+    if index:
+        keys = lambda k: _sublist_element(items[k], index)
+    else:
+        keys = lambda k: items[k]
+
+    def result_of(k):
+        if inline:
+            if subindices:
+                return keys(k)
+            return items[k]
+        if subindices:
+            return make_list([k] + [to_index(x, len(to_list(_sublist_element(items[k], index[:m]))))
+                                    for m, x in enumerate(index)])
+        return k
+
+    if mode == "sorted" and not want_all and not negate:
+        keyf = _sort_key(kind, nocase)
+        target = keyf(pattern)
+        lo, hi = first, n
+        # Binary search for the last element <= target (>= when decreasing).
+        while lo < hi:
+            mid = (lo + hi) // 2
+            km = keyf(keys(mid))
+            before = km >= target if decreasing else km <= target
+            if before:
+                lo = mid + 1
+            else:
+                hi = mid
+        found = lo - 1
+        if bisect:
+            if found < first:
+                return "" if inline else -1
+            return result_of(found)
+        if found >= first and keyf(keys(found)) == target:
+            # Tcl returns the first of equal elements.
+            while found - 1 >= first and keyf(keys(found - 1)) == target:
+                found -= 1
+            return result_of(found)
+        return "" if inline else -1
+
+    matcher = _element_matcher(mode, kind, nocase, pattern)
+    hits = []
+    for k in range(first, n):
+        if matcher(keys(k)) != negate:
+            if not want_all:
+                return result_of(k)
+            hits.append(result_of(k))
+    if want_all:
+        if subindices and not inline:
+            return make_list(hits)
+        return make_list(hits)
+    return "" if inline else -1
+
+
+def _element_matcher(mode, kind, nocase, pattern):
+    """A predicate telling whether an element matches `pattern` under `mode`."""
+    if mode == "regexp":
+        from .regex import compile_regex
+        rx = compile_regex(to_str(pattern), nocase=nocase)
+        return lambda v: rx.search(to_str(v)) is not None
+    if mode == "glob":
+        pat = to_str(pattern)
+        return lambda v: string_match(pat, to_str(v), nocase)
+    # exact or sorted-with--all/-not
+    if kind == "integer":
+        target = to_int(pattern)
+
+        def match_int(v):
+            try:
+                return to_int(v) == target
+            except TclError:
+                return False
+        return match_int
+    if kind == "real":
+        target = to_double(pattern)
+
+        def match_real(v):
+            try:
+                return to_double(v) == target
+            except TclError:
+                return False
+        return match_real
+    if kind == "dictionary":
+        pat = to_str(pattern)
+        return lambda v: dictionary_compare(to_str(v), pat) == 0
+    pat = to_str(pattern)
+    if nocase:
+        pat = pat.lower()
+        return lambda v: to_str(v).lower() == pat
+    return lambda v: to_str(v) == pat
+
+
+COMMANDS = {
+    "list": cmd_list,
+    "llength": cmd_llength,
+    "lindex": cmd_lindex,
+    "lrange": cmd_lrange,
+    "linsert": cmd_linsert,
+    "lreplace": cmd_lreplace,
+    "lreverse": cmd_lreverse,
+    "lrepeat": cmd_lrepeat,
+    "lassign": cmd_lassign,
+    "lset": cmd_lset,
+    "lsort": cmd_lsort,
+    "lsearch": cmd_lsearch,
+    "concat": cmd_concat,
+    "join": cmd_join,
+    "split": cmd_split,
+}

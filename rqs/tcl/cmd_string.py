@@ -1,0 +1,552 @@
+"""The `string` ensemble and Tcl glob matching (`string match`).
+
+`string_match(pattern, s, nocase)` implements Tcl_StringCaseMatch (used by
+`string match`, `lsearch -glob`, `glob`, `switch -glob`, ...): `*`, `?`,
+`[chars]` with ranges in either order (no negation), and `\\x` quoting.
+
+Every subcommand of Tcl 8.6's `string` is here, with tclsh's results and error
+messages; subcommand names may be abbreviated to a unique prefix.
+"""
+
+import re
+import unicodedata
+
+from .errors import TclError
+from .values import (to_str, to_int, to_index, to_list, parse_int, parse_number,
+                     is_true_string, make_list)
+
+
+def _wrong(usage):
+    return TclError(f'wrong # args: should be "{usage}"')
+
+
+def choice_list(options):
+    """Tcl's 'a, b, or c' rendering of a list of choices."""
+    if len(options) == 1:
+        return options[0]
+    if len(options) == 2:
+        return f"{options[0]} or {options[1]}"
+    return ", ".join(options[:-1]) + ", or " + options[-1]
+
+
+def match_prefix(word, options, what):
+    """Resolve `word` to one of `options` (unique prefixes allowed) or raise
+    tclsh's 'bad WHAT "word": must be ...' error."""
+    if word in options:
+        return word
+    hits = [o for o in options if o.startswith(word)] if word else []
+    if len(hits) == 1:
+        return hits[0]
+    kind = "ambiguous" if len(hits) > 1 else "bad"
+    raise TclError(f'{kind} {what} "{word}": must be {choice_list(options)}')
+
+
+# ---------------------------------------------------------------- glob matching
+
+_glob_cache = {}
+
+
+def _glob_to_regex(pattern):
+    """Translate a Tcl glob pattern to a Python regular expression source."""
+    out = []
+    i = 0
+    n = len(pattern)
+    while i < n:
+        c = pattern[i]
+        if c == "*":
+            while i < n and pattern[i] == "*":
+                i += 1
+            out.append(".*")
+            continue
+        if c == "?":
+            out.append(".")
+        elif c == "[":
+            # Tcl: the set ends at "]" or at the end of the pattern; a
+            # character that reaches the end of the set fails the match.
+            i += 1
+            parts = []
+            while i < n and pattern[i] != "]":
+                start = pattern[i]
+                i += 1
+                if i < n and pattern[i] == "-":
+                    i += 1
+                    if i >= n:
+                        return "(?!)"
+                    lo, hi = sorted((start, pattern[i]))
+                    i += 1
+                    parts.append(re.escape(lo) + "-" + re.escape(hi))
+                else:
+                    parts.append(re.escape(start))
+            if not parts:
+                return "(?!)"
+            out.append("[" + "".join(parts) + "]")
+        elif c == "\\":
+            i += 1
+            if i >= n:
+                return "(?!)"
+            out.append(re.escape(pattern[i]))
+        else:
+            out.append(re.escape(c))
+        i += 1
+    return "".join(out)
+
+
+def string_match(pattern, s, nocase=False):
+    """Tcl's glob match of the whole string `s` against `pattern`."""
+    if pattern == "*":
+        return True
+    key = (pattern, nocase)
+    rx = _glob_cache.get(key)
+    if rx is None:
+        if not any(c in pattern for c in "*?[\\") and not nocase:
+            return pattern == s
+        flags = re.S | (re.I if nocase else 0)
+        rx = re.compile(_glob_to_regex(pattern), flags)
+        if len(_glob_cache) > 1000:
+            _glob_cache.clear()
+        _glob_cache[key] = rx
+    return rx.fullmatch(s) is not None
+
+
+# ---------------------------------------------------------------- character classes
+
+def _is_space(c):
+    return c.isspace() or c in "\u180e\u200b\u2060\ufeff"
+
+
+def _category(c):
+    return unicodedata.category(c)
+
+
+def _is_alpha(c):
+    return _category(c)[0] == "L"
+
+
+def _is_digit(c):
+    return _category(c) == "Nd"
+
+
+def _is_alnum(c):
+    cat = _category(c)
+    return cat[0] == "L" or cat == "Nd"
+
+
+def _is_wordchar(c):
+    cat = _category(c)
+    return cat[0] == "L" or cat == "Nd" or cat == "Pc"
+
+
+def _is_control(c):
+    return _category(c) in ("Cc", "Cf")
+
+
+def _is_graph(c):
+    cat = _category(c)
+    return cat[0] in "LMNPS"
+
+
+def _is_print(c):
+    return _is_graph(c) or _category(c) == "Zs"
+
+
+_CHAR_CLASSES = {
+    "alnum": _is_alnum,
+    "alpha": _is_alpha,
+    "ascii": lambda c: ord(c) < 128,
+    "control": _is_control,
+    "digit": _is_digit,
+    "graph": _is_graph,
+    "lower": lambda c: _category(c) == "Ll",
+    "print": _is_print,
+    "punct": lambda c: _category(c)[0] == "P",
+    "space": _is_space,
+    "upper": lambda c: _category(c) == "Lu",
+    "wordchar": _is_wordchar,
+    "xdigit": lambda c: c in "0123456789abcdefABCDEF",
+}
+
+_CLASSES = ["alnum", "alpha", "ascii", "control", "boolean", "digit", "double", "entier",
+            "false", "graph", "integer", "list", "lower", "print", "punct", "space",
+            "true", "upper", "wideinteger", "wordchar", "xdigit"]
+
+_NUMBER_PREFIX = re.compile(
+    r"[ \t\n\v\f\r]*[+-]?(?:0[xX][0-9a-fA-F]*|0[bB][01]*|0[oO][0-7]*|[0-9]*\.?[0-9]*"
+    r"(?:[eE][+-]?[0-9]*)?)")
+
+
+def _number_failindex(s):
+    """Where a number scan of s stops (the -failindex of integer/double)."""
+    m = _NUMBER_PREFIX.match(s)
+    return m.end() if m else 0
+
+
+def _string_is(cls, s):
+    """(result, failindex) of `string is cls s` for a non-empty s."""
+    pred = _CHAR_CLASSES.get(cls)
+    if pred is not None:
+        for i, c in enumerate(s):
+            if not pred(c):
+                return False, i
+        return True, None
+    if cls in ("integer", "wideinteger", "entier"):
+        v = parse_int(s)
+        if v is None:
+            return False, _number_failindex(s)
+        bits = {"integer": 32, "wideinteger": 64}.get(cls)
+        if bits and not -(1 << bits) < v < (1 << bits):
+            return False, _number_failindex(s)
+        return True, None
+    if cls == "double":
+        if parse_number(s) is None:
+            return False, _number_failindex(s)
+        return True, None
+    if cls == "boolean":
+        ok = s in ("0", "1") or is_true_string(s)
+        return ok, (None if ok else 0)
+    if cls in ("true", "false"):
+        if s in ("0", "1") or is_true_string(s):
+            from .values import to_bool
+            ok = to_bool(s) == (cls == "true")
+        else:
+            ok = False
+        return ok, (None if ok else 0)
+    if cls == "list":
+        try:
+            to_list(s)
+            return True, None
+        except TclError:
+            return False, 0
+    raise AssertionError(cls)
+
+
+def _cmd_is(interp, argv):
+    usage = "string is class ?-strict? ?-failindex var? str"
+    if len(argv) < 4:
+        raise _wrong(usage)
+    cls = match_prefix(to_str(argv[2]), _CLASSES, "class")
+    strict = False
+    failvar = None
+    i = 3
+    last = len(argv) - 1
+    while i < last:
+        opt = to_str(argv[i])
+        if opt == "-strict":
+            strict = True
+        elif opt == "-failindex":
+            if i + 1 >= last:
+                raise _wrong(usage)
+            i += 1
+            failvar = to_str(argv[i])
+        else:
+            raise TclError(f'bad option "{opt}": must be -strict or -failindex')
+        i += 1
+    s = to_str(argv[last])
+    if not s:
+        ok, where = (not strict), 0
+    else:
+        ok, where = _string_is(cls, s)
+    if not ok and failvar is not None:
+        interp.set_var(failvar, where)
+    return 1 if ok else 0
+
+
+# ---------------------------------------------------------------- subcommands
+
+def _cmd_length(interp, argv):
+    if len(argv) != 3:
+        raise _wrong("string length string")
+    return len(to_str(argv[2]))
+
+
+def _cmd_bytelength(interp, argv):
+    if len(argv) != 3:
+        raise _wrong("string bytelength string")
+    s = to_str(argv[2])
+    # Tcl's internal modified UTF-8: NUL takes two bytes, BMP characters only.
+    return len(s.encode("utf-8", "surrogatepass")) + s.count("\0")
+
+
+def _cmd_cat(interp, argv):
+    return "".join(to_str(a) for a in argv[2:])
+
+
+def _compare_args(argv, name):
+    usage = f"string {name} ?-nocase? ?-length int? string1 string2"
+    if len(argv) < 4:
+        raise _wrong(usage)
+    nocase = False
+    length = None
+    i = 2
+    while i < len(argv) - 2:
+        opt = to_str(argv[i])
+        if opt and "-nocase".startswith(opt) and len(opt) > 1:
+            nocase = True
+        elif opt and "-length".startswith(opt) and len(opt) > 1:
+            if i + 1 >= len(argv) - 2:
+                raise _wrong(usage)
+            i += 1
+            length = to_int(argv[i])
+        else:
+            raise TclError(f'bad option "{opt}": must be -nocase or -length')
+        i += 1
+    a, b = to_str(argv[-2]), to_str(argv[-1])
+    if length is not None and length >= 0:
+        a, b = a[:length], b[:length]
+    if nocase:
+        a, b = a.lower(), b.lower()
+    return a, b
+
+
+def _cmd_compare(interp, argv):
+    a, b = _compare_args(argv, "compare")
+    return (a > b) - (a < b)
+
+
+def _cmd_equal(interp, argv):
+    a, b = _compare_args(argv, "equal")
+    return 1 if a == b else 0
+
+
+def _cmd_first(interp, argv):
+    if len(argv) not in (4, 5):
+        raise _wrong("string first needleString haystackString ?startIndex?")
+    needle, hay = to_str(argv[2]), to_str(argv[3])
+    start = 0
+    if len(argv) == 5:
+        start = max(to_index(argv[4], len(hay)), 0)
+    if not needle:
+        return -1
+    return hay.find(needle, start)
+
+
+def _cmd_last(interp, argv):
+    if len(argv) not in (4, 5):
+        raise _wrong("string last needleString haystackString ?startIndex?")
+    needle, hay = to_str(argv[2]), to_str(argv[3])
+    end = len(hay)
+    if len(argv) == 5:
+        last = to_index(argv[4], len(hay))
+        if last < 0:
+            return -1
+        end = min(last + len(needle), len(hay))
+    if not needle:
+        return -1
+    return hay.rfind(needle, 0, end)
+
+
+def _cmd_index(interp, argv):
+    if len(argv) != 4:
+        raise _wrong("string index string charIndex")
+    s = to_str(argv[2])
+    i = to_index(argv[3], len(s))
+    return s[i] if 0 <= i < len(s) else ""
+
+
+def _cmd_range(interp, argv):
+    if len(argv) != 5:
+        raise _wrong("string range string first last")
+    s = to_str(argv[2])
+    first = max(to_index(argv[3], len(s)), 0)
+    last = min(to_index(argv[4], len(s)), len(s) - 1)
+    return s[first:last + 1] if first <= last else ""
+
+
+def _cmd_match(interp, argv):
+    usage = "string match ?-nocase? pattern string"
+    if len(argv) == 5:
+        opt = to_str(argv[2])
+        if len(opt) < 2 or not "-nocase".startswith(opt):
+            raise TclError(f'bad option "{opt}": must be -nocase')
+        return 1 if string_match(to_str(argv[3]), to_str(argv[4]), True) else 0
+    if len(argv) != 4:
+        raise _wrong(usage)
+    return 1 if string_match(to_str(argv[2]), to_str(argv[3])) else 0
+
+
+def _cmd_map(interp, argv):
+    usage = "string map ?-nocase? charMap string"
+    nocase = False
+    if len(argv) == 5:
+        opt = to_str(argv[2])
+        if len(opt) < 2 or not "-nocase".startswith(opt):
+            raise TclError(f'bad option "{opt}": must be -nocase')
+        nocase = True
+    elif len(argv) != 4:
+        raise _wrong(usage)
+    mapping = to_list(argv[-2])
+    if len(mapping) % 2:
+        raise TclError("char map list unbalanced")
+    s = to_str(argv[-1])
+    return string_map(mapping, s, nocase)
+
+
+def string_map(mapping, s, nocase=False):
+    """`string map`: at each position the first key (in list order) that
+    matches is replaced; empty keys are ignored."""
+    pairs = [(to_str(mapping[k]), to_str(mapping[k + 1])) for k in range(0, len(mapping), 2)]
+    pairs = [(k, v) for k, v in pairs if k]
+    if not pairs or not s:
+        return s
+    if len(pairs) == 1 and not nocase:
+        return s.replace(pairs[0][0], pairs[0][1])
+    # A regex alternation tries keys left to right, which is Tcl's order.
+    alternation = "|".join(re.escape(k) for k, _ in pairs)
+    rx = re.compile(alternation, re.I | re.S if nocase else re.S)
+    if nocase:
+        table = [(k.lower(), v) for k, v in pairs]
+
+        def repl(m):
+            text = m.group(0).lower()
+            for k, v in table:
+                if k == text:
+                    return v
+            return m.group(0)
+    else:
+        table = dict(reversed(pairs))
+
+        def repl(m):
+            return table[m.group(0)]
+    return rx.sub(repl, s)
+
+
+def _cmd_repeat(interp, argv):
+    if len(argv) != 4:
+        raise _wrong("string repeat string count")
+    count = to_int(argv[3])
+    return to_str(argv[2]) * max(count, 0)
+
+
+def _cmd_replace(interp, argv):
+    if len(argv) not in (5, 6):
+        raise _wrong("string replace string first last ?string?")
+    s = to_str(argv[2])
+    n = len(s)
+    first = to_index(argv[3], n)
+    last = to_index(argv[4], n)
+    if last < first or first >= n or last < 0:
+        return argv[2]
+    first = max(first, 0)
+    last = min(last, n - 1)
+    new = to_str(argv[5]) if len(argv) == 6 else ""
+    return s[:first] + new + s[last + 1:]
+
+
+def _cmd_reverse(interp, argv):
+    if len(argv) != 3:
+        raise _wrong("string reverse string")
+    return to_str(argv[2])[::-1]
+
+
+def _case_command(name, convert):
+    def command(interp, argv):
+        if len(argv) not in (3, 4, 5):
+            raise _wrong(f"string {name} string ?first? ?last?")
+        s = to_str(argv[2])
+        n = len(s)
+        if len(argv) == 3:
+            return convert(s)
+        first = to_index(argv[3], n)
+        last = to_index(argv[4], n) if len(argv) == 5 else first
+        first = max(first, 0)
+        last = min(last, n - 1)
+        if first > last:
+            return s
+        return s[:first] + convert(s[first:last + 1]) + s[last + 1:]
+    return command
+
+
+def _totitle(s):
+    if not s:
+        return s
+    return s[0].title() + s[1:].lower()
+
+
+# Tcl 8.6's default set of characters `string trim` removes.
+_TRIM_DEFAULT = ("\x00\t\n\v\f\r \x85\xa0\u1680\u180e\u2000\u2001\u2002\u2003\u2004"
+                 "\u2005\u2006\u2007\u2008\u2009\u200a\u200b\u2028\u2029\u202f\u205f"
+                 "\u3000\ufeff")
+
+
+def _trim_command(name, method):
+    def command(interp, argv):
+        if len(argv) not in (3, 4):
+            raise _wrong(f"string {name} string ?chars?")
+        chars = to_str(argv[3]) if len(argv) == 4 else _TRIM_DEFAULT
+        return getattr(to_str(argv[2]), method)(chars)
+    return command
+
+
+def _cmd_wordstart(interp, argv):
+    if len(argv) != 4:
+        raise _wrong("string wordstart string index")
+    s = to_str(argv[2])
+    i = to_index(argv[3], len(s))
+    if i >= len(s):
+        i = len(s) - 1
+    if i < 0:
+        return 0
+    while i > 0 and _is_wordchar(s[i]) and _is_wordchar(s[i - 1]):
+        i -= 1
+    return i
+
+
+def _cmd_wordend(interp, argv):
+    if len(argv) != 4:
+        raise _wrong("string wordend string index")
+    s = to_str(argv[2])
+    i = to_index(argv[3], len(s))
+    if i < 0:
+        i = 0
+    if i >= len(s):
+        return len(s)
+    if not _is_wordchar(s[i]):
+        return i + 1
+    while i < len(s) and _is_wordchar(s[i]):
+        i += 1
+    return i
+
+
+_SUBCOMMANDS = {
+    "bytelength": _cmd_bytelength,
+    "cat": _cmd_cat,
+    "compare": _cmd_compare,
+    "equal": _cmd_equal,
+    "first": _cmd_first,
+    "index": _cmd_index,
+    "is": _cmd_is,
+    "last": _cmd_last,
+    "length": _cmd_length,
+    "map": _cmd_map,
+    "match": _cmd_match,
+    "range": _cmd_range,
+    "repeat": _cmd_repeat,
+    "replace": _cmd_replace,
+    "reverse": _cmd_reverse,
+    "tolower": _case_command("tolower", str.lower),
+    "totitle": _case_command("totitle", _totitle),
+    "toupper": _case_command("toupper", str.upper),
+    "trim": _trim_command("trim", "strip"),
+    "trimleft": _trim_command("trimleft", "lstrip"),
+    "trimright": _trim_command("trimright", "rstrip"),
+    "wordend": _cmd_wordend,
+    "wordstart": _cmd_wordstart,
+}
+_SUBCOMMAND_NAMES = sorted(_SUBCOMMANDS)
+
+
+def cmd_string(interp, argv):
+    """string subcommand ?arg ...?"""
+    if len(argv) < 2:
+        raise _wrong("string subcommand ?arg ...?")
+    name = to_str(argv[1])
+    func = _SUBCOMMANDS.get(name)
+    if func is None:
+        hits = [n for n in _SUBCOMMAND_NAMES if n.startswith(name)] if name else []
+        if len(hits) != 1:
+            raise TclError(f'unknown or ambiguous subcommand "{name}": must be '
+                           f"{choice_list(_SUBCOMMAND_NAMES)}")
+        func = _SUBCOMMANDS[hits[0]]
+    return func(interp, argv)
+
+
+COMMANDS = {"string": cmd_string}

@@ -1,0 +1,524 @@
+"""Tcl's `format` command: the printf-like formatter of Tcl 8.6.
+
+`tcl_format(fmt, args)` formats the Tcl values `args` under the format string
+`fmt` exactly as tclsh 8.6 (64-bit Linux) does:
+
+- conversions `d i u o x X b c s e E f g G %`; flags `- + space 0 #`;
+  width and precision as digits or `*`; XPG positional specifiers `%2$s`;
+- size modifiers: none and `l` wrap integers to 64 bits, `h` to 16 bits,
+  `ll` keeps the full (bignum) value;
+- unsigned conversions of negative values show the two's complement of the
+  wrapped width; `%#x 0` is `0x0` and `%#o` forces one leading zero as C does;
+- `%c` of a code point outside the Basic Multilingual Plane (or negative) gives
+  U+FFFD, as Tcl 8.6 built with TCL_UTF_MAX=3 does.
+
+Errors carry tclsh's messages (`bad field specifier "q"`, `not enough
+arguments for all format specifiers`, ...).
+"""
+
+import math
+
+from .errors import TclError
+from . import values
+
+_BAD_INDEX = ("not enough arguments for all format specifiers",
+              '"%n$" argument index out of range')
+_MIXED = 'cannot mix "%" and "%n$" conversion specifiers'
+_ENDED = "format string ended in middle of field specifier"
+
+_MASK64 = (1 << 64) - 1
+
+
+def _wrap(value, bits):
+    """Truncate `value` to a signed integer of `bits` bits."""
+    half = 1 << (bits - 1)
+    return ((value + half) & ((1 << bits) - 1)) - half
+
+
+def get_int32(value):
+    """Tcl_GetIntFromObj: an integer in (-2**32, 2**32), cast to C int."""
+    number = values.to_int(value)
+    if not -(1 << 32) < number < (1 << 32):
+        raise TclError("integer value too large to represent",
+                       "ARITH IOVERFLOW {integer value too large to represent}")
+    return _wrap(number, 32)
+
+
+def _get_double(value):
+    number = values.to_double(value)
+    if math.isnan(number):
+        raise TclError("floating point value is Not a Number",
+                       "ARITH DOMAIN {floating point value is Not a Number}")
+    return number
+
+
+def _format_integer(number, conv, size, flags, precision):
+    """The text of an integer conversion before width padding."""
+    if size == "h":
+        number = _wrap(number, 16)
+    elif size == "l" or size == "":
+        number = _wrap(number, 64)
+    negative = number < 0
+    if conv in "uoxXb" and negative:
+        if size == "ll":
+            if conv == "u":
+                raise TclError("unsigned bignum format is invalid")
+        else:
+            number += 1 << (16 if size == "h" else 64)
+            negative = False
+    magnitude = -number if negative else number
+    if conv in "diu":
+        digits = str(magnitude)
+    elif conv == "o":
+        digits = format(magnitude, "o")
+    elif conv == "x":
+        digits = format(magnitude, "x")
+    elif conv == "X":
+        digits = format(magnitude, "X")
+    else:
+        digits = format(magnitude, "b")
+    sign = ""
+    if negative:
+        sign = "-"
+    elif conv in "di":
+        if "+" in flags:
+            sign = "+"
+        elif " " in flags:
+            sign = " "
+    prefix = ""
+    if precision is not None and len(digits) < precision:
+        digits = "0" * (precision - len(digits)) + digits
+    if "#" in flags:
+        if conv == "o":
+            if not digits.startswith("0"):
+                prefix = "0"
+        elif conv == "x":
+            prefix = "0x"
+        elif conv == "X":
+            prefix = "0X"
+        elif conv == "b":
+            prefix = "0b"
+    return sign + prefix, digits
+
+
+def tcl_format(fmt, args):
+    """Return the string `format fmt ?arg ...?` produces (args are Tcl values)."""
+    out = []
+    n = len(fmt)
+    i = 0
+    arg_index = 0
+    got_xpg = False
+    got_sequential = False
+    while i < n:
+        pct = fmt.find("%", i)
+        if pct < 0:
+            out.append(fmt[i:])
+            break
+        out.append(fmt[i:pct])
+        i = pct + 1
+        if i < n and fmt[i] == "%":
+            out.append("%")
+            i += 1
+            continue
+        # XPG3 position specifier: digits followed by '$'.
+        j = i
+        while j < n and fmt[j].isdigit():
+            j += 1
+        if j > i and j < n and fmt[j] == "$":
+            if got_sequential:
+                raise TclError(_MIXED)
+            got_xpg = True
+            arg_index = int(fmt[i:j]) - 1
+            i = j + 1
+        else:
+            if got_xpg:
+                raise TclError(_MIXED)
+            got_sequential = True
+        if arg_index < 0 or arg_index >= len(args):
+            raise TclError(_BAD_INDEX[got_xpg])
+        flags = ""
+        while i < n and fmt[i] in "-+ 0#":
+            flags += fmt[i]
+            i += 1
+        width = 0
+        if i < n and fmt[i].isdigit():
+            j = i
+            while j < n and fmt[j].isdigit():
+                j += 1
+            width = int(fmt[i:j])
+            i = j
+        elif i < n and fmt[i] == "*":
+            if arg_index >= len(args) - 1:
+                raise TclError(_BAD_INDEX[got_xpg])
+            width = get_int32(args[arg_index])
+            arg_index += 1
+            if width < 0:
+                width = -width
+                flags += "-"
+            i += 1
+        precision = None
+        if i < n and fmt[i] == ".":
+            i += 1
+            if i < n and fmt[i].isdigit():
+                j = i
+                while j < n and fmt[j].isdigit():
+                    j += 1
+                precision = int(fmt[i:j])
+                i = j
+            elif i < n and fmt[i] == "*":
+                if arg_index >= len(args) - 1:
+                    raise TclError(_BAD_INDEX[got_xpg])
+                precision = max(0, get_int32(args[arg_index]))
+                arg_index += 1
+                i += 1
+            else:
+                precision = 0
+        size = ""
+        if i < n and fmt[i] == "h":
+            size = "h"
+            i += 1
+        elif i < n and fmt[i] == "l":
+            size = "l"
+            i += 1
+            if i < n and fmt[i] == "l":
+                size = "ll"
+                i += 1
+        if i >= n:
+            raise TclError(_ENDED)
+        conv = fmt[i]
+        i += 1
+        value = args[arg_index]
+        arg_index += 1
+        zero = "0" in flags
+        if conv == "s":
+            text = values.to_str(value)
+            if precision is not None:
+                text = text[:precision]
+        elif conv == "c":
+            code = get_int32(value)
+            text = chr(code) if 0 <= code <= 0xFFFF else "\ufffd"
+        elif conv in "diuoxXb":
+            head, digits = _format_integer(values.to_int(value), conv, size,
+                                           flags, precision)
+            if precision is not None:
+                zero = False
+            if zero and len(head) + len(digits) < width:
+                digits = "0" * (width - len(head) - len(digits)) + digits
+            text = head + digits
+        elif conv in "eEfgG":
+            number = _get_double(value)
+            spec = "%" + "".join(c for c in "-+ #0" if c in flags)
+            if width:
+                spec += str(width)
+            if precision is not None:
+                spec += "." + str(precision)
+            text = (spec + conv) % number
+            zero = False
+        else:
+            raise TclError('bad field specifier "%s"' % conv)
+        if len(text) < width:
+            pad = ("0" if zero else " ") * (width - len(text))
+            text = text + pad if "-" in flags else pad + text
+        out.append(text)
+    return "".join(out)
+
+
+def cmd_format(interp, argv):
+    """format formatString ?arg ...?"""
+    if len(argv) < 2:
+        raise TclError('wrong # args: should be "format formatString ?arg ...?"')
+    return tcl_format(values.to_str(argv[1]), argv[2:])
+
+
+# ---------------------------------------------------------------------------
+# scan
+
+import re as _re
+
+_SCAN_NUMBER = {
+    "d": _re.compile(r"[+-]?[0-9]+"),
+    "u": _re.compile(r"[+-]?[0-9]+"),
+    "o": _re.compile(r"[+-]?[0-7]+"),
+    "x": _re.compile(r"[+-]?(?:0[xX](?=[0-9a-fA-F]))?[0-9a-fA-F]+"),
+    "X": _re.compile(r"[+-]?(?:0[xX](?=[0-9a-fA-F]))?[0-9a-fA-F]+"),
+    "b": _re.compile(r"[+-]?(?:0[bB](?=[01]))?[01]+"),
+    "i": _re.compile(r"[+-]?(?:0[xX][0-9a-fA-F]+|0[0-7]*|[1-9][0-9]*)"),
+}
+_SCAN_FLOAT = _re.compile(
+    r"[+-]?(?:(?i:inf(?:inity)?)|(?:[0-9]+\.?[0-9]*|\.[0-9]+)(?:[eE][+-]?[0-9]+)?)")
+_INT_BASES = {"d": 10, "u": 10, "o": 8, "x": 16, "X": 16, "b": 2}
+_INT_MIN, _INT_MAX = -(1 << 63), (1 << 63) - 1
+_SCAN_SPACE = " \t\n\v\f\r"
+
+
+def _scan_index_error(got_xpg):
+    if got_xpg:
+        return TclError('"%n$" argument index out of range')
+    return TclError("different numbers of variable names and field specifiers")
+
+
+def _parse_charset(fmt, i):
+    """Parse a %[...] set starting after '['; return (predicate, next index)."""
+    n = len(fmt)
+    negate = False
+    if i < n and fmt[i] == "^":
+        negate = True
+        i += 1
+    chars = set()
+    ranges = []
+    start = i
+    while i < n and (fmt[i] != "]" or i == start):
+        ch = fmt[i]
+        if i + 2 < n and fmt[i + 1] == "-" and fmt[i + 2] != "]":
+            lo, hi = sorted((ch, fmt[i + 2]))
+            ranges.append((lo, hi))
+            i += 3
+        else:
+            chars.add(ch)
+            i += 1
+    if i >= n:
+        raise TclError("unmatched [ in format string")
+
+    def member(c):
+        inside = c in chars or any(lo <= c <= hi for lo, hi in ranges)
+        return inside != negate
+    return member, i + 1
+
+
+def _parse_scan_format(fmt, num_vars):
+    """Validate a scan format; return (specs, result size).
+
+    Each spec is a literal (str), a whitespace marker None, or a dict with
+    keys conv, suppress, index, width, size, charset.
+    """
+    specs = []
+    n = len(fmt)
+    i = 0
+    got_xpg = got_seq = False
+    index = 0
+    assigned = {}
+    xpg_size = 0
+    while i < n:
+        ch = fmt[i]
+        i += 1
+        if ch in _SCAN_SPACE:
+            specs.append(None)
+            continue
+        if ch != "%" or (i < n and fmt[i] == "%"):
+            if ch == "%":
+                i += 1
+            specs.append(ch)
+            continue
+        ch = fmt[i] if i < n else "\0"
+        i += 1
+        suppress = False
+        position = None
+        if ch == "*":
+            suppress = True
+            ch = fmt[i] if i < n else "\0"
+            i += 1
+        elif ch.isdigit():
+            j = i
+            while j < n and fmt[j].isdigit():
+                j += 1
+            if j < n and fmt[j] == "$":
+                position = int(fmt[i - 1:j])
+                i = j + 1
+                ch = fmt[i] if i < n else "\0"
+                i += 1
+        if not suppress:
+            if position is not None:
+                if got_seq:
+                    raise TclError(_MIXED)
+                got_xpg = True
+                if position == 0 or (num_vars and position > num_vars):
+                    raise _scan_index_error(True)
+                index = position - 1
+                xpg_size = max(xpg_size, position)
+            else:
+                if got_xpg:
+                    raise TclError(_MIXED)
+                got_seq = True
+        width = None
+        if ch.isdigit():
+            j = i
+            while j < n and fmt[j].isdigit():
+                j += 1
+            width = int(fmt[i - 1:j])
+            i = j
+            ch = fmt[i] if i < n else "\0"
+            i += 1
+        size = ""
+        if ch == "l":
+            size = "l"
+            if i < n and fmt[i] == "l":
+                size = "ll"
+                i += 1
+            ch = fmt[i] if i < n else "\0"
+            i += 1
+        elif ch in "Lh":
+            size = "l" if ch == "L" else "h"
+            ch = fmt[i] if i < n else "\0"
+            i += 1
+        charset = None
+        if ch in "cs[":
+            if ch == "c" and width:
+                raise TclError("field width may not be specified in %c conversion")
+            if size in ("l", "ll") :
+                raise TclError("field size modifier may not be specified in %%%s conversion" % ch)
+            if ch == "[":
+                charset, i = _parse_charset(fmt, i)
+        elif ch not in "ndiuoxXbfeEgG":
+            raise TclError('bad scan conversion character "%s"' % ch)
+        if not suppress:
+            if num_vars and index >= num_vars:
+                raise _scan_index_error(got_xpg)
+            assigned[index] = assigned.get(index, 0) + 1
+            spec_index = index
+            index += 1
+        else:
+            spec_index = None
+        specs.append({"conv": ch, "index": spec_index, "width": width or None,
+                      "size": size, "charset": charset})
+    total = num_vars or xpg_size or index
+    for k in range(total):
+        count = assigned.get(k, 0)
+        if count > 1:
+            raise TclError('variable is assigned by multiple "%n$" conversion specifiers')
+        if count == 0 and not xpg_size:
+            raise TclError("variable is not assigned by any conversion specifiers")
+    return specs, total
+
+
+def _scan_int(text, spec):
+    """Scan an integer prefix of text; return (value or None, consumed, underflow)."""
+    conv = spec["conv"]
+    m = _SCAN_NUMBER[conv].match(text)
+    if not m:
+        return None, 0, text.lstrip("+-") == ""
+    digits = m.group(0)
+    if conv == "i":
+        body = digits.lstrip("+-")
+        if body[:2] in ("0x", "0X"):
+            value = int(body[2:], 16)
+        elif len(body) > 1 and body[0] == "0":
+            value = int(body, 8)
+        else:
+            value = int(body)
+        if digits.startswith("-"):
+            value = -value
+    else:
+        value = int(digits, _INT_BASES[conv])
+    if spec["size"] == "ll":
+        if conv == "u" and value < 0:
+            raise TclError("unsigned bignum scans are invalid")
+    else:
+        value = min(max(value, _INT_MIN), _INT_MAX)
+        if conv == "u" and value < 0:
+            value += 1 << 64
+    return value, m.end(), False
+
+
+def tcl_scan(string, fmt, num_vars):
+    """Scan `string` under `fmt`; return (values by index, conversions done).
+
+    `values` has one slot per result variable (None where nothing was
+    assigned); the conversion count is -1 when the input ran out before the
+    first conversion, as tclsh reports.
+    """
+    specs, total = _parse_scan_format(fmt, num_vars)
+    results = [None] * total
+    pos = 0
+    n = len(string)
+    conversions = 0
+    underflow = False
+    for spec in specs:
+        if spec is None:
+            while pos < n and string[pos] in _SCAN_SPACE:
+                pos += 1
+            continue
+        if isinstance(spec, str):
+            if pos >= n:
+                underflow = True
+                break
+            if string[pos] != spec:
+                break
+            pos += 1
+            continue
+        conv = spec["conv"]
+        index = spec["index"]
+        if conv == "n":
+            if index is not None:
+                results[index] = pos
+            conversions += 1
+            continue
+        if pos >= n:
+            underflow = True
+            break
+        if conv not in "c[":
+            while pos < n and string[pos] in _SCAN_SPACE:
+                pos += 1
+            if pos >= n:
+                underflow = True
+                break
+        width = spec["width"]
+        text = string[pos:pos + width] if width else string[pos:]
+        if conv == "c":
+            value = ord(string[pos])
+            pos += 1
+        elif conv == "s":
+            end = 0
+            while end < len(text) and text[end] not in _SCAN_SPACE:
+                end += 1
+            value = text[:end]
+            pos += end
+        elif conv == "[":
+            member = spec["charset"]
+            end = 0
+            while end < len(text) and member(text[end]):
+                end += 1
+            if end == 0:
+                break
+            value = text[:end]
+            pos += end
+        elif conv in "feEgG":
+            m = _SCAN_FLOAT.match(text)
+            if not m:
+                underflow = text.lstrip("+-") in ("", ".")
+                break
+            value = float(m.group(0))
+            pos += m.end()
+        else:
+            value, used, underflow = _scan_int(text, spec)
+            if value is None:
+                break
+            pos += used
+        if index is not None:
+            results[index] = value
+        conversions += 1
+    if underflow and conversions == 0:
+        conversions = -1
+    return results, conversions
+
+
+def cmd_scan(interp, argv):
+    """scan string format ?varName ...?"""
+    if len(argv) < 3:
+        raise TclError('wrong # args: should be "scan string format ?varName ...?"')
+    names = argv[3:]
+    results, conversions = tcl_scan(values.to_str(argv[1]),
+                                    values.to_str(argv[2]), len(names))
+    if names:
+        for name, value in zip(names, results):
+            if value is not None:
+                interp.set_var(values.to_str(name), _scan_value(value))
+        return conversions
+    if conversions == -1:
+        return ""
+    return values.make_list(["" if v is None else _scan_value(v) for v in results])
+
+
+def _scan_value(value):
+    if isinstance(value, float):
+        return values.format_double(value)
+    return str(value) if not isinstance(value, str) else value
