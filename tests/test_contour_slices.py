@@ -161,3 +161,20 @@ def test_world_coordinates_and_npts():
 def test_bad_npts(npts):
     with pytest.raises(ValueError, match="at least 3"):
         volume_contours(np.zeros((2, 4, 4)), 0, 1, npts=npts)
+
+
+def test_band_ends_recorded_per_point():
+    # Ring 10 <= d <= 20 well inside the grid: the outer curve was
+    # interpolated to the high end, the hole's to the low end.
+    y, x = np.mgrid[0:61, 0:61].astype(float)
+    d = np.hypot(x - 30.1, y - 29.8)
+    curves, bands = slice_contours_index(d, 10.0, 20.0, bands=True)
+    for curve, band in zip(curves, bands):
+        assert len(band) == len(curve)
+        expected = 1 if signed_area(curve) > 0 else 0
+        assert (band == expected).all()
+    world, world_bands = volume_contours(d[None], 10.0, 20.0, npts=16, bands=True)
+    assert [len(b) for b in world_bands[0]] == [16, 16]
+    for curve, band in zip(world[0], world_bands[0]):
+        radius = np.hypot(curve[:, 0] - 30.1, curve[:, 1] - 29.8)
+        assert (band == (radius > 15)).all()

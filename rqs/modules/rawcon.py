@@ -19,20 +19,23 @@ def rawcon(volume, low=DEFAULT_LOW, high=DEFAULT_HIGH, npts=0, spacing=None, ori
     """MeshSurface whose `loops` are the slice contours of volume (a Volume or data[z, y, x]).
 
     Loops are listed slice by slice (increasing z), each counter-clockwise
-    around the inside; no faces.  A volume without contours gives an empty mesh.
+    around the inside; no faces.  vertex_band records the band end (0 low,
+    1 high) each point was interpolated to.  A volume without contours gives an empty mesh.
     """
     from rqs.objects.surface import MeshSurface
 
-    per_slice = volume_contours(volume, low, high, npts, spacing, origin, status)
+    per_slice, per_slice_bands = volume_contours(volume, low, high, npts, spacing, origin,
+                                                 status, bands=True)
     curves = [c for slice_curves in per_slice for c in slice_curves]
     if curves:
         vertices = np.concatenate(curves)
+        band = np.concatenate([b for slice_bands in per_slice_bands for b in slice_bands])
         starts = np.cumsum([0] + [len(c) for c in curves[:-1]])
         loops = [np.arange(s, s + len(c)) for s, c in zip(starts, curves)]
     else:
-        vertices, loops = np.zeros((0, 3)), []
+        vertices, band, loops = np.zeros((0, 3)), np.zeros(0, dtype=np.int8), []
     owner = None if isinstance(volume, np.ndarray) else volume
-    return MeshSurface(vertices, loops=loops, low=low, high=high, volume=owner)
+    return MeshSurface(vertices, loops=loops, vertex_band=band, low=low, high=high, volume=owner)
 
 
 def rawcon_command(interp, argv):

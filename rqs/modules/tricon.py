@@ -32,6 +32,7 @@ from rqs.objects.contours import (
     DEFAULT_LOW,
     best_start,
     check_npts,
+    resample_band,
     resample_closed,
     to_world,
     volume_arrays,
@@ -95,13 +96,15 @@ def tricon(volume, low=DEFAULT_LOW, high=DEFAULT_HIGH, npts=0, spacing=None, ori
 
     check_npts(npts)
     data, spacing, origin = volume_arrays(volume, spacing, origin)
-    slices = volume_contours_index(data, low, high, status)
+    slices, slice_bands = volume_contours_index(data, low, high, status, bands=True)
     matches = match_volume(slices, data.shape[1:])
-    world = []
-    for z, curves in enumerate(slices):
+    world, bands = [], []
+    for z, (curves, curve_bands) in enumerate(zip(slices, slice_bands)):
         if npts:
+            curve_bands = [resample_band(c, b, npts) for c, b in zip(curves, curve_bands)]
             curves = [resample_closed(c, npts) for c in curves]
         world.append([to_world(c, z, spacing, origin) for c in curves])
+        bands.extend(curve_bands)
     offsets, vertices, count = {}, [], 0
     for z, curves in enumerate(world):
         for i, c in enumerate(curves):
@@ -120,12 +123,13 @@ def tricon(volume, low=DEFAULT_LOW, high=DEFAULT_HIGH, npts=0, spacing=None, ori
         if status is not None and pairs:
             status(f"gap {z + 1}/{len(matches)}: {len(pairs)} contour pair{'s' if len(pairs) != 1 else ''} tiled")
     vertices = np.concatenate(vertices) if vertices else np.zeros((0, 3))
+    band = np.concatenate(bands) if bands else np.zeros(0, dtype=np.int8)
     faces = np.concatenate(faces) if faces else np.zeros((0, 3), dtype=np.int64)
     # Contours with no partner on either side are in no tile: drop their points.
     used, faces = np.unique(faces, return_inverse=True)
-    vertices, faces = vertices[used], faces.reshape(-1, 3)
+    vertices, band, faces = vertices[used], band[used], faces.reshape(-1, 3)
     owner = None if isinstance(volume, np.ndarray) else volume
-    return MeshSurface(vertices, faces, low=low, high=high, volume=owner)
+    return MeshSurface(vertices, faces, vertex_band=band, low=low, high=high, volume=owner)
 
 
 def tricon_command(interp, argv):

@@ -83,7 +83,7 @@ def check_npts(npts):
 def _edge_points(values, inside, low, high, axis):
     """Crossing t and validity on the edges from node (y, x) to its +axis neighbour.
 
-    Returns (crossing mask, t measured from the lower-index node).
+    Returns (crossing mask, t measured from the lower-index node, band end is high).
     """
     if axis == 1:
         va, vb, ia, ib = values[:, :-1], values[:, 1:], inside[:, :-1], inside[:, 1:]
@@ -98,7 +98,9 @@ def _edge_points(values, inside, low, high, axis):
         t_in = (level - v_in) / (v_out - v_in)  # distance from the inside node
     t_in = np.nan_to_num(np.clip(t_in, 0.0, 1.0), nan=0.0)
     t = np.where(ia, t_in, 1.0 - t_in)
-    return cross, t
+    # Band end: the one crossed; on padding edges (v_out == v_in) the nearer.
+    at_high = np.where(v_out == v_in, np.abs(v_in - high) < np.abs(v_in - low), v_out > high)
+    return cross, t, at_high
 
 
 def _cycles(nxt):
@@ -129,26 +131,30 @@ def _cycles(nxt):
     return order, starts
 
 
-def slice_contours_index(values, low=DEFAULT_LOW, high=DEFAULT_HIGH):
+def slice_contours_index(values, low=DEFAULT_LOW, high=DEFAULT_HIGH, bands=False):
     """Contours of one 2-d slice values[y, x] in grid-index coordinates (x, y).
 
     Returns a list of (K, 2) float64 arrays, each a closed curve (the last
     point joins the first, not repeated), oriented with the inside on the
     left.  Consecutive duplicate points (at the grid's corners) are removed
     and curves with fewer than 3 distinct points dropped.
+
+    With bands=True returns (curves, band_lists): for each point, int8 0 if
+    it was interpolated to the low end of the band, 1 if to the high end
+    (a point put on a border node takes the end nearer the node's value).
     """
     values = np.asarray(values, dtype=np.float64)
     ny, nx = values.shape
     inside = (values >= low) & (values <= high)
     if not inside.any():
-        return []
+        return ([], []) if bands else []
     # Pad with outside nodes; padding nodes take their neighbour's value
     # so interpolation stays finite (their crossings are clamped below).
     vp = np.pad(values, 1, mode="edge")
     ip = np.pad(inside, 1, constant_values=False)
     hy, hx = ip.shape  # padded size
-    h_cross, h_t = _edge_points(vp, ip, low, high, axis=1)  # (hy, hx-1)
-    v_cross, v_t = _edge_points(vp, ip, low, high, axis=0)  # (hy-1, hx)
+    h_cross, h_t, h_high = _edge_points(vp, ip, low, high, axis=1)  # (hy, hx-1)
+    v_cross, v_t, v_high = _edge_points(vp, ip, low, high, axis=0)  # (hy-1, hx)
     n_h = h_cross.size
 
     # Cell (y, x) has corners c0=(y,x) c1=(y,x+1) c2=(y+1,x+1) c3=(y+1,x)
@@ -205,17 +211,20 @@ def slice_contours_index(values, low=DEFAULT_LOW, high=DEFAULT_HIGH):
     px = np.clip(px - 1.0, 0.0, nx - 1.0)
     py = np.clip(py - 1.0, 0.0, ny - 1.0)
 
+    band = np.concatenate([h_high.ravel(), v_high.ravel()])[ids].astype(np.int8)
+
     order, cstarts = _cycles(nxt)
     pts = np.stack([px[order], py[order]], axis=1)
-    contours = []
+    band = band[order]
+    contours, contour_bands = [], []
     bounds = np.r_[cstarts, len(order)]
     for a, b in zip(bounds[:-1], bounds[1:]):
         curve = pts[a:b]
         keep = np.any(curve != np.roll(curve, 1, axis=0), axis=1)
-        curve = curve[keep] if keep.any() else curve[:1]
-        if len(curve) >= 3:
-            contours.append(curve)
-    return contours
+        if keep.sum() >= 3:
+            contours.append(curve[keep])
+            contour_bands.append(band[a:b][keep])
+    return (contours, contour_bands) if bands else contours
 
 
 # ----------------------------------------------------------------------------
@@ -234,6 +243,20 @@ def perimeter(points):
     return float(np.linalg.norm(np.roll(points, -1, axis=0) - points, axis=1).sum())
 
 
+def _arc_positions(points, k, start):
+    """Segment index i and fraction t of k points uniform in arc length from start*L."""
+    seg = np.linalg.norm(np.roll(points, -1, axis=0) - points, axis=1)
+    cum = np.r_[0.0, np.cumsum(seg)]
+    total = cum[-1]
+    if total == 0.0:
+        return np.zeros(k, dtype=np.int64), np.zeros(k)
+    s = ((start + np.arange(k) / k) % 1.0) * total
+    i = np.clip(np.searchsorted(cum, s, side="right") - 1, 0, len(seg) - 1)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        t = np.where(seg[i] > 0, (s - cum[i]) / seg[i], 0.0)
+    return i, np.clip(t, 0.0, 1.0)
+
+
 def resample_closed(points, k, start=0.0):
     """k points uniformly spaced in arc length along the closed polyline.
 
@@ -242,17 +265,16 @@ def resample_closed(points, k, start=0.0):
     Points are found by linear interpolation on the polyline.
     """
     points = np.asarray(points, dtype=np.float64)
-    closed = np.vstack([points, points[:1]])
-    seg = np.linalg.norm(np.diff(closed, axis=0), axis=1)
-    cum = np.r_[0.0, np.cumsum(seg)]
-    total = cum[-1]
-    if total == 0.0:
-        return np.repeat(points[:1], k, axis=0)
-    s = ((start + np.arange(k) / k) % 1.0) * total
-    i = np.clip(np.searchsorted(cum, s, side="right") - 1, 0, len(seg) - 1)
-    with np.errstate(invalid="ignore", divide="ignore"):
-        t = np.where(seg[i] > 0, (s - cum[i]) / seg[i], 0.0)
-    return closed[i] + t[:, None] * (closed[i + 1] - closed[i])
+    i, t = _arc_positions(points, k, start)
+    j = (i + 1) % len(points)
+    return points[i] + t[:, None] * (points[j] - points[i])
+
+
+def resample_band(points, band, k, start=0.0):
+    """The band ends of resample_closed's points: each takes its nearer original point's."""
+    points = np.asarray(points, dtype=np.float64)
+    i, t = _arc_positions(points, k, start)
+    return np.asarray(band)[np.where(t < 0.5, i, (i + 1) % len(points))]
 
 
 def best_start(reference, points, samples=128):
@@ -277,7 +299,11 @@ def best_start(reference, points, samples=128):
 
 
 def to_world(points_index, z_index, spacing, origin):
-    """(K, 2) grid-index x, y on slice z_index -> (K, 3) world points."""
+    """(K, 2) grid-index x, y on slice z_index -> (K, 3) world points.
+
+    Spacings are non-negative (a volume's world has min <= max), so the
+    orientation of a contour is the same in index and world coordinates.
+    """
     out = np.empty((len(points_index), 3))
     out[:, 0] = origin[0] + points_index[:, 0] * spacing[0]
     out[:, 1] = origin[1] + points_index[:, 1] * spacing[1]
@@ -311,33 +337,41 @@ def slice_contours(volume_or_array, z_index, low=DEFAULT_LOW, high=DEFAULT_HIGH,
     return result
 
 
-def volume_contours_index(data, low=DEFAULT_LOW, high=DEFAULT_HIGH, status=None):
-    """Index-coordinate contours of every z slice: list (one per slice) of lists of (K, 2)."""
-    out = []
+def volume_contours_index(data, low=DEFAULT_LOW, high=DEFAULT_HIGH, status=None, bands=False):
+    """Index-coordinate contours of every z slice: list (one per slice) of lists of (K, 2).
+
+    With bands=True returns (contours, bands), bands in the same nesting.
+    """
+    out, out_bands = [], []
     depth = data.shape[0]
     for z in range(depth):
-        curves = slice_contours_index(data[z], low, high)
+        curves, curve_bands = slice_contours_index(data[z], low, high, bands=True)
         out.append(curves)
+        out_bands.append(curve_bands)
         if status is not None:
             status(f"slice {z + 1}/{depth}: {len(curves)} contour{'s' if len(curves) != 1 else ''}")
-    return out
+    return (out, out_bands) if bands else out
 
 
 def volume_contours(volume_or_array, low=DEFAULT_LOW, high=DEFAULT_HIGH, npts=0,
-                    spacing=None, origin=None, status=None):
+                    spacing=None, origin=None, status=None, bands=False):
     """World-coordinate contours of every z slice: list (one per slice) of lists of (K, 3).
 
     npts as in slice_contours; `status`, if given, is called with one line
-    of progress per slice.
+    of progress per slice.  With bands=True returns (contours, bands), each
+    contour's (K,) int8 band ends (0 low, 1 high) in the same nesting.
     """
     data, spacing, origin = volume_arrays(volume_or_array, spacing, origin)
     check_npts(npts)
-    out = []
-    for z, curves in enumerate(volume_contours_index(data, low, high, status)):
+    out, out_bands = [], []
+    slices, slice_bands = volume_contours_index(data, low, high, status, bands=True)
+    for z, (curves, curve_bands) in enumerate(zip(slices, slice_bands)):
         if npts:
+            curve_bands = [resample_band(c, b, npts) for c, b in zip(curves, curve_bands)]
             curves = [resample_closed(c, npts) for c in curves]
         out.append([to_world(c, z, spacing, origin) for c in curves])
-    return out
+        out_bands.append(curve_bands)
+    return (out, out_bands) if bands else out
 
 
 # ----------------------------------------------------------------------------
