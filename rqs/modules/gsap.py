@@ -1,0 +1,80 @@
+"""gsap — global surface area preservation (Sec. 4.2.1, App. C.4).
+
+    gsap_signed = (Area_est − Area_ideal) / Area_ideal        (Eq. 4.2)
+    gsap_abs    = |Area_est − Area_ideal| / Area_ideal        (Eq. 4.3)
+
+Area_est is the reconstruction's area: Σ of its facets' areas for a mesh
+(Sec. 4.3), or Eq. 4.1 with H = 1 for a parametric surface, estimated by Monte
+Carlo with the same sampler as pdp and ivp.  Area_ideal is the area of the
+reference isosurface F = τ inside the world box of the surface's volume
+(ideal.py).  Design note 10: with no option the result is the plain difference
+Area_est − Area_ideal; `-relative` gives Eq. 4.2 and `-abs` Eq. 4.3.  The
+result is `gsap VALUE`, VALUE printed as C's %e.
+"""
+
+import math
+
+from rqs.modules import metric_common as common
+from rqs.tcl.errors import TclError
+from rqs.tcl.options import FLAG, parse_options
+
+USAGE = "functionName surfaceName ?-relative? ?-abs?"
+SPEC = {"-relative": FLAG, "-abs": FLAG}
+
+PARAMETRIC_SAMPLES = 1_000_000  # Eq. 4.1 samples for a parametric surface's area
+
+
+def surface_area(surface, seed=0):
+    """Area of a mesh, or the Monte Carlo area (Eq. 4.1, H = 1) of a parametric surface."""
+    if not common.is_parametric(surface):
+        return surface.area()
+    from rqs.modules.sampling import sample_chunks
+
+    total = 0.0
+    for _, weights in sample_chunks(surface, PARAMETRIC_SAMPLES, seed):
+        total += float(weights.sum())
+    return total / PARAMETRIC_SAMPLES * surface.npatches
+
+
+def ideal_surface_area(reference, surface, band=None):
+    """Area of the reference isosurface inside the surface's world box."""
+    from rqs.modules import ideal
+
+    band = common.resolve_band(reference, surface) if band is None else band
+    if reference.kind == "volume":
+        return ideal.mesh_ideal_area(reference, band)
+    return ideal.ideal_area(reference, band, common.world_box(reference, surface))
+
+
+def relative_error(estimate, exact, relative, absolute, what):
+    """Design note 10: difference, Eq. 4.2/4.4 (signed) or Eq. 4.3/4.5 (abs)."""
+    if not (relative or absolute):
+        return estimate - exact
+    if exact == 0.0:
+        raise TclError(f"the ideal {what} is 0 inside the world box: "
+                       "a relative error is undefined")
+    ratio = (estimate - exact) / exact
+    return abs(ratio) if absolute else ratio
+
+
+def gsap(reference, surface, relative=False, absolute=False):
+    """The gsap metric of a surface against a reference (a float)."""
+    common.check_not_empty(surface)
+    if not common.is_parametric(surface):
+        common.check_surface_covered(reference, surface, getattr(surface, "handle", "surface"))
+    exact = ideal_surface_area(reference, surface)
+    estimate = surface_area(surface)
+    return relative_error(estimate, exact, relative, absolute, "surface area")
+
+
+def cmd_gsap(interp, argv):
+    reference, surface = common.get_args(interp, argv, USAGE)
+    opts = parse_options(argv, SPEC, start=3)
+    value = gsap(reference, surface, opts.get("-relative", False), opts.get("-abs", False))
+    if not math.isfinite(value):
+        raise TclError(f"gsap is not finite ({value})")
+    return f"gsap {common.fmt(value)}"
+
+
+def install(interp):
+    interp.register("gsap", cmd_gsap)

@@ -1,0 +1,414 @@
+"""Ideal area and enclosed volume of a reference isosurface inside a box.
+
+gsap (Eq. 4.2, 4.3) and vp (Eq. 4.4, 4.5) compare a reconstruction with the
+isosurface F = τ of the reference, restricted to the world box of the volume
+the reconstruction came from (design notes 10, 11).
+
+The analytic functions of App. A.1 (and the torus) are surfaces of revolution
+about an axis parallel to z through (a, b).  In a meridian plane the surface is
+a profile curve (ρ(t), z(t)); the part inside the box [x₀,x₁]×[y₀,y₁]×[z₀,z₁]
+has area
+
+    A = ∫ Θ(ρ(t)) · ρ(t)·|(ρ', z')(t)| dt      over t with z(t) ∈ [z₀, z₁],
+
+where Θ(ρ) is the angle of the circle of radius ρ about (a, b) that lies inside
+the rectangle [x₀,x₁]×[y₀,y₁].  The volume of {F ≤ τ} inside the box is
+
+    V = ∫ Σₖ ±D(ρₖ(z)) dz,
+
+D(ρ) the area of the disc of radius ρ inside the rectangle (the cross-section
+is a disc, or an annulus for the torus).  Θ and D have closed forms (arc and
+circular-segment geometry); the remaining 1-D integrals are done with adaptive
+Gauss–Kronrod quadrature (scipy.integrate.quad) split at every radius where
+the circle meets a side or corner of the rectangle, so each piece is smooth.
+The tolerance is 1e-10 relative, well inside the 1e-6 design note 10 asks.
+Where the surface lies wholly inside the box the closed forms of App. A.1 are
+used (4πr², 2πrh, 4π²Rr and the matching volumes).
+
+A threshold band [τ_low, τ_high] contributes the surfaces of the band ends
+that the data actually cross, and the volume of {τ_low ≤ F ≤ τ_high}.
+
+For a volume reference the ideal surface is the volume's own isosurface: its
+marching-cubes mesh, whose area and enclosed volume are summed directly.
+"""
+
+import math
+
+import numpy as np
+
+from rqs.tcl.errors import TclError
+
+RTOL = 1e-10
+_GRID = 2049  # points used to bracket the breakpoints of each profile
+
+
+# ---------------------------------------------------------------------------
+# Circle and disc inside a rectangle (coordinates relative to the axis (a, b))
+
+
+def _quadrant_arc(x, y, rho):
+    """Angle of the quarter circle θ ∈ [0, π/2] with ρcosθ ≤ x, ρsinθ ≤ y (x, y ≥ 0)."""
+    safe = np.maximum(rho, 1e-300)
+    lo = np.arccos(np.minimum(1.0, x / safe))
+    hi = np.arcsin(np.minimum(1.0, y / safe))
+    return np.maximum(0.0, hi - lo)
+
+
+def _quadrant_area(x, y, rho):
+    """Area of {u² + v² ≤ ρ², 0 ≤ u ≤ x, 0 ≤ v ≤ y} for x, y ≥ 0."""
+    xc = np.minimum(x, rho)
+    yc = np.minimum(y, rho)
+    safe = np.maximum(rho, 1e-300)
+
+    def primitive(u):  # ∫₀ᵘ √(ρ² − s²) ds
+        return 0.5 * (u * np.sqrt(np.maximum(rho * rho - u * u, 0.0))
+                      + rho * rho * np.arcsin(np.clip(u / safe, -1.0, 1.0)))
+
+    inside = xc * xc + yc * yc <= rho * rho
+    xs = np.sqrt(np.maximum(rho * rho - yc * yc, 0.0))  # where the circle meets v = y
+    xs = np.minimum(xs, xc)
+    partial = xs * yc + primitive(xc) - primitive(xs)
+    return np.where(inside, xc * yc, partial)
+
+
+def _signed(fn, x, y, rho):
+    """Extend a first-quadrant quantity to signed corners (odd in x and in y)."""
+    return np.sign(x) * np.sign(y) * fn(np.abs(x), np.abs(y), rho)
+
+
+def _rectangle_sum(fn, rect, rho):
+    x0, x1, y0, y1 = rect
+    return (_signed(fn, x1, y1, rho) - _signed(fn, x0, y1, rho)
+            - _signed(fn, x1, y0, rho) + _signed(fn, x0, y0, rho))
+
+
+def circle_angle_in_rect(rho, rect):
+    """Θ(ρ): angle (radians) of the circle of radius ρ inside rect = (x0, x1, y0, y1)."""
+    return _rectangle_sum(_quadrant_arc, rect, np.asarray(rho, dtype=np.float64))
+
+
+def disc_area_in_rect(rho, rect):
+    """D(ρ): area of the disc of radius ρ inside rect = (x0, x1, y0, y1)."""
+    return _rectangle_sum(_quadrant_area, rect, np.asarray(rho, dtype=np.float64))
+
+
+def _critical_radii(rect):
+    """Radii at which the circle touches a side or passes a corner of rect."""
+    x0, x1, y0, y1 = rect
+    radii = [abs(x0), abs(x1), abs(y0), abs(y1)]
+    radii += [math.hypot(x, y) for x in (x0, x1) for y in (y0, y1)]
+    return sorted(set(r for r in radii if r > 0))
+
+
+# ---------------------------------------------------------------------------
+# Profiles of the functions' level sets
+
+
+class Sheet:
+    """One smooth piece of a profile: t ∈ [t0, t1], z(t) increasing.
+
+    rho(t), z(t) and weight(t) = ρ·|(ρ', z')| are vectorised; t_of_z inverts z.
+    """
+
+    def __init__(self, t0, t1, rho, z, weight, t_of_z, turning=()):
+        self.t0, self.t1 = t0, t1
+        self.rho, self.z, self.weight, self.t_of_z = rho, z, weight, t_of_z
+        self.turning = tuple(turning)  # parameters where ρ(t) has an extremum
+
+
+def _identity(t):
+    return t
+
+
+def _level_sheets(function, tau, box):
+    """The profile sheets of F = τ for a function of revolution, or TclError."""
+    name = function.name
+    p = function.params
+    c = function.center[2]
+    z0, z1 = box[0, 2], box[1, 2]
+    if name == "sphere":
+        s2 = p["radius"] ** 2 + tau
+        if s2 <= 0:
+            return []
+        s = math.sqrt(s2)
+        return [Sheet(c - s, c + s,
+                      lambda z: np.sqrt(np.maximum(s2 - (z - c) ** 2, 0.0)),
+                      _identity, lambda z: np.full_like(z, s), _identity, turning=(c,))]
+    if name == "cylinder":
+        s2 = p["radius"] ** 2 + tau
+        if s2 <= 0:
+            return []
+        s = math.sqrt(s2)
+        return [Sheet(z0, z1, lambda z: np.full_like(z, s), _identity,
+                      lambda z: np.full_like(z, s), _identity)]
+    if name == "hyperboloid":
+        k2 = (p["radius"] / p["height"]) ** 2
+
+        def rho(z):
+            return np.sqrt(np.maximum(tau + k2 * (z - c) ** 2, 0.0))
+
+        def weight(z):  # ρ√(1 + ρ'²) = √(q + (q'/2)²) with q = ρ²
+            w = z - c
+            return np.sqrt(np.maximum(tau + k2 * w * w, 0.0) + (k2 * w) ** 2)
+
+        if tau > 0:
+            return [Sheet(z0, z1, rho, _identity, weight, _identity, turning=(c,))]
+        w0 = math.sqrt(-tau / k2)
+        return [Sheet(z0, c - w0, rho, _identity, weight, _identity),
+                Sheet(c + w0, z1, rho, _identity, weight, _identity)]
+    if name == "torus":
+        big = p["radius"]
+        s2 = p["tube"] ** 2 + tau
+        if s2 <= 0:
+            return []
+        s = math.sqrt(s2)
+        if s >= big:
+            raise TclError("ideal surface of a torus whose tube radius reaches its axis "
+                           "(a horn or spindle torus) is not supported")
+
+        def t_of_z(z):
+            return np.arcsin(np.clip((z - c) / s, -1.0, 1.0))
+
+        def z_of_t(t):
+            return c + s * np.sin(t)
+
+        sheets = []
+        for sign in (1.0, -1.0):  # outer and inner half of the tube
+            def rho(t, sign=sign):
+                return big + sign * s * np.cos(t)
+
+            def weight(t, rho=rho):
+                return rho(t) * s
+
+            sheets.append(Sheet(-math.pi / 2, math.pi / 2, rho, z_of_t, weight, t_of_z,
+                                turning=(0.0,)))
+        return sheets
+    raise TclError(f"the ideal isosurface of a {name} function has no area or volume "
+                   "formula here (sphere, cylinder, hyperboloid and torus are supported)")
+
+
+def _level_sections(function, tau, box):
+    """Cross-sections of {F ≤ τ}: (z-interval, [(sign, ρ(z)), ...]) or None if empty."""
+    name = function.name
+    p = function.params
+    c = function.center[2]
+    z0, z1 = box[0, 2], box[1, 2]
+    if name == "sphere":
+        s2 = p["radius"] ** 2 + tau
+        if s2 <= 0:
+            return None
+        s = math.sqrt(s2)
+        return (c - s, c + s), [(1.0, lambda z: np.sqrt(np.maximum(s2 - (z - c) ** 2, 0.0)))], (c,)
+    if name == "cylinder":
+        s2 = p["radius"] ** 2 + tau
+        if s2 <= 0:
+            return None
+        s = math.sqrt(s2)
+        return (z0, z1), [(1.0, lambda z: np.full_like(z, s))], ()
+    if name == "hyperboloid":
+        k2 = (p["radius"] / p["height"]) ** 2
+        return (z0, z1), [(1.0, lambda z: np.sqrt(np.maximum(tau + k2 * (z - c) ** 2, 0.0)))], (c,)
+    if name == "torus":
+        big = p["radius"]
+        s2 = p["tube"] ** 2 + tau
+        if s2 <= 0:
+            return None
+        s = math.sqrt(s2)
+        if s >= big:
+            raise TclError("ideal volume of a torus whose tube radius reaches its axis "
+                           "(a horn or spindle torus) is not supported")
+
+        def half(z):
+            return np.sqrt(np.maximum(s2 - (z - c) ** 2, 0.0))
+
+        return ((c - s, c + s),
+                [(1.0, lambda z: big + half(z)), (-1.0, lambda z: big - half(z))], (c,))
+    _level_sheets(function, tau, box)  # raises the "not supported" error
+    raise AssertionError("unreachable")
+
+
+# ---------------------------------------------------------------------------
+# Integration
+
+
+def _breakpoints(rho, t0, t1, radii, extra=()):
+    """Parameters in (t0, t1) where ρ(t) equals one of the critical radii."""
+    from scipy.optimize import brentq
+
+    t = np.linspace(t0, t1, _GRID)
+    r = rho(t)
+    points = {t0, t1}
+    points.update(x for x in extra if t0 < x < t1)
+    for radius in radii:
+        g = r - radius
+        for i in np.nonzero(np.sign(g[:-1]) * np.sign(g[1:]) < 0)[0]:
+            points.add(brentq(lambda x: float(rho(np.array([x]))[0]) - radius, t[i], t[i + 1],
+                              xtol=1e-15, rtol=4 * np.finfo(float).eps))
+        points.update(t[np.nonzero(g == 0)[0]])
+    return sorted(points)
+
+
+def _integrate(fn, points):
+    from scipy.integrate import quad
+
+    total = 0.0
+    for a, b in zip(points[:-1], points[1:]):
+        if b <= a:
+            continue
+        value, _ = quad(lambda x: float(fn(np.array([x]))[0]), a, b,
+                        epsabs=0.0, epsrel=RTOL, limit=200)
+        total += value
+    return total
+
+
+def _rect(function, box):
+    a, b = function.center[0], function.center[1]
+    return (box[0, 0] - a, box[1, 0] - a, box[0, 1] - b, box[1, 1] - b)
+
+
+def _closed_form(function, tau, box):
+    """(area, volume of {F ≤ τ}) when F = τ lies wholly inside the box, else None."""
+    p = function.params
+    lo, hi = box
+    centre = function.center
+    name = function.name
+    if name == "sphere":
+        s2 = p["radius"] ** 2 + tau
+        if s2 > 0:
+            s = math.sqrt(s2)
+            if np.all(centre - s >= lo) and np.all(centre + s <= hi):
+                return 4.0 * math.pi * s2, 4.0 / 3.0 * math.pi * s2 * s
+    elif name == "cylinder":
+        s2 = p["radius"] ** 2 + tau
+        if s2 > 0:
+            s = math.sqrt(s2)
+            if np.all(centre[:2] - s >= lo[:2]) and np.all(centre[:2] + s <= hi[:2]):
+                h = hi[2] - lo[2]
+                return 2.0 * math.pi * s * h, math.pi * s2 * h
+    elif name == "torus":
+        s2 = p["tube"] ** 2 + tau
+        big = p["radius"]
+        if 0 < s2 and math.sqrt(s2) < big:
+            s = math.sqrt(s2)
+            reach = np.array([big + s, big + s, s])
+            if np.all(centre - reach >= lo) and np.all(centre + reach <= hi):
+                return 4.0 * math.pi ** 2 * big * s, 2.0 * math.pi ** 2 * big * s2
+    return None
+
+
+def level_area(function, tau, box):
+    """Area of F = τ inside box (a (2, 3) array of min and max corners)."""
+    box = np.asarray(box, dtype=np.float64)
+    closed = _closed_form(function, tau, box)
+    if closed is not None:
+        return closed[0]
+    rect = _rect(function, box)
+    radii = _critical_radii(rect)
+    z0, z1 = box[0, 2], box[1, 2]
+    total = 0.0
+    for sheet in _level_sheets(function, tau, box):
+        ta = max(sheet.t0, float(sheet.t_of_z(np.array([z0]))[0]))
+        tb = min(sheet.t1, float(sheet.t_of_z(np.array([z1]))[0]))
+        if tb <= ta:
+            continue
+
+        def integrand(t, sheet=sheet):
+            return sheet.weight(t) * circle_angle_in_rect(sheet.rho(t), rect)
+
+        total += _integrate(integrand, _breakpoints(sheet.rho, ta, tb, radii, sheet.turning))
+    return total
+
+
+def sublevel_volume(function, tau, box):
+    """Volume of {F ≤ τ} inside box."""
+    box = np.asarray(box, dtype=np.float64)
+    closed = _closed_form(function, tau, box)
+    if closed is not None:
+        return closed[1]
+    sections = _level_sections(function, tau, box)
+    if sections is None:
+        return 0.0
+    (za, zb), parts, turning = sections
+    za, zb = max(za, box[0, 2]), min(zb, box[1, 2])
+    if zb <= za:
+        return 0.0
+    rect = _rect(function, box)
+    radii = _critical_radii(rect)
+
+    def integrand(z):
+        return sum(sign * disc_area_in_rect(rho(z), rect) for sign, rho in parts)
+
+    points = {za, zb}
+    for _, rho in parts:
+        points.update(_breakpoints(rho, za, zb, radii, turning))
+    return _integrate(integrand, sorted(points))
+
+
+def box_volume(box):
+    box = np.asarray(box, dtype=np.float64)
+    return float(np.prod(box[1] - box[0]))
+
+
+def ideal_area(function, band, box):
+    """Σ area of F = τ over the band ends the data cross (band: metric_common.Band)."""
+    return sum(level_area(function, tau, box) for tau in band.active_taus())
+
+
+def ideal_volume(function, band, box):
+    """Volume of the band's region {τ_low ≤ F ≤ τ_high} inside box."""
+    low, high = band.region()
+    upper = box_volume(box) if high is None else sublevel_volume(function, high, box)
+    lower = 0.0 if low is None else sublevel_volume(function, low, box)
+    return upper - lower
+
+
+# ---------------------------------------------------------------------------
+# Volume references: the ideal surface is the volume's own isosurface
+
+
+def reference_mesh(volume, band):
+    """The marching-cubes mesh of a reference volume on the band (reference units)."""
+    low, high = band.region()
+    data = volume.require_data() if hasattr(volume, "require_data") else volume.data
+    finite = data[np.isfinite(data)] if data.dtype.kind == "f" else data
+    lo = float(finite.min()) - 1.0 if low is None else low
+    hi = float(finite.max()) + 1.0 if high is None else high
+    try:
+        from rqs.modules import march as march_module
+    except ImportError:
+        march_module = None
+    if march_module is not None:
+        return march_module.march_volume(volume, low=lo, high=hi)
+    return _skimage_band_mesh(volume, lo, hi)
+
+
+def _skimage_band_mesh(volume, low, high):
+    """Stand-in while rqs.modules.march is missing: zero set of min(v − low, high − v)."""
+    from skimage.measure import marching_cubes
+
+    from rqs.objects.surface import MeshSurface
+
+    data = np.asarray(volume.data, dtype=np.float64)
+    inside = np.minimum(data - low, high - data)
+    inside = np.where(np.isfinite(inside), inside, -1.0)
+    if inside.min() >= 0 or inside.max() < 0:
+        return MeshSurface(np.zeros((0, 3)), np.zeros((0, 3), dtype=np.int64))
+    spacing = np.asarray(volume.spacing, dtype=np.float64)
+    # skimage indexes the array [z, y, x]: reverse to x, y, z.
+    verts, faces, _, _ = marching_cubes(inside, level=0.0, spacing=tuple(spacing[::-1]))
+    verts = verts[:, ::-1] + np.asarray(volume.world[0])
+    faces = faces[:, ::-1]  # outward (towards decreasing `inside`)
+    return MeshSurface(verts, faces, low=low, high=high, volume=volume)
+
+
+def mesh_ideal_area(volume, band):
+    return reference_mesh(volume, band).area()
+
+
+def mesh_ideal_volume(volume, band):
+    mesh = reference_mesh(volume, band)
+    open_edges = mesh.boundary_edge_count()
+    if open_edges:
+        raise TclError(f"the reference volume's isosurface is not closed inside its world "
+                       f"({open_edges} boundary edges): its enclosed volume is undefined")
+    return mesh.enclosed_volume()

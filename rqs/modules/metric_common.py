@@ -1,0 +1,250 @@
+"""What every metric command shares: arguments, thresholds, coverage, output.
+
+Every metric has the form `command functionObject surfaceObject ?options?`
+(Sec. 5.2.2): the reference is an analytic function or a volume (trilinear
+values, Sec. 6.3), the surface a reconstruction.
+
+Threshold band and τ.  A surface remembers the band [low, high] it was
+reconstructed with and the volume it came from (design note 7); the metrics
+compare in the reference's units.  When that volume is a byte volume quantized
+from a function it keeps its (min, max) scale, and a byte level converts back
+to function units (design note 6):  τ = min + level·(max − min)/255
+(Volume.to_function_units).  A byte reference volume converts the other way.
+
+Which band ends make a surface: marching cubes puts a sheet at the low end
+only where some grid value lies below it, and at the high end only where some
+value lies above it.  The same rule decides which ends the ideal surface of
+gsap, the distance of pdp and the τ of ivp use: "active" ends.  A band with
+low = high is a single threshold τ.
+"""
+
+import numpy as np
+
+from rqs.tcl.errors import TclError
+
+
+def fmt(x):
+    """A number as C's %e (Python's '%e' is the same conversion)."""
+    return "%e" % x
+
+
+def format_level(x):
+    """A band end as Tcl prints a number: integers without a fraction."""
+    from rqs.tcl.values import format_double
+
+    x = float(x)
+    if x.is_integer() and abs(x) < 1e15:
+        return str(int(x))
+    return format_double(x)
+
+
+# ---------------------------------------------------------------------------
+# Arguments
+
+
+def is_parametric(surface):
+    return hasattr(surface, "npatches") and hasattr(surface, "evaluate")
+
+
+def get_args(interp, argv, usage):
+    """(reference, surface) from argv[1], argv[2], with the command's usage message."""
+    from rqs.objects.registry import get_reference, get_surface
+
+    if len(argv) < 3:
+        raise TclError(f'wrong # args: should be "{argv[0]} {usage}"')
+    reference = get_reference(interp, argv[1])
+    surface = get_surface(interp, argv[2])
+    check_not_empty(surface, argv[2])
+    return reference, surface
+
+
+def check_not_empty(surface, handle="surface"):
+    if is_parametric(surface):
+        if int(surface.npatches) == 0:
+            raise TclError(f'surface "{handle}" is empty: it has no patches')
+        return
+    if len(surface.faces) == 0:
+        if getattr(surface, "loops", None):
+            raise TclError(f'surface "{handle}" has only contour loops and no polygons: '
+                           "the metrics need a surface with area")
+        raise TclError(f'surface "{handle}" is empty: it has no polygons')
+
+
+def positive_int(value, option):
+    if value <= 0:
+        raise TclError(f'{option} must be a positive integer but got "{value}"')
+    return value
+
+
+def check_seed(value):
+    if value < 0:
+        raise TclError(f'-seed must be a non-negative integer but got "{value}"')
+    return value
+
+
+# ---------------------------------------------------------------------------
+# The reference: values, range, coverage
+
+
+def reference_range(reference):
+    """(min, max) of the reference's values over its world."""
+    if reference.kind == "volume":
+        data = _volume_data(reference)
+        return float(np.nanmin(data)), float(np.nanmax(data))
+    return float(reference.min()), float(reference.max())
+
+
+def _volume_data(volume):
+    data = getattr(volume, "data", None)
+    if data is None:
+        raise TclError(f'volume "{getattr(volume, "handle", "volume")}" has no data '
+                       "(it was destroyed)")
+    return data
+
+
+def check_covers(reference, lo, hi, surface_handle="surface"):
+    """A reference whose world does not cover the surface is an error (issue 6)."""
+    world = np.asarray(reference.world, dtype=np.float64)
+    tol = 1e-9 * max(1.0, float(np.max(world[1] - world[0])))
+    lo = np.asarray(lo, dtype=np.float64)
+    hi = np.asarray(hi, dtype=np.float64)
+    if np.any(lo < world[0] - tol) or np.any(hi > world[1] + tol):
+        ref = getattr(reference, "handle", reference.name)
+        raise TclError(
+            f'reference "{ref}" does not cover surface "{surface_handle}": its world is '
+            f"{_box_text(world[0], world[1])} but the surface reaches {_box_text(lo, hi)}"
+        )
+
+
+def _box_text(lo, hi):
+    return "{%s} {%s}" % (" ".join("%g" % v for v in lo), " ".join("%g" % v for v in hi))
+
+
+def mesh_extent(surface):
+    """Bounding box of the vertices the polygons use."""
+    used = surface.vertices[np.unique(surface.faces)]
+    return used.min(axis=0), used.max(axis=0)
+
+
+def check_surface_covered(reference, surface, handle):
+    """Coverage check for a mesh up front (a parametric surface is checked per chunk)."""
+    if not is_parametric(surface):
+        lo, hi = mesh_extent(surface)
+        check_covers(reference, lo, hi, handle)
+
+
+# ---------------------------------------------------------------------------
+# Threshold band
+
+
+def to_reference_units(level, source, reference):
+    """A band level of the source volume in the reference's units (design note 6)."""
+    if reference is source:
+        return float(level)
+    value = float(level)
+    if source is not None and getattr(source, "scale", None) is not None:
+        value = float(source.to_function_units(value))
+    if reference.kind == "volume" and getattr(reference, "scale", None) is not None:
+        value = float(reference.from_function_units(value))
+    return value
+
+
+class Band:
+    """A threshold band in the surface's units and in the reference's units.
+
+    low, high        the band as reconstructed (or as given with -low/-high)
+    tau_low, tau_high  the same ends in the reference's units
+    active_low/high  whether the data cross that end (see the module docstring)
+    """
+
+    def __init__(self, low, high, tau_low, tau_high, active_low, active_high):
+        self.low, self.high = low, high
+        self.tau_low, self.tau_high = tau_low, tau_high
+        self.active_low, self.active_high = active_low, active_high
+
+    @property
+    def single(self):
+        return self.tau_low == self.tau_high
+
+    def active_taus(self):
+        """The thresholds whose level sets form the ideal surface."""
+        if self.single:
+            return [self.tau_low]
+        taus = []
+        if self.active_low:
+            taus.append(self.tau_low)
+        if self.active_high:
+            taus.append(self.tau_high)
+        return taus
+
+    def candidate_taus(self):
+        """τ values a sample may be compared with: the active ends, else both."""
+        return self.active_taus() or [self.tau_low, self.tau_high]
+
+    def region(self):
+        """(lower, upper) bounds of the band's region in reference units; None: unbounded."""
+        if self.single:
+            return None, self.tau_high
+        return (self.tau_low if self.active_low else None,
+                self.tau_high if self.active_high else None)
+
+    def text(self):
+        return f"{format_level(self.low)} {format_level(self.high)}"
+
+
+def resolve_band(reference, surface, low=None, high=None):
+    """The Band of a surface (optionally overridden) against a reference."""
+    low = surface.low if low is None else low
+    high = surface.high if high is None else high
+    low = 0.0 if low is None else float(low)
+    high = 0.0 if high is None else float(high)
+    if low > high:
+        raise TclError(f"threshold band is empty: low {format_level(low)} is above "
+                       f"high {format_level(high)}")
+    source = surface.volume
+    if source is not None and getattr(source, "data", None) is None:
+        source = None  # the volume was destroyed: fall back to the reference's range
+    tau_low = to_reference_units(low, source, reference)
+    tau_high = to_reference_units(high, source, reference)
+    if source is not None:
+        data_min, data_max = _data_range(source)
+        active_low, active_high = data_min < low, data_max > high
+    else:
+        ref_min, ref_max = reference_range(reference)
+        active_low, active_high = ref_min < tau_low, ref_max > tau_high
+    return Band(low, high, tau_low, tau_high, active_low, active_high)
+
+
+def _data_range(volume):
+    """(min, max) of a volume's samples, NaNs ignored."""
+    data = _volume_data(volume)
+    return float(np.nanmin(data)), float(np.nanmax(data))
+
+
+def world_box(reference, surface):
+    """The box the ideal surface is clipped to: the world of the surface's volume."""
+    volume = surface.volume
+    if volume is not None and getattr(volume, "world", None) is not None:
+        return np.asarray(volume.world, dtype=np.float64)
+    return np.asarray(reference.world, dtype=np.float64)
+
+
+# ---------------------------------------------------------------------------
+# Progress
+
+
+class Progress:
+    """`-status`: a line of progress on stderr after each chunk."""
+
+    def __init__(self, interp, label, enabled):
+        self.interp, self.label, self.enabled = interp, label, enabled
+
+    def __call__(self, done, total):
+        if not self.enabled:
+            return
+        import sys
+
+        stream = getattr(self.interp, "stderr", None) or sys.stderr
+        end = "\n" if done >= total else "\r"
+        stream.write(f"{self.label}: {done}/{total} samples ({100.0 * done / total:.0f}%){end}")
+        stream.flush()
