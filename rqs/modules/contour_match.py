@@ -68,27 +68,39 @@ def _nearest_node(curve, shape):
     return np.array([y * nx + x], dtype=np.int64)
 
 
-def match_slices(lower, upper, shape):
-    """One-to-one pairs (a, b): contour lower[a] continues as upper[b].
+def slice_regions(curves, shape):
+    """(incidence, outer) of one slice's curves.
 
-    lower, upper: lists of (K, 2) index-coordinate contours of two adjacent
-    slices with grid shape (ny, nx).  Returns pairs sorted by a.
+    incidence: sparse (ny*nx, len(curves)) matrix, 1 where a grid node lies
+    in a curve's enclosed region (a node may lie in several nested curves);
+    outer: bool per curve, True for counter-clockwise (outer) boundaries.
     """
-    if not lower or not upper:
+    from scipy import sparse
+
+    regions = [enclosed_nodes(c, shape) for c in curves]
+    rows = np.concatenate(regions) if regions else np.zeros(0, dtype=np.int64)
+    cols = np.repeat(np.arange(len(curves)), [len(r) for r in regions])
+    incidence = sparse.csr_matrix((np.ones(len(rows)), (rows, cols)),
+                                  shape=(shape[0] * shape[1], len(curves)))
+    outer = np.array([signed_area(c) > 0 for c in curves], dtype=bool)
+    return incidence, outer
+
+
+def match_regions(lower, upper):
+    """One-to-one pairs (a, b) from two slices' slice_regions, sorted by a.
+
+    The product of the incidence matrices counts the common nodes of every
+    pair at once; same-orientation pairs with overlap > 0 are taken
+    greedily, largest first.
+    """
+    (inc_l, outer_l), (inc_u, outer_u) = lower, upper
+    if inc_l.shape[1] == 0 or inc_u.shape[1] == 0:
         return []
-    reg_l = [enclosed_nodes(c, shape) for c in lower]
-    reg_u = [enclosed_nodes(c, shape) for c in upper]
-    sign_l = [signed_area(c) > 0 for c in lower]
-    sign_u = [signed_area(c) > 0 for c in upper]
-    candidates = []
-    for a, ra in enumerate(reg_l):
-        for b, rb in enumerate(reg_u):
-            if sign_l[a] != sign_u[b] or ra[-1] < rb[0] or rb[-1] < ra[0]:
-                continue
-            common = np.intersect1d(ra, rb, assume_unique=True).size
-            if common:
-                candidates.append((-common, a, b))
-    candidates.sort()
+    overlap = (inc_l.T @ inc_u).tocoo()
+    same = outer_l[overlap.row] == outer_u[overlap.col]
+    candidates = sorted((-int(n), int(a), int(b))
+                        for n, a, b in zip(overlap.data[same], overlap.row[same], overlap.col[same])
+                        if n > 0)
     used_l, used_u, pairs = set(), set(), []
     for _, a, b in candidates:
         if a not in used_l and b not in used_u:
@@ -98,9 +110,19 @@ def match_slices(lower, upper, shape):
     return sorted(pairs)
 
 
+def match_slices(lower, upper, shape):
+    """One-to-one pairs (a, b): contour lower[a] continues as upper[b].
+
+    lower, upper: lists of (K, 2) index-coordinate contours of two adjacent
+    slices with grid shape (ny, nx).
+    """
+    return match_regions(slice_regions(lower, shape), slice_regions(upper, shape))
+
+
 def match_volume(slices, shape):
     """Pairs for every gap: result[z] lists (a, b) joining slices[z][a] to slices[z+1][b]."""
-    return [match_slices(slices[z], slices[z + 1], shape) for z in range(len(slices) - 1)]
+    regions = [slice_regions(curves, shape) for curves in slices]
+    return [match_regions(regions[z], regions[z + 1]) for z in range(len(slices) - 1)]
 
 
 def chains(slices, matches):

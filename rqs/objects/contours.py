@@ -288,8 +288,12 @@ def best_start(reference, points, samples=128):
     """
     r = resample_closed(reference[:, :2], samples)
     q = resample_closed(points[:, :2], samples)
-    shifts = (np.arange(samples)[:, None] + np.arange(samples)[None, :]) % samples
-    cost = ((r[None, :, :] - q[shifts]) ** 2).sum(axis=(1, 2))
+    # As complex numbers z = x + iy, sum_i R_i . Q_{i+s} = Re sum_i conj(r_i) q_{i+s},
+    # a circular cross-correlation, computed for every s at once by FFT.
+    zr = r[:, 0] + 1j * r[:, 1]
+    zq = q[:, 0] + 1j * q[:, 1]
+    corr = np.fft.ifft(np.conj(np.fft.fft(zr)) * np.fft.fft(zq)).real
+    cost = (np.abs(zr) ** 2).sum() + (np.abs(zq) ** 2).sum() - 2.0 * corr
     return int(np.argmin(cost)) / samples
 
 
