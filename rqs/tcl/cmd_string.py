@@ -549,4 +549,11 @@ def cmd_string(interp, argv):
     return func(interp, argv)
 
 
-COMMANDS = {"string": cmd_string}
+def _commands():
+    from .format import cmd_format, cmd_scan
+    from .regex import cmd_regexp, cmd_regsub
+    return {"string": cmd_string, "format": cmd_format, "scan": cmd_scan,
+            "regexp": cmd_regexp, "regsub": cmd_regsub}
+
+
+COMMANDS = _commands()

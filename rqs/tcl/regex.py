@@ -1,0 +1,753 @@
+"""Tcl regular expressions (ARE syntax) on Python's `re`, and the `regexp`
+and `regsub` commands.
+
+`translate(pattern, ...)` rewrites a Tcl Advanced Regular Expression into an
+equivalent Python pattern:
+
+- Tcl's defaults are kept: `.` and `[^...]` match a newline and `^`/`$`
+  anchor only at the string's ends unless `-linestop`/`-lineanchor`/`-line`
+  (or the embedded options n, m, p, w) say otherwise; `$` never matches
+  before a final newline.
+- Escapes: `\\a \\b(backspace) \\B \\cX \\e \\f \\n \\r \\t \\v \\xhh \\uhhhh
+  \\Uhhhhhhhh \\0 \\ooo`, class shorthands `\\d \\s \\w \\D \\S \\W` (also inside
+  brackets, where `\\D \\S \\W` are errors as in Tcl), constraints `\\m \\M \\y \\Y
+  \\A \\Z`, back-references `\\N` (multi-digit ones when that many groups have
+  closed, else octal).
+- Brackets: ranges, `[:alpha:]` and the other POSIX classes (with Tcl's
+  Unicode meaning), `[.c.]` and `[=c=]` for single characters, `[[:<:]]` and
+  `[[:>:]]`.
+- Quantifiers `* + ? {m} {m,} {m,n}` (bounds up to 255) and their non-greedy
+  forms, groups `( )`, `(?: )`, lookahead `(?= )` `(?! )`; `{` that does not
+  start a bound is a literal.
+- Metasyntax: a leading `***=` (literal), `***:`, and embedded options
+  `(?bceimnpqstwx)` at the start.
+
+What cannot be translated (docs/tcl-library.md) raises TclError: basic REs
+(`(?b)`), multi-character collating elements.  Matching itself is Python's
+leftmost-first backtracking, so where Tcl's POSIX leftmost-longest rule picks a
+different alternative (`a|ab` on "ab") the result differs.
+"""
+
+import re
+import unicodedata
+
+from .errors import TclError
+
+_cache = {}
+
+_CLASS_NAMES = ("alnum", "alpha", "blank", "cntrl", "digit", "graph", "lower", "print",
+                "punct", "space", "upper", "xdigit")
+_class_sets = {}
+
+
+def _class_predicate(name):
+    cat = unicodedata.category
+    return {
+        "alnum": lambda c: cat(c)[0] == "L" or cat(c) == "Nd",
+        "alpha": lambda c: cat(c)[0] == "L",
+        "blank": lambda c: c in " \t",
+        "cntrl": lambda c: cat(c) in ("Cc", "Cf"),
+        "digit": lambda c: cat(c) == "Nd",
+        "graph": lambda c: cat(c)[0] in "LMNPS",
+        "lower": lambda c: cat(c) == "Ll",
+        "print": lambda c: cat(c)[0] in "LMNPS" or cat(c) == "Zs",
+        "punct": lambda c: cat(c)[0] == "P",
+        "space": lambda c: c.isspace(),
+        "upper": lambda c: cat(c) == "Lu",
+        "xdigit": lambda c: c in "0123456789abcdefABCDEF",
+    }[name]
+
+
+def _class_set(name):
+    """The body of a Python character class for a POSIX class (BMP, as Tcl 8.6)."""
+    body = _class_sets.get(name)
+    if body is not None:
+        return body
+    if name == "digit":
+        body = r"\d"
+    elif name == "space":
+        body = r"\s"
+    elif name == "xdigit":
+        body = "0-9a-fA-F"
+    elif name == "blank":
+        body = r" \t"
+    else:
+        pred = _class_predicate(name)
+        parts = []
+        start = None
+        prev = None
+        for code in range(0x10000):
+            if 0xD800 <= code <= 0xDFFF:
+                ok = False
+            else:
+                ok = pred(chr(code))
+            if ok and start is None:
+                start = code
+            if not ok and start is not None:
+                parts.append((start, prev))
+                start = None
+            prev = code
+        if start is not None:
+            parts.append((start, 0xFFFF))
+        body = "".join(_class_char(chr(a)) if a == b else
+                       _class_char(chr(a)) + "-" + _class_char(chr(b)) for a, b in parts)
+    _class_sets[name] = body
+    return body
+
+
+def _class_char(c):
+    """A character escaped for use inside a Python character class."""
+    if c in "\\]^-[":
+        return "\\" + c
+    if c == "\n":
+        return "\\n"
+    if ord(c) < 32 or ord(c) == 127:
+        return "\\x%02x" % ord(c)
+    return c
+
+
+def _bad(what):
+    return TclError(f"couldn't compile regular expression pattern: {what}",
+                    f"REGEXP {what.split()[0].upper()} {{{what}}}")
+
+
+_ESCAPE_CHARS = {"a": "\a", "b": "\b", "B": "\\", "e": "\x1b", "f": "\f", "n": "\n",
+                 "r": "\r", "t": "\t", "v": "\v"}
+_HEX = "0123456789abcdefABCDEF"
+
+
+class _Translator:
+    """One pass over an ARE producing Python syntax and `-about` facts."""
+
+    def __init__(self, pattern, expanded, linestop, lineanchor):
+        self.p = pattern
+        self.n = len(pattern)
+        self.i = 0
+        self.expanded = expanded
+        self.linestop = linestop
+        self.lineanchor = lineanchor
+        self.groups = 0
+        self.closed = 0
+        self.about = set()
+        self.first_quantifier = None
+
+    # -- escapes ------------------------------------------------------
+    def _char_escape(self, c):
+        """Decode a character-entry escape (after the backslash); None if not one."""
+        p = self.p
+        if c in _ESCAPE_CHARS:
+            return _ESCAPE_CHARS[c]
+        if c == "c":
+            if self.i >= self.n:
+                raise _bad("invalid escape \\ sequence")
+            ch = p[self.i]
+            self.i += 1
+            return chr(ord(ch) & 0x1F)
+        if c in "xuU":
+            limit = {"x": 8, "u": 4, "U": 8}[c]
+            j = self.i
+            while j < self.n and j - self.i < limit and p[j] in _HEX:
+                j += 1
+            if j == self.i:
+                raise _bad("invalid escape \\ sequence")
+            value = int(p[self.i:j], 16)
+            self.i = j
+            if value > 0x10FFFF:
+                raise _bad("invalid escape \\ sequence")
+            return chr(value)
+        if c == "0":
+            j = self.i
+            while j < self.n and j - self.i < 2 and p[j] in "01234567":
+                j += 1
+            value = int("0" + p[self.i:j], 8)
+            self.i = j
+            return chr(value)
+        return None
+
+    def _escape(self):
+        """Translate an escape outside brackets; returns (python, is_atom)."""
+        p = self.p
+        if self.i >= self.n:
+            raise _bad("invalid escape \\ sequence")
+        c = p[self.i]
+        self.i += 1
+        ch = self._char_escape(c)
+        if ch is not None:
+            return re.escape(ch), True
+        if c in "dswDSW":
+            self.about.update(("REG_UNONPOSIX", "REG_ULOCALE"))
+            return "\\" + c, True
+        if c in "mMyYAZ":
+            self.about.update(("REG_UNONPOSIX", "REG_ULOCALE") if c in "mMyY"
+                              else ("REG_UNONPOSIX",))
+            return {"m": r"\b(?=\w)", "M": r"\b(?<=\w)", "y": r"\b", "Y": r"\B",
+                    "A": r"\A", "Z": r"\Z"}[c], False
+        if c.isdigit():
+            j = self.i
+            while j < self.n and p[j].isdigit():
+                j += 1
+            digits = c + p[self.i:j]
+            if len(digits) > 1 and int(digits) > self.closed and all(d in "01234567" for d in digits):
+                self.i = j
+                return re.escape(chr(int(digits, 8) & 0xFFFF)), True
+            if len(digits) > 1 and int(digits) > self.closed:
+                digits = c
+                j = self.i
+            self.i = j
+            number = int(digits)
+            if number == 0 or number > self.closed:
+                raise _bad("invalid backreference number")
+            self.about.update(("REG_UBACKREF", "REG_UNONPOSIX"))
+            return "(?:\\%d)" % number, True
+        if c.isalnum():
+            raise _bad("invalid escape \\ sequence")
+        return re.escape(c), True
+
+    # -- brackets -----------------------------------------------------
+    def _bracket(self):
+        """Translate a bracket expression (self.i is after '[')."""
+        p = self.p
+        if p.startswith("[:<:]]", self.i) or p.startswith("[:>:]]", self.i):
+            kind = p[self.i + 2]
+            self.i += 6
+            self.about.update(("REG_UNONPOSIX", "REG_ULOCALE"))
+            return (r"\b(?=\w)" if kind == "<" else r"\b(?<=\w)"), False
+        negate = False
+        if self.i < self.n and p[self.i] == "^":
+            negate = True
+            self.i += 1
+        parts = []
+        first = True
+        prev_char = None        # last single character, a possible range start
+        while True:
+            if self.i >= self.n:
+                raise _bad("brackets [] not balanced")
+            c = p[self.i]
+            if c == "]" and not first:
+                self.i += 1
+                break
+            first = False
+            start_char = None
+            if c == "[" and self.i + 1 < self.n and p[self.i + 1] in ":.=":
+                kind = p[self.i + 1]
+                end = p.find(kind + "]", self.i + 2)
+                if end < 0:
+                    raise _bad("brackets [] not balanced")
+                name = p[self.i + 2:end]
+                self.i = end + 2
+                if kind == ":":
+                    if name not in _CLASS_NAMES:
+                        raise _bad("invalid character class")
+                    self.about.add("REG_ULOCALE")
+                    parts.append(_class_set(name))
+                    prev_char = None
+                    continue
+                start_char = _collating_element(name)
+            elif c == "\\":
+                self.i += 1
+                if self.i >= self.n:
+                    raise _bad("brackets [] not balanced")
+                e = p[self.i]
+                self.i += 1
+                if e in "dsw":
+                    self.about.update(("REG_UNONPOSIX", "REG_ULOCALE"))
+                    parts.append("\\" + e)
+                    prev_char = None
+                    continue
+                if e in "DSW":
+                    raise _bad("invalid escape \\ sequence")
+                ch = self._char_escape(e)
+                if ch is None:
+                    if e.isalnum():
+                        raise _bad("invalid escape \\ sequence")
+                    ch = e
+                start_char = ch
+            else:
+                start_char = c
+                self.i += 1
+            # a range?
+            if self.i + 1 < self.n and p[self.i] == "-" and p[self.i + 1] != "]":
+                if prev_char == "RANGE_END":
+                    raise _bad("invalid character range")
+                self.i += 1
+                e = p[self.i]
+                if e == "[" and self.i + 1 < self.n and p[self.i + 1] in ".=":
+                    kind = p[self.i + 1]
+                    end = p.find(kind + "]", self.i + 2)
+                    if end < 0:
+                        raise _bad("brackets [] not balanced")
+                    end_char = _collating_element(p[self.i + 2:end])
+                    self.i = end + 2
+                elif e == "\\":
+                    self.i += 1
+                    if self.i >= self.n:
+                        raise _bad("brackets [] not balanced")
+                    x = p[self.i]
+                    self.i += 1
+                    end_char = self._char_escape(x)
+                    if end_char is None:
+                        if x.isalnum():
+                            raise _bad("invalid character range")
+                        end_char = x
+                else:
+                    end_char = e
+                    self.i += 1
+                if ord(end_char) < ord(start_char):
+                    raise _bad("invalid character range")
+                parts.append(_class_char(start_char) + "-" + _class_char(end_char))
+                prev_char = "RANGE_END"
+                continue
+            if start_char == "-" and prev_char == "RANGE_END" and \
+                    self.i < self.n and p[self.i] != "]":
+                raise _bad("invalid character range")
+            parts.append(_class_char(start_char))
+            prev_char = start_char
+        if negate and self.linestop:
+            parts.append("\\n")
+        if not parts:
+            return ("(?s:.)" if negate else "(?!)"), True
+        return "[" + ("^" if negate else "") + "".join(parts) + "]", True
+
+    # -- the main loop ------------------------------------------------
+    def _bound(self):
+        """Parse {m}, {m,}, {m,n} at self.i (on '{'); None if not a bound."""
+        m = re.compile(r"\{(\d+)(,(\d*))?\}").match(self.p, self.i)
+        if not m:
+            return None
+        low = int(m.group(1))
+        high = m.group(3)
+        if (high is not None and high != "" and int(high) < low) or low > 255 or \
+                (high and int(high) > 255):
+            raise _bad("invalid repetition count(s)")
+        self.i = m.end()
+        self.about.add("REG_UBOUNDS")
+        return m.group(0)
+
+    def translate(self):
+        out = []
+        stack = []
+        atom = False
+        branch_empty = True
+        p = self.p
+        while self.i < self.n:
+            c = p[self.i]
+            if self.expanded and c in " \t\n\r\f\v":
+                self.i += 1
+                continue
+            if self.expanded and c == "#":
+                k = p.find("\n", self.i)
+                self.i = self.n if k < 0 else k + 1
+                continue
+            self.i += 1
+            if c == "\\":
+                text, atom = self._escape()
+                out.append(text)
+                branch_empty = False
+            elif c == "[":
+                text, atom = self._bracket()
+                out.append(text)
+                branch_empty = False
+            elif c == "(":
+                if p.startswith("?:", self.i):
+                    self.i += 2
+                    stack.append("group")
+                    out.append("(?:")
+                    self.about.add("REG_UNONPOSIX")
+                elif p.startswith("?=", self.i) or p.startswith("?!", self.i):
+                    out.append("(" + p[self.i:self.i + 2])
+                    self.i += 2
+                    stack.append("look")
+                    self.about.update(("REG_ULOOKAHEAD", "REG_UNONPOSIX"))
+                elif p.startswith("?", self.i):
+                    raise _bad("quantifier operand invalid")
+                else:
+                    self.groups += 1
+                    stack.append("capture")
+                    out.append("(")
+                atom = False
+                branch_empty = True
+            elif c == ")":
+                if not stack:
+                    raise _bad("parentheses () not balanced")
+                kind = stack.pop()
+                if kind == "capture":
+                    self.closed += 1
+                out.append(")")
+                atom = kind != "look"
+                branch_empty = False
+            elif c == "|":
+                if branch_empty:
+                    self.about.add("REG_UUNSPEC")
+                out.append("|")
+                atom = False
+                branch_empty = True
+            elif c in "*+?":
+                if not atom:
+                    raise _bad("quantifier operand invalid")
+                greedy = True
+                if self.i < self.n and p[self.i] == "?":
+                    self.i += 1
+                    greedy = False
+                self._note_quantifier(greedy)
+                out.append(c if greedy else c + "?")
+                atom = False
+            elif c == "{":
+                self.i -= 1
+                bound = self._bound()
+                if bound is None:
+                    self.i += 1
+                    out.append(r"\{")
+                    atom = True
+                    branch_empty = False
+                    continue
+                if not atom:
+                    raise _bad("quantifier operand invalid")
+                greedy = True
+                if self.i < self.n and p[self.i] == "?":
+                    self.i += 1
+                    greedy = False
+                self._note_quantifier(greedy)
+                out.append(bound if greedy else bound + "?")
+                atom = False
+            elif c == ".":
+                out.append(r"[^\n]" if self.linestop else "(?s:.)")
+                atom = True
+                branch_empty = False
+            elif c == "^":
+                out.append("(?m:^)" if self.lineanchor else r"(?<![\s\S])")
+                atom = False
+                branch_empty = False
+            elif c == "$":
+                out.append("(?m:$)" if self.lineanchor else r"\Z")
+                atom = False
+                branch_empty = False
+            else:
+                out.append(re.escape(c))
+                atom = True
+                branch_empty = False
+        if stack:
+            raise _bad("parentheses () not balanced")
+        if branch_empty and "|" in out:
+            self.about.add("REG_UUNSPEC")
+        return "".join(out)
+
+    def _note_quantifier(self, greedy):
+        if not greedy:
+            self.about.add("REG_UNONPOSIX")
+        if self.first_quantifier is None:
+            self.first_quantifier = greedy
+            if not greedy:
+                self.about.add("REG_USHORTEST")
+
+
+def _collating_element(name):
+    if len(name) == 1:
+        return name
+    names = {"NUL": "\0", "space": " ", "tab": "\t", "newline": "\n", "hyphen": "-",
+             "hyphen-minus": "-", "period": ".", "full-stop": ".", "slash": "/",
+             "backslash": "\\", "reverse-solidus": "\\", "underscore": "_",
+             "low-line": "_", "left-square-bracket": "[", "right-square-bracket": "]",
+             "circumflex": "^", "tilde": "~", "comma": ",", "colon": ":",
+             "semicolon": ";", "zero": "0", "one": "1", "two": "2", "three": "3",
+             "four": "4", "five": "5", "six": "6", "seven": "7", "eight": "8",
+             "nine": "9", "carriage-return": "\r", "vertical-line": "|",
+             "left-brace": "{", "right-brace": "}", "left-parenthesis": "(",
+             "right-parenthesis": ")", "asterisk": "*", "plus-sign": "+",
+             "question-mark": "?", "dollar-sign": "$", "number-sign": "#",
+             "percent-sign": "%", "ampersand": "&", "apostrophe": "'",
+             "quotation-mark": '"', "exclamation-mark": "!", "commercial-at": "@",
+             "equals-sign": "=", "less-than-sign": "<", "greater-than-sign": ">",
+             "grave-accent": "`", "alert": "\a", "backspace": "\b", "form-feed": "\f",
+             "vertical-tab": "\v"}
+    if name in names:
+        return names[name]
+    raise _bad("invalid collating element")
+
+
+class CompiledRegex:
+    """A translated Tcl regular expression: `rx` (Python pattern), `groups`,
+    `about` (the -about flag names, in Tcl's order)."""
+
+    __slots__ = ("rx", "groups", "about")
+
+    def __init__(self, rx, groups, about):
+        self.rx = rx
+        self.groups = groups
+        self.about = about
+
+    def search(self, s, pos=0):
+        return self.rx.search(s, pos)
+
+
+_ABOUT_ORDER = ("REG_UBACKREF", "REG_ULOOKAHEAD", "REG_UBOUNDS", "REG_UBRACES",
+                "REG_UBSALNUM", "REG_UPBOTCH", "REG_UBBS", "REG_UNONPOSIX", "REG_UUNSPEC",
+                "REG_UUNPORT", "REG_ULOCALE", "REG_UEMPTYMATCH", "REG_UIMPOSSIBLE",
+                "REG_USHORTEST")
+
+
+def compile_regex(pattern, nocase=False, expanded=False, linestop=False, lineanchor=False):
+    """Translate and compile a Tcl ARE (cached); raises TclError."""
+    key = (pattern, nocase, expanded, linestop, lineanchor)
+    hit = _cache.get(key)
+    if hit is not None:
+        return hit
+    body = pattern
+    literal = False
+    if body.startswith("***="):
+        body = body[4:]
+        literal = True
+    elif body.startswith("***:"):
+        body = body[4:]
+    if not literal and body.startswith("(?"):
+        end = body.find(")")
+        letters = body[2:end] if end > 0 else ""
+        if end > 0 and letters and all(ch in "bceimnpqstwx" for ch in letters):
+            body = body[end + 1:]
+            for ch in letters:
+                if ch == "b":
+                    raise TclError("couldn't compile regular expression pattern: basic "
+                                   "regular expressions ((?b)) are not supported by rqs")
+                if ch == "c":
+                    nocase = False
+                elif ch == "i":
+                    nocase = True
+                elif ch in "nm":
+                    linestop = lineanchor = True
+                elif ch == "p":
+                    linestop, lineanchor = True, False
+                elif ch == "w":
+                    linestop, lineanchor = False, True
+                elif ch == "s":
+                    linestop = lineanchor = False
+                elif ch == "q":
+                    literal = True
+                elif ch == "x":
+                    expanded = True
+                elif ch == "t":
+                    expanded = False
+    if literal:
+        source, groups, about = re.escape(body), 0, set()
+    else:
+        tr = _Translator(body, expanded, linestop, lineanchor)
+        source = tr.translate()
+        groups, about = tr.groups, tr.about
+    flags = re.IGNORECASE if nocase else 0
+    try:
+        rx = re.compile(source, flags)
+    except re.error as e:
+        raise TclError(f"couldn't compile regular expression pattern: {e}") from None
+    except (OverflowError, RecursionError):
+        raise _bad("regular expression too big") from None
+    if rx.search("") is not None:
+        about.add("REG_UEMPTYMATCH")
+    compiled = CompiledRegex(rx, groups, [a for a in _ABOUT_ORDER if a in about])
+    if len(_cache) > 500:
+        _cache.clear()
+    _cache[key] = compiled
+    return compiled
+
+
+# ---------------------------------------------------------------- commands
+
+from .values import to_str, to_index, make_list  # noqa: E402
+
+_REGEXP_OPTIONS = ["-all", "-about", "-indices", "-inline", "-expanded", "-line",
+                   "-linestop", "-lineanchor", "-nocase", "-start", "--"]
+_REGSUB_OPTIONS = ["-all", "-nocase", "-expanded", "-line", "-linestop", "-lineanchor",
+                   "-start", "--"]
+
+
+def _options(argv, names, usage, minimum):
+    """Parse leading switches; returns (dict of switches, index of first arg)."""
+    opts = {"start": None}
+    i = 1
+    while i < len(argv):
+        word = to_str(argv[i])
+        if not word.startswith("-"):
+            break
+        if word not in names:
+            hits = [n for n in names if n.startswith(word)] if len(word) > 1 else []
+            if len(hits) != 1:
+                choices = ", ".join(names[:-1]) + ", or " + names[-1]
+                raise TclError(f'bad option "{word}": must be {choices}')
+            word = hits[0]
+        i += 1
+        if word == "--":
+            break
+        if word == "-start":
+            if i >= len(argv):
+                raise TclError(f'wrong # args: should be "{usage}"')
+            opts["start"] = argv[i]
+            i += 1
+        elif word == "-line":
+            opts["linestop"] = opts["lineanchor"] = True
+        else:
+            opts[word[1:]] = True
+    if len(argv) - i < minimum:
+        raise TclError(f'wrong # args: should be "{usage}"')
+    return opts, i
+
+
+def _compile_from(opts, pattern):
+    return compile_regex(to_str(pattern), nocase=opts.get("nocase", False),
+                         expanded=opts.get("expanded", False),
+                         linestop=opts.get("linestop", False),
+                         lineanchor=opts.get("lineanchor", False))
+
+
+def _start_offset(opts, s):
+    if opts["start"] is None:
+        return 0
+    k = to_index(opts["start"], len(s))
+    return min(max(k, 0), len(s))
+
+
+def cmd_regexp(interp, argv):
+    """regexp ?switches? exp string ?matchVar? ?subMatchVar ...?"""
+    usage = "regexp ?-option ...? exp string ?matchVar? ?subMatchVar ...?"
+    opts, i = _options(argv, _REGEXP_OPTIONS, usage, 1)
+    if opts.get("about"):
+        rx = _compile_from(opts, argv[i])
+        return make_list([rx.groups, make_list(list(rx.about))])
+    if len(argv) - i < 2:
+        raise TclError(f'wrong # args: should be "{usage}"')
+    rx = _compile_from(opts, argv[i])
+    s = to_str(argv[i + 1])
+    names = [to_str(a) for a in argv[i + 2:]]
+    inline = opts.get("inline", False)
+    if inline and names:
+        raise TclError("regexp match variables not allowed when using -inline")
+    indices = opts.get("indices", False)
+    want_all = opts.get("all", False)
+    offset = _start_offset(opts, s)
+    count = 0
+    results = []
+    last = None
+    nvalues = rx.groups + 1 if inline else len(names)
+    while True:
+        m = rx.search(s, offset)
+        if m is None:
+            break
+        count += 1
+        last = m
+        if inline:
+            results += _match_values(m, nvalues, indices)
+        if not want_all:
+            break
+        offset = m.end() + (1 if m.end() == m.start() else 0)
+        if offset >= len(s):
+            break
+    if inline:
+        return make_list(results)
+    if last is not None:
+        for name, value in zip(names, _match_values(last, len(names), indices)):
+            interp.set_value(name, value)
+    return count if want_all else (1 if count else 0)
+
+
+def _match_values(m, count, indices):
+    """Match and group values (strings or index pairs) of one match."""
+    values = []
+    for g in range(count):
+        if g > m.re.groups:
+            values.append(make_list([-1, -1]) if indices else "")
+            continue
+        start, end = m.span(g)
+        if indices:
+            values.append(make_list([start, end - 1]) if start >= 0 else make_list([-1, -1]))
+        else:
+            values.append(m.group(g) or "" if start >= 0 else "")
+    return values
+
+
+def _parse_subspec(spec):
+    """Split a regsub replacement into literal strings and group numbers."""
+    parts = []
+    text = []
+    i = 0
+    n = len(spec)
+    while i < n:
+        c = spec[i]
+        if c == "&":
+            parts.append("".join(text))
+            text = []
+            parts.append(0)
+        elif c == "\\" and i + 1 < n:
+            d = spec[i + 1]
+            if d.isdigit() and d.isascii():
+                parts.append("".join(text))
+                text = []
+                parts.append(int(d))
+                i += 1
+            elif d in "&\\":
+                text.append(d)
+                i += 1
+            else:
+                text.append(c)
+        else:
+            text.append(c)
+        i += 1
+    parts.append("".join(text))
+    return parts
+
+
+def _expand(parts, m):
+    out = []
+    for part in parts:
+        if type(part) is int:
+            if part <= m.re.groups:
+                out.append(m.group(part) or "")
+        else:
+            out.append(part)
+    return "".join(out)
+
+
+def cmd_regsub(interp, argv):
+    """regsub ?switches? exp string subSpec ?varName?"""
+    usage = "regsub ?-option ...? exp string subSpec ?varName?"
+    opts, i = _options(argv, _REGSUB_OPTIONS, usage, 3)
+    if len(argv) - i > 4:
+        raise TclError(f'wrong # args: should be "{usage}"')
+    pattern = to_str(argv[i])
+    rx = _compile_from(opts, pattern)
+    s = to_str(argv[i + 1])
+    spec = to_str(argv[i + 2])
+    want_all = opts.get("all", False)
+    offset = _start_offset(opts, s)
+    if pattern == "" and want_all and offset == 0 and "&" not in spec and "\\" not in spec:
+        # Tcl's literal fast path: an empty pattern inserts before each character.
+        result = "".join(spec + c for c in s)
+        count = len(s)
+    else:
+        parts = _parse_subspec(spec)
+        out = [s[:offset]]
+        count = 0
+        n = len(s)
+        while offset <= n:
+            m = rx.search(s, offset)
+            if m is None:
+                break
+            count += 1
+            start, end = m.span()
+            out.append(s[offset:start])
+            out.append(_expand(parts, m))
+            if end == offset:
+                # an empty match at the offset: copy one character and move on
+                out.append(s[offset:offset + 1])
+                offset += 1
+            else:
+                offset = end
+                if start == end:
+                    out.append(s[offset:offset + 1])
+                    offset += 1
+            if not want_all:
+                break
+        out.append(s[offset:])
+        result = "".join(out)
+    if len(argv) - i == 4:
+        interp.set_value(to_str(argv[i + 3]), result)
+        return count
+    return result
+
+
+COMMANDS = {"regexp": cmd_regexp, "regsub": cmd_regsub}
