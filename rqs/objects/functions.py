@@ -54,12 +54,18 @@ def square_range(lo, hi, c):
     return near * near, far * far
 
 
-def radial_range(world, a, b):
-    """Range of ρ = √((x−a)² + (y−b)²) over the box's xy rectangle (connected, so all between)."""
+def radial_square_range(world, a, b):
+    """Range of ρ² = (x−a)² + (y−b)² over the box's xy rectangle (connected, so all between)."""
     (x0, y0, _), (x1, y1, _) = world
     nx, fx = square_range(x0, x1, a)
     ny, fy = square_range(y0, y1, b)
-    return math.sqrt(nx + ny), math.sqrt(fx + fy)
+    return nx + ny, fx + fy
+
+
+def radial_range(world, a, b):
+    """Range of ρ = √((x−a)² + (y−b)²) over the box's xy rectangle."""
+    lo, hi = radial_square_range(world, a, b)
+    return math.sqrt(lo), math.sqrt(hi)
 
 
 def cos_range(lo, hi):
@@ -297,8 +303,8 @@ class Cylinder(Function):
 
     def _extreme(self, which):
         a, b, _ = self.params["point"]
-        rho = radial_range(self.params["world"], a, b)[which]
-        return rho * rho - self.params["radius"] ** 2
+        rho2 = radial_square_range(self.params["world"], a, b)[which]
+        return rho2 - self.params["radius"] ** 2
 
     def min(self):
         return self._extreme(0)
@@ -375,11 +381,11 @@ class Hyperboloid(Function):
     def _extreme(self, which):
         a, b, c = self.params["point"]
         (lo, hi) = self.params["world"]
-        rho = radial_range(self.params["world"], a, b)
+        rho2 = radial_square_range(self.params["world"], a, b)
         zz = square_range(lo[2], hi[2], c)
         k2 = self.slope ** 2
         # min F = min ρ² − k² max (z−c)²; max F = max ρ² − k² min (z−c)².
-        return rho[which] ** 2 - k2 * zz[1 - which]
+        return rho2[which] - k2 * zz[1 - which]
 
     def min(self):
         return self._extreme(0)
