@@ -373,32 +373,9 @@ def reference_mesh(volume, band):
     finite = data[np.isfinite(data)] if data.dtype.kind == "f" else data
     lo = float(finite.min()) - 1.0 if low is None else low
     hi = float(finite.max()) + 1.0 if high is None else high
-    try:
-        from rqs.modules import march as march_module
-    except ImportError:
-        march_module = None
-    if march_module is not None:
-        return march_module.march_volume(volume, low=lo, high=hi)
-    return _skimage_band_mesh(volume, lo, hi)
+    from rqs.modules.march import march_volume
 
-
-def _skimage_band_mesh(volume, low, high):
-    """Stand-in while rqs.modules.march is missing: zero set of min(v − low, high − v)."""
-    from skimage.measure import marching_cubes
-
-    from rqs.objects.surface import MeshSurface
-
-    data = np.asarray(volume.data, dtype=np.float64)
-    inside = np.minimum(data - low, high - data)
-    inside = np.where(np.isfinite(inside), inside, -1.0)
-    if inside.min() >= 0 or inside.max() < 0:
-        return MeshSurface(np.zeros((0, 3)), np.zeros((0, 3), dtype=np.int64))
-    spacing = np.asarray(volume.spacing, dtype=np.float64)
-    # skimage indexes the array [z, y, x]: reverse to x, y, z.
-    verts, faces, _, _ = marching_cubes(inside, level=0.0, spacing=tuple(spacing[::-1]))
-    verts = verts[:, ::-1] + np.asarray(volume.world[0])
-    faces = faces[:, ::-1]  # outward (towards decreasing `inside`)
-    return MeshSurface(verts, faces, low=low, high=high, volume=volume)
+    return march_volume(volume, low=lo, high=hi, normals=False)
 
 
 def mesh_ideal_area(volume, band):

@@ -1,0 +1,176 @@
+"""Ideal areas and volumes (gsap/vp) against closed forms and trimesh."""
+
+import math
+
+import numpy as np
+import pytest
+
+from rqs.modules import gsap, ideal, metric_common, vp
+from rqs.objects.functions import Cylinder, Hyperboloid, Sphere, Torus
+from rqs.objects.surface import MeshSurface
+
+BOX = np.array([[-1.5, -1.5, -1.5], [1.5, 1.5, 1.5]])
+
+
+def cap_area(R, h):
+    return 2 * math.pi * R * h
+
+
+def cap_volume(R, h):
+    return math.pi * h * h * (3 * R - h) / 3
+
+
+@pytest.mark.parametrize("r,tau", [(1.0, 0.0), (0.5, 0.0), (1.0, 0.44), (1.2, -0.8)])
+def test_sphere_inside_box(r, tau):
+    s = Sphere(radius=r, world=BOX)
+    R = math.sqrt(r * r + tau)
+    assert ideal.level_area(s, tau, BOX) == pytest.approx(4 * math.pi * R * R, rel=1e-12)
+    assert ideal.sublevel_volume(s, tau, BOX) == pytest.approx(4 / 3 * math.pi * R ** 3, rel=1e-12)
+
+
+@pytest.mark.parametrize("axis", [0, 1, 2])
+def test_sphere_cut_by_one_plane(axis):
+    s = Sphere(radius=1.0, point=(0.1, -0.2, 0.05), world=BOX)
+    box = BOX.copy()
+    centre = np.array([0.1, -0.2, 0.05])
+    box[1, axis] = centre[axis] + 0.4  # removes a cap of height 0.6
+    assert ideal.level_area(s, 0.0, box) == pytest.approx(4 * math.pi - cap_area(1, 0.6), rel=1e-9)
+    assert ideal.sublevel_volume(s, 0.0, box) == pytest.approx(
+        4 / 3 * math.pi - cap_volume(1, 0.6), rel=1e-9)
+
+
+def test_sphere_two_disjoint_caps_and_level_shift():
+    # R = √(1 + 0.21) = 1.1; planes x = 0.9 and y = −0.9 cut disjoint caps of height 0.2.
+    s = Sphere(radius=1.0, world=BOX)
+    box = np.array([[-1.5, -0.9, -1.5], [0.9, 1.5, 1.5]])
+    R = 1.1
+    assert ideal.level_area(s, 0.21, box) == pytest.approx(
+        4 * math.pi * R * R - 2 * cap_area(R, 0.2), rel=1e-9)
+    assert ideal.sublevel_volume(s, 0.21, box) == pytest.approx(
+        4 / 3 * math.pi * R ** 3 - 2 * cap_volume(R, 0.2), rel=1e-9)
+
+
+def test_sphere_zone_between_two_planes():
+    # Archimedes: a zone of height h on a sphere of radius R has area 2πRh.
+    s = Sphere(radius=1.0, world=BOX)
+    box = np.array([[-1.5, -1.5, -0.3], [1.5, 1.5, 0.5]])
+    assert ideal.level_area(s, 0.0, box) == pytest.approx(2 * math.pi * 0.8, rel=1e-9)
+
+
+@pytest.mark.parametrize("d", [0.2, 0.7, -0.5])
+def test_cylinder_clipped_by_side(d):
+    R, h = 0.9, 3.0
+    c = Cylinder(radius=R, world=BOX)
+    box = BOX.copy()
+    if d >= 0:
+        box[1, 0] = d
+    else:
+        box[0, 0] = d
+    a = abs(d)
+    arc_out = 2 * math.acos(a / R)
+    segment = R * R * math.acos(a / R) - a * math.sqrt(R * R - a * a)
+    assert ideal.level_area(c, 0.0, box) == pytest.approx((2 * math.pi - arc_out) * R * h, rel=1e-9)
+    assert ideal.sublevel_volume(c, 0.0, box) == pytest.approx((math.pi * R * R - segment) * h, rel=1e-9)
+
+
+def test_cylinder_inside_box_and_tau():
+    c = Cylinder(radius=1.0, world=BOX)
+    R = math.sqrt(1.0 - 0.19)
+    assert ideal.level_area(c, -0.19, BOX) == pytest.approx(2 * math.pi * R * 3.0, rel=1e-12)
+    assert ideal.sublevel_volume(c, -0.19, BOX) == pytest.approx(math.pi * R * R * 3.0, rel=1e-12)
+
+
+def test_cone_clipped_to_box():
+    # Cone ρ = k|z − c| with k = 0.5: at z = ±1.5 (±1.4 from the apex), ρ ≤ 0.8 stays in the box.
+    cone = Hyperboloid(radius=0.5, height=1.0, point=(0.0, 0.0, 0.1), world=BOX)
+    k, w_top, w_bot = 0.5, 1.4, 1.6
+    area = math.pi * k * math.sqrt(1 + k * k) * (w_top ** 2 + w_bot ** 2)
+    volume = math.pi * k * k * (w_top ** 3 + w_bot ** 3) / 3
+    assert ideal.level_area(cone, 0.0, BOX) == pytest.approx(area, rel=1e-9)
+    assert ideal.sublevel_volume(cone, 0.0, BOX) == pytest.approx(volume, rel=1e-9)
+
+
+def test_cone_cut_by_the_box_sides():
+    # A wide cone (k = 2) leaves the box's sides: compare with a fine independent quadrature
+    # of the lateral surface, dA = k√(1+k²)|w| dθ dw, over points inside the box.
+    cone = Hyperboloid(radius=2.0, height=1.0, world=BOX)
+    k = 2.0
+    w = np.linspace(-1.5, 1.5, 3001)[:, None]
+    theta = np.linspace(0, 2 * math.pi, 3001, endpoint=False)[None, :]
+    wm = 0.5 * (w[1:] + w[:-1])
+    rho = k * np.abs(wm)
+    inside = (np.abs(rho * np.cos(theta)) <= 1.5) & (np.abs(rho * np.sin(theta)) <= 1.5)
+    dA = k * math.sqrt(1 + k * k) * np.abs(wm) * (w[1] - w[0]) * (2 * math.pi / 3000)
+    expected = float((inside * dA).sum())
+    assert ideal.level_area(cone, 0.0, BOX) == pytest.approx(expected, rel=2e-3)
+
+
+def test_torus_inside_box():
+    t = Torus(radius=0.8, tube=0.3, world=BOX)
+    s = math.sqrt(0.09 + 0.07)
+    assert ideal.level_area(t, 0.07, BOX) == pytest.approx(4 * math.pi ** 2 * 0.8 * s, rel=1e-12)
+    # Clipping away nothing through the numerical path gives the same number.
+    box = np.array([[-1.2, -1.2, -0.5], [1.2, 1.2, 0.5]])
+    assert ideal.level_area(t, 0.07, box) == pytest.approx(4 * math.pi ** 2 * 0.8 * s, rel=1e-9)
+    assert ideal.sublevel_volume(t, 0.07, box) == pytest.approx(2 * math.pi ** 2 * 0.8 * s * s, rel=1e-9)
+
+
+def octahedron_sphere(radius, subdivisions):
+    """A closed triangulated sphere (vertices on the sphere), built by subdivision."""
+    v = np.array([[1, 0, 0], [-1, 0, 0], [0, 1, 0], [0, -1, 0], [0, 0, 1], [0, 0, -1]], float)
+    f = np.array([[0, 2, 4], [2, 1, 4], [1, 3, 4], [3, 0, 4],
+                  [2, 0, 5], [1, 2, 5], [3, 1, 5], [0, 3, 5]])
+    for _ in range(subdivisions):
+        verts = list(v)
+        cache = {}
+
+        def mid(i, j):
+            key = (min(i, j), max(i, j))
+            if key not in cache:
+                m = (v[i] + v[j]) / 2
+                cache[key] = len(verts)
+                verts.append(m / np.linalg.norm(m))
+            return cache[key]
+
+        nf = []
+        for a, b, c in f:
+            ab, bc, ca = mid(a, b), mid(b, c), mid(c, a)
+            nf += [[a, ab, ca], [ab, b, bc], [ca, bc, c], [ab, bc, ca]]
+        v, f = np.array(verts), np.array(nf)
+    return v * radius, f
+
+
+def test_gsap_and_vp_agree_with_trimesh():
+    import trimesh
+
+    v, f = octahedron_sphere(1.0, 4)
+    s = Sphere(radius=1.0, world=BOX)
+    mesh = MeshSurface(v, f, low=-10.0, high=0.0)
+    tm = trimesh.Trimesh(v, f, process=False)
+    assert gsap.gsap(s, mesh) == pytest.approx(tm.area - 4 * math.pi, rel=1e-9)
+    assert gsap.gsap(s, mesh, relative=True) == pytest.approx((tm.area - 4 * math.pi) / (4 * math.pi), rel=1e-9)
+    assert gsap.gsap(s, mesh, absolute=True) == pytest.approx(abs(tm.area - 4 * math.pi) / (4 * math.pi), rel=1e-9)
+    ideal_v = 4 / 3 * math.pi
+    assert vp.vp(s, mesh, relative=True) == pytest.approx((tm.volume - ideal_v) / ideal_v, rel=1e-9)
+    assert vp.vp(s, mesh) == pytest.approx(tm.volume - ideal_v, rel=1e-9)
+
+
+def test_vp_open_mesh_is_an_error():
+    from rqs.tcl.errors import TclError
+
+    v, f = octahedron_sphere(1.0, 1)
+    mesh = MeshSurface(v, f[:-1], low=-10.0, high=0.0)
+    with pytest.raises(TclError, match="3 boundary edges"):
+        vp.vp(Sphere(radius=1.0, world=BOX), mesh)
+
+
+def test_band_with_both_ends_gives_both_sheets():
+    # A shell 0.25 ≤ F ≤ 0.69 of the unit sphere: radii √1.25 and 1.3; both ends crossed.
+    s = Sphere(radius=1.0, world=BOX)
+    mesh = MeshSurface(np.eye(3), [[0, 1, 2]], low=0.25, high=0.69)
+    band = metric_common.resolve_band(s, mesh)
+    assert band.active_taus() == [0.25, 0.69]
+    area = 4 * math.pi * (1.25 + 1.69)
+    assert gsap.ideal_surface_area(s, mesh) == pytest.approx(area, rel=1e-12)
+    vol = 4 / 3 * math.pi * (1.3 ** 3 - 1.25 ** 1.5)
+    assert vp.ideal_enclosed_volume(s, mesh) == pytest.approx(vol, rel=1e-12)
