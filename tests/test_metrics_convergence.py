@@ -1,0 +1,94 @@
+"""Metrics on marching-cubes spheres: convergence with grid density, volume references."""
+
+import math
+
+import numpy as np
+import pytest
+
+from rqs.modules import gsap, ivp, pdp, sampling, vp
+from rqs.modules.march import march_volume
+from rqs.objects.functions import Sphere
+from rqs.objects.volume import Volume
+
+WORLD = ((-1.5, -1.5, -1.5), (1.5, 1.5, 1.5))
+
+
+@pytest.fixture(scope="module")
+def spheres():
+    s = Sphere(radius=1.0, world=WORLD)
+    out = {}
+    for n in (32, 64, 128):
+        vol = Volume.from_function(s, "float", n, n, n)
+        out[n] = (vol, march_volume(vol, low=-10.0, high=0.0, normals=False))
+    return s, out
+
+
+def test_metrics_shrink_as_grid_doubles(spheres):
+    s, meshes = spheres
+    g = [abs(gsap.gsap(s, meshes[n][1], relative=True)) for n in (32, 64, 128)]
+    v = [abs(vp.vp(s, meshes[n][1], relative=True)) for n in (32, 64, 128)]
+    p = [pdp.pdp(s, meshes[n][1], 50_000, seed=1)[0] for n in (32, 64, 128)]
+    i = [ivp.ivp(s, meshes[n][1], 50_000, seed=1, normalize="range")[1] for n in (32, 64, 128)]
+    for series in (g, v, p, i):
+        assert series[0] > series[1] > series[2] > 0
+    # Marching cubes is second order: about 4x less pdp per doubling.
+    assert 2.5 < p[0] / p[1] < 6 and 2.5 < p[1] / p[2] < 6
+
+
+def test_pdp_equals_independent_mean_on_the_same_samples(spheres):
+    s, meshes = spheres
+    mesh = meshes[64][1]
+    value, error, seed = pdp.pdp(s, mesh, 80_000, seed=123)
+    points = np.concatenate([p for p, _ in sampling.sample_chunks(mesh, 80_000, 123)])
+    exact = np.abs(np.sqrt((points ** 2).sum(axis=1)) - 1.0)
+    assert value == pytest.approx(exact.mean(), rel=1e-10)
+    t = 1.9600  # t(0.975, 79999) to four digits
+    assert error == pytest.approx(t * exact.std(ddof=1) / math.sqrt(exact.size), rel=1e-3)
+
+
+def test_gsap_vs_float_march_matches_trimesh_area(spheres):
+    import trimesh
+
+    s, meshes = spheres
+    mesh = meshes[64][1]
+    tm = trimesh.Trimesh(mesh.vertices, mesh.triangles(), process=False)
+    assert gsap.gsap(s, mesh) == pytest.approx(tm.area - 4 * math.pi, rel=1e-9)
+    assert vp.vp(s, mesh) == pytest.approx(tm.volume - 4 / 3 * math.pi, rel=1e-9)
+
+
+def test_volume_reference_is_its_own_isosurface(spheres):
+    s, meshes = spheres
+    vol, mesh = meshes[32]
+    # The reconstruction is the reference volume's isosurface: every metric is (almost) 0.
+    assert gsap.gsap(vol, mesh) == 0.0
+    assert vp.vp(vol, mesh) == 0.0
+    value, _, _ = pdp.pdp(vol, mesh, 20_000, seed=4)
+    assert value < 1e-12
+    _, value, _, _ = ivp.ivp(vol, mesh, 20_000, seed=4, normalize="range")
+    assert value < 1e-15
+
+
+def test_volume_reference_pdp_matches_analytic_distance(spheres):
+    # A 32³ reconstruction against the 128³ volume: close to its distance to the true sphere.
+    s, meshes = spheres
+    fine = meshes[128][0]
+    coarse = meshes[32][1]
+    against_volume = pdp.pdp(fine, coarse, 20_000, seed=8)[0]
+    against_sphere = pdp.pdp(s, coarse, 20_000, seed=8)[0]
+    assert against_volume == pytest.approx(against_sphere, rel=0.15)
+
+
+def test_byte_volume_threshold_converted_to_function_units():
+    # Design note 6: byte level L is τ = min + L·(max − min)/255 in the sphere's units.
+    s = Sphere(radius=1.0, world=WORLD)
+    vol = Volume.from_function(s, "byte", 32, 32, 32)
+    level = 60
+    mesh = march_volume(vol, low=0, high=level, normals=False)
+    fmin, fmax = vol.scale
+    tau = fmin + level * (fmax - fmin) / 255
+    band, value, error, _ = ivp.ivp(s, mesh, 20_000, seed=3)
+    assert band.text() == "0 60"
+    assert band.tau_high == pytest.approx(tau, rel=1e-12)
+    assert not band.active_low and band.active_high
+    # The ideal area is that of the sphere F = τ.
+    assert gsap.ideal_surface_area(s, mesh) == pytest.approx(4 * math.pi * (1 + tau), rel=1e-12)
