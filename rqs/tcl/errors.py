@@ -24,6 +24,10 @@ class TclError(Exception):
         self.message = message
         self.errorcode = errorcode
         self.errorinfo = errorinfo
+        # set while unwinding: `logged` once the innermost command of the
+        # current evaluation unit is in errorinfo; `line` its line there
+        self.logged = errorinfo is not None
+        self.line = 1
 
     def __str__(self):
         return self.message
@@ -54,3 +58,11 @@ class TclBreak(TclControl):
 
 class TclContinue(TclControl):
     code = TCL_CONTINUE
+
+
+class TclExit(Exception):
+    """`exit ?code?`: the shell ends the process with status `code`."""
+
+    def __init__(self, code=0):
+        super().__init__(code)
+        self.code = code

@@ -1,0 +1,608 @@
+"""Inline compilation of core commands (cf. tclCompCmds.c).
+
+Each `compile_NAME(compiler, words, src, nl, base, in_proc, generic)`
+returns a closure for one command, or None to use the normal call.  Every
+closure first checks EPOCH so that redefining the command takes effect at
+once; `generic` is the normal call it falls back to.
+
+Bodies and conditions given as literal words are compiled here with their
+line offset in the enclosing unit, so errors in them are reported against
+the unit's lines as tclsh does for compiled code.
+"""
+
+import sys
+
+from rqs.tcl import compile as C
+from rqs.tcl.compile import BREAK, CONTINUE, RETURN, EPOCH, Sig
+from rqs.tcl.errors import TclBreak, TclContinue, TclControl, TclError, TclReturn
+from rqs.tcl.values import TclList, to_int, to_list, to_str, parse_int
+
+_getrefcount = sys.getrefcount
+
+
+def _var_target(compiler, w, src, nl, base, in_proc):
+    """('scalar', name) | ('elem', name, index_getter) | None for a var-name word."""
+    if w.literal is not None:
+        name = w.literal
+        if "::" in name:
+            return None
+        if name.endswith(")"):
+            k = name.find("(")
+            if k > 0:
+                idx = name[k + 1:-1]
+                return ("elem", name[:k], lambda f: idx)
+            return None
+        if "(" in name:
+            return None
+        return ("scalar", name)
+    parts = w.parts
+    if len(parts) >= 3 and type(parts[0]) is str and type(parts[-1]) is str and \
+            parts[0].endswith("(") and parts[-1] == ")" and parts[0].count("(") == 1 \
+            and "::" not in parts[0] and len(parts[0]) > 1:
+        mid = parts[1:-1]
+        if all(type(p) is not str or ("(" not in p and ")" not in p) for p in mid):
+            ig = compiler.index_getter(mid, src, nl, base, in_proc)
+            return ("elem", parts[0][:-1], ig)
+    return None
+
+
+def _body(compiler, w, src, nl, base, in_proc):
+    """Runner for a literal body word, lines counted in the enclosing unit."""
+    b = compiler.line_of(nl, base, w.pos) - 1
+    return compiler.compile_script(w.literal, b, in_proc)
+
+
+def _cond(compiler, w, src, nl, base, in_proc):
+    from rqs.tcl import expr as E
+    if w.literal is not None:
+        b = compiler.line_of(nl, base, w.pos) - 1
+        return E.compile_cond(compiler, w.literal, b, in_proc)
+    g = compiler.word_getter(w, src, nl, base, in_proc)
+    cexpr = compiler.expr
+
+    def dyn(f):
+        return E.truth(cexpr(to_str(g(f)))(f))
+    return dyn
+
+
+# ------------------------------------------------------------------ set
+
+def compile_set(compiler, words, src, nl, base, in_proc, generic):
+    if len(words) not in (2, 3):
+        return None
+    t = _var_target(compiler, words[1], src, nl, base, in_proc)
+    if t is None:
+        return None
+    interp = compiler.interp
+    read_var = interp.read_var
+    write_var = interp.write_var
+    ep = EPOCH[0]
+    if t[0] == "scalar":
+        name = t[1]
+        if len(words) == 2:
+            def get(f):
+                if EPOCH[0] != ep:
+                    return generic(f)
+                c = f.vars.get(name)
+                if c is not None:
+                    v = c.value
+                    if v is not None:
+                        return v
+                return read_var(f, name)
+            return get
+        g = compiler.word_getter(words[2], src, nl, base, in_proc)
+
+        def set_(f):
+            if EPOCH[0] != ep:
+                return generic(f)
+            v = g(f)
+            c = f.vars.get(name)
+            if c is not None and c.arr is None:
+                c.value = v
+                return v
+            return write_var(f, name, v)
+        return set_
+    name, ig = t[1], t[2]
+    if len(words) == 2:
+        def getelem(f):
+            if EPOCH[0] != ep:
+                return generic(f)
+            return read_var(f, name, ig(f))
+        return getelem
+    g = compiler.word_getter(words[2], src, nl, base, in_proc)
+
+    def setelem(f):
+        if EPOCH[0] != ep:
+            return generic(f)
+        i = ig(f)
+        v = g(f)
+        c = f.vars.get(name)
+        if c is not None:
+            a = c.arr
+            if a is not None:
+                a[i] = v
+                return v
+        return write_var(f, name, v, i)
+    return setelem
+
+
+# ------------------------------------------------------------------ incr
+
+def incr_value(interp, f, name, index, amount):
+    """incr on any variable: tclsh's messages, creates the variable at 0."""
+    amount = to_int(amount)
+    exists = True
+    try:
+        old = interp.read_var(f, name, index)
+    except TclError:
+        if interp.var_exists_in(f, name if index is None else f"{name}({index})"):
+            raise
+        exists = False
+        old = 0
+    if exists:
+        old = to_int(old)
+    return interp.write_var(f, name, old + amount, index)
+
+
+def compile_incr(compiler, words, src, nl, base, in_proc, generic):
+    if len(words) not in (2, 3):
+        return None
+    t = _var_target(compiler, words[1], src, nl, base, in_proc)
+    if t is None:
+        return None
+    interp = compiler.interp
+    ep = EPOCH[0]
+    amount = 1
+    ag = None
+    if len(words) == 3:
+        if words[2].literal is not None:
+            amount = parse_int(words[2].literal)
+            if amount is None:
+                return None
+        else:
+            ag = compiler.word_getter(words[2], src, nl, base, in_proc)
+    if t[0] == "scalar":
+        name = t[1]
+        if ag is None:
+            k = amount
+
+            def incr(f):
+                if EPOCH[0] != ep:
+                    return generic(f)
+                c = f.vars.get(name)
+                if c is not None:
+                    v = c.value
+                    if v.__class__ is int:
+                        v += k
+                        c.value = v
+                        return v
+                return incr_value(interp, f, name, None, k)
+            return incr
+
+        def incr_dyn(f):
+            if EPOCH[0] != ep:
+                return generic(f)
+            k = ag(f)
+            if k.__class__ is not int:
+                k = to_int(k)
+            c = f.vars.get(name)
+            if c is not None:
+                v = c.value
+                if v.__class__ is int:
+                    v += k
+                    c.value = v
+                    return v
+            return incr_value(interp, f, name, None, k)
+        return incr_dyn
+    name, ig = t[1], t[2]
+
+    def incr_elem(f):
+        if EPOCH[0] != ep:
+            return generic(f)
+        i = ig(f)
+        k = amount if ag is None else ag(f)
+        if k.__class__ is not int:
+            k = to_int(k)
+        c = f.vars.get(name)
+        if c is not None:
+            a = c.arr
+            if a is not None:
+                v = a.get(i)
+                if v.__class__ is int:
+                    v += k
+                    a[i] = v
+                    return v
+        return incr_value(interp, f, name, i, k)
+    return incr_elem
+
+
+# ------------------------------------------------------------------ append, lappend
+
+def compile_append(compiler, words, src, nl, base, in_proc, generic):
+    if len(words) < 3:
+        return None
+    t = _var_target(compiler, words[1], src, nl, base, in_proc)
+    if t is None or t[0] != "scalar":
+        return None
+    name = t[1]
+    gs = [compiler.word_getter(w, src, nl, base, in_proc) for w in words[2:]]
+    ep = EPOCH[0]
+    if len(gs) != 1:
+        return None
+    g = gs[0]
+
+    def append(f):
+        if EPOCH[0] != ep:
+            return generic(f)
+        x = g(f)
+        if x.__class__ is not str:
+            x = to_str(x)
+        c = f.vars.get(name)
+        if c is not None:
+            v = c.value
+            if v.__class__ is str:
+                # drop the variable's reference so CPython can grow v in place
+                c.value = None
+                v += x
+                c.value = v
+                return v
+        return generic(f)
+    return append
+
+
+def compile_lappend(compiler, words, src, nl, base, in_proc, generic):
+    if len(words) < 3:
+        return None
+    t = _var_target(compiler, words[1], src, nl, base, in_proc)
+    if t is None or t[0] != "scalar":
+        return None
+    name = t[1]
+    gs = [compiler.word_getter(w, src, nl, base, in_proc) for w in words[2:]]
+    ep = EPOCH[0]
+    if len(gs) != 1:
+        return None
+    g = gs[0]
+
+    def lappend(f):
+        if EPOCH[0] != ep:
+            return generic(f)
+        x = g(f)
+        c = f.vars.get(name)
+        if c is not None:
+            v = c.value
+            if v.__class__ is TclList and _getrefcount(v) <= 3:
+                v.items.append(x)
+                v._s = None
+                return v
+        return generic(f)
+    return lappend
+
+
+# ------------------------------------------------------------------ control
+
+def compile_break(compiler, words, src, nl, base, in_proc, generic):
+    if len(words) != 1:
+        return None
+    ep = EPOCH[0]
+
+    def brk(f):
+        if EPOCH[0] != ep:
+            return generic(f)
+        return BREAK
+    return brk
+
+
+def compile_continue(compiler, words, src, nl, base, in_proc, generic):
+    if len(words) != 1:
+        return None
+    ep = EPOCH[0]
+
+    def cont(f):
+        if EPOCH[0] != ep:
+            return generic(f)
+        return CONTINUE
+    return cont
+
+
+def compile_return(compiler, words, src, nl, base, in_proc, generic):
+    if len(words) > 2:
+        return None
+    interp = compiler.interp
+    ep = EPOCH[0]
+    if len(words) == 2:
+        if words[1].literal is not None and words[1].literal.startswith("-"):
+            return None
+        g = compiler.word_getter(words[1], src, nl, base, in_proc)
+    else:
+        g = None
+
+    def ret(f):
+        if EPOCH[0] != ep:
+            return generic(f)
+        interp.ret = ("" if g is None else g(f), 0, 1, None)
+        return RETURN
+    return ret
+
+
+def compile_expr(compiler, words, src, nl, base, in_proc, generic):
+    if len(words) != 2 or words[1].literal is None:
+        return None
+    from rqs.tcl import expr as E
+    b = compiler.line_of(nl, base, words[1].pos) - 1
+    e = E.compile_expr(compiler, words[1].literal, b, in_proc)
+    ep = EPOCH[0]
+
+    def ex(f):
+        if EPOCH[0] != ep:
+            return generic(f)
+        return e(f)
+    return ex
+
+
+def _sig_of(interp, e):
+    return interp._control_to_signal(e)
+
+
+def compile_if(compiler, words, src, nl, base, in_proc, generic):
+    n = len(words)
+    i = 1
+    clauses = []
+    els = None
+    while True:
+        if i >= n:
+            return None
+        cond = words[i]
+        i += 1
+        if i < n and words[i].literal == "then":
+            i += 1
+        if i >= n or words[i].literal is None:
+            return None
+        clauses.append((cond, words[i]))
+        i += 1
+        if i >= n:
+            break
+        kw = words[i].literal
+        if kw == "elseif":
+            i += 1
+            continue
+        if kw == "else":
+            i += 1
+            if i != n - 1 or words[i].literal is None:
+                return None
+            els = words[i]
+            break
+        if i == n - 1 and kw is not None:
+            els = words[i]
+            break
+        return None
+    conds = [_cond(compiler, c, src, nl, base, in_proc) for c, _ in clauses]
+    bodies = [_body(compiler, b, src, nl, base, in_proc) for _, b in clauses]
+    ebody = _body(compiler, els, src, nl, base, in_proc) if els is not None else None
+    ep = EPOCH[0]
+    if len(conds) == 1:
+        c0, b0 = conds[0], bodies[0]
+        if ebody is None:
+            def if1(f):
+                if EPOCH[0] != ep:
+                    return generic(f)
+                if c0(f):
+                    return b0(f)
+                return ""
+            return if1
+
+        def if2(f):
+            if EPOCH[0] != ep:
+                return generic(f)
+            if c0(f):
+                return b0(f)
+            return ebody(f)
+        return if2
+    pairs = list(zip(conds, bodies))
+
+    def ifn(f):
+        if EPOCH[0] != ep:
+            return generic(f)
+        for c, b in pairs:
+            if c(f):
+                return b(f)
+        if ebody is not None:
+            return ebody(f)
+        return ""
+    return ifn
+
+
+def compile_while(compiler, words, src, nl, base, in_proc, generic):
+    if len(words) != 3 or words[2].literal is None:
+        return None
+    cond = _cond(compiler, words[1], src, nl, base, in_proc)
+    body = _body(compiler, words[2], src, nl, base, in_proc)
+    interp = compiler.interp
+    ep = EPOCH[0]
+
+    def while_(f):
+        if EPOCH[0] != ep:
+            return generic(f)
+        while cond(f):
+            try:
+                r = body(f)
+            except TclBreak:
+                break
+            except TclContinue:
+                continue
+            except TclReturn as e:
+                return _sig_of(interp, e)
+            if r.__class__ is Sig:
+                if r is BREAK:
+                    break
+                if r is RETURN:
+                    return r
+            r = None
+        return ""
+    return while_
+
+
+def compile_for(compiler, words, src, nl, base, in_proc, generic):
+    if len(words) != 5 or words[1].literal is None or words[3].literal is None \
+            or words[4].literal is None:
+        return None
+    start = _body(compiler, words[1], src, nl, base, in_proc)
+    cond = _cond(compiler, words[2], src, nl, base, in_proc)
+    step = _body(compiler, words[3], src, nl, base, in_proc)
+    body = _body(compiler, words[4], src, nl, base, in_proc)
+    interp = compiler.interp
+    ep = EPOCH[0]
+
+    def for_(f):
+        if EPOCH[0] != ep:
+            return generic(f)
+        r = start(f)
+        if r.__class__ is Sig:
+            return r
+        while cond(f):
+            try:
+                r = body(f)
+            except TclBreak:
+                break
+            except TclContinue:
+                r = None
+            except TclReturn as e:
+                return _sig_of(interp, e)
+            if r.__class__ is Sig:
+                if r is BREAK:
+                    break
+                if r is RETURN:
+                    return r
+            r = None
+            r = step(f)
+            if r.__class__ is Sig:
+                if r is BREAK:
+                    break
+                if r is RETURN:
+                    return r
+            r = None
+        return ""
+    return for_
+
+
+def compile_foreach(compiler, words, src, nl, base, in_proc, generic):
+    n = len(words)
+    if n < 4 or n % 2 != 0 or words[-1].literal is None:
+        return None
+    varlists = []
+    lists = []
+    for k in range(1, n - 1, 2):
+        vw = words[k]
+        if vw.literal is None:
+            return None
+        try:
+            names = [to_str(x) for x in to_list(vw.literal)]
+        except TclError:
+            return None
+        if not names:
+            return None
+        for nm in names:
+            if "(" in nm or "::" in nm:
+                return None
+        varlists.append(names)
+        lists.append(compiler.word_getter(words[k + 1], src, nl, base, in_proc))
+    interp = compiler.interp
+    write_var = interp.write_var
+    bw = words[-1]
+    if in_proc:
+        body = _body(compiler, bw, src, nl, base, in_proc)
+        unit = False
+    else:
+        body = compiler.compile_script(bw.literal, 0, False)
+        unit = True
+    ep = EPOCH[0]
+    single = len(varlists) == 1 and len(varlists[0]) == 1
+
+    def run_body(f):
+        try:
+            return body(f)
+        except TclError as e:
+            if unit:
+                e.errorinfo += f'\n    ("foreach" body line {e.line})'
+                e.logged = False
+            raise
+        except TclBreak:
+            return BREAK
+        except TclContinue:
+            return CONTINUE
+        except TclReturn as e:
+            return _sig_of(interp, e)
+
+    if single:
+        name = varlists[0][0]
+        lg = lists[0]
+
+        def foreach1(f):
+            if EPOCH[0] != ep:
+                return generic(f)
+            items = to_list(lg(f))
+            for x in items:
+                c = f.vars.get(name)
+                if c is not None and c.arr is None:
+                    c.value = x
+                else:
+                    write_var(f, name, x)
+                r = run_body(f)
+                if r.__class__ is Sig:
+                    if r is BREAK:
+                        break
+                    if r is RETURN:
+                        return r
+                r = None
+            return ""
+        return foreach1
+
+    def foreachn(f):
+        if EPOCH[0] != ep:
+            return generic(f)
+        vals = [to_list(g(f)) for g in lists]
+        rounds = 0
+        for names, items in zip(varlists, vals):
+            k = (len(items) + len(names) - 1) // len(names)
+            rounds = max(rounds, k)
+        for r_i in range(rounds):
+            for names, items in zip(varlists, vals):
+                for j, nm in enumerate(names):
+                    idx = r_i * len(names) + j
+                    write_var(f, nm, items[idx] if idx < len(items) else "")
+            r = run_body(f)
+            if r.__class__ is Sig:
+                if r is BREAK:
+                    break
+                if r is RETURN:
+                    return r
+            r = None
+        return ""
+    return foreachn
+
+
+def compile_catch(compiler, words, src, nl, base, in_proc, generic):
+    if len(words) not in (2, 3, 4) or words[1].literal is None:
+        return None
+    for w in words[2:]:
+        if w.literal is None or "::" in w.literal or "(" in w.literal:
+            return None
+    body = _body(compiler, words[1], src, nl, base, in_proc)
+    rvar = words[2].literal if len(words) > 2 else None
+    ovar = words[3].literal if len(words) > 3 else None
+    interp = compiler.interp
+    ep = EPOCH[0]
+    from rqs.tcl.cmd_core import catch_result
+
+    def catch(f):
+        if EPOCH[0] != ep:
+            return generic(f)
+        depth = interp.depth
+        try:
+            r = body(f)
+        except TclError as e:
+            interp.depth = depth
+            return catch_result(interp, f, e, rvar, ovar)
+        except TclControl as e:
+            return catch_result(interp, f, interp._control_to_signal(e), rvar, ovar)
+        return catch_result(interp, f, r, rvar, ovar)
+    return catch

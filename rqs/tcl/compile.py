@@ -1,0 +1,388 @@
+"""Compile parsed Tcl scripts to Python closures (cf. Tcl's tclCompile.c).
+
+A compiled script is a *runner* `run(frame) -> value | Sig`.  Each command
+becomes a closure `cmd(frame)`; the runner calls them in order and returns
+early when one yields a control signal (BREAK, CONTINUE, RETURN), so loops
+and procs handle break/continue/return without Python exceptions.
+
+A few core commands (set incr append lappend if while for foreach expr
+return break continue catch) are compiled inline when their words allow it.
+Inline code stays valid only while no command of that name is redefined:
+EPOCH[0] changes whenever a command with an inlined name is created,
+renamed or deleted, and inline closures then fall back to a normal call.
+Command lookups at a call site are cached against CMD_EPOCH[0].
+
+Error traces follow tclsh: within one evaluation unit (a proc body, a
+script given to eval/uplevel/source, a top-level script) the innermost
+command that failed is logged once ("while executing" / "invoked from
+within"); the unit's caller adds its own context line, e.g.
+'(procedure "p" line 3)'.  Line numbers count from the unit's start, so
+inline bodies are compiled with their offset in the unit.
+"""
+
+import bisect
+import sys
+
+from rqs.tcl.errors import TclControl, TclError, TclExit, TCL_ERROR, TCL_OK, TCL_RETURN
+from rqs.tcl.parser import CmdSub, VarRef, parse_script
+from rqs.tcl.values import TclList, to_list, to_str, to_int, parse_int
+
+EPOCH = [0]
+CMD_EPOCH = [0]
+SHADOWED = set()
+INLINED = {"set", "incr", "append", "lappend", "if", "while", "for", "foreach",
+           "expr", "return", "break", "continue", "catch"}
+
+
+class Sig:
+    """A control signal returned by compiled code instead of a value."""
+
+    __slots__ = ("name",)
+
+    def __init__(self, name):
+        self.name = name
+
+    def __repr__(self):
+        return self.name
+
+
+BREAK = Sig("break")
+CONTINUE = Sig("continue")
+RETURN = Sig("return")
+
+_LIMIT = 150
+
+
+def _cmd_text(text):
+    b = text.encode("utf-8")
+    if len(b) <= _LIMIT:
+        return text
+    cut = b[:_LIMIT].decode("utf-8", "ignore")
+    return cut + "..."
+
+
+def log_error(e, text, line):
+    """Record the failing command of the current unit in e.errorinfo."""
+    t = _cmd_text(text)
+    if e.errorinfo is None:
+        e.errorinfo = f'{e.message}\n    while executing\n"{t}"'
+    else:
+        e.errorinfo += f'\n    invoked from within\n"{t}"'
+    e.logged = True
+    e.line = line
+
+
+def _empty_runner(f):
+    return ""
+
+
+def _make_runner(cmds, texts, lines):
+    """The runner for a list of command closures."""
+    n = len(cmds)
+    if n == 0:
+        return _empty_runner
+    if n == 1:
+        c0 = cmds[0]
+        t0 = texts[0]
+        l0 = lines[0]
+
+        def run1(f):
+            try:
+                return c0(f)
+            except TclError as e:
+                if not e.logged:
+                    log_error(e, t0, l0)
+                raise
+        return run1
+    cmds = tuple(cmds)
+
+    def run(f):
+        i = 0
+        try:
+            r = ""
+            for c in cmds:
+                r = None
+                r = c(f)
+                if r.__class__ is Sig:
+                    return r
+                i += 1
+            return r
+        except TclError as e:
+            if not e.logged:
+                log_error(e, texts[i], lines[i])
+            raise
+    return run
+
+
+class Compiler:
+    """Compiles scripts for one interpreter, caching by source text."""
+
+    def __init__(self, interp):
+        self.interp = interp
+        self.units = {}
+        self.bodies = {}
+        self.exprs = {}
+
+    # -- entry points ---------------------------------------------------
+    def unit(self, src):
+        """The runner for a script evaluated as a unit outside a proc."""
+        key = src
+        r = self.units.get(key)
+        if r is None or r.epoch != EPOCH[0]:
+            r = self.compile_script(src, 0, False)
+            r = _Unit(r)
+            if len(self.units) > 5000:
+                self.units.clear()
+            self.units[key] = r
+        return r.run
+
+    def proc_body(self, src):
+        r = self.bodies.get(src)
+        if r is None or r.epoch != EPOCH[0]:
+            r = _Unit(self.compile_script(src, 0, True))
+            if len(self.bodies) > 5000:
+                self.bodies.clear()
+            self.bodies[src] = r
+        return r.run
+
+    def expr(self, src):
+        """Compiled expression (closure frame -> value), cached."""
+        from rqs.tcl import expr as E
+        r = self.exprs.get(src)
+        if r is None or r[1] != EPOCH[0]:
+            r = (E.compile_expr(self, src, 0, False), EPOCH[0])
+            if len(self.exprs) > 5000:
+                self.exprs.clear()
+            self.exprs[src] = r
+        return r[0]
+
+    # -- scripts --------------------------------------------------------
+    def compile_script(self, src, base, in_proc):
+        """Runner for src whose first line is line base+1 of its unit."""
+        script = parse_script(src)
+        cmds, texts, lines = [], [], []
+        nl = _newlines(src)
+        for cmd in script.commands:
+            line = base + cmd.line
+            cmds.append(self.compile_command(cmd, src, nl, base, in_proc))
+            texts.append(cmd.text)
+            lines.append(line)
+        if script.error is not None:
+            err = script.error
+
+            def parse_fail(f, err=err):
+                e = TclError(err.message, err.errorcode)
+                raise e
+            cmds.append(parse_fail)
+            texts.append(script.error_text)
+            lines.append(base + script.error_line)
+        return _make_runner(cmds, texts, lines)
+
+    def line_of(self, nl, base, pos):
+        return base + bisect.bisect_left(nl, pos) + 1
+
+    def compile_command(self, cmd, src, nl, base, in_proc):
+        words = cmd.words
+        first = words[0]
+        if first.literal is not None and not first.expand:
+            name = first.literal
+            if name in INLINED and name not in SHADOWED and \
+                    not any(w.expand for w in words):
+                from rqs.tcl import cmd_inline
+                fn = getattr(cmd_inline, "compile_" + name)
+                generic = self.generic_command(words, src, nl, base, in_proc)
+                try:
+                    fast = fn(self, words, src, nl, base, in_proc, generic)
+                except _NoInline:
+                    fast = None
+                if fast is not None:
+                    return fast
+                return generic
+        return self.generic_command(words, src, nl, base, in_proc)
+
+    # -- words ----------------------------------------------------------
+    def word_getter(self, w, src, nl, base, in_proc):
+        """Closure frame -> value for one word (no expansion)."""
+        if w.literal is not None:
+            v = w.literal
+            return lambda f: v
+        parts = w.parts
+        if len(parts) == 1:
+            return self.part_getter(parts[0], src, nl, base, in_proc)
+        getters = [self.part_getter(p, src, nl, base, in_proc) for p in parts]
+
+        def concat(f):
+            return "".join([to_str(g(f)) for g in getters])
+        return concat
+
+    def part_getter(self, p, src, nl, base, in_proc):
+        if type(p) is str:
+            return lambda f: p
+        if type(p) is VarRef:
+            return self.var_getter(p, src, nl, base, in_proc)
+        # command substitution, part of the same unit
+        line0 = self.line_of(nl, base, p.pos) - 1
+        runner = self.compile_script(p.script, line0, in_proc)
+
+        def cmdsub(f):
+            r = runner(f)
+            if r.__class__ is Sig:
+                raise _sig_exception(self.interp, r)
+            return r
+        return cmdsub
+
+    def var_getter(self, ref, src, nl, base, in_proc):
+        interp = self.interp
+        name = ref.name
+        read_var = interp.read_var
+        if ref.index is None:
+            def getvar(f):
+                c = f.vars.get(name)
+                if c is not None:
+                    v = c.value
+                    if v is not None:
+                        return v
+                return read_var(f, name)
+            return getvar
+        idx_parts = ref.index
+        if len(idx_parts) == 1 and type(idx_parts[0]) is str:
+            idx = idx_parts[0]
+
+            def getelem_const(f):
+                c = f.vars.get(name)
+                if c is not None:
+                    a = c.arr
+                    if a is not None:
+                        v = a.get(idx)
+                        if v is not None:
+                            return v
+                return read_var(f, name, idx)
+            return getelem_const
+        ig = self.index_getter(idx_parts, src, nl, base, in_proc)
+
+        def getelem(f):
+            i = ig(f)
+            c = f.vars.get(name)
+            if c is not None:
+                a = c.arr
+                if a is not None:
+                    v = a.get(i)
+                    if v is not None:
+                        return v
+            return read_var(f, name, i)
+        return getelem
+
+    def index_getter(self, parts, src, nl, base, in_proc):
+        """Closure frame -> str for an array index."""
+        if not parts:
+            return lambda f: ""
+        if len(parts) == 1:
+            g = self.part_getter(parts[0], src, nl, base, in_proc)
+            return lambda f: to_str(g(f))
+        gs = [self.part_getter(p, src, nl, base, in_proc) for p in parts]
+        return lambda f: "".join([to_str(g(f)) for g in gs])
+
+    # -- generic invocation ----------------------------------------------
+    def generic_command(self, words, src, nl, base, in_proc):
+        interp = self.interp
+        lookup = interp.lookup_command
+        unknown = interp.unknown
+        control = interp._control_to_signal
+        getters = [self.word_getter(w, src, nl, base, in_proc) for w in words]
+        expand = [w.expand for w in words]
+        site = [-1, None, None, None]       # epoch, namespace, command, name
+
+        def call(f, argv):
+            name = argv[0]
+            if site[0] == CMD_EPOCH[0] and site[1] is f.ns and site[3] == name:
+                cmd = site[2]
+            else:
+                sname = name if name.__class__ is str else to_str(name)
+                cmd = lookup(sname, f.ns)
+                site[0] = CMD_EPOCH[0]
+                site[1] = f.ns
+                site[2] = cmd
+                site[3] = sname
+            if cmd is None:
+                r = unknown(argv)
+                if r is None:
+                    return ""
+                return r
+            try:
+                r = cmd.func(interp, argv)
+            except TclControl as e:
+                return control(e)
+            except (TclError, TclExit, KeyboardInterrupt):
+                raise
+            except RecursionError:
+                raise TclError("too many nested evaluations (infinite loop?)",
+                               "TCL LIMIT STACK")
+            except Exception as e:
+                from rqs.tcl.interp import internal_error
+                raise internal_error(e, argv)
+            if r is None:
+                return ""
+            return r
+
+        if any(expand):
+            def run_expand(f):
+                argv = []
+                for g, x in zip(getters, expand):
+                    if x:
+                        argv.extend(to_list(g(f)))
+                    else:
+                        argv.append(g(f))
+                if not argv:
+                    return ""
+                return call(f, argv)
+            return run_expand
+        n = len(getters)
+        if n == 1:
+            g0 = getters[0]
+            return lambda f: call(f, [g0(f)])
+        if n == 2:
+            g0, g1 = getters
+            return lambda f: call(f, [g0(f), g1(f)])
+        if n == 3:
+            g0, g1, g2 = getters
+            return lambda f: call(f, [g0(f), g1(f), g2(f)])
+        if n == 4:
+            g0, g1, g2, g3 = getters
+            return lambda f: call(f, [g0(f), g1(f), g2(f), g3(f)])
+        return lambda f: call(f, [g(f) for g in getters])
+
+
+class _NoInline(Exception):
+    """Raised by an inline compiler when the words do not allow inlining."""
+
+
+class _Unit:
+    __slots__ = ("run", "epoch")
+
+    def __init__(self, run):
+        self.run = run
+        self.epoch = EPOCH[0]
+
+
+def _newlines(src):
+    out = []
+    i = src.find("\n")
+    while i >= 0:
+        out.append(i)
+        i = src.find("\n", i + 1)
+    return out
+
+
+def _sig_exception(interp, sig):
+    from rqs.tcl.errors import TclBreak, TclContinue, TclReturn
+    if sig is BREAK:
+        return TclBreak()
+    if sig is CONTINUE:
+        return TclContinue()
+    value, code, level, opts = interp.ret
+    return TclReturn(value, code, level, opts)
+
+
+def signal_of(interp, r):
+    """Normalize a result that may be a TclControl exception's signal."""
+    return r

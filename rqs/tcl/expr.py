@@ -1,0 +1,792 @@
+"""`expr`: parse Tcl 8.6 expressions and compile them to closures.
+
+Grammar (lowest to highest precedence, as expr(n)):
+    ?:  ||  &&  |  ^  &  in ni  eq ne  == !=  < > <= >=  << >>  + -  * / %  **
+    unary - + ~ !
+Operands: numbers (decimal, 0x, 0o, 0b, leading-0 octal, doubles, Inf/NaN),
+$variables, [commands], "quoted" and {braced} strings, boolean words, and
+math functions f(arg, ...) resolved as ::tcl::mathfunc commands.
+
+Integers are Python ints (arbitrary precision, as Tcl's bignums); doubles
+are Python floats formatted by values.format_double.  A compiled expression
+is a closure `frame -> value`; `compile_cond` gives `frame -> bool` for the
+conditions of if/while/for, with fast paths for integer comparisons.
+"""
+
+import math
+
+from rqs.tcl import compile as C
+from rqs.tcl.errors import TclError
+from rqs.tcl.parser import CmdSub, ParseError, VarRef, _Parser
+from rqs.tcl.values import (TclList, format_double, parse_int, parse_number, to_bool,
+                            to_double, to_int, to_list, to_str, _bool_word)
+
+_BINPREC = {
+    "||": 2, "&&": 3, "|": 4, "^": 5, "&": 6, "in": 7, "ni": 7, "eq": 8, "ne": 8,
+    "==": 9, "!=": 9, "<": 10, ">": 10, "<=": 10, ">=": 10, "<<": 11, ">>": 11,
+    "+": 12, "-": 12, "*": 13, "/": 13, "%": 13, "**": 14,
+}
+_OPS3 = ()
+_OPS2 = ("**", "<<", ">>", "<=", ">=", "==", "!=", "&&", "||")
+_OPS1 = "+-*/%<>&|^~!?:(),"
+_SPACE = " \t\n\v\f\r"
+
+
+class _Tok:
+    __slots__ = ("kind", "val", "pos", "end")
+
+    def __init__(self, kind, val, pos, end):
+        self.kind = kind    # 'op', 'operand', 'func', 'end'
+        self.val = val
+        self.pos = pos
+        self.end = end
+
+
+def _err(src, msg, pos=None):
+    if pos is None:
+        return TclError(f'{msg}\nin expression "{src}"', "TCL PARSE EXPR")
+    return TclError(f'{msg} at _@_\nin expression "{src[:pos]}_@_{src[pos:]}"',
+                    "TCL PARSE EXPR")
+
+
+import re
+_NUM_RE = re.compile(
+    r"0[xX][0-9a-fA-F]+|0[oO][0-7]+|0[bB][01]+|"
+    r"(?:[0-9]+\.?[0-9]*|\.[0-9]+)(?:[eE][+-]?[0-9]+)?")
+_WORD_RE = re.compile(r"[A-Za-z_][A-Za-z0-9_]*(?:::[A-Za-z0-9_]+)*|::[A-Za-z_][A-Za-z0-9_:]*")
+
+
+class _Lexer:
+    def __init__(self, src):
+        self.src = src
+        self.p = _Parser(src)
+        self.i = 0
+
+    def next(self):
+        s = self.src
+        n = len(s)
+        i = self.i
+        while i < n and s[i] in _SPACE:
+            i += 1
+        if i >= n:
+            self.i = i
+            return _Tok("end", None, i, i)
+        c = s[i]
+        if c.isdigit() or (c == "." and i + 1 < n and s[i + 1].isdigit()):
+            m = _NUM_RE.match(s, i)
+            text = m.group(0)
+            j = m.end()
+            v = parse_int(text)
+            if v is None:
+                try:
+                    v = float(text)
+                except ValueError:
+                    v = None
+                if v is None or ("." not in text and "e" not in text.lower()):
+                    # e.g. 09: a malformed octal number
+                    k = j
+                    while k < n and (s[k].isalnum() or s[k] == "_"):
+                        k += 1
+                    w = s[i:k]
+                    raise TclError(
+                        f'invalid bareword "{w}"\nin expression "{s}";\n'
+                        f'should be "${w}" or "{{{w}}}" or "{w}(...)" or ...'
+                        + (" (invalid octal number?)" if w[0] == "0" else ""),
+                        "TCL PARSE EXPR BAREWORD")
+            self.i = j
+            return _Tok("operand", ("num", v), i, j)
+        if c == "$":
+            ref, j = self.p._var(i)
+            if ref is None:
+                raise _err(s, f'invalid character "$"')
+            self.i = j
+            return _Tok("operand", ("var", ref), i, j)
+        if c == "[":
+            _, j = self.p.script(i + 1, True)
+            self.i = j + 1
+            return _Tok("operand", ("cmd", CmdSub(s[i + 1:j], i + 1)), i, j + 1)
+        if c == '"':
+            parts, j = self.p._parts(i + 1, False, quoted=True)
+            self.i = j
+            if not parts:
+                return _Tok("operand", ("str", ""), i, j)
+            if len(parts) == 1 and type(parts[0]) is str:
+                return _Tok("operand", ("str", parts[0]), i, j)
+            return _Tok("operand", ("quoted", parts), i, j)
+        if c == "{":
+            text, j = self.p._braced(i)
+            self.i = j
+            return _Tok("operand", ("str", text), i, j)
+        two = s[i:i + 2]
+        if two in _OPS2:
+            self.i = i + 2
+            return _Tok("op", two, i, i + 2)
+        if c in _OPS1:
+            self.i = i + 1
+            return _Tok("op", c, i, i + 1)
+        m = _WORD_RE.match(s, i)
+        if m is not None:
+            w = m.group(0)
+            j = m.end()
+            if w in ("eq", "ne", "in", "ni"):
+                self.i = j
+                return _Tok("op", w, i, j)
+            k = j
+            while k < n and s[k] in _SPACE:
+                k += 1
+            if k < n and s[k] == "(":
+                self.i = k + 1
+                return _Tok("func", w, i, k + 1)
+            if _bool_word(w) is not None:
+                self.i = j
+                return _Tok("operand", ("str", w), i, j)
+            low = w.lower()
+            if low in ("inf", "infinity", "nan"):
+                self.i = j
+                return _Tok("operand", ("num", parse_number(w)), i, j)
+            raise TclError(
+                f'invalid bareword "{w}"\nin expression "{s}";\n'
+                f'should be "${w}" or "{{{w}}}" or "{w}(...)" or ...',
+                "TCL PARSE EXPR BAREWORD")
+        raise _err(s, f'invalid character "{c}"')
+
+
+class _ExprParser:
+    def __init__(self, src):
+        self.src = src
+        self.lex = _Lexer(src)
+        self.tok = self.lex.next()
+        self.depth = 0
+
+    def advance(self):
+        self.tok = self.lex.next()
+
+    def parse(self):
+        if self.tok.kind == "end":
+            raise _err(self.src, "empty expression")
+        node = self.expr(0)
+        t = self.tok
+        if t.kind != "end":
+            if t.kind == "op" and t.val == ")":
+                raise _err(self.src, "unbalanced close paren")
+            raise _err(self.src, "missing operator", t.pos)
+        return node
+
+    def expr(self, minprec):
+        left = self.unary()
+        while True:
+            t = self.tok
+            if t.kind != "op":
+                if t.kind in ("operand", "func"):
+                    raise _err(self.src, "missing operator", t.pos)
+                return left
+            op = t.val
+            if op == "?":
+                if minprec > 1:
+                    return left
+                self.advance()
+                a = self.expr(0)
+                if not (self.tok.kind == "op" and self.tok.val == ":"):
+                    raise _err(self.src, 'missing operator ":"', self.tok.pos)
+                self.advance()
+                b = self.expr(1)
+                left = ("?", left, a, b)
+                continue
+            prec = _BINPREC.get(op)
+            if prec is None or prec < minprec:
+                return left
+            self.advance()
+            if op == "**":
+                right = self.expr(prec)          # right associative
+            else:
+                right = self.expr(prec + 1)
+            left = ("bin", op, left, right)
+
+    def unary(self):
+        t = self.tok
+        if t.kind == "op" and t.val in "-+~!" and len(t.val) == 1:
+            self.advance()
+            return ("un", t.val, self.unary())
+        return self.primary()
+
+    def primary(self):
+        t = self.tok
+        if t.kind == "operand":
+            self.advance()
+            return t.val
+        if t.kind == "func":
+            name = t.val
+            self.advance()
+            args = []
+            if self.tok.kind == "op" and self.tok.val == ")":
+                self.advance()
+                return ("call", name, args)
+            while True:
+                args.append(self.expr(0))
+                tk = self.tok
+                if tk.kind == "op" and tk.val == ",":
+                    self.advance()
+                    continue
+                if tk.kind == "op" and tk.val == ")":
+                    self.advance()
+                    return ("call", name, args)
+                if tk.kind == "end":
+                    raise _err(self.src, "unbalanced open paren")
+                raise _err(self.src, "missing operator", tk.pos)
+        if t.kind == "op" and t.val == "(":
+            self.advance()
+            node = self.expr(0)
+            if not (self.tok.kind == "op" and self.tok.val == ")"):
+                if self.tok.kind == "end":
+                    raise _err(self.src, "unbalanced open paren")
+                raise _err(self.src, "missing operator", self.tok.pos)
+            self.advance()
+            return node
+        raise _err(self.src, "missing operand", t.pos)
+
+
+def parse_expr(src):
+    try:
+        return _ExprParser(src).parse()
+    except ParseError as e:
+        raise TclError(e.message, "TCL PARSE EXPR")
+
+
+# ====================================================================== values
+
+def _nonnum(v, op):
+    s = to_str(v)
+    if s == "":
+        return TclError(f'can\'t use empty string as operand of "{op}"',
+                        "ARITH DOMAIN {empty string}")
+    return TclError(f'can\'t use non-numeric string as operand of "{op}"',
+                    "ARITH DOMAIN {non-numeric string}")
+
+
+def num(v, op):
+    c = v.__class__
+    if c is int or c is float:
+        return v
+    r = parse_number(v if c is str else to_str(v))
+    if r is None:
+        raise _nonnum(v, op)
+    return r
+
+
+def num_or_none(v):
+    c = v.__class__
+    if c is int or c is float:
+        return v
+    return parse_number(v if c is str else to_str(v))
+
+
+def intarg(v, op):
+    r = num(v, op)
+    if r.__class__ is float:
+        raise TclError(f'can\'t use floating-point value as operand of "{op}"',
+                       "ARITH DOMAIN {floating-point value}")
+    return r
+
+
+def _domain():
+    return TclError("domain error: argument not in valid range",
+                    "ARITH DOMAIN {domain error: argument not in valid range}")
+
+
+def _check(r):
+    if r.__class__ is float and r != r:
+        raise _domain()
+    return r
+
+
+def _fadd(a, b):
+    try:
+        return _check(a + b)
+    except OverflowError:
+        return _check(float(a) + float(b))
+
+
+def op_add(a, b):
+    return _fadd(num(a, "+"), num(b, "+"))
+
+
+def op_sub(a, b):
+    a = num(a, "-")
+    b = num(b, "-")
+    try:
+        return _check(a - b)
+    except OverflowError:
+        return _check(float(a) - float(b))
+
+
+def op_mul(a, b):
+    a = num(a, "*")
+    b = num(b, "*")
+    try:
+        return _check(a * b)
+    except OverflowError:
+        return _check(float(a) * float(b))
+
+
+def _divzero():
+    return TclError("divide by zero", "ARITH DIVZERO {divide by zero}")
+
+
+def op_div(a, b):
+    a = num(a, "/")
+    b = num(b, "/")
+    if a.__class__ is int and b.__class__ is int:
+        if b == 0:
+            raise _divzero()
+        return a // b
+    a = float(a) if a.__class__ is int else a
+    b = float(b) if b.__class__ is int else b
+    if b == 0.0:
+        if a == 0.0 or a != a:
+            raise _domain()
+        return math.copysign(math.inf, a) * math.copysign(1.0, b)
+    return _check(a / b)
+
+
+def op_mod(a, b):
+    a = intarg(a, "%")
+    b = intarg(b, "%")
+    if b == 0:
+        raise _divzero()
+    return a % b
+
+
+def op_pow(a, b):
+    a = num(a, "**")
+    b = num(b, "**")
+    if a.__class__ is int and b.__class__ is int:
+        if b < 0:
+            if a == 0:
+                raise TclError("exponentiation of zero by negative power",
+                               "ARITH DOMAIN {exponentiation of zero by negative power}")
+            if a == 1:
+                return 1
+            if a == -1:
+                return -1 if b % 2 else 1
+            return 0
+        return a ** b
+    try:
+        return _check(math.pow(float(a), float(b)))
+    except OverflowError:
+        return math.inf
+    except ValueError:
+        raise _domain()
+
+
+def op_shl(a, b):
+    a = intarg(a, "<<")
+    b = intarg(b, "<<")
+    if b < 0:
+        raise TclError("negative shift argument", "ARITH DOMAIN {negative shift argument}")
+    return a << b
+
+
+def op_shr(a, b):
+    a = intarg(a, ">>")
+    b = intarg(b, ">>")
+    if b < 0:
+        raise TclError("negative shift argument", "ARITH DOMAIN {negative shift argument}")
+    return a >> b
+
+
+def op_band(a, b):
+    return intarg(a, "&") & intarg(b, "&")
+
+
+def op_bor(a, b):
+    return intarg(a, "|") | intarg(b, "|")
+
+
+def op_bxor(a, b):
+    return intarg(a, "^") ^ intarg(b, "^")
+
+
+def _cmp(a, b):
+    """-1/0/1 comparing as numbers when both are numeric, else as strings."""
+    x = num_or_none(a)
+    if x is not None:
+        y = num_or_none(b)
+        if y is not None:
+            return (x > y) - (x < y)
+    sa = to_str(a)
+    sb = to_str(b)
+    return (sa > sb) - (sa < sb)
+
+
+def op_lt(a, b):
+    if a.__class__ is int and b.__class__ is int:
+        return 1 if a < b else 0
+    x, y = num_or_none(a), num_or_none(b)
+    if x is not None and y is not None:
+        return 1 if x < y else 0
+    return 1 if to_str(a) < to_str(b) else 0
+
+
+def op_gt(a, b):
+    x, y = num_or_none(a), num_or_none(b)
+    if x is not None and y is not None:
+        return 1 if x > y else 0
+    return 1 if to_str(a) > to_str(b) else 0
+
+
+def op_le(a, b):
+    x, y = num_or_none(a), num_or_none(b)
+    if x is not None and y is not None:
+        return 1 if x <= y else 0
+    return 1 if to_str(a) <= to_str(b) else 0
+
+
+def op_ge(a, b):
+    x, y = num_or_none(a), num_or_none(b)
+    if x is not None and y is not None:
+        return 1 if x >= y else 0
+    return 1 if to_str(a) >= to_str(b) else 0
+
+
+def op_eq(a, b):
+    x, y = num_or_none(a), num_or_none(b)
+    if x is not None and y is not None:
+        return 1 if x == y else 0
+    return 1 if to_str(a) == to_str(b) else 0
+
+
+def op_ne(a, b):
+    return 1 - op_eq(a, b)
+
+
+def op_seq(a, b):
+    return 1 if to_str(a) == to_str(b) else 0
+
+
+def op_sne(a, b):
+    return 0 if to_str(a) == to_str(b) else 1
+
+
+def op_in(a, b):
+    s = to_str(a)
+    for x in to_list(b):
+        if to_str(x) == s:
+            return 1
+    return 0
+
+
+def op_ni(a, b):
+    return 1 - op_in(a, b)
+
+
+BINOPS = {
+    "+": op_add, "-": op_sub, "*": op_mul, "/": op_div, "%": op_mod, "**": op_pow,
+    "<<": op_shl, ">>": op_shr, "&": op_band, "|": op_bor, "^": op_bxor,
+    "<": op_lt, ">": op_gt, "<=": op_le, ">=": op_ge, "==": op_eq, "!=": op_ne,
+    "eq": op_seq, "ne": op_sne, "in": op_in, "ni": op_ni,
+}
+
+
+def un_minus(a):
+    a = num(a, "-")
+    return -a
+
+
+def un_plus(a):
+    return num(a, "+")
+
+
+def un_not(a):
+    c = a.__class__
+    if c is int:
+        return 0 if a else 1
+    if c is float:
+        return 0 if a else 1
+    s = to_str(a)
+    r = parse_number(s)
+    if r is not None:
+        return 0 if r else 1
+    b = _bool_word(s)
+    if b is None:
+        raise _nonnum(a, "!")
+    return 0 if b else 1
+
+
+def un_bnot(a):
+    return ~intarg(a, "~")
+
+
+UNOPS = {"-": un_minus, "+": un_plus, "!": un_not, "~": un_bnot}
+
+
+def truth(v):
+    """Boolean value of an operand of && || ?: (tclsh's messages)."""
+    c = v.__class__
+    if c is int:
+        return v != 0
+    if c is float:
+        return v != 0.0
+    return to_bool(v)
+
+
+def result_value(v):
+    """expr's result: numeric strings become numbers (expr {"0x10"} is 16)."""
+    c = v.__class__
+    if c is int or c is float:
+        return v
+    s = to_str(v)
+    r = parse_number(s)
+    if r is None:
+        return v
+    if r.__class__ is float and r != r:
+        raise _domain()
+    return r
+
+
+# ====================================================================== compile
+
+def compile_expr(compiler, src, base, in_proc):
+    """Closure frame -> value for expression src (cached by the caller)."""
+    try:
+        node = parse_expr(src)
+    except TclError as e:
+        msg = e.message
+
+        def fail(f, msg=msg, code=e.errorcode):
+            err = TclError(msg, code)
+            err.errorinfo = f'{msg}\n    (parsing expression "{_trunc(src)}")'
+            err.logged = False
+            raise err
+        return fail
+    ctx = _Ctx(compiler, base, in_proc, src)
+    g = ctx.comp(node)
+    if node[0] in ("num", "str", "var", "cmd", "quoted"):
+        # a lone operand: numeric strings are normalized
+        return lambda f: result_value(g(f))
+    return g
+
+
+def compile_cond(compiler, src, base, in_proc):
+    """Closure frame -> bool for a condition."""
+    try:
+        node = parse_expr(src)
+    except TclError:
+        g = compile_expr(compiler, src, base, in_proc)
+        return lambda f: truth(g(f))
+    ctx = _Ctx(compiler, base, in_proc, src)
+    return ctx.cond(node)
+
+
+def _trunc(s):
+    return s if len(s) <= 150 else s[:150] + "..."
+
+
+class _Ctx:
+    def __init__(self, compiler, base, in_proc, src):
+        self.c = compiler
+        self.base = base
+        self.in_proc = in_proc
+        self.src = src
+        from rqs.tcl.compile import _newlines
+        self.nl = _newlines(src)
+
+    def comp(self, node):
+        k = node[0]
+        if k == "num":
+            v = node[1]
+            return lambda f: v
+        if k == "str":
+            v = node[1]
+            return lambda f: v
+        if k == "var":
+            return self.c.var_getter(node[1], self.src, self.nl, self.base, self.in_proc)
+        if k == "cmd":
+            return self.c.part_getter(node[1], self.src, self.nl, self.base, self.in_proc)
+        if k == "quoted":
+            from rqs.tcl.parser import Word
+            return self.c.word_getter(Word(node[1]), self.src, self.nl, self.base,
+                                      self.in_proc)
+        if k == "un":
+            g = self.comp(node[2])
+            fn = UNOPS[node[1]]
+            if node[1] == "-":
+                def neg(f):
+                    v = g(f)
+                    if v.__class__ is int:
+                        return -v
+                    return fn(v)
+                return neg
+            return lambda f: fn(g(f))
+        if k == "bin":
+            return self.binop(node)
+        if k == "?":
+            c = self.cond(node[1])
+            a = self.comp(node[2])
+            b = self.comp(node[3])
+            return lambda f: a(f) if c(f) else b(f)
+        if k == "call":
+            return self.call(node)
+        raise AssertionError(node)
+
+    def binop(self, node):
+        op, l, r = node[1], node[2], node[3]
+        if op in ("&&", "||"):
+            c = self.cond(node)
+            return lambda f: 1 if c(f) else 0
+        a = self.comp(l)
+        b = self.comp(r)
+        fn = BINOPS[op]
+        if op == "+":
+            if r[0] == "num" and r[1].__class__ is int:
+                k = r[1]
+
+                def addk(f):
+                    x = a(f)
+                    if x.__class__ is int:
+                        return x + k
+                    return fn(x, k)
+                return addk
+
+            def add(f):
+                x = a(f)
+                y = b(f)
+                if x.__class__ is int and y.__class__ is int:
+                    return x + y
+                return fn(x, y)
+            return add
+        if op == "-":
+            if r[0] == "num" and r[1].__class__ is int:
+                k = r[1]
+
+                def subk(f):
+                    x = a(f)
+                    if x.__class__ is int:
+                        return x - k
+                    return fn(x, k)
+                return subk
+
+            def sub(f):
+                x = a(f)
+                y = b(f)
+                if x.__class__ is int and y.__class__ is int:
+                    return x - y
+                return fn(x, y)
+            return sub
+        if op == "*":
+            def mul(f):
+                x = a(f)
+                y = b(f)
+                if x.__class__ is int and y.__class__ is int:
+                    return x * y
+                return fn(x, y)
+            return mul
+        if op == "%":
+            def mod(f):
+                x = a(f)
+                y = b(f)
+                if x.__class__ is int and y.__class__ is int and y:
+                    return x % y
+                return fn(x, y)
+            return mod
+        if op in ("<", ">", "<=", ">=", "==", "!="):
+            c = self.cond(node)
+            return lambda f: 1 if c(f) else 0
+        return lambda f: fn(a(f), b(f))
+
+    def cond(self, node):
+        """Closure frame -> bool."""
+        k = node[0]
+        if k == "bin":
+            op = node[1]
+            if op == "&&":
+                x = self.cond(node[2])
+                y = self.cond(node[3])
+                return lambda f: x(f) and y(f)
+            if op == "||":
+                x = self.cond(node[2])
+                y = self.cond(node[3])
+                return lambda f: x(f) or y(f)
+            if op in ("<", ">", "<=", ">=", "==", "!="):
+                return self.compare(node)
+        if k == "un" and node[1] == "!":
+            x = self.cond(node[2])
+            g = self.comp(node[2])
+            return lambda f: not truth(g(f))
+        if k == "num":
+            v = bool(node[1])
+            return lambda f: v
+        g = self.comp(node)
+        if k == "bin" and node[1] in ("eq", "ne", "in", "ni"):
+            return lambda f: g(f) == 1
+
+        def generic(f):
+            v = g(f)
+            if v.__class__ is int:
+                return v != 0
+            return truth(v)
+        return generic
+
+    def compare(self, node):
+        op, l, r = node[1], node[2], node[3]
+        a = self.comp(l)
+        fn = BINOPS[op]
+        import operator
+        pyop = {"<": operator.lt, ">": operator.gt, "<=": operator.le, ">=": operator.ge,
+                "==": operator.eq, "!=": operator.ne}[op]
+        if r[0] == "num" and r[1].__class__ is int:
+            k = r[1]
+            if op == "<":
+                def ltk(f):
+                    x = a(f)
+                    if x.__class__ is int:
+                        return x < k
+                    return fn(x, k) == 1
+                return ltk
+            if op == "==":
+                def eqk(f):
+                    x = a(f)
+                    if x.__class__ is int:
+                        return x == k
+                    return fn(x, k) == 1
+                return eqk
+
+            def cmpk(f):
+                x = a(f)
+                if x.__class__ is int:
+                    return pyop(x, k)
+                return fn(x, k) == 1
+            return cmpk
+        b = self.comp(r)
+
+        def cmp2(f):
+            x = a(f)
+            y = b(f)
+            if x.__class__ is int and y.__class__ is int:
+                return pyop(x, y)
+            return fn(x, y) == 1
+        return cmp2
+
+    def call(self, node):
+        name, args = node[1], node[2]
+        gs = [self.comp(x) for x in args]
+        interp = self.c.interp
+        from rqs.tcl import mathfunc
+        site = [-1, None, None]
+        qname = "tcl::mathfunc::" + name if not name.startswith("::") else name
+
+        def callf(f):
+            if site[0] != C.CMD_EPOCH[0] or site[1] is not f.ns:
+                cmd = interp.lookup_command(qname, f.ns)
+                if cmd is None and not qname.startswith("::"):
+                    cmd = interp.lookup_command("::" + qname)
+                site[0], site[1], site[2] = C.CMD_EPOCH[0], f.ns, cmd
+            cmd = site[2]
+            argv = [g(f) for g in gs]
+            if cmd is None:
+                raise TclError(f'invalid command name "{qname}"',
+                               f"TCL LOOKUP COMMAND {qname}")
+            direct = mathfunc.DIRECT.get(cmd.func)
+            if direct is not None:
+                return direct(interp, name, argv)
+            return interp.call_command([qname] + argv)
+        return callf

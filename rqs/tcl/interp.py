@@ -1,0 +1,757 @@
+"""The Tcl interpreter: namespaces, call frames, variables, the command table.
+
+Scripts are parsed once and compiled to closures (rqs.tcl.compile); compiled
+scripts are cached by their source string, so a proc body or loop body is
+never re-parsed.  A command is a `Command` whose `func(interp, argv)` takes a
+list of values (rqs.tcl.values) and returns a value, None, or a control
+signal (BREAK, CONTINUE, RETURN from rqs.tcl.compile).
+
+Return codes travel two ways: inside compiled code as the signal objects
+(no Python exception in hot loops), and through Python command functions as
+the exceptions of rqs.tcl.errors (TclBreak, TclContinue, TclReturn).  Errors
+are always TclError.  The public methods (eval, get_var, ...) follow
+docs/internals.md.
+"""
+
+import sys
+import traceback
+
+from rqs.tcl import compile as C
+from rqs.tcl.errors import (TCL_BREAK, TCL_CONTINUE, TCL_ERROR, TCL_OK, TCL_RETURN,
+                            TclBreak, TclContinue, TclControl, TclError, TclExit, TclReturn)
+from rqs.tcl.values import (TclDict, TclList, to_dict, to_list, to_str, make_list)
+
+MAX_NESTING = 1000
+
+
+class Var:
+    """A variable cell; frames link the same cell for upvar/global/variable.
+
+    `value` holds a scalar, `arr` (a dict) an array; both None: undefined.
+    """
+
+    __slots__ = ("value", "arr", "ns")
+
+    def __init__(self, value=None):
+        self.value = value
+        self.arr = None
+        self.ns = None          # namespace that owns it (None for proc locals)
+
+    def defined(self):
+        return self.value is not None or self.arr is not None
+
+
+class Namespace:
+    __slots__ = ("name", "parent", "children", "commands", "vars", "exports",
+                 "path", "deleted", "unknown")
+
+    def __init__(self, name, parent):
+        self.name = name            # fully qualified, "::" for the global one
+        self.parent = parent
+        self.children = {}
+        self.commands = {}
+        self.vars = {}
+        self.exports = []
+        self.path = []
+        self.deleted = False
+
+    def qualify(self, tail):
+        return ("::" + tail) if self.name == "::" else (self.name + "::" + tail)
+
+    def tail(self):
+        return self.name.rsplit("::", 1)[-1]
+
+
+class Command:
+    """A command: `func(interp, argv_values)`; `proc` set for procs;
+    `origin` is the command an imported one refers to."""
+
+    __slots__ = ("name", "func", "proc", "ns", "origin", "imports", "deleted", "strargs")
+
+    def __init__(self, name, func, ns, proc=None):
+        self.name = name
+        self.func = func
+        self.ns = ns
+        self.proc = proc
+        self.origin = None
+        self.imports = []
+        self.deleted = False
+        self.strargs = False
+
+    def fullname(self):
+        return self.ns.qualify(self.name)
+
+
+class Frame:
+    """A call frame.  `vars` is the frame's own dict for procs, the
+    namespace's dict otherwise.  `level` counts var frames (info level)."""
+
+    __slots__ = ("vars", "ns", "level", "up", "is_proc", "argv", "proc", "lam")
+
+    def __init__(self, vars, ns, level, up, is_proc, argv=None, proc=None):
+        self.vars = vars
+        self.ns = ns
+        self.level = level
+        self.up = up
+        self.is_proc = is_proc
+        self.argv = argv
+        self.proc = proc
+        self.lam = None
+
+
+def _split_var(name):
+    """'a(b)' -> ('a', 'b'); 'a' -> ('a', None)."""
+    if name.endswith(")"):
+        k = name.find("(")
+        if k > 0:
+            return name[:k], name[k + 1:-1]
+    return name, None
+
+
+class Interp:
+    """A Tcl 8.6 interpreter (pure Python)."""
+
+    def __init__(self):
+        self.global_ns = Namespace("::", None)
+        self.global_frame = Frame(self.global_ns.vars, self.global_ns, 0, None, False)
+        self.frame = self.global_frame
+        self.depth = 0
+        self.max_nesting = MAX_NESTING
+        self.stdout = sys.stdout
+        self.stderr = sys.stderr
+        self.assoc = {}
+        self.ret = None                 # (value, options dict) with RETURN signal
+        self.script_file = ""
+        self.rand_seed = None
+        self.compiler = C.Compiler(self)
+        from rqs.tcl import builtins
+        builtins.install(self)
+        self._init_vars()
+        if sys.getrecursionlimit() < 60000:
+            sys.setrecursionlimit(60000)
+
+    def _init_vars(self):
+        g = self.global_ns.vars
+        for name, value in (("tcl_version", "8.6"), ("tcl_patchLevel", "8.6.13"),
+                            ("errorInfo", ""), ("errorCode", "NONE")):
+            g.setdefault(name, Var(value)).ns = self.global_ns
+        plat = Var()
+        plat.arr = {"platform": "unix", "os": "Linux", "byteOrder": "littleEndian",
+                    "wordSize": "8", "pointerSize": "8", "engine": "Tcl",
+                    "machine": "x86_64", "pathSeparator": ":", "threaded": "1"}
+        g["tcl_platform"] = plat
+        env = Var()
+        import os
+        env.arr = dict(os.environ)
+        g["env"] = env
+
+    # ================================================================ namespaces
+    def find_namespace(self, name, ns=None, create=False):
+        """Namespace `name` relative to ns (current by default), or None."""
+        if ns is None:
+            ns = self.frame.ns
+        if name.startswith("::"):
+            ns = self.global_ns
+            name = name.lstrip(":")
+        if not name:
+            return ns
+        for part in [p for p in name.split("::") if p != ""]:
+            if part.startswith(":"):
+                part = part.lstrip(":")
+            child = ns.children.get(part)
+            if child is None:
+                if not create:
+                    return None
+                child = Namespace(ns.qualify(part), ns)
+                ns.children[part] = child
+            ns = child
+        return ns
+
+    def _lookup_ns(self, name, ns):
+        """Resolve a relative namespace name from ns, then from ::."""
+        r = self.find_namespace(name, ns)
+        if r is None and not name.startswith("::") and ns is not self.global_ns:
+            r = self.find_namespace(name, self.global_ns)
+        return r
+
+    @staticmethod
+    def split_qualified(name):
+        """'a::b::c' -> ('a::b', 'c'); '::c' -> ('::', 'c'); 'c' -> (None, 'c')."""
+        k = name.rfind("::")
+        if k < 0:
+            return None, name
+        head = name[:k].rstrip(":")
+        if name.startswith("::") and not head:
+            head = "::"
+        elif name.startswith("::") or head == "":
+            head = head if head else "::"
+        return head, name[k + 2:]
+
+    def delete_namespace(self, ns):
+        for child in list(ns.children.values()):
+            self.delete_namespace(child)
+        for cmd in list(ns.commands.values()):
+            self._remove_command(cmd)
+        ns.vars.clear()
+        ns.deleted = True
+        if ns.parent is not None:
+            ns.parent.children.pop(ns.tail(), None)
+
+    # ================================================================ commands
+    def lookup_command(self, name, ns=None):
+        """The Command `name` resolves to from namespace ns, or None."""
+        if ns is None:
+            ns = self.frame.ns
+        if "::" in name:
+            head, tail = self.split_qualified(name)
+            if head is None:
+                head = ""
+            if name.startswith("::"):
+                target = self.find_namespace(head)
+                return target.commands.get(tail) if target is not None else None
+            target = self.find_namespace(head, ns)
+            if target is not None:
+                c = target.commands.get(tail)
+                if c is not None:
+                    return c
+            if ns is not self.global_ns:
+                target = self.find_namespace(head, self.global_ns)
+                if target is not None:
+                    return target.commands.get(tail)
+            return None
+        c = ns.commands.get(name)
+        if c is not None:
+            return c
+        for p in ns.path:
+            if not p.deleted:
+                c = p.commands.get(name)
+                if c is not None:
+                    return c
+        if ns is not self.global_ns:
+            return self.global_ns.commands.get(name)
+        return None
+
+    def _bump(self, tail):
+        C.CMD_EPOCH[0] += 1
+        if tail in C.INLINED:
+            C.SHADOWED.add(tail)
+            C.EPOCH[0] += 1
+
+    def add_command(self, fullname, func, proc=None, strargs=False):
+        """Create or replace command `fullname` (qualified relative to the
+        current namespace); returns the Command."""
+        head, tail = self.split_qualified(fullname)
+        if head is None:
+            ns = self.frame.ns
+        else:
+            ns = self.find_namespace(head, None, create=True)
+        old = ns.commands.get(tail)
+        if old is not None:
+            self._remove_command(old)
+        cmd = Command(tail, func, ns, proc)
+        cmd.strargs = strargs
+        ns.commands[tail] = cmd
+        self._bump(tail)
+        return cmd
+
+    def _remove_command(self, cmd):
+        if cmd.ns.commands.get(cmd.name) is cmd:
+            del cmd.ns.commands[cmd.name]
+        cmd.deleted = True
+        for imp in list(cmd.imports):
+            self._remove_command(imp)
+        self._bump(cmd.name)
+
+    def rename_command(self, old, new):
+        cmd = self.lookup_command(old)
+        if cmd is None:
+            what = "delete" if new == "" else "rename"
+            raise TclError(f"can't {what} \"{old}\": command doesn't exist",
+                           f"TCL LOOKUP COMMAND {old}")
+        if new == "":
+            self._remove_command(cmd)
+            return
+        head, tail = self.split_qualified(new)
+        ns = self.frame.ns if head is None else self.find_namespace(head)
+        if ns is None:
+            raise TclError(f"can't rename to \"{new}\": bad command name", "TCL VALUE COMMAND")
+        if tail in ns.commands:
+            raise TclError(f"can't rename to \"{new}\": command already exists",
+                           "TCL OPERATION RENAME TARGET_EXISTS")
+        del cmd.ns.commands[cmd.name]
+        self._bump(cmd.name)
+        cmd.name = tail
+        cmd.ns = ns
+        ns.commands[tail] = cmd
+        if cmd.proc is not None:
+            cmd.proc.ns_cmd = cmd
+        self._bump(tail)
+
+    # -- public API (docs/internals.md) --
+    def register(self, name, func):
+        """Register a Python command taking argv as list[str]."""
+        self.add_command(name, func, strargs=True)
+
+    def register_value_command(self, name, func):
+        """Register a command taking argv as a list of values."""
+        self.add_command(name, func)
+
+    def unregister(self, name):
+        cmd = self.lookup_command(name)
+        if cmd is not None:
+            self._remove_command(cmd)
+
+    def has_command(self, name):
+        return self.lookup_command(name) is not None
+
+    def command_names(self):
+        out = []
+
+        def walk(ns):
+            for n in ns.commands:
+                q = ns.qualify(n)
+                out.append(q[2:] if ns is self.global_ns else q)
+            for ch in ns.children.values():
+                walk(ch)
+
+        walk(self.global_ns)
+        return out
+
+    # ================================================================ invoking
+    def invoke(self, cmd, argv):
+        """Call a command with argv (values); returns value or signal."""
+        if cmd.strargs:
+            return _call_strargs(self, cmd.func, argv)
+        try:
+            return cmd.func(self, argv)
+        except TclControl as e:
+            return self._control_to_signal(e)
+        except (TclError, TclExit, KeyboardInterrupt):
+            raise
+        except RecursionError:
+            raise TclError("too many nested evaluations (infinite loop?)",
+                           "TCL LIMIT STACK")
+        except Exception as e:          # an internal failure: design note 14
+            raise internal_error(e, argv)
+
+    def _control_to_signal(self, e):
+        if isinstance(e, TclBreak):
+            return C.BREAK
+        if isinstance(e, TclContinue):
+            return C.CONTINUE
+        opts = dict(e.options) if e.options else {}
+        self.ret = (e.value, e.return_code, e.level, opts)
+        return C.RETURN
+
+    def call_command(self, argv):
+        """Invoke the command named argv[0] with argv (values); for lsort
+        -command and similar.  Returns the result value; raises TclError,
+        or TclBreak/TclContinue/TclReturn for the other codes."""
+        cmd = self.lookup_command(to_str(argv[0]))
+        if cmd is None:
+            r = self.unknown(argv)
+        else:
+            r = self.invoke(cmd, argv)
+        if r.__class__ is C.Sig:
+            self.signal_to_exception(r)
+        return "" if r is None else r
+
+    def unknown(self, argv):
+        """No command argv[0]: call `unknown` if the user defined one."""
+        cmd = self.lookup_command("::unknown")
+        name = to_str(argv[0])
+        if cmd is not None:
+            return self.invoke(cmd, ["unknown"] + list(argv))
+        raise TclError(f'invalid command name "{name}"', f"TCL LOOKUP COMMAND {name}"
+                       if " " not in name else "TCL LOOKUP COMMAND {%s}" % name)
+
+    def signal_to_exception(self, sig):
+        if sig is C.BREAK:
+            raise TclBreak()
+        if sig is C.CONTINUE:
+            raise TclContinue()
+        value, code, level, opts = self.ret
+        raise TclReturn(value, code, level, opts)
+
+    # ================================================================ evaluation
+    def eval(self, script):
+        """Evaluate script at the current level; returns the result string.
+
+        Raises TclError (with .errorinfo, .errorcode) for errors, TclExit
+        for `exit`.  break/continue/return at this level behave as tclsh's
+        top level does: return gives its value, break/continue are errors.
+        """
+        return to_str(self.eval_value(script))
+
+    def eval_value(self, script, frame=None):
+        frame = frame or self.frame
+        try:
+            r = self._eval_unit(to_str(script), frame)
+            if r.__class__ is C.Sig:
+                r = self._top_signal(r)
+        except TclError as e:
+            self.record_error(e)
+            raise
+        except RecursionError:
+            e = TclError("too many nested evaluations (infinite loop?)", "TCL LIMIT STACK")
+            e.errorinfo = e.message
+            self.record_error(e)
+            raise e
+        except (TclExit, KeyboardInterrupt):
+            raise
+        except TclControl as e:
+            r = self._top_signal(self._control_to_signal(e))
+        except Exception as e:
+            err = internal_error(e, [script])
+            self.record_error(err)
+            raise err
+        return r
+
+    def _top_signal(self, sig):
+        if sig is C.BREAK:
+            raise _finish(TclError('invoked "break" outside of a loop', "TCL RESULT UNEXPECTED"))
+        if sig is C.CONTINUE:
+            raise _finish(TclError('invoked "continue" outside of a loop',
+                                   "TCL RESULT UNEXPECTED"))
+        value, code, level, opts = self.ret
+        if code == TCL_ERROR and level <= 1:
+            raise self.return_error(value, opts)
+        return value
+
+    def _eval_unit(self, script, frame):
+        unit = self.compiler.unit(script)
+        old = self.frame
+        self.frame = frame
+        self.depth += 1
+        if self.depth > self.max_nesting:
+            self.depth -= 1
+            self.frame = old
+            raise TclError("too many nested evaluations (infinite loop?)", "TCL LIMIT STACK")
+        try:
+            return unit(frame)
+        finally:
+            self.depth -= 1
+            self.frame = old
+
+    def eval_in(self, script, frame, context=None):
+        """Evaluate a script as a new unit in frame; returns value or signal.
+        On error appends "\\n    (CONTEXT line N)" when context is given."""
+        try:
+            return self._eval_unit(script, frame)
+        except TclError as e:
+            if context is not None:
+                e.errorinfo += f"\n    ({context} line {e.line})"
+            e.logged = False
+            raise
+
+    def eval_body(self, script, context=None):
+        """Evaluate a body (a loop body of a library command) at the current
+        level.  Returns its result; raises TclBreak / TclContinue /
+        TclReturn for those codes and TclError for errors.  `context` (for
+        example '"dict for" body') names it in ::errorInfo."""
+        r = self.eval_in(to_str(script), self.frame, context)
+        if r.__class__ is C.Sig:
+            self.signal_to_exception(r)
+        return r
+
+    def eval_file(self, path, encoding="utf-8"):
+        """`source path`: evaluate a file at the current level."""
+        from rqs.tcl.cmd_core import source_file
+        return to_str(self.eval_value_file(path, encoding))
+
+    def eval_value_file(self, path, encoding="utf-8"):
+        from rqs.tcl.cmd_core import source_file
+        try:
+            r = source_file(self, path, encoding)
+            if r.__class__ is C.Sig:
+                r = self._top_signal(r)
+            return r
+        except TclError as e:
+            self.record_error(e)
+            raise
+
+    def record_error(self, e):
+        if e.errorinfo is None:
+            e.errorinfo = e.message
+        self.set_global("errorInfo", e.errorinfo)
+        self.set_global("errorCode", e.errorcode)
+
+    def set_global(self, name, value):
+        c = self.global_ns.vars.get(name)
+        if c is None:
+            c = self.global_ns.vars[name] = Var()
+            c.ns = self.global_ns
+        if c.arr is None:
+            c.value = value
+
+    def return_error(self, value, opts):
+        """The TclError a `return -code error` becomes."""
+        e = TclError(to_str(value), to_str(opts.get("-errorcode", "NONE")))
+        if "-errorinfo" in opts:
+            e.errorinfo = to_str(opts["-errorinfo"])
+            e.logged = True
+        return e
+
+    # ================================================================ variables
+    def _resolve(self, frame, name, create):
+        """The Var cell for a scalar or array name (no index) or None."""
+        if "::" in name:
+            head, tail = self.split_qualified(name)
+            if head is None:
+                head = ""
+            ns = self.find_namespace(head, frame.ns, create=False)
+            if ns is None:
+                if not create:
+                    return None
+                raise TclError(f'can\'t set "{name}": parent namespace doesn\'t exist',
+                               "TCL LOOKUP VARNAME")
+            if not tail:
+                return None
+            c = ns.vars.get(tail)
+            if c is None and create:
+                c = ns.vars[tail] = Var()
+                c.ns = ns
+            return c
+        d = frame.vars
+        c = d.get(name)
+        if c is not None:
+            return c
+        if not frame.is_proc and frame.ns is not self.global_ns:
+            g = self.global_ns.vars.get(name)
+            if g is not None and g.defined():
+                return g
+        if create:
+            c = d[name] = Var()
+            if not frame.is_proc:
+                c.ns = frame.ns
+        return c
+
+    def read_var(self, frame, name, index=None):
+        """Value of variable name (or element name(index)); tclsh's errors."""
+        if index is None:
+            c = frame.vars.get(name)
+            if c is not None:
+                v = c.value
+                if v is not None:
+                    return v
+            else:
+                c = self._resolve(frame, name, False)
+            if c is None or not c.defined():
+                n2, i2 = _split_var(name)
+                if i2 is not None:
+                    return self.read_var(frame, n2, i2)
+                raise TclError(f'can\'t read "{name}": no such variable',
+                               f"TCL LOOKUP VARNAME {name}")
+            if c.arr is not None:
+                raise TclError(f'can\'t read "{name}": variable is array',
+                               f"TCL READ VARNAME")
+            return c.value
+        c = self._resolve(frame, name, False)
+        if c is None or not c.defined():
+            raise TclError(f'can\'t read "{name}({index})": no such variable',
+                           f"TCL LOOKUP VARNAME {name}")
+        arr = c.arr
+        if arr is None:
+            raise TclError(f'can\'t read "{name}({index})": variable isn\'t array',
+                           f"TCL LOOKUP VARNAME {name}")
+        v = arr.get(index)
+        if v is None:
+            raise TclError(f'can\'t read "{name}({index})": no such element in array',
+                           f"TCL READ VARNAME")
+        return v
+
+    def write_var(self, frame, name, value, index=None):
+        if index is None:
+            c = frame.vars.get(name)
+            if c is not None and c.arr is None:
+                c.value = value
+                return value
+            n2, i2 = _split_var(name)
+            if i2 is not None:
+                return self.write_var(frame, n2, value, i2)
+            c = self._resolve(frame, name, True)
+            if c.arr is not None:
+                raise TclError(f'can\'t set "{name}": variable is array',
+                               "TCL WRITE VARNAME")
+            c.value = value
+            return value
+        c = self._resolve(frame, name, True)
+        if c.value is not None:
+            raise TclError(f'can\'t set "{name}({index})": variable isn\'t array',
+                           "TCL LOOKUP VARNAME")
+        if c.arr is None:
+            c.arr = {}
+        c.arr[index] = value
+        return value
+
+    def unset_var_in(self, frame, name, index=None, nocomplain=False):
+        if index is None:
+            n2, i2 = _split_var(name)
+            if i2 is not None:
+                return self.unset_var_in(frame, n2, i2, nocomplain)
+        c = self._resolve(frame, name, False)
+        if c is None or not c.defined():
+            if nocomplain:
+                return
+            full = name if index is None else f"{name}({index})"
+            raise TclError(f'can\'t unset "{full}": no such variable',
+                           f"TCL LOOKUP VARNAME {name}")
+        if index is None:
+            c.value = None
+            c.arr = None
+            d = frame.vars
+            if d.get(name) is c and frame.is_proc:
+                del d[name]
+            elif c.ns is not None and c.ns.vars.get(name) is c and not frame.is_proc:
+                del c.ns.vars[name]
+            return
+        if c.arr is None:
+            if nocomplain:
+                return
+            raise TclError(f'can\'t unset "{name}({index})": variable isn\'t array',
+                           f"TCL LOOKUP VARNAME {name}")
+        if index not in c.arr:
+            if nocomplain:
+                return
+            raise TclError(f'can\'t unset "{name}({index})": no such element in array',
+                           f"TCL LOOKUP ELEMENT {name} {index}")
+        del c.arr[index]
+
+    def var_exists_in(self, frame, name):
+        n2, i2 = _split_var(name)
+        c = self._resolve(frame, n2, False)
+        if c is None or not c.defined():
+            return False
+        if i2 is None:
+            return True
+        return c.arr is not None and i2 in c.arr
+
+    # -- public API --
+    def get_var(self, name):
+        return to_str(self.read_var(self.frame, name))
+
+    def get_value(self, name):
+        return self.read_var(self.frame, name)
+
+    def set_var(self, name, value):
+        return to_str(self.write_var(self.frame, name, value))
+
+    def set_value(self, name, value):
+        return self.write_var(self.frame, name, value)
+
+    def unset_var(self, name):
+        self.unset_var_in(self.frame, name)
+
+    def var_exists(self, name):
+        return self.var_exists_in(self.frame, name)
+
+    def update_list(self, name):
+        """The TclList held by variable `name`, unshared, for in-place change
+        (creates an empty list if the variable does not exist)."""
+        return self._update(name, TclList, lambda v: TclList(list(to_list(v))))
+
+    def update_dict(self, name):
+        """The TclDict held by variable `name`, unshared, for in-place change."""
+        return self._update(name, TclDict, lambda v: TclDict(dict(to_dict(v))))
+
+    def _update(self, name, cls, convert):
+        n2, idx = _split_var(name)
+        frame = self.frame
+        c = self._resolve(frame, n2, True)
+        if idx is None:
+            if c.arr is not None:
+                raise TclError(f'can\'t set "{name}": variable is array', "TCL WRITE VARNAME")
+            v = c.value
+            if v is None:
+                v = c.value = cls([] if cls is TclList else {})
+                return v
+            if type(v) is cls and sys.getrefcount(v) <= 3:
+                return v
+            nv = convert(v)
+            c.value = nv
+            return nv
+        if c.value is not None:
+            raise TclError(f'can\'t set "{name}": variable isn\'t array', "TCL LOOKUP VARNAME")
+        if c.arr is None:
+            c.arr = {}
+        v = c.arr.get(idx)
+        if v is None:
+            v = c.arr[idx] = cls([] if cls is TclList else {})
+            return v
+        if type(v) is cls and sys.getrefcount(v) <= 3:
+            return v
+        nv = convert(v)
+        c.arr[idx] = nv
+        return nv
+
+    def level_frame(self, spec, default_up=1):
+        """The frame a level spec (N or #N) names, for uplevel/upvar."""
+        s = to_str(spec)
+        cur = self.frame
+        try:
+            if s.startswith("#"):
+                target = int(s[1:])
+                if target < 0 or not s[1:].isdigit():
+                    raise ValueError
+            else:
+                if not s.lstrip("-").isdigit():
+                    raise ValueError
+                n = int(s)
+                if n < 0:
+                    raise ValueError
+                target = cur.level - n
+        except ValueError:
+            raise TclError(f'bad level "{s}"', "TCL LOOKUP LEVEL " + s)
+        if target < 0 or target > cur.level:
+            raise TclError(f'bad level "{s}"', "TCL LOOKUP LEVEL " + s)
+        f = cur
+        while f.level > target:
+            f = f.up
+        return f
+
+
+class _StrCall:
+    pass
+
+
+def _call_strargs(interp, func, argv):
+    try:
+        r = func(interp, [to_str(a) for a in argv])
+    except TclControl as e:
+        return interp._control_to_signal(e)
+    except (TclError, TclExit, KeyboardInterrupt):
+        raise
+    except RecursionError:
+        raise TclError("too many nested evaluations (infinite loop?)", "TCL LIMIT STACK")
+    except Exception as e:
+        raise internal_error(e, argv)
+    if r is None:
+        return ""
+    t = type(r)
+    if t is str or t is int or t is float:
+        return r
+    if t is bool:
+        return int(r)
+    if isinstance(r, (list, tuple)):
+        return make_list(list(r))
+    if t is TclList or t is TclDict:
+        return r
+    return str(r)
+
+
+def internal_error(exc, argv):
+    """A TclError for an unexpected Python exception (design note 14)."""
+    name = to_str(argv[0]) if argv else "?"
+    msg = f"internal error in \"{name}\": {type(exc).__name__}: {exc}"
+    e = TclError(msg, "RQS INTERNAL " + type(exc).__name__)
+    tb = "".join(traceback.format_exception(type(exc), exc, exc.__traceback__))
+    e.errorinfo = msg + "\n    (Python traceback)\n" + tb.rstrip("\n")
+    e.logged = False
+    e.pre_info = True
+    return e
+
+
+def _finish(e):
+    if e.errorinfo is None:
+        e.errorinfo = e.message
+    return e

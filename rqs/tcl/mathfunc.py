@@ -1,0 +1,391 @@
+"""Math functions of expr (::tcl::mathfunc) and operator commands (::tcl::mathop).
+
+Each function takes the argument values and returns an int or float with
+Tcl 8.6's semantics: int() and wide() keep the low 64 bits, entier() and
+round() give exact integers (round halves away from zero), rand() is Tcl's
+Park-Miller generator so `srand(n)` repeats tclsh's sequence.
+"""
+
+import math
+import time
+
+from rqs.tcl import expr as E
+from rqs.tcl.errors import TclError
+from rqs.tcl.values import parse_number, to_bool, to_double, to_str, TclList
+
+_ARITY = {}
+
+
+def _wrong(name, few):
+    return TclError(f'{"not enough" if few else "too many"} arguments for math function '
+                    f'"{name}"', "TCL WRONGARGS")
+
+
+def _dbl(v):
+    c = v.__class__
+    if c is float:
+        return v
+    if c is int:
+        try:
+            return float(v)
+        except OverflowError:
+            return math.inf if v > 0 else -math.inf
+    r = parse_number(to_str(v))
+    if r is None:
+        raise TclError(f'expected floating-point number but got "{to_str(v)}"',
+                       "TCL VALUE NUMBER")
+    return _dbl(r)
+
+
+def _numv(v):
+    c = v.__class__
+    if c is int or c is float:
+        return v
+    r = parse_number(to_str(v))
+    if r is None:
+        raise TclError(f'expected floating-point number but got "{to_str(v)}"',
+                       "TCL VALUE NUMBER")
+    return r
+
+
+def _f1(fn):
+    def g(args):
+        x = _dbl(args[0])
+        try:
+            r = fn(x)
+        except (ValueError, ZeroDivisionError):
+            raise E._domain()
+        except OverflowError:
+            raise TclError("floating-point value too large to represent",
+                           "ARITH OVERFLOW {floating-point value too large to represent}")
+        return E._check(r)
+    return g
+
+
+def _f2(fn):
+    def g(args):
+        x = _dbl(args[0])
+        y = _dbl(args[1])
+        try:
+            r = fn(x, y)
+        except (ValueError, ZeroDivisionError):
+            raise E._domain()
+        except OverflowError:
+            raise TclError("floating-point value too large to represent",
+                           "ARITH OVERFLOW {floating-point value too large to represent}")
+        return E._check(r)
+    return g
+
+
+def _wrap64(i):
+    i &= (1 << 64) - 1
+    return i - (1 << 64) if i >= (1 << 63) else i
+
+
+def _trunc(v):
+    x = _numv(v)
+    if x.__class__ is int:
+        return x
+    if x != x or x in (math.inf, -math.inf):
+        raise TclError("integer value too large to represent" if x == x else
+                       "domain error: argument not in valid range",
+                       "ARITH IOVERFLOW {integer value too large to represent}")
+    return int(x)
+
+
+def f_int(args):
+    return _wrap64(_trunc(args[0]))
+
+
+def f_entier(args):
+    return _trunc(args[0])
+
+
+def f_round(args):
+    x = _numv(args[0])
+    if x.__class__ is int:
+        return x
+    if x != x or x in (math.inf, -math.inf):
+        raise TclError("integer value too large to represent",
+                       "ARITH IOVERFLOW {integer value too large to represent}")
+    r = math.floor(abs(x) + 0.5)
+    return int(r) if x >= 0 else -int(r)
+
+
+def f_abs(args):
+    x = _numv(args[0])
+    if x.__class__ is int:
+        return -x if x < 0 else x
+    return math.fabs(x)
+
+
+def f_double(args):
+    return _dbl(args[0])
+
+
+def f_bool(args):
+    return 1 if to_bool(args[0]) else 0
+
+
+def f_isqrt(args):
+    x = _numv(args[0])
+    if x.__class__ is float:
+        if x != x or x == math.inf:
+            raise E._domain()
+        x = int(x)
+    if x < 0:
+        raise TclError("square root of negative argument",
+                       "ARITH DOMAIN {square root of negative argument}")
+    return math.isqrt(x)
+
+
+def f_sqrt(args):
+    x = _numv(args[0])
+    if x.__class__ is int and x >= 0:
+        try:
+            return math.sqrt(x)
+        except OverflowError:
+            return float(math.isqrt(x))
+    return _f1(math.sqrt)([x])
+
+
+def _minmax(name, pick):
+    def g(args):
+        if not args:
+            raise TclError(f'not enough arguments for math function "{name}"',
+                           "TCL WRONGARGS")
+        best = _numv(args[0])
+        for a in args[1:]:
+            v = _numv(a)
+            if pick(v, best):
+                best = v
+        return best
+    return g
+
+
+def f_pow(args):
+    return E.op_pow(_numv(args[0]), _numv(args[1]))
+
+
+def f_fmod(args):
+    x, y = _dbl(args[0]), _dbl(args[1])
+    if y == 0.0:
+        raise E._domain()
+    return E._check(math.fmod(x, y))
+
+
+def f_log(args):
+    x = _dbl(args[0])
+    if x <= 0:
+        if x == 0:
+            return -math.inf
+        raise E._domain()
+    return math.log(x)
+
+
+def f_log10(args):
+    x = _dbl(args[0])
+    if x <= 0:
+        if x == 0:
+            return -math.inf
+        raise E._domain()
+    return math.log10(x)
+
+
+def f_exp(args):
+    x = _dbl(args[0])
+    try:
+        return math.exp(x)
+    except OverflowError:
+        return math.inf
+
+
+def _cosh(x):
+    try:
+        return math.cosh(x)
+    except OverflowError:
+        return math.inf
+
+
+def _sinh(x):
+    try:
+        return math.sinh(x)
+    except OverflowError:
+        return math.copysign(math.inf, x)
+
+
+def f_wide(args):
+    return _wrap64(_trunc(args[0]))
+
+
+_RAND_IA = 16807
+_RAND_IM = 2147483647
+_RAND_IQ = 127773
+_RAND_IR = 2836
+_RAND_MASK = 123459876
+
+
+def f_rand(interp):
+    if interp.rand_seed is None:
+        seed = (int(time.time() * 1000003) + id(interp)) & 0x7FFFFFFF
+        if seed == 0 or seed == 0x7FFFFFFF:
+            seed ^= _RAND_MASK
+        interp.rand_seed = seed
+    s = interp.rand_seed
+    tmp = s // _RAND_IQ
+    s = _RAND_IA * (s - tmp * _RAND_IQ) - _RAND_IR * tmp
+    if s < 0:
+        s += _RAND_IM
+    interp.rand_seed = s
+    return s * (1.0 / _RAND_IM)
+
+
+def f_srand(interp, args):
+    v = _numv(args[0])
+    if v.__class__ is float:
+        raise TclError(f'expected integer but got "{to_str(args[0])}"', "TCL VALUE NUMBER")
+    s = v & 0x7FFFFFFF
+    if s == 0 or s == 0x7FFFFFFF:
+        s ^= _RAND_MASK
+    interp.rand_seed = s
+    return f_rand(interp)
+
+
+# name -> (min args, max args or None, function of the argument list)
+FUNCS = {
+    "abs": (1, 1, f_abs), "acos": (1, 1, _f1(math.acos)), "asin": (1, 1, _f1(math.asin)),
+    "atan": (1, 1, _f1(math.atan)), "atan2": (2, 2, _f2(math.atan2)),
+    "bool": (1, 1, f_bool), "ceil": (1, 1, _f1(lambda x: float(math.ceil(x))
+                                               if math.isfinite(x) else x)),
+    "cos": (1, 1, _f1(math.cos)), "cosh": (1, 1, _f1(_cosh)), "double": (1, 1, f_double),
+    "entier": (1, 1, f_entier), "exp": (1, 1, f_exp),
+    "floor": (1, 1, _f1(lambda x: float(math.floor(x)) if math.isfinite(x) else x)),
+    "fmod": (2, 2, f_fmod), "hypot": (2, 2, _f2(math.hypot)), "int": (1, 1, f_int),
+    "isqrt": (1, 1, f_isqrt), "log": (1, 1, f_log), "log10": (1, 1, f_log10),
+    "max": (1, None, _minmax("max", lambda v, b: v > b)),
+    "min": (1, None, _minmax("min", lambda v, b: v < b)),
+    "pow": (2, 2, f_pow), "round": (1, 1, f_round), "sin": (1, 1, _f1(math.sin)),
+    "sinh": (1, 1, _f1(_sinh)), "sqrt": (1, 1, f_sqrt), "tan": (1, 1, _f1(math.tan)),
+    "tanh": (1, 1, _f1(math.tanh)), "wide": (1, 1, f_wide),
+}
+
+
+def call_func(interp, name, args):
+    """Apply math function `name` to the argument values."""
+    if name == "rand":
+        if args:
+            raise _wrong("rand", False)
+        return f_rand(interp)
+    if name == "srand":
+        if len(args) != 1:
+            raise _wrong("srand", len(args) < 1)
+        return f_srand(interp, args)
+    lo, hi, fn = FUNCS[name]
+    if len(args) < lo:
+        raise _wrong(name, True)
+    if hi is not None and len(args) > hi:
+        raise _wrong(name, False)
+    return fn(args)
+
+
+# command function -> direct evaluator, so expr skips building argv
+DIRECT = {}
+
+
+def _make_func_cmd(name):
+    def cmd(interp, argv):
+        return call_func(interp, name, list(argv[1:]))
+    DIRECT[cmd] = lambda interp, n, args, name=name: call_func(interp, name, args)
+    return cmd
+
+
+def _opcmd(op):
+    """::tcl::mathop::OP as a command (n-ary where Tcl's is)."""
+    fn = E.BINOPS.get(op)
+    name = f"::tcl::mathop::{op}"
+
+    def wrong(usage):
+        return TclError(f'wrong # args: should be "{name} {usage}"', "TCL WRONGARGS")
+
+    if op in ("+", "*", "&", "|", "^"):
+        ident = {"+": 0, "*": 1, "&": -1, "|": 0, "^": 0}[op]
+
+        def nary(interp, argv):
+            args = argv[1:]
+            if not args:
+                return ident
+            acc = E.num(args[0], op) if op in "+*" else E.intarg(args[0], op)
+            for a in args[1:]:
+                acc = fn(acc, a)
+            return acc
+        return nary
+    if op in ("-",):
+        def minus(interp, argv):
+            args = argv[1:]
+            if not args:
+                raise wrong("value ?value ...?")
+            if len(args) == 1:
+                return E.un_minus(args[0])
+            acc = args[0]
+            for a in args[1:]:
+                acc = fn(acc, a)
+            return acc
+        return minus
+    if op == "/":
+        def div(interp, argv):
+            args = argv[1:]
+            if not args:
+                raise wrong("value ?value ...?")
+            if len(args) == 1:
+                return E.op_div(1.0, args[0])
+            acc = args[0]
+            for a in args[1:]:
+                acc = fn(acc, a)
+            return acc
+        return div
+    if op == "**":
+        def pw(interp, argv):
+            args = argv[1:]
+            if not args:
+                return 1
+            acc = E.num(args[-1], op)
+            for a in reversed(args[:-1]):
+                acc = fn(a, acc)
+            return acc
+        return pw
+    if op in ("<", ">", "<=", ">=", "==", "eq"):
+        def chain(interp, argv):
+            args = argv[1:]
+            for i in range(len(args) - 1):
+                if not fn(args[i], args[i + 1]):
+                    return 0
+            return 1
+        return chain
+    if op in ("%", "<<", ">>", "!=", "ne", "in", "ni"):
+        usage = "list value" if op in ("in", "ni") else "value value"
+
+        def binary(interp, argv):
+            if len(argv) != 3:
+                raise wrong("value list" if op in ("in", "ni") else "value value")
+            return fn(argv[1], argv[2])
+        return binary
+    if op in ("!", "~"):
+        un = E.UNOPS[op]
+
+        def unary(interp, argv):
+            if len(argv) != 2:
+                raise wrong("boolean" if op == "!" else "integer")
+            return un(argv[1])
+        return unary
+    raise AssertionError(op)
+
+
+MATHOPS = ["+", "-", "*", "/", "%", "**", "<<", ">>", "&", "|", "^", "<", ">", "<=", ">=",
+           "==", "!=", "eq", "ne", "in", "ni", "!", "~"]
+
+
+def install(interp):
+    for name in list(FUNCS) + ["rand", "srand"]:
+        interp.add_command("::tcl::mathfunc::" + name, _make_func_cmd(name))
+    for op in MATHOPS:
+        interp.add_command("::tcl::mathop::" + op, _opcmd(op))

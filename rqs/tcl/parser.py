@@ -1,0 +1,436 @@
+"""The Tcl parser: the twelve rules of Tcl syntax (Tcl(n) manual page).
+
+A script is parsed once into a list of `Command` nodes; the compiler
+(rqs.tcl.compile) turns those into closures.  Each command holds its words,
+its source text (for ::errorInfo) and the line it starts on.  A word is a
+list of parts: a literal string, a `VarRef` ($name, ${name}, $name(index))
+or a `CmdSub` ([script]).
+
+The parser is a small state machine in the manner of Picol: `parse_script`
+walks commands, `_parse_word` walks one word, `_parse_parts` collects the
+substitutions of a bare or quoted word.  A syntax error stops parsing; the
+commands before it are kept (Tcl runs them before reporting the error) and
+the error is returned as `Script.error`.
+"""
+
+from rqs.tcl.errors import TclError
+from rqs.tcl.values import backslash_seq
+
+_SPACE = " \t\v\f\r"        # word separators (newline ends a command)
+_WS = " \t\v\f\r\n"
+
+
+class ParseError(TclError):
+    """A syntax error; `incomplete` is true when more input could fix it."""
+
+    def __init__(self, message, pos, incomplete=False):
+        super().__init__(message, "TCL PARSE")
+        self.pos = pos
+        self.incomplete = incomplete
+
+
+class VarRef:
+    """$name or $name(index): `index` is None or a list of parts."""
+
+    __slots__ = ("name", "index")
+
+    def __init__(self, name, index=None):
+        self.name = name
+        self.index = index
+
+    def __repr__(self):
+        return f"VarRef({self.name!r}, {self.index!r})"
+
+
+class CmdSub:
+    """[script]: the script's source text and its offset in the parsed source."""
+
+    __slots__ = ("script", "pos")
+
+    def __init__(self, script, pos):
+        self.script = script
+        self.pos = pos
+
+    def __repr__(self):
+        return f"CmdSub({self.script!r})"
+
+
+class Word:
+    """One word: `parts` (list of str | VarRef | CmdSub); `expand` for {*}.
+
+    `literal` is the word's value when it has no substitutions, else None.
+    `braced` tells a {braced} word (compilers treat those as code).
+    """
+
+    __slots__ = ("parts", "expand", "literal", "braced", "pos")
+
+    def __init__(self, parts, expand=False, braced=False, pos=0):
+        self.parts = parts
+        self.pos = pos
+        self.expand = expand
+        self.braced = braced
+        if not parts:
+            self.literal = ""
+        elif len(parts) == 1 and type(parts[0]) is str:
+            self.literal = parts[0]
+        else:
+            self.literal = None
+
+
+class Command:
+    __slots__ = ("words", "text", "line", "pos")
+
+    def __init__(self, words, text, line, pos=0):
+        self.words = words
+        self.text = text
+        self.line = line
+        self.pos = pos
+
+
+class Script:
+    """A parsed script: `commands`, and `error` (a ParseError) or None."""
+
+    __slots__ = ("commands", "error", "error_text", "error_line")
+
+    def __init__(self, commands, error=None, error_text="", error_line=1):
+        self.commands = commands
+        self.error = error
+        self.error_text = error_text
+        self.error_line = error_line
+
+
+def _is_name_char(c):
+    # Tcl_ParseVarName truncates the character to a byte before isalnum()
+    o = ord(c) & 0xFF
+    return (48 <= o <= 57) or (65 <= o <= 90) or (97 <= o <= 122) or o == 95
+
+
+class _Parser:
+    def __init__(self, src):
+        self.s = src
+        self.n = len(src)
+
+    # -- scripts ---------------------------------------------------------
+    def script(self, i, nested):
+        """Parse commands from i; nested scripts end at ']'.  Returns
+        (commands, index of the terminator)."""
+        s, n = self.s, self.n
+        cmds = []
+        while True:
+            # skip blanks, separators and comments before a command
+            while i < n:
+                c = s[i]
+                if c in _WS or c == ";":
+                    i += 1
+                elif c == "\\" and i + 1 < n and s[i + 1] == "\n":
+                    i += 2
+                elif c == "#":
+                    i = self._skip_comment(i)
+                else:
+                    break
+            if i >= n:
+                if nested:
+                    raise ParseError("missing close-bracket", i, True)
+                return cmds, i
+            if nested and s[i] == "]":
+                return cmds, i
+            start = i
+            words = []
+            while True:
+                w, i = self._word(i, nested)
+                words.append(w)
+                # blanks between words
+                while i < n:
+                    c = s[i]
+                    if c in _SPACE:
+                        i += 1
+                    elif c == "\\" and i + 1 < n and s[i + 1] == "\n":
+                        i += 2
+                    else:
+                        break
+                if i >= n or s[i] == "\n" or s[i] == ";" or (nested and s[i] == "]"):
+                    break
+            cmds.append(Command(words, s[start:i], 0))
+
+    def _skip_comment(self, i):
+        s, n = self.s, self.n
+        while i < n:
+            c = s[i]
+            if c == "\\":
+                i += 2
+                continue
+            if c == "\n":
+                return i + 1
+            i += 1
+        return n
+
+    # -- words -----------------------------------------------------------
+    def _word(self, i, nested):
+        s, n = self.s, self.n
+        expand = False
+        if s.startswith("{*}", i) and i + 3 < n and s[i + 3] not in _WS and s[i + 3] != ";" \
+                and not (nested and s[i + 3] == "]"):
+            expand = True
+            i += 3
+        c = s[i]
+        if c == "{":
+            text, j = self._braced(i)
+            self._check_end(j, nested, "extra characters after close-brace")
+            return Word([text] if text else [], expand, True, i + 1), j
+        if c == '"':
+            parts, j = self._parts(i + 1, nested, quoted=True)
+            self._check_end(j, nested, "extra characters after close-quote")
+            return Word(parts, expand, False, i + 1), j
+        parts, j = self._parts(i, nested, quoted=False)
+        return Word(parts, expand, False, i), j
+
+    def _check_end(self, i, nested, msg):
+        s, n = self.s, self.n
+        if i < n:
+            c = s[i]
+            if c in _WS or c == ";" or (nested and c == "]"):
+                return
+            if c == "\\" and i + 1 < n and s[i + 1] == "\n":
+                return
+            raise ParseError(msg, i)
+
+    def _braced(self, i):
+        """A {braced} word starting at s[i] == '{'.  Returns (text, index after)."""
+        s, n = self.s, self.n
+        depth = 1
+        j = i + 1
+        out = None
+        seg = j
+        while j < n:
+            c = s[j]
+            if c == "\\":
+                if j + 1 < n and s[j + 1] == "\n":
+                    # backslash-newline is replaced even inside braces
+                    if out is None:
+                        out = []
+                    out.append(s[seg:j])
+                    rep, j = backslash_seq(s, j)
+                    out.append(rep)
+                    seg = j
+                    continue
+                j += 2
+                continue
+            if c == "{":
+                depth += 1
+            elif c == "}":
+                depth -= 1
+                if depth == 0:
+                    if out is None:
+                        return s[i + 1:j], j + 1
+                    out.append(s[seg:j])
+                    return "".join(out), j + 1
+            j += 1
+        raise ParseError("missing close-brace", i, True)
+
+    def _parts(self, i, nested, quoted):
+        """Parts of a bare word (ends at blank/terminator) or a quoted word
+        (ends at the closing quote; returns the index after it)."""
+        s, n = self.s, self.n
+        parts = []
+        buf = []
+        while True:
+            if i >= n:
+                if quoted:
+                    raise ParseError('missing "', i, True)
+                break
+            c = s[i]
+            if c == "$":
+                ref, i = self._var(i)
+                if ref is None:
+                    buf.append("$")
+                    continue
+                if buf:
+                    parts.append("".join(buf))
+                    buf = []
+                parts.append(ref)
+            elif c == "[":
+                _, j = self.script(i + 1, True)
+                if buf:
+                    parts.append("".join(buf))
+                    buf = []
+                parts.append(CmdSub(s[i + 1:j], i + 1))
+                i = j + 1
+            elif c == "\\":
+                if not quoted and i + 1 < n and s[i + 1] == "\n":
+                    break
+                rep, i = backslash_seq(s, i)
+                buf.append(rep)
+            elif quoted:
+                if c == '"':
+                    i += 1
+                    break
+                buf.append(c)
+                i += 1
+            else:
+                if c in _WS or c == ";" or (nested and c == "]"):
+                    break
+                buf.append(c)
+                i += 1
+        if buf:
+            parts.append("".join(buf))
+        return parts, i
+
+    def _var(self, i):
+        """$... at s[i].  Returns (VarRef, index after) or (None, i+1) for a lone $."""
+        s, n = self.s, self.n
+        j = i + 1
+        if j < n and s[j] == "{":
+            k = s.find("}", j + 1)
+            if k < 0:
+                raise ParseError("missing close-brace for variable name", i, True)
+            return VarRef(s[j + 1:k]), k + 1
+        k = j
+        while k < n:
+            c = s[k]
+            if _is_name_char(c):
+                k += 1
+            elif c == ":" and k + 1 < n and s[k + 1] == ":":
+                k += 2
+                while k < n and s[k] == ":":
+                    k += 1
+            else:
+                break
+        name = s[j:k]
+        if k < n and s[k] == "(":
+            index, k2 = self._index(k + 1)
+            return VarRef(name, index), k2
+        if not name:
+            return None, i + 1
+        return VarRef(name), k
+
+    def _index(self, i):
+        """Parts of an array index up to the closing paren."""
+        s, n = self.s, self.n
+        parts = []
+        buf = []
+        while True:
+            if i >= n:
+                raise ParseError("missing )", i, True)
+            c = s[i]
+            if c == ")":
+                i += 1
+                break
+            if c == "$":
+                ref, i = self._var(i)
+                if ref is None:
+                    buf.append("$")
+                    continue
+                if buf:
+                    parts.append("".join(buf))
+                    buf = []
+                parts.append(ref)
+            elif c == "[":
+                _, j = self.script(i + 1, True)
+                if buf:
+                    parts.append("".join(buf))
+                    buf = []
+                parts.append(CmdSub(s[i + 1:j], i + 1))
+                i = j + 1
+            elif c == "\\":
+                rep, i = backslash_seq(s, i)
+                buf.append(rep)
+            else:
+                buf.append(c)
+                i += 1
+        if buf:
+            parts.append("".join(buf))
+        return parts, i
+
+
+def parse_script(src):
+    """Parse a whole script.  Never raises: a syntax error is kept in
+    Script.error with the commands before it."""
+    p = _Parser(src)
+    cmds = []
+    i = 0
+    s, n = src, len(src)
+    # parse command by command so that an error keeps the good prefix
+    while True:
+        try:
+            got, j = p.script_one(i)
+        except ParseError as e:
+            # the text Tcl shows: from the failing command's start
+            start = i
+            while start < n and (s[start] in _WS or s[start] == ";"):
+                start += 1
+            return Script(cmds, e, s[start:].rstrip("\n"), s.count("\n", 0, start) + 1)
+        if got is None:
+            return Script(cmds)
+        cmds.append(got)
+        i = j
+
+
+def _script_one(self, i):
+    """Parse one command from i: (Command | None at end, index after it)."""
+    s, n = self.s, self.n
+    while i < n:
+        c = s[i]
+        if c in _WS or c == ";":
+            i += 1
+        elif c == "\\" and i + 1 < n and s[i + 1] == "\n":
+            i += 2
+        elif c == "#":
+            i = self._skip_comment(i)
+        else:
+            break
+    if i >= n:
+        return None, i
+    start = i
+    words = []
+    while True:
+        w, i = self._word(i, False)
+        words.append(w)
+        while i < n:
+            c = s[i]
+            if c in _SPACE:
+                i += 1
+            elif c == "\\" and i + 1 < n and s[i + 1] == "\n":
+                i += 2
+            else:
+                break
+        if i >= n or s[i] == "\n" or s[i] == ";":
+            break
+    text = s[start:i].rstrip(" \t\v\f\r")
+    return Command(words, text, self.line_at(start), start), i
+
+
+def _line_at(self, pos):
+    """1-based line of pos, counted incrementally (positions only grow)."""
+    lp = getattr(self, "_lp", 0)
+    if pos < lp:
+        self._lp, self._ln = 0, 1
+        lp = 0
+    self._ln = getattr(self, "_ln", 1) + self.s.count("\n", lp, pos)
+    self._lp = pos
+    return self._ln
+
+
+_Parser.line_at = _line_at
+
+
+_Parser.script_one = _script_one
+
+
+def is_complete(src):
+    """Tcl's `info complete`: false when a brace, quote or bracket is open."""
+    p = _Parser(src)
+    i = 0
+    while True:
+        try:
+            got, i = p.script_one(i)
+        except ParseError as e:
+            if e.incomplete:
+                return False
+            # skip past the bad command and keep looking
+            nl = src.find("\n", e.pos)
+            if nl < 0:
+                return True
+            i = nl + 1
+            continue
+        if got is None:
+            return True
