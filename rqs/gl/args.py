@@ -3,7 +3,7 @@
 from rqs.objects.datatypes import parse_point, parse_rgba
 from rqs.tcl.errors import TclError
 from rqs.tcl.options import STR as STR_KIND  # noqa: F401  (string options)
-from rqs.tcl.options import match_choice
+from rqs.tcl.options import choice_list
 from rqs.tcl.values import get_bool, get_double, get_int, split_list
 
 
@@ -17,10 +17,8 @@ def enum(word, names, what, command):
     """One of `names` (OpenGL enums, in lower case as C.5.2 writes them)."""
     if word in names:
         return word
-    try:
-        return match_choice(word, names, what)
-    except TclError as err:
-        raise TclError(f"{command}: {err.message}") from None
+    # OpenGL enums are exact names: no abbreviations, unlike Tcl subcommands
+    raise TclError(f'{command}: bad {what} "{word}": must be {choice_list(sorted(names))}')
 
 
 def numbers(words, count, what):

@@ -110,6 +110,7 @@ class Pipeline:
         _set(prog, "u_two_side", st.two_side)
         _set(prog, "u_color_attr", "in_color" in buffers.vbo)
         _set(prog, "u_normal_attr", "in_normal" in buffers.vbo)
+        _set(prog, "u_edge_attr", "in_edge" in buffers.vbo)
         _write(prog, "u_color", color)
         _write(prog, "u_normal", normal)
         _set(prog, "u_point_size", float(st.point_size))

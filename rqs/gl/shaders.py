@@ -24,6 +24,7 @@ uniform bool u_local_viewer;
 uniform bool u_two_side;
 uniform bool u_color_attr;
 uniform bool u_normal_attr;
+uniform bool u_edge_attr;
 uniform vec4 u_color;
 uniform vec3 u_normal;
 uniform float u_point_size;
@@ -150,7 +151,7 @@ void main() {
     for (int i = 0; i < 6; i++) gl_ClipDistance[i] = dot(u_clip[i], eye4);
     vec3 eye = eye4.xyz / eye4.w;
     v_fogz = abs(eye.z);
-    v_edge = in_edge;
+    v_edge = u_edge_attr ? in_edge : 1.0;
     vec4 col = u_color_attr ? in_color : u_color;
     vec4 front = col, back = col;
     if (u_lighting) {
