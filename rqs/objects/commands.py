@@ -233,6 +233,8 @@ def cmd_splmesh(interp, argv):
         if n < 1 or n > 10000:
             raise TclError(f'{name} must be an integer from 1 to 10000, not {n}')
         steps.append(n)
+    if (steps[0] + 1) * (steps[1] + 1) > 10_000_000:
+        raise TclError("-ucurves and -vcurves together ask for more than 10,000,000 vertices")
     mesh = spline_patch_mesh(surf, patch, *steps)
     return registry(interp).add(mesh, "surf")
 

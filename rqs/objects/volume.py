@@ -86,10 +86,14 @@ def quantize(values, vmin=None, vmax=None):
         vmax = float(values.max()) if values.size else 0.0
     span = vmax - vmin
     if span > 0:
-        q = np.floor((values - vmin) / span * LEVELS)
+        q = values - vmin          # one temporary, then in place, in the formula's order
+        q /= span
+        q *= LEVELS
+        np.floor(q, out=q)
     else:
         q = np.zeros_like(values)
-    return np.clip(q, 0, LEVELS).astype(np.uint8), (float(vmin), float(vmax))
+    np.clip(q, 0, LEVELS, out=q)
+    return q.astype(np.uint8), (float(vmin), float(vmax))
 
 
 class Volume(RQSObject):
@@ -188,12 +192,13 @@ class Volume(RQSObject):
             self.data = np.clip(np.floor(values + 0.5), 0, LEVELS).astype(np.uint8)
             self.scale = function.scale
         else:
-            finite = values[np.isfinite(values)]
-            if finite.size == 0:
-                raise TclError("cannot quantize: the function has no finite value on the grid")
-            self.data, self.scale = quantize(np.nan_to_num(values, nan=finite.min(),
-                                                            posinf=finite.max(),
-                                                            neginf=finite.min()))
+            if not np.isfinite(values).all():
+                finite = values[np.isfinite(values)]
+                if finite.size == 0:
+                    raise TclError("cannot quantize: the function has no finite value on the grid")
+                values = np.nan_to_num(values, nan=finite.min(), posinf=finite.max(),
+                                       neginf=finite.min())
+            self.data, self.scale = quantize(values)
         self.data = self.data.reshape(self.shape[::-1])
 
     def _sample_values(self, function, dtype=np.float64):
