@@ -1,0 +1,566 @@
+"""Time commands: clock, time, after.
+
+- `clock seconds|milliseconds|microseconds|clicks ?-milliseconds|-microseconds?`
+- `clock format clockval ?-format fmt? ?-gmt bool? ?-timezone zone? ?-locale l?`
+  with Tcl's % codes in the C locale (a A b B c C d D e g G h H I j J k l m M n
+  N p P Q r R s S t T u U V w W x X y Y z Z %, the E and O modifiers, %+);
+  zones: local, -gmt, `:UTC`/`UTC`/`GMT`, `+hhmm`/`-hhmm`, `:Area/City`.
+- `clock add clockval ?count unit ...? ?-gmt bool? ?-timezone zone?`
+- `clock scan` for ISO 8601 dates and times, `MM/DD/YYYY`, `Mon D, YYYY`,
+  `HH:MM(:SS)` and `-format` with the numeric codes (see docs/tcl-library.md).
+- `time script ?count?` gives "N microseconds per iteration" as tclsh.
+- `after ms` sleeps; `after ms script` and `after idle script` queue events
+  (returned as after#N, visible to `after info`, removed by `after cancel`);
+  they run when `run_after_events(interp)` is called (by `update`/`vwait`).
+"""
+
+import calendar
+import datetime
+import re
+import time as _time
+
+from .errors import TclError, TclBreak, TclContinue
+from .values import to_str, to_int, to_bool, to_list, make_list, join_list
+from .cmd_string import choice_list
+
+
+def _wrong(usage, code="TCL WRONGARGS"):
+    return TclError(f'wrong # args: should be "{usage}"', code)
+
+
+# ---------------------------------------------------------------- zones
+
+_DAYS = ["Monday", "Tuesday", "Wednesday", "Thursday", "Friday", "Saturday", "Sunday"]
+_MONTHS = ["January", "February", "March", "April", "May", "June", "July", "August",
+           "September", "October", "November", "December"]
+
+
+def _zone(gmt, timezone):
+    """A tzinfo for the options (None means the local zone)."""
+    if gmt:
+        return datetime.timezone(datetime.timedelta(0), "GMT")
+    if timezone is None or timezone in (":localtime", ""):
+        return None
+    name = timezone
+    if name in (":UTC", "UTC", ":GMT", "GMT", ":Etc/UTC", "Z"):
+        return datetime.timezone(datetime.timedelta(0), name.lstrip(":").replace("Etc/", ""))
+    m = re.fullmatch(r"([+-])(\d\d):?(\d\d)(?::?(\d\d))?", name)
+    if m:
+        sign = -1 if m.group(1) == "-" else 1
+        delta = datetime.timedelta(hours=int(m.group(2)), minutes=int(m.group(3)),
+                                   seconds=int(m.group(4) or 0))
+        return datetime.timezone(sign * delta, name)
+    try:
+        import zoneinfo
+        return zoneinfo.ZoneInfo(name.lstrip(":"))
+    except Exception:
+        raise TclError(f'time zone "{timezone}" not found',
+                       f"CLOCK badTimeZone {timezone}") from None
+
+
+def _datetime(seconds, tz):
+    if tz is None:
+        return datetime.datetime.fromtimestamp(seconds).astimezone()
+    return datetime.datetime.fromtimestamp(seconds, tz)
+
+
+def _zone_name(dt):
+    name = dt.tzname()
+    return name if name else _offset(dt)
+
+
+def _offset(dt):
+    off = int(dt.utcoffset().total_seconds())
+    sign = "-" if off < 0 else "+"
+    off = abs(off)
+    text = "%s%02d%02d" % (sign, off // 3600, off % 3600 // 60)
+    if off % 60:
+        text += "%02d" % (off % 60)
+    return text
+
+
+# ---------------------------------------------------------------- format
+
+def _julian_day(dt):
+    return dt.toordinal() + 1721425
+
+
+def clock_format(seconds, fmt, tz):
+    """Format `seconds` with Tcl's clock format codes."""
+    dt = _datetime(seconds, tz)
+    out = []
+    i = 0
+    n = len(fmt)
+    iso = dt.isocalendar()
+    while i < n:
+        c = fmt[i]
+        if c != "%" or i + 1 >= n:
+            out.append(c)
+            i += 1
+            continue
+        code = fmt[i + 1]
+        i += 2
+        if code in "EO" and i < n:
+            code = fmt[i]
+            i += 1
+            if code not in "cCxXyYdeHIkmMSuwlsOy":
+                out.append("%" + fmt[i - 2:i])
+                continue
+        hour12 = dt.hour % 12 or 12
+        values = {
+            "a": _DAYS[dt.weekday()][:3], "A": _DAYS[dt.weekday()],
+            "b": _MONTHS[dt.month - 1][:3], "B": _MONTHS[dt.month - 1],
+            "h": _MONTHS[dt.month - 1][:3],
+            "c": None, "C": "%02d" % (dt.year // 100), "d": "%02d" % dt.day,
+            "D": "%02d/%02d/%04d" % (dt.month, dt.day, dt.year), "e": "%2d" % dt.day,
+            "g": "%02d" % (iso[0] % 100), "G": "%04d" % iso[0], "H": "%02d" % dt.hour,
+            "I": "%02d" % hour12, "j": "%03d" % dt.timetuple().tm_yday,
+            "J": str(_julian_day(dt)), "k": "%2d" % dt.hour, "l": "%2d" % hour12,
+            "m": "%02d" % dt.month, "M": "%02d" % dt.minute, "n": "\n",
+            "N": "%2d" % dt.month, "p": "AM" if dt.hour < 12 else "PM",
+            "P": "am" if dt.hour < 12 else "pm",
+            "Q": _stardate(dt), "r": None, "R": "%02d:%02d" % (dt.hour, dt.minute),
+            "s": str(int(seconds)), "S": "%02d" % dt.second, "t": "\t",
+            "T": "%02d:%02d:%02d" % (dt.hour, dt.minute, dt.second),
+            "u": str(dt.isoweekday()), "U": dt.strftime("%U"), "V": "%02d" % iso[1],
+            "w": str(dt.isoweekday() % 7), "W": dt.strftime("%W"),
+            "x": "%02d/%02d/%04d" % (dt.month, dt.day, dt.year),
+            "X": "%02d:%02d:%02d" % (dt.hour, dt.minute, dt.second),
+            "y": "%02d" % (dt.year % 100), "Y": "%04d" % dt.year, "z": _offset(dt),
+            "Z": _zone_name(dt), "%": "%", "+": None,
+        }
+        if code not in values:
+            out.append("%" + code)
+            continue
+        value = values[code]
+        if code == "c":
+            value = "%s %s %2d %02d:%02d:%02d %04d" % (
+                _DAYS[dt.weekday()][:3], _MONTHS[dt.month - 1][:3], dt.day, dt.hour,
+                dt.minute, dt.second, dt.year)
+        elif code == "r":
+            value = "%02d:%02d:%02d %s" % (hour12, dt.minute, dt.second,
+                                           "am" if dt.hour < 12 else "pm")
+        elif code == "+":
+            value = clock_format(seconds, "%a %b %e %H:%M:%S %Z %Y", tz)
+        out.append(value)
+    return "".join(out)
+
+
+def _stardate(dt):
+    # Tcl: Stardate YYDDD.F counted from 1946 (the year 2000 gives 54000).
+    year_len = 366 if calendar.isleap(dt.year) else 365
+    frac = (dt.timetuple().tm_yday - 1) / year_len
+    day_part = int(frac * 1000)
+    tenth = int((dt.hour * 3600 + dt.minute * 60 + dt.second) / 8640)
+    return "Stardate %02d%03d.%d" % (dt.year - 1946, day_part, tenth)
+
+
+_FORMAT_USAGE = ("clock format clockval ?-format string? ?-gmt boolean? "
+                 "?-locale LOCALE? ?-timezone ZONE?")
+
+
+def _clock_options(argv, start, allowed, usage):
+    opts = {}
+    if (len(argv) - start) % 2:
+        raise _wrong(usage, "CLOCK wrongNumArgs")
+    for k in range(start, len(argv), 2):
+        word = to_str(argv[k])
+        if word not in allowed:
+            raise TclError(f'bad option "{word}": must be {choice_list(allowed)}',
+                           f"CLOCK badOption {word}")
+        opts[word] = argv[k + 1]
+    return opts
+
+
+def _zone_from(opts):
+    gmt = to_bool(opts["-gmt"]) if "-gmt" in opts else False
+    tz = to_str(opts["-timezone"]) if "-timezone" in opts else None
+    return _zone(gmt, tz)
+
+
+def _clock_format(interp, argv):
+    if len(argv) < 3:
+        raise _wrong(_FORMAT_USAGE, "CLOCK wrongNumArgs")
+    seconds = to_int(argv[2])
+    opts = _clock_options(argv, 3, ["-format", "-gmt", "-locale", "-timezone"],
+                          _FORMAT_USAGE)
+    fmt = to_str(opts.get("-format", "%a %b %d %H:%M:%S %Z %Y"))
+    try:
+        return clock_format(seconds, fmt, _zone_from(opts))
+    except (OverflowError, ValueError, OSError):
+        raise TclError(f'integer value too large to represent') from None
+
+
+# ---------------------------------------------------------------- scan
+
+_MONTH_ABBR = {m[:3].lower(): k + 1 for k, m in enumerate(_MONTHS)}
+
+_FREE_FORMS = [
+    (re.compile(r"(\d{4})-(\d\d)-(\d\d)(?:[T ](\d\d?):(\d\d)(?::(\d\d))?)?"), "ymdHMS"),
+    (re.compile(r"(\d{4})(\d\d)(\d\d)(?:T(\d\d):?(\d\d):?(\d\d)?)?"), "ymdHMS"),
+    (re.compile(r"(\d\d?)/(\d\d?)/(\d{4}|\d\d)(?:\s+(\d\d?):(\d\d)(?::(\d\d))?)?"), "mdyHMS"),
+    (re.compile(r"([A-Za-z]{3})[a-z]*\.?\s+(\d\d?),?\s+(\d{4})"
+                r"(?:\s+(\d\d?):(\d\d)(?::(\d\d))?)?"), "bdyHMS"),
+    (re.compile(r"(\d\d?)\s+([A-Za-z]{3})[a-z]*\s+(\d{4})"), "dby"),
+    (re.compile(r"(\d\d?):(\d\d)(?::(\d\d))?\s*([AaPp][Mm])?"), "HMSp"),
+]
+
+
+def _scan_free(text, base, tz):
+    s = text.strip()
+    for rx, fields in _FREE_FORMS:
+        m = rx.fullmatch(s)
+        if not m:
+            continue
+        got = dict(zip(fields, m.groups()))
+        base_dt = _datetime(base, tz)
+        if "y" in got:
+            year = int(got["y"])
+            if year < 100:
+                year += 2000 if year < 38 else 1900
+            if "b" in got:
+                month = _MONTH_ABBR.get(got["b"].lower())
+                if month is None:
+                    break
+            else:
+                month = int(got["m"])
+            day = int(got["d"])
+        else:
+            year, month, day = base_dt.year, base_dt.month, base_dt.day
+        hour = int(got.get("H") or 0)
+        minute = int(got.get("M") or 0)
+        second = int(got.get("S") or 0)
+        ampm = got.get("p")
+        if ampm:
+            hour = hour % 12 + (12 if ampm.lower() == "pm" else 0)
+        return _to_seconds(year, month, day, hour, minute, second, tz, text)
+    raise TclError(f'unable to convert date-time string "{text}": syntax error',
+                   "CLOCK syntax")
+
+
+def _to_seconds(year, month, day, hour, minute, second, tz, text):
+    try:
+        if tz is None:
+            dt = datetime.datetime(year, month, day, hour, minute, second)
+            return int(_time.mktime(dt.timetuple()))
+        dt = datetime.datetime(year, month, day, hour, minute, second, tzinfo=tz)
+        return int(dt.timestamp())
+    except (ValueError, OverflowError):
+        raise TclError(f'unable to convert date-time string "{text}": invalid date',
+                       "CLOCK invalidDate") from None
+
+
+_SCAN_CODES = {"Y": r"(\d{4})", "y": r"(\d\d)", "m": r"(\d\d?)", "d": r"(\d\d?)",
+               "e": r"\s*(\d\d?)", "H": r"(\d\d?)", "k": r"\s*(\d\d?)", "I": r"(\d\d?)",
+               "l": r"\s*(\d\d?)", "M": r"(\d\d?)", "S": r"(\d\d?)",
+               "j": r"(\d{1,3})", "s": r"(-?\d+)", "b": r"([A-Za-z]+)",
+               "B": r"([A-Za-z]+)", "h": r"([A-Za-z]+)", "a": r"[A-Za-z]+",
+               "A": r"[A-Za-z]+", "p": r"([AaPp][Mm])", "P": r"([AaPp][Mm])",
+               "Z": r"[A-Za-z]+", "z": r"[+-]\d{4}", "%": "%"}
+
+
+def _scan_format(text, fmt, base, tz):
+    pattern = []
+    fields = []
+    i = 0
+    while i < len(fmt):
+        c = fmt[i]
+        if c == "%" and i + 1 < len(fmt):
+            code = fmt[i + 1]
+            i += 2
+            if code == "T":
+                fmt = fmt[:i] + "%H:%M:%S" + fmt[i:]
+                continue
+            if code == "D":
+                fmt = fmt[:i] + "%m/%d/%Y" + fmt[i:]
+                continue
+            if code not in _SCAN_CODES:
+                raise TclError(f'unable to scan "%{code}" in clock scan format')
+            pattern.append(_SCAN_CODES[code])
+            if "(" in _SCAN_CODES[code]:
+                fields.append(code)
+            continue
+        pattern.append(r"\s+" if c.isspace() else re.escape(c))
+        i += 1
+    m = re.fullmatch("".join(pattern), text.strip(), re.I)
+    if not m:
+        raise TclError(f'input string "{text}" does not match supplied format',
+                       "CLOCK badInputString")
+    got = dict(zip(fields, m.groups()))
+    if "s" in got:
+        return int(got["s"])
+    base_dt = _datetime(base, tz)
+    year = int(got["Y"]) if "Y" in got else (
+        (int(got["y"]) + (2000 if int(got["y"]) < 38 else 1900)) if "y" in got else base_dt.year)
+    month = base_dt.month if "j" not in got else 1
+    day = base_dt.day if "j" not in got else 1
+    for key in ("b", "B", "h"):
+        if key in got:
+            month = _MONTH_ABBR.get(got[key][:3].lower(), 0)
+    if "m" in got:
+        month = int(got["m"])
+    for key in ("d", "e"):
+        if key in got:
+            day = int(got[key])
+    hour = 0
+    for key in ("H", "k", "I", "l"):
+        if key in got:
+            hour = int(got[key])
+    for key in ("p", "P"):
+        if key in got:
+            hour = hour % 12 + (12 if got[key].lower() == "pm" else 0)
+    minute = int(got.get("M", 0))
+    second = int(got.get("S", 0))
+    if "Y" in got or "y" in got or "m" in got or "d" in got or "j" in got:
+        pass
+    seconds = _to_seconds(year, month or 1, day, hour, minute, second, tz, text)
+    if "j" in got:
+        seconds += (int(got["j"]) - 1) * 86400
+    return seconds
+
+
+def _clock_scan(interp, argv):
+    usage = ("clock scan string ?-base seconds? ?-format string? ?-gmt boolean? "
+             "?-locale LOCALE? ?-timezone ZONE?")
+    if len(argv) < 3:
+        raise _wrong(usage, "CLOCK wrongNumArgs")
+    opts = _clock_options(argv, 3, ["-base", "-format", "-gmt", "-locale", "-timezone"],
+                          usage)
+    tz = _zone_from(opts)
+    base = to_int(opts["-base"]) if "-base" in opts else int(_time.time())
+    text = to_str(argv[2])
+    if "-format" in opts:
+        return _scan_format(text, to_str(opts["-format"]), base, tz)
+    return _scan_free(text, base, tz)
+
+
+# ---------------------------------------------------------------- add
+
+_UNITS = {"second": "seconds", "seconds": "seconds", "minute": "minutes",
+          "minutes": "minutes", "hour": "hours", "hours": "hours", "day": "days",
+          "days": "days", "week": "weeks", "weeks": "weeks", "month": "months",
+          "months": "months", "year": "years", "years": "years",
+          "weekday": "weekdays", "weekdays": "weekdays"}
+
+
+def _clock_add(interp, argv):
+    usage = ("clock add clockval ?number units?... ?-gmt boolean? ?-locale LOCALE? "
+             "?-timezone ZONE?")
+    if len(argv) < 3:
+        raise _wrong(usage, "CLOCK wrongNumArgs")
+    seconds = to_int(argv[2])
+    rest = list(argv[3:])
+    pairs = []
+    opts = {}
+    while rest:
+        word = to_str(rest[0])
+        if word.startswith("-") and not re.fullmatch(r"-\d+", word):
+            if len(rest) < 2:
+                raise _wrong(usage, "CLOCK wrongNumArgs")
+            if word not in ("-gmt", "-locale", "-timezone"):
+                raise TclError(f'bad option "{word}": must be -gmt, -locale, or -timezone',
+                               f"CLOCK badOption {word}")
+            opts[word] = rest[1]
+            rest = rest[2:]
+            continue
+        if len(rest) < 2:
+            raise _wrong(usage, "CLOCK wrongNumArgs")
+        count = to_int(rest[0])
+        unit = to_str(rest[1])
+        if unit not in _UNITS:
+            raise TclError(f'unknown unit "{unit}", must be one of seconds, minutes, hours, '
+                           "days, weeks, months, years, or weekdays",
+                           f"CLOCK badUnit {unit}")
+        pairs.append((count, _UNITS[unit]))
+        rest = rest[2:]
+    tz = _zone_from(opts)
+    for count, unit in pairs:
+        if unit in ("seconds", "minutes", "hours"):
+            seconds += count * {"seconds": 1, "minutes": 60, "hours": 3600}[unit]
+            continue
+        dt = _datetime(seconds, tz)
+        if unit in ("days", "weeks"):
+            dt = dt.replace(tzinfo=None) + datetime.timedelta(
+                days=count * (7 if unit == "weeks" else 1))
+        elif unit == "weekdays":
+            step = 1 if count >= 0 else -1
+            naive = dt.replace(tzinfo=None)
+            left = abs(count)
+            while left:
+                naive += datetime.timedelta(days=step)
+                if naive.weekday() < 5:
+                    left -= 1
+            dt = naive
+        else:
+            months = count * (12 if unit == "years" else 1)
+            total = dt.year * 12 + dt.month - 1 + months
+            year, month = divmod(total, 12)
+            month += 1
+            day = min(dt.day, calendar.monthrange(year, month)[1])
+            dt = dt.replace(tzinfo=None, year=year, month=month, day=day)
+        seconds = _to_seconds(dt.year, dt.month, dt.day, dt.hour, dt.minute, dt.second,
+                              tz, "")
+    return seconds
+
+
+# ---------------------------------------------------------------- clock
+
+def _clock_clicks(interp, argv):
+    if len(argv) > 3:
+        raise _wrong("clock clicks ?-switch?")
+    unit = to_str(argv[2]) if len(argv) == 3 else ""
+    if unit == "-milliseconds":
+        return _time.time_ns() // 1_000_000
+    if unit in ("", "-microseconds"):
+        return _time.time_ns() // 1000
+    raise TclError(f'bad option "{unit}": must be -milliseconds or -microseconds')
+
+
+def _simple(name, scale):
+    def sub(interp, argv):
+        if len(argv) != 2:
+            raise _wrong(f"clock {name}")
+        return _time.time_ns() // scale
+    return sub
+
+
+_CLOCK = {
+    "add": _clock_add, "clicks": _clock_clicks, "format": _clock_format,
+    "microseconds": _simple("microseconds", 1000),
+    "milliseconds": _simple("milliseconds", 1_000_000), "scan": _clock_scan,
+    "seconds": _simple("seconds", 1_000_000_000),
+}
+_CLOCK_NAMES = sorted(_CLOCK)
+
+
+def cmd_clock(interp, argv):
+    """clock subcommand ?arg ...?"""
+    if len(argv) < 2:
+        raise _wrong("clock subcommand ?arg ...?")
+    name = to_str(argv[1])
+    func = _CLOCK.get(name)
+    if func is None:
+        hits = [n for n in _CLOCK_NAMES if n.startswith(name)] if name else []
+        if len(hits) != 1:
+            raise TclError(f'unknown or ambiguous subcommand "{name}": must be '
+                           f"{choice_list(_CLOCK_NAMES)}", f"TCL LOOKUP SUBCOMMAND {name}")
+        func = _CLOCK[hits[0]]
+    return func(interp, argv)
+
+
+# ---------------------------------------------------------------- time
+
+def cmd_time(interp, argv):
+    """time script ?count?: 'N microseconds per iteration'."""
+    if len(argv) not in (2, 3):
+        raise _wrong("time command ?count?")
+    count = to_int(argv[2]) if len(argv) == 3 else 1
+    if count <= 0:
+        return "0 microseconds per iteration"
+    script = argv[1]
+    start = _time.perf_counter_ns()
+    for _ in range(count):
+        try:
+            interp.eval_body(script)
+        except (TclBreak, TclContinue):
+            break
+    total = (_time.perf_counter_ns() - start) // 1000
+    if count == 1:
+        return f"{total} microseconds per iteration"
+    from .values import format_double
+    return f"{format_double(total / count)} microseconds per iteration"
+
+
+# ---------------------------------------------------------------- after
+
+class _AfterQueue:
+    def __init__(self):
+        self.events = {}        # id -> (kind, due time or None, script)
+        self.next_id = 0
+
+    def add(self, kind, due, script):
+        name = f"after#{self.next_id}"
+        self.next_id += 1
+        self.events[name] = (kind, due, script)
+        return name
+
+
+def _after_queue(interp):
+    q = interp.assoc.get("rqs.tcl.after")
+    if q is None:
+        q = interp.assoc["rqs.tcl.after"] = _AfterQueue()
+    return q
+
+
+def run_after_events(interp, wait=False):
+    """Run the queued `after` scripts that are due (all idle ones first);
+    with wait=True sleep until the earliest timer is due.  Returns how many ran."""
+    q = _after_queue(interp)
+    ran = 0
+    if wait and q.events:
+        timers = [e[1] for e in q.events.values() if e[0] == "timer"]
+        if timers and not any(e[0] == "idle" for e in q.events.values()):
+            delay = min(timers) - _time.monotonic()
+            if delay > 0:
+                _time.sleep(delay)
+    now = _time.monotonic()
+    for name, (kind, due, script) in sorted(q.events.items(),
+                                           key=lambda kv: int(kv[0][6:])):
+        if kind == "idle" or due <= now:
+            q.events.pop(name, None)
+            interp.eval(script)
+            ran += 1
+    return ran
+
+
+def cmd_after(interp, argv):
+    """after ms ?script ...? | after cancel id|script | after idle script | after info ?id?"""
+    if len(argv) < 2:
+        raise _wrong("after option ?arg ...?")
+    word = to_str(argv[1])
+    q = _after_queue(interp)
+    try:
+        ms = to_int(word)
+    except TclError:
+        ms = None
+    if ms is not None:
+        if len(argv) == 2:
+            if ms > 0:
+                _time.sleep(ms / 1000.0)
+            return None
+        script = " ".join(to_str(a) for a in argv[2:]) if len(argv) > 3 else to_str(argv[2])
+        return q.add("timer", _time.monotonic() + max(ms, 0) / 1000.0, script)
+    options = ["cancel", "idle", "info"]
+    hits = [o for o in options if o.startswith(word)] if word else []
+    if word not in options and len(hits) != 1:
+        raise TclError(f'bad argument "{word}": must be cancel, idle, info, or an integer',
+                       f"TCL LOOKUP INDEX argument {word}")
+    word = word if word in options else hits[0]
+    if word == "cancel":
+        if len(argv) < 3:
+            raise _wrong("after cancel id|command")
+        target = " ".join(to_str(a) for a in argv[2:])
+        if target in q.events:
+            del q.events[target]
+        else:
+            for name, event in list(q.events.items()):
+                if event[2] == target:
+                    del q.events[name]
+                    break
+        return None
+    if word == "idle":
+        if len(argv) < 3:
+            raise _wrong("after idle script ?script ...?")
+        return q.add("idle", None, " ".join(to_str(a) for a in argv[2:]))
+    if len(argv) == 2:
+        return make_list(list(reversed(list(q.events))))
+    if len(argv) != 3:
+        raise _wrong("after info ?id?")
+    name = to_str(argv[2])
+    if name not in q.events:
+        raise TclError(f'event "{name}" doesn\'t exist', f"TCL LOOKUP EVENT {name}")
+    kind, _, script = q.events[name]
+    return make_list([script, kind])
+
+
+COMMANDS = {"clock": cmd_clock, "time": cmd_time, "after": cmd_after}

@@ -1,0 +1,385 @@
+"""The `dict` ensemble of Tcl 8.6.
+
+Dict values are rqs.tcl.values.TclDict (an ordered Python dict, keys as
+strings).  Commands that change a dict held in a variable (`dict set`, `dict
+incr`, `dict append`, `dict lappend`, `dict unset`) get the variable's own
+TclDict through `interp.update_dict` and mutate it in place, so 200,000
+`dict incr` calls on one variable take amortized O(1) each.
+"""
+
+from .errors import TclError, TclBreak, TclContinue
+from .values import (TclDict, to_str, to_list, to_dict, make_dict, make_list, to_int,
+                     to_bool)
+from .cmd_string import string_match, choice_list
+
+
+def _wrong(usage):
+    return TclError(f'wrong # args: should be "{usage}"', "TCL WRONGARGS")
+
+
+def _not_known(key):
+    return TclError(f'key "{key}" not known in dictionary', f"TCL LOOKUP DICT {key}")
+
+
+def _get_path(value, keys):
+    """The value at the nested key path (dict get)."""
+    for key in keys:
+        d = to_dict(value)
+        k = to_str(key)
+        if k not in d:
+            raise _not_known(k)
+        value = d[k]
+    return value
+
+
+def _set_path(d, keys, value):
+    """Set value at the nested path below the mutable dict `d`."""
+    for key in keys[:-1]:
+        k = to_str(key)
+        sub = d.get(k)
+        sub = TclDict(dict(to_dict(sub))) if sub is not None else TclDict({})
+        d[k] = sub
+        d = sub.d
+    d[to_str(keys[-1])] = value
+
+
+def _var_dict(interp, name):
+    """The TclDict held by variable `name`, for in-place change."""
+    return interp.update_dict(to_str(name))
+
+
+def _eval_body(interp, body, context=None, tail=None):
+    """Run a body; `tail` is a fixed errorInfo line such as '(body of "dict with")'."""
+    try:
+        return interp.eval_body(body, context)
+    except TclError as e:
+        if tail is not None and e.errorinfo is not None:
+            e.errorinfo += f"\n    {tail}"
+        raise
+
+
+def _two_vars(value):
+    names = [to_str(x) for x in to_list(value)]
+    if len(names) != 2:
+        raise TclError("must have exactly two variable names")
+    return names
+
+
+# ---------------------------------------------------------------- subcommands
+
+def _dict_append(interp, argv):
+    if len(argv) < 4:
+        raise _wrong("dict append dictVarName key ?value ...?")
+    td = _var_dict(interp, argv[2])
+    key = to_str(argv[3])
+    old = td.d.get(key)
+    td.d[key] = (to_str(old) if old is not None else "") + "".join(to_str(a) for a in argv[4:])
+    td.invalidate()
+    return td
+
+
+def _dict_create(interp, argv):
+    if len(argv) % 2:
+        raise _wrong("dict create ?key value ...?")
+    d = {}
+    for k in range(2, len(argv), 2):
+        d[to_str(argv[k])] = argv[k + 1]
+    return make_dict(d)
+
+
+def _dict_exists(interp, argv):
+    if len(argv) < 4:
+        raise _wrong("dict exists dictionary key ?key ...?")
+    value = argv[2]
+    for key in argv[3:]:
+        try:
+            d = to_dict(value)
+        except TclError:
+            return 0
+        k = to_str(key)
+        if k not in d:
+            return 0
+        value = d[k]
+    return 1
+
+
+def _dict_filter(interp, argv):
+    if len(argv) < 4:
+        raise _wrong("dict filter dictionary filterType ?arg ...?")
+    d = to_dict(argv[2])
+    kind = to_str(argv[3])
+    kinds = ["key", "script", "value"]
+    hits = [x for x in kinds if x.startswith(kind)] if kind else []
+    if kind not in kinds and len(hits) != 1:
+        raise TclError(f'bad filterType "{kind}": must be key, script, or value')
+    kind = kind if kind in kinds else hits[0]
+    if kind in ("key", "value"):
+        patterns = [to_str(p) for p in argv[4:]]
+        out = {}
+        for k, v in d.items():
+            s = k if kind == "key" else to_str(v)
+            if any(string_match(p, s) for p in patterns):
+                out[k] = v
+        return make_dict(out)
+    if len(argv) != 6:
+        raise _wrong("dict filter dictionary script {keyVarName valueVarName} filterScript")
+    kname, vname = _two_vars(argv[4])
+    body = argv[5]
+    out = {}
+    for k, v in list(d.items()):
+        interp.set_value(kname, k)
+        interp.set_value(vname, v)
+        try:
+            result = _eval_body(interp, body, '"dict filter" script')
+        except TclBreak:
+            break
+        except TclContinue:
+            continue
+        if to_bool(result):
+            out[k] = v
+    return make_dict(out)
+
+
+def _dict_for(interp, argv):
+    if len(argv) != 5:
+        raise _wrong("dict for {keyVarName valueVarName} dictionary script")
+    kname, vname = _two_vars(argv[2])
+    d = to_dict(argv[3])
+    body = argv[4]
+    for k, v in list(d.items()):
+        interp.set_value(kname, k)
+        interp.set_value(vname, v)
+        try:
+            _eval_body(interp, body, '"dict for" body')
+        except TclBreak:
+            break
+        except TclContinue:
+            continue
+    return None
+
+
+def _dict_get(interp, argv):
+    if len(argv) < 3:
+        raise _wrong("dict get dictionary ?key ...?")
+    if len(argv) == 3:
+        to_dict(argv[2])
+        return argv[2]
+    return _get_path(argv[2], argv[3:])
+
+
+def _dict_incr(interp, argv):
+    if len(argv) not in (4, 5):
+        raise _wrong("dict incr dictVarName key ?increment?")
+    amount = to_int(argv[4]) if len(argv) == 5 else 1
+    td = _var_dict(interp, argv[2])
+    key = to_str(argv[3])
+    old = td.d.get(key)
+    td.d[key] = (to_int(old) if old is not None else 0) + amount
+    td._s = None
+    return td
+
+
+def _dict_info(interp, argv):
+    if len(argv) != 3:
+        raise _wrong("dict info dictionary")
+    d = to_dict(argv[2])
+    n = len(d)
+    buckets = 4
+    while n >= buckets * 3:
+        buckets *= 4
+    return f"{n} entries in table, {buckets} buckets"
+
+
+def _dict_keys(interp, argv):
+    if len(argv) not in (3, 4):
+        raise _wrong("dict keys dictionary ?pattern?")
+    d = to_dict(argv[2])
+    if len(argv) == 4:
+        pat = to_str(argv[3])
+        return make_list([k for k in d if string_match(pat, k)])
+    return make_list(list(d))
+
+
+def _dict_lappend(interp, argv):
+    if len(argv) < 4:
+        raise _wrong("dict lappend dictVarName key ?value ...?")
+    td = _var_dict(interp, argv[2])
+    key = to_str(argv[3])
+    old = td.d.get(key)
+    items = list(to_list(old)) if old is not None else []
+    td.d[key] = make_list(items + list(argv[4:]))
+    td.invalidate()
+    return td
+
+
+def _dict_map(interp, argv):
+    if len(argv) != 5:
+        raise _wrong("dict map {keyVarName valueVarName} dictionary script")
+    kname, vname = _two_vars(argv[2])
+    d = to_dict(argv[3])
+    body = argv[4]
+    out = {}
+    for k, v in list(d.items()):
+        interp.set_value(kname, k)
+        interp.set_value(vname, v)
+        try:
+            result = _eval_body(interp, body, '"dict map" body')
+        except TclBreak:
+            break
+        except TclContinue:
+            continue
+        out[k] = result
+    return make_dict(out)
+
+
+def _dict_merge(interp, argv):
+    out = {}
+    for value in argv[2:]:
+        out.update(to_dict(value))
+    return make_dict(out)
+
+
+def _dict_remove(interp, argv):
+    if len(argv) < 3:
+        raise _wrong("dict remove dictionary ?key ...?")
+    d = dict(to_dict(argv[2]))
+    for key in argv[3:]:
+        d.pop(to_str(key), None)
+    return make_dict(d)
+
+
+def _dict_replace(interp, argv):
+    if len(argv) < 3 or len(argv) % 2 == 0:
+        raise _wrong("dict replace dictionary ?key value ...?")
+    d = dict(to_dict(argv[2]))
+    for k in range(3, len(argv), 2):
+        d[to_str(argv[k])] = argv[k + 1]
+    return make_dict(d)
+
+
+def _dict_set(interp, argv):
+    if len(argv) < 5:
+        raise _wrong("dict set dictVarName key ?key ...? value")
+    td = _var_dict(interp, argv[2])
+    _set_path(td.d, argv[3:-1], argv[-1])
+    td.invalidate()
+    return td
+
+
+def _dict_size(interp, argv):
+    if len(argv) != 3:
+        raise _wrong("dict size dictionary")
+    return len(to_dict(argv[2]))
+
+
+def _dict_unset(interp, argv):
+    if len(argv) < 4:
+        raise _wrong("dict unset dictVarName key ?key ...?")
+    td = _var_dict(interp, argv[2])
+    keys = argv[3:]
+    d = td.d
+    for key in keys[:-1]:
+        k = to_str(key)
+        if k not in d:
+            raise _not_known(k)
+        sub = TclDict(dict(to_dict(d[k])))
+        d[k] = sub
+        d = sub.d
+    d.pop(to_str(keys[-1]), None)
+    td.invalidate()
+    return td
+
+
+def _dict_values(interp, argv):
+    if len(argv) not in (3, 4):
+        raise _wrong("dict values dictionary ?pattern?")
+    d = to_dict(argv[2])
+    if len(argv) == 4:
+        pat = to_str(argv[3])
+        return make_list([v for v in d.values() if string_match(pat, to_str(v))])
+    return make_list(list(d.values()))
+
+
+def _dict_update(interp, argv):
+    if len(argv) < 6 or len(argv) % 2 == 1:
+        raise _wrong("dict update dictVarName key varName ?key varName ...? script")
+    name = to_str(argv[2])
+    d = to_dict(interp.get_value(name))
+    pairs = [(to_str(argv[k]), to_str(argv[k + 1])) for k in range(3, len(argv) - 1, 2)]
+    for key, var in pairs:
+        if key in d:
+            interp.set_value(var, d[key])
+    try:
+        result = _eval_body(interp, argv[-1], tail='(body of "dict update")')
+    finally:
+        if interp.var_exists(name):
+            td = interp.update_dict(name)
+            for key, var in pairs:
+                if interp.var_exists(var):
+                    td.d[key] = interp.get_value(var)
+                else:
+                    td.d.pop(key, None)
+            td.invalidate()
+    return result
+
+
+def _dict_with(interp, argv):
+    if len(argv) < 4:
+        raise _wrong("dict with dictVarName ?key ...? script")
+    name = to_str(argv[2])
+    keys = argv[3:-1]
+    inner = to_dict(_get_path(interp.get_value(name), keys))
+    original_keys = list(inner)
+    for key, value in inner.items():
+        interp.set_value(key, value)
+    try:
+        result = _eval_body(interp, argv[-1], tail='(body of "dict with")')
+    finally:
+        if interp.var_exists(name):
+            td = interp.update_dict(name)
+            target = td.d
+            holder = None
+            for key in keys:
+                k = to_str(key)
+                sub = TclDict(dict(to_dict(target.get(k, ""))))
+                target[k] = sub
+                holder = sub
+                target = sub.d
+            for key in original_keys:
+                if interp.var_exists(key):
+                    target[key] = interp.get_value(key)
+                else:
+                    target.pop(key, None)
+            if holder is not None:
+                holder.invalidate()
+            td.invalidate()
+    return result
+
+
+_SUBCOMMANDS = {
+    "append": _dict_append, "create": _dict_create, "exists": _dict_exists,
+    "filter": _dict_filter, "for": _dict_for, "get": _dict_get, "incr": _dict_incr,
+    "info": _dict_info, "keys": _dict_keys, "lappend": _dict_lappend, "map": _dict_map,
+    "merge": _dict_merge, "remove": _dict_remove, "replace": _dict_replace,
+    "set": _dict_set, "size": _dict_size, "unset": _dict_unset, "update": _dict_update,
+    "values": _dict_values, "with": _dict_with,
+}
+_NAMES = sorted(_SUBCOMMANDS)
+
+
+def cmd_dict(interp, argv):
+    """dict subcommand ?arg ...?"""
+    if len(argv) < 2:
+        raise _wrong("dict subcommand ?arg ...?")
+    name = to_str(argv[1])
+    func = _SUBCOMMANDS.get(name)
+    if func is None:
+        hits = [n for n in _NAMES if n.startswith(name)] if name else []
+        if len(hits) != 1:
+            raise TclError(f'unknown or ambiguous subcommand "{name}": must be '
+                           f"{choice_list(_NAMES)}", f"TCL LOOKUP SUBCOMMAND {name}")
+        func = _SUBCOMMANDS[hits[0]]
+    return func(interp, argv)
+
+
+COMMANDS = {"dict": cmd_dict}
