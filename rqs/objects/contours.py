@@ -395,6 +395,7 @@ def parse_band_command(interp, argv, default_npts):
     from rqs.objects.registry import get_volume
     from rqs.tcl.errors import TclError
     from rqs.tcl.options import DOUBLE, FLAG, INT, parse_options
+    from rqs.tcl.values import format_double
 
     name = argv[0]
     if len(argv) < 2:
@@ -408,15 +409,18 @@ def parse_band_command(interp, argv, default_npts):
     high = opts.get("-high", DEFAULT_HIGH)
     npts = opts.get("-npts", default_npts)
     if np.isnan(low) or np.isnan(high):
-        raise TclError(f"{name}: the thresholds must be numbers, got -low {low} -high {high}")
+        raise TclError(f"{name}: the thresholds must be numbers, "
+                       f"got -low {format_double(low)} -high {format_double(high)}")
     if low > high:
-        raise TclError(f"{name}: -low {low} is greater than -high {high}: the threshold band is empty")
+        raise TclError(f"{name}: -low {format_double(low)} is greater than -high "
+                       f"{format_double(high)}: the threshold band is empty")
     try:
         check_npts(npts)
     except ValueError as exc:
         raise TclError(f"{name}: {exc}") from None
     if getattr(volume, "data", None) is None:
-        raise TclError(f'{name}: volume "{argv[1]}" has no data')
+        raise TclError(f'{name}: volume "{argv[1]}" has no data: it was destroyed '
+                       f'(use "create" to reallocate it)')
     status = None
     if opts.get("-status"):
         stream = getattr(interp, "stderr", None) or sys.stderr
