@@ -64,7 +64,7 @@ def test_history_persists_and_rqsrc_is_sourced(tmp_path):
     assert "set remembered 12345" in (tmp_path / ".rqs_history").read_text()
 
     child = start(tmp_path)
-    child.send("\x1b[A")  # up arrow recalls the last line of the previous session
+    child.send("\x1b[A\x1b[A")  # two up arrows: past `exit` to the line before it
     child.sendline("")
     child.expect_exact("12345")
     child.expect_exact(PROMPT)
