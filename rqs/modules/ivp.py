@@ -59,8 +59,11 @@ class IsovalueError:
 
     def __call__(self, points):
         f = np.asarray(self.reference.value(points), dtype=np.float64)
-        nearest = np.argmin(np.abs(f[:, None] - self.taus[None, :]), axis=1)
-        tau = self.taus[nearest]
+        if len(self.taus) == 1:
+            tau = np.full_like(f, self.taus[0])
+        else:
+            tau = np.where(np.abs(f - self.taus[0]) <= np.abs(f - self.taus[1]),
+                           self.taus[0], self.taus[1])
         diff = f - tau
         if self.normalize == "none":
             return diff * diff

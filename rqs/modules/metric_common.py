@@ -122,8 +122,10 @@ def _box_text(lo, hi):
 
 def mesh_extent(surface):
     """Bounding box of the vertices the polygons use."""
-    used = surface.vertices[np.unique(surface.faces)]
-    return used.min(axis=0), used.max(axis=0)
+    used = np.zeros(len(surface.vertices), dtype=bool)
+    used[surface.faces.ravel()] = True
+    verts = surface.vertices if used.all() else surface.vertices[used]
+    return verts.min(axis=0), verts.max(axis=0)
 
 
 def check_surface_covered(reference, surface, handle):

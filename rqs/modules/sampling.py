@@ -89,16 +89,17 @@ class MeshSampler:
     def sample(self, rng, n):
         """(points (n, 3), None): n points, uniform by area, all weight 1."""
         pick = rng.random(n) * self.area
+        pick.sort()  # sorted keys walk the cumulative areas in order: far fewer cache misses
         index = np.searchsorted(self.cumulative, pick, side="right")
         np.minimum(index, len(self.triangles) - 1, out=index)
-        tri = self.triangles[index]
-        a = self.vertices[tri[:, 0]]
-        b = self.vertices[tri[:, 1]]
-        c = self.vertices[tri[:, 2]]
+        corners = self.vertices[self.triangles[index]]  # (n, 3 corners, 3)
         r = rng.random((n, 2))
-        s = np.sqrt(r[:, 0])[:, None]
-        r2 = r[:, 1][:, None]
-        points = a + s * ((1.0 - r2) * (b - a) + r2 * (c - a))
+        s = np.sqrt(r[:, 0])
+        bary = np.empty((n, 3))
+        bary[:, 0] = 1.0 - s
+        bary[:, 1] = s * (1.0 - r[:, 1])
+        bary[:, 2] = s * r[:, 1]
+        points = np.einsum("nk,nkj->nj", bary, corners)
         return points, None
 
 
