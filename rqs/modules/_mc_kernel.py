@@ -149,6 +149,49 @@ def node_gradient(flat, index, x, y, z, dims, spacing):
     return grad
 
 
+def edge_gradient(flat, start, slot, coords, fa, fb, t, dims, spacing):
+    """(1 − t)·∇F(Va) + t·∇F(Vb) on edges Va -> Vb along axis `slot` (unnormalised).
+
+    ∇F at a node is the central difference (one-sided on the grid's border).
+    Edges whose 3×3×4 neighbourhood lies inside the grid take a fast path
+    that reuses F(Va) and F(Vb) and needs ten further samples.
+    """
+    nz, ny, nx = dims
+    x, y, z = coords
+    sizes = (nx, ny, nz)
+    strides = (1, nx, ny * nx)
+    interior = np.ones(len(start), dtype=bool)
+    for axis, c in enumerate((x, y, z)):
+        interior &= (c > 0) & (c < sizes[axis] - 1 - (axis == slot))
+    g = np.empty((len(start), 3))
+    if interior.all():
+        inner = slice(None)
+    else:
+        inner = np.flatnonzero(interior)
+        border = np.flatnonzero(~interior)
+        bc = [c[border] for c in coords]
+        ga = node_gradient(flat, start[border], *bc, dims, spacing)
+        bc[slot] = bc[slot] + 1
+        gb = node_gradient(flat, start[border] + strides[slot], *bc, dims, spacing)
+        tb = t[border, None]
+        g[border] = ga + tb * (gb - ga)
+    a = start[inner]
+    ti = t[inner]
+    si = 1.0 - ti
+    s = strides[slot]
+    b = a + s
+    for axis in range(3):
+        d = strides[axis]
+        if axis == slot:
+            # ∇F(Va) = (F(Vb) − F(Va − s))/2h, ∇F(Vb) = (F(Vb + s) − F(Va))/2h
+            diff = si * (fb[inner] - flat[a - s]) + ti * (flat[b + s] - fa[inner])
+        else:
+            diff = si * (flat[a + d] - flat[a - d].astype(np.float64)) \
+                + ti * (flat[b + d] - flat[b - d].astype(np.float64))
+        g[inner, axis] = diff / (2.0 * spacing[axis]) if spacing[axis] else 0.0
+    return g
+
+
 def marching_cubes(data, low, high, spacing=(1.0, 1.0, 1.0), origin=(0.0, 0.0, 0.0),
                    normals=True, progress=None, slab_cells=SLAB_CELLS):
     """Marching cubes on data[z, y, x] for the band low <= v <= high.
@@ -180,16 +223,18 @@ def marching_cubes(data, low, high, spacing=(1.0, 1.0, 1.0), origin=(0.0, 0.0, 0
     inside = np.empty((depth + 2, ny, nx), dtype=bool)
     scratch = np.empty((depth + 2, ny, nx), dtype=bool)
     packed = np.zeros((depth + 2, ny + 1, nwords * 8), dtype=np.uint8)
-    rank3 = np.empty((depth + 1) * layer, dtype=np.int64)
+    idmap = np.empty(3 * (depth + 1) * layer, dtype=np.int32 if nz * layer < 2**29 else np.int64)
     nbytes = (nx + 7) // 8
     edge_offset = EDGE_START @ np.array([1, nx, layer])
-    tri_offset = [np.ascontiguousarray(edge_offset[TRI[:, j]]) for j in range(5)]
-    tri_slot = [np.ascontiguousarray(EDGE_AXIS[TRI[:, j]]) for j in range(5)]
+    # tri_key[j][code]: where the three corners of the code's j-th triangle sit in idmap,
+    # relative to 3 * (the cell's index).
+    tri_key = [np.ascontiguousarray(3 * edge_offset[TRI[:, j]] + EDGE_AXIS[TRI[:, j]])
+               for j in range(5)]
     corner_bits = np.array([1 << b for b in range(8)], dtype=np.uint8)
 
     out_v, out_f, out_n, out_b = [], [], [], []
     nvert = ntris = 0
-    carried = None          # ids of the x/y edges of the previous slab's top layer
+    carried = None          # ids of the x/y edges owned by the previous slab's top layer
     z0 = 0
     while z0 < nz:
         z1 = min(z0 + depth, nz)          # cells z0..z1-1 emit; layer z1 is the overlap
@@ -210,19 +255,22 @@ def marching_cubes(data, low, high, spacing=(1.0, 1.0, 1.0), origin=(0.0, 0.0, 0
         q, r = divmod(nx - 1, 64)
         words[..., nx // 64] |= ((words[..., q] >> np.uint64(r)) & np.uint64(1)) << np.uint64(nx % 64)
         a0, a1, a2, a3 = words[:-1, :-1], words[:-1, 1:], words[1:, :-1], words[1:, 1:]
-        every = a0 & a1 & a2 & a3
-        some = a0 | a1 | a2 | a3
+        every = a0 & a1
+        every &= a2
+        every &= a3
+        some = a0 | a1
+        some |= a2
+        some |= a3
         every &= _shift_down(every)
         some |= _shift_down(some)
         some &= ~every
         some &= valid
         # 2. Active cells (slab-local index zl*ny*nx + y*nx + x, ascending) and their codes.
-        hits = some.reshape(-1)
+        hits = some.reshape(-1).view(np.uint8)
         nonzero = np.flatnonzero(hits)
-        bits = np.unpackbits(hits[nonzero].view(np.uint8), bitorder="little").reshape(-1, 64)
-        which, bit = np.nonzero(bits)
-        row, wordpos = np.divmod(nonzero[which], nwords)
-        x = wordpos * 64 + bit
+        bits = np.flatnonzero(np.unpackbits(hits[nonzero], bitorder="little"))
+        row, x = np.divmod(nonzero[bits >> 3], nwords * 8)
+        x = x * 8 + (bits & 7)
         zl, y = np.divmod(row, ny)
         active = row * nx + x
         cells = ins.reshape(-1).view(np.uint8)
@@ -233,22 +281,27 @@ def marching_cubes(data, low, high, spacing=(1.0, 1.0, 1.0), origin=(0.0, 0.0, 0
             corner = cells[active + dx * step_x + dy * step_y + dz * layer]
             acode |= corner * corner_bits[b]
 
-        # 3. Number the crossed edges these cells own (slot-major within the slab).
+        # 3. Number the crossed edges these cells own (slot-major within the slab):
+        #    idmap[3 * cell + slot] is the vertex id of that owned edge.
         nfirst = int(np.searchsorted(active, layer))
         ntop = len(active) - int(np.searchsorted(active, (nl - 1) * layer)) if z1 < nz else 0
+        xy = np.array([0, 1])
+        if carried is not None:           # the same cells, in the same order, as last slab's top
+            idmap[3 * active[:nfirst, None] + xy] = carried
         own = CROSS[acode]
-        ids = np.full(own.shape, -1, dtype=np.int64)
         coords = (x, y, zl + z0)
         for slot, stride in enumerate((1, nx, layer)):
-            mask = own[:, slot].copy()
-            if carried is not None and slot < 2:
-                mask[:nfirst] = False
-            if slot == 2 and ntop:
-                mask[len(active) - ntop:] = False
+            mask = own[:, slot]
+            if (carried is not None and slot < 2) or (slot == 2 and ntop):
+                mask = mask.copy()
+                if carried is not None and slot < 2:
+                    mask[:nfirst] = False
+                if slot == 2 and ntop:
+                    mask[len(active) - ntop:] = False
             rows = np.flatnonzero(mask)
             if not len(rows):
                 continue
-            ids[rows, slot] = nvert + np.arange(len(rows))
+            idmap[3 * active[rows] + slot] = np.arange(nvert, nvert + len(rows))
             nvert += len(rows)
             v, b, n = _edge_vertices(flat, active[rows] + z0 * layer, slot, stride,
                                      [c[rows] for c in coords], acode[rows], dims,
@@ -257,27 +310,21 @@ def marching_cubes(data, low, high, spacing=(1.0, 1.0, 1.0), origin=(0.0, 0.0, 0
             out_b.append(b)
             if normals:
                 out_n.append(n)
-        if carried is not None:
-            ids[:nfirst, :2] = carried
-        carried = ids[len(active) - ntop:, :2].copy() if z1 < nz else None
+        if z1 < nz:
+            carried = idmap[3 * active[len(active) - ntop:, None] + xy]
 
         # 4. Triangles of the real cells among the active ones of layers z0..z1-1.
         emitting = slice(0, len(active) - ntop)
         real = (x[emitting] < nx - 1) & (y[emitting] < ny - 1) & (zl[emitting] + z0 < nz - 1)
-        emit = active[emitting][real]
+        emit3 = 3 * active[emitting][real]
         ecode = acode[emitting][real]
         counts = NTRI[ecode]
-        if len(emit):
-            rank3[active] = np.arange(0, 3 * len(active), 3)
-            flat_ids = ids.reshape(-1)
-            for j in range(5):
-                pick = counts > j
-                if not pick.any():
-                    break
-                code_j = ecode[pick]
-                owners = rank3[emit[pick][:, None] + tri_offset[j][code_j]]
-                out_f.append(flat_ids[owners + tri_slot[j][code_j]])
-            ntris += int(counts.sum())
+        for j in range(5):
+            pick = counts > j
+            if not pick.any():
+                break
+            out_f.append(idmap[emit3[pick][:, None] + tri_key[j][ecode[pick]]])
+        ntris += int(counts.sum())
         if progress is not None:
             progress(z1, nz, ntris)
         z0 = z1
@@ -295,7 +342,7 @@ def marching_cubes(data, low, high, spacing=(1.0, 1.0, 1.0), origin=(0.0, 0.0, 0
         if normals:
             nrm[at:at + len(v)] = out_n[i]
         at += len(v)
-    return vertices, np.concatenate(out_f), nrm, band
+    return vertices, np.concatenate(out_f).astype(np.int64, copy=False), nrm, band
 
 
 def _empty(normals):
@@ -321,17 +368,15 @@ def _edge_vertices(flat, start, slot, stride, coords, code, dims, low, high,
         upper = np.ones(len(start), dtype=bool)
     else:
         upper = np.where(a_inside, fb, fa) > high
-    nan = None
-    if flat.dtype.kind == "f":
-        nan = np.isnan(fa) | np.isnan(fb)
-        if nan.any():
-            inner = np.where(a_inside, fa, fb)
-            upper = np.where(nan, (high - inner) < (inner - low), upper)
-        else:
-            nan = None
     tau = np.where(upper, high, low) if low > -np.inf and high < np.inf else (
         high if low == -np.inf else low)
-    t = (tau - fa) / (fb - fa) if nan is None else np.where(nan, 0.5, (tau - fa) / (fb - fa))
+    with np.errstate(invalid="ignore"):
+        t = (tau - fa) / (fb - fa)
+    nan = np.isnan(t)                       # only where an end is NaN (or both τ and F infinite)
+    if nan.any():
+        inner = np.where(a_inside, fa, fb)
+        upper = np.where(nan, (high - inner) < (inner - low), upper)
+        t[nan] = 0.5
     x, y, z = coords
     grid = np.empty((len(start), 3))
     grid[:, 0] = x
@@ -342,15 +387,11 @@ def _edge_vertices(flat, start, slot, stride, coords, code, dims, low, high,
     vertices += origin
     nrm = None
     if normals:
-        ga = node_gradient(flat, start, x, y, z, dims, spacing)
-        bx, by, bz = (x + (slot == 0), y + (slot == 1), z + (slot == 2))
-        gb = node_gradient(flat, start + stride, bx, by, bz, dims, spacing)
-        gb -= ga
-        gb *= t[:, None]
-        gb += ga
+        g = edge_gradient(flat, start, slot, coords, fa, fb, t, dims, spacing)
         # Outward is up the gradient where the outside lies above the band.
-        length = np.sqrt(np.einsum("ij,ij->i", gb, gb))
+        length = np.sqrt(np.einsum("ij,ij->i", g, g))
         length[length == 0] = 1.0
         length[~upper] *= -1.0
-        nrm = gb / length[:, None]
+        g /= length[:, None]
+        nrm = g
     return vertices, upper.astype(np.int8), nrm
