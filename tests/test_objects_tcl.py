@@ -274,3 +274,42 @@ def test_colormap_command(interp, tmp_path):
     assert interp.eval(f"colormap {path}") == "3 {0 0 0} {10 20 30} {255 255 255}"
     assert "couldn't read colormap" in error_of(interp, f"colormap {tmp_path}/missing.ppm")
     assert error_of(interp, "colormap") == 'wrong # args: should be "colormap fileName"'
+
+
+def test_bad_widget_arguments_leave_the_volume_unchanged(interp, tmp_path):
+    interp.eval("fsphere")
+    interp.eval("volume byte 5 5 5 -function sph0 -bad 3")
+    vol = registry(interp).get("vol0")
+    data = vol.data.copy()
+    for script in ("vol0 bad x", "vol0 create 0 5 5", "vol0 create 5 5", "vol0 world {0 0 0}",
+                   "vol0 world {0 0 0} {1 x 1}", "vol0 value {1 2 3 0}", "vol0 write -vdf",
+                   f"vol0 write -vdf {tmp_path}/a.vdf -byteorder middle", "vol0 width 3"):
+        error_of(interp, script)
+    np.testing.assert_array_equal(vol.data, data)
+    assert interp.eval("vol0 bad") == "3.0"
+    assert interp.eval("vol0 world") == "{-1.0 -1.0 -1.0} {1.0 1.0 1.0}"
+    assert interp.eval("vol0 width") == "5"
+
+
+def test_float_volume_from_vdf_holds_the_bytes(interp, tmp_path):
+    interp.eval("fsphere")
+    interp.eval("volume byte 4 4 4 -function sph0")
+    interp.eval(f"vol0 write -vdf {tmp_path}/b.vdf")
+    interp.eval(f"volume float 1 1 1 -vdf {tmp_path}/b.vdf -world {{0 0 0}} {{3 3 3}}")
+    vol0, vol1 = registry(interp).get("vol0"), registry(interp).get("vol1")
+    assert vol1.data.dtype == np.float32
+    np.testing.assert_array_equal(vol1.data, vol0.data.astype(np.float32))
+    assert interp.eval("vol1 world") == "{0.0 0.0 0.0} {3.0 3.0 3.0}"  # -world wins over the file's
+
+
+def test_hyperboloid_distance_through_tcl(interp):
+    interp.eval("hyperboloid -radius 1 -height 1")
+    # Cone x = |z|: from (1, 0, 0) the distance is sin 45° = √2/2.
+    assert float(interp.eval("hyp0 distance {1 0 0}")) == pytest.approx(math.sqrt(0.5), abs=1e-15)
+    # One sheet ρ = √(1 + z²): from (3, 0, 0) the closest points are off the waist
+    # (z = 0 is a local maximum of the distance there), at z² = 5/4 by calculus:
+    # d² = (√(1 + z²) − 3)² + z², minimal where 2z(1 − 3/√(1 + z²)) + 2z = 0 → √(1 + z²) = 3/2.
+    assert float(interp.eval("hyp0 distance {3 0 0} 1")) == \
+        pytest.approx(math.sqrt((1.5 - 3) ** 2 + 1.25), abs=1e-12)
+    # Two sheets z² = ρ² + 1: from the origin d² = 2ρ² + 1, least at the vertex: d = 1.
+    assert float(interp.eval("hyp0 distance {0 0 0} -1")) == pytest.approx(1.0, abs=1e-12)

@@ -121,6 +121,8 @@ class Volume(RQSObject):
     def from_array(cls, data, dtype=None, world=None, bad=0.0, scale=None):
         """A volume holding `data` (indexed [z, y, x]); dtype from the array if not given."""
         data = np.asarray(data)
+        if data.ndim != 3:
+            raise TclError(f"volume data must be a 3-D array [z, y, x], not {data.ndim}-D")
         if dtype is None:
             dtype = "byte" if data.dtype == np.uint8 else "float"
         depth, height, width = data.shape
