@@ -178,3 +178,19 @@ def test_band_ends_recorded_per_point():
     for curve, band in zip(world[0], world_bands[0]):
         radius = np.hypot(curve[:, 0] - 30.1, curve[:, 1] - 29.8)
         assert (band == (radius > 15)).all()
+
+
+def test_every_crossing_used_once_and_segments_stay_in_cells():
+    rng = np.random.default_rng(11)
+    values = rng.random((30, 35))
+    values[[0, -1], :] = 0.0
+    values[:, [0, -1]] = 0.0  # nothing inside on the border: no clamping
+    inside = values >= 0.5
+    crossings = (inside[:, 1:] != inside[:, :-1]).sum() + (inside[1:, :] != inside[:-1, :]).sum()
+    curves = slice_contours_index(values, 0.5, 1.0)
+    points = np.concatenate(curves)
+    assert len(points) == crossings
+    assert len(np.unique(np.round(points, 12), axis=0)) == crossings
+    for curve in curves:
+        step = np.roll(curve, -1, axis=0) - curve
+        assert np.abs(step).max() <= 1.0 + 1e-12  # both ends on one cell's edges

@@ -131,3 +131,40 @@ def test_empty_and_npts():
     assert len(mesh.faces) == 2 * 12 * (len(slices) - 1)
     with pytest.raises(ValueError):
         tricon(field, -1e30, 0.0, npts=2)
+
+
+def greedy_eq_3_2(lower, upper):
+    """Sec. 3.3.2 step by step: add L_i L_{i+1} U_j when
+    |Phi_l + phi_i - Phi_u| < |Phi_u + phi_j - Phi_l|, else L_i U_j U_{j+1}."""
+    def weights(c):
+        seg = np.linalg.norm(np.roll(c, -1, axis=0) - c, axis=1)
+        return seg / seg.sum()
+
+    phi_l, phi_u = weights(lower), weights(upper)
+    n, m = len(lower), len(upper)
+    i = j = 0
+    big_l = big_u = 0.0
+    tiles = []
+    while i < n or j < m:
+        lower_ok = i < n and (j == m or abs(big_l + phi_l[i] - big_u) < abs(big_u + phi_u[j] - big_l))
+        if lower_ok:
+            tiles.append((i % n, (i + 1) % n, n + j % m))
+            big_l += phi_l[i]
+            i += 1
+        else:
+            tiles.append((i % n, n + (j + 1) % m, n + j % m))
+            big_u += phi_u[j]
+            j += 1
+    return np.array(tiles)
+
+
+@pytest.mark.parametrize("seed", range(5))
+def test_merge_equals_the_step_by_step_rule(seed):
+    rng = np.random.default_rng(seed)
+    n, m = rng.integers(3, 60, size=2)
+    # Irregular spacing so the choices are not trivial.
+    t_l = np.sort(rng.random(n)) * 2 * np.pi
+    t_u = np.sort(rng.random(m)) * 2 * np.pi
+    lower = np.stack([np.cos(t_l), np.sin(t_l), np.zeros(n)], axis=1)
+    upper = np.stack([0.8 * np.cos(t_u), 0.8 * np.sin(t_u), np.ones(m)], axis=1)
+    np.testing.assert_array_equal(tile_pair(lower, upper), greedy_eq_3_2(lower, upper))
