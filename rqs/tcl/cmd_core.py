@@ -183,8 +183,6 @@ def _link(interp, frame, local, cell, what):
 
 
 def cmd_global(interp, argv):
-    if len(argv) < 2:
-        raise wrong_args("global varName ?varName ...?")
     f = interp.frame
     if not f.is_proc:
         return ""
@@ -197,8 +195,6 @@ def cmd_global(interp, argv):
 
 
 def cmd_variable(interp, argv):
-    if len(argv) < 2:
-        raise wrong_args("variable ?name value...? name ?value?")
     f = interp.frame
     ns = f.ns
     args = argv[1:]
@@ -414,7 +410,10 @@ def _arr_set(interp, argv):
     f = interp.frame
     c = interp._resolve(f, name, True)
     if c.value is not None:
-        raise TclError(f'can\'t set "{name}(...)": variable isn\'t array',
+        first = to_str(items[0]) if items else (next(iter(v.d)) if items is None and v.d else "")
+        if items is None and not v.d or items == []:
+            return ""
+        raise TclError(f'can\'t set "{name}({first})": variable isn\'t array',
                        "TCL LOOKUP VARNAME")
     if c.arr is None:
         c.arr = {}
@@ -486,13 +485,14 @@ def _regex(interp, pattern, nocase=False):
 # ====================================================================== control
 
 def cmd_if(interp, argv):
+    """if: conditions are tested in order up to the first true one; the rest
+    of the command is still checked for syntax before the body runs."""
     n = len(argv)
     i = 1
-    which = "then"
+    chosen = None
     while True:
         if i >= n:
-            prev = to_str(argv[i - 1])
-            raise TclError(f'wrong # args: no expression after "{prev}" argument',
+            raise TclError(f'wrong # args: no expression after "{to_str(argv[i - 1])}" argument',
                            "TCL WRONGARGS")
         cond = argv[i]
         i += 1
@@ -503,10 +503,10 @@ def cmd_if(interp, argv):
                            "TCL WRONGARGS")
         body = argv[i]
         i += 1
-        if _truth(interp, cond):
-            return interp.eval_in(to_str(body), interp.frame, '"if" then script')
+        if chosen is None and _truth(interp, cond):
+            chosen = (body, '"if" then script')
         if i >= n:
-            return ""
+            break
         kw = to_str(argv[i])
         if kw == "elseif":
             i += 1
@@ -516,14 +516,15 @@ def cmd_if(interp, argv):
             if i >= n:
                 raise TclError('wrong # args: no script following "else" argument',
                                "TCL WRONGARGS")
-            if i != n - 1:
-                raise TclError("wrong # args: extra words after \"else\" clause in \"if\" "
-                               "command", "TCL WRONGARGS")
-            return interp.eval_in(to_str(argv[i]), interp.frame, '"if" else script')
-        if i == n - 1:
-            return interp.eval_in(kw, interp.frame, '"if" else script')
-        raise TclError("wrong # args: extra words after \"else\" clause in \"if\" command",
-                       "TCL WRONGARGS")
+        if i != n - 1:
+            raise TclError("wrong # args: extra words after \"else\" clause in \"if\" command",
+                           "TCL WRONGARGS")
+        if chosen is None:
+            chosen = (argv[i], '"if" else script')
+        break
+    if chosen is None:
+        return ""
+    return interp.eval_in(to_str(chosen[0]), interp.frame, chosen[1])
 
 
 def _truth(interp, cond):
@@ -703,6 +704,9 @@ def cmd_switch(interp, argv):
         pairs = list(argv[i:])
     if len(pairs) % 2:
         raise TclError("extra switch pattern with no body", "TCL OPERATION SWITCH BADARM")
+    if to_str(pairs[-1]) == "-":
+        raise TclError(f'no body specified for pattern "{to_str(pairs[-2])}"',
+                       "TCL OPERATION SWITCH FALLTHROUGH")
     cmp_s = string.lower() if nocase else string
     for k in range(0, len(pairs), 2):
         pat = to_str(pairs[k])
@@ -1206,8 +1210,9 @@ class Proc:
             vars_["args"] = Var(TclList(list(argv[nf + 1:])) if n > nf else "")
         frame = Frame(vars_, self.ns, caller.level + 1, caller, True, argv, self)
         code = self.code
-        if code is None or code.epoch != C.EPOCH[0]:
-            code = self.code = C._Unit(self.compiler.compile_script(self.body, 0, True))
+        ep = self.compiler.epoch[0]
+        if code is None or code.epoch != ep:
+            code = self.code = C._Unit(self.compiler.compile_script(self.body, 0, True), ep)
         interp.depth += 1
         if interp.depth > interp.max_nesting:
             interp.depth -= 1
@@ -1868,7 +1873,7 @@ def _ns_path(interp, a):
                            "TCL LOOKUP NAMESPACE " + to_str(x))
         out.append(p)
     ns.path = out
-    C.CMD_EPOCH[0] += 1
+    interp.compiler.cmd_epoch[0] += 1
     return ""
 
 

@@ -2,7 +2,7 @@
 
 Each `compile_NAME(compiler, words, src, nl, base, in_proc, generic)`
 returns a closure for one command, or None to use the normal call.  Every
-closure first checks EPOCH so that redefining the command takes effect at
+closure first checks the interpreter's epoch (EPOCH[0]) so that redefining the command takes effect at
 once; `generic` is the normal call it falls back to.
 
 Bodies and conditions given as literal words are compiled here with their
@@ -13,7 +13,7 @@ the unit's lines as tclsh does for compiled code.
 import sys
 
 from rqs.tcl import compile as C
-from rqs.tcl.compile import BREAK, CONTINUE, RETURN, EPOCH, Sig
+from rqs.tcl.compile import BREAK, CONTINUE, RETURN, Sig
 from rqs.tcl.errors import TclBreak, TclContinue, TclControl, TclError, TclReturn
 from rqs.tcl.values import TclList, to_int, to_list, to_str, parse_int
 
@@ -76,6 +76,7 @@ def compile_set(compiler, words, src, nl, base, in_proc, generic):
     interp = compiler.interp
     read_var = interp.read_var
     write_var = interp.write_var
+    EPOCH = compiler.epoch
     ep = EPOCH[0]
     if t[0] == "scalar":
         name = t[1]
@@ -151,6 +152,7 @@ def compile_incr(compiler, words, src, nl, base, in_proc, generic):
     if t is None:
         return None
     interp = compiler.interp
+    EPOCH = compiler.epoch
     ep = EPOCH[0]
     amount = 1
     ag = None
@@ -226,6 +228,7 @@ def compile_append(compiler, words, src, nl, base, in_proc, generic):
         return None
     name = t[1]
     gs = [compiler.word_getter(w, src, nl, base, in_proc) for w in words[2:]]
+    EPOCH = compiler.epoch
     ep = EPOCH[0]
     if len(gs) != 1:
         return None
@@ -258,6 +261,7 @@ def compile_lappend(compiler, words, src, nl, base, in_proc, generic):
         return None
     name = t[1]
     gs = [compiler.word_getter(w, src, nl, base, in_proc) for w in words[2:]]
+    EPOCH = compiler.epoch
     ep = EPOCH[0]
     if len(gs) != 1:
         return None
@@ -283,6 +287,7 @@ def compile_lappend(compiler, words, src, nl, base, in_proc, generic):
 def compile_break(compiler, words, src, nl, base, in_proc, generic):
     if len(words) != 1:
         return None
+    EPOCH = compiler.epoch
     ep = EPOCH[0]
 
     def brk(f):
@@ -295,6 +300,7 @@ def compile_break(compiler, words, src, nl, base, in_proc, generic):
 def compile_continue(compiler, words, src, nl, base, in_proc, generic):
     if len(words) != 1:
         return None
+    EPOCH = compiler.epoch
     ep = EPOCH[0]
 
     def cont(f):
@@ -308,6 +314,7 @@ def compile_return(compiler, words, src, nl, base, in_proc, generic):
     if len(words) > 2:
         return None
     interp = compiler.interp
+    EPOCH = compiler.epoch
     ep = EPOCH[0]
     if len(words) == 2:
         if words[1].literal is not None and words[1].literal.startswith("-"):
@@ -330,6 +337,7 @@ def compile_expr(compiler, words, src, nl, base, in_proc, generic):
     from rqs.tcl import expr as E
     b = compiler.line_of(nl, base, words[1].pos) - 1
     e = E.compile_expr(compiler, words[1].literal, b, in_proc)
+    EPOCH = compiler.epoch
     ep = EPOCH[0]
 
     def ex(f):
@@ -378,6 +386,7 @@ def compile_if(compiler, words, src, nl, base, in_proc, generic):
     conds = [_cond(compiler, c, src, nl, base, in_proc) for c, _ in clauses]
     bodies = [_body(compiler, b, src, nl, base, in_proc) for _, b in clauses]
     ebody = _body(compiler, els, src, nl, base, in_proc) if els is not None else None
+    EPOCH = compiler.epoch
     ep = EPOCH[0]
     if len(conds) == 1:
         c0, b0 = conds[0], bodies[0]
@@ -417,6 +426,7 @@ def compile_while(compiler, words, src, nl, base, in_proc, generic):
     cond = _cond(compiler, words[1], src, nl, base, in_proc)
     body = _body(compiler, words[2], src, nl, base, in_proc)
     interp = compiler.interp
+    EPOCH = compiler.epoch
     ep = EPOCH[0]
 
     def while_(f):
@@ -450,6 +460,7 @@ def compile_for(compiler, words, src, nl, base, in_proc, generic):
     step = _body(compiler, words[3], src, nl, base, in_proc)
     body = _body(compiler, words[4], src, nl, base, in_proc)
     interp = compiler.interp
+    EPOCH = compiler.epoch
     ep = EPOCH[0]
 
     def for_(f):
@@ -484,7 +495,13 @@ def compile_for(compiler, words, src, nl, base, in_proc, generic):
     return for_
 
 
-def compile_foreach(compiler, words, src, nl, base, in_proc, generic):
+def compile_lmap(compiler, words, src, nl, base, in_proc, generic):
+    return compile_foreach(compiler, words, src, nl, base, in_proc, generic, "lmap")
+
+
+def compile_foreach(compiler, words, src, nl, base, in_proc, generic, kind="foreach"):
+    """foreach (and lmap, which collects the body results)."""
+    collect = kind == "lmap"
     n = len(words)
     if n < 4 or n % 2 != 0 or words[-1].literal is None:
         return None
@@ -514,6 +531,7 @@ def compile_foreach(compiler, words, src, nl, base, in_proc, generic):
     else:
         body = compiler.compile_script(bw.literal, 0, False)
         unit = True
+    EPOCH = compiler.epoch
     ep = EPOCH[0]
     single = len(varlists) == 1 and len(varlists[0]) == 1
 
@@ -522,7 +540,7 @@ def compile_foreach(compiler, words, src, nl, base, in_proc, generic):
             return body(f)
         except TclError as e:
             if unit:
-                e.errorinfo += f'\n    ("foreach" body line {e.line})'
+                e.errorinfo += f'\n    ("{kind}" body line {e.line})'
                 e.logged = False
             raise
         except TclBreak:
@@ -540,6 +558,7 @@ def compile_foreach(compiler, words, src, nl, base, in_proc, generic):
             if EPOCH[0] != ep:
                 return generic(f)
             items = to_list(lg(f))
+            out = [] if collect else None
             for x in items:
                 c = f.vars.get(name)
                 if c is not None and c.arr is None:
@@ -552,14 +571,17 @@ def compile_foreach(compiler, words, src, nl, base, in_proc, generic):
                         break
                     if r is RETURN:
                         return r
+                elif collect:
+                    out.append(r)
                 r = None
-            return ""
+            return TclList(out) if collect else ""
         return foreach1
 
     def foreachn(f):
         if EPOCH[0] != ep:
             return generic(f)
         vals = [to_list(g(f)) for g in lists]
+        out = [] if collect else None
         rounds = 0
         for names, items in zip(varlists, vals):
             k = (len(items) + len(names) - 1) // len(names)
@@ -575,8 +597,10 @@ def compile_foreach(compiler, words, src, nl, base, in_proc, generic):
                     break
                 if r is RETURN:
                     return r
+            elif collect:
+                out.append(r)
             r = None
-        return ""
+        return TclList(out) if collect else ""
     return foreachn
 
 
@@ -590,6 +614,7 @@ def compile_catch(compiler, words, src, nl, base, in_proc, generic):
     rvar = words[2].literal if len(words) > 2 else None
     ovar = words[3].literal if len(words) > 3 else None
     interp = compiler.interp
+    EPOCH = compiler.epoch
     ep = EPOCH[0]
     from rqs.tcl.cmd_core import catch_result
 

@@ -8,9 +8,10 @@ and procs handle break/continue/return without Python exceptions.
 A few core commands (set incr append lappend if while for foreach expr
 return break continue catch) are compiled inline when their words allow it.
 Inline code stays valid only while no command of that name is redefined:
-EPOCH[0] changes whenever a command with an inlined name is created,
-renamed or deleted, and inline closures then fall back to a normal call.
-Command lookups at a call site are cached against CMD_EPOCH[0].
+compiler.epoch[0] changes whenever a command with an inlined name is
+created, renamed or deleted (after start-up), and inline closures then fall
+back to a normal call.  Command lookups at a call site are cached against
+compiler.cmd_epoch[0].  Both counters belong to one interpreter.
 
 Error traces follow tclsh: within one evaluation unit (a proc body, a
 script given to eval/uplevel/source, a top-level script) the innermost
@@ -27,10 +28,7 @@ from rqs.tcl.errors import TclControl, TclError, TclExit, TCL_ERROR, TCL_OK, TCL
 from rqs.tcl.parser import CmdSub, VarRef, parse_script
 from rqs.tcl.values import TclList, to_list, to_str, to_int, parse_int
 
-EPOCH = [0]
-CMD_EPOCH = [0]
-SHADOWED = set()
-INLINED = {"set", "incr", "append", "lappend", "if", "while", "for", "foreach",
+INLINED = {"set", "incr", "append", "lappend", "if", "while", "for", "foreach", "lmap",
            "expr", "return", "break", "continue", "catch"}
 
 
@@ -76,7 +74,7 @@ def _empty_runner(f):
     return ""
 
 
-def _make_runner(cmds, texts, lines):
+def _make_runner(cmds, texts, lines, interp):
     """The runner for a list of command closures."""
     n = len(cmds)
     if n == 0:
@@ -88,7 +86,10 @@ def _make_runner(cmds, texts, lines):
 
         def run1(f):
             try:
-                return c0(f)
+                r = c0(f)
+                if r is BREAK or r is CONTINUE:
+                    interp.sig_cmd = (t0, l0)
+                return r
             except TclError as e:
                 if not e.logged:
                     log_error(e, t0, l0)
@@ -104,6 +105,8 @@ def _make_runner(cmds, texts, lines):
                 r = None
                 r = c(f)
                 if r.__class__ is Sig:
+                    if r is not RETURN:
+                        interp.sig_cmd = (texts[i], lines[i])
                     return r
                 i += 1
             return r
@@ -122,15 +125,18 @@ class Compiler:
         self.units = {}
         self.bodies = {}
         self.exprs = {}
+        self.epoch = [0]            # bumped when an inlined command is redefined
+        self.cmd_epoch = [0]        # bumped on every change to a command table
+        self.shadowed = set()       # inlined names that no longer mean the builtin
 
     # -- entry points ---------------------------------------------------
     def unit(self, src):
         """The runner for a script evaluated as a unit outside a proc."""
         key = src
         r = self.units.get(key)
-        if r is None or r.epoch != EPOCH[0]:
+        if r is None or r.epoch != self.epoch[0]:
             r = self.compile_script(src, 0, False)
-            r = _Unit(r)
+            r = _Unit(r, self.epoch[0])
             if len(self.units) > 5000:
                 self.units.clear()
             self.units[key] = r
@@ -138,8 +144,8 @@ class Compiler:
 
     def proc_body(self, src):
         r = self.bodies.get(src)
-        if r is None or r.epoch != EPOCH[0]:
-            r = _Unit(self.compile_script(src, 0, True))
+        if r is None or r.epoch != self.epoch[0]:
+            r = _Unit(self.compile_script(src, 0, True), self.epoch[0])
             if len(self.bodies) > 5000:
                 self.bodies.clear()
             self.bodies[src] = r
@@ -149,8 +155,8 @@ class Compiler:
         """Compiled expression (closure frame -> value), cached."""
         from rqs.tcl import expr as E
         r = self.exprs.get(src)
-        if r is None or r[1] != EPOCH[0]:
-            r = (E.compile_expr(self, src, 0, False), EPOCH[0])
+        if r is None or r[1] != self.epoch[0]:
+            r = (E.compile_expr(self, src, 0, False), self.epoch[0])
             if len(self.exprs) > 5000:
                 self.exprs.clear()
             self.exprs[src] = r
@@ -176,7 +182,7 @@ class Compiler:
             cmds.append(parse_fail)
             texts.append(script.error_text)
             lines.append(base + script.error_line)
-        return _make_runner(cmds, texts, lines)
+        return _make_runner(cmds, texts, lines, self.interp)
 
     def line_of(self, nl, base, pos):
         return base + bisect.bisect_left(nl, pos) + 1
@@ -186,7 +192,7 @@ class Compiler:
         first = words[0]
         if first.literal is not None and not first.expand:
             name = first.literal
-            if name in INLINED and name not in SHADOWED and \
+            if name in INLINED and name not in self.shadowed and \
                     not any(w.expand for w in words):
                 from rqs.tcl import cmd_inline
                 fn = getattr(cmd_inline, "compile_" + name)
@@ -288,6 +294,7 @@ class Compiler:
         lookup = interp.lookup_command
         unknown = interp.unknown
         control = interp._control_to_signal
+        CMD_EPOCH = self.cmd_epoch
         getters = [self.word_getter(w, src, nl, base, in_proc) for w in words]
         expand = [w.expand for w in words]
         site = [-1, None, None, None]       # epoch, namespace, command, name
@@ -359,9 +366,9 @@ class _NoInline(Exception):
 class _Unit:
     __slots__ = ("run", "epoch")
 
-    def __init__(self, run):
+    def __init__(self, run, epoch):
         self.run = run
-        self.epoch = EPOCH[0]
+        self.epoch = epoch
 
 
 def _newlines(src):

@@ -123,9 +123,12 @@ class Interp:
         self.ret = None                 # (value, options dict) with RETURN signal
         self.script_file = ""
         self.rand_seed = None
+        self.sig_cmd = None             # (text, line) of the last break/continue
         self.compiler = C.Compiler(self)
         from rqs.tcl import builtins
+        self._installing = True
         builtins.install(self)
+        self._installing = False
         self._init_vars()
         if sys.getrecursionlimit() < 60000:
             sys.setrecursionlimit(60000)
@@ -232,10 +235,11 @@ class Interp:
         return None
 
     def _bump(self, tail):
-        C.CMD_EPOCH[0] += 1
-        if tail in C.INLINED:
-            C.SHADOWED.add(tail)
-            C.EPOCH[0] += 1
+        comp = self.compiler
+        comp.cmd_epoch[0] += 1
+        if tail in C.INLINED and not self._installing:
+            comp.shadowed.add(tail)
+            comp.epoch[0] += 1
 
     def add_command(self, fullname, func, proc=None, strargs=False):
         """Create or replace command `fullname` (qualified relative to the
@@ -407,12 +411,15 @@ class Interp:
             raise err
         return r
 
-    def _top_signal(self, sig):
-        if sig is C.BREAK:
-            raise _finish(TclError('invoked "break" outside of a loop', "TCL RESULT UNEXPECTED"))
-        if sig is C.CONTINUE:
-            raise _finish(TclError('invoked "continue" outside of a loop',
-                                   "TCL RESULT UNEXPECTED"))
+    def _top_signal(self, sig, context=None):
+        if sig is C.BREAK or sig is C.CONTINUE:
+            word = "break" if sig is C.BREAK else "continue"
+            e = TclError(f'invoked "{word}" outside of a loop', "TCL RESULT UNEXPECTED")
+            text, line = self.sig_cmd or (word, 1)
+            C.log_error(e, text, line)
+            if context:
+                e.errorinfo += f"\n    ({context} line {line})"
+            raise e
         value, code, level, opts = self.ret
         if code == TCL_ERROR and level <= 1:
             raise self.return_error(value, opts)
@@ -464,7 +471,7 @@ class Interp:
         try:
             r = source_file(self, path, encoding)
             if r.__class__ is C.Sig:
-                r = self._top_signal(r)
+                r = self._top_signal(r, f'file "{path}"')
             return r
         except TclError as e:
             self.record_error(e)

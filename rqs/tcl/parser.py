@@ -178,7 +178,12 @@ class _Parser:
             self._check_end(j, nested, "extra characters after close-brace")
             return Word([text] if text else [], expand, True, i + 1), j
         if c == '"':
-            parts, j = self._parts(i + 1, nested, quoted=True)
+            try:
+                parts, j = self._parts(i + 1, nested, quoted=True)
+            except ParseError as e:
+                if e.message == 'missing "' and e.pos >= self.n:
+                    e.pos = i
+                raise
             self._check_end(j, nested, "extra characters after close-quote")
             return Word(parts, expand, False, i + 1), j
         parts, j = self._parts(i, nested, quoted=False)
@@ -249,7 +254,7 @@ class _Parser:
                     buf = []
                 parts.append(ref)
             elif c == "[":
-                _, j = self.script(i + 1, True)
+                j = self._bracket(i)
                 if buf:
                     parts.append("".join(buf))
                     buf = []
@@ -274,6 +279,16 @@ class _Parser:
         if buf:
             parts.append("".join(buf))
         return parts, i
+
+    def _bracket(self, i):
+        """Index of the ']' closing the command substitution at s[i] == '['."""
+        try:
+            _, j = self.script(i + 1, True)
+        except ParseError as e:
+            if e.message == "missing close-bracket" and e.pos >= self.n:
+                e.pos = i
+            raise
+        return j
 
     def _var(self, i):
         """$... at s[i].  Returns (VarRef, index after) or (None, i+1) for a lone $."""
@@ -325,7 +340,7 @@ class _Parser:
                     buf = []
                 parts.append(ref)
             elif c == "[":
-                _, j = self.script(i + 1, True)
+                j = self._bracket(i)
                 if buf:
                     parts.append("".join(buf))
                     buf = []
@@ -358,7 +373,8 @@ def parse_script(src):
             start = i
             while start < n and (s[start] in _WS or s[start] == ";"):
                 start += 1
-            return Script(cmds, e, s[start:].rstrip("\n"), s.count("\n", 0, start) + 1)
+            text = s[start:min(e.pos + 1, n)]
+            return Script(cmds, e, text, s.count("\n", 0, start) + 1)
         if got is None:
             return Script(cmds)
         cmds.append(got)

@@ -1,0 +1,2 @@
+puts [list {]} a]
+puts [string length [set x {[}]]

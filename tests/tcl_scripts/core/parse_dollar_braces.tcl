@@ -1,0 +1,4 @@
+set {a(b)} scalar
+puts ${a(b)}
+set {} empty
+puts ${}

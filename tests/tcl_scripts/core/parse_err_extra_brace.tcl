@@ -1,0 +1,4 @@
+catch {eval {set x {a}b}} m
+puts $m
+catch {eval {set x "a"b}} m
+puts $m

@@ -1,0 +1,3 @@
+puts start
+set x {a}b
+puts notreached

@@ -1,0 +1,1 @@
+set x [list a b

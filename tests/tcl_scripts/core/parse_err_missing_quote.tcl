@@ -1,0 +1,2 @@
+puts ok
+set x "abc

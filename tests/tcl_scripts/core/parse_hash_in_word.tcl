@@ -1,0 +1,4 @@
+puts a#b
+set x #notcomment
+puts $x
+puts [list #a b]

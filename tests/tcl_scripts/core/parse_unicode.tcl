@@ -1,0 +1,5 @@
+set s "héllo wörld"
+puts $s
+puts [string length $s]
+set ü 5
+puts ${ü}

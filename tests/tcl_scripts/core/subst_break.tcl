@@ -1,0 +1,2 @@
+puts [subst {a[break]b}]
+puts [subst {a[continue]b}]
