@@ -205,3 +205,13 @@ def test_configure_is_atomic_and_validates():
     assert s.area() == pytest.approx(16 * math.pi)
     with pytest.raises(TclError):
         Hyperboloid(height=0.0)
+
+
+@pytest.mark.parametrize("f", FUNCS, ids=lambda f: f.name)
+def test_grid_value_matches_pointwise_value(f):
+    xs, ys, zs = np.linspace(-1, 1, 7), np.linspace(-0.5, 1.5, 5), np.linspace(-2, 0, 4)
+    Z, Y, X = np.meshgrid(zs, ys, xs, indexing="ij")
+    pts = np.stack([X.ravel(), Y.ravel(), Z.ravel()], axis=1)
+    grid = f.grid_value(xs, ys, zs)
+    assert grid.shape == (4, 5, 7)
+    np.testing.assert_allclose(grid.ravel(), independent_value(f, pts), rtol=1e-13, atol=1e-13)

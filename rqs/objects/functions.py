@@ -79,6 +79,13 @@ def cos_range(lo, hi):
     return min(values), max(values)
 
 
+def _axis_terms(xs, ys, zs, a, b, c):
+    """x − a, y − b, z − c shaped to broadcast over a [z, y, x] grid."""
+    return (np.asarray(xs, dtype=np.float64)[None, None, :] - a,
+            np.asarray(ys, dtype=np.float64)[None, :, None] - b,
+            np.asarray(zs, dtype=np.float64)[:, None, None] - c)
+
+
 # ---------------------------------------------------------------- base class
 
 class Function(RQSObject):
@@ -132,6 +139,16 @@ class Function(RQSObject):
     @property
     def center(self):
         return np.array(self.params.get("point", (0.0, 0.0, 0.0)), dtype=np.float64)
+
+    def grid_value(self, xs, ys, zs):
+        """F on the grid xs × ys × zs as an array [z, y, x] (a fast path for sampling).
+
+        Subclasses compute it by broadcasting their separable terms; this
+        generic version evaluates `value` on the grid's points.
+        """
+        Z, Y, X = np.meshgrid(zs, ys, xs, indexing="ij")
+        pts = np.stack([X.ravel(), Y.ravel(), Z.ravel()], axis=1)
+        return self.value(pts).reshape(len(zs), len(ys), len(xs))
 
     def range(self):
         return self.min(), self.max()
@@ -242,6 +259,11 @@ class Sphere(Function):
     defaults = {"radius": 1.0, "point": (0.0, 0.0, 0.0), "world": DEFAULT_WORLD}
     subcommands = _subcommands("radius", "point")
 
+    def grid_value(self, xs, ys, zs):
+        a, b, c = self.params["point"]
+        dx, dy, dz = _axis_terms(xs, ys, zs, a, b, c)
+        return dx * dx + dy * dy + dz * dz - self.params["radius"] ** 2
+
     def value(self, p):
         d = as_points(p) - self.center
         return np.einsum("ij,ij->i", d, d) - self.params["radius"] ** 2
@@ -285,6 +307,12 @@ class Cylinder(Function):
     options = _SPHERE_OPTIONS
     defaults = Sphere.defaults
     subcommands = _subcommands("radius", "point")
+
+    def grid_value(self, xs, ys, zs):
+        a, b, c = self.params["point"]
+        dx, dy, dz = _axis_terms(xs, ys, zs, a, b, c)
+        plane = dx * dx + dy * dy - self.params["radius"] ** 2
+        return np.broadcast_to(plane, (len(zs), len(ys), len(xs))).copy()
 
     def value(self, p):
         d = as_points(p)[:, :2] - self.center[:2]
@@ -346,6 +374,12 @@ class Hyperboloid(Function):
     def slope(self):
         """k = r/h, so F = ρ² − k²(z − c)²."""
         return self.params["radius"] / self.params["height"]
+
+    def grid_value(self, xs, ys, zs):
+        a, b, c = self.params["point"]
+        dx, dy, dz = _axis_terms(xs, ys, zs, a, b, c)
+        k = self.slope
+        return dx * dx + dy * dy - (k * dz) ** 2
 
     def value(self, p):
         d = as_points(p) - self.center
@@ -457,6 +491,12 @@ class Torus(Function):
         rho = np.hypot(d[:, 0], d[:, 1])
         return d, rho
 
+    def grid_value(self, xs, ys, zs):
+        a, b, c = self.params["point"]
+        dx, dy, dz = _axis_terms(xs, ys, zs, a, b, c)
+        rho = np.hypot(dx, dy)
+        return (rho - self.params["radius"]) ** 2 + dz * dz - self.params["tube"] ** 2
+
     def value(self, p):
         d, rho = self._parts(p)
         return (rho - self.params["radius"]) ** 2 + d[:, 2] ** 2 - self.params["tube"] ** 2
@@ -522,6 +562,13 @@ class MarschnerLobb(Function):
         if not (math.isfinite(out["alpha"]) and out["alpha"] > -1 and math.isfinite(out["fm"])):
             raise TclError("marschner-lobb alpha must be > -1 and fm finite")
         return out
+
+    def grid_value(self, xs, ys, zs):
+        a, b, c = self.params["point"]
+        dx, dy, dz = _axis_terms(xs, ys, zs, a, b, c)
+        al, fm = self.params["alpha"], self.params["fm"]
+        rho_r = np.cos(2.0 * math.pi * fm * np.cos(0.5 * math.pi * np.hypot(dx, dy)))
+        return (1.0 - np.sin(0.5 * math.pi * dz) + al * (1.0 + rho_r)) / (2.0 * (1.0 + al))
 
     def value(self, p):
         d = as_points(p) - self.center

@@ -210,6 +210,11 @@ class Volume(RQSObject):
         out = np.empty((d, h, w), dtype=dtype)
         per_slice = max(1, w * h)
         step = max(1, BLOCK_POINTS // per_slice)
+        if hasattr(function, "grid_value"):
+            # Analytic functions broadcast their separable terms over the grid.
+            for k0 in range(0, d, step):
+                out[k0:k0 + step] = function.grid_value(xs, ys, zs[k0:k0 + step])
+            return out
         yy, xx = np.meshgrid(ys, xs, indexing="ij")
         plane = np.stack([xx.ravel(), yy.ravel()], axis=1)
         for k0 in range(0, d, step):
