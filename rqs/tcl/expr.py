@@ -772,14 +772,15 @@ class _Ctx:
         interp = self.c.interp
         from rqs.tcl import mathfunc
         site = [-1, None, None]
+        cmd_epoch = self.c.cmd_epoch
         qname = "tcl::mathfunc::" + name if not name.startswith("::") else name
 
         def callf(f):
-            if site[0] != C.CMD_EPOCH[0] or site[1] is not f.ns:
+            if site[0] != cmd_epoch[0] or site[1] is not f.ns:
                 cmd = interp.lookup_command(qname, f.ns)
                 if cmd is None and not qname.startswith("::"):
                     cmd = interp.lookup_command("::" + qname)
-                site[0], site[1], site[2] = C.CMD_EPOCH[0], f.ns, cmd
+                site[0], site[1], site[2] = cmd_epoch[0], f.ns, cmd
             cmd = site[2]
             argv = [g(f) for g in gs]
             if cmd is None:
