@@ -212,8 +212,12 @@ class FileChannel(Channel):
 
     def __init__(self, name, fd, readable, writable, path):
         super().__init__(name, readable, writable)
-        self.raw = io.FileIO(fd, "r+" if readable and writable else ("r" if readable else "w"),
-                             closefd=True)
+        try:
+            self.raw = io.FileIO(fd, "r+" if readable and writable else
+                                 ("r" if readable else "w"), closefd=True)
+        except IsADirectoryError:
+            # POSIX lets a directory be opened read-only; reading it fails later.
+            self.raw = _DirectoryRaw(fd)
         self.path = path
         self.wbuf = bytearray()
         self.decoder = None
@@ -285,6 +289,27 @@ class FileChannel(Channel):
             self.flush()
         finally:
             self.raw.close()
+
+
+class _DirectoryRaw:
+    """The raw side of a channel opened on a directory (as tclsh allows)."""
+
+    def __init__(self, fd):
+        self.fd = fd
+
+    def read(self, n):
+        raise IsADirectoryError(errno.EISDIR, "is a directory")
+
+    write = read
+
+    def seek(self, offset, whence):
+        return 0
+
+    def tell(self):
+        return 0
+
+    def close(self):
+        os.close(self.fd)
 
 
 class StdChannel(Channel):

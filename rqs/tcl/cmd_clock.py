@@ -234,8 +234,8 @@ def _scan_free(text, base, tz):
         if ampm:
             hour = hour % 12 + (12 if ampm.lower() == "pm" else 0)
         return _to_seconds(year, month, day, hour, minute, second, tz, text)
-    raise TclError(f'unable to convert date-time string "{text}": syntax error',
-                   "CLOCK syntax")
+    raise TclError(f'unable to convert date-time string "{text}": syntax error '
+                   f"(characters 0-{max(len(text) - 1, 0)})", "CLOCK syntax")
 
 
 def _to_seconds(year, month, day, hour, minute, second, tz, text):

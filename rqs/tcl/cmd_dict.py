@@ -183,11 +183,44 @@ def _dict_info(interp, argv):
     if len(argv) != 3:
         raise _wrong("dict info dictionary")
     d = to_dict(argv[2])
-    n = len(d)
+    return hash_table_stats(list(d))
+
+
+def _tcl_string_hash(key):
+    """TclHashObjKey: h = c0, then h = h*9 + c over the UTF-8 bytes (32 bits)."""
+    data = key.encode("utf-8", "surrogatepass").replace(b"\0", b"\xc0\x80")
+    if not data:
+        return 0
+    h = data[0]
+    for c in data[1:]:
+        h = (h + (h << 3) + c) & 0xFFFFFFFF
+    return h
+
+
+def hash_table_stats(keys):
+    """Tcl_HashStats text for a table holding `keys` (as `dict info` shows)."""
+    n = len(keys)
     buckets = 4
     while n >= buckets * 3:
         buckets *= 4
-    return f"{n} entries in table, {buckets} buckets"
+    counts = [0] * buckets
+    for k in keys:
+        counts[_tcl_string_hash(k) & (buckets - 1)] += 1
+    histogram = [0] * 10
+    overflow = 0
+    average = 0.0
+    for c in counts:
+        if c < 10:
+            histogram[c] += 1
+        else:
+            overflow += 1
+        if c:
+            average += (c + 1.0) * (c / n) / 2.0
+    lines = [f"{n} entries in table, {buckets} buckets"]
+    lines += [f"number of buckets with {i} entries: {histogram[i]}" for i in range(10)]
+    lines.append(f"number of buckets with 10 or more entries: {overflow}")
+    lines.append("average search distance for entry: %.1f" % average)
+    return "\n".join(lines)
 
 
 def _dict_keys(interp, argv):

@@ -315,6 +315,43 @@ def _sublist_element(value, indices):
 
 # ---------------------------------------------------------------- lsort
 
+def tcl_merge_sort(items, compare):
+    """Tcl's lsort merge sort (tclCmdIL.c): the same comparisons in the same
+    order, so a -command sees its arguments as tclsh passes them.  Stable."""
+    sublists = []
+    for item in items:
+        merged = [item]
+        j = 0
+        while j < len(sublists) and sublists[j] is not None:
+            merged = _merge(sublists[j], merged, compare)
+            sublists[j] = None
+            j += 1
+        if j == len(sublists):
+            sublists.append(merged)
+        else:
+            sublists[j] = merged
+    result = None
+    for sub in sublists:
+        if sub is not None:
+            result = sub if result is None else _merge(sub, result, compare)
+    return result or []
+
+
+def _merge(left, right, compare):
+    out = []
+    i = j = 0
+    while i < len(left) and j < len(right):
+        if compare(left[i], right[j]) > 0:
+            out.append(right[j])
+            j += 1
+        else:
+            out.append(left[i])
+            i += 1
+    out += left[i:]
+    out += right[j:]
+    return out
+
+
 _LSORT_OPTIONS = ["-ascii", "-command", "-decreasing", "-dictionary", "-increasing",
                   "-index", "-indices", "-integer", "-nocase", "-real", "-stride",
                   "-unique"]
@@ -409,7 +446,8 @@ def cmd_lsort(interp, argv):
                 return to_int(result)
             except TclError:
                 raise TclError("-compare command returned non-integer result") from None
-        order.sort(key=functools.cmp_to_key(compare), reverse=decreasing)
+        sign = -1 if decreasing else 1
+        order = tcl_merge_sort(order, lambda a, b: sign * compare(a, b))
         cmp_equal = lambda a, b: compare(a, b) == 0
     else:
         keyf = _sort_key(kind, nocase)
@@ -505,7 +543,8 @@ def cmd_lsearch(interp, argv):
 
     def result_of(k):
         if inline:
-            if subindices:
+            # tclsh 8.6 gives the sub-element only together with -all
+            if subindices and want_all:
                 return keys(k)
             return items[k]
         if subindices:

@@ -174,6 +174,44 @@ _NUMBER_PREFIX = re.compile(
     r"(?:[eE][+-]?[0-9]*)?)")
 
 
+# An integer with a leading zero and a digit 8 or 9 is not a number in Tcl.
+_BAD_OCTAL = re.compile(r"[ \t\n\v\f\r]*[+-]?0[0-9]*[89][0-9]*[ \t\n\v\f\r]*\Z")
+
+
+def _list_failindex(s):
+    """Index of the start of the first malformed element of list string s."""
+    n = len(s)
+    i = 0
+    while i < n:
+        while i < n and s[i] in " \t\n\v\f\r":
+            i += 1
+        if i >= n:
+            break
+        start = i
+        if s[i] in "{\"":
+            close = "}" if s[i] == "{" else '"'
+            depth = 1
+            j = i + 1
+            while j < n:
+                if s[j] == "\\":
+                    j += 2
+                    continue
+                if close == "}" and s[j] == "{":
+                    depth += 1
+                elif s[j] == close:
+                    depth -= 1
+                    if depth == 0:
+                        break
+                j += 1
+            if j >= n or (j + 1 < n and s[j + 1] not in " \t\n\v\f\r"):
+                return start
+            i = j + 1
+        else:
+            while i < n and s[i] not in " \t\n\v\f\r":
+                i += 2 if s[i] == "\\" else 1
+    return 0
+
+
 def _number_failindex(s):
     """Where a number scan of s stops (the -failindex of integer/double)."""
     m = _NUMBER_PREFIX.match(s)
@@ -197,7 +235,7 @@ def _string_is(cls, s):
             return False, _number_failindex(s)
         return True, None
     if cls == "double":
-        if parse_number(s) is None:
+        if parse_number(s) is None or _BAD_OCTAL.match(s):
             return False, _number_failindex(s)
         return True, None
     if cls == "boolean":
@@ -215,7 +253,7 @@ def _string_is(cls, s):
             to_list(s)
             return True, None
         except TclError:
-            return False, 0
+            return False, _list_failindex(s)
     raise AssertionError(cls)
 
 

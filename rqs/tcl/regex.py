@@ -119,7 +119,11 @@ _HEX = "0123456789abcdefABCDEF"
 class _Translator:
     """One pass over an ARE producing Python syntax and `-about` facts."""
 
-    def __init__(self, pattern, expanded, linestop, lineanchor):
+    def __init__(self, pattern, expanded, linestop, lineanchor, notbol=False):
+        self.notbol = notbol
+        self.uses_context = False   # constraints that look at the preceding text
+        self.end_sensitive = False  # constraints that look at the following text
+        self.alternation = False
         self.p = pattern
         self.n = len(pattern)
         self.i = 0
@@ -178,6 +182,8 @@ class _Translator:
             self.about.update(("REG_UNONPOSIX", "REG_ULOCALE"))
             return "\\" + c, True
         if c in "mMyYAZ":
+            self.uses_context = self.uses_context or c in "mMyYA"
+            self.end_sensitive = True
             self.about.update(("REG_UNONPOSIX", "REG_ULOCALE") if c in "mMyY"
                               else ("REG_UNONPOSIX",))
             return {"m": r"\b(?=\w)", "M": r"\b(?<=\w)", "y": r"\b", "Y": r"\B",
@@ -210,6 +216,7 @@ class _Translator:
         if p.startswith("[:<:]]", self.i) or p.startswith("[:>:]]", self.i):
             kind = p[self.i + 2]
             self.i += 6
+            self.uses_context = self.end_sensitive = True
             self.about.update(("REG_UNONPOSIX", "REG_ULOCALE"))
             return (r"\b(?=\w)" if kind == "<" else r"\b(?<=\w)"), False
         negate = False
@@ -354,6 +361,7 @@ class _Translator:
                     out.append("(?:")
                     self.about.add("REG_UNONPOSIX")
                 elif p.startswith("?=", self.i) or p.startswith("?!", self.i):
+                    self.uses_context = self.end_sensitive = True
                     out.append("(" + p[self.i:self.i + 2])
                     self.i += 2
                     stack.append("look")
@@ -376,6 +384,7 @@ class _Translator:
                 atom = kind != "look"
                 branch_empty = False
             elif c == "|":
+                self.alternation = True
                 if branch_empty:
                     self.about.add("REG_UUNSPEC")
                 out.append("|")
@@ -414,10 +423,14 @@ class _Translator:
                 atom = True
                 branch_empty = False
             elif c == "^":
-                out.append("(?m:^)" if self.lineanchor else r"(?<![\s\S])")
+                if self.notbol:
+                    out.append(r"(?<=\n)" if self.lineanchor else "(?!)")
+                else:
+                    out.append("(?m:^)" if self.lineanchor else r"(?<![\s\S])")
                 atom = False
                 branch_empty = False
             elif c == "$":
+                self.end_sensitive = True
                 out.append("(?m:$)" if self.lineanchor else r"\Z")
                 atom = False
                 branch_empty = False
@@ -464,20 +477,85 @@ def _collating_element(name):
     raise _bad("invalid collating element")
 
 
+class Match:
+    """A match with absolute spans: `spans[g]` is (start, end) or (-1, -1)."""
+
+    __slots__ = ("spans", "text", "ngroups")
+
+    def __init__(self, m, offset, text):
+        self.ngroups = m.re.groups
+        self.spans = [(a + offset, b + offset) if a >= 0 else (-1, -1)
+                      for a, b in (m.span(g) for g in range(self.ngroups + 1))]
+        self.text = text
+
+    def span(self, g=0):
+        return self.spans[g]
+
+    def start(self):
+        return self.spans[0][0]
+
+    def end(self):
+        return self.spans[0][1]
+
+    def group(self, g=0):
+        a, b = self.spans[g]
+        return self.text[a:b] if a >= 0 else ""
+
+
 class CompiledRegex:
     """A translated Tcl regular expression: `rx` (Python pattern), `groups`,
-    `about` (the -about flag names, in Tcl's order)."""
+    `about` (the -about flag names, in Tcl's order).
 
-    __slots__ = ("rx", "groups", "about")
+    Tcl matches from a start offset on the *substring* there (as if the
+    string began at the offset, with ^ not matching unless -lineanchor sees a
+    newline).  Python's search(pos) gives the same result unless the pattern
+    looks at the preceding text (\\A, \\m, \\y, lookahead...); such patterns
+    are matched on the substring with a variant compiled for that case."""
 
-    def __init__(self, rx, groups, about):
+    __slots__ = ("rx", "groups", "about", "notbol_rx", "prefer")
+
+    def __init__(self, rx, groups, about, notbol_rx, prefer=None):
         self.rx = rx
         self.groups = groups
         self.about = about
+        self.notbol_rx = notbol_rx
+        self.prefer = prefer
+
+    def search_at(self, s, offset=0):
+        """The first match at or after `offset`, as a Match, or None."""
+        if offset == 0 or self.notbol_rx is None:
+            m = self.rx.search(s, offset)
+            if m is not None and self.prefer is not None:
+                m = self._posix_extent(s, m)
+            return Match(m, 0, s) if m else None
+        sub = s[offset:]
+        m = self.notbol_rx.search(sub)
+        return Match(m, offset, s) if m else None
+
+    def _posix_extent(self, s, m):
+        """Tcl's rule for the match's extent at its start: the longest match
+        (an RE with alternatives) or the shortest (an RE whose first
+        quantifier is non-greedy).  Only used for REs with no constraint on
+        the following text, so fullmatch up to a chosen end is exact."""
+        start, end = m.span()
+        if self.prefer == "longest":
+            for e in range(min(len(s), end + _LONGEST_WINDOW), end, -1):
+                mm = self.rx.fullmatch(s, start, e)
+                if mm is not None:
+                    return mm
+        else:
+            for e in range(start, end):
+                mm = self.rx.fullmatch(s, start, e)
+                if mm is not None:
+                    return mm
+        return m
 
     def search(self, s, pos=0):
         return self.rx.search(s, pos)
 
+
+# How far past Python's match a longer POSIX match is looked for.
+_LONGEST_WINDOW = 64
 
 _ABOUT_ORDER = ("REG_UBACKREF", "REG_ULOOKAHEAD", "REG_UBOUNDS", "REG_UBRACES",
                 "REG_UBSALNUM", "REG_UPBOTCH", "REG_UBBS", "REG_UNONPOSIX", "REG_UUNSPEC",
@@ -525,22 +603,34 @@ def compile_regex(pattern, nocase=False, expanded=False, linestop=False, lineanc
                     expanded = True
                 elif ch == "t":
                     expanded = False
+    notbol_source = None
+    prefer = None
     if literal:
         source, groups, about = re.escape(body), 0, set()
     else:
         tr = _Translator(body, expanded, linestop, lineanchor)
         source = tr.translate()
         groups, about = tr.groups, tr.about
+        if not tr.end_sensitive and not tr.uses_context:
+            if tr.first_quantifier is False:
+                prefer = "shortest"
+            elif tr.alternation:
+                prefer = "longest"
+        if tr.uses_context:
+            notbol_source = _Translator(body, expanded, linestop, lineanchor,
+                                        notbol=True).translate()
     flags = re.IGNORECASE if nocase else 0
     try:
         rx = re.compile(source, flags)
+        notbol_rx = re.compile(notbol_source, flags) if notbol_source else None
     except re.error as e:
         raise TclError(f"couldn't compile regular expression pattern: {e}") from None
     except (OverflowError, RecursionError):
         raise _bad("regular expression too big") from None
     if rx.search("") is not None:
         about.add("REG_UEMPTYMATCH")
-    compiled = CompiledRegex(rx, groups, [a for a in _ABOUT_ORDER if a in about])
+    compiled = CompiledRegex(rx, groups, [a for a in _ABOUT_ORDER if a in about], notbol_rx,
+                             prefer)
     if len(_cache) > 500:
         _cache.clear()
     _cache[key] = compiled
@@ -625,7 +715,7 @@ def cmd_regexp(interp, argv):
     last = None
     nvalues = rx.groups + 1 if inline else len(names)
     while True:
-        m = rx.search(s, offset)
+        m = rx.search_at(s, offset)
         if m is None:
             break
         count += 1
@@ -649,14 +739,14 @@ def _match_values(m, count, indices):
     """Match and group values (strings or index pairs) of one match."""
     values = []
     for g in range(count):
-        if g > m.re.groups:
+        if g > m.ngroups:
             values.append(make_list([-1, -1]) if indices else "")
             continue
         start, end = m.span(g)
         if indices:
             values.append(make_list([start, end - 1]) if start >= 0 else make_list([-1, -1]))
         else:
-            values.append(m.group(g) or "" if start >= 0 else "")
+            values.append(m.group(g))
     return values
 
 
@@ -695,8 +785,8 @@ def _expand(parts, m):
     out = []
     for part in parts:
         if type(part) is int:
-            if part <= m.re.groups:
-                out.append(m.group(part) or "")
+            if part <= m.ngroups:
+                out.append(m.group(part))
         else:
             out.append(part)
     return "".join(out)
@@ -724,7 +814,7 @@ def cmd_regsub(interp, argv):
         count = 0
         n = len(s)
         while offset <= n:
-            m = rx.search(s, offset)
+            m = rx.search_at(s, offset)
             if m is None:
                 break
             count += 1
