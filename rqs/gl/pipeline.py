@@ -138,6 +138,7 @@ class Pipeline:
         face = st.color_material_face
         _set(prog, "u_cm_face", (face != "back", face != "front"))
         _write(prog, "u_clip", st.clip_planes)
+        _set(prog, "u_clip_on", tuple(st.is_on(f"clip_plane{i}") for i in range(6)))
         _set(prog, "u_flat", st.shade_model == "flat")
         _set(prog, "u_index_size", float(layer.index_size))
         _set(prog, "u_fog", st.is_on("fog"))

@@ -50,6 +50,7 @@ uniform vec4 u_model_ambient;
 uniform int u_cm_mode;      // -1 off, 0 ambient, 1 diffuse, 2 both, 3 specular, 4 emission
 uniform bvec2 u_cm_face;    // which faces track the colour
 uniform vec4 u_clip[6];
+uniform bool u_clip_on[6];
 
 in vec4 in_pos;
 in vec4 in_color;
@@ -148,7 +149,8 @@ void main() {
     vec4 eye4 = u_mv * in_pos;
     gl_Position = u_proj * eye4;
     gl_PointSize = u_point_size;
-    for (int i = 0; i < 6; i++) gl_ClipDistance[i] = dot(u_clip[i], eye4);
+    // Mesa clips by every distance written, enabled or not: give disabled planes 1
+    for (int i = 0; i < 6; i++) gl_ClipDistance[i] = u_clip_on[i] ? dot(u_clip[i], eye4) : 1.0;
     vec3 eye = eye4.xyz / eye4.w;
     v_fogz = abs(eye.z);
     v_edge = u_edge_attr ? in_edge : 1.0;
@@ -234,6 +236,11 @@ GEOMETRY = """
 #version 330
 layout(triangles) in;
 layout(OUT_PRIMITIVE, max_vertices = 6) out;
+in gl_PerVertex {
+    vec4 gl_Position;
+    float gl_PointSize;
+    float gl_ClipDistance[6];
+} gl_in[];
 uniform bool u_ccw;
 uniform bool u_draw_front;   // this pass draws front faces
 uniform bool u_draw_back;    // ... and/or back faces
