@@ -313,3 +313,29 @@ def test_hyperboloid_distance_through_tcl(interp):
         pytest.approx(math.sqrt((1.5 - 3) ** 2 + 1.25), abs=1e-12)
     # Two sheets z² = ρ² + 1: from the origin d² = 2ρ² + 1, least at the vertex: d = 1.
     assert float(interp.eval("hyp0 distance {0 0 0} -1")) == pytest.approx(1.0, abs=1e-12)
+
+
+def test_read_into_an_existing_volume(interp, tmp_path):
+    interp.eval("fsphere")
+    interp.eval("volume byte 6 5 4 -function sph0")
+    interp.eval(f"vol0 write -vdf {tmp_path}/a.vdf")
+    interp.eval(f"vol0 write -raw {tmp_path}/a.raw")
+    interp.eval("volume byte 2 2 2 -bad 7")
+    interp.eval(f"vol1 read -vdf {tmp_path}/a.vdf")
+    assert [interp.eval(f"vol1 {s}") for s in ("width", "height", "depth", "bad")] == \
+        ["6", "5", "4", "7.0"]
+    assert interp.eval("vol1 world") == interp.eval("vol0 world")
+    assert interp.eval("vol1 scale") == interp.eval("vol0 scale")
+    np.testing.assert_array_equal(registry(interp).get("vol1").data, registry(interp).get("vol0").data)
+    interp.eval("volume byte 6 5 4")
+    interp.eval(f"vol2 read -raw {tmp_path}/a.raw")
+    np.testing.assert_array_equal(registry(interp).get("vol2").data, registry(interp).get("vol0").data)
+    # Failed reads leave the volume exactly as it was.
+    (tmp_path / "bad.vdf").write_bytes(b"\xfe\xed\xbe\xef" + bytes(200))
+    (tmp_path / "short.raw").write_bytes(bytes(119))
+    before = registry(interp).get("vol1").data.copy()
+    for script in (f"vol1 read -vdf {tmp_path}/bad.vdf", f"vol1 read -raw {tmp_path}/short.raw",
+                   f"vol1 read -vdf {tmp_path}/none.vdf", "vol1 read -vdf"):
+        error_of(interp, script)
+    np.testing.assert_array_equal(registry(interp).get("vol1").data, before)
+    assert interp.eval("vol1 width") == "6"

@@ -432,8 +432,38 @@ class Volume(RQSObject):
             vdf.write_raw(self, opts["-raw"], opts.get("-byteorder", "little"))
         return ""
 
+    def _w_read(self, interp, handle, args):
+        """`vol0 read -vdf FILE` (takes the file's dimensions, world and scale) or
+        `vol0 read -raw FILE ?-byteorder big|little?` (the volume's own dimensions).
+        The volume changes only once the whole file has been read and checked."""
+        usage = f'wrong # args: should be "{handle} read -vdf|-raw fileName ?-byteorder big|little?"'
+        if len(args) < 2:
+            raise TclError(usage)
+        opts = parse_options(args, {"-vdf": STRING, "-raw": STRING,
+                                    "-byteorder": choice("big", "little")}, 0)
+        if ("-vdf" in opts) == ("-raw" in opts):
+            raise TclError(usage)
+        from rqs.objects import vdf
+
+        if "-vdf" in opts:
+            contents = vdf.read_vdf(opts["-vdf"])
+            depth, height, width = contents["data"].shape
+            fresh = Volume(self.dtype, width, height, depth, world=contents["world"],
+                           bad=self.bad, data=contents["data"])
+            fresh.world_is_default = False
+            fresh.scale = contents["scale"]
+        else:
+            width, height, depth = self.shape
+            data = vdf.read_raw(opts["-raw"], self.dtype, width, height, depth,
+                                opts.get("-byteorder", "little"))
+            fresh = Volume(self.dtype, width, height, depth, world=self.world, bad=self.bad,
+                           data=data)
+            fresh.world_is_default = self.world_is_default
+        self.replace(fresh)
+        return ""
+
     subcommands = {
-        "name": _w_name,
+        "name": _w_name, "read": _w_read,
         "width": _w_dim(0, "width"), "height": _w_dim(1, "height"), "depth": _w_dim(2, "depth"),
         "voxelWidth": _w_voxel(0, "voxelWidth"), "voxelHeight": _w_voxel(1, "voxelHeight"),
         "voxelDepth": _w_voxel(2, "voxelDepth"),
