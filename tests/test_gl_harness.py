@@ -63,12 +63,12 @@ def make_interp():
 
 def read_pnm(path):
     """(magic, maxval, pixels top row first): (h, w, 3) for P6, (h, w) for P5."""
+    import re
+
     blob = open(path, "rb").read()
-    parts = blob.split(maxsplit=4)
-    magic, w, h, maxval = parts[0], int(parts[1]), int(parts[2]), int(parts[3])
-    body = parts[4] if len(parts) > 4 else b""
-    header_len = len(blob) - len(body)
-    body = blob[header_len:]
+    m = re.match(rb"(P[56])\s+(\d+)\s+(\d+)\s+(\d+)\s", blob)
+    magic, w, h, maxval = m.group(1), int(m.group(2)), int(m.group(3)), int(m.group(4))
+    body = blob[m.end():]
     dtype = ">u2" if maxval > 255 else np.uint8
     data = np.frombuffer(body, dtype=dtype)
     if magic == b"P6":

@@ -46,7 +46,8 @@ def color_index(word):
     try:
         return get_double(word)
     except TclError:
-        raise TclError(f'expected a colour index but got "{word}"') from None
+        raise TclError(f'expected a colour index (the active buffer is in colour-index '
+                       f'mode) but got "{word}"') from None
 
 
 def boolean(word):
