@@ -941,7 +941,7 @@ def cmd_try(interp, argv):
             fin = to_str(argv[i + 1])
             i += 2
         else:
-            raise TclError(f'bad handler "{kw}": must be finally, on, or trap',
+            raise TclError(f'bad handler type "{kw}": must be finally, on, or trap',
                            "TCL LOOKUP INDEX handler " + kw)
     if handlers and handlers[-1][3] == "-":
         raise TclError('last non-finally clause must not have a body of "-"',

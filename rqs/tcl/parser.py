@@ -411,8 +411,7 @@ def _script_one(self, i):
                 break
         if i >= n or s[i] == "\n" or s[i] == ";":
             break
-    text = s[start:i].rstrip(" \t\v\f\r")
-    return Command(words, text, self.line_at(start), start), i
+    return Command(words, s[start:i], self.line_at(start), start), i
 
 
 def _line_at(self, pos):

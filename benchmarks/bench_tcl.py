@@ -1,0 +1,153 @@
+"""Benchmark the Tcl interpreter against tclsh (issue 3's benchmark set).
+
+    python3 benchmarks/bench_tcl.py [--inprocess] [--repeat N]
+
+Each benchmark is one Tcl script, run under `python3 -m rqs SCRIPT` and
+under /usr/bin/tclsh; the script times its own work with `clock
+microseconds` so interpreter start-up is excluded, and prints the elapsed
+microseconds.  The best of --repeat runs counts.  Prints each time, the
+ratio rqs/tclsh, and the geometric mean of the ratios (target: <= 15, none
+above 40).  --inprocess runs rqs inside this Python process instead.
+"""
+
+import argparse
+import math
+import os
+import shutil
+import subprocess
+import sys
+import tempfile
+import time
+
+TIMER = """
+set __t0 [clock microseconds]
+%s
+puts [expr {[clock microseconds] - $__t0}]
+"""
+
+BENCHMARKS = {
+    "for-loop in proc (1M)": """
+proc run {} {
+    set n 0
+    for {set i 0} {$i < 1000000} {incr i} {
+        if {$i % 3 == 0} { incr n }
+    }
+    return $n
+}
+run
+""",
+    "for-loop top level (1M)": """
+set n 0
+for {set i 0} {$i < 1000000} {incr i} {
+    if {$i % 3 == 0} { incr n }
+}
+""",
+    "proc calls (100k)": """
+proc add {a b} { return [expr {$a + $b}] }
+proc run {} {
+    set s 0
+    for {set i 0} {$i < 100000} {incr i} { set s [add $s $i] }
+    return $s
+}
+run
+""",
+    "lappend + lsort -integer (100k)": """
+proc run {} {
+    set l {}
+    for {set i 0} {$i < 100000} {incr i} { lappend l [expr {($i * 7919) % 100003}] }
+    return [llength [lsort -integer $l]]
+}
+run
+""",
+    "string map/append/length (100k)": """
+proc run {} {
+    set s ""
+    set n 0
+    for {set i 0} {$i < 100000} {incr i} {
+        set t [string map {a b c d} "abc$i"]
+        append s $t
+        incr n [string length $t]
+    }
+    return [list $n [string length $s]]
+}
+run
+""",
+    "fib 25 (recursive)": """
+proc fib {n} {
+    if {$n < 2} { return $n }
+    return [expr {[fib [expr {$n - 1}]] + [fib [expr {$n - 2}]]}]
+}
+fib 25
+""",
+    "dict incr (200k)": """
+proc run {} {
+    set d [dict create]
+    for {set i 0} {$i < 200000} {incr i} { dict incr d [expr {$i % 100}] }
+    return [dict size $d]
+}
+run
+""",
+    "array incr (200k)": """
+proc run {} {
+    for {set i 0} {$i < 200000} {incr i} { incr a([expr {$i % 100}]) }
+    return [array size a]
+}
+run
+""",
+}
+
+
+def run_script(cmd, text):
+    with tempfile.NamedTemporaryFile("w", suffix=".tcl", delete=False) as fh:
+        fh.write(TIMER % text)
+        path = fh.name
+    try:
+        out = subprocess.run(cmd + [path], capture_output=True, text=True, timeout=900)
+        if out.returncode != 0:
+            raise RuntimeError(f"{cmd[0]} failed: {out.stderr}")
+        return int(out.stdout.split()[-1]) / 1e6
+    finally:
+        os.unlink(path)
+
+
+def run_inprocess(text):
+    import io
+    sys.path.insert(0, os.path.join(os.path.dirname(__file__), ".."))
+    from rqs.tcl import Interp
+    interp = Interp()
+    interp.stdout = io.StringIO()
+    interp.eval(TIMER % text)
+    return int(interp.stdout.getvalue().split()[-1]) / 1e6
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("--repeat", type=int, default=1)
+    ap.add_argument("--inprocess", action="store_true")
+    ap.add_argument("--only", default=None, help="substring of a benchmark name")
+    args = ap.parse_args()
+    tclsh = shutil.which("tclsh") or "/usr/bin/tclsh"
+    root = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..")
+    env_cmd = [sys.executable, "-m", "rqs"]
+    os.environ["PYTHONPATH"] = root + os.pathsep + os.environ.get("PYTHONPATH", "")
+    ratios = []
+    print(f"{'benchmark':36s} {'tclsh s':>9s} {'rqs s':>9s} {'ratio':>7s}")
+    for name, text in BENCHMARKS.items():
+        if args.only and args.only not in name:
+            continue
+        t_tcl = min(run_script([tclsh], text) for _ in range(args.repeat))
+        if args.inprocess:
+            t_rqs = min(run_inprocess(text) for _ in range(args.repeat))
+        else:
+            t_rqs = min(run_script(env_cmd, text) for _ in range(args.repeat))
+        r = t_rqs / t_tcl
+        ratios.append(r)
+        print(f"{name:36s} {t_tcl:9.3f} {t_rqs:9.3f} {r:7.1f}", flush=True)
+    if ratios:
+        gm = math.exp(sum(math.log(r) for r in ratios) / len(ratios))
+        print(f"{'geometric mean':36s} {'':9s} {'':9s} {gm:7.1f}")
+        print(f"max ratio {max(ratios):.1f}")
+
+
+if __name__ == "__main__":
+    main()

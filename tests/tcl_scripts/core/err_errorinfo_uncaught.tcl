@@ -1,0 +1,7 @@
+proc f {x} {
+  if {$x > 0} {
+    error "bad x: $x"
+  }
+}
+puts start
+f 3

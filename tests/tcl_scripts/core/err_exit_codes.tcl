@@ -1,0 +1,3 @@
+puts "about to exit"
+exit 3
+puts never

@@ -1,0 +1,4 @@
+catch {apply {{x} {
+   expr {$x + "a"}
+}} 1}
+puts $::errorInfo
