@@ -64,6 +64,10 @@ def test_sphere_widget(interp):
     interp.eval("sph0 configure -radius 0.5")
     assert interp.eval("sph0 radius") == "0.5"
     assert interp.eval("sph0 configure -radius") == "-radius 0.5"
+    assert interp.eval("sph0 configure -rad") == "-radius 0.5"
+    assert interp.eval("sph0 configure -world") == "-world {-1.5 -1.5 -1.5} {1.5 1.5 1.5}"
+    assert error_of(interp, "sph0 configure -x") == \
+        'bad option "-x": must be -point, -radius, or -world'
     assert interp.eval("fsphere") == "sph1"
 
 

@@ -34,7 +34,7 @@ from rqs.objects.base import RQSObject
 from rqs.objects.datatypes import (POINT3, WORLD, format_number, format_point,
                                    format_points, parse_point3)
 from rqs.tcl.errors import TclError
-from rqs.tcl.options import DOUBLE, parse_options
+from rqs.tcl.options import DOUBLE, match_choice, parse_options
 from rqs.tcl.values import get_double, join_list
 
 DEFAULT_WORLD = ((-1.0, -1.0, -1.0), (1.0, 1.0, 1.0))
@@ -220,10 +220,13 @@ class Function(RQSObject):
                 items.append(f"{opt} {self.format_param(param)}" if param == "world"
                              else join_list([opt, self.format_param(param)]))
             return join_list(items)
-        if len(args) == 1 and args[0] in self.options:
-            # As Tk: `configure -opt` reports that one option.
-            param = self.options[args[0]][0]
-            return join_list([args[0], self.format_param(param)])
+        if len(args) == 1:
+            # As Tk: `configure -opt` reports that one option (unique prefixes too).
+            opt = match_choice(args[0], list(self.options))
+            param = self.options[opt][0]
+            if param == "world":
+                return f"{opt} {self.format_param(param)}"
+            return join_list([opt, self.format_param(param)])
         self.configure(**self.parse(args, 0))
         return ""
 
