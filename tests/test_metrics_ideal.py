@@ -174,3 +174,56 @@ def test_band_with_both_ends_gives_both_sheets():
     assert gsap.ideal_surface_area(s, mesh) == pytest.approx(area, rel=1e-12)
     vol = 4 / 3 * math.pi * (1.3 ** 3 - 1.25 ** 1.5)
     assert vp.ideal_enclosed_volume(s, mesh) == pytest.approx(vol, rel=1e-12)
+
+
+def test_marschner_lobb_area_against_marching_cubes_extrapolation():
+    # Independent truth: march's area at 64³ and 128³, Richardson-extrapolated (second order).
+    from rqs.modules.march import march_volume
+    from rqs.objects.functions import MarschnerLobb
+    from rqs.objects.volume import Volume
+
+    f = MarschnerLobb()
+    areas = []
+    for n in (64, 128):
+        vol = Volume.from_function(f, "float", n, n, n)
+        areas.append(march_volume(vol, low=-1.0, high=0.5, normals=False).area())
+    extrapolated = (4 * areas[1] - areas[0]) / 3
+    assert ideal.level_area(f, 0.5, f.world) == pytest.approx(extrapolated, rel=5e-3)
+
+
+@pytest.mark.parametrize("tau", [0.3, 0.5])
+def test_marschner_lobb_volume_against_monte_carlo(tau):
+    from rqs.objects.functions import MarschnerLobb
+
+    f = MarschnerLobb()
+    box = np.array([[-0.7, -0.5, -0.8], [0.9, 0.6, 0.5]]) if tau == 0.5 else f.world
+    rng = np.random.default_rng(7)
+    p = rng.uniform(box[0], box[1], (2_000_000, 3))
+    inside = f.value(p) <= tau
+    frac = inside.mean()
+    size = float(np.prod(box[1] - box[0]))
+    sigma = size * math.sqrt(frac * (1 - frac) / len(p))
+    assert abs(ideal.sublevel_volume(f, tau, box) - size * frac) < 4 * sigma
+
+
+class ParametricSphere:
+    """The unit sphere as two patches (upper and lower half), θ = 2πu, φ = π(v + patch)/2."""
+
+    npatches = 2
+    low = high = volume = None
+
+    def evaluate(self, patch, u, v):
+        th, ph = 2 * np.pi * u, np.pi * (v + patch) / 2
+        p = np.stack([np.sin(ph) * np.cos(th), np.sin(ph) * np.sin(th), np.cos(ph)], 1)
+        du = 2 * np.pi * np.stack([-np.sin(ph) * np.sin(th), np.sin(ph) * np.cos(th), 0 * th], 1)
+        dv = np.pi / 2 * np.stack([np.cos(ph) * np.cos(th), np.cos(ph) * np.sin(th), -np.sin(ph)], 1)
+        return p, du, dv
+
+
+def test_gsap_on_a_parametric_surface_uses_eq_4_1():
+    surf = ParametricSphere()
+    s = Sphere(radius=1.0, world=BOX)
+    assert gsap.surface_area(surf) == pytest.approx(4 * math.pi, rel=1e-12)
+    assert abs(gsap.gsap(s, surf, relative=True)) < 1e-12
+    s2 = Sphere(radius=0.5, world=BOX)
+    assert gsap.gsap(s2, surf, relative=True) == pytest.approx(3.0, rel=1e-12)

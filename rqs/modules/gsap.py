@@ -4,8 +4,8 @@
     gsap_abs    = |Area_est − Area_ideal| / Area_ideal        (Eq. 4.3)
 
 Area_est is the reconstruction's area: Σ of its facets' areas for a mesh
-(Sec. 4.3), or Eq. 4.1 with H = 1 for a parametric surface, estimated by Monte
-Carlo with the same sampler as pdp and ivp.  Area_ideal is the area of the
+(Sec. 4.3), or Eq. 4.1 with H = 1 for a parametric surface, by Gauss–Legendre
+quadrature on each patch.  Area_ideal is the area of the
 reference isosurface F = τ inside the world box of the surface's volume
 (ideal.py).  Design note 10: with no option the result is the plain difference
 Area_est − Area_ideal; `-relative` gives Eq. 4.2 and `-abs` Eq. 4.3.  The
@@ -21,19 +21,30 @@ from rqs.tcl.options import FLAG, parse_options
 USAGE = "functionName surfaceName ?-relative? ?-abs?"
 SPEC = {"-relative": FLAG, "-abs": FLAG}
 
-PARAMETRIC_SAMPLES = 1_000_000  # Eq. 4.1 samples for a parametric surface's area
+QUADRATURE_NODES = 24  # Gauss–Legendre nodes per patch and direction
 
 
-def surface_area(surface, seed=0):
-    """Area of a mesh, or the Monte Carlo area (Eq. 4.1, H = 1) of a parametric surface."""
+def surface_area(surface):
+    """Area of a mesh (Σ facet areas, Sec. 4.3), or Eq. 4.1 with H = 1 for a parametric one.
+
+    On a parametric surface each patch's ∫∫ |∂I/∂u × ∂I/∂v| du dv over [0, 1]² is done by
+    tensor Gauss–Legendre quadrature: the integrand is the square root of a polynomial, smooth
+    on a regular patch, so 24×24 nodes give close to machine precision.
+    """
+    import numpy as np
+
     if not common.is_parametric(surface):
         return surface.area()
-    from rqs.modules.sampling import sample_chunks
-
+    x, w = np.polynomial.legendre.leggauss(QUADRATURE_NODES)
+    t, wt = 0.5 * (x + 1.0), 0.5 * w
+    u, v = (a.ravel() for a in np.meshgrid(t, t, indexing="ij"))
+    weight = np.outer(wt, wt).ravel()
     total = 0.0
-    for _, weights in sample_chunks(surface, PARAMETRIC_SAMPLES, seed):
-        total += float(weights.sum())
-    return total / PARAMETRIC_SAMPLES * surface.npatches
+    for patch in range(int(surface.npatches)):
+        ids = np.full(u.size, patch)
+        _, du, dv = surface.evaluate(ids, u, v)
+        total += float(weight @ np.linalg.norm(np.cross(du, dv), axis=1))
+    return total
 
 
 def ideal_surface_area(reference, surface, band=None):

@@ -184,7 +184,8 @@ def _level_sheets(function, tau, box):
                                 turning=(0.0,)))
         return sheets
     raise TclError(f"the ideal isosurface of a {name} function has no area or volume "
-                   "formula here (sphere, cylinder, hyperboloid and torus are supported)")
+                   "formula here (sphere, cylinder, hyperboloid, torus and "
+                   "Marschner-Lobb are supported)")
 
 
 def _level_sections(function, tau, box):
@@ -261,6 +262,16 @@ def _integrate(fn, points):
     return total
 
 
+def _integrate_smoothed(fn, a, b):
+    """∫ₐᵇ fn with s = a + (b − a)(1 − cos πt)/2: removes 1/√ endpoint singularities."""
+    half = 0.5 * (b - a)
+
+    def mapped(t):
+        return fn(a + half * (1.0 - np.cos(math.pi * t))) * half * math.pi * np.sin(math.pi * t)
+
+    return _integrate(mapped, [0.0, 1.0])
+
+
 def _rect(function, box):
     a, b = function.center[0], function.center[1]
     return (box[0, 0] - a, box[1, 0] - a, box[0, 1] - b, box[1, 1] - b)
@@ -299,6 +310,8 @@ def _closed_form(function, tau, box):
 def level_area(function, tau, box):
     """Area of F = τ inside box (a (2, 3) array of min and max corners)."""
     box = np.asarray(box, dtype=np.float64)
+    if function.name == "marschner-lobb":
+        return MarschnerLobbLevel(function, tau, box).area()
     closed = _closed_form(function, tau, box)
     if closed is not None:
         return closed[0]
@@ -322,6 +335,8 @@ def level_area(function, tau, box):
 def sublevel_volume(function, tau, box):
     """Volume of {F ≤ τ} inside box."""
     box = np.asarray(box, dtype=np.float64)
+    if function.name == "marschner-lobb":
+        return MarschnerLobbLevel(function, tau, box).volume()
     closed = _closed_form(function, tau, box)
     if closed is not None:
         return closed[1]
@@ -342,6 +357,124 @@ def sublevel_volume(function, tau, box):
     for _, rho in parts:
         points.update(_breakpoints(rho, za, zb, radii, turning))
     return _integrate(integrand, sorted(points))
+
+
+class MarschnerLobbLevel:
+    """F = τ of the Marschner–Lobb function as graphs over the (x, y) plane.
+
+    With w = z − c and s the distance from the axis, F = τ reads
+    sin(πw/2) = σ(s) := 1 + α(1 + ρ_r(s)) − 2τ(1 + α), ρ_r(s) = cos(2π f_M cos(πs/2)).
+    Where |σ| ≤ 1 it has the branches w = g(s) + 4k and w = 2 − g(s) + 4k,
+    g = (2/π) asin σ, each a graph of revolution with area element
+    √(1 + g'²) dx dy, so the clipped area is Σ ∫ s Θ(s) √(1 + g'(s)²) ds over the
+    s where the branch lies in the box.  {F ≤ τ} is {sin(πw/2) ≥ σ(s)}: over
+    each (x, y) the w-intervals [g, 2 − g] + 4k, of total length L(s) inside
+    [w₀, w₁], so the volume is ∫ s Θ(s) L(s) ds.  The s-axis is split where σ
+    has an extremum (so σ is monotone on each piece), where |σ| = 1, where a
+    branch meets w₀ or w₁ and at the critical radii of the rectangle.
+    """
+
+    def __init__(self, function, tau, box):
+        p = function.params
+        self.alpha, self.fm = p["alpha"], p["fm"]
+        self.tau = tau
+        self.rect = _rect(function, box)
+        c = function.center[2]
+        self.w0, self.w1 = box[0, 2] - c, box[1, 2] - c
+        x0, x1, y0, y1 = self.rect
+        self.s_max = max(math.hypot(x, y) for x in (x0, x1) for y in (y0, y1))
+        self.s_min = 0.0 if (x0 <= 0 <= x1 and y0 <= 0 <= y1) else min(
+            math.hypot(min(max(0.0, x0), x1), min(max(0.0, y0), y1)), self.s_max)
+        self.ks = range(math.floor((self.w0 - 3) / 4), math.ceil((self.w1 + 1) / 4) + 1)
+
+    def sigma(self, s):
+        a, f = self.alpha, self.fm
+        rho = np.cos(2 * math.pi * f * np.cos(0.5 * math.pi * s))
+        return 1.0 + a * (1.0 + rho) - 2.0 * self.tau * (1.0 + a)
+
+    def dsigma(self, s):
+        a, f = self.alpha, self.fm
+        phase = 2 * math.pi * f * np.cos(0.5 * math.pi * s)
+        return a * math.pi ** 2 * f * np.sin(0.5 * math.pi * s) * np.sin(phase)
+
+    def g(self, s):
+        return (2.0 / math.pi) * np.arcsin(np.clip(self.sigma(s), -1.0, 1.0))
+
+    def _roots(self, fn, pieces):
+        """Roots of fn on each monotone piece (at most one per piece)."""
+        from scipy.optimize import brentq
+
+        roots = []
+        for a, b in zip(pieces[:-1], pieces[1:]):
+            fa, fb = fn(a), fn(b)
+            if fa == 0.0:
+                roots.append(a)
+            elif fa * fb < 0:
+                roots.append(brentq(fn, a, b, xtol=1e-15, rtol=4 * np.finfo(float).eps))
+        return roots
+
+    def _breakpoints(self):
+        lo, hi = self.s_min, self.s_max
+        grid = np.linspace(lo, hi, max(2001, int(4000 * self.fm * (hi - lo)) + 1))
+        d = self.dsigma(grid)
+        pieces = {lo, hi}
+        pieces.update(self._roots(lambda x: float(self.dsigma(x)),
+                                  list(grid[np.r_[True, np.sign(d[1:]) != np.sign(d[:-1])]])
+                                  + [hi]))
+        pieces.update(r for r in _critical_radii(self.rect) if lo < r < hi)
+        pieces = sorted(pieces)
+        points = set(pieces)
+        for level in (-1.0, 1.0):
+            points.update(self._roots(lambda x: float(self.sigma(x)) - level, pieces))
+        for k in self.ks:
+            for w in (self.w0, self.w1):
+                for shift, sign in ((4 * k, 1.0), (2 + 4 * k, -1.0)):
+                    target = (w - shift) * sign  # g(s) = target on this branch
+                    if -1.0 <= target <= 1.0:
+                        level = math.sin(0.5 * math.pi * target)
+                        points.update(self._roots(lambda x: float(self.sigma(x)) - level, pieces))
+        return sorted(p for p in points if lo <= p <= hi)
+
+    def _theta(self, s):
+        return circle_angle_in_rect(s, self.rect)
+
+    def area(self):
+        points = self._breakpoints()
+        total = 0.0
+        for k in self.ks:
+            for shift, sign in ((4 * k, 1.0), (2 + 4 * k, -1.0)):
+                def w(s):
+                    return shift + sign * self.g(s)
+
+                def integrand(s):
+                    sig = np.clip(self.sigma(s), -1.0, 1.0)
+                    slope = (2.0 / math.pi) * self.dsigma(s) / np.sqrt(np.maximum(1 - sig * sig, 1e-300))
+                    return s * self._theta(s) * np.sqrt(1.0 + slope * slope)
+
+                for a, b in zip(points[:-1], points[1:]):
+                    mid = np.array([0.5 * (a + b)])
+                    if abs(float(self.sigma(mid)[0])) > 1.0:
+                        continue
+                    if self.w0 <= float(w(mid)[0]) <= self.w1:
+                        total += _integrate_smoothed(integrand, a, b)
+        return total
+
+    def column_length(self, s):
+        """L(s): length of {w ∈ [w₀, w₁] : sin(πw/2) ≥ σ(s)}."""
+        sig = self.sigma(s)
+        g = self.g(s)
+        length = np.zeros_like(sig)
+        for k in self.ks:
+            lo = np.maximum(g + 4 * k, self.w0)
+            hi = np.minimum(2 - g + 4 * k, self.w1)
+            length += np.maximum(hi - lo, 0.0)
+        length = np.where(sig <= -1.0, self.w1 - self.w0, length)
+        return np.where(sig > 1.0, 0.0, length)
+
+    def volume(self):
+        points = self._breakpoints()
+        return sum(_integrate_smoothed(lambda s: s * self._theta(s) * self.column_length(s), a, b)
+                   for a, b in zip(points[:-1], points[1:]) if b > a)
 
 
 def box_volume(box):
