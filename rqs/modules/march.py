@@ -28,6 +28,8 @@ import numpy as np
 
 DEFAULT_LOW = 0.0
 DEFAULT_HIGH = 255.0
+# Interactive sessions show progress without -status from this many voxels (256³).
+LARGE_VOLUME = 1 << 24
 
 
 def march_array(data, spacing=(1.0, 1.0, 1.0), origin=(0.0, 0.0, 0.0), low=DEFAULT_LOW,
@@ -111,7 +113,7 @@ def parse_band(interp, argv, extra=None):
         raise TclError(f'{name}: volume "{argv[1]}" has no data (it was destroyed; '
                        f'use "{argv[1]} create" to reallocate it)')
     status = None
-    if opts.get("-status"):
+    if opts.get("-status") or (_interactive(interp) and np.prod(volume.shape) >= LARGE_VOLUME):
         stream = getattr(interp, "stderr", None) or sys.stderr
 
         def status(line):
@@ -119,6 +121,10 @@ def parse_band(interp, argv, extra=None):
             stream.flush()
 
     return volume, low, high, opts, status
+
+
+def _interactive(interp):
+    return interp.var_exists("::tcl_interactive") and interp.get_var("::tcl_interactive") == "1"
 
 
 def march_command(interp, argv):

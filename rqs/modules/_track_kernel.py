@@ -1,0 +1,206 @@
+"""The numpy kernel of surface tracking (Sec. 3.2): boundary faces and their connection.
+
+Voxels are the node-centred boxes of Sec. 2.2.1: voxel (x, y, z) is the box of
+one spacing around node (x, y, z).  Its six faces are named by their outward
+normal, X, X̄, Y, Ȳ, Z, Z̄ (Fig. 3.4); here direction d = 0..5 stands for
++x, −x, +y, −y, +z, −z.  A boundary face is a face of a 1-voxel whose
+neighbour across it is a 0-voxel or lies outside the grid (Fig. 3.3).
+
+Tracking.  Crossing one edge of a boundary face f (face of 1-voxel v with
+outward normal n), in the in-plane direction t pointing away from f, the
+surface continues on exactly one face (Shu and Krueger's tracking functions
+T_a step from face to face this way):
+
+    u = v + t (beside v), w = u + n (diagonally across the edge)
+    u a 0-voxel                 -> face t of v      (the surface turns round v)
+    u and w 1-voxels            -> face −t of w     (it turns into the corner)
+    u a 1-voxel, w a 0-voxel    -> face n of u      (it goes straight on)
+
+Testing u first joins 1-voxels only through faces, the same choice marching
+cubes makes on an ambiguous face (rqs.modules.mc_tables).  The relation is
+symmetric, so the boundary faces split into closed surfaces; the kernel finds
+all neighbours at once with sorted-key look-ups and takes the connected
+component of the seed face (scipy.sparse.csgraph), which is the set of faces
+T_Y and T_Z would reach from it.
+"""
+
+import numpy as np
+
+from rqs.modules._mc_kernel import band_thresholds, classify
+
+# Unit step of each direction d, in (x, y, z).
+STEP = np.array([(1, 0, 0), (-1, 0, 0), (0, 1, 0), (0, -1, 0), (0, 0, 1), (0, 0, -1)])
+OPPOSITE = np.array([1, 0, 3, 2, 5, 4])
+# For a face of direction d: the four in-plane directions t (one per edge).
+IN_PLANE = np.array([[2, 3, 4, 5], [2, 3, 4, 5], [0, 1, 4, 5],
+                     [0, 1, 4, 5], [0, 1, 2, 3], [0, 1, 2, 3]])
+# Corners of the face of direction d, as offsets of the voxel's lower corner
+# (0 or 1 along each axis), counter-clockwise seen from outside.
+FACE_CORNERS = np.array([
+    [(1, 0, 0), (1, 1, 0), (1, 1, 1), (1, 0, 1)],   # +x: y then z
+    [(0, 0, 0), (0, 0, 1), (0, 1, 1), (0, 1, 0)],   # −x
+    [(0, 1, 0), (0, 1, 1), (1, 1, 1), (1, 1, 0)],   # +y: z then x
+    [(0, 0, 0), (1, 0, 0), (1, 0, 1), (0, 0, 1)],   # −y
+    [(0, 0, 1), (1, 0, 1), (1, 1, 1), (0, 1, 1)],   # +z: x then y
+    [(0, 0, 0), (0, 1, 0), (1, 1, 0), (1, 0, 0)],   # −z
+])
+
+SLAB_VOXELS = 1 << 21
+
+
+def inside_padded(data, low, high):
+    """1-voxels as uint8, padded by one 0-voxel layer on every side; None for an empty band."""
+    thresholds = band_thresholds(data.dtype, low, high)
+    if thresholds is None:
+        return None
+    nz, ny, nx = data.shape
+    padded = np.zeros((nz + 2, ny + 2, nx + 2), dtype=bool)
+    step = max(1, SLAB_VOXELS // (ny * nx))
+    scratch = np.empty((step, ny, nx), dtype=bool)
+    for z0 in range(0, nz, step):
+        z1 = min(nz, z0 + step)
+        classify(data[z0:z1], thresholds, padded[z0 + 1:z1 + 1, 1:-1, 1:-1], scratch[: z1 - z0])
+    return padded.view(np.uint8)
+
+
+def boundary_faces(padded):
+    """Sorted face keys 6·(padded voxel index) + d of every boundary face."""
+    shape = padded.shape
+    strides = (1, shape[2], shape[1] * shape[2])
+    flat = padded.reshape(-1)
+    keys = []
+    for axis in range(3):
+        # Pairs (p, p + s) that differ: the face is +axis of p or −axis of p + s.  Flat
+        # pairs that wrap to the next row or layer join two padding voxels, so never differ.
+        s = strides[axis]
+        p = np.flatnonzero(flat[:-s] != flat[s:])
+        plus = flat[p].astype(bool)
+        keys.append(np.where(plus, 6 * p + 2 * axis, 6 * (p + s) + 2 * axis + 1))
+    keys = np.concatenate(keys)
+    keys.sort()
+    return keys
+
+
+def face_neighbours(keys, padded):
+    """(F, 4) index of the face across each edge of every face (rules in the module notes)."""
+    shape = padded.shape
+    offset = STEP @ np.array([1, shape[2], shape[1] * shape[2]])
+    flat = padded.reshape(-1)
+    voxel, d = np.divmod(keys, 6)
+    out = np.empty((len(keys), 4), dtype=np.int64)
+    for k in range(4):
+        t = IN_PLANE[d, k]
+        u = voxel + offset[t]
+        w = u + offset[d]
+        u_in = flat[u].astype(bool)
+        w_in = flat[w].astype(bool)
+        target = np.where(~u_in, 6 * voxel + t,
+                          np.where(w_in, 6 * w + OPPOSITE[t], 6 * u + d))
+        out[:, k] = np.searchsorted(keys, target)
+    return out
+
+
+def surface_component(keys, neighbours, seed):
+    """Boolean mask of the faces connected to face `seed` through shared edges."""
+    from scipy.sparse import coo_matrix
+    from scipy.sparse.csgraph import connected_components
+
+    n = len(keys)
+    rows = np.repeat(np.arange(n), 4)
+    graph = coo_matrix((np.ones(4 * n, dtype=np.int8), (rows, neighbours.reshape(-1))),
+                       shape=(n, n)).tocsr()
+    _, labels = connected_components(graph, directed=False)
+    return labels == labels[seed]
+
+
+def seed_face(keys, padded, seed_voxel=None):
+    """Index in `keys` of the seed face.
+
+    Default: the Z̄ (−z) face of the first 1-voxel in scan order (x fastest,
+    then y, then z); that voxel's lower neighbour is never a 1-voxel, so the
+    face always exists, and it is of the X/Z class Sec. 3.2.2 starts from.
+    With seed_voxel (x, y, z) (node indices) the seed is that voxel's first
+    boundary face in the order Z̄, Z, X̄, X, Ȳ, Y; a 1-voxel with no
+    boundary face is followed down (−z) to the last 1-voxel, whose Z̄ face
+    is taken.  Raises ValueError for a seed outside the grid or the band.
+    """
+    shape = padded.shape
+    if seed_voxel is None:
+        return int(np.flatnonzero(keys % 6 == 5)[0])
+    x, y, z = (int(c) for c in seed_voxel)
+    nx, ny, nz = shape[2] - 2, shape[1] - 2, shape[0] - 2
+    if not (0 <= x < nx and 0 <= y < ny and 0 <= z < nz):
+        raise ValueError(f"seed voxel {{{x} {y} {z}}} is outside the grid "
+                         f"(0..{nx - 1}, 0..{ny - 1}, 0..{nz - 1})")
+    p = ((z + 1) * shape[1] + (y + 1)) * shape[2] + (x + 1)
+    flat = padded.reshape(-1)
+    if not flat[p]:
+        raise ValueError(f"seed voxel {{{x} {y} {z}}} is not inside the band")
+    for d in (5, 4, 1, 0, 3, 2):
+        i = np.searchsorted(keys, 6 * p + d)
+        if i < len(keys) and keys[i] == 6 * p + d:
+            return int(i)
+    layer = shape[1] * shape[2]
+    while flat[p - layer]:
+        p -= layer
+    return int(np.searchsorted(keys, 6 * p + 5))
+
+
+def track_faces(data, low, high, seed_voxel=None):
+    """Boundary faces of the seed's surface: (keys, padded) or None when there are none."""
+    padded = inside_padded(data, low, high)
+    if padded is None:
+        return None, None
+    keys = boundary_faces(padded)
+    if not len(keys):
+        return None, None
+    seed = seed_face(keys, padded, seed_voxel)
+    neighbours = face_neighbours(keys, padded)
+    return keys[surface_component(keys, neighbours, seed)], padded
+
+
+def face_quads(keys, padded_shape):
+    """Quads of the faces: corner-lattice vertex indices (shared) and corner coordinates.
+
+    Corner (i, j, k) of the lattice is the voxel corner at node (i, j, k) − ½.
+    Returns (faces (F, 4) into the unique corners, corners (N, 3) as lattice
+    indices in x, y, z).
+    """
+    pz, py, px = padded_shape
+    voxel, d = np.divmod(keys, 6)
+    zi, rem = np.divmod(voxel, py * px)
+    yi, xi = np.divmod(rem, px)
+    base = np.stack([xi - 1, yi - 1, zi - 1], axis=1)        # node index of the voxel
+    corners = base[:, None, :] + FACE_CORNERS[d]             # (F, 4, 3), lattice 0..n
+    cx, cy = px - 1, py - 1                                  # lattice sizes nx + 1, ny + 1
+    lattice = (corners[..., 2] * cy + corners[..., 1]) * cx + corners[..., 0]
+    unique, faces = np.unique(lattice.reshape(-1), return_inverse=True)
+    z, rem = np.divmod(unique, cy * cx)
+    y, x = np.divmod(rem, cx)
+    return faces.reshape(-1, 4), np.stack([x, y, z], axis=1)
+
+
+def corner_gradient(data, lattice, spacing):
+    """Grey-level gradient at voxel corners: the gradient of the trilinear cell they centre.
+
+    Corner (i, j, k) is the centre of the cell with nodes i-1..i, j-1..j,
+    k-1..k (clamped into the grid at the border); the gradient there is the
+    mean of the four differences along each axis over the spacing.
+    """
+    nz, ny, nx = data.shape
+    sizes = np.array([nx, ny, nz])
+    lo = np.clip(lattice - 1, 0, np.maximum(sizes - 2, 0))
+    hi = np.minimum(lo + 1, sizes - 1)       # == lo on a one-node axis: no difference
+    x = (lo[:, 0], hi[:, 0])
+    y = (lo[:, 1], hi[:, 1])
+    z = (lo[:, 2], hi[:, 2])
+    f = {(a, b, c): data[z[c], y[b], x[a]].astype(np.float64)
+         for a in (0, 1) for b in (0, 1) for c in (0, 1)}
+    pairs = [(a, b) for a in (0, 1) for b in (0, 1)]
+    with np.errstate(invalid="ignore", divide="ignore"):
+        gx = sum(f[1, a, b] - f[0, a, b] for a, b in pairs) / (4 * spacing[0])
+        gy = sum(f[a, 1, b] - f[a, 0, b] for a, b in pairs) / (4 * spacing[1])
+        gz = sum(f[a, b, 1] - f[a, b, 0] for a, b in pairs) / (4 * spacing[2])
+    g = np.stack([gx, gy, gz], axis=1)
+    g[~np.isfinite(g)] = 0.0
+    return g
