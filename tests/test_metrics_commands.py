@@ -213,3 +213,20 @@ def test_worked_example_of_section_5_2_3(tmp_path):
     ideal_area = corner_area(math.sqrt(1 + tau), 1.5)
     est = trimesh.Trimesh(surf.vertices, surf.triangles(), process=False).area
     assert float(match.group(1)) == pytest.approx((est - ideal_area) / ideal_area, rel=1e-5)
+
+
+def test_status_reports_progress_on_stderr(interp):
+    import io
+
+    saved = interp.stderr
+    interp.stderr = io.StringIO()
+    try:
+        quiet = interp.eval("ivp sph0 surf0 -nsamples 300000 -seed 1")
+        assert interp.stderr.getvalue() == ""
+        loud = interp.eval("ivp sph0 surf0 -nsamples 300000 -seed 1 -status")
+        text = interp.stderr.getvalue()
+    finally:
+        interp.stderr = saved
+    assert loud == quiet
+    assert "ivp: 131072/300000 samples" in text
+    assert text.endswith("ivp: 300000/300000 samples (100%)\n")

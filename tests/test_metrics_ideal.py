@@ -227,3 +227,27 @@ def test_gsap_on_a_parametric_surface_uses_eq_4_1():
     assert abs(gsap.gsap(s, surf, relative=True)) < 1e-12
     s2 = Sphere(radius=0.5, world=BOX)
     assert gsap.gsap(s2, surf, relative=True) == pytest.approx(3.0, rel=1e-12)
+
+
+def _sqrt_quadratic_integral(A, B, w):
+    """Antiderivative of √(A w² + B) (A > 0), for w where the root is real."""
+    root = math.sqrt(max(A * w * w + B, 0.0))
+    return 0.5 * w * root + B / (2 * math.sqrt(A)) * math.log(abs(math.sqrt(A) * w + root))
+
+
+@pytest.mark.parametrize("tau", [0.3, -0.2])
+def test_hyperboloid_one_and_two_sheets_inside_the_sides(tau):
+    # ρ² = τ + k²w²; the circle stays inside the box sides, so A = 2π∫√(τ + k²(1+k²)w²) dw.
+    k = 0.6
+    hyp = Hyperboloid(radius=0.6, height=1.0, world=BOX)
+    A, B = k * k * (1 + k * k), tau
+    F = lambda w: _sqrt_quadratic_integral(A, B, w)
+    if tau > 0:
+        expected = 2 * math.pi * (F(1.5) - F(-1.5))
+        volume = math.pi * (tau * 3.0 + k * k * 2 * 1.5 ** 3 / 3)
+    else:
+        w0 = math.sqrt(-tau) / k
+        expected = 2 * 2 * math.pi * (F(1.5) - F(w0))
+        volume = 2 * math.pi * (tau * (1.5 - w0) + k * k * (1.5 ** 3 - w0 ** 3) / 3)
+    assert ideal.level_area(hyp, tau, BOX) == pytest.approx(expected, rel=1e-9)
+    assert ideal.sublevel_volume(hyp, tau, BOX) == pytest.approx(volume, rel=1e-9)
