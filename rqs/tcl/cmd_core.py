@@ -1793,8 +1793,8 @@ def _ns_import(interp, a):
     for pat in args:
         head, tail = interp.split_qualified(pat)
         if head is None:
-            raise TclError(f'unknown namespace in import pattern "{pat}"',
-                           "TCL LOOKUP NAMESPACE " + pat)
+            raise TclError(f'no namespace specified in import pattern "{pat}"',
+                           "TCL IMPORT ORIGIN")
         src = interp.find_namespace(head, cur)
         if src is None:
             raise TclError(f'unknown namespace in import pattern "{pat}"',

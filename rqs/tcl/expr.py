@@ -102,11 +102,17 @@ class _Lexer:
             self.i = j
             return _Tok("operand", ("var", ref), i, j)
         if c == "[":
-            _, j = self.p.script(i + 1, True)
+            try:
+                j = self.p._bracket(i)
+            except ParseError as e:
+                raise _err(s, e.message)
             self.i = j + 1
             return _Tok("operand", ("cmd", CmdSub(s[i + 1:j], i + 1)), i, j + 1)
         if c == '"':
-            parts, j = self.p._parts(i + 1, False, quoted=True)
+            try:
+                parts, j = self.p._parts(i + 1, False, quoted=True)
+            except ParseError as e:
+                raise _err(s, e.message)
             self.i = j
             if not parts:
                 return _Tok("operand", ("str", ""), i, j)
@@ -114,7 +120,10 @@ class _Lexer:
                 return _Tok("operand", ("str", parts[0]), i, j)
             return _Tok("operand", ("quoted", parts), i, j)
         if c == "{":
-            text, j = self.p._braced(i)
+            try:
+                text, j = self.p._braced(i)
+            except ParseError as e:
+                raise _err(s, e.message)
             self.i = j
             return _Tok("operand", ("str", text), i, j)
         two = s[i:i + 2]
@@ -124,6 +133,8 @@ class _Lexer:
         if c in _OPS1:
             self.i = i + 1
             return _Tok("op", c, i, i + 1)
+        if c == '"':
+            pass
         m = _WORD_RE.match(s, i)
         if m is not None:
             w = m.group(0)
@@ -169,6 +180,8 @@ class _ExprParser:
         if t.kind != "end":
             if t.kind == "op" and t.val == ")":
                 raise _err(self.src, "unbalanced close paren")
+            if t.kind == "op" and t.val == ",":
+                raise _err(self.src, 'unexpected "," outside function argument list')
             raise _err(self.src, "missing operator", t.pos)
         return node
 
@@ -221,6 +234,8 @@ class _ExprParser:
             if self.tok.kind == "op" and self.tok.val == ")":
                 self.advance()
                 return ("call", name, args)
+            if self.tok.kind == "end":
+                raise _err(self.src, "unbalanced open paren")
             while True:
                 args.append(self.expr(0))
                 tk = self.tok
@@ -235,6 +250,10 @@ class _ExprParser:
                 raise _err(self.src, "missing operator", tk.pos)
         if t.kind == "op" and t.val == "(":
             self.advance()
+            if self.tok.kind == "op" and self.tok.val == ")":
+                raise _err(self.src, "empty subexpression", self.tok.pos)
+            if self.tok.kind == "end":
+                raise _err(self.src, "unbalanced open paren")
             node = self.expr(0)
             if not (self.tok.kind == "op" and self.tok.val == ")"):
                 if self.tok.kind == "end":

@@ -43,8 +43,7 @@ def _numv(v):
         return v
     r = parse_number(to_str(v))
     if r is None:
-        raise TclError(f'expected floating-point number but got "{to_str(v)}"',
-                       "TCL VALUE NUMBER")
+        raise TclError(f'expected number but got "{to_str(v)}"', "TCL VALUE NUMBER")
     return r
 
 
@@ -140,7 +139,11 @@ def f_isqrt(args):
 
 
 def f_sqrt(args):
-    x = _numv(args[0])
+    x = args[0]
+    if x.__class__ is not int and x.__class__ is not float:
+        x = parse_number(to_str(x))
+        if x is None:
+            _dbl(args[0])
     if x.__class__ is int and x >= 0:
         try:
             return math.sqrt(x)
@@ -152,7 +155,7 @@ def f_sqrt(args):
 def _minmax(name, pick):
     def g(args):
         if not args:
-            raise TclError(f'not enough arguments for math function "{name}"',
+            raise TclError(f'not enough arguments to math function "{name}"',
                            "TCL WRONGARGS")
         best = _numv(args[0])
         for a in args[1:]:
@@ -262,8 +265,8 @@ FUNCS = {
     "floor": (1, 1, _f1(lambda x: float(math.floor(x)) if math.isfinite(x) else x)),
     "fmod": (2, 2, f_fmod), "hypot": (2, 2, _f2(math.hypot)), "int": (1, 1, f_int),
     "isqrt": (1, 1, f_isqrt), "log": (1, 1, f_log), "log10": (1, 1, f_log10),
-    "max": (1, None, _minmax("max", lambda v, b: v > b)),
-    "min": (1, None, _minmax("min", lambda v, b: v < b)),
+    "max": (0, None, _minmax("max", lambda v, b: v > b)),
+    "min": (0, None, _minmax("min", lambda v, b: v < b)),
     "pow": (2, 2, f_pow), "round": (1, 1, f_round), "sin": (1, 1, _f1(math.sin)),
     "sinh": (1, 1, _f1(_sinh)), "sqrt": (1, 1, f_sqrt), "tan": (1, 1, _f1(math.tan)),
     "tanh": (1, 1, _f1(math.tanh)), "wide": (1, 1, f_wide),
@@ -389,3 +392,4 @@ def install(interp):
         interp.add_command("::tcl::mathfunc::" + name, _make_func_cmd(name))
     for op in MATHOPS:
         interp.add_command("::tcl::mathop::" + op, _opcmd(op))
+    interp.find_namespace("::tcl::mathop").exports = ["*"]

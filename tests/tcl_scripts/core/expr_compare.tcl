@@ -1,0 +1,6 @@
+puts [expr {1 < 2}] [expr {2 < 1}] [expr {1 <= 1}] [expr {2 >= 3}] [expr {3 > 2}]
+puts [expr {1 == 1.0}] [expr {1 != 2}] [expr {"a" == "a"}] [expr {"a" != "b"}]
+puts [expr {"abc" < "abd"}] [expr {"10" < "9"}] [expr {"10" < "9a"}]
+puts [expr {"abc" eq "abc"}] [expr {1 eq 1.0}] [expr {"a" ne "b"}]
+puts [expr {0x10 == 16}] [expr {"1e1" == 10}]
+puts [expr {"" == 0}] [expr {"" eq ""}]

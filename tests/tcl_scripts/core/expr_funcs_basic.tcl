@@ -1,0 +1,7 @@
+puts [expr {abs(-3)}] [expr {abs(-3.5)}] [expr {abs(4)}]
+puts [expr {int(3.7)}] [expr {int(-3.7)}] [expr {int(5)}]
+puts [expr {round(2.5)}] [expr {round(-2.5)}] [expr {round(2.4)}] [expr {round(7)}]
+puts [expr {ceil(1.1)}] [expr {floor(1.9)}] [expr {ceil(-1.1)}] [expr {floor(3)}]
+puts [expr {double(5)}] [expr {bool(3)}] [expr {bool(0)}] [expr {entier(3.9)}] [expr {entier(-3.9)}]
+puts [expr {max(1, 5, 3)}] [expr {min(4, 2.5, 9)}] [expr {max(3)}]
+puts [expr {wide(5)}] [expr {isqrt(26)}] [expr {isqrt(0)}]

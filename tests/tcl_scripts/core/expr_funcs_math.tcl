@@ -1,0 +1,6 @@
+puts [expr {sqrt(16)}] [expr {sqrt(2.0)}]
+puts [expr {exp(0)}] [expr {log(1)}] [expr {log10(1000)}]
+puts [expr {sin(0)}] [expr {cos(0)}] [expr {tan(0)}]
+puts [expr {asin(1)}] [expr {acos(1)}] [expr {atan(1)}] [expr {atan2(1, 2)}]
+puts [expr {sinh(1)}] [expr {cosh(1)}] [expr {tanh(1)}]
+puts [expr {hypot(3, 4)}] [expr {fmod(10, 3)}] [expr {fmod(-10, 3)}] [expr {pow(2, 8)}] [expr {pow(2.5, 2)}]

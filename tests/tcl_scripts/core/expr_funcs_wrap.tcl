@@ -1,0 +1,7 @@
+puts [expr {int(1e20)}]
+puts [expr {int(2**63)}]
+puts [expr {wide(2**64 + 3)}]
+puts [expr {entier(1e20)}]
+puts [expr {round(1e20)}]
+puts [expr {isqrt(10**30)}]
+puts [expr {abs(-2**70)}]

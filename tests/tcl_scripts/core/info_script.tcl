@@ -1,0 +1,1 @@
+puts [file tail [info script]]
