@@ -156,9 +156,6 @@ class Function(RQSObject):
     def area(self):
         raise TclError(f"the {self.name} function has no closed-form surface area")
 
-    def distance(self, p, tau=0.0):
-        raise NotImplementedError
-
     # -- Tcl widget (C.2.1)
 
     @classmethod
@@ -213,20 +210,19 @@ class Function(RQSObject):
         tau = get_double(args[1]) if len(args) == 2 else self.default_tau
         return format_number(self.distance(np.array(parse_point3(args[0])), tau)[0])
 
+    def _config_pair(self, opt):
+        """{option value}; -world's value is two points, so it stays a flat 3-element list."""
+        param = self.options[opt][0]
+        if param == "world":
+            return f"{opt} {self.format_param(param)}"
+        return join_list([opt, self.format_param(param)])
+
     def _w_configure(self, interp, handle, args):
         if not args:
-            items = []
-            for opt, (param, _) in self.options.items():
-                items.append(f"{opt} {self.format_param(param)}" if param == "world"
-                             else join_list([opt, self.format_param(param)]))
-            return join_list(items)
+            return join_list([self._config_pair(opt) for opt in self.options])
         if len(args) == 1:
             # As Tk: `configure -opt` reports that one option (unique prefixes too).
-            opt = match_choice(args[0], list(self.options))
-            param = self.options[opt][0]
-            if param == "world":
-                return f"{opt} {self.format_param(param)}"
-            return join_list([opt, self.format_param(param)])
+            return self._config_pair(match_choice(args[0], list(self.options)))
         self.configure(**self.parse(args, 0))
         return ""
 
