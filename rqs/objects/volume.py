@@ -283,23 +283,24 @@ class Volume(RQSObject):
     # -- units (design note 6)
 
     def to_function_units(self, level):
-        """A byte level in the function's units: min + level/255·(max − min); unchanged without a scale."""
+        """A byte level in the function's units: min + level/255·(max − min).
+
+        Unchanged without a scale.  Scalars give floats, arrays give arrays.
+        """
         if self.scale is None:
             return level
         fmin, fmax = self.scale
-        return fmin + np.asarray(level, dtype=np.float64) / LEVELS * (fmax - fmin) \
-            if not np.isscalar(level) else fmin + float(level) / LEVELS * (fmax - fmin)
+        v = fmin + np.asarray(level, dtype=np.float64) / LEVELS * (fmax - fmin)
+        return float(v) if np.ndim(v) == 0 else v
 
     def from_function_units(self, v):
         """A function value as a (fractional) byte level: (v − min)/(max − min)·255."""
         if self.scale is None:
             return v
         fmin, fmax = self.scale
-        if fmax == fmin:
-            return 0.0 if np.isscalar(v) else np.zeros_like(np.asarray(v, dtype=np.float64))
-        if np.isscalar(v):
-            return (float(v) - fmin) / (fmax - fmin) * LEVELS
-        return (np.asarray(v, dtype=np.float64) - fmin) / (fmax - fmin) * LEVELS
+        v = np.asarray(v, dtype=np.float64)
+        level = (v - fmin) / (fmax - fmin) * LEVELS if fmax != fmin else np.zeros_like(v)
+        return float(level) if np.ndim(level) == 0 else level
 
     # -- lifetime (C.2.2 create, destroy, clear)
 
