@@ -7,7 +7,8 @@ call leaves existing objects as they were.
 
 import numpy as np
 
-from rqs.objects.datatypes import format_colormap, format_number, format_points, read_ppm_colormap
+from rqs.objects.datatypes import (WORLD, format_colormap, format_number, format_points,
+                                   read_ppm_colormap)
 from rqs.objects.functions import Cylinder, Hyperboloid, MarschnerLobb, Sphere, Torus
 from rqs.objects.registry import get_reference, get_surface, registry
 from rqs.objects.surface import MeshSurface, SplineSurface
@@ -15,7 +16,6 @@ from rqs.objects.volume import DTYPES, Volume, check_dimensions
 from rqs.tcl.errors import TclError
 from rqs.tcl.options import DOUBLE, INT, STR, choice, match_choice, parse_options
 from rqs.tcl.values import get_double, get_int, join_list
-from rqs.objects.datatypes import WORLD
 
 
 def _usage(argv, rest):
@@ -106,7 +106,8 @@ def cmd_volume(interp, argv):
         vol.scale = contents["scale"]
     elif source == "-function":
         reference = get_reference(interp, opts["-function"])
-        check_dimensions(dtype, *dims, extra_bytes_per_voxel=8 if dtype == "byte" else 0)
+        # Byte volumes are sampled into float64 and quantized through one float64 temporary.
+        check_dimensions(dtype, *dims, extra_bytes_per_voxel=16 if dtype == "byte" else 0)
         vol = Volume.from_function(reference, dtype, *dims,
                                    world=None if world is None else world, bad=bad)
     else:
