@@ -1181,6 +1181,8 @@ class Proc:
                 self.nreq = i + 1
         self.code = None
         self.compiler = interp.compiler
+        simple = not self.has_args and all(d is None for _, d in params)
+        self.simple_names = tuple(nm for nm, _ in params) if simple else None
 
     def usage(self, argv0):
         parts = [argv0]
@@ -1192,29 +1194,26 @@ class Proc:
 
     def __call__(self, interp, argv):
         caller = interp.frame
-        vars_ = {}
         n = len(argv) - 1
-        fixed = self.fixed
-        nf = len(fixed)
-        if n < self.nreq or (n > nf and not self.has_args):
-            raise TclError(f'wrong # args: should be "{self.usage(to_str(argv[0]))}"',
-                           "TCL WRONGARGS")
-        i = 1
-        for nm, d in fixed:
-            if i <= n:
-                vars_[nm] = Var(argv[i])
+        names = self.simple_names
+        if names is not None and n == len(names):
+            # the common case: no defaults, no args, right count
+            if n == 1:
+                vars_ = {names[0]: Var(argv[1])}
+            elif n == 2:
+                vars_ = {names[0]: Var(argv[1]), names[1]: Var(argv[2])}
             else:
-                vars_[nm] = Var(d)
-            i += 1
-        if self.has_args:
-            vars_["args"] = Var(TclList(list(argv[nf + 1:])) if n > nf else "")
+                vars_ = {nm: Var(v) for nm, v in zip(names, argv[1:])}
+        else:
+            vars_ = self.bind(argv)
         frame = Frame(vars_, self.ns, caller.level + 1, caller, True, argv, self)
         code = self.code
-        ep = self.compiler.epoch[0]
-        if code is None or code.epoch != ep:
-            code = self.code = C._Unit(self.compiler.compile_script(self.body, 0, True), ep)
-        interp.depth += 1
-        if interp.depth > interp.max_nesting:
+        if code is None or code.epoch != self.compiler.epoch[0]:
+            ep = self.compiler.epoch[0]
+            code = self.code = C._Unit(
+                self.compiler.compile_script(self.body, 0, True, tail=True), ep)
+        depth = interp.depth = interp.depth + 1
+        if depth > interp.max_nesting:
             interp.depth -= 1
             raise TclError("too many nested evaluations (infinite loop?)", "TCL LIMIT STACK")
         interp.frame = frame
@@ -1224,8 +1223,7 @@ class Proc:
             name = to_str(argv[0])
             if len(name) > 60:
                 name = name[:60] + "..."
-            if not getattr(e, "no_proc_line", False):
-                e.errorinfo += f'\n    (procedure "{name}" line {e.line})'
+            e.errorinfo += f'\n    (procedure "{name}" line {e.line})'
             e.logged = False
             raise
         except TclControl as e:
@@ -1234,8 +1232,29 @@ class Proc:
             interp.frame = caller
             interp.depth -= 1
         if r.__class__ is Sig:
+            if r is RETURN:
+                ret = interp.ret
+                if ret[1] == 0 and ret[2] == 1:
+                    return ret[0]
             return proc_signal(interp, r, argv)
         return r
+
+    def bind(self, argv):
+        """Local variables for a call with argv (defaults, args, arity errors)."""
+        vars_ = {}
+        n = len(argv) - 1
+        fixed = self.fixed
+        nf = len(fixed)
+        if n < self.nreq or (n > nf and not self.has_args):
+            raise TclError(f'wrong # args: should be "{self.usage(to_str(argv[0]))}"',
+                           "TCL WRONGARGS")
+        i = 1
+        for nm, d in fixed:
+            vars_[nm] = Var(argv[i] if i <= n else d)
+            i += 1
+        if self.has_args:
+            vars_["args"] = Var(TclList(list(argv[nf + 1:])) if n > nf else "")
+        return vars_
 
 
 def proc_signal(interp, r, argv):

@@ -163,14 +163,23 @@ class Compiler:
         return r[0]
 
     # -- scripts --------------------------------------------------------
-    def compile_script(self, src, base, in_proc):
-        """Runner for src whose first line is line base+1 of its unit."""
+    def compile_script(self, src, base, in_proc, tail=False):
+        """Runner for src whose first line is line base+1 of its unit.
+
+        With tail (a proc body), a final plain `return VALUE` just yields
+        VALUE: the same result without a return signal."""
         script = parse_script(src)
         cmds, texts, lines = [], [], []
         nl = _newlines(src)
-        for cmd in script.commands:
+        last = len(script.commands) - 1 if tail and script.error is None else -1
+        for k, cmd in enumerate(script.commands):
             line = base + cmd.line
-            cmds.append(self.compile_command(cmd, src, nl, base, in_proc))
+            if k == last and len(cmd.words) == 2 and cmd.words[0].literal == "return" \
+                    and "return" not in self.shadowed and not cmd.words[1].expand \
+                    and not (cmd.words[1].literal or "").startswith("-"):
+                cmds.append(self._tail_return(cmd.words[1], src, nl, base, in_proc))
+            else:
+                cmds.append(self.compile_command(cmd, src, nl, base, in_proc))
             texts.append(cmd.text)
             lines.append(line)
         if script.error is not None:
@@ -183,6 +192,18 @@ class Compiler:
             texts.append(script.error_text)
             lines.append(base + script.error_line)
         return _make_runner(cmds, texts, lines, self.interp)
+
+    def _tail_return(self, word, src, nl, base, in_proc):
+        g = self.word_getter(word, src, nl, base, in_proc)
+        generic = self.generic_command([_RETURN_WORD, word], src, nl, base, in_proc)
+        EPOCH = self.epoch
+        ep = EPOCH[0]
+
+        def tail_return(f):
+            if EPOCH[0] != ep:
+                return generic(f)
+            return g(f)
+        return tail_return
 
     def line_of(self, nl, base, pos):
         return base + bisect.bisect_left(nl, pos) + 1
@@ -228,6 +249,26 @@ class Compiler:
             return self.var_getter(p, src, nl, base, in_proc)
         # command substitution, part of the same unit
         line0 = self.line_of(nl, base, p.pos) - 1
+        script = parse_script(p.script)
+        if len(script.commands) == 1 and script.error is None:
+            cmd = script.commands[0]
+            c0 = self.compile_command(cmd, p.script, _newlines(p.script), line0, in_proc)
+            t0, l0 = cmd.text, line0 + cmd.line
+            interp = self.interp
+
+            def cmdsub1(f):
+                try:
+                    r = c0(f)
+                except TclError as e:
+                    if not e.logged:
+                        log_error(e, t0, l0)
+                    raise
+                if r.__class__ is Sig:
+                    if r is not RETURN:
+                        interp.sig_cmd = (t0, l0)
+                    raise _sig_exception(interp, r)
+                return r
+            return cmdsub1
         runner = self.compile_script(p.script, line0, in_proc)
 
         def cmdsub(f):
@@ -344,19 +385,70 @@ class Compiler:
                 return call(f, argv)
             return run_expand
         n = len(getters)
-        if n == 1:
-            g0 = getters[0]
-            return lambda f: call(f, [g0(f)])
-        if n == 2:
-            g0, g1 = getters
-            return lambda f: call(f, [g0(f), g1(f)])
-        if n == 3:
-            g0, g1, g2 = getters
-            return lambda f: call(f, [g0(f), g1(f), g2(f)])
-        if n == 4:
-            g0, g1, g2, g3 = getters
-            return lambda f: call(f, [g0(f), g1(f), g2(f), g3(f)])
+        if n <= 6:
+            lit = words[0].literal
+            factory = _call_factory(n, lit is not None)
+            return factory(interp, lookup, unknown, control, CMD_EPOCH, site,
+                           lit, getters)
         return lambda f: call(f, [g(f) for g in getters])
+
+
+from rqs.tcl.parser import Word as _Word
+_RETURN_WORD = _Word(["return"])
+_FACTORIES = {}
+
+_CALL_TEMPLATE = """
+def factory(interp, lookup, unknown, control, CMD_EPOCH, site, name0, getters):
+    {unpack}
+    def run(f):
+        argv = [{args}]
+        if site[0] == CMD_EPOCH[0] and site[1] is f.ns{namecheck}:
+            cmd = site[2]
+        else:
+            name = argv[0]
+            sname = name if name.__class__ is str else to_str(name)
+            cmd = lookup(sname, f.ns)
+            site[0] = CMD_EPOCH[0]
+            site[1] = f.ns
+            site[2] = cmd
+            site[3] = sname
+        if cmd is None:
+            r = unknown(argv)
+            return "" if r is None else r
+        try:
+            r = cmd.func(interp, argv)
+        except TclControl as e:
+            return control(e)
+        except (TclError, TclExit, KeyboardInterrupt):
+            raise
+        except RecursionError:
+            raise TclError("too many nested evaluations (infinite loop?)", "TCL LIMIT STACK")
+        except Exception as e:
+            from rqs.tcl.interp import internal_error
+            raise internal_error(e, argv)
+        if r is None:
+            return ""
+        return r
+    return run
+"""
+
+
+def _call_factory(n, literal_name):
+    """A closure factory for an n-word command (generated once per shape):
+    the words are evaluated inline and the command lookup is cached."""
+    key = (n, literal_name)
+    fac = _FACTORIES.get(key)
+    if fac is None:
+        names = [f"g{i}" for i in range(n)]
+        args = ["name0" if (i == 0 and literal_name) else f"g{i}(f)" for i in range(n)]
+        unpack = ", ".join(names) + ", = getters"
+        src = _CALL_TEMPLATE.format(unpack=unpack, args=", ".join(args),
+                                    namecheck="" if literal_name else " and site[3] == argv[0]")
+        env = {"TclControl": TclControl, "TclError": TclError, "TclExit": TclExit,
+               "to_str": to_str}
+        exec(src, env)
+        fac = _FACTORIES[key] = env["factory"]
+    return fac
 
 
 class _NoInline(Exception):

@@ -655,6 +655,20 @@ class _Ctx:
         a = self.comp(l)
         b = self.comp(r)
         fn = BINOPS[op]
+        vname = self.simple_var(l)
+        if vname is not None and r[0] == "num" and r[1].__class__ is int and op in "+-":
+            k = r[1] if op == "+" else -r[1]
+            read_var = self.c.interp.read_var
+
+            def var_addk(f):
+                c = f.vars.get(vname)
+                x = c.value if c is not None else None
+                if x is None:
+                    x = read_var(f, vname)
+                if x.__class__ is int:
+                    return x + k
+                return fn(x, r[1])
+            return var_addk
         if op == "+":
             if r[0] == "num" and r[1].__class__ is int:
                 k = r[1]
@@ -745,6 +759,12 @@ class _Ctx:
             return truth(v)
         return generic
 
+    def simple_var(self, node):
+        """The name of a plain $name operand, else None."""
+        if node[0] == "var" and node[1].index is None:
+            return node[1].name
+        return None
+
     def compare(self, node):
         op, l, r = node[1], node[2], node[3]
         a = self.comp(l)
@@ -752,6 +772,30 @@ class _Ctx:
         import operator
         pyop = {"<": operator.lt, ">": operator.gt, "<=": operator.le, ">=": operator.ge,
                 "==": operator.eq, "!=": operator.ne}[op]
+        vname = self.simple_var(l)
+        if vname is not None and r[0] == "num" and r[1].__class__ is int:
+            k = r[1]
+            read_var = self.c.interp.read_var
+            if op == "<":
+                def var_ltk(f):
+                    c = f.vars.get(vname)
+                    x = c.value if c is not None else None
+                    if x is None:
+                        x = read_var(f, vname)
+                    if x.__class__ is int:
+                        return x < k
+                    return fn(x, k) == 1
+                return var_ltk
+
+            def var_cmpk(f):
+                c = f.vars.get(vname)
+                x = c.value if c is not None else None
+                if x is None:
+                    x = read_var(f, vname)
+                if x.__class__ is int:
+                    return pyop(x, k)
+                return fn(x, k) == 1
+            return var_cmpk
         if r[0] == "num" and r[1].__class__ is int:
             k = r[1]
             if op == "<":
