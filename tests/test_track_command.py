@@ -1,0 +1,88 @@
+"""The track command (App. C.3) through the interpreter: options, results and bad input."""
+
+import io
+
+import numpy as np
+import pytest
+
+from rqs.modules.track import track_volume
+from rqs.shell import make_interp
+from rqs.tcl.errors import TclError
+
+
+@pytest.fixture
+def interp():
+    interp = make_interp("rqs", [])
+    interp.eval("load_module track.so InstallTrack")
+    interp.eval("fsphere -radius 1.0 -point {0 0 0} -world {-1.5 -1.5 -1.5} {1.5 1.5 1.5}")
+    interp.eval("volume byte 20 20 20 -function sph0")
+    return interp
+
+
+def surfaces(interp):
+    return sorted(interp.eval("info commands surf*").split())
+
+
+def test_track_returns_a_quad_mesh(interp):
+    from rqs.objects.registry import registry
+
+    assert interp.eval("track vol0 -low 0 -high 40") == "surf0"
+    surface = registry(interp).get("surf0")
+    volume = registry(interp).get("vol0")
+    assert surface.faces.shape[1] == 4 and surface.normals is None
+    assert surface.volume is volume
+    assert (float(interp.eval("slow surf0")), float(interp.eval("shigh surf0"))) == (0.0, 40.0)
+    expect = track_volume(volume, 0, 40)
+    assert np.array_equal(surface.faces, expect.faces)
+    polygons = interp.eval("lindex [lindex [mstats surf0] 1] 1")
+    assert int(polygons) == len(expect.faces)
+    # The 1-voxels are those with levels 0..40; the surface encloses exactly them.
+    voxel = np.prod(volume.spacing)
+    inside = int(((volume.data >= 0) & (volume.data <= 40)).sum())
+    assert surface.enclosed_volume() == pytest.approx(inside * voxel)
+
+
+def test_normals_and_seed_options(interp):
+    from rqs.objects.registry import registry
+
+    interp.eval("track vol0 -low 0 -high 40 -normals -seed {10 10 10}")
+    surface = registry(interp).get("surf0")
+    assert surface.normals.shape == surface.vertices.shape
+    assert np.allclose(np.linalg.norm(surface.normals, axis=1), 1.0)
+    assert surface.polygon_count == track_volume(registry(interp).get("vol0"), 0, 40).polygon_count
+
+
+def test_status_and_empty_band(interp):
+    interp.stderr = io.StringIO()
+    name = interp.eval("track vol0 -low 300 -high 400 -status")
+    assert interp.eval(f"lindex [lindex [mstats {name}] 1] 1") == "0"
+    assert "track: 0 boundary faces" in interp.stderr.getvalue()
+
+
+@pytest.mark.parametrize("script, message", [
+    ("track", 'wrong # args: should be "track volumeName'),
+    ("track sph0", '"sph0" is not a volume object'),
+    ("track vol0 -high x", 'expected floating-point number but got "x"'),
+    ("track vol0 -normal", None),           # a unique prefix of -normals is accepted
+    ("track vol0 -seed", 'value for "-seed" missing'),
+    ("track vol0 -seed {1 2}", "expected a point of 3 numbers"),
+    ("track vol0 -seed {1 2 x}", 'expected floating-point number but got "x"'),
+    ("track vol0 -seed {1.5 2 3}", "expected a voxel {x y z} of integers"),
+    ("track vol0 -seed {20 0 0}", r"seed voxel \{20 0 0\} is outside the grid"),
+    ("track vol0 -low 0 -high 40 -seed {0 0 0}", r"seed voxel \{0 0 0\} is not inside the band"),
+    ("track vol0 -bogus", 'bad option "-bogus": must be -high, -low, -normals, -seed, or -status'),
+])
+def test_bad_input(interp, script, message):
+    before = surfaces(interp)
+    if message is None:
+        assert interp.eval(script) == "surf0"
+        return
+    with pytest.raises(TclError, match=message):
+        interp.eval(script)
+    assert surfaces(interp) == before
+
+
+def test_destroyed_volume(interp):
+    interp.eval("vol0 destroy")
+    with pytest.raises(TclError, match='volume "vol0" has no data'):
+        interp.eval("track vol0")
