@@ -12,7 +12,6 @@ from rqs.gl import shaders
 
 DEPTH_FUNCS = {"never": "0", "less": "<", "equal": "==", "lequal": "<=", "greater": ">",
                "notequal": "!=", "gequal": ">=", "always": "1"}
-CM_MODES = {"ambient": 0, "diffuse": 1, "ambient_and_diffuse": 2, "specular": 3, "emission": 4}
 GL_CLIP_DISTANCE0 = 0x3000
 FOG_DENSITY = 1.0
 
@@ -40,14 +39,14 @@ class Buffers:
         self.ibo = None if index is None else ctx.buffer(np.ascontiguousarray(index, dtype="u4"))
         self.vaos = {}
 
-    def vao(self, kind, program):
-        vao = self.vaos.get(kind)
+    def vao(self, key, program):
+        vao = self.vaos.get(key)
         if vao is None:
             sizes = {"in_pos": f"{self.pos_size}f", "in_color": "4f", "in_normal": "3f", "in_edge": "1f"}
             content = [(buf, sizes[name], name) for name, buf in self.vbo.items() if name in program]
             vao = self.ctx.vertex_array(program, content, index_buffer=self.ibo,
                                         index_element_size=4)
-            self.vaos[kind] = vao
+            self.vaos[key] = vao
         return vao
 
     def release(self):
@@ -62,7 +61,12 @@ class Buffers:
 
 def _write(prog, name, value, dtype="f4"):
     if name in prog:
-        prog[name].write(np.ascontiguousarray(value, dtype=dtype).tobytes())
+        uniform = prog[name]
+        data = np.ascontiguousarray(value, dtype=dtype)
+        if data.size > uniform.dimension * uniform.array_length:
+            # the compiler trims arrays to the elements the shader reads
+            data = data.reshape(-1, uniform.dimension)[:uniform.array_length]
+        uniform.write(data.tobytes())
 
 
 def _set(prog, name, value):
@@ -78,85 +82,88 @@ class Pipeline:
         self.programs = {}
         self.image_program = None
 
-    def program(self, kind):
-        prog = self.programs.get(kind)
+    def features(self, layer, buffers, gs):
+        st = layer.state
+        lighting = st.is_on("lighting")
+        lights = ()
+        if lighting:
+            lights = tuple((i, bool(lt.position[3] != 0), lt.spot_cutoff != 180.0)
+                           for i, lt in enumerate(st.lights) if st.is_on(f"light{i}"))
+        tracking = lighting and st.is_on("color_material") and not st.index_mode
+        face = st.color_material_face
+        return shaders.Features(
+            gs=gs, index_mode=st.index_mode, lights=lights, lighting=lighting,
+            two_side=lighting and st.two_side, local_viewer=lighting and st.local_viewer,
+            normalize=lighting and st.is_on("normalize"),
+            cm_mode=st.color_material_mode if tracking else None,
+            cm_faces=(face != "back", face != "front") if tracking else (False, False),
+            flat=st.shade_model == "flat", fog=st.is_on("fog"),
+            nclip=sum(st.is_on(f"clip_plane{i}") for i in range(6)),
+            color_attr="in_color" in buffers.vbo,
+            normal_attr=lighting and "in_normal" in buffers.vbo,
+            edge_attr=gs is not None and "in_edge" in buffers.vbo,
+            no_alpha=layer.channel_bits[3] == 0)
+
+    def program(self, features):
+        prog = self.programs.get(features)
         if prog is None:
-            if kind == "fill":
-                prog = self.ctx.program(vertex_shader=shaders.VERTEX,
-                                        fragment_shader=shaders.fragment_source(False))
-            else:
-                prog = self.ctx.program(vertex_shader=shaders.VERTEX,
-                                        geometry_shader=shaders.geometry_source(kind),
-                                        fragment_shader=shaders.fragment_source(True))
-            self.programs[kind] = prog
+            gs = shaders.geometry_source(features) if features.gs else None
+            prog = self.ctx.program(vertex_shader=shaders.vertex_source(features),
+                                    geometry_shader=gs,
+                                    fragment_shader=shaders.fragment_source(features))
+            self.programs[features] = prog
         return prog
 
     # --- state to uniforms -------------------------------------------------
 
-    def _uniforms(self, prog, layer, buffers, color, normal):
+    def _uniforms(self, prog, layer, color, normal):
         st = layer.state
         mv = st.modelview
         _write(prog, "u_mv", mv.T)
         _write(prog, "u_proj", st.projection.T)
-        try:
-            nmat = np.linalg.inv(mv[:3, :3]).T
-        except np.linalg.LinAlgError:
-            nmat = np.linalg.pinv(mv[:3, :3]).T
-        _write(prog, "u_nmat", nmat.T)
-        _set(prog, "u_lighting", st.is_on("lighting"))
-        _set(prog, "u_index_mode", st.index_mode)
-        _set(prog, "u_normalize", st.is_on("normalize"))
-        _set(prog, "u_local_viewer", st.local_viewer)
-        _set(prog, "u_two_side", st.two_side)
-        _set(prog, "u_color_attr", "in_color" in buffers.vbo)
-        _set(prog, "u_normal_attr", "in_normal" in buffers.vbo)
-        _set(prog, "u_edge_attr", "in_edge" in buffers.vbo)
+        if "u_nmat" in prog:
+            try:
+                nmat = np.linalg.inv(mv[:3, :3]).T
+            except np.linalg.LinAlgError:
+                nmat = np.linalg.pinv(mv[:3, :3]).T
+            _write(prog, "u_nmat", nmat.T)
         _write(prog, "u_color", color)
         _write(prog, "u_normal", normal)
-        _set(prog, "u_point_size", float(st.point_size))
-        lights = st.lights
-        _set(prog, "u_lon", tuple(st.is_on(f"light{i}") for i in range(8)))
-        _write(prog, "u_la", [lt.ambient for lt in lights])
-        _write(prog, "u_ld", [lt.diffuse for lt in lights])
-        _write(prog, "u_ls", [lt.specular for lt in lights])
-        _write(prog, "u_lpos", [lt.position for lt in lights])
-        _write(prog, "u_ldir", [lt.spot_direction for lt in lights])
-        _write(prog, "u_lexp", [lt.spot_exponent for lt in lights])
-        _write(prog, "u_lcut", [lt.spot_cutoff for lt in lights])
-        _write(prog, "u_latt", [[lt.constant_attenuation, lt.linear_attenuation,
-                                 lt.quadratic_attenuation] for lt in lights])
-        mats = [st.materials["front"], st.materials["back"]]
-        _write(prog, "u_ma", [m.ambient for m in mats])
-        _write(prog, "u_md", [m.diffuse for m in mats])
-        _write(prog, "u_ms", [m.specular for m in mats])
-        _write(prog, "u_me", [m.emission for m in mats])
-        _write(prog, "u_mshin", [m.shininess for m in mats])
-        _write(prog, "u_mindex", [m.color_indexes for m in mats])
-        _write(prog, "u_model_ambient", st.model_ambient)
-        tracking = st.is_on("color_material") and not st.index_mode
-        _set(prog, "u_cm_mode", CM_MODES[st.color_material_mode] if tracking else -1)
-        face = st.color_material_face
-        _set(prog, "u_cm_face", (face != "back", face != "front"))
-        _write(prog, "u_clip", st.clip_planes)
-        _set(prog, "u_clip_on", tuple(st.is_on(f"clip_plane{i}") for i in range(6)))
-        _set(prog, "u_flat", st.shade_model == "flat")
+        if "u_ld" in prog or "u_la" in prog:
+            lights = st.lights
+            _write(prog, "u_la", [lt.ambient for lt in lights])
+            _write(prog, "u_ld", [lt.diffuse for lt in lights])
+            _write(prog, "u_ls", [lt.specular for lt in lights])
+            _write(prog, "u_lpos", [lt.position for lt in lights])
+            _write(prog, "u_ldir", [lt.spot_direction for lt in lights])
+            _write(prog, "u_lexp", [lt.spot_exponent for lt in lights])
+            _write(prog, "u_lcut", [lt.spot_cutoff for lt in lights])
+            _write(prog, "u_latt", [[lt.constant_attenuation, lt.linear_attenuation,
+                                     lt.quadratic_attenuation] for lt in lights])
+            mats = [st.materials["front"], st.materials["back"]]
+            _write(prog, "u_ma", [m.ambient for m in mats])
+            _write(prog, "u_md", [m.diffuse for m in mats])
+            _write(prog, "u_ms", [m.specular for m in mats])
+            _write(prog, "u_me", [m.emission for m in mats])
+            _write(prog, "u_mshin", [m.shininess for m in mats])
+            _write(prog, "u_mindex", [m.color_indexes for m in mats])
+            _write(prog, "u_model_ambient", st.model_ambient)
+        planes = [st.clip_planes[i] for i in range(6) if st.is_on(f"clip_plane{i}")]
+        if planes:
+            _write(prog, "u_clip", planes)
         _set(prog, "u_index_size", float(layer.index_size))
-        _set(prog, "u_fog", st.is_on("fog"))
         _set(prog, "u_fog_density", FOG_DENSITY)
         _write(prog, "u_fog_color", [0.0, 0.0, 0.0, 0.0])
-        _write(prog, "u_channel_max", [(1 << b) - 1 for b in layer.channel_bits])
         _set(prog, "u_ccw", st.front_face == "ccw")
-        vx, vy, vw, vh = st.viewport
-        _write(prog, "u_vp_size", [max(vw, 1), max(vh, 1)])
+        _set(prog, "u_point_size", float(st.point_size))
 
-    def _fixed_settings(self, layer):
+    def _fixed_settings(self, layer, nclip):
         import moderngl
 
         ctx, st = self.ctx, layer.state
         layer.fbo.use()
         ctx.viewport = st.viewport
         ctx.disable(moderngl.BLEND)
-        ctx.enable(moderngl.PROGRAM_POINT_SIZE)
         if st.is_on("depth_test") and layer.depth_bits > 0:
             ctx.enable(moderngl.DEPTH_TEST)
             ctx.depth_func = DEPTH_FUNCS[st.depth_func]
@@ -164,8 +171,10 @@ class Pipeline:
             ctx.disable(moderngl.DEPTH_TEST)
         ctx.front_face = st.front_face
         ctx.line_width = float(st.line_width)
+        ctx.point_size = float(st.point_size)
+        # enabled clip planes are packed into distances 0..nclip-1
         for i in range(6):
-            if st.is_on(f"clip_plane{i}"):
+            if i < nclip:
                 ctx.enable_direct(GL_CLIP_DISTANCE0 + i)
             else:
                 ctx.disable_direct(GL_CLIP_DISTANCE0 + i)
@@ -181,13 +190,14 @@ class Pipeline:
             color = [st.index, 0.0, 0.0, 1.0] if st.index_mode else st.color
         if normal is None:
             normal = st.normal
-        self._fixed_settings(layer)
+        nclip = sum(st.is_on(f"clip_plane{i}") for i in range(6))
+        self._fixed_settings(layer, nclip)
         ctx = self.ctx
         mode = {"points": moderngl.POINTS, "lines": moderngl.LINES,
                 "triangles": moderngl.TRIANGLES}[buffers.prim]
         if buffers.prim != "triangles":
             ctx.disable(moderngl.CULL_FACE)
-            self._run(layer, buffers, "fill", mode, color, normal)
+            self._run(layer, buffers, None, mode, color, normal)
             return
         culled = set()
         if st.is_on("cull_face"):
@@ -203,18 +213,25 @@ class Pipeline:
                 else:
                     ctx.enable(moderngl.CULL_FACE)
                     ctx.cull_face = "back" if "front" in sides else "front"
-                self._run(layer, buffers, "fill", mode, color, normal)
+                self._run(layer, buffers, None, mode, color, normal)
             else:
                 ctx.disable(moderngl.CULL_FACE)
-                prog = self.program(pmode)
-                _set(prog, "u_draw_front", "front" in sides)
-                _set(prog, "u_draw_back", "back" in sides)
-                self._run(layer, buffers, pmode, mode, color, normal)
+                self._run(layer, buffers, pmode, mode, color, normal, sides)
 
-    def _run(self, layer, buffers, kind, mode, color, normal):
-        prog = self.program(kind)
-        self._uniforms(prog, layer, buffers, color, normal)
-        vao = buffers.vao(kind, prog)
+    def _run(self, layer, buffers, gs, mode, color, normal, sides=()):
+        import moderngl
+
+        features = self.features(layer, buffers, gs)
+        prog = self.program(features)
+        self._uniforms(prog, layer, color, normal)
+        if gs:
+            _set(prog, "u_draw_front", "front" in sides)
+            _set(prog, "u_draw_back", "back" in sides)
+        if gs == "point":
+            self.ctx.enable(moderngl.PROGRAM_POINT_SIZE)
+        else:
+            self.ctx.disable(moderngl.PROGRAM_POINT_SIZE)
+        vao = buffers.vao(features, prog)
         vao.render(mode, vertices=buffers.count)
 
     def draw_arrays(self, layer, prim, pos, color=None, normal=None, edge=None):
