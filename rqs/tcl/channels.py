@@ -85,6 +85,9 @@ def python_encoding(name):
     return codec
 
 
+# Stands for a data LF inside buffered input in cr/crlf translation.
+_DATA_LF = "\ufdd0"
+
 _TRANSLATIONS = ("auto", "binary", "cr", "lf", "crlf", "platform")
 
 
@@ -140,9 +143,11 @@ class Channel:
             s = s[:-1]
         if mode == "auto":
             return s.replace("\r\n", "\n").replace("\r", "\n")
+        # In cr and crlf modes a bare LF is data, not a line end: keep it as
+        # a placeholder until the text leaves the channel.
         if mode == "crlf":
-            return s.replace("\r\n", "\n")
-        return s.replace("\r", "\n")
+            return "\n".join(part.replace("\n", _DATA_LF) for part in s.split("\r\n"))
+        return s.replace("\n", _DATA_LF).replace("\r", "\n")
 
     def _fill(self):
         """Read more input into self.text; return False at end of file."""
@@ -157,13 +162,13 @@ class Channel:
             if k >= 0:
                 line = self.text[:k]
                 self.text = self.text[k + 1:]
-                return line
+                return line.replace(_DATA_LF, "\n")
             start = len(self.text)
             if not self._fill():
                 self.at_eof = True
                 if self.text:
                     line, self.text = self.text, ""
-                    return line
+                    return line.replace(_DATA_LF, "\n")
                 return None
 
     def read(self, count=None):
@@ -174,13 +179,13 @@ class Channel:
                 pass
             self.at_eof = True
             data, self.text = self.text, ""
-            return data
+            return data.replace(_DATA_LF, "\n")
         while len(self.text) < count:
             if not self._fill():
                 self.at_eof = True
                 break
         data, self.text = self.text[:count], self.text[count:]
-        return data
+        return data.replace(_DATA_LF, "\n")
 
     def eof(self):
         return self.at_eof

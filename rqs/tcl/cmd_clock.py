@@ -368,8 +368,8 @@ def _clock_add(interp, argv):
         count = to_int(rest[0])
         unit = to_str(rest[1])
         if unit not in _UNITS:
-            raise TclError(f'unknown unit "{unit}", must be one of seconds, minutes, hours, '
-                           "days, weeks, months, years, or weekdays",
+            raise TclError(f'unknown unit "{unit}", must be  years, months, weeks, days, '
+                           "hours, minutes or seconds",
                            f"CLOCK badUnit {unit}")
         pairs.append((count, _UNITS[unit]))
         rest = rest[2:]

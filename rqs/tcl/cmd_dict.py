@@ -8,9 +8,23 @@ TclDict through `interp.update_dict` and mutate it in place, so 200,000
 """
 
 from .errors import TclError, TclBreak, TclContinue
-from .values import (TclDict, to_str, to_list, to_dict, make_dict, make_list, to_int,
-                     to_bool)
+from .values import (TclDict, to_str, to_list, make_dict, make_list, to_int, to_bool)
+from .values import to_dict as _values_to_dict
 from .cmd_string import string_match, choice_list
+
+
+def to_dict(value):
+    """The dict of a value, with the parse errors worded for dicts as Tcl does."""
+    try:
+        return _values_to_dict(value)
+    except TclError as e:
+        msg = e.message
+        if msg.startswith("unmatched open") and msg.endswith(" in list"):
+            raise TclError(msg[:-len("list")] + "dict", "TCL VALUE DICTIONARY") from None
+        if msg.startswith("list element in"):
+            raise TclError("dict element in" + msg[len("list element in"):],
+                           "TCL VALUE DICTIONARY") from None
+        raise
 
 
 def _wrong(usage):
@@ -258,10 +272,11 @@ def _dict_map(interp, argv):
         try:
             result = _eval_body(interp, body, '"dict map" body')
         except TclBreak:
-            break
+            return ""
         except TclContinue:
             continue
-        out[k] = result
+        # the key is what the key variable holds after the body
+        out[to_str(interp.get_value(kname))] = result
     return make_dict(out)
 
 

@@ -787,6 +787,8 @@ def _glob_one(base, pattern, types):
                 names = os.listdir(_native(cur_native) or ".")
             except OSError:
                 continue
+            if part.startswith("."):
+                names += [".", ".."]
             hidden_ok = part.startswith(".") or (last and "hidden" in types)
             for name in names:
                 if name.startswith(".") and not hidden_ok:
@@ -1027,12 +1029,10 @@ def _run_pipeline(interp, commands, pipe_stderr, stdin_data, stdin_file, stdout_
         if last:
             out = stdout_file if stdout_file is not None else subprocess.PIPE
             err = subprocess.STDOUT if stderr_to_stdout else (
-                stderr_file if stderr_file is not None else
-                (None if ignorestderr else subprocess.PIPE))
+                stderr_file if stderr_file is not None else subprocess.PIPE)
         else:
             out = subprocess.PIPE
-            err = subprocess.STDOUT if pipe_stderr[k] else (
-                None if ignorestderr else subprocess.PIPE)
+            err = subprocess.STDOUT if pipe_stderr[k] else subprocess.PIPE
         if background and last and stdout_file is None:
             out = None
         try:
@@ -1046,16 +1046,20 @@ def _run_pipeline(interp, commands, pipe_stderr, stdin_data, stdin_file, stdout_
             procs[-1].stdout.close()
         procs.append(p)
         prev = p.stdout
+    last = procs[-1]
+    feed = None
     if stdin_data is not None and procs[0].stdin is not None:
-        try:
-            procs[0].stdin.write(stdin_data)
-            procs[0].stdin.close()
-        except BrokenPipeError:
-            pass
+        if len(procs) == 1 and not background:
+            feed = stdin_data
+        else:
+            try:
+                procs[0].stdin.write(stdin_data)
+                procs[0].stdin.close()
+            except BrokenPipeError:
+                pass
     if background:
         return make_list([p.pid for p in procs])
-    last = procs[-1]
-    out_bytes, err_bytes = last.communicate()
+    out_bytes, err_bytes = last.communicate(feed)
     err_text = ""
     for p in procs[:-1]:
         if p.stderr is not None:
@@ -1064,6 +1068,9 @@ def _run_pipeline(interp, commands, pipe_stderr, stdin_data, stdin_file, stdout_
         p.wait()
     if err_bytes:
         err_text += err_bytes.decode("utf-8", "rqs-tcl")
+    if ignorestderr and err_text:
+        get_channel(interp, "stderr").write(err_text)
+        err_text = ""
     output = out_bytes.decode("utf-8", "rqs-tcl") if out_bytes else ""
     if chan_out is not None:
         chan_out.write(output)

@@ -441,7 +441,15 @@ def cmd_lsort(interp, argv):
     order = list(range(len(elements)))
     if kind == "command":
         def compare(a, b):
-            result = _call_prefix(interp, command, [keys_src[a], keys_src[b]])
+            try:
+                result = _call_prefix(interp, command, [keys_src[a], keys_src[b]])
+            except TclError as e:
+                if e.errorinfo is not None:
+                    words = list(to_list(command)) + [keys_src[a], keys_src[b]]
+                    e.errorinfo += (f'\n    invoked from within\n"{join_list(words)}"'
+                                    "\n    (-compare command)")
+                    e.logged = False
+                raise
             try:
                 return to_int(result)
             except TclError:

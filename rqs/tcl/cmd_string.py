@@ -493,10 +493,29 @@ def _case_command(name, convert):
     return command
 
 
+def _per_char(method):
+    """A case conversion mapping each character to one character, as Tcl's
+    Tcl_UniCharToUpper/Lower/Title do (no 'ß' -> 'SS' expansion)."""
+    def convert(s):
+        if s.isascii():
+            return method(s)
+        out = []
+        for c in s:
+            m = method(c)
+            out.append(m if len(m) == 1 else c)
+        return "".join(out)
+    return convert
+
+
+_upper = _per_char(str.upper)
+_lower = _per_char(str.lower)
+_title = _per_char(str.title)
+
+
 def _totitle(s):
     if not s:
         return s
-    return s[0].title() + s[1:].lower()
+    return _title(s[0]) + _lower(s[1:])
 
 
 # Tcl 8.6's default set of characters `string trim` removes.
@@ -560,9 +579,9 @@ _SUBCOMMANDS = {
     "repeat": _cmd_repeat,
     "replace": _cmd_replace,
     "reverse": _cmd_reverse,
-    "tolower": _case_command("tolower", str.lower),
+    "tolower": _case_command("tolower", _lower),
     "totitle": _case_command("totitle", _totitle),
-    "toupper": _case_command("toupper", str.upper),
+    "toupper": _case_command("toupper", _upper),
     "trim": _trim_command("trim", "strip"),
     "trimleft": _trim_command("trimleft", "lstrip"),
     "trimright": _trim_command("trimright", "rstrip"),

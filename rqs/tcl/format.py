@@ -207,7 +207,9 @@ def tcl_format(fmt, args):
             text = head + digits
         elif conv in "eEfgG":
             number = _get_double(value)
-            spec = "%" + "".join(c for c in "-+ #0" if c in flags)
+            # C pads infinities with spaces even under the 0 flag
+            allowed = "-+ #0" if math.isfinite(number) else "-+ #"
+            spec = "%" + "".join(c for c in allowed if c in flags)
             if width:
                 spec += str(width)
             if precision is not None:

@@ -1,0 +1,4 @@
+proc p {l} { lindex $l bogus }
+puts before
+p {a b c}
+puts after
