@@ -23,6 +23,10 @@ from rqs.tcl.values import (TclDict, TclList, to_dict, to_list, to_str, make_lis
 
 MAX_NESTING = 1000
 
+# Each Tcl nesting level costs several Python frames; 1000 Tcl levels must fit.
+if sys.getrecursionlimit() < 60000:
+    sys.setrecursionlimit(60000)
+
 
 class Var:
     """A variable cell; frames link the same cell for upvar/global/variable.
@@ -130,8 +134,6 @@ class Interp:
         builtins.install(self)
         self._installing = False
         self._init_vars()
-        if sys.getrecursionlimit() < 60000:
-            sys.setrecursionlimit(60000)
 
     def _init_vars(self):
         g = self.global_ns.vars

@@ -411,11 +411,13 @@ def _quote_complex(s, first):
         i += 1
     if nesting != 0:
         require_escape = True
-    if require_escape or (forbid_none and prefer_escape and not prefer_brace):
+    if require_escape:
         return _escape_element(s, first)
-    if forbid_none:
+    if s[0] == "{" or s[0] == '"':
         return "{" + s + "}"
-    if s[0] == "{" or s[0] == '"' or (s[0] == "#" and first):
+    if forbid_none and prefer_escape and not prefer_brace:
+        return _escape_element(s, first)
+    if forbid_none or (s[0] == "#" and first):
         return "{" + s + "}"
     return s
 

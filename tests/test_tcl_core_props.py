@@ -1,0 +1,218 @@
+"""Property tests of the Tcl core (hypothesis).
+
+- random and mutated scripts never raise a Python exception out of
+  Interp.eval (only TclError / TclExit), finish, and leave the interpreter
+  usable;
+- lists round-trip: `lindex [list ...] i` gives back every element, and the
+  quoting agrees with tclsh's;
+- expr integer arithmetic agrees with Python's (Tcl's integer semantics are
+  Python's: floor division, arbitrary precision).
+"""
+
+import io
+import shutil
+import subprocess
+
+import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+
+from rqs.tcl import Interp, TclError, TclExit
+from rqs.tcl.values import join_list, split_list
+
+TCLSH = shutil.which("tclsh")
+
+# commands that touch the file system, the process or could run unbounded
+_UNSAFE = ["exec", "open", "file", "cd", "source", "after", "while", "for", "glob",
+           "exit", "vwait", "update", "pwd", "gets", "read", "close", "seek", "lrepeat",
+           "time", "fconfigure", "flush", "eof", "tell", "socket", "load", "interp",
+           "rename", "uplevel", "namespace", "proc", "apply", "tailcall", "clock",
+           "string", "format", "lsort"]
+
+
+def fuzz_interp():
+    interp = Interp()
+    interp.stdout = io.StringIO()
+    interp.stderr = io.StringIO()
+    for name in _UNSAFE:
+        if interp.has_command(name):
+            interp.unregister(name)
+    return interp
+
+
+def run_safely(interp, script):
+    try:
+        interp.eval(script)
+    except (TclError, TclExit):
+        pass
+    # still usable
+    assert interp.eval("set __ok 1; incr __ok") == "2"
+
+
+_VOCAB = ["set", "x", "y", "$x", "${y}", "[", "]", "{", "}", '"', "\\", "\n", ";", " ",
+          "expr", "1", "+", "0x1f", "incr", "list", "llength", "lindex", "if", "else",
+          "catch", "error", "break", "continue", "return", "foreach", "i", "$i", "(",
+          ")", "a(1)", "$a(1)", "{*}", "#", "puts", "append", "lappend", "unset",
+          "info", "exists", "switch", "default", "try", "on", "finally", "throw",
+          "subst", "eval", "global", "upvar", "array", "dict", "-", "*", "/", "%",
+          "2", "&&", "||", "?", ":", "eq", "in", "\\n", "\\x41", "\\u00e9", "$",
+          "lmap", "variable", "join", "split", "concat", "lrange", "3.5", "end"]
+
+token_scripts = st.lists(st.sampled_from(_VOCAB), max_size=40).map("".join)
+
+_SEEDS = [
+    'set x 1; if {$x > 0} {set y [expr {$x * 2}]} else {set y 0}',
+    'foreach i {1 2 3} { lappend l [list $i "a b"] }; llength $l',
+    'catch {error boom} m o; dict get $o -code',
+    'set a(1) x; append a(1) y; array names a',
+    'try { throw {A B} msg } trap {A} {m} { set m } finally { set z 1 }',
+    'switch -glob abc { a* { set r 1 } default { set r 2 } }',
+    'expr {1 + 2 * (3 - [llength {a b c}]) ** 2 / 0.5}',
+    'subst {$x [set y 2] \\t}',
+]
+
+
+@st.composite
+def mutated(draw):
+    s = draw(st.sampled_from(_SEEDS))
+    for _ in range(draw(st.integers(0, 6))):
+        if not s:
+            break
+        i = draw(st.integers(0, len(s)))
+        op = draw(st.integers(0, 2))
+        if op == 0:
+            s = s[:i] + draw(st.sampled_from('{}[]$\\";\n #()"x1')) + s[i:]
+        elif op == 1:
+            s = s[:i] + s[i + 1:]
+        else:
+            j = draw(st.integers(0, len(s)))
+            s = s[:i] + s[j:]
+    return s
+
+
+@settings(max_examples=300, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(token_scripts)
+def test_random_token_scripts_stay_tcl(script):
+    run_safely(fuzz_interp(), script)
+
+
+@settings(max_examples=300, deadline=None)
+@given(mutated())
+def test_mutated_scripts_stay_tcl(script):
+    run_safely(fuzz_interp(), script)
+
+
+@settings(max_examples=200, deadline=None)
+@given(st.text(alphabet='{}[]$\\" ;\n#abc', max_size=30))
+def test_random_characters_stay_tcl(script):
+    run_safely(fuzz_interp(), script)
+
+
+def test_interp_usable_after_python_failure():
+    """A command that raises a Python exception becomes a Tcl error with the
+    traceback in ::errorInfo (design note 14)."""
+    interp = Interp()
+
+    def broken(interp, argv):
+        return 1 / 0
+
+    interp.register("broken", broken)
+    with pytest.raises(TclError) as ei:
+        interp.eval("broken")
+    assert "ZeroDivisionError" in ei.value.message
+    assert "Traceback" in interp.eval("set ::errorInfo")
+    assert interp.eval("expr {6 * 7}") == "42"
+
+
+def test_deep_recursion_is_a_tcl_error():
+    interp = Interp()
+    interp.eval("proc r {n} { r [expr {$n + 1}] }")
+    with pytest.raises(TclError) as ei:
+        interp.eval("r 0")
+    assert ei.value.message == "too many nested evaluations (infinite loop?)"
+    assert interp.eval("set x ok") == "ok"
+
+
+# ---------------------------------------------------------------- lists
+
+element = st.text(alphabet=st.sampled_from(list('ab {}[]$\\";#\t\n"x') + ["é"]), max_size=8)
+
+
+@settings(max_examples=300, deadline=None)
+@given(st.lists(element, max_size=8))
+def test_list_round_trip(items):
+    assert split_list(join_list(items)) == items
+    interp = Interp()
+    interp.set_var("l", join_list(items))
+    assert interp.eval("llength $l") == str(len(items))
+    for i, x in enumerate(items):
+        assert interp.eval(f"lindex $l {i}") == x
+
+
+def _tcl_quote(s):
+    """s as a Tcl double-quoted word, every character escaped as \\uXXXX."""
+    return '"' + "".join(f"\\u{ord(c):04x}" for c in s) + '"'
+
+
+@pytest.mark.skipif(TCLSH is None, reason="tclsh not installed")
+@settings(max_examples=40, deadline=None)
+@given(st.lists(st.lists(element, max_size=5), min_size=1, max_size=10))
+def test_list_quoting_matches_tclsh(lists):
+    script = "".join(f"puts [list {' '.join(_tcl_quote(x) for x in items)}]\n"
+                     for items in lists)
+    out = subprocess.run([TCLSH], input=script.encode(), capture_output=True).stdout
+    want = out.decode("utf-8").split("\n")
+    got_lines = []
+    for items in lists:
+        got_lines.extend(join_list(items).split("\n"))
+    assert got_lines == want[:len(got_lines)]
+
+
+# ---------------------------------------------------------------- expr
+
+ints = st.one_of(st.integers(-1000, 1000), st.integers(-2 ** 130, 2 ** 130))
+
+
+def _py(a, op, b):
+    if op in ("/", "%") and b == 0:
+        return "divide by zero"
+    if op in ("<<", ">>") and b < 0:
+        return "negative shift argument"
+    return {
+        "+": lambda: a + b, "-": lambda: a - b, "*": lambda: a * b,
+        "/": lambda: a // b, "%": lambda: a % b, "&": lambda: a & b,
+        "|": lambda: a | b, "^": lambda: a ^ b, "<<": lambda: a << b,
+        ">>": lambda: a >> b, "<": lambda: int(a < b), "<=": lambda: int(a <= b),
+        "==": lambda: int(a == b), "!=": lambda: int(a != b),
+        ">": lambda: int(a > b), ">=": lambda: int(a >= b),
+    }[op]()
+
+
+@settings(max_examples=400, deadline=None)
+@given(ints, st.sampled_from(["+", "-", "*", "/", "%", "&", "|", "^", "<", "<=", "==",
+                              "!=", ">", ">="]), ints)
+def test_expr_integer_arithmetic_agrees_with_python(a, op, b):
+    interp = Interp()
+    want = _py(a, op, b)
+    try:
+        got = interp.eval(f"expr {{{a} {op} {b}}}")
+    except TclError as e:
+        got = e.message
+    assert got == str(want)
+
+
+@settings(max_examples=200, deadline=None)
+@given(ints, st.sampled_from(["<<", ">>"]), st.integers(-3, 200))
+def test_expr_shifts_agree_with_python(a, op, b):
+    interp = Interp()
+    try:
+        got = interp.eval(f"expr {{{a} {op} {b}}}")
+    except TclError as e:
+        got = e.message
+    assert got == str(_py(a, op, b))
+
+
+@settings(max_examples=200, deadline=None)
+@given(st.integers(-50, 50), st.integers(0, 40))
+def test_expr_power_agrees_with_python(a, b):
+    assert Interp().eval(f"expr {{{a} ** {b}}}") == str(a ** b)
