@@ -56,24 +56,24 @@ class IsovalueError:
             if not self.range > 0:
                 raise TclError("the reference is constant (its value range is 0): "
                                "ivp cannot normalise by it")
+        # The divisor for each candidate τ under the normalisation rule.
+        if normalize == "none":
+            self.divisors = np.ones_like(self.taus)
+        elif normalize == "range":
+            self.divisors = np.full_like(self.taus, self.range)
+        elif normalize == "tau":
+            self.divisors = self.taus.copy()
+        else:
+            self.divisors = np.where(self.taus != 0.0, self.taus, self.range or 1.0)
 
     def __call__(self, points):
         f = np.asarray(self.reference.value(points), dtype=np.float64)
         if len(self.taus) == 1:
-            tau = np.full_like(f, self.taus[0])
+            scaled = (f - self.taus[0]) * (1.0 / self.divisors[0])
         else:
-            tau = np.where(np.abs(f - self.taus[0]) <= np.abs(f - self.taus[1]),
-                           self.taus[0], self.taus[1])
-        diff = f - tau
-        if self.normalize == "none":
-            return diff * diff
-        if self.normalize == "range":
-            scaled = diff / self.range
-        elif self.normalize == "tau":
-            scaled = diff / tau
-        else:
-            scaled = np.where(tau != 0.0, diff / np.where(tau != 0.0, tau, 1.0),
-                              diff / (self.range or 1.0))
+            low_nearer = np.abs(f - self.taus[0]) <= np.abs(f - self.taus[1])
+            scaled = np.where(low_nearer, (f - self.taus[0]) / self.divisors[0],
+                              (f - self.taus[1]) / self.divisors[1])
         return scaled * scaled
 
 
