@@ -230,3 +230,13 @@ def test_status_reports_progress_on_stderr(interp):
     assert loud == quiet
     assert "ivp: 131072/300000 samples" in text
     assert text.endswith("ivp: 300000/300000 samples (100%)\n")
+
+
+def test_contour_loops_only_surface_is_refused():
+    from rqs.modules import gsap
+    from rqs.objects.functions import Sphere
+    from rqs.objects.surface import MeshSurface
+
+    loops = MeshSurface(np.eye(3), loops=[[0, 1, 2]], low=-1.0, high=0.0)
+    with pytest.raises(TclError, match="only contour loops"):
+        gsap.gsap(Sphere(radius=1.0), loops)

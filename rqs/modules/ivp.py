@@ -94,7 +94,7 @@ def ivp(reference, surface, nsamples=DEFAULT_SAMPLES, seed=None, low=None, high=
 def cmd_ivp(interp, argv):
     reference, surface = common.get_args(interp, argv, USAGE)
     opts, nsamples, seed = parse_sampling(argv, SPEC)
-    progress = common.Progress(interp, "ivp", opts.get("-status", False))
+    progress = common.Progress(interp, "ivp", opts.get("-status"), nsamples)
     band, value, error, seed = ivp(reference, surface, nsamples, seed, opts.get("-low"),
                                    opts.get("-high"), opts.get("-normalize"), argv[2],
                                    progress)

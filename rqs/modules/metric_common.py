@@ -235,11 +235,15 @@ def world_box(reference, surface):
 # Progress
 
 
-class Progress:
-    """`-status`: a line of progress on stderr after each chunk."""
+INTERACTIVE_PROGRESS = 1_000_000  # samples from which an interactive session shows progress
 
-    def __init__(self, interp, label, enabled):
-        self.interp, self.label, self.enabled = interp, label, enabled
+
+class Progress:
+    """Progress on stderr after each chunk: with `-status`, or at the prompt for large N."""
+
+    def __init__(self, interp, label, status, nsamples):
+        self.interp, self.label = interp, label
+        self.enabled = bool(status) or (nsamples >= INTERACTIVE_PROGRESS and _interactive(interp))
 
     def __call__(self, done, total):
         if not self.enabled:
@@ -250,3 +254,10 @@ class Progress:
         end = "\n" if done >= total else "\r"
         stream.write(f"{self.label}: {done}/{total} samples ({100.0 * done / total:.0f}%){end}")
         stream.flush()
+
+
+def _interactive(interp):
+    try:
+        return interp.get_var("::tcl_interactive") == "1"
+    except Exception:  # no such variable: not an interactive shell
+        return False

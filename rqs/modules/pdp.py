@@ -98,7 +98,7 @@ def parse_sampling(argv, spec, start=3):
 def cmd_pdp(interp, argv):
     reference, surface = common.get_args(interp, argv, USAGE)
     opts, nsamples, seed = parse_sampling(argv, SPEC)
-    progress = common.Progress(interp, "pdp", opts.get("-status", False))
+    progress = common.Progress(interp, "pdp", opts.get("-status"), nsamples)
     value, error, seed = pdp(reference, surface, nsamples, seed, argv[2], progress)
     return f"pdp {{{nsamples} {seed}}} {{{common.fmt(value)} {common.fmt(error)}}}"
 
