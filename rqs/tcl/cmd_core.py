@@ -504,7 +504,7 @@ def cmd_if(interp, argv):
         body = argv[i]
         i += 1
         if chosen is None and _truth(interp, cond):
-            chosen = (body, '"if" then script')
+            chosen = (body, None)
         if i >= n:
             break
         kw = to_str(argv[i])
@@ -520,7 +520,7 @@ def cmd_if(interp, argv):
             raise TclError("wrong # args: extra words after \"else\" clause in \"if\" command",
                            "TCL WRONGARGS")
         if chosen is None:
-            chosen = (argv[i], '"if" else script')
+            chosen = (argv[i], None)
         break
     if chosen is None:
         return ""
@@ -529,7 +529,11 @@ def cmd_if(interp, argv):
 
 def _truth(interp, cond):
     from rqs.tcl import expr as E
-    return E.truth(interp.compiler.expr(to_str(cond))(interp.frame))
+    try:
+        return E.truth(interp.compiler.expr(to_str(cond))(interp.frame))
+    except TclError as e:
+        e.logged = False        # the expression was its own evaluation unit
+        raise
 
 
 def _loop_body(interp, body, context):
@@ -1120,7 +1124,7 @@ def source_file(interp, path, encoding="utf-8"):
     old = interp.script_file
     interp.script_file = path
     try:
-        r = interp.eval_in(text, interp.frame, f'file "{path}"')
+        r = interp.eval_in(text, interp.frame, f'file "{path}"', direct=True)
     finally:
         interp.script_file = old
     if r.__class__ is Sig and r is RETURN:
@@ -1160,7 +1164,11 @@ def cmd_expr(interp, argv):
     if len(argv) < 2:
         raise wrong_args("expr arg ?arg ...?")
     src = to_str(argv[1]) if len(argv) == 2 else " ".join(to_str(a) for a in argv[1:])
-    return interp.compiler.expr(src)(interp.frame)
+    try:
+        return interp.compiler.expr(src)(interp.frame)
+    except TclError as e:
+        e.logged = False        # the expression was its own evaluation unit
+        raise
 
 
 # ====================================================================== procs

@@ -47,7 +47,15 @@ def _var_target(compiler, w, src, nl, base, in_proc):
 
 
 def _body(compiler, w, src, nl, base, in_proc):
-    """Runner for a literal body word, lines counted in the enclosing unit."""
+    """Runner for a literal body word, lines counted in the enclosing unit;
+    a non-literal body is evaluated as its own unit at run time."""
+    if w.literal is None:
+        g = compiler.word_getter(w, src, nl, base, in_proc)
+        interp = compiler.interp
+
+        def dynamic_body(f):
+            return interp.eval_in(to_str(g(f)), f)
+        return dynamic_body
     b = compiler.line_of(nl, base, w.pos) - 1
     return compiler.compile_script(w.literal, b, in_proc)
 
@@ -363,7 +371,7 @@ def compile_if(compiler, words, src, nl, base, in_proc, generic):
         i += 1
         if i < n and words[i].literal == "then":
             i += 1
-        if i >= n or words[i].literal is None:
+        if i >= n:
             return None
         clauses.append((cond, words[i]))
         i += 1
@@ -375,7 +383,7 @@ def compile_if(compiler, words, src, nl, base, in_proc, generic):
             continue
         if kw == "else":
             i += 1
-            if i != n - 1 or words[i].literal is None:
+            if i != n - 1:
                 return None
             els = words[i]
             break
@@ -607,6 +615,8 @@ def compile_foreach(compiler, words, src, nl, base, in_proc, generic, kind="fore
 def compile_catch(compiler, words, src, nl, base, in_proc, generic):
     if len(words) not in (2, 3, 4) or words[1].literal is None:
         return None
+    if len(words) > 2 and not in_proc:
+        return None         # Tcl compiles it only where it has local variables
     for w in words[2:]:
         if w.literal is None or "::" in w.literal or "(" in w.literal:
             return None
@@ -631,3 +641,105 @@ def compile_catch(compiler, words, src, nl, base, in_proc, generic):
             return catch_result(interp, f, interp._control_to_signal(e), rvar, ovar)
         return catch_result(interp, f, r, rvar, ovar)
     return catch
+
+
+def compile_switch(compiler, words, src, nl, base, in_proc, generic):
+    """switch with literal patterns and bodies (-exact, -glob, -nocase, --)."""
+    from rqs.tcl.values import parse_list
+    from rqs.tcl.cmd_core import string_match
+    i = 1
+    n = len(words)
+    mode = "-exact"
+    nocase = False
+    while i < n:
+        w = words[i].literal
+        if w is None or not w.startswith("-"):
+            break
+        if w == "--":
+            i += 1
+            break
+        if w in ("-exact", "-glob"):
+            mode = w
+        elif w == "-nocase":
+            nocase = True
+        else:
+            return None
+        i += 1
+    if n - i < 2:
+        return None
+    sg = compiler.word_getter(words[i], src, nl, base, in_proc)
+    i += 1
+    arms = []           # (pattern, body word text, position in src)
+    if n - i == 1:
+        w = words[i]
+        if w.literal is None or not w.braced:
+            return None
+        pos = []
+        try:
+            items = parse_list(w.literal, pos)
+        except TclError:
+            return None
+        for k in range(0, len(items) - 1, 2):
+            arms.append((items[k], items[k + 1], w.pos + pos[k + 1]))
+        if len(items) % 2 or not items:
+            return None
+    else:
+        rest = words[i:]
+        if len(rest) % 2:
+            return None
+        for k in range(0, len(rest), 2):
+            if rest[k].literal is None or rest[k + 1].literal is None:
+                return None
+            arms.append((rest[k].literal, rest[k + 1].literal, rest[k + 1].pos))
+    if not arms or arms[-1][1] == "-":
+        return None
+    bodies = []
+    for pat, body, pos in arms:
+        if body == "-":
+            bodies.append(None)
+        else:
+            b = compiler.line_of(nl, base, pos) - 1
+            bodies.append(compiler.compile_script(body, b, in_proc))
+    # fall-through: an arm whose body is "-" runs the next real body
+    for k in range(len(bodies) - 2, -1, -1):
+        if bodies[k] is None:
+            bodies[k] = bodies[k + 1]
+    pats = [a[0] for a in arms]
+    has_default = pats[-1] == "default"
+    EPOCH = compiler.epoch
+    ep = EPOCH[0]
+    if mode == "-exact" and not nocase:
+        table = {}
+        for k, p in enumerate(pats):
+            if has_default and k == len(pats) - 1:
+                break
+            table.setdefault(p, bodies[k])
+        default = bodies[-1] if has_default else None
+
+        def switch_exact(f):
+            if EPOCH[0] != ep:
+                return generic(f)
+            s = sg(f)
+            if s.__class__ is not str:
+                s = to_str(s)
+            b = table.get(s, default)
+            if b is None:
+                return ""
+            return b(f)
+        return switch_exact
+
+    def switch_match(f):
+        if EPOCH[0] != ep:
+            return generic(f)
+        s = to_str(sg(f))
+        for k, p in enumerate(pats):
+            if has_default and k == len(pats) - 1:
+                return bodies[k](f)
+            if mode == "-glob":
+                hit = string_match(p, s, nocase)
+            else:
+                hit = p.lower() == s.lower()
+            if hit:
+                return bodies[k](f)
+        return ""
+    return switch_match

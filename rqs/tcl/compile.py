@@ -28,7 +28,11 @@ from rqs.tcl.errors import TclControl, TclError, TclExit, TCL_ERROR, TCL_OK, TCL
 from rqs.tcl.parser import CmdSub, VarRef, parse_script
 from rqs.tcl.values import TclList, to_list, to_str, to_int, parse_int
 
+DIRECT = 2      # `in_proc` value for direct evaluation (a file's top level)
+# commands still inlined in direct evaluation: they hold no nested scripts
+DIRECT_INLINED = {"set", "incr", "append", "lappend", "break", "continue", "return"}
 INLINED = {"set", "incr", "append", "lappend", "if", "while", "for", "foreach", "lmap",
+           "switch",
            "expr", "return", "break", "continue", "catch"}
 
 
@@ -72,6 +76,33 @@ def log_error(e, text, line):
 
 def _empty_runner(f):
     return ""
+
+
+def _make_direct_runner(cmds, texts, lines, interp):
+    """Runner for direct evaluation (Tcl_EvalEx, used for a file's top level):
+    every level of command substitution logs its command."""
+    cmds = tuple(cmds)
+
+    def run_direct(f):
+        i = 0
+        try:
+            r = ""
+            for c in cmds:
+                r = None
+                r = c(f)
+                if r.__class__ is Sig:
+                    if r is not RETURN:
+                        interp.sig_cmd = (texts[i], lines[i])
+                    return r
+                i += 1
+            return r
+        except TclError as e:
+            if not e.logged:
+                log_error(e, texts[i], lines[i])
+            e.line = lines[i]
+            e.logged = False
+            raise
+    return run_direct
 
 
 def _make_runner(cmds, texts, lines, interp):
@@ -130,12 +161,13 @@ class Compiler:
         self.shadowed = set()       # inlined names that no longer mean the builtin
 
     # -- entry points ---------------------------------------------------
-    def unit(self, src):
-        """The runner for a script evaluated as a unit outside a proc."""
-        key = src
+    def unit(self, src, direct=False):
+        """The runner for a script evaluated as a unit outside a proc
+        (direct: evaluated command by command, as a file's top level)."""
+        key = (src, direct)
         r = self.units.get(key)
         if r is None or r.epoch != self.epoch[0]:
-            r = self.compile_script(src, 0, False)
+            r = self.compile_script(src, 0, DIRECT if direct else False)
             r = _Unit(r, self.epoch[0])
             if len(self.units) > 5000:
                 self.units.clear()
@@ -191,6 +223,8 @@ class Compiler:
             cmds.append(parse_fail)
             texts.append(script.error_text)
             lines.append(base + script.error_line)
+        if in_proc == DIRECT:
+            return _make_direct_runner(cmds, texts, lines, self.interp)
         return _make_runner(cmds, texts, lines, self.interp)
 
     def _tail_return(self, word, src, nl, base, in_proc):
@@ -214,6 +248,7 @@ class Compiler:
         if first.literal is not None and not first.expand:
             name = first.literal
             if name in INLINED and name not in self.shadowed and \
+                    (in_proc != DIRECT or name in DIRECT_INLINED) and \
                     not any(w.expand for w in words):
                 from rqs.tcl import cmd_inline
                 fn = getattr(cmd_inline, "compile_" + name)
@@ -250,7 +285,7 @@ class Compiler:
         # command substitution, part of the same unit
         line0 = self.line_of(nl, base, p.pos) - 1
         script = parse_script(p.script)
-        if len(script.commands) == 1 and script.error is None:
+        if len(script.commands) == 1 and script.error is None and in_proc != DIRECT:
             cmd = script.commands[0]
             c0 = self.compile_command(cmd, p.script, _newlines(p.script), line0, in_proc)
             t0, l0 = cmd.text, line0 + cmd.line

@@ -427,8 +427,8 @@ class Interp:
             raise self.return_error(value, opts)
         return value
 
-    def _eval_unit(self, script, frame):
-        unit = self.compiler.unit(script)
+    def _eval_unit(self, script, frame, direct=False):
+        unit = self.compiler.unit(script, direct)
         old = self.frame
         self.frame = frame
         self.depth += 1
@@ -442,11 +442,11 @@ class Interp:
             self.depth -= 1
             self.frame = old
 
-    def eval_in(self, script, frame, context=None):
+    def eval_in(self, script, frame, context=None, direct=False):
         """Evaluate a script as a new unit in frame; returns value or signal.
         On error appends "\\n    (CONTEXT line N)" when context is given."""
         try:
-            return self._eval_unit(script, frame)
+            return self._eval_unit(script, frame, direct)
         except TclError as e:
             if context is not None:
                 e.errorinfo += f"\n    ({context} line {e.line})"

@@ -255,8 +255,9 @@ def _list_error(msg, code):
     return TclError(msg, f"TCL VALUE LIST {code}")
 
 
-def parse_list(s):
-    """Split a string into its list elements (str), as Tcl's TclFindElement."""
+def parse_list(s, positions=None):
+    """Split a string into its list elements (str), as Tcl's TclFindElement.
+    With a list `positions`, appends where each element's text starts."""
     items = []
     n = len(s)
     i = 0
@@ -283,6 +284,8 @@ def parse_list(s):
                 j += 1
             if j >= n:
                 raise _list_error("unmatched open brace in list", "BRACE")
+            if positions is not None:
+                positions.append(i + 1)
             items.append(s[i + 1:j])
             j += 1
             if j < n and s[j] not in _TCL_SPACE:
@@ -300,6 +303,8 @@ def parse_list(s):
                 j += 1
             if j >= n:
                 raise _list_error("unmatched open quote in list", "QUOTE")
+            if positions is not None:
+                positions.append(i + 1)
             items.append(backslash_subst(s[i + 1:j]))
             j += 1
             if j < n and s[j] not in _TCL_SPACE:
@@ -320,6 +325,8 @@ def parse_list(s):
             if j > n:
                 j = n
             word = s[i:j]
+            if positions is not None:
+                positions.append(i)
             items.append(backslash_subst(word) if has_bs else word)
             i = j
 

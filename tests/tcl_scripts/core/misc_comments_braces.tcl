@@ -1,0 +1,7 @@
+proc p {} {
+    # a comment with { brace
+    return ok
+    # }
+}
+catch {p} m
+puts $m

@@ -1,0 +1,2 @@
+puts "outer [string toupper "inner [set x abc]"] end"
+puts [list [list [list a]]]

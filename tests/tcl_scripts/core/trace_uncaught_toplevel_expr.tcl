@@ -1,0 +1,2 @@
+set x abc
+puts [expr {$x + 1}]

@@ -1,0 +1,3 @@
+proc p {} { expr {[q] + 1} }
+catch p
+puts $::errorInfo
