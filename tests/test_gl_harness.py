@@ -127,3 +127,21 @@ def test_no_raster_is_a_clear_error():
     interp = make_interp()
     with pytest.raises(TclError, match="glRaster"):
         interp.eval("glBegin triangles")
+
+
+def test_context_failure_names_the_library_and_the_fix(monkeypatch):
+    import pytest
+    import moderngl
+
+    from rqs.gl import context
+    from rqs.tcl.errors import TclError
+
+    def fail(**_kwargs):
+        raise Exception("libEGL.so.1: cannot open shared object file: No such file or directory")
+
+    monkeypatch.setattr(context, "_context", None)
+    monkeypatch.setattr(moderngl, "create_standalone_context", fail)
+    with pytest.raises(TclError) as err:
+        context.get_context()
+    assert "libEGL" in err.value.message
+    assert "apt-get install libegl1 libgl1-mesa-dri" in err.value.message

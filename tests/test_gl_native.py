@@ -167,7 +167,23 @@ glVertex {58 56 0}
 glEnd
 """
 
-SCENES = {"lit": LIT_SCENE, "spot": SPOT_SCENE, "two_sided_flat": TWO_SIDED_FLAT,
+FOG_SCENE = f"""
+glMatrixMode projection
+glLoadIdentity
+glFrustum -0.5 0.5 -0.5 0.5 0.5 6
+glMatrixMode modelview
+glLoadIdentity
+glClearColor -color {{0 0 0 1}}
+glClearDepth 1
+glEnable depth_test
+glEnable fog
+glTranslate -z -2.2
+glRotate -angle 35 -x 1 -y 1 -z 0
+glColor {{1 0.9 0.6}}
+{cube(0.6)}
+"""
+
+SCENES = {"fog": FOG_SCENE, "lit": LIT_SCENE, "spot": SPOT_SCENE, "two_sided_flat": TWO_SIDED_FLAT,
           "modes": MODES_SCENE}
 
 

@@ -27,11 +27,14 @@ COMMAND_MODULES = {
 
 
 def _trampoline(module, name):
-    def command(interp, argv):
-        import importlib
+    impl = []   # the implementation, looked up on the first call
 
-        impl = importlib.import_module(f"rqs.gl.{module}").COMMANDS[name]
-        return impl(interp, argv)
+    def command(interp, argv):
+        if not impl:
+            import importlib
+
+            impl.append(importlib.import_module(f"rqs.gl.{module}").COMMANDS[name])
+        return impl[0](interp, argv)
     command.__name__ = name
     return command
 

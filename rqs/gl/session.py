@@ -74,7 +74,10 @@ class Session:
             raise TclError(f"{name} is not allowed between glBegin and glEnd")
         result = op(layer)
         if raster.window is not None and name in ("glEnd", "glFlush", "glFinish", "glSwap"):
+            from rqs.gl import window
+
             raster.window.refresh()
+            window.poll()
         return result
 
     def immediate(self, name):
