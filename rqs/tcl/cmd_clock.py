@@ -239,6 +239,9 @@ def _scan_free(text, base, tz):
 
 
 def _to_seconds(year, month, day, hour, minute, second, tz, text):
+    # Tcl normalizes an out-of-range month (13 -> January of the next year)
+    year += (month - 1) // 12
+    month = (month - 1) % 12 + 1
     try:
         if tz is None:
             dt = datetime.datetime(year, month, day, hour, minute, second)
@@ -284,7 +287,7 @@ def _scan_format(text, fmt, base, tz):
         i += 1
     m = re.fullmatch("".join(pattern), text.strip(), re.I)
     if not m:
-        raise TclError(f'input string "{text}" does not match supplied format',
+        raise TclError("input string does not match supplied format",
                        "CLOCK badInputString")
     got = dict(zip(fields, m.groups()))
     if "s" in got:

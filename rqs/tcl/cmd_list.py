@@ -39,7 +39,10 @@ def cmd_llength(interp, argv):
 
 
 def index_path(value, indices):
-    """The element of `value` reached by the index list `indices` (lindex)."""
+    """The element of `value` reached by the index list `indices` (lindex).
+    Every index is checked for syntax first, as tclsh does."""
+    for idx in indices:
+        to_index(idx, 0)
     for idx in indices:
         items = to_list(value)
         i = to_index(idx, len(items))

@@ -156,6 +156,9 @@ def tcl_format(fmt, args):
                 width = -width
                 flags += "-"
             i += 1
+            # tclsh skips digits written after "*" (as in "%1$*2$d")
+            while i < n and fmt[i].isdigit():
+                i += 1
         precision = None
         if i < n and fmt[i] == ".":
             i += 1

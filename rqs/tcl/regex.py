@@ -688,7 +688,8 @@ def _compile_from(opts, pattern):
 def _start_offset(opts, s):
     if opts["start"] is None:
         return 0
-    k = to_index(opts["start"], len(s))
+    # for -start, "end" is the position after the last character
+    k = to_index(opts["start"], len(s) + 1)
     return min(max(k, 0), len(s))
 
 

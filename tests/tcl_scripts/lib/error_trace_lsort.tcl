@@ -1,0 +1,2 @@
+puts [lsort -integer {3 1 2}]
+lsort -integer {3 one 2}

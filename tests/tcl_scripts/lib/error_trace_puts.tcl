@@ -1,0 +1,2 @@
+puts stdout ok
+puts nosuchchannel text

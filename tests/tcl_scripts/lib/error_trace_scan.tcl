@@ -1,0 +1,3 @@
+scan "1 2" "%d %d %d" a b
+puts "$a $b"
+scan abc %q

@@ -1,0 +1,2 @@
+proc f {s} { string repeat $s notanumber }
+f x

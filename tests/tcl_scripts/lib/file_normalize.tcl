@@ -1,0 +1,8 @@
+set here [pwd]
+puts [string equal [file normalize .] $here]
+puts [string equal [file normalize x/../y] [file join $here y]]
+puts [string equal [file normalize ./a/./b] [file join $here a b]]
+puts [file normalize /a/b/../c]
+puts [file normalize /a/./b/]
+puts [file normalize /]
+puts [file pathtype [file normalize rel]]
