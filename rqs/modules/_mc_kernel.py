@@ -213,6 +213,8 @@ def marching_cubes(data, low, high, spacing=(1.0, 1.0, 1.0), origin=(0.0, 0.0, 0
     dims = (nz, ny, nx)
     flat = data.reshape(-1)
     layer = ny * nx
+    # Slab buffers take about 15 bytes per cell: keep them within 1/4 of the volume.
+    slab_cells = min(slab_cells, max(layer, data.nbytes // 60))
     depth = max(1, min(nz, slab_cells // layer))   # extended layers per slab
     nwords = nx // 64 + 1                          # room for the replicated bit at x = nx
     valid = np.zeros(nwords * 64, dtype=bool)
@@ -342,7 +344,7 @@ def marching_cubes(data, low, high, spacing=(1.0, 1.0, 1.0), origin=(0.0, 0.0, 0
         if normals:
             nrm[at:at + len(v)] = out_n[i]
         at += len(v)
-    return vertices, np.concatenate(out_f).astype(np.int64, copy=False), nrm, band
+    return vertices, np.concatenate(out_f, dtype=np.int64), nrm, band
 
 
 def _empty(normals):

@@ -77,6 +77,8 @@ def boundary_faces(padded):
         plus = flat[p].astype(bool)
         keys.append(np.where(plus, 6 * p + 2 * axis, 6 * (p + s) + 2 * axis + 1))
     keys = np.concatenate(keys)
+    if 6 * padded.size < 2**31:                 # int32 keys: half the memory, faster look-ups
+        keys = keys.astype(np.int32)
     keys.sort()
     return keys
 
@@ -84,31 +86,33 @@ def boundary_faces(padded):
 def face_neighbours(keys, padded):
     """(F, 4) index of the face across each edge of every face (rules in the module notes)."""
     shape = padded.shape
-    offset = STEP @ np.array([1, shape[2], shape[1] * shape[2]])
+    offset = (STEP @ np.array([1, shape[2], shape[1] * shape[2]])).astype(keys.dtype)
     flat = padded.reshape(-1)
-    voxel, d = np.divmod(keys, 6)
-    out = np.empty((len(keys), 4), dtype=np.int64)
+    voxel, d = np.divmod(keys, keys.dtype.type(6))
+    in_plane = IN_PLANE.astype(keys.dtype)
+    opposite = OPPOSITE.astype(keys.dtype)
+    out = np.empty((len(keys), 4), dtype=np.int64 if keys.dtype == np.int64 else np.int32)
     for k in range(4):
-        t = IN_PLANE[d, k]
+        t = in_plane[d, k]
         u = voxel + offset[t]
         w = u + offset[d]
         u_in = flat[u].astype(bool)
         w_in = flat[w].astype(bool)
         target = np.where(~u_in, 6 * voxel + t,
-                          np.where(w_in, 6 * w + OPPOSITE[t], 6 * u + d))
+                          np.where(w_in, 6 * w + opposite[t], 6 * u + d))
         out[:, k] = np.searchsorted(keys, target)
     return out
 
 
 def surface_component(keys, neighbours, seed):
     """Boolean mask of the faces connected to face `seed` through shared edges."""
-    from scipy.sparse import coo_matrix
+    from scipy.sparse import csr_matrix
     from scipy.sparse.csgraph import connected_components
 
     n = len(keys)
-    rows = np.repeat(np.arange(n), 4)
-    graph = coo_matrix((np.ones(4 * n, dtype=np.int8), (rows, neighbours.reshape(-1))),
-                       shape=(n, n)).tocsr()
+    index = np.int32 if n < 2**31 else np.int64
+    graph = csr_matrix((np.ones(4 * n, dtype=np.int8), neighbours.reshape(-1).astype(index),
+                        np.arange(0, 4 * n + 1, 4, dtype=index)), shape=(n, n))
     _, labels = connected_components(graph, directed=False)
     return labels == labels[seed]
 
@@ -167,14 +171,26 @@ def face_quads(keys, padded_shape):
     indices in x, y, z).
     """
     pz, py, px = padded_shape
+    cx, cy = px - 1, py - 1                                  # lattice sizes nx + 1, ny + 1
     voxel, d = np.divmod(keys, 6)
     zi, rem = np.divmod(voxel, py * px)
     yi, xi = np.divmod(rem, px)
-    base = np.stack([xi - 1, yi - 1, zi - 1], axis=1)        # node index of the voxel
-    corners = base[:, None, :] + FACE_CORNERS[d]             # (F, 4, 3), lattice 0..n
-    cx, cy = px - 1, py - 1                                  # lattice sizes nx + 1, ny + 1
-    lattice = (corners[..., 2] * cy + corners[..., 1]) * cx + corners[..., 0]
-    unique, faces = np.unique(lattice.reshape(-1), return_inverse=True)
+    # Lattice index of the voxel's lower corner (padded index − 1 on each axis) ...
+    lower = ((zi - 1) * cy + (yi - 1)) * cx + (xi - 1)
+    # ... plus each face corner's offset from it.
+    offset = FACE_CORNERS @ np.array([1, cx, cx * cy])       # (6, 4)
+    lattice = lower[:, None] + offset[d]
+    # Shared corners: sort the corner keys (nearly sorted already: faces come in
+    # voxel order) and number the distinct ones.
+    lattice = lattice.reshape(-1)
+    order = np.argsort(lattice, kind="stable")
+    ordered = lattice[order]
+    first = np.empty(len(ordered), dtype=bool)
+    first[:1] = True
+    np.not_equal(ordered[1:], ordered[:-1], out=first[1:])
+    unique = ordered[first]
+    faces = np.empty(len(lattice), dtype=np.int64)
+    faces[order] = np.cumsum(first) - 1
     z, rem = np.divmod(unique, cy * cx)
     y, x = np.divmod(rem, cx)
     return faces.reshape(-1, 4), np.stack([x, y, z], axis=1)
