@@ -363,7 +363,13 @@ def gl_raster(interp, argv):
     from rqs.gl import window
 
     if window.wanted():
-        raster.window = window.open_window(raster)
+        try:
+            raster.window = window.open_window(raster)
+        except Exception as exc:  # no usable display: keep drawing offscreen
+            import sys
+
+            print(f"glRaster: no window for {path} ({exc}); rendering offscreen",
+                  file=sys.stderr)
     return path
 
 
