@@ -92,3 +92,18 @@ def test_byte_volume_threshold_converted_to_function_units():
     assert not band.active_low and band.active_high
     # The ideal area is that of the sphere F = τ.
     assert gsap.ideal_surface_area(s, mesh) == pytest.approx(4 * math.pi * (1 + tau), rel=1e-12)
+
+
+def test_track_staircase_area_is_three_halves(spheres):
+    # A staircase of voxel faces has area ∫ (|n_x| + |n_y| + |n_z|) dA, which is 3/2 of the
+    # sphere's area: gsap_signed → 0.5 for surface tracking while vp → 0.
+    from rqs.modules.track import track_volume
+
+    s, meshes = spheres
+    vol = meshes[64][0]
+    quads = track_volume(vol, low=-10.0, high=0.0)
+    assert quads.faces.shape[1] == 4
+    assert gsap.gsap(s, quads, relative=True) == pytest.approx(0.5, abs=0.04)
+    assert abs(vp.vp(s, quads, relative=True)) < 0.03
+    value, error, _ = pdp.pdp(s, quads, 20_000, seed=2)
+    assert 0 < value < vol.spacing[0]
