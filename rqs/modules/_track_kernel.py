@@ -63,19 +63,43 @@ def inside_padded(data, low, high):
     return padded.view(np.uint8)
 
 
+def _set_bits(words, row_length):
+    """Flat indices (row · row_length + bit) of the set bits of rows of 64-bit words."""
+    as_bytes = words.reshape(-1).view(np.uint8)
+    nonzero = np.flatnonzero(as_bytes)
+    bits = np.flatnonzero(np.unpackbits(as_bytes[nonzero], bitorder="little"))
+    row, byte = np.divmod(nonzero[bits >> 3], words.shape[-1] * 8)
+    return row * row_length + byte * 8 + (bits & 7)
+
+
 def boundary_faces(padded):
-    """Sorted face keys 6·(padded voxel index) + d of every boundary face."""
-    shape = padded.shape
-    strides = (1, shape[2], shape[1] * shape[2])
+    """Sorted face keys 6·(padded voxel index) + d of every boundary face.
+
+    Neighbouring voxels are compared 64 at a time on rows packed into bits;
+    the padding is all 0-voxels, so no pair reaches past a row's end.
+    """
+    pz, py, px = padded.shape
+    nwords = px // 64 + 1
+    packed = np.zeros((pz, py, nwords * 8), dtype=np.uint8)
+    packed[:, :, : (px + 7) // 8] = np.packbits(padded, axis=-1, bitorder="little")
+    words = packed.view(np.uint64)
     flat = padded.reshape(-1)
     keys = []
-    for axis in range(3):
-        # Pairs (p, p + s) that differ: the face is +axis of p or −axis of p + s.  Flat
-        # pairs that wrap to the next row or layer join two padding voxels, so never differ.
-        s = strides[axis]
-        p = np.flatnonzero(flat[:-s] != flat[s:])
+    for axis, stride in enumerate((1, px, py * px)):
+        # Bit p of `differ` is set where voxel p and voxel p + stride differ.
+        if axis == 0:
+            nxt = words >> np.uint64(1)
+            nxt[..., :-1] |= words[..., 1:] << np.uint64(63)
+            p = _set_bits(words ^ nxt, px)
+        elif axis == 1:
+            p = _set_bits(words[:, 1:] ^ words[:, :-1], px)
+            p += (p // ((py - 1) * px)) * px      # rows of py - 1 back to rows of py
+        else:
+            p = _set_bits(words[1:] ^ words[:-1], px)
+        # The face is +axis of p if p is the 1-voxel, else −axis of p + stride.
         plus = flat[p].astype(bool)
-        keys.append(np.where(plus, 6 * p + 2 * axis, 6 * (p + s) + 2 * axis + 1))
+        keys.append(np.where(plus, 6 * p + 2 * axis, 6 * (p + stride) + 2 * axis + 1))
+    del packed, words
     keys = np.concatenate(keys)
     if 6 * padded.size < 2**31:                 # int32 keys: half the memory, faster look-ups
         keys = keys.astype(np.int32)
