@@ -145,3 +145,16 @@ def test_context_failure_names_the_library_and_the_fix(monkeypatch):
         context.get_context()
     assert "libEGL" in err.value.message
     assert "apt-get install libegl1 libgl1-mesa-dri" in err.value.message
+
+
+def test_a_forked_child_gets_an_error_not_a_hang(monkeypatch):
+    import pytest
+
+    from rqs.gl import context
+    from rqs.tcl.errors import TclError
+
+    context.get_context()
+    # as the fork hook leaves it in a child: the context belongs to another process
+    monkeypatch.setattr(context, "_owner_pid", -1)
+    with pytest.raises(TclError, match="spawn"):
+        context.get_context()

@@ -150,3 +150,18 @@ def test_contour_of_a_disc_lies_on_the_circle(interp, tmp_path):
         interp.eval(f"glContour {vol} -npts 2")
     with pytest.raises(TclError, match="outside"):
         interp.eval(f"glContour {vol} -slice 2")
+
+
+def test_mesh_in_a_display_list_and_bad_surfaces(interp, tmp_path):
+    from rqs.objects.surface import SplineSurface
+
+    surf = add(interp, square_mesh(0, 0, 8, 8), "surf")
+    interp.eval(f"glNewList 1 compile\nglMesh {surf}\nglTranslate -x 8\nglEndList")
+    interp.eval("glCallList 1\nglCallList 1")
+    px = grab(interp, tmp_path)[..., 0]
+    assert np.all(px[:8, :16] == 255) and np.all(px[:, 16:] == 0) and np.all(px[8:] == 0)
+    spline = add(interp, SplineSurface(np.zeros((1, 4, 4, 3))), "surf")
+    with pytest.raises(TclError, match="splmesh"):
+        interp.eval(f"glMesh {spline}")
+    with pytest.raises(TclError, match="surface"):
+        interp.eval("glMesh nothing")

@@ -3,9 +3,11 @@
 Rendering always happens offscreen in the EGL context; the window only shows
 the raster's composited picture (underlay, normal, overlay).  It is made with
 glfw and painted with glDrawPixels in glfw's own GL context (PyOpenGL), then
-the EGL context is made current again.  The shell's prompt should call
-`poll()` while it waits for input so the window stays responsive; every GL
-command that finishes a picture (glEnd, glFlush, glFinish, glSwap) repaints.
+the EGL context is made current again.  Every GL command that finishes a
+picture (glEnd, glFlush, glFinish, glSwap) repaints.  While the prompt waits
+for input, Python's PyOS_InputHook (which readline calls about ten times a
+second) handles the window's events, as matplotlib and IPython do for Tk;
+a shell reading input some other way can call `poll()` itself.
 
 Without a display, or when stdin is not a terminal (batch runs, tests), no
 window is made and `mapped` still reports 1: offscreen rasters are always
@@ -102,7 +104,34 @@ class Window:
 
 
 def open_window(raster):
-    return Window(raster)
+    window = Window(raster)
+    _install_input_hook()
+    return window
+
+
+_hook = None
+
+
+def _install_input_hook():
+    """Poll the windows from PyOS_InputHook unless another hook is installed."""
+    global _hook
+    import ctypes
+
+    if _hook is not None:
+        return
+    hook_type = ctypes.CFUNCTYPE(ctypes.c_int)
+
+    def hook():
+        try:
+            poll()
+        except Exception:  # a failing window must not break the prompt
+            pass
+        return 0
+
+    _hook = hook_type(hook)
+    slot = ctypes.c_void_p.in_dll(ctypes.pythonapi, "PyOS_InputHook")
+    if not slot.value:
+        slot.value = ctypes.cast(_hook, ctypes.c_void_p).value
 
 
 def poll():
