@@ -9,7 +9,6 @@ triangle's vertex colours.
 """
 
 import numpy as np
-import pytest
 
 from test_gl_harness import grab, make_interp
 
