@@ -135,10 +135,15 @@ def cmd_append(interp, argv):
     f = interp.frame
     if len(argv) == 2:
         return interp.read_var(f, name)
+    n2, idx = _split_var(name)
+    c = interp._resolve(f, n2, False)
+    if idx is None and c is not None and c.arr is not None:
+        raise TclError(f'can\'t set "{name}": variable is array', "TCL WRITE VARNAME")
     try:
         old = to_str(interp.read_var(f, name))
-    except TclError:
-        if interp.var_exists_in(f, name):
+    except TclError as e:
+        if not (e.message.endswith("no such variable") or
+                e.message.endswith("no such element in array")):
             raise
         old = ""
     return interp.write_var(f, name, old + "".join(to_str(a) for a in argv[2:]))
@@ -1565,8 +1570,9 @@ def _info_vars(interp, a):
     else:
         names = [k for k, c in f.vars.items() if c.defined() or f.ns is not interp.global_ns]
         if f.ns is not interp.global_ns:
+            # a namespace sees the global variables too
             for k, c in interp.global_ns.vars.items():
-                if c.defined() and k not in names and False:
+                if c.defined() and k not in names:
                     names.append(k)
     return make_list(_glob_filter(names, pat))
 

@@ -140,16 +140,17 @@ def compile_set(compiler, words, src, nl, base, in_proc, generic):
 def incr_value(interp, f, name, index, amount):
     """incr on any variable: tclsh's messages, creates the variable at 0."""
     amount = to_int(amount)
-    exists = True
+    if index is None:
+        c = interp._resolve(f, name, False)
+        if c is not None and c.arr is not None:
+            raise TclError(f'can\'t set "{name}": variable is array', "TCL WRITE VARNAME")
     try:
-        old = interp.read_var(f, name, index)
-    except TclError:
-        if interp.var_exists_in(f, name if index is None else f"{name}({index})"):
+        old = to_int(interp.read_var(f, name, index))
+    except TclError as e:
+        if not (e.message.endswith("no such variable") or
+                e.message.endswith("no such element in array")):
             raise
-        exists = False
         old = 0
-    if exists:
-        old = to_int(old)
     return interp.write_var(f, name, old + amount, index)
 
 

@@ -422,9 +422,12 @@ class Compiler:
         n = len(getters)
         if n <= 6:
             lit = words[0].literal
-            factory = _call_factory(n, lit is not None)
+            # plain $name words are read inline by the generated closure
+            kinds = tuple("v" if _plain_var(w) else "g" for w in words)
+            varnames = [w.parts[0].name if k == "v" else None for w, k in zip(words, kinds)]
+            factory = _call_factory(n, lit is not None, kinds)
             return factory(interp, lookup, unknown, control, CMD_EPOCH, site,
-                           lit, getters)
+                           lit, getters, varnames, interp.read_var)
         return lambda f: call(f, [g(f) for g in getters])
 
 
@@ -433,9 +436,12 @@ _RETURN_WORD = _Word(["return"])
 _FACTORIES = {}
 
 _CALL_TEMPLATE = """
-def factory(interp, lookup, unknown, control, CMD_EPOCH, site, name0, getters):
+def factory(interp, lookup, unknown, control, CMD_EPOCH, site, name0, getters, varnames,
+            read_var):
     {unpack}
+    {unpack_names}
     def run(f):
+{reads}
         argv = [{args}]
         if site[0] == CMD_EPOCH[0] and site[1] is f.ns{namecheck}:
             cmd = site[2]
@@ -468,16 +474,43 @@ def factory(interp, lookup, unknown, control, CMD_EPOCH, site, name0, getters):
 """
 
 
-def _call_factory(n, literal_name):
+def _plain_var(w):
+    return (not w.expand and len(w.parts) == 1 and type(w.parts[0]) is VarRef
+            and w.parts[0].index is None)
+
+
+_READ_TEMPLATE = """        c = f.vars.get(n{i})
+        v{i} = c.value if c is not None else None
+        if v{i} is None:
+            v{i} = read_var(f, n{i})
+"""
+
+
+def _call_factory(n, literal_name, kinds):
     """A closure factory for an n-word command (generated once per shape):
-    the words are evaluated inline and the command lookup is cached."""
-    key = (n, literal_name)
+    the words are evaluated inline (plain variables read directly) and the
+    command lookup is cached."""
+    key = (n, literal_name, kinds)
     fac = _FACTORIES.get(key)
     if fac is None:
         names = [f"g{i}" for i in range(n)]
-        args = ["name0" if (i == 0 and literal_name) else f"g{i}(f)" for i in range(n)]
+        args = []
+        reads = []
+        for i in range(n):
+            # words are evaluated left to right, as Tcl does
+            if i == 0 and literal_name:
+                args.append("name0")
+            elif kinds[i] == "v":
+                args.append(f"v{i}")
+                reads.append(_READ_TEMPLATE.format(i=i))
+            else:
+                args.append(f"v{i}")
+                reads.append(f"        v{i} = g{i}(f)\n")
         unpack = ", ".join(names) + ", = getters"
-        src = _CALL_TEMPLATE.format(unpack=unpack, args=", ".join(args),
+        unpack_names = ", ".join(f"n{i}" for i in range(n)) + ", = varnames"
+        src = _CALL_TEMPLATE.format(unpack=unpack, unpack_names=unpack_names,
+                                    reads="".join(reads) or "        pass",
+                                    args=", ".join(args),
                                     namecheck="" if literal_name else " and site[3] == argv[0]")
         env = {"TclControl": TclControl, "TclError": TclError, "TclExit": TclExit,
                "to_str": to_str}

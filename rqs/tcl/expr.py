@@ -669,6 +669,41 @@ class _Ctx:
                     return x + k
                 return fn(x, r[1])
             return var_addk
+        rname = self.simple_var(r)
+        if vname is not None and rname is not None and op in ("+", "-", "*"):
+            read_var = self.c.interp.read_var
+            pyop = {"+": lambda x, y: x + y, "-": lambda x, y: x - y,
+                    "*": lambda x, y: x * y}[op]
+            if op == "+":
+                def var_add_var(f):
+                    d = f.vars
+                    c = d.get(vname)
+                    x = c.value if c is not None else None
+                    if x is None:
+                        x = read_var(f, vname)
+                    c = d.get(rname)
+                    y = c.value if c is not None else None
+                    if y is None:
+                        y = read_var(f, rname)
+                    if x.__class__ is int and y.__class__ is int:
+                        return x + y
+                    return fn(x, y)
+                return var_add_var
+
+            def var_op_var(f):
+                d = f.vars
+                c = d.get(vname)
+                x = c.value if c is not None else None
+                if x is None:
+                    x = read_var(f, vname)
+                c = d.get(rname)
+                y = c.value if c is not None else None
+                if y is None:
+                    y = read_var(f, rname)
+                if x.__class__ is int and y.__class__ is int:
+                    return pyop(x, y)
+                return fn(x, y)
+            return var_op_var
         if op == "+":
             if r[0] == "num" and r[1].__class__ is int:
                 k = r[1]
