@@ -183,7 +183,73 @@ glColor {{1 0.9 0.6}}
 {cube(0.6)}
 """
 
-SCENES = {"fog": FOG_SCENE, "lit": LIT_SCENE, "spot": SPOT_SCENE, "two_sided_flat": TWO_SIDED_FLAT,
+GLU_SCENE = """
+glMatrixMode projection
+glLoadIdentity
+glOrtho -2 2 -2 2 -10 10
+glMatrixMode modelview
+glLoadIdentity
+glClearColor -color {0 0 0 1}
+glClearDepth 1
+glEnable depth_test
+glEnable lighting
+glEnable light0
+glLight light0 position {1 2 3 0}
+glPushMatrix
+glTranslate -x -1 -y 1
+glRotate -angle 60 -x 1 -y 0 -z 0
+gluSphere -radius 0.8 -slices 24 -stacks 16 -normals smooth
+glPopMatrix
+glPushMatrix
+glTranslate -x 1 -y 1
+glRotate -angle -70 -x 1 -y 0 -z 0
+gluCylinder -baseRadius 0.7 -topRadius 0.3 -height 1.2 -slices 16 -stacks 3 -normals flat
+glPopMatrix
+glPushMatrix
+glTranslate -x -1 -y -1
+glRotate -angle 30 -x 1 -y 0 -z 0
+gluDisk -innerRadius 0.3 -outerRadius 0.9 -slices 20 -loops 3 -normals smooth
+glPopMatrix
+glDisable lighting
+glColor {1 1 0}
+glPushMatrix
+glTranslate -x 1 -y -1
+glRotate -angle 50 -x 1 -y 0 -z 0
+gluSphere -radius 0.7 -slices 10 -stacks 6 -drawstyle line
+glPopMatrix
+"""
+
+GLU_STYLES_SCENE = """
+glMatrixMode projection
+glLoadIdentity
+glOrtho -2 2 -2 2 -10 10
+glMatrixMode modelview
+glLoadIdentity
+glClearColor -color {0 0 0 1}
+glColor {0.2 1 0.6}
+glPushMatrix
+glTranslate -x -1 -y 1
+gluDisk -innerRadius 0.4 -outerRadius 0.8 -slices 12 -loops 2 -drawstyle silhouette
+glPopMatrix
+glPushMatrix
+glTranslate -x 1 -y 1
+glRotate -angle 80 -x 1 -y 0 -z 0
+gluCylinder -baseRadius 0.6 -topRadius 0.6 -height 1 -slices 8 -stacks 2 -drawstyle line
+glPopMatrix
+glPushMatrix
+glTranslate -x -1 -y -1
+glRotate -angle 20 -x 1 -y 0 -z 0
+gluSphere -radius 0.8 -slices 8 -stacks 6 -drawstyle point
+glPopMatrix
+glEnable cull_face
+glPushMatrix
+glTranslate -x 1 -y -1
+glRotate -angle 70 -x 1 -y 0 -z 0
+gluCylinder -baseRadius 0.7 -topRadius 0.7 -height 0.8 -slices 12 -stacks 1 -orientation inside
+glPopMatrix
+"""
+
+SCENES = {"glu": GLU_SCENE, "glu_styles": GLU_STYLES_SCENE, "fog": FOG_SCENE, "lit": LIT_SCENE, "spot": SPOT_SCENE, "two_sided_flat": TWO_SIDED_FLAT,
           "modes": MODES_SCENE}
 
 
@@ -312,8 +378,38 @@ def _native_command(GL, line):
         GL.glPointSize(float(args[0]))
     elif cmd == "glLineWidth":
         GL.glLineWidth(float(args[0]))
+    elif cmd == "glPushMatrix":
+        GL.glPushMatrix()
+    elif cmd == "glPopMatrix":
+        GL.glPopMatrix()
+    elif cmd in ("gluSphere", "gluCylinder", "gluDisk"):
+        _native_quadric(cmd, opts)
     else:
         raise SystemExit(f"native renderer: no translation for {cmd}")
+
+
+def _native_quadric(cmd, opts):
+    from OpenGL import GLU
+
+    q = GLU.gluNewQuadric()
+    GLU.gluQuadricNormals(q, {"none": GLU.GLU_NONE, "flat": GLU.GLU_FLAT,
+                              "smooth": GLU.GLU_SMOOTH}[opts.get("-normals", "none")])
+    GLU.gluQuadricOrientation(q, GLU.GLU_INSIDE if opts.get("-orientation") == "inside"
+                              else GLU.GLU_OUTSIDE)
+    GLU.gluQuadricDrawStyle(q, getattr(GLU, "GLU_" + opts.get("-drawstyle", "fill").upper()))
+
+    def num(name, default):
+        return float(opts.get(name, default))
+
+    if cmd == "gluSphere":
+        GLU.gluSphere(q, num("-radius", 1), int(num("-slices", 20)), int(num("-stacks", 20)))
+    elif cmd == "gluCylinder":
+        GLU.gluCylinder(q, num("-baseRadius", 1), num("-topRadius", 1), num("-height", 1),
+                        int(num("-slices", 5)), int(num("-stacks", 5)))
+    else:
+        GLU.gluDisk(q, num("-innerRadius", 0), num("-outerRadius", 1), int(num("-slices", 5)),
+                    int(num("-loops", 5)))
+    GLU.gluDeleteQuadric(q)
 
 
 # --- the tests ------------------------------------------------------------------------------

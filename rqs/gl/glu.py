@@ -51,7 +51,11 @@ def _surface_quads(grid, smooth, facet, outward, quadric):
     """Quads over a (rows, cols, 3) grid: positions and normals per corner, in drawing order.
 
     Returns (pos (4Q, 3), normal (4Q, 3) | None) with corners a, b, c, d
-    counter-clockwise seen from the side `quadric.orientation` names.
+    counter-clockwise seen from the side `quadric.orientation` names, the
+    last corner in the quad's higher column (GLU's quad strips end there).
+    Flat normals follow GLU: a corner in column i carries the normal of the
+    facet between columns i - 1 and i, so with flat shading each quad takes
+    its own facet's normal from its last corner.
     """
     rows, cols = grid.shape[:2]
     j, i = np.meshgrid(np.arange(rows - 1), np.arange(cols - 1), indexing="ij")
@@ -63,7 +67,8 @@ def _surface_quads(grid, smooth, facet, outward, quadric):
     flip = np.einsum("ij,ij->i", cross, outward(pos.mean(axis=1))) < 0
     if quadric.orientation == "inside":
         flip = ~flip
-    order = np.where(flip[:, None], [0, 3, 2, 1], [0, 1, 2, 3])
+    # (a, b, c, d) or, reversed, (b, a, d, c): both end in column i + 1
+    order = np.where(flip[:, None], [1, 0, 3, 2], [0, 1, 2, 3])
     idx = np.take_along_axis(idx, order[..., None], axis=1)
     pos = grid[idx[..., 0], idx[..., 1]]
     normal = None
@@ -71,7 +76,8 @@ def _surface_quads(grid, smooth, facet, outward, quadric):
     if quadric.normals == "smooth":
         normal = sign * smooth[idx[..., 0], idx[..., 1]]
     elif quadric.normals == "flat":
-        normal = np.repeat(sign * facet(idx)[:, None, :], 4, axis=1)
+        quad_row = idx[..., 0].min(axis=1, keepdims=True) * np.ones((1, 4))
+        normal = sign * facet(quad_row + 0.5, idx[..., 1] - 0.5)
     return pos.reshape(-1, 3), None if normal is None else normal.reshape(-1, 3)
 
 
@@ -145,11 +151,9 @@ def sphere(layer, quadric, radius, slices, stacks):
     unit = np.stack([sp * np.sin(theta), sp * np.cos(theta), cp * np.ones_like(theta)], axis=2)
     grid = radius * unit
 
-    def facet(idx):
-        mid_phi = np.pi * (idx[:, 0, 0] + 0.5) / stacks
-        mid_theta = 2.0 * np.pi * (np.minimum(idx[:, 0, 1], idx[:, 2, 1]) + 0.5) / slices
-        return np.stack([np.sin(mid_phi) * np.sin(mid_theta), np.sin(mid_phi) * np.cos(mid_theta),
-                         np.cos(mid_phi)], 1)
+    def facet(row, col):
+        ph, th = np.pi * row / stacks, 2.0 * np.pi * col / slices
+        return np.stack([np.sin(ph) * np.sin(th), np.sin(ph) * np.cos(th), np.cos(ph)], -1)
 
     def lines(style):
         out = [(grid[j, :-1], unit[j, :-1], True) for j in range(1, stacks)]
@@ -170,10 +174,10 @@ def cylinder(layer, quadric, base, top, height, slices, stacks):
     n /= np.linalg.norm(n, axis=1, keepdims=True)
     smooth = np.broadcast_to(n, grid.shape).copy()
 
-    def facet(idx):
-        mid = 2.0 * np.pi * (np.minimum(idx[:, 0, 1], idx[:, 2, 1]) + 0.5) / slices
-        f = np.stack([np.sin(mid), np.cos(mid), np.full_like(mid, nz)], 1)
-        return f / np.linalg.norm(f, axis=1, keepdims=True)
+    def facet(row, col):
+        th = 2.0 * np.pi * col / slices
+        f = np.stack([np.sin(th), np.cos(th), np.full_like(th, nz)], -1)
+        return f / np.linalg.norm(f, axis=-1, keepdims=True)
 
     def outward(p):
         return np.stack([p[:, 0], p[:, 1], np.zeros(len(p))], 1)
@@ -195,8 +199,8 @@ def disk(layer, quadric, inner, outer, slices, loops):
     smooth = np.zeros_like(grid)
     smooth[..., 2] = 1.0
 
-    def facet(idx):
-        return np.tile([0.0, 0.0, 1.0], (len(idx), 1))
+    def facet(row, col):
+        return np.broadcast_to([0.0, 0.0, 1.0], col.shape + (3,))
 
     def lines(style):
         if style == "line":
