@@ -251,3 +251,37 @@ def test_raster_pos_and_get_integer(gl):
     assert interp.eval("glGetInteger alpha_bits") == "8"
     with pytest.raises(TclError, match="bad parameter"):
         interp.eval("glGetInteger stencil_bits")
+
+
+def test_interrupt_during_a_draw_leaves_the_raster_usable(gl, monkeypatch):
+    from rqs.gl import pipeline as P
+
+    interp, picture = gl
+    real = P.Pipeline.draw_arrays
+    calls = []
+
+    def interrupted(self, *args, **kwargs):
+        calls.append(1)
+        if len(calls) == 1:
+            raise KeyboardInterrupt
+        return real(self, *args, **kwargs)
+
+    monkeypatch.setattr(P.Pipeline, "draw_arrays", interrupted)
+    with pytest.raises(KeyboardInterrupt):
+        quad(interp, 0, 0, 8, 8)
+    quad(interp, 0, 0, 8, 8)             # glBegin works again: no batch was left open
+    assert np.all(picture()[:8, :8] == 255)
+
+
+def test_destroy_releases_the_framebuffers(gl):
+    from rqs.gl.session import session
+
+    interp, _picture = gl
+    interp.eval(".s overlay create")
+    raster = session(interp).raster()
+    fbos = [layer.fbo for layer in raster.layers.values()]
+    interp.eval("destroy .s")
+    assert all(type(fbo.mglo).__name__ == "InvalidObject" for fbo in fbos)
+    assert not interp.has_command(".s")
+    with pytest.raises(TclError, match="glRaster"):
+        interp.eval("glBegin points")
