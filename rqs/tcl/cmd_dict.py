@@ -72,10 +72,10 @@ def _eval_body(interp, body, context=None, tail=None):
         raise
 
 
-def _two_vars(value):
+def _two_vars(value, what):
     names = [to_str(x) for x in to_list(value)]
     if len(names) != 2:
-        raise TclError("must have exactly two variable names")
+        raise TclError("must have exactly two variable names", f"TCL SYNTAX dict {what}")
     return names
 
 
@@ -125,7 +125,8 @@ def _dict_filter(interp, argv):
     kinds = ["key", "script", "value"]
     hits = [x for x in kinds if x.startswith(kind)] if kind else []
     if kind not in kinds and len(hits) != 1:
-        raise TclError(f'bad filterType "{kind}": must be key, script, or value')
+        raise TclError(f'bad filterType "{kind}": must be key, script, or value',
+                       f"TCL LOOKUP INDEX filterType {kind}")
     kind = kind if kind in kinds else hits[0]
     if kind in ("key", "value"):
         patterns = [to_str(p) for p in argv[4:]]
@@ -137,7 +138,7 @@ def _dict_filter(interp, argv):
         return make_dict(out)
     if len(argv) != 6:
         raise _wrong("dict filter dictionary script {keyVarName valueVarName} filterScript")
-    kname, vname = _two_vars(argv[4])
+    kname, vname = _two_vars(argv[4], "filter")
     body = argv[5]
     out = {}
     for k, v in list(d.items()):
@@ -157,7 +158,7 @@ def _dict_filter(interp, argv):
 def _dict_for(interp, argv):
     if len(argv) != 5:
         raise _wrong("dict for {keyVarName valueVarName} dictionary script")
-    kname, vname = _two_vars(argv[2])
+    kname, vname = _two_vars(argv[2], "for")
     d = to_dict(argv[3])
     body = argv[4]
     for k, v in list(d.items()):
@@ -262,7 +263,7 @@ def _dict_lappend(interp, argv):
 def _dict_map(interp, argv):
     if len(argv) != 5:
         raise _wrong("dict map {keyVarName valueVarName} dictionary script")
-    kname, vname = _two_vars(argv[2])
+    kname, vname = _two_vars(argv[2], "map")
     d = to_dict(argv[3])
     body = argv[4]
     out = {}

@@ -399,7 +399,8 @@ def _copy_or_rename(argv, name):
             args = args[1:]
             break
         else:
-            raise TclError(f'bad option "{args[0]}": should be -force or --')
+            raise TclError(f'bad option "{args[0]}": must be -force or --',
+                           f"TCL LOOKUP INDEX option {args[0]}")
         args = args[1:]
     if len(args) < 2:
         raise _wrong(f"file {name} ?-option value ...? source ?source ...? target")
@@ -455,11 +456,21 @@ def _file_mkdir(interp, argv):
         if os.path.exists(native) and not os.path.isdir(native):
             raise TclError(f'can\'t create directory "{p}": file already exists',
                            "POSIX EEXIST {file already exists}")
-        try:
-            os.makedirs(native, exist_ok=True)
-        except OSError as e:
-            raise TclError(f'can\'t create directory "{p}": {posix_message(e)}',
-                           posix_errorcode(e))
+        # create each missing component, naming the one that fails as tclsh does
+        parts = path_split(p)
+        for k in range(1, len(parts) + 1):
+            step = path_join(parts[:k])
+            if os.path.isdir(_native(step)):
+                continue
+            try:
+                os.mkdir(_native(step))
+            except FileExistsError:
+                if not os.path.isdir(_native(step)):
+                    raise TclError(f'can\'t create directory "{step}": file already exists',
+                                   "POSIX EEXIST {file already exists}")
+            except OSError as e:
+                raise TclError(f'can\'t create directory "{step}": {posix_message(e)}',
+                               posix_errorcode(e))
     return None
 
 
@@ -473,7 +484,8 @@ def _file_delete(interp, argv):
             args = args[1:]
             break
         else:
-            raise TclError(f'bad option "{args[0]}": should be -force or --')
+            raise TclError(f'bad option "{args[0]}": must be -force or --',
+                           f"TCL LOOKUP INDEX option {args[0]}")
         args = args[1:]
     for p in args:
         _delete(p, force)
@@ -845,7 +857,8 @@ def cmd_glob(interp, argv):
         else:
             join = True
     if tails and directory is None and path_prefix is None:
-        raise TclError('"-tails" must be used with either "-directory" or "-path"')
+        raise TclError('"-tails" must be used with either "-directory" or "-path"',
+                       "TCL OPERATION GLOB BADOPTIONCOMBINATION")
     patterns = [to_str(a) for a in args]
     if join:
         patterns = [path_join(patterns)] if patterns else []
@@ -868,8 +881,10 @@ def cmd_glob(interp, argv):
                 results += _glob_one("", expanded, types)
     if not results and not nocomplain:
         if len(patterns) == 1:
-            raise TclError(f'no files matched glob pattern "{patterns[0]}"')
-        raise TclError(f'no files matched glob patterns "{" ".join(patterns)}"')
+            raise TclError(f'no files matched glob pattern "{patterns[0]}"',
+                           "TCL OPERATION GLOB NOMATCH")
+        raise TclError(f'no files matched glob patterns "{" ".join(patterns)}"',
+                       "TCL OPERATION GLOB NOMATCH")
     return make_list(results)
 
 

@@ -16,7 +16,7 @@ from .cmd_string import string_match
 
 
 def _wrong(usage):
-    return TclError(f'wrong # args: should be "{usage}"')
+    return TclError(f'wrong # args: should be "{usage}"', "TCL WRONGARGS")
 
 
 def _call_prefix(interp, prefix, args):
@@ -160,7 +160,8 @@ def cmd_lrepeat(interp, argv):
         raise _wrong("lrepeat count ?value ...?")
     count = to_int(argv[1])
     if count < 0:
-        raise TclError(f'bad count "{to_str(argv[1])}": must be integer >= 0')
+        raise TclError(f'bad count "{to_str(argv[1])}": must be integer >= 0',
+                       "TCL OPERATION LREPEAT NEGARG")
     return make_list(list(argv[2:]) * count)
 
 
@@ -311,7 +312,8 @@ def _sublist_element(value, indices):
         items = to_list(value)
         i = to_index(idx, len(items))
         if i < 0 or i >= len(items):
-            raise TclError(f'element {to_str(idx)} missing from sublist "{to_str(value)}"')
+            raise TclError(f'element {to_str(idx)} missing from sublist "{to_str(value)}"',
+                           "TCL OPERATION LSORT INDEXFAILED")
         value = items[i]
     return value
 
@@ -372,7 +374,7 @@ def _match_option(word, options, what="option"):
     else:
         choices = ", ".join(options[:-1]) + (", or " if len(options) > 2 else " or ") + options[-1]
     kind = "ambiguous " + what if len(hits) > 1 else "bad " + what
-    raise TclError(f'{kind} "{word}": must be {choices}')
+    raise TclError(f'{kind} "{word}": must be {choices}', f"TCL LOOKUP INDEX {what} {word}")
 
 
 def cmd_lsort(interp, argv):
@@ -419,16 +421,19 @@ def cmd_lsort(interp, argv):
             i += 1
             stride = to_int(argv[i])
             if stride < 2:
-                raise TclError("stride length must be at least 2")
+                raise TclError("stride length must be at least 2",
+                               "TCL OPERATION LSORT BADSTRIDE")
         i += 1
     items = to_list(argv[last])
     if stride > 1:
         if len(items) % stride:
-            raise TclError("list size must be a multiple of the stride length")
+            raise TclError("list size must be a multiple of the stride length",
+                           "TCL OPERATION LSORT BADSTRIDE")
         if index:
             first = to_index(index[0], stride)
             if first < 0 or first >= stride:
-                raise TclError('when used with "-stride", the leading "-index" value must be within the group')
+                raise TclError('when used with "-stride", the leading "-index" value must '
+                               "be within the group", "TCL OPERATION LSORT BADINDEX")
             index = [first] + index[1:]
         else:
             index = [0]
@@ -538,9 +543,11 @@ def cmd_lsearch(interp, argv):
                 to_index(idx, 0)
         i += 1
     if subindices and index is None:
-        raise TclError("-subindices cannot be used without -index option")
+        raise TclError("-subindices cannot be used without -index option",
+                       "TCL OPERATION LSEARCH BAD_OPTION_MIX")
     if bisect and (want_all or negate):
-        raise TclError("-bisect is not compatible with -all or -not")
+        raise TclError("-bisect is not compatible with -all or -not",
+                       "TCL OPERATION LSEARCH BAD_OPTION_MIX")
     items = to_list(argv[-2])
     pattern = argv[-1]
     n = len(items)

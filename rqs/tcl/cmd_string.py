@@ -17,7 +17,7 @@ from .values import (to_str, to_int, to_index, to_list, parse_int, parse_number,
 
 
 def _wrong(usage):
-    return TclError(f'wrong # args: should be "{usage}"')
+    return TclError(f'wrong # args: should be "{usage}"', "TCL WRONGARGS")
 
 
 def choice_list(options):
@@ -38,7 +38,8 @@ def match_prefix(word, options, what):
     if len(hits) == 1:
         return hits[0]
     kind = "ambiguous" if len(hits) > 1 else "bad"
-    raise TclError(f'{kind} {what} "{word}": must be {choice_list(options)}')
+    raise TclError(f'{kind} {what} "{word}": must be {choice_list(options)}',
+                   f"TCL LOOKUP INDEX {what} {word}")
 
 
 # ---------------------------------------------------------------- glob matching
@@ -276,7 +277,8 @@ def _cmd_is(interp, argv):
             i += 1
             failvar = to_str(argv[i])
         else:
-            raise TclError(f'bad option "{opt}": must be -strict or -failindex')
+            raise TclError(f'bad option "{opt}": must be -strict or -failindex',
+                           f"TCL LOOKUP INDEX option {opt}")
         i += 1
     s = to_str(argv[last])
     if not s:
@@ -325,7 +327,8 @@ def _compare_args(argv, name):
             i += 1
             length = to_int(argv[i])
         else:
-            raise TclError(f'bad option "{opt}": must be -nocase or -length')
+            raise TclError(f'bad option "{opt}": must be -nocase or -length',
+                           f"TCL LOOKUP INDEX option {opt}")
         i += 1
     a, b = to_str(argv[-2]), to_str(argv[-1])
     if length is not None and length >= 0:
@@ -394,7 +397,8 @@ def _cmd_match(interp, argv):
     if len(argv) == 5:
         opt = to_str(argv[2])
         if len(opt) < 2 or not "-nocase".startswith(opt):
-            raise TclError(f'bad option "{opt}": must be -nocase')
+            raise TclError(f'bad option "{opt}": must be -nocase',
+                           f"TCL LOOKUP INDEX option {opt}")
         return 1 if string_match(to_str(argv[3]), to_str(argv[4]), True) else 0
     if len(argv) != 4:
         raise _wrong(usage)
@@ -407,13 +411,14 @@ def _cmd_map(interp, argv):
     if len(argv) == 5:
         opt = to_str(argv[2])
         if len(opt) < 2 or not "-nocase".startswith(opt):
-            raise TclError(f'bad option "{opt}": must be -nocase')
+            raise TclError(f'bad option "{opt}": must be -nocase',
+                           f"TCL LOOKUP INDEX option {opt}")
         nocase = True
     elif len(argv) != 4:
         raise _wrong(usage)
     mapping = to_list(argv[-2])
     if len(mapping) % 2:
-        raise TclError("char map list unbalanced")
+        raise TclError("char map list unbalanced", "TCL OPERATION MAP UNBALANCED")
     s = to_str(argv[-1])
     return string_map(mapping, s, nocase)
 
@@ -601,7 +606,7 @@ def cmd_string(interp, argv):
         hits = [n for n in _SUBCOMMAND_NAMES if n.startswith(name)] if name else []
         if len(hits) != 1:
             raise TclError(f'unknown or ambiguous subcommand "{name}": must be '
-                           f"{choice_list(_SUBCOMMAND_NAMES)}")
+                           f"{choice_list(_SUBCOMMAND_NAMES)}", f"TCL LOOKUP SUBCOMMAND {name}")
         func = _SUBCOMMANDS[hits[0]]
     return func(interp, argv)
 

@@ -23,8 +23,17 @@ from . import values
 
 _BAD_INDEX = ("not enough arguments for all format specifiers",
               '"%n$" argument index out of range')
+_BAD_INDEX_CODE = ("TCL FORMAT FIELDVARMISMATCH", "TCL FORMAT INDEXRANGE")
 _MIXED = 'cannot mix "%" and "%n$" conversion specifiers'
 _ENDED = "format string ended in middle of field specifier"
+
+
+def _index_error(got_xpg):
+    return TclError(_BAD_INDEX[got_xpg], _BAD_INDEX_CODE[got_xpg])
+
+
+def _mixed_error():
+    return TclError(_MIXED, "TCL FORMAT MIXEDSPECTYPES")
 
 _MASK64 = (1 << 64) - 1
 
@@ -54,6 +63,8 @@ def _get_double(value):
 
 def _format_integer(number, conv, size, flags, precision):
     """The text of an integer conversion before width padding."""
+    if size == "ll" and conv == "u":
+        raise TclError("unsigned bignum format is invalid", "TCL FORMAT BADUNSIGNED")
     if size == "h":
         number = _wrap(number, 16)
     elif size == "l" or size == "":
@@ -61,8 +72,7 @@ def _format_integer(number, conv, size, flags, precision):
     negative = number < 0
     if conv in "uoxXb" and negative:
         if size == "ll":
-            if conv == "u":
-                raise TclError("unsigned bignum format is invalid")
+            pass
         else:
             number += 1 << (16 if size == "h" else 64)
             negative = False
@@ -126,16 +136,16 @@ def tcl_format(fmt, args):
             j += 1
         if j > i and j < n and fmt[j] == "$":
             if got_sequential:
-                raise TclError(_MIXED)
+                raise _mixed_error()
             got_xpg = True
             arg_index = int(fmt[i:j]) - 1
             i = j + 1
         else:
             if got_xpg:
-                raise TclError(_MIXED)
+                raise _mixed_error()
             got_sequential = True
         if arg_index < 0 or arg_index >= len(args):
-            raise TclError(_BAD_INDEX[got_xpg])
+            raise _index_error(got_xpg)
         flags = ""
         while i < n and fmt[i] in "-+ 0#":
             flags += fmt[i]
@@ -149,7 +159,7 @@ def tcl_format(fmt, args):
             i = j
         elif i < n and fmt[i] == "*":
             if arg_index >= len(args) - 1:
-                raise TclError(_BAD_INDEX[got_xpg])
+                raise _index_error(got_xpg)
             width = get_int32(args[arg_index])
             arg_index += 1
             if width < 0:
@@ -170,7 +180,7 @@ def tcl_format(fmt, args):
                 i = j
             elif i < n and fmt[i] == "*":
                 if arg_index >= len(args) - 1:
-                    raise TclError(_BAD_INDEX[got_xpg])
+                    raise _index_error(got_xpg)
                 precision = max(0, get_int32(args[arg_index]))
                 arg_index += 1
                 i += 1
@@ -187,7 +197,7 @@ def tcl_format(fmt, args):
                 size = "ll"
                 i += 1
         if i >= n:
-            raise TclError(_ENDED)
+            raise TclError(_ENDED, "TCL FORMAT INCOMPLETE")
         conv = fmt[i]
         i += 1
         value = args[arg_index]
@@ -220,7 +230,7 @@ def tcl_format(fmt, args):
             text = (spec + conv) % number
             zero = False
         else:
-            raise TclError('bad field specifier "%s"' % conv)
+            raise TclError('bad field specifier "%s"' % conv, "TCL FORMAT BADTYPE")
         if len(text) < width:
             pad = ("0" if zero else " ") * (width - len(text))
             text = text + pad if "-" in flags else pad + text
@@ -231,7 +241,8 @@ def tcl_format(fmt, args):
 def cmd_format(interp, argv):
     """format formatString ?arg ...?"""
     if len(argv) < 2:
-        raise TclError('wrong # args: should be "format formatString ?arg ...?"')
+        raise TclError('wrong # args: should be "format formatString ?arg ...?"',
+                       "TCL WRONGARGS")
     return tcl_format(values.to_str(argv[1]), argv[2:])
 
 
@@ -258,8 +269,9 @@ _SCAN_SPACE = " \t\n\v\f\r"
 
 def _scan_index_error(got_xpg):
     if got_xpg:
-        return TclError('"%n$" argument index out of range')
-    return TclError("different numbers of variable names and field specifiers")
+        return TclError('"%n$" argument index out of range', "TCL FORMAT INDEXRANGE")
+    return TclError("different numbers of variable names and field specifiers",
+                    "TCL FORMAT FIELDVARMISMATCH")
 
 
 def _parse_charset(fmt, i):
@@ -282,7 +294,7 @@ def _parse_charset(fmt, i):
             chars.add(ch)
             i += 1
     if i >= n:
-        raise TclError("unmatched [ in format string")
+        raise TclError("unmatched [ in format string", "TCL FORMAT BRACKET")
 
     def member(c):
         inside = c in chars or any(lo <= c <= hi for lo, hi in ranges)
@@ -334,7 +346,7 @@ def _parse_scan_format(fmt, num_vars):
         if not suppress:
             if position is not None:
                 if got_seq:
-                    raise TclError(_MIXED)
+                    raise _mixed_error()
                 got_xpg = True
                 if position == 0 or (num_vars and position > num_vars):
                     raise _scan_index_error(True)
@@ -342,7 +354,7 @@ def _parse_scan_format(fmt, num_vars):
                 xpg_size = max(xpg_size, position)
             else:
                 if got_xpg:
-                    raise TclError(_MIXED)
+                    raise _mixed_error()
                 got_seq = True
         width = None
         if ch.isdigit():
@@ -368,13 +380,15 @@ def _parse_scan_format(fmt, num_vars):
         charset = None
         if ch in "cs[":
             if ch == "c" and width:
-                raise TclError("field width may not be specified in %c conversion")
+                raise TclError("field width may not be specified in %c conversion",
+                               "TCL FORMAT BADWIDTH")
             if size in ("l", "ll") :
-                raise TclError("field size modifier may not be specified in %%%s conversion" % ch)
+                raise TclError("field size modifier may not be specified in %%%s conversion"
+                               % ch, "TCL FORMAT BADSIZE")
             if ch == "[":
                 charset, i = _parse_charset(fmt, i)
         elif ch not in "ndiuoxXbfeEgG":
-            raise TclError('bad scan conversion character "%s"' % ch)
+            raise TclError('bad scan conversion character "%s"' % ch, "TCL FORMAT BADTYPE")
         if not suppress:
             if num_vars and index >= num_vars:
                 raise _scan_index_error(got_xpg)
@@ -389,9 +403,11 @@ def _parse_scan_format(fmt, num_vars):
     for k in range(total):
         count = assigned.get(k, 0)
         if count > 1:
-            raise TclError('variable is assigned by multiple "%n$" conversion specifiers')
+            raise TclError('variable is assigned by multiple "%n$" conversion specifiers',
+                           "TCL FORMAT POLYASSIGNED")
         if count == 0 and not xpg_size:
-            raise TclError("variable is not assigned by any conversion specifiers")
+            raise TclError("variable is not assigned by any conversion specifiers",
+                           "TCL FORMAT UNASSIGNED")
     return specs, total
 
 
@@ -509,7 +525,8 @@ def tcl_scan(string, fmt, num_vars):
 def cmd_scan(interp, argv):
     """scan string format ?varName ...?"""
     if len(argv) < 3:
-        raise TclError('wrong # args: should be "scan string format ?varName ...?"')
+        raise TclError('wrong # args: should be "scan string format ?varName ...?"',
+                       "TCL WRONGARGS")
     names = argv[3:]
     results, conversions = tcl_scan(values.to_str(argv[1]),
                                     values.to_str(argv[2]), len(names))

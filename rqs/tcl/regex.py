@@ -106,9 +106,20 @@ def _class_char(c):
     return c
 
 
+_REG_CODES = {
+    "parentheses () not balanced": "REG_EPAREN", "brackets [] not balanced": "REG_EBRACK",
+    "braces {} not balanced": "REG_EBRACE", "quantifier operand invalid": "REG_BADRPT",
+    "invalid repetition count(s)": "REG_BADBR", "invalid escape \\ sequence": "REG_EESCAPE",
+    "invalid backreference number": "REG_ESUBREG", "invalid character range": "REG_ERANGE",
+    "invalid character class": "REG_ECTYPE", "invalid collating element": "REG_ECOLLATE",
+    "regular expression too big": "REG_ESPACE",
+}
+
+
 def _bad(what):
+    code = _REG_CODES.get(what, "REG_BADPAT")
     return TclError(f"couldn't compile regular expression pattern: {what}",
-                    f"REGEXP {what.split()[0].upper()} {{{what}}}")
+                    f"REGEXP {code} {{{what}}}")
 
 
 _ESCAPE_CHARS = {"a": "\a", "b": "\b", "B": "\\", "e": "\x1b", "f": "\f", "n": "\n",
@@ -274,8 +285,6 @@ class _Translator:
                 self.i += 1
             # a range?
             if self.i + 1 < self.n and p[self.i] == "-" and p[self.i + 1] != "]":
-                if prev_char == "RANGE_END":
-                    raise _bad("invalid character range")
                 self.i += 1
                 e = p[self.i]
                 if e == "[" and self.i + 1 < self.n and p[self.i + 1] in ".=":
@@ -659,14 +668,15 @@ def _options(argv, names, usage, minimum):
             hits = [n for n in names if n.startswith(word)] if len(word) > 1 else []
             if len(hits) != 1:
                 choices = ", ".join(names[:-1]) + ", or " + names[-1]
-                raise TclError(f'bad option "{word}": must be {choices}')
+                raise TclError(f'bad option "{word}": must be {choices}',
+                               f"TCL LOOKUP INDEX option {word}")
             word = hits[0]
         i += 1
         if word == "--":
             break
         if word == "-start":
             if i >= len(argv):
-                raise TclError(f'wrong # args: should be "{usage}"')
+                raise TclError(f'wrong # args: should be "{usage}"', "TCL WRONGARGS")
             opts["start"] = argv[i]
             i += 1
         elif word == "-line":
@@ -674,7 +684,7 @@ def _options(argv, names, usage, minimum):
         else:
             opts[word[1:]] = True
     if len(argv) - i < minimum:
-        raise TclError(f'wrong # args: should be "{usage}"')
+        raise TclError(f'wrong # args: should be "{usage}"', "TCL WRONGARGS")
     return opts, i
 
 
@@ -701,13 +711,14 @@ def cmd_regexp(interp, argv):
         rx = _compile_from(opts, argv[i])
         return make_list([rx.groups, make_list(list(rx.about))])
     if len(argv) - i < 2:
-        raise TclError(f'wrong # args: should be "{usage}"')
+        raise TclError(f'wrong # args: should be "{usage}"', "TCL WRONGARGS")
     rx = _compile_from(opts, argv[i])
     s = to_str(argv[i + 1])
     names = [to_str(a) for a in argv[i + 2:]]
     inline = opts.get("inline", False)
     if inline and names:
-        raise TclError("regexp match variables not allowed when using -inline")
+        raise TclError("regexp match variables not allowed when using -inline",
+                       "TCL OPERATION REGEXP MIX_VAR_INLINE")
     indices = opts.get("indices", False)
     want_all = opts.get("all", False)
     offset = _start_offset(opts, s)
@@ -798,7 +809,7 @@ def cmd_regsub(interp, argv):
     usage = "regsub ?-option ...? exp string subSpec ?varName?"
     opts, i = _options(argv, _REGSUB_OPTIONS, usage, 3)
     if len(argv) - i > 4:
-        raise TclError(f'wrong # args: should be "{usage}"')
+        raise TclError(f'wrong # args: should be "{usage}"', "TCL WRONGARGS")
     pattern = to_str(argv[i])
     rx = _compile_from(opts, pattern)
     s = to_str(argv[i + 1])
