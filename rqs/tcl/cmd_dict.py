@@ -183,13 +183,24 @@ def _dict_get(interp, argv):
 
 
 def _dict_incr(interp, argv):
-    if len(argv) not in (4, 5):
+    # The benchmark hot path: no helper calls when the common case applies.
+    n = len(argv)
+    if n != 4 and n != 5:
         raise _wrong("dict incr dictVarName key ?increment?")
-    amount = to_int(argv[4]) if len(argv) == 5 else 1
-    td = _var_dict(interp, argv[2])
-    key = to_str(argv[3])
-    old = td.d.get(key)
-    td.d[key] = (to_int(old) if old is not None else 0) + amount
+    amount = to_int(argv[4]) if n == 5 else 1
+    name = argv[2]
+    td = interp.update_dict(name if type(name) is str else to_str(name))
+    key = argv[3]
+    if type(key) is not str:
+        key = to_str(key)
+    d = td.d
+    old = d.get(key)
+    if old is None:
+        d[key] = amount
+    elif type(old) is int:
+        d[key] = old + amount
+    else:
+        d[key] = to_int(old) + amount
     td._s = None
     return td
 
@@ -420,8 +431,11 @@ def cmd_dict(interp, argv):
     """dict subcommand ?arg ...?"""
     if len(argv) < 2:
         raise _wrong("dict subcommand ?arg ...?")
-    name = to_str(argv[1])
-    func = _SUBCOMMANDS.get(name)
+    name = argv[1]
+    func = _SUBCOMMANDS.get(name) if type(name) is str else None
+    if func is None:
+        name = to_str(name)
+        func = _SUBCOMMANDS.get(name)
     if func is None:
         hits = [n for n in _NAMES if n.startswith(name)] if name else []
         if len(hits) != 1:

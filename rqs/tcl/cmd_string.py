@@ -295,7 +295,8 @@ def _cmd_is(interp, argv):
 def _cmd_length(interp, argv):
     if len(argv) != 3:
         raise _wrong("string length string")
-    return len(to_str(argv[2]))
+    s = argv[2]
+    return len(s if type(s) is str else to_str(s))
 
 
 def _cmd_bytelength(interp, argv):
@@ -416,40 +417,66 @@ def _cmd_map(interp, argv):
         nocase = True
     elif len(argv) != 4:
         raise _wrong(usage)
-    mapping = to_list(argv[-2])
-    if len(mapping) % 2:
+    mapping = argv[-2]
+    s = argv[-1]
+    return string_map(mapping, s if type(s) is str else to_str(s), nocase)
+
+
+_map_plans = {}
+
+
+def _map_plan(mapping, nocase):
+    """(kind, data) for a mapping list: 'none', ('replace', key, value) or a
+    compiled alternation with its replacement function.  Cached by the
+    mapping's string, since scripts reuse one literal map many times."""
+    cache_key = (to_str(mapping), nocase)
+    plan = _map_plans.get(cache_key)
+    if plan is not None:
+        return plan
+    items = to_list(mapping)
+    if len(items) % 2:
         raise TclError("char map list unbalanced", "TCL OPERATION MAP UNBALANCED")
-    s = to_str(argv[-1])
-    return string_map(mapping, s, nocase)
+    pairs = [(to_str(items[k]), to_str(items[k + 1])) for k in range(0, len(items), 2)]
+    pairs = [(k, v) for k, v in pairs if k]
+    if not pairs:
+        plan = ("none",)
+    elif len(pairs) == 1 and not nocase:
+        plan = ("replace", pairs[0][0], pairs[0][1])
+    else:
+        # A regex alternation tries keys left to right, which is Tcl's order.
+        alternation = "|".join(re.escape(k) for k, _ in pairs)
+        rx = re.compile(alternation, re.I | re.S if nocase else re.S)
+        if nocase:
+            table = [(k.lower(), v) for k, v in pairs]
+
+            def repl(m):
+                text = m.group(0).lower()
+                for k, v in table:
+                    if k == text:
+                        return v
+                return m.group(0)
+        else:
+            table = dict(reversed(pairs))
+
+            def repl(m):
+                return table[m.group(0)]
+        plan = ("regex", rx, repl)
+    if len(_map_plans) > 500:
+        _map_plans.clear()
+    _map_plans[cache_key] = plan
+    return plan
 
 
 def string_map(mapping, s, nocase=False):
     """`string map`: at each position the first key (in list order) that
-    matches is replaced; empty keys are ignored."""
-    pairs = [(to_str(mapping[k]), to_str(mapping[k + 1])) for k in range(0, len(mapping), 2)]
-    pairs = [(k, v) for k, v in pairs if k]
-    if not pairs or not s:
+    matches is replaced; empty keys are ignored.  `mapping` is a list value."""
+    plan = _map_plan(mapping, nocase)
+    kind = plan[0]
+    if kind == "none" or not s:
         return s
-    if len(pairs) == 1 and not nocase:
-        return s.replace(pairs[0][0], pairs[0][1])
-    # A regex alternation tries keys left to right, which is Tcl's order.
-    alternation = "|".join(re.escape(k) for k, _ in pairs)
-    rx = re.compile(alternation, re.I | re.S if nocase else re.S)
-    if nocase:
-        table = [(k.lower(), v) for k, v in pairs]
-
-        def repl(m):
-            text = m.group(0).lower()
-            for k, v in table:
-                if k == text:
-                    return v
-            return m.group(0)
-    else:
-        table = dict(reversed(pairs))
-
-        def repl(m):
-            return table[m.group(0)]
-    return rx.sub(repl, s)
+    if kind == "replace":
+        return s.replace(plan[1], plan[2])
+    return plan[1].sub(plan[2], s)
 
 
 def _cmd_repeat(interp, argv):
@@ -600,8 +627,11 @@ def cmd_string(interp, argv):
     """string subcommand ?arg ...?"""
     if len(argv) < 2:
         raise _wrong("string subcommand ?arg ...?")
-    name = to_str(argv[1])
-    func = _SUBCOMMANDS.get(name)
+    name = argv[1]
+    func = _SUBCOMMANDS.get(name) if type(name) is str else None
+    if func is None:
+        name = to_str(name)
+        func = _SUBCOMMANDS.get(name)
     if func is None:
         hits = [n for n in _SUBCOMMAND_NAMES if n.startswith(name)] if name else []
         if len(hits) != 1:
