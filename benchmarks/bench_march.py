@@ -14,11 +14,13 @@ F <= 0).  Peers, in the same run:
   march-nn  the same without normals
   track     rqs.modules.track.track_array (quads, no normals)
 
-Each (method, size) runs in a fresh process: one cold run measures the extra
-peak memory (resident-set growth over the process with the volume already
-built, so it counts the output too), then the best of --repeat runs gives
-the time.  Throughput is n³ / time in million voxels per second; "march x"
-is the peer's time over march's.  For march and track, work/vol is the
+Times are CPU seconds of the (single-threaded) call, the best of --repeat
+rounds in which the methods take turns, in one process per size: on a
+shared machine this is fairer than wall time, and equal to it on an idle
+one.  Memory comes from a separate cold run of each (method, size) in a
+fresh process: the resident-set growth over the process with the volume
+already built (so it counts the output too).  Throughput is n³ / time in
+million voxels per second; "march x" is the peer's time over march's.  For march and track, work/vol is the
 peak numpy allocation during a call (tracemalloc) less the arrays of the
 surface it returns, over the volume's size: the working memory.
 """
@@ -119,25 +121,35 @@ def working_memory(method, data):
     return peak - result
 
 
-def measure(method, n, repeat, queue):
+def memory(method, n, queue):
+    """Cold run in a fresh process: (RSS growth, numpy working memory, face count, volume bytes)."""
     data = sphere(n)
     run = runner(method, data)
     base = max(rss_bytes(), resource.getrusage(resource.RUSAGE_SELF).ru_maxrss * 1024)
     count = run()
     peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss * 1024 - base
-    work = working_memory(method, data)
-    times = []
+    queue.put((max(peak, 0), working_memory(method, data), count, data.nbytes))
+
+
+def timings(methods, n, repeat, queue):
+    """Best CPU time of each method, the methods taking turns so load hits them alike."""
+    data = sphere(n)
+    runs = {m: runner(m, data) for m in methods}
+    for run in runs.values():
+        run()                                   # warm: imports, first-touch pages
+    best = {m: float("inf") for m in methods}
     for _ in range(repeat):
-        start = time.perf_counter()
-        run()
-        times.append(time.perf_counter() - start)
-    queue.put((min(times), max(peak, 0), work, count, data.nbytes))
+        for m, run in runs.items():
+            start = time.process_time()
+            run()
+            best[m] = min(best[m], time.process_time() - start)
+    queue.put(best)
 
 
-def one(method, n, repeat):
+def in_process(target, *args):
     ctx = mp.get_context("spawn")
     queue = ctx.Queue()
-    proc = ctx.Process(target=measure, args=(method, n, repeat, queue))
+    proc = ctx.Process(target=target, args=(*args, queue))
     proc.start()
     result = queue.get()
     proc.join()
@@ -151,18 +163,19 @@ def main(argv=None):
     parser.add_argument("--methods", nargs="+", default=METHODS, choices=METHODS)
     args = parser.parse_args(argv)
 
-    print(f"{'n':>4} {'method':>9} {'seconds':>8} {'Mvox/s':>8} {'march x':>8} "
+    print(f"{'n':>4} {'method':>9} {'CPU s':>8} {'Mvox/s':>8} {'march x':>8} "
           f"{'peak MiB':>9} {'peak/vol':>8} {'work/vol':>8} {'faces':>9}")
     for n in args.sizes:
-        rows = {m: one(m, n, args.repeat) for m in args.methods}
-        ref = rows.get("march")
-        for m, (seconds, peak, work, count, nbytes) in rows.items():
-            rate = n ** 3 / seconds / 1e6
-            ratio = f"{seconds / ref[0]:8.2f}" if ref else f"{'':8}"
+        seconds = in_process(timings, args.methods, n, args.repeat)
+        ref = seconds.get("march")
+        for m in args.methods:
+            peak, work, count, nbytes = in_process(memory, m, n)
+            rate = n ** 3 / seconds[m] / 1e6
+            ratio = f"{seconds[m] / ref:8.2f}" if ref else f"{'':8}"
             work = f"{work / nbytes:8.2f}" if work is not None else f"{'-':>8}"
-            print(f"{n:>4} {m:>9} {seconds:8.3f} {rate:8.1f} {ratio} "
+            print(f"{n:>4} {m:>9} {seconds[m]:8.3f} {rate:8.1f} {ratio} "
                   f"{peak / 2**20:9.1f} {peak / nbytes:8.2f} {work} {count:>9}")
-        sys.stdout.flush()
+            sys.stdout.flush()
     print("march x: the peer's time over march's (above 1: march is faster).")
 
 
