@@ -389,9 +389,12 @@ def _native_command(GL, line):
 
 
 def _native_quadric(cmd, opts):
-    from OpenGL import GLU
+    try:
+        from OpenGL import GLU
 
-    q = GLU.gluNewQuadric()
+        q = GLU.gluNewQuadric()
+    except Exception:   # no libGLU on this machine
+        sys.exit(4)
     GLU.gluQuadricNormals(q, {"none": GLU.GLU_NONE, "flat": GLU.GLU_FLAT,
                               "smooth": GLU.GLU_SMOOTH}[opts.get("-normals", "none")])
     GLU.gluQuadricOrientation(q, GLU.GLU_INSIDE if opts.get("-orientation") == "inside"
@@ -423,6 +426,8 @@ def _native(tmp_path, name, script):
                           capture_output=True, text=True, timeout=120)
     if proc.returncode == 3 or "EGL" in proc.stderr and proc.returncode != 0:
         pytest.skip("Mesa offers no compatibility-profile context through EGL here")
+    if proc.returncode == 4:
+        pytest.skip("the system's libGLU is not available for the native GLU comparison")
     if proc.returncode != 0 and "No module named 'OpenGL'" in proc.stderr:
         pytest.skip("PyOpenGL is not installed")
     assert proc.returncode == 0, proc.stderr
