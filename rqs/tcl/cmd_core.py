@@ -254,9 +254,16 @@ def cmd_upvar(interp, argv):
         local = to_str(args[i + 1])
         n2, idx = _split_var(other)
         if idx is not None:
-            raise TclError(f'upvar to an array element ("{other}") is not supported by rqs',
-                           "RQS UNSUPPORTED UPVAR")
-        cell = interp._resolve(target, other, True)
+            base = interp._resolve(target, n2, True)
+            if base.value is not None:
+                raise TclError(f'can\'t upvar from variable to itself' if False else
+                               f'bad variable name "{other}": upvar won\'t create a scalar '
+                               f'variable that looks like an array element',
+                               "TCL UPVAR LOCAL_ELEMENT")
+            from rqs.tcl.interp import ElemVar
+            cell = ElemVar(base, idx)
+        else:
+            cell = interp._resolve(target, other, True)
         if target is f and local == other and "::" not in other:
             raise TclError("can't upvar from variable to itself", "TCL UPVAR SELF")
         if "(" in local and local.endswith(")"):
@@ -466,7 +473,66 @@ def _arr_stats(interp, argv):
     return f"{len(c.arr)} entries in table"
 
 
-_ARRAY = {"exists": _arr_exists, "get": _arr_get, "names": _arr_names, "set": _arr_set,
+def _searches(interp):
+    return interp.assoc.setdefault("tcl.array.searches", {})
+
+
+def _arr_startsearch(interp, argv):
+    if len(argv) != 3:
+        raise wrong_args("array startsearch arrayName")
+    name = to_str(argv[2])
+    c = _array_cell(interp, name)
+    if c is None or c.arr is None:
+        raise _not_array(name)
+    table = _searches(interp)
+    n = 1 + sum(1 for k in table if k.endswith("-" + name))
+    sid = f"s-{n}-{name}"
+    while sid in table:
+        n += 1
+        sid = f"s-{n}-{name}"
+    table[sid] = [name, list(c.arr.keys()), 0]
+    return sid
+
+
+def _search(interp, argv, what):
+    if len(argv) != 4:
+        raise wrong_args(f"array {what} arrayName searchId")
+    name, sid = to_str(argv[2]), to_str(argv[3])
+    c = _array_cell(interp, name)
+    if c is None or c.arr is None:
+        raise _not_array(name)
+    st = _searches(interp).get(sid)
+    if st is None or st[0] != name:
+        raise TclError(f'couldn\'t find search "{sid}"', "TCL LOOKUP ARRAYSEARCH " + sid)
+    return c, sid, st
+
+
+def _arr_nextelement(interp, argv):
+    c, sid, st = _search(interp, argv, "nextelement")
+    keys = st[1]
+    while st[2] < len(keys):
+        k = keys[st[2]]
+        st[2] += 1
+        if k in c.arr:
+            return k
+    return ""
+
+
+def _arr_anymore(interp, argv):
+    c, sid, st = _search(interp, argv, "anymore")
+    keys = st[1]
+    return 1 if any(k in c.arr for k in keys[st[2]:]) else 0
+
+
+def _arr_donesearch(interp, argv):
+    c, sid, st = _search(interp, argv, "donesearch")
+    del _searches(interp)[sid]
+    return ""
+
+
+_ARRAY = {"startsearch": _arr_startsearch, "nextelement": _arr_nextelement,
+          "anymore": _arr_anymore, "donesearch": _arr_donesearch,
+          "exists": _arr_exists, "get": _arr_get, "names": _arr_names, "set": _arr_set,
           "size": _arr_size, "unset": _arr_unset, "statistics": _arr_stats}
 
 

@@ -66,8 +66,8 @@ def _cmd_text(text):
 def log_error(e, text, line):
     """Record the failing command of the current unit in e.errorinfo."""
     t = _cmd_text(text)
-    if e.errorinfo is None:
-        e.errorinfo = f'{e.message}\n    while executing\n"{t}"'
+    if e._info is None:
+        e._info = f'{e.message}\n    while executing\n"{t}"'
     else:
         e.errorinfo += f'\n    invoked from within\n"{t}"'
     e.logged = True

@@ -23,7 +23,7 @@ class TclError(Exception):
         super().__init__(message)
         self.message = message
         self.errorcode = errorcode
-        self.errorinfo = errorinfo
+        self._info = errorinfo
         # set while unwinding: `logged` once the innermost command of the
         # current evaluation unit is in errorinfo; `line` its line there
         self.logged = errorinfo is not None
@@ -31,6 +31,19 @@ class TclError(Exception):
 
     def __str__(self):
         return self.message
+
+    @property
+    def errorinfo(self):
+        """The ::errorInfo trace so far (the message until a trace starts)."""
+        return self.message if self._info is None else self._info
+
+    @errorinfo.setter
+    def errorinfo(self, value):
+        self._info = value
+
+    def has_info(self):
+        """Whether a trace has been started (by the interpreter or `error`)."""
+        return self._info is not None
 
 
 class TclControl(Exception):

@@ -45,6 +45,37 @@ class Var:
         return self.value is not None or self.arr is not None
 
 
+class ElemVar(Var):
+    """A variable linked by upvar to one element of an array variable."""
+
+    __slots__ = ("cell", "key")
+
+    def __init__(self, cell, key):
+        self.cell = cell
+        self.key = key
+        self.arr = None
+        self.ns = None
+
+    @property
+    def value(self):
+        a = self.cell.arr
+        return None if a is None else a.get(self.key)
+
+    @value.setter
+    def value(self, v):
+        c = self.cell
+        if v is None:
+            if c.arr is not None:
+                c.arr.pop(self.key, None)
+            return
+        if c.value is not None:
+            raise TclError(f'can\'t set "{self.key}": variable isn\'t array',
+                           "TCL LOOKUP VARNAME")
+        if c.arr is None:
+            c.arr = {}
+        c.arr[self.key] = v
+
+
 class Namespace:
     __slots__ = ("name", "parent", "children", "commands", "vars", "exports",
                  "path", "deleted", "unknown")
