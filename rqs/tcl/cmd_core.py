@@ -238,16 +238,14 @@ def cmd_upvar(interp, argv):
     args = argv[1:]
     if len(args) < 2:
         raise wrong_args("upvar ?level? otherVar localVar ?otherVar localVar ...?")
-    level = "1"
-    if len(args) % 2 == 1:
-        level = to_str(args[0])
+    s = to_str(args[0])
+    if s.isdigit() or s.startswith("#"):
+        target = interp.level_frame(s)
         args = args[1:]
-        target = interp.level_frame(level)
     else:
-        s = to_str(args[0])
-        if _is_level(s) and len(args) > 2:
-            raise wrong_args("upvar ?level? otherVar localVar ?otherVar localVar ...?")
-        target = interp.level_frame("1") if interp.frame.level >= 1 else interp.frame
+        target = interp.level_frame("1")
+    if not args or len(args) % 2:
+        raise wrong_args("upvar ?level? otherVar localVar ?otherVar localVar ...?")
     f = interp.frame
     for i in range(0, len(args), 2):
         other = to_str(args[i])
@@ -735,7 +733,8 @@ def cmd_switch(interp, argv):
     nocase = False
     matchvar = indexvar = None
     n = len(argv)
-    while i < n:
+    # the last two words are never options (switch -- x is string "--", patterns "x")
+    while i < n - 2:
         a = to_str(argv[i])
         if not a.startswith("-"):
             break
@@ -991,20 +990,17 @@ def cmd_try(interp, argv):
     while i < n:
         kw = to_str(argv[i])
         if kw == "on" or kw == "trap":
-            if i + 3 >= n + 0 and i + 3 > n - 0:
-                if i + 3 > n:
-                    raise TclError(f'wrong # args to {kw} clause: must be "... {kw} '
-                                   f'{"code" if kw == "on" else "pattern"} variableList script"',
-                                   "TCL OPERATION TRY ON ARGUMENTS" if kw == "on" else
-                                   "TCL OPERATION TRY TRAP ARGUMENTS")
+            if i + 4 > n:
+                raise TclError(f'wrong # args to {kw} clause: must be "... {kw} '
+                               f'{"code" if kw == "on" else "pattern"} variableList script"',
+                               "TCL OPERATION TRY ON ARGUMENTS" if kw == "on" else
+                               "TCL OPERATION TRY TRAP ARGUMENTS")
             what = argv[i + 1]
             if kw == "on":
                 what = _code_value(what)
             else:
                 what = [to_str(x) for x in to_list(what)]
             vars_ = [to_str(x) for x in to_list(argv[i + 2])]
-            if len(vars_) > 2:
-                raise TclError("bad variable list", "TCL OPERATION TRY BADVARS")
             handlers.append((kw, what, vars_, to_str(argv[i + 3])))
             i += 4
         elif kw == "finally":
@@ -1045,6 +1041,8 @@ def cmd_try(interp, argv):
         while handlers[j][3] == "-":
             j += 1
         script = handlers[j][3]
+        if len(vars_) > 2:
+            raise TclError("bad variable list", "TCL OPERATION TRY BADVARS")
         if vars_:
             interp.write_var(f, vars_[0], value)
         if len(vars_) > 1:

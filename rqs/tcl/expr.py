@@ -76,23 +76,31 @@ class _Lexer:
             m = _NUM_RE.match(s, i)
             text = m.group(0)
             j = m.end()
-            v = parse_int(text)
+            # a number run into letters or digits is one invalid bareword
+            k = i
+            while k < n and (s[k].isalnum() or s[k] == "_"):
+                k += 1
+            v = parse_int(text) if "." not in text and "e" not in text.lower() \
+                or text.lower().startswith("0x") else None
             if v is None:
                 try:
                     v = float(text)
                 except ValueError:
                     v = None
-                if v is None or ("." not in text and "e" not in text.lower()):
-                    # e.g. 09: a malformed octal number
-                    k = j
-                    while k < n and (s[k].isalnum() or s[k] == "_"):
-                        k += 1
-                    w = s[i:k]
-                    raise TclError(
-                        f'invalid bareword "{w}"\nin expression "{s}";\n'
-                        f'should be "${w}" or "{{{w}}}" or "{w}(...)" or ...'
-                        + (" (invalid octal number?)" if w[0] == "0" else ""),
-                        "TCL PARSE EXPR BAREWORD")
+                if "." not in text and "e" not in text.lower():
+                    v = None
+            if k > j or v is None:
+                w = s[i:max(k, j)]
+                hint = ""
+                low = w.lower()
+                if low.startswith("0b"):
+                    hint = " (invalid binary number?)"
+                elif low.startswith("0o") or (len(w) > 1 and w[0] == "0" and w[1].isdigit()):
+                    hint = " (invalid octal number?)"
+                raise TclError(
+                    f'invalid bareword "{w}"\nin expression "{s}";\n'
+                    f'should be "${w}" or "{{{w}}}" or "{w}(...)" or ...' + hint,
+                    "TCL PARSE EXPR BAREWORD")
             self.i = j
             return _Tok("operand", ("num", v), i, j)
         if c == "$":
@@ -401,7 +409,7 @@ def op_shl(a, b):
     a = intarg(a, "<<")
     b = intarg(b, "<<")
     if b < 0:
-        raise TclError("negative shift argument", "ARITH DOMAIN {negative shift argument}")
+        raise TclError("negative shift argument", "NONE")
     return a << b
 
 
@@ -409,7 +417,7 @@ def op_shr(a, b):
     a = intarg(a, ">>")
     b = intarg(b, ">>")
     if b < 0:
-        raise TclError("negative shift argument", "ARITH DOMAIN {negative shift argument}")
+        raise TclError("negative shift argument", "NONE")
     return a >> b
 
 

@@ -1,0 +1,5 @@
+puts [expr {"2" == "2.0"}]
+puts [expr {"2" eq "2.0"}]
+puts [expr {"abc" == "ABC"}]
+puts [expr {"1e2" == "100"}]
+puts [expr {"0x1f" == 31}]

@@ -1,0 +1,5 @@
+proc p {a} {
+    # keep this comment
+    return [list $a   "spaced"]
+}
+puts "<[info body p]>"

@@ -1,0 +1,3 @@
+puts [list {} { } {  }]
+puts [llength [list {} { } {  }]]
+puts "<[lindex [list { }] 0]>"
