@@ -137,15 +137,24 @@ def compile_set(compiler, words, src, nl, base, in_proc, generic):
 
 # ------------------------------------------------------------------ incr
 
+def _incr_int(v):
+    """to_int with incr's errorCode (Tcl's incr reports TCL VALUE INTEGER)."""
+    try:
+        return to_int(v)
+    except TclError as e:
+        e.errorcode = "TCL VALUE INTEGER"
+        raise
+
+
 def incr_value(interp, f, name, index, amount):
     """incr on any variable: tclsh's messages, creates the variable at 0."""
-    amount = to_int(amount)
+    amount = _incr_int(amount)
     if index is None:
         c = interp._resolve(f, name, False)
         if c is not None and c.arr is not None:
             raise TclError(f'can\'t set "{name}": variable is array', "TCL WRITE VARNAME")
     try:
-        old = to_int(interp.read_var(f, name, index))
+        old = _incr_int(interp.read_var(f, name, index))
     except TclError as e:
         if not (e.message.endswith("no such variable") or
                 e.message.endswith("no such element in array")):
@@ -195,7 +204,7 @@ def compile_incr(compiler, words, src, nl, base, in_proc, generic):
                 return generic(f)
             k = ag(f)
             if k.__class__ is not int:
-                k = to_int(k)
+                k = _incr_int(k)
             c = f.vars.get(name)
             if c is not None:
                 v = c.value
@@ -213,7 +222,7 @@ def compile_incr(compiler, words, src, nl, base, in_proc, generic):
         i = ig(f)
         k = amount if ag is None else ag(f)
         if k.__class__ is not int:
-            k = to_int(k)
+            k = _incr_int(k)
         c = f.vars.get(name)
         if c is not None:
             a = c.arr

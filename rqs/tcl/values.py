@@ -552,7 +552,7 @@ def to_int(v):
     s = v if t is str else to_str(v)
     r = parse_int(s)
     if r is None:
-        raise TclError(f'expected integer but got "{s}"', "TCL VALUE INTEGER")
+        raise TclError(f'expected integer but got "{s}"', "TCL VALUE NUMBER")
     return r
 
 
