@@ -8,17 +8,19 @@ Collision Detection*, Sec. 5.1.5), evaluated for many point–triangle pairs at
 once.
 
 Candidates come from a KD-tree over the triangles' centroids (scipy cKDTree).
-With r_max the largest centroid-to-vertex radius, a triangle whose centroid is
-at distance d from a point is at least d − r_max away.  For each point the K
-nearest centroids give an exact upper bound u on the distance; if the K-th
-centroid is farther than u + r_max no other triangle can be closer, otherwise
-every centroid within u + r_max is checked.  The answer is exact either way.
+A triangle whose centroid is at distance d from a point, with rᵢ its largest
+centroid-to-vertex radius, is at least d − rᵢ away.  For each point the K
+nearest centroids give an exact upper bound u on the distance; while the
+farthest centroid fetched so far is nearer than u + r_max (r_max the largest
+rᵢ) some unfetched triangle might be closer, so 4× more neighbours are fetched
+and those with d − rᵢ < u are checked exactly.  The answer is exact.
 """
 
 import numpy as np
 
 K_NEAREST = 16
 CHUNK = 1 << 15
+PAIRS_PER_BATCH = 1 << 21  # point–neighbour pairs fetched at once in the refinement
 
 
 def _dot(u, v):
@@ -100,7 +102,9 @@ class MeshDistance:
         centroids = (self.a + self.b + self.c) / 3.0
         radii = np.sqrt(np.max([np.sum((v - centroids) ** 2, axis=1)
                                 for v in (self.a, self.b, self.c)], axis=0))
+        self.radii = radii
         self.r_max = float(radii.max())
+        self.centroids = centroids
         self.tree = cKDTree(centroids)
         self.k = min(K_NEAREST, len(centroids))
 
@@ -121,22 +125,32 @@ class MeshDistance:
 
     def _distance_chunk(self, p):
         n = len(p)
-        centroid_dist, index = self.tree.query(p, k=self.k)
+        k = self.k
+        centroid_dist, index = self.tree.query(p, k=k)
         centroid_dist = centroid_dist.reshape(n, -1)
         index = index.reshape(n, -1)
-        k = index.shape[1]
         exact = self._exact(np.repeat(p, k, axis=0), index.ravel()).reshape(n, k)
         best = exact.min(axis=1)
-        if k == len(self.a):
-            return best
+        # Points whose bound is not yet proved: a triangle beyond the k-th centroid could
+        # still be closer.  Ask for 4× more neighbours until none can be.
         unsure = np.nonzero(centroid_dist[:, -1] < best + self.r_max)[0]
-        if len(unsure):
-            lists = self.tree.query_ball_point(p[unsure], best[unsure] + self.r_max)
-            counts = np.array([len(x) for x in lists])
-            cand = np.concatenate([np.asarray(x, dtype=np.int64) for x in lists])
-            owner = np.repeat(np.arange(len(unsure)), counts)
-            d = self._exact(p[unsure][owner], cand)
-            refined = np.full(len(unsure), np.inf)
-            np.minimum.at(refined, owner, d)
-            best[unsure] = np.minimum(best[unsure], refined)
+        total = len(self.a)
+        while len(unsure) and k < total:
+            k_next = min(4 * k, total)
+            still = []
+            rows_per_batch = max(1, PAIRS_PER_BATCH // k_next)  # bounded memory
+            for start in range(0, len(unsure), rows_per_batch):
+                batch = unsure[start:start + rows_per_batch]
+                dist, idx = self.tree.query(p[batch], k=k_next)
+                dist, idx = dist[:, k:], idx[:, k:]  # the first k were done already
+                # Only a triangle with |p − centroid| − radius < best can beat the bound.
+                rows, cols = np.nonzero(dist - self.radii[idx] < best[batch][:, None])
+                if len(rows):
+                    d = self._exact(p[batch[rows]], idx[rows, cols])
+                    refined = np.full(len(batch), np.inf)
+                    np.minimum.at(refined, rows, d)
+                    best[batch] = np.minimum(best[batch], refined)
+                still.append(batch[dist[:, -1] < best[batch] + self.r_max])
+            k = k_next
+            unsure = np.concatenate(still)
         return best
