@@ -203,6 +203,8 @@ def marching_cubes(data, low, high, spacing=(1.0, 1.0, 1.0), origin=(0.0, 0.0, 0
     data = np.ascontiguousarray(data)
     if data.ndim != 3:
         raise ValueError(f"expected a 3-D array [z, y, x], got shape {data.shape}")
+    if data.dtype == bool:
+        data = data.view(np.uint8)
     spacing = np.asarray(spacing, dtype=np.float64)
     origin = np.asarray(origin, dtype=np.float64)
     low, high = float(low), float(high)

@@ -50,6 +50,8 @@ SLAB_VOXELS = 1 << 21
 
 def inside_padded(data, low, high):
     """1-voxels as uint8, padded by one 0-voxel layer on every side; None for an empty band."""
+    if data.dtype == bool:
+        data = data.view(np.uint8)
     thresholds = band_thresholds(data.dtype, low, high)
     if thresholds is None:
         return None
@@ -129,16 +131,23 @@ def face_neighbours(keys, padded):
 
 
 def surface_component(keys, neighbours, seed):
-    """Boolean mask of the faces connected to face `seed` through shared edges."""
+    """Boolean mask of the faces connected to face `seed` through shared edges.
+
+    The neighbour relation is symmetric, so a directed breadth-first search
+    from the seed (scipy.sparse.csgraph) reaches exactly its component,
+    without transposing the graph.
+    """
     from scipy.sparse import csr_matrix
-    from scipy.sparse.csgraph import connected_components
+    from scipy.sparse.csgraph import breadth_first_order
 
     n = len(keys)
     index = np.int32 if n < 2**31 else np.int64
     graph = csr_matrix((np.ones(4 * n, dtype=np.int8), neighbours.reshape(-1).astype(index),
                         np.arange(0, 4 * n + 1, 4, dtype=index)), shape=(n, n))
-    _, labels = connected_components(graph, directed=False)
-    return labels == labels[seed]
+    reached = breadth_first_order(graph, seed, directed=True, return_predecessors=False)
+    mask = np.zeros(n, dtype=bool)
+    mask[reached] = True
+    return mask
 
 
 def seed_face(keys, padded, seed_voxel=None):
