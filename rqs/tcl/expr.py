@@ -556,6 +556,22 @@ def truth(v):
     return to_bool(v)
 
 
+def shimmer(cell, s):
+    """The number a variable's string s denotes when s is that number's
+    canonical form (then the cell keeps the number); else s unchanged."""
+    r = parse_number(s)
+    if r is None:
+        return s
+    if r.__class__ is int:
+        if str(r) != s:
+            return s
+    elif format_double(r) != s:
+        return s
+    if cell is not None and cell.value is s:
+        cell.value = r
+    return r
+
+
 def result_value(v):
     """expr's result: numeric strings become numbers (expr {"0x10"} is 16)."""
     c = v.__class__
@@ -626,7 +642,10 @@ class _Ctx:
             v = node[1]
             return lambda f: v
         if k == "var":
-            return self.c.var_getter(node[1], self.src, self.nl, self.base, self.in_proc)
+            ref = node[1]
+            if ref.index is None:
+                return self.numvar_getter(ref.name)
+            return self.c.var_getter(ref, self.src, self.nl, self.base, self.in_proc)
         if k == "cmd":
             return self.c.part_getter(node[1], self.src, self.nl, self.base, self.in_proc)
         if k == "quoted":
@@ -673,6 +692,8 @@ class _Ctx:
                 x = c.value if c is not None else None
                 if x is None:
                     x = read_var(f, vname)
+                if x.__class__ is str:
+                    x = shimmer(c, x)
                 if x.__class__ is int:
                     return x + k
                 return fn(x, r[1])
@@ -689,10 +710,14 @@ class _Ctx:
                     x = c.value if c is not None else None
                     if x is None:
                         x = read_var(f, vname)
+                    if x.__class__ is str:
+                        x = shimmer(c, x)
                     c = d.get(rname)
                     y = c.value if c is not None else None
                     if y is None:
                         y = read_var(f, rname)
+                    if y.__class__ is str:
+                        y = shimmer(c, y)
                     if x.__class__ is int and y.__class__ is int:
                         return x + y
                     return fn(x, y)
@@ -704,10 +729,14 @@ class _Ctx:
                 x = c.value if c is not None else None
                 if x is None:
                     x = read_var(f, vname)
+                if x.__class__ is str:
+                    x = shimmer(c, x)
                 c = d.get(rname)
                 y = c.value if c is not None else None
                 if y is None:
                     y = read_var(f, rname)
+                if y.__class__ is str:
+                    y = shimmer(c, y)
                 if x.__class__ is int and y.__class__ is int:
                     return pyop(x, y)
                 return fn(x, y)
@@ -802,6 +831,22 @@ class _Ctx:
             return truth(v)
         return generic
 
+    def numvar_getter(self, name):
+        """$name as an operand: a numeric string is read as its number, and
+        stored back in the variable when that keeps its string (Tcl caches
+        the integer form of the value the same way)."""
+        read_var = self.c.interp.read_var
+
+        def getvar_num(f):
+            c = f.vars.get(name)
+            x = c.value if c is not None else None
+            if x is None:
+                x = read_var(f, name)
+            if x.__class__ is str:
+                return shimmer(c, x)
+            return x
+        return getvar_num
+
     def simple_var(self, node):
         """The name of a plain $name operand, else None."""
         if node[0] == "var" and node[1].index is None:
@@ -825,6 +870,8 @@ class _Ctx:
                     x = c.value if c is not None else None
                     if x is None:
                         x = read_var(f, vname)
+                    if x.__class__ is str:
+                        x = shimmer(c, x)
                     if x.__class__ is int:
                         return x < k
                     return fn(x, k) == 1
@@ -835,6 +882,8 @@ class _Ctx:
                 x = c.value if c is not None else None
                 if x is None:
                     x = read_var(f, vname)
+                if x.__class__ is str:
+                    x = shimmer(c, x)
                 if x.__class__ is int:
                     return pyop(x, k)
                 return fn(x, k) == 1
