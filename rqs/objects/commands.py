@@ -138,7 +138,10 @@ def _threshold_field(field):
             raise _usage(argv, "surfaceName ?value?")
         surf = get_surface(interp, argv[1])
         if len(argv) == 3:
-            setattr(surf, field, get_double(argv[2]))
+            value = get_double(argv[2])
+            if value != value:  # NaN: no grid value compares with it (as march -low/-high)
+                raise TclError(f"{argv[0]}: the threshold must be a number, not NaN")
+            setattr(surf, field, value)
         value = getattr(surf, field)
         return "" if value is None else format_number(value)
     return command

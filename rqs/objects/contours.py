@@ -40,6 +40,7 @@ import numpy as np
 
 DEFAULT_LOW = 0.0
 DEFAULT_HIGH = 255.0
+MAX_NPTS = 100_000  # points per resampled contour; far beyond any grid's detail
 
 
 def volume_arrays(volume_or_array, spacing=None, origin=None):
@@ -64,7 +65,7 @@ def volume_arrays(volume_or_array, spacing=None, origin=None):
 
 
 def check_npts(npts):
-    """Raise ValueError unless npts is 0 (keep) or an integer >= 3."""
+    """Raise ValueError unless npts is 0 (keep) or an integer in 3..MAX_NPTS."""
     if isinstance(npts, bool) or not isinstance(npts, (int, np.integer)):
         raise ValueError(f'expected integer but got "{npts}"')
     if npts < 0:
@@ -73,6 +74,8 @@ def check_npts(npts):
         raise ValueError(
             f"-npts {npts} is too small: a closed contour needs at least 3 points (0 keeps them as found)"
         )
+    if npts > MAX_NPTS:
+        raise ValueError(f"-npts {npts} is too large: at most {MAX_NPTS} points per contour")
 
 
 # ----------------------------------------------------------------------------

@@ -50,6 +50,8 @@ def write_mesh(mesh, path, fmt=None):
 
 def read_mesh(path, fmt=None):
     reader = {"ply": read_ply, "obj": read_obj, "stl": read_stl}[mesh_format(path, fmt)]
+    if os.path.isdir(path):
+        raise TclError(f'couldn\'t read mesh file "{path}": it is a directory')
     if not os.path.isfile(path):
         raise TclError(f'couldn\'t read mesh file "{path}": no such file')
     try:
@@ -267,9 +269,14 @@ def read_stl(path):
         words = line.split()
         if words and words[0] == "vertex":
             try:
+                if len(words) != 4:
+                    raise ValueError
                 coords.append([float(w) for w in words[1:4]])
             except ValueError:
                 raise TclError(f'STL file "{path}" has a malformed vertex line: {line.strip()}') from None
+    lines = text.split()
+    if "endsolid" not in lines:
+        raise TclError(f'STL file "{path}" is truncated: it has no "endsolid" line')
     if len(coords) % 3:
         raise TclError(f'STL file "{path}" has {len(coords)} vertices, not a multiple of 3')
     return _merged(np.array(coords, dtype=np.float64).reshape(-1, 3))
