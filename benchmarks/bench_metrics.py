@@ -9,7 +9,7 @@ against the unit sphere.  For N = 125k, 1M and 10M samples it times
   pdp     rqs.modules.pdp.pdp (sampling + exact sphere distance + statistics)
   trimesh trimesh.sample.sample_surface(mesh, N) (sampling only)
 
-each the best of 3 runs after one warm-up (so trimesh's cached face areas and
+each the best of 5 runs (2 at 10M) after one warm-up (so trimesh's cached face areas and
 rqs's cached cumulative areas are both warm), plus the first, cold call of ivp
 and trimesh on a fresh mesh at 125k.  It prints seconds, the ratio
 ivp/trimesh (target: ≤ 0.5 at 125k on the 1M mesh) and the peak memory that
@@ -46,7 +46,7 @@ def uv_sphere(radius, n_theta, n_phi):
     return verts, np.concatenate(faces)
 
 
-def best_of(fn, repeats=3):
+def best_of(fn, repeats=5):
     fn()
     times = []
     for _ in range(repeats):
@@ -70,9 +70,10 @@ def main(quick=False):
         mesh = MeshSurface(verts, faces, low=-10.0, high=0.0)
         tm = trimesh.Trimesh(verts, faces, process=False)
         for n in counts:
-            t_ivp = best_of(lambda: ivp.ivp(sphere, mesh, n, seed=1))
-            t_pdp = best_of(lambda: pdp.pdp(sphere, mesh, n, seed=1))
-            t_tm = best_of(lambda: trimesh.sample.sample_surface(tm, n))
+            repeats = 5 if n <= 1_000_000 else 2
+            t_ivp = best_of(lambda: ivp.ivp(sphere, mesh, n, seed=1), repeats)
+            t_pdp = best_of(lambda: pdp.pdp(sphere, mesh, n, seed=1), repeats)
+            t_tm = best_of(lambda: trimesh.sample.sample_surface(tm, n), repeats)
             print(f"{label:>5} {len(faces):>8} {n:>9} {t_ivp:8.3f} {t_pdp:8.3f} {t_tm:10.3f} "
                   f"{t_ivp / t_tm:11.2f} {t_pdp / t_tm:11.2f}")
         # Cold: fresh objects, nothing cached on either side.

@@ -107,3 +107,32 @@ def test_track_staircase_area_is_three_halves(spheres):
     assert abs(vp.vp(s, quads, relative=True)) < 0.03
     value, error, _ = pdp.pdp(s, quads, 20_000, seed=2)
     assert 0 < value < vol.spacing[0]
+
+
+def test_ivp_against_a_byte_reference_volume_uses_its_levels(spheres):
+    # Reference: a byte volume quantized from the sphere; surface: from the float volume.
+    # τ = 0 in function units is the byte level (0 − min)/(max − min)·255 of the reference.
+    s, meshes = spheres
+    mesh = meshes[32][1]
+    ref = Volume.from_function(s, "byte", 48, 48, 48)
+    fmin, fmax = ref.scale
+    tau = (0.0 - fmin) / (fmax - fmin) * 255
+    band, value, _, _ = ivp.ivp(ref, mesh, 30_000, seed=6, normalize="none")
+    assert band.tau_high == pytest.approx(tau, rel=1e-12)
+    points = np.concatenate([p for p, _ in sampling.sample_chunks(mesh, 30_000, 6)])
+    assert value == pytest.approx(np.mean((ref.value(points) - tau) ** 2), rel=1e-9)
+
+
+def test_pdp_with_two_crossed_band_ends_uses_the_nearer_sheet(spheres):
+    s, meshes = spheres
+    vol = meshes[64][0]
+    shell = march_volume(vol, low=-0.36, high=0.44, normals=False)  # radii 0.8 and 1.2
+    value, _, _ = pdp.pdp(s, shell, 30_000, seed=3)
+    points = np.concatenate([p for p, _ in sampling.sample_chunks(shell, 30_000, 3)])
+    r = np.linalg.norm(points, axis=1)
+    expected = np.minimum(np.abs(r - 0.8), np.abs(r - 1.2)).mean()
+    assert value == pytest.approx(expected, rel=1e-10)
+    assert gsap.ideal_surface_area(s, shell) == pytest.approx(4 * math.pi * (0.64 + 1.44), rel=1e-12)
+    assert vp.vp(s, shell, relative=True) == pytest.approx(
+        (shell.enclosed_volume() - 4 / 3 * math.pi * (1.2 ** 3 - 0.8 ** 3))
+        / (4 / 3 * math.pi * (1.2 ** 3 - 0.8 ** 3)), rel=1e-9)

@@ -20,6 +20,7 @@ low = high is a single threshold τ.
 
 import numpy as np
 
+from rqs.modules.sampling import is_parametric  # noqa: F401  (used by every metric)
 from rqs.tcl.errors import TclError
 
 
@@ -40,10 +41,6 @@ def format_level(x):
 
 # ---------------------------------------------------------------------------
 # Arguments
-
-
-def is_parametric(surface):
-    return hasattr(surface, "npatches") and hasattr(surface, "evaluate")
 
 
 def get_args(interp, argv, usage):
