@@ -13,7 +13,7 @@ the unit's lines as tclsh does for compiled code.
 import sys
 
 from rqs.tcl import compile as C
-from rqs.tcl.compile import BREAK, CONTINUE, RETURN, Sig
+from rqs.tcl.compile import BREAK, CONTINUE, RETURN, Sig, log_error
 from rqs.tcl.errors import TclBreak, TclContinue, TclControl, TclError, TclReturn
 from rqs.tcl.values import TclList, to_int, to_list, to_str, parse_int
 
@@ -406,6 +406,22 @@ def compile_if(compiler, words, src, nl, base, in_proc, generic):
     ebody = _body(compiler, els, src, nl, base, in_proc) if els is not None else None
     EPOCH = compiler.epoch
     ep = EPOCH[0]
+    if len(conds) == 1 and ebody is None and getattr(bodies[0], "single", None):
+        c0 = conds[0]
+        bc, bt, bl = bodies[0].single
+
+        def if1_single(f):
+            if EPOCH[0] != ep:
+                return generic(f)
+            if c0(f):
+                try:
+                    return bc(f)
+                except TclError as e:
+                    if not e.logged:
+                        log_error(e, bt, bl)
+                    raise
+            return ""
+        return if1_single
     if len(conds) == 1:
         c0, b0 = conds[0], bodies[0]
         if ebody is None:
@@ -480,6 +496,52 @@ def compile_for(compiler, words, src, nl, base, in_proc, generic):
     interp = compiler.interp
     EPOCH = compiler.epoch
     ep = EPOCH[0]
+
+    bsingle = getattr(body, "single", None)
+    ssingle = getattr(step, "single", None)
+    if bsingle is not None and ssingle is not None:
+        bc, bt, bl = bsingle
+        sc, st_, sl = ssingle
+
+        def for_single(f):
+            if EPOCH[0] != ep:
+                return generic(f)
+            r = start(f)
+            if r.__class__ is Sig:
+                return r
+            while cond(f):
+                try:
+                    r = bc(f)
+                except TclError as e:
+                    if not e.logged:
+                        log_error(e, bt, bl)
+                    raise
+                except TclBreak:
+                    break
+                except TclContinue:
+                    r = None
+                except TclReturn as e:
+                    return _sig_of(interp, e)
+                if r.__class__ is Sig:
+                    if r is BREAK:
+                        break
+                    if r is RETURN:
+                        return r
+                r = None
+                try:
+                    r = sc(f)
+                except TclError as e:
+                    if not e.logged:
+                        log_error(e, st_, sl)
+                    raise
+                if r.__class__ is Sig:
+                    if r is BREAK:
+                        break
+                    if r is RETURN:
+                        return r
+                r = None
+            return ""
+        return for_single
 
     def for_(f):
         if EPOCH[0] != ep:

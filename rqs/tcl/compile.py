@@ -125,6 +125,7 @@ def _make_runner(cmds, texts, lines, interp):
                 if not e.logged:
                     log_error(e, t0, l0)
                 raise
+        run1.single = (c0, t0, l0)      # loops may call the command directly
         return run1
     cmds = tuple(cmds)
 

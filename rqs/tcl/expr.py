@@ -785,6 +785,22 @@ class _Ctx:
                     return x * y
                 return fn(x, y)
             return mul
+        if op == "%" and vname is not None and r[0] == "num" and r[1].__class__ is int \
+                and r[1] != 0:
+            k = r[1]
+            read_var = self.c.interp.read_var
+
+            def var_modk(f):
+                c = f.vars.get(vname)
+                x = c.value if c is not None else None
+                if x is None:
+                    x = read_var(f, vname)
+                if x.__class__ is str:
+                    x = shimmer(c, x)
+                if x.__class__ is int:
+                    return x % k
+                return fn(x, k)
+            return var_modk
         if op == "%":
             def mod(f):
                 x = a(f)
@@ -911,6 +927,28 @@ class _Ctx:
                     return pyop(x, k)
                 return fn(x, k) == 1
             return cmpk
+        rname = self.simple_var(r)
+        if vname is not None and rname is not None:
+            read_var = self.c.interp.read_var
+
+            def var_cmp_var(f):
+                d = f.vars
+                c = d.get(vname)
+                x = c.value if c is not None else None
+                if x is None:
+                    x = read_var(f, vname)
+                if x.__class__ is str:
+                    x = shimmer(c, x)
+                c = d.get(rname)
+                y = c.value if c is not None else None
+                if y is None:
+                    y = read_var(f, rname)
+                if y.__class__ is str:
+                    y = shimmer(c, y)
+                if x.__class__ is int and y.__class__ is int:
+                    return pyop(x, y)
+                return fn(x, y) == 1
+            return var_cmp_var
         b = self.comp(r)
 
         def cmp2(f):
