@@ -96,3 +96,19 @@ def test_destroyed_volume(interp):
     with pytest.raises(TclError, match='volume "vol0" has no data'):
         interp.eval("march vol0")
     assert surfaces(interp) == []
+
+
+def test_interactive_sessions_show_progress_on_large_volumes(interp, monkeypatch):
+    import rqs.modules.march as march
+
+    interp.stderr = io.StringIO()
+    interp.eval("march vol0 -low 0 -high 40")
+    assert interp.stderr.getvalue() == ""             # batch: quiet without -status
+    interp.eval("set ::tcl_interactive 1")
+    monkeypatch.setattr(march, "LARGE_VOLUME", 24 ** 3)
+    interp.eval("march vol0 -low 0 -high 40")
+    assert "100%" in interp.stderr.getvalue()
+    interp.stderr = io.StringIO()
+    monkeypatch.setattr(march, "LARGE_VOLUME", 24 ** 3 + 1)
+    interp.eval("march vol0 -low 0 -high 40")
+    assert interp.stderr.getvalue() == ""
