@@ -251,3 +251,23 @@ def test_hyperboloid_one_and_two_sheets_inside_the_sides(tau):
         volume = 2 * math.pi * (tau * (1.5 - w0) + k * k * (1.5 ** 3 - w0 ** 3) / 3)
     assert ideal.level_area(hyp, tau, BOX) == pytest.approx(expected, rel=1e-9)
     assert ideal.sublevel_volume(hyp, tau, BOX) == pytest.approx(volume, rel=1e-9)
+
+
+def test_spline_surface_area_matches_a_fine_tessellation():
+    from rqs.modules.splcon import splcon
+    from rqs.objects.volume import Volume
+
+    s = Sphere(radius=1.0, world=BOX)
+    vol = Volume.from_function(s, "float", 16, 16, 16)
+    spline = splcon(vol, low=-10.0, high=0.0)
+    n = 32
+    t = np.linspace(0, 1, n + 1)
+    u, v = (a.ravel() for a in np.meshgrid(t, t, indexing="ij"))
+    patches = np.arange(spline.npatches)
+    pts, _, _ = spline.evaluate(np.repeat(patches, u.size), np.tile(u, len(patches)),
+                                np.tile(v, len(patches)))
+    g = pts.reshape(len(patches), n + 1, n + 1, 3)
+    a, b, c, d = g[:, :-1, :-1], g[:, 1:, :-1], g[:, 1:, 1:], g[:, :-1, 1:]
+    area = 0.5 * (np.linalg.norm(np.cross(b - a, c - a), axis=-1).sum()
+                  + np.linalg.norm(np.cross(c - a, d - a), axis=-1).sum())
+    assert gsap.surface_area(spline) == pytest.approx(area, rel=1e-3)

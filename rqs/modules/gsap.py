@@ -22,6 +22,7 @@ USAGE = "functionName surfaceName ?-relative? ?-abs?"
 SPEC = {"-relative": FLAG, "-abs": FLAG}
 
 QUADRATURE_NODES = 24  # Gauss–Legendre nodes per patch and direction
+PATCHES_PER_BATCH = 256  # patches evaluated at once (256·576 points)
 
 
 def surface_area(surface):
@@ -40,10 +41,12 @@ def surface_area(surface):
     u, v = (a.ravel() for a in np.meshgrid(t, t, indexing="ij"))
     weight = np.outer(wt, wt).ravel()
     total = 0.0
-    for patch in range(int(surface.npatches)):
-        ids = np.full(u.size, patch)
-        _, du, dv = surface.evaluate(ids, u, v)
-        total += float(weight @ np.linalg.norm(np.cross(du, dv), axis=1))
+    npatches = int(surface.npatches)
+    for first in range(0, npatches, PATCHES_PER_BATCH):
+        ids = np.repeat(np.arange(first, min(first + PATCHES_PER_BATCH, npatches)), u.size)
+        reps = len(ids) // u.size
+        _, du, dv = surface.evaluate(ids, np.tile(u, reps), np.tile(v, reps))
+        total += float(np.tile(weight, reps) @ np.linalg.norm(np.cross(du, dv), axis=1))
     return total
 
 
