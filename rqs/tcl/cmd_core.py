@@ -597,9 +597,8 @@ def cmd_if(interp, argv):
 
 
 def _truth(interp, cond):
-    from rqs.tcl import expr as E
     try:
-        return E.truth(interp.compiler.expr(to_str(cond))(interp.frame))
+        return interp.compiler.cond(to_str(cond))(interp.frame)
     except TclError as e:
         e.logged = False        # the expression was its own evaluation unit
         raise
@@ -613,18 +612,72 @@ def _loop_body(interp, body, context):
         return interp._control_to_signal(e)
 
 
+class _Script:
+    """A script a runtime loop runs many times: compiled once, recompiled
+    only when the interpreter's epoch changes (a command was redefined)."""
+
+    __slots__ = ("interp", "src", "context", "run", "epoch")
+
+    def __init__(self, interp, src, context):
+        self.interp = interp
+        self.src = src
+        self.context = context
+        self.epoch = -1
+        self.run = None
+
+    def __call__(self, f):
+        comp = self.interp.compiler
+        if self.epoch != comp.epoch[0]:
+            self.run = comp.unit(self.src)
+            self.epoch = comp.epoch[0]
+        try:
+            return self.run(f)
+        except TclError as e:
+            if self.context is not None:
+                e.errorinfo += f"\n    ({self.context} line {e.line})"
+            e.logged = False
+            raise
+        except TclControl as e:
+            return self.interp._control_to_signal(e)
+
+
+class _Cond:
+    """A loop condition evaluated many times (compiled once)."""
+
+    __slots__ = ("interp", "src", "fn", "epoch")
+
+    def __init__(self, interp, src):
+        self.interp = interp
+        self.src = src
+        self.epoch = -1
+        self.fn = None
+
+    def __call__(self, f):
+        comp = self.interp.compiler
+        if self.epoch != comp.epoch[0]:
+            self.fn = comp.cond(self.src)
+            self.epoch = comp.epoch[0]
+        try:
+            return self.fn(f)
+        except TclError as e:
+            e.logged = False
+            raise
+
+
 def cmd_while(interp, argv):
     if len(argv) != 3:
         raise wrong_args("while test command")
-    cond = to_str(argv[1])
-    body = to_str(argv[2])
-    while _truth(interp, cond):
-        r = _loop_body(interp, body, '"while" body')
+    cond = _Cond(interp, to_str(argv[1]))
+    body = _Script(interp, to_str(argv[2]), '"while" body')
+    f = interp.frame
+    while cond(f):
+        r = body(f)
         if r.__class__ is Sig:
             if r is BREAK:
                 break
             if r is RETURN:
                 return r
+        r = None
     return ""
 
 
@@ -632,22 +685,28 @@ def cmd_for(interp, argv):
     if len(argv) != 5:
         raise wrong_args("for start test next command")
     start, cond, nxt, body = (to_str(a) for a in argv[1:])
-    r = interp.eval_in(start, interp.frame, '"for" initial command')
+    f = interp.frame
+    r = interp.eval_in(start, f, '"for" initial command')
     if r.__class__ is Sig:
         return r
-    while _truth(interp, cond):
-        r = _loop_body(interp, body, '"for" body')
+    cond = _Cond(interp, cond)
+    body = _Script(interp, body, '"for" body')
+    nxt = _Script(interp, nxt, '"for" loop-end command')
+    while cond(f):
+        r = body(f)
         if r.__class__ is Sig:
             if r is BREAK:
                 break
             if r is RETURN:
                 return r
-        r = interp.eval_in(nxt, interp.frame, '"for" loop-end command')
+        r = None
+        r = nxt(f)
         if r.__class__ is Sig:
             if r is BREAK:
                 break
             if r is RETURN:
                 return r
+        r = None
     return ""
 
 
@@ -682,10 +741,11 @@ def _assign_round(interp, varlists, lists, r_i):
 def cmd_foreach(interp, argv):
     varlists, lists, rounds = _foreach_setup(
         interp, argv, "foreach varList list ?varList list ...? command")
-    body = to_str(argv[-1])
+    body = _Script(interp, to_str(argv[-1]), '"foreach" body')
+    f = interp.frame
     for r_i in range(rounds):
         _assign_round(interp, varlists, lists, r_i)
-        r = _loop_body(interp, body, '"foreach" body')
+        r = body(f)
         if r.__class__ is Sig:
             if r is BREAK:
                 break
@@ -697,11 +757,12 @@ def cmd_foreach(interp, argv):
 def cmd_lmap(interp, argv):
     varlists, lists, rounds = _foreach_setup(
         interp, argv, "lmap varList list ?varList list ...? command")
-    body = to_str(argv[-1])
+    body = _Script(interp, to_str(argv[-1]), '"lmap" body')
+    f = interp.frame
     out = []
     for r_i in range(rounds):
         _assign_round(interp, varlists, lists, r_i)
-        r = _loop_body(interp, body, '"lmap" body')
+        r = body(f)
         if r.__class__ is Sig:
             if r is BREAK:
                 break

@@ -195,6 +195,16 @@ class Compiler:
             self.exprs[src] = r
         return r[0]
 
+    def cond(self, src):
+        """Compiled condition (closure frame -> bool), cached."""
+        from rqs.tcl import expr as E
+        key = ("cond", src)
+        r = self.exprs.get(key)
+        if r is None or r[1] != self.epoch[0]:
+            r = (E.compile_cond(self, src, 0, False), self.epoch[0])
+            self.exprs[key] = r
+        return r[0]
+
     # -- scripts --------------------------------------------------------
     def compile_script(self, src, base, in_proc, tail=False):
         """Runner for src whose first line is line base+1 of its unit.
