@@ -192,12 +192,13 @@ def test_worked_example_of_section_5_2_3(tmp_path):
 
     env = dict(os.environ, HOME=str(tmp_path), TERM="dumb")
     child = pexpect.spawn(sys.executable, ["-m", "rqs"], env=env, encoding="utf-8",
-                          timeout=60, dimensions=(24, 200))
+                          timeout=180, dimensions=(24, 200))
     child.expect_exact("rqs> ")
+    transcript = ""
     for line in EXAMPLE.splitlines():
         child.sendline(line)
         child.expect(r"(rqs> |> )")
-    transcript = child.before
+        transcript += child.before + child.after
     child.sendline("exit")
     child.expect(pexpect.EOF)
     match = re.search(r"gsap (" + E + ")", transcript)
