@@ -285,6 +285,13 @@ class Interp:
         old = ns.commands.get(tail)
         if old is not None:
             self._remove_command(old)
+        if strargs:
+            # the public API's commands take strings; compiled code passes values
+            user = func
+
+            def func(interp, argv, user=user):
+                return _call_strargs(interp, user, argv)
+            func.user_func = user
         cmd = Command(tail, func, ns, proc)
         cmd.strargs = strargs
         ns.commands[tail] = cmd
@@ -357,8 +364,6 @@ class Interp:
     # ================================================================ invoking
     def invoke(self, cmd, argv):
         """Call a command with argv (values); returns value or signal."""
-        if cmd.strargs:
-            return _call_strargs(self, cmd.func, argv)
         try:
             return cmd.func(self, argv)
         except TclControl as e:
@@ -688,10 +693,21 @@ class Interp:
     def update_list(self, name):
         """The TclList held by variable `name`, unshared, for in-place change
         (creates an empty list if the variable does not exist)."""
+        c = self.frame.vars.get(name)
+        if c is not None:
+            v = c.value
+            # referenced by the cell, v and getrefcount's argument only
+            if v.__class__ is TclList and sys.getrefcount(v) <= 3:
+                return v
         return self._update(name, TclList, lambda v: TclList(list(to_list(v))))
 
     def update_dict(self, name):
         """The TclDict held by variable `name`, unshared, for in-place change."""
+        c = self.frame.vars.get(name)
+        if c is not None:
+            v = c.value
+            if v.__class__ is TclDict and sys.getrefcount(v) <= 3:
+                return v
         return self._update(name, TclDict, lambda v: TclDict(dict(to_dict(v))))
 
     def _update(self, name, cls, convert):
