@@ -534,20 +534,16 @@ _ARRAY = {"startsearch": _arr_startsearch, "nextelement": _arr_nextelement,
           "size": _arr_size, "unset": _arr_unset, "statistics": _arr_stats}
 
 
+def _compile_re(pattern, nocase=False):
+    """A compiled Tcl ARE (rqs.tcl.regex) with .search(s) -> match or None;
+    matches have .group(g), .span(g) and .ngroups."""
+    from rqs.tcl import regex as R
+    return R.compile_regex(pattern, nocase=nocase)
+
+
 def _regex(interp, pattern, nocase=False):
-    """A match function for an ARE pattern (rqs.tcl.regex when available)."""
-    try:
-        from rqs.tcl import regex as R
-        if hasattr(R, "compile_are"):
-            rx = R.compile_are(pattern, nocase=nocase)
-            return lambda s: rx.search(s) is not None
-    except ImportError:
-        pass
-    try:
-        rx = re.compile(pattern, re.IGNORECASE if nocase else 0)
-    except re.error as e:
-        raise TclError(f"couldn't compile regular expression pattern: {e}",
-                       "REGEXP COMPILE")
+    """A match predicate for an ARE pattern."""
+    rx = _compile_re(pattern, nocase)
     return lambda s: rx.search(s) is not None
 
 
@@ -856,13 +852,16 @@ def cmd_switch(interp, argv):
             m = _regex_match(interp, pat, string, nocase)
             if m is not None:
                 hit = True
+                ng = getattr(m, "ngroups", None)
+                if ng is None:
+                    ng = m.re.groups
                 if matchvar:
                     interp.write_var(interp.frame, matchvar,
-                                     make_list([m.group(0)] + [g or "" for g in m.groups()]))
+                                     make_list([m.group(g) or "" for g in range(ng + 1)]))
                 if indexvar:
-                    spans = [m.span(0)] + [m.span(g + 1) for g in range(len(m.groups()))]
+                    spans = [m.span(g) for g in range(ng + 1)]
                     interp.write_var(interp.frame, indexvar, make_list(
-                        [make_list([a, b - 1]) for a, b in spans]))
+                        [make_list([a, b - 1 if a >= 0 else -1]) for a, b in spans]))
         if hit:
             j = k + 1
             while j < len(pairs) and to_str(pairs[j]) == "-":
@@ -884,16 +883,7 @@ def _trunc(s, n):
 
 
 def _regex_match(interp, pat, s, nocase):
-    try:
-        from rqs.tcl import regex as R
-        if hasattr(R, "compile_are"):
-            return R.compile_are(pat, nocase=nocase).search(s)
-    except ImportError:
-        pass
-    try:
-        return re.compile(pat, re.IGNORECASE if nocase else 0).search(s)
-    except re.error as e:
-        raise TclError(f"couldn't compile regular expression pattern: {e}", "REGEXP COMPILE")
+    return _compile_re(pat, nocase).search(s)
 
 
 # ====================================================================== errors
