@@ -565,3 +565,16 @@ def test_random_arguments_give_a_result_or_a_clean_error(interp, before, command
         assert message.strip() and "internal error" not in message, f"{script!r}: {message}"
     assert interp.eval("expr {6 * 7}") == "42"
     assert snapshot(interp) == before, f"{script!r} changed an existing object"
+
+
+# ---------------------------------------------------------------------------
+# known bugs in files QA may not edit (reported in docs/qa.md)
+# ---------------------------------------------------------------------------
+
+@pytest.mark.xfail(strict=True, reason="rqs/modules/ivp.py accepts -low/-high NaN and prints "
+                   "'{nan nan}', against C.4's %e numbers; march/track/rawcon refuse NaN "
+                   "thresholds (docs/qa.md)")
+@pytest.mark.parametrize("script", ["ivp sph0 surf0 -nsamples 10 -seed 1 -high nan",
+                                    "ivpImage sph0 surf0 -low nan"])
+def test_ivp_refuses_a_nan_threshold(interp, before, script):
+    assert_clean_error(interp, before, script, "nan")

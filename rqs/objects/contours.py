@@ -38,9 +38,16 @@ labelled by pointer doubling and ranked by list ranking, then sorted.
 
 import numpy as np
 
+from rqs.tcl.errors import TclError
+
 DEFAULT_LOW = 0.0
 DEFAULT_HIGH = 255.0
 MAX_NPTS = 100_000  # points per resampled contour; far beyond any grid's detail
+
+
+class NptsError(TclError, ValueError):
+    """A bad -npts: a ValueError to the Python functions' callers, and a
+    clean Tcl error where a command lets it through (glContour)."""
 
 
 def volume_arrays(volume_or_array, spacing=None, origin=None):
@@ -67,15 +74,15 @@ def volume_arrays(volume_or_array, spacing=None, origin=None):
 def check_npts(npts):
     """Raise ValueError unless npts is 0 (keep) or an integer in 3..MAX_NPTS."""
     if isinstance(npts, bool) or not isinstance(npts, (int, np.integer)):
-        raise ValueError(f'expected integer but got "{npts}"')
+        raise NptsError(f'expected integer but got "{npts}"')
     if npts < 0:
-        raise ValueError(f"-npts must be 0 (keep the points found) or at least 3, got {npts}")
+        raise NptsError(f"-npts must be 0 (keep the points found) or at least 3, got {npts}")
     if npts in (1, 2):
-        raise ValueError(
+        raise NptsError(
             f"-npts {npts} is too small: a closed contour needs at least 3 points (0 keeps them as found)"
         )
     if npts > MAX_NPTS:
-        raise ValueError(f"-npts {npts} is too large: at most {MAX_NPTS} points per contour")
+        raise NptsError(f"-npts {npts} is too large: at most {MAX_NPTS} points per contour")
 
 
 # ----------------------------------------------------------------------------
