@@ -30,23 +30,30 @@ _UNSAFE = ["exec", "open", "file", "cd", "source", "after", "while", "for", "glo
            "string", "format", "lsort"]
 
 
-def fuzz_interp():
+# with the scope and namespace commands kept (scripts from _CORE_SEEDS)
+_IO_ONLY = _UNSAFE[:_UNSAFE.index("rename")]
+
+
+def fuzz_interp(remove=_UNSAFE):
     interp = Interp()
     interp.stdout = io.StringIO()
     interp.stderr = io.StringIO()
-    for name in _UNSAFE:
+    for name in remove:
         if interp.has_command(name):
             interp.unregister(name)
     return interp
 
 
 def run_safely(interp, script):
+    interp.register("__probe", lambda interp, argv: "probe " + " ".join(argv[1:]))
     try:
         interp.eval(script)
     except (TclError, TclExit):
         pass
-    # still usable
-    assert interp.eval("set __ok 1; incr __ok") == "2"
+    # still usable (the script may have renamed `set`, so probe with our own command)
+    interp.set_var("::__ok", "1")
+    assert interp.get_var("::__ok") == "1"
+    assert interp.eval("__probe a [__probe b]") == "probe a probe b"
 
 
 _VOCAB = ["set", "x", "y", "$x", "${y}", "[", "]", "{", "}", '"', "\\", "\n", ";", " ",
@@ -72,9 +79,21 @@ _SEEDS = [
 ]
 
 
+_CORE_SEEDS = [
+    'proc p {a {b 2} args} { upvar 1 x y; set y [list $a $b $args] }; p 1; set x',
+    'namespace eval n { variable v 1; proc f {} { variable v; incr v } }; n::f; set n::v',
+    'apply {{x} { uplevel 1 [list set r $x] }} 5; set r',
+    'proc q {} { return -code error -errorcode {A B} -level 1 oops }; catch q m o; dict get $o -errorcode',
+    'namespace eval a { namespace export f; proc f {} { return [namespace current] } }; namespace import a::f; f',
+    'rename set setx; setx y 1; rename setx set; set y',
+    'proc t {n} { if {$n > 0} { tailcall t [expr {$n - 1}] }; return done }; t 5',
+    'lmap x {1 2 3} { if {$x == 2} continue; expr {$x * 2} }',
+]
+
+
 @st.composite
-def mutated(draw):
-    s = draw(st.sampled_from(_SEEDS))
+def mutated(draw, seeds=_SEEDS):
+    s = draw(st.sampled_from(seeds))
     for _ in range(draw(st.integers(0, 6))):
         if not s:
             break
@@ -100,6 +119,12 @@ def test_random_token_scripts_stay_tcl(script):
 @given(mutated())
 def test_mutated_scripts_stay_tcl(script):
     run_safely(fuzz_interp(), script)
+
+
+@settings(max_examples=300, deadline=None)
+@given(mutated(_CORE_SEEDS))
+def test_mutated_core_scripts_stay_tcl(script):
+    run_safely(fuzz_interp(_IO_ONLY), script)
 
 
 @settings(max_examples=200, deadline=None)

@@ -514,6 +514,18 @@ class Interp:
         except TclError as e:
             self.record_error(e)
             raise
+        except RecursionError:
+            e = TclError("too many nested evaluations (infinite loop?)", "TCL LIMIT STACK")
+            self.record_error(e)
+            raise e
+        except (TclExit, KeyboardInterrupt):
+            raise
+        except TclControl as e:
+            return self._top_signal(self._control_to_signal(e), f'file "{path}"')
+        except Exception as e:
+            err = internal_error(e, ["source", path])
+            self.record_error(err)
+            raise err
 
     def record_error(self, e):
         if e.errorinfo is None:
