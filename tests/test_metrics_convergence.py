@@ -136,3 +136,17 @@ def test_pdp_with_two_crossed_band_ends_uses_the_nearer_sheet(spheres):
     assert vp.vp(s, shell, relative=True) == pytest.approx(
         (shell.enclosed_volume() - 4 / 3 * math.pi * (1.2 ** 3 - 0.8 ** 3))
         / (4 / 3 * math.pi * (1.2 ** 3 - 0.8 ** 3)), rel=1e-9)
+
+
+def test_nan_reference_values_are_an_error_not_a_nan_result(spheres):
+    from rqs.tcl.errors import TclError
+
+    s, meshes = spheres
+    vol, mesh = meshes[32]
+    holey = Volume.from_array(vol.data.copy(), world=vol.world)
+    holey.data[:, :, 16:] = np.nan
+    with pytest.raises(TclError, match="no finite value"):
+        ivp.ivp(holey, mesh, 5000, seed=1, normalize="none")
+    with pytest.raises(TclError, match="no finite value"):
+        ivp.ivp_image(holey, mesh, normalize="none")
+    assert "error" not in mesh.vertex_data

@@ -66,8 +66,18 @@ def monte_carlo(reference, surface, error_fn, nsamples, seed, handle="surface", 
     for points, weights in sample_chunks(surface, nsamples, seed, progress=progress):
         if parametric:
             common.check_covers(reference, points.min(axis=0), points.max(axis=0), handle)
-        acc.add(error_fn(points), weights)
+        acc.add(finite_errors(error_fn(points)), weights)
     return acc.estimate(), acc.half_width()
+
+
+def finite_errors(values):
+    """The errors, or a TclError where the reference has no value (NaN samples)."""
+    values = np.asarray(values, dtype=np.float64)
+    bad = ~np.isfinite(values)
+    if bad.any():
+        raise TclError(f"the reference has no finite value at {int(bad.sum())} of "
+                       f"{values.size} points on the surface (NaN samples?)")
+    return values
 
 
 def pdp(reference, surface, nsamples=DEFAULT_SAMPLES, seed=None, handle="surface",
@@ -117,7 +127,7 @@ def error_index(values):
 
 def store_error_image(surface, values):
     """Keep the raw per-vertex error and its 8-bit index on the mesh; return (min, max)."""
-    values = np.asarray(values, dtype=np.float64)
+    values = finite_errors(values)
     index = error_index(values)
     surface.vertex_data["error"] = values
     surface.vertex_data["error_index"] = index
