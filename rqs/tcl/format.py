@@ -63,8 +63,6 @@ def _get_double(value):
 
 def _format_integer(number, conv, size, flags, precision):
     """The text of an integer conversion before width padding."""
-    if size == "ll" and conv == "u":
-        raise TclError("unsigned bignum format is invalid", "TCL FORMAT BADUNSIGNED")
     if size == "h":
         number = _wrap(number, 16)
     elif size == "l" or size == "":
@@ -90,7 +88,8 @@ def _format_integer(number, conv, size, flags, precision):
     sign = ""
     if negative:
         sign = "-"
-    elif conv in "di":
+    elif conv in "di" or size == "ll":
+        # bignum conversions are signed, so + and space apply to all of them
         if "+" in flags:
             sign = "+"
         elif " " in flags:
@@ -211,6 +210,8 @@ def tcl_format(fmt, args):
             code = get_int32(value)
             text = chr(code) if 0 <= code <= 0xFFFF else "\ufffd"
         elif conv in "diuoxXb":
+            if size == "ll" and conv == "u":
+                raise TclError("unsigned bignum format is invalid", "TCL FORMAT BADUNSIGNED")
             head, digits = _format_integer(values.to_int(value), conv, size,
                                            flags, precision)
             if precision is not None:
@@ -378,17 +379,19 @@ def _parse_scan_format(fmt, num_vars):
             ch = fmt[i] if i < n else "\0"
             i += 1
         charset = None
-        if ch in "cs[":
+        if ch in "cs[n":
             if ch == "c" and width:
                 raise TclError("field width may not be specified in %c conversion",
                                "TCL FORMAT BADWIDTH")
-            if size in ("l", "ll") :
+            if size in ("l", "ll"):
                 raise TclError("field size modifier may not be specified in %%%s conversion"
                                % ch, "TCL FORMAT BADSIZE")
             if ch == "[":
                 charset, i = _parse_charset(fmt, i)
-        elif ch not in "ndiuoxXbfeEgG":
+        elif ch not in "diuoxXbfeEgG":
             raise TclError('bad scan conversion character "%s"' % ch, "TCL FORMAT BADTYPE")
+        elif ch == "u" and size == "ll":
+            raise TclError("unsigned bignum scans are invalid", "TCL FORMAT BADUNSIGNED")
         if not suppress:
             if num_vars and index >= num_vars:
                 raise _scan_index_error(got_xpg)
@@ -411,12 +414,27 @@ def _parse_scan_format(fmt, num_vars):
     return specs, total
 
 
+_PARTIAL_INT = _re.compile(r"[+-]?(?:0[xXbBoO]?)?")
+_PARTIAL_FLOAT = (_re.compile(r"[+-]?[0-9]*\.?[0-9]*(?:[eE][+-]?[0-9]*)?"),
+                  _re.compile(r"[+-]?(?i:i(?:n(?:f(?:i(?:n(?:i(?:t(?:y)?)?)?)?)?)?)?)"))
+
+
+def _failed_underflow(text, width, partial):
+    """Whether a failed number scan ran out of input (Tcl reports -1 then):
+    its partial number reached the end of the text, or all `width` chars."""
+    patterns = partial if isinstance(partial, tuple) else (partial,)
+    used = max(p.match(text).end() if p.match(text) else 0 for p in patterns)
+    if width:
+        return used == width and used <= len(text)
+    return used == len(text)
+
+
 def _scan_int(text, spec):
     """Scan an integer prefix of text; return (value or None, consumed, underflow)."""
     conv = spec["conv"]
     m = _SCAN_NUMBER[conv].match(text)
     if not m:
-        return None, 0, text.lstrip("+-") == ""
+        return None, 0, _failed_underflow(text, spec["width"], _PARTIAL_INT)
     digits = m.group(0)
     if conv == "i":
         body = digits.lstrip("+-")
@@ -434,7 +452,12 @@ def _scan_int(text, spec):
         if conv == "u" and value < 0:
             raise TclError("unsigned bignum scans are invalid")
     else:
-        value = min(max(value, _INT_MIN), _INT_MAX)
+        # Tcl_GetLongFromObj accepts anything within the unsigned 64-bit
+        # range (wrapping it to a C long); beyond that scan clamps.
+        if -(1 << 64) < value < (1 << 64):
+            value = _wrap(value, 64)
+        else:
+            value = _INT_MIN if value < 0 else _INT_MAX
         if conv == "u" and value < 0:
             value += 1 << 64
     return value, m.end(), False
@@ -505,7 +528,7 @@ def tcl_scan(string, fmt, num_vars):
         elif conv in "feEgG":
             m = _SCAN_FLOAT.match(text)
             if not m:
-                underflow = text.lstrip("+-") in ("", ".")
+                underflow = _failed_underflow(text, width, _PARTIAL_FLOAT)
                 break
             value = float(m.group(0))
             pos += m.end()
