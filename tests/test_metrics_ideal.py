@@ -271,3 +271,11 @@ def test_spline_surface_area_matches_a_fine_tessellation():
     area = 0.5 * (np.linalg.norm(np.cross(b - a, c - a), axis=-1).sum()
                   + np.linalg.norm(np.cross(c - a, d - a), axis=-1).sum())
     assert gsap.surface_area(spline) == pytest.approx(area, rel=1e-3)
+
+
+def test_parametric_surface_outside_the_reference_world_is_an_error():
+    from rqs.tcl.errors import TclError
+
+    small = Sphere(radius=0.5, world=((-0.9, -0.9, -0.9), (0.9, 0.9, 0.9)))
+    with pytest.raises(TclError, match="does not cover"):
+        gsap.gsap(small, ParametricSphere())

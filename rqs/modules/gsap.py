@@ -25,12 +25,13 @@ QUADRATURE_NODES = 24  # Gauss–Legendre nodes per patch and direction
 PATCHES_PER_BATCH = 256  # patches evaluated at once (256·576 points)
 
 
-def surface_area(surface):
+def surface_area(surface, reference=None, handle="surface"):
     """Area of a mesh (Σ facet areas, Sec. 4.3), or Eq. 4.1 with H = 1 for a parametric one.
 
     On a parametric surface each patch's ∫∫ |∂I/∂u × ∂I/∂v| du dv over [0, 1]² is done by
     tensor Gauss–Legendre quadrature: the integrand is the square root of a polynomial, smooth
-    on a regular patch, so 24×24 nodes give close to machine precision.
+    on a regular patch, so 24×24 nodes give close to machine precision.  With a reference,
+    the quadrature points are also checked to lie inside its world.
     """
     import numpy as np
 
@@ -45,7 +46,9 @@ def surface_area(surface):
     for first in range(0, npatches, PATCHES_PER_BATCH):
         ids = np.repeat(np.arange(first, min(first + PATCHES_PER_BATCH, npatches)), u.size)
         reps = len(ids) // u.size
-        _, du, dv = surface.evaluate(ids, np.tile(u, reps), np.tile(v, reps))
+        points, du, dv = surface.evaluate(ids, np.tile(u, reps), np.tile(v, reps))
+        if reference is not None:
+            common.check_covers(reference, points.min(axis=0), points.max(axis=0), handle)
         total += float(np.tile(weight, reps) @ np.linalg.norm(np.cross(du, dv), axis=1))
     return total
 
@@ -71,20 +74,20 @@ def relative_error(estimate, exact, relative, absolute, what):
     return abs(ratio) if absolute else ratio
 
 
-def gsap(reference, surface, relative=False, absolute=False):
+def gsap(reference, surface, relative=False, absolute=False, handle="surface"):
     """The gsap metric of a surface against a reference (a float)."""
-    common.check_not_empty(surface)
-    if not common.is_parametric(surface):
-        common.check_surface_covered(reference, surface, getattr(surface, "handle", "surface"))
+    common.check_not_empty(surface, handle)
+    common.check_surface_covered(reference, surface, handle)
+    estimate = surface_area(surface, reference, handle)
     exact = ideal_surface_area(reference, surface)
-    estimate = surface_area(surface)
     return relative_error(estimate, exact, relative, absolute, "surface area")
 
 
 def cmd_gsap(interp, argv):
     reference, surface = common.get_args(interp, argv, USAGE)
     opts = parse_options(argv, SPEC, start=3)
-    value = gsap(reference, surface, opts.get("-relative", False), opts.get("-abs", False))
+    value = gsap(reference, surface, opts.get("-relative", False), opts.get("-abs", False),
+                 handle=argv[2])
     if not math.isfinite(value):
         raise TclError(f"gsap is not finite ({value})")
     return f"gsap {common.fmt(value)}"
