@@ -123,7 +123,10 @@ def test_normals_are_interpolated_central_difference_gradients():
     expect = ga + t[:, None] * (gb - ga)
     expect /= np.linalg.norm(expect, axis=1)[:, None]
     expect *= np.where(surface.vertex_band == 1, 1.0, -1.0)[:, None]
-    assert np.allclose(surface.normals[on_edge], expect[on_edge], atol=1e-9)
+    # float32 data: the kernel takes the differences in float32.
+    assert np.allclose(surface.normals[on_edge], expect[on_edge], atol=1e-6)
+    float64 = march_array(data.astype(np.float64), spacing, origin, low=0.3, high=0.6)
+    assert np.allclose(float64.normals[on_edge], expect[on_edge], atol=1e-12)
 
 
 def canonical(mesh):

@@ -176,19 +176,22 @@ def edge_gradient(flat, start, slot, coords, fa, fb, t, dims, spacing):
         tb = t[border, None]
         g[border] = ga + tb * (gb - ga)
     a = start[inner]
-    ti = t[inner]
-    si = 1.0 - ti
+    # float32 data: differences and weights in float32 (ample for a direction).
+    work = np.float32 if flat.dtype == np.float32 else np.float64
+    ti = t[inner].astype(work)
+    si = 1 - ti
     s = strides[slot]
     b = a + s
     for axis in range(3):
         d = strides[axis]
         if axis == slot:
             # ∇F(Va) = (F(Vb) − F(Va − s))/2h, ∇F(Vb) = (F(Vb + s) − F(Va))/2h
-            diff = si * (fb[inner] - flat[a - s]) + ti * (flat[b + s] - fa[inner])
+            minus, plus = flat[a - s].astype(work), flat[b + s].astype(work)
+            diff = si * (fb[inner].astype(work) - minus) + ti * (plus - fa[inner].astype(work))
         else:
-            diff = si * (flat[a + d] - flat[a - d].astype(np.float64)) \
-                + ti * (flat[b + d] - flat[b - d].astype(np.float64))
-        g[inner, axis] = diff / (2.0 * spacing[axis]) if spacing[axis] else 0.0
+            diff = si * (flat[a + d].astype(work) - flat[a - d]) \
+                + ti * (flat[b + d].astype(work) - flat[b - d])
+        g[inner, axis] = diff / work(2.0 * spacing[axis]) if spacing[axis] else 0.0
     return g
 
 
@@ -234,7 +237,7 @@ def marching_cubes(data, low, high, spacing=(1.0, 1.0, 1.0), origin=(0.0, 0.0, 0
     # relative to 3 * (the cell's index).
     tri_key = [np.ascontiguousarray(3 * edge_offset[TRI[:, j]] + EDGE_AXIS[TRI[:, j]])
                for j in range(5)]
-    corner_bits = np.array([1 << b for b in range(8)], dtype=np.uint8)
+    corner_bits = np.arange(8, dtype=np.uint8)     # shift of each corner's bit
 
     out_v, out_f, out_n, out_b = [], [], [], []
     nvert = ntris = 0
@@ -278,12 +281,16 @@ def marching_cubes(data, low, high, spacing=(1.0, 1.0, 1.0), origin=(0.0, 0.0, 0
         zl, y = np.divmod(row, ny)
         active = row * nx + x
         cells = ins.reshape(-1).view(np.uint8)
-        step_x = (x < nx - 1).astype(np.int64)
+        plus_x = active + (x < nx - 1)            # the +x corner (itself on the last column)
         step_y = (y < ny - 1) * nx
         acode = np.zeros(len(active), dtype=np.uint8)
         for b, (dx, dy, dz) in enumerate(BIT_OFFSETS):
-            corner = cells[active + dx * step_x + dy * step_y + dz * layer]
-            acode |= corner * corner_bits[b]
+            index = plus_x if dx else active
+            if dy:
+                index = index + step_y
+            if dz:
+                index = index + layer
+            acode |= cells[index] << corner_bits[b]
 
         # 3. Number the crossed edges these cells own (slot-major within the slab):
         #    idmap[3 * cell + slot] is the vertex id of that owned edge.
