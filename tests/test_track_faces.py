@@ -125,6 +125,8 @@ def test_hollow_sphere_gives_the_seed_sheet():
     inner = track_array(r, spacing=(h, h, h), low=0.5, high=1.0, seed=(15, 15, k))
     assert inner.polygon_count == boundary_face_count(cavity)
     assert outer.polygon_count + inner.polygon_count == boundary_face_count(shell)
+    # Band ends: r above 1 outside the outer sheet, below 0.5 in the cavity.
+    assert np.all(outer.vertex_band == 1) and np.all(inner.vertex_band == 0)
     # Its faces point into the cavity, away from the shell.
     assert inner.enclosed_volume() == pytest.approx(-cavity.sum() * h ** 3, rel=1e-12)
 
