@@ -515,9 +515,9 @@ def _case_command(name, convert):
         n = len(s)
         if len(argv) == 3:
             return convert(s)
-        first = to_index(argv[3], n)
+        first = max(to_index(argv[3], n), 0)
+        # without "last" the range is the one (clamped) first character
         last = to_index(argv[4], n) if len(argv) == 5 else first
-        first = max(first, 0)
         last = min(last, n - 1)
         if first > last:
             return s
