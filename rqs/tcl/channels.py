@@ -317,6 +317,70 @@ class _DirectoryRaw:
         os.close(self.fd)
 
 
+class PipeChannel(FileChannel):
+    """A command pipeline opened with `open "|cmd ..."`: reads the last
+    process's output and/or writes the first one's input.  Closing waits for
+    the processes; a failure becomes tclsh's "child process exited
+    abnormally" error."""
+
+    def __init__(self, name, procs, readable, writable):
+        Channel.__init__(self, name, readable, writable)
+        self.procs = procs
+        self.path = ""
+        self.wbuf = bytearray()
+        self.decoder = None
+        self.raw = procs[-1].stdout if readable else None
+        self.wraw = procs[0].stdin if writable else None
+
+    def flush(self):
+        if self.wbuf and self.wraw is not None:
+            data = bytes(self.wbuf)
+            self.wbuf.clear()
+            try:
+                self.wraw.write(data)
+                self.wraw.flush()
+            except BrokenPipeError:
+                raise TclError(f'error writing "{self.name}": broken pipe',
+                               "POSIX EPIPE {broken pipe}") from None
+
+    def _fill(self):
+        if self.raw is None:
+            return False
+        return super()._fill()
+
+    def seek(self, offset, origin):
+        raise TclError(f'error during seek on "{self.name}": invalid argument',
+                       "POSIX EINVAL {invalid argument}")
+
+    def tell(self):
+        return -1
+
+    def close_side(self, side):
+        if side == "write" and self.wraw is not None:
+            self.flush()
+            self.wraw.close()
+            self.wraw = None
+            self.writable = False
+
+    def close(self):
+        try:
+            self.flush()
+        finally:
+            if self.wraw is not None:
+                self.wraw.close()
+            for p in self.procs:
+                p.wait()
+            if self.raw is not None:
+                self.raw.close()
+        for p in self.procs:
+            code = p.returncode
+            if code > 0:
+                raise TclError("child process exited abnormally",
+                               f"CHILDSTATUS {p.pid} {code}")
+            if code < 0:
+                raise TclError("child killed", f"CHILDKILLED {p.pid} SIG{-code}")
+
+
 class StdChannel(Channel):
     """stdin, stdout or stderr: text streams looked up on the interpreter."""
 
@@ -457,6 +521,42 @@ def parse_access(access, to_list):
         raise TclError("access mode must include either RDONLY, WRONLY, or RDWR")
     flags |= getattr(os, "O_" + base)
     return flags, base != "WRONLY", base != "RDONLY", binary
+
+
+def open_pipeline(interp, words, access, to_list):
+    """`open "|cmd arg ... | cmd ..."`: a PipeChannel over the pipeline."""
+    import subprocess
+    flags, readable, writable, binary = parse_access(access, to_list)
+    commands = [[]]
+    for w in words:
+        if w == "|":
+            commands.append([])
+        else:
+            commands[-1].append(w)
+    if not all(commands):
+        raise TclError("illegal use of | or |& in command")
+    procs = []
+    prev = subprocess.PIPE if writable else None
+    for k, cmd in enumerate(commands):
+        last = k == len(commands) - 1
+        out = subprocess.PIPE if (readable or not last) else None
+        try:
+            p = subprocess.Popen(cmd, stdin=prev, stdout=out)
+        except OSError as e:
+            for q in procs:
+                q.kill()
+            raise TclError(f'couldn\'t execute "{cmd[0]}": {posix_message(e)}',
+                           posix_errorcode(e)) from None
+        if procs and procs[-1].stdout is not None:
+            procs[-1].stdout.close()
+        procs.append(p)
+        prev = p.stdout
+    table = channel_table(interp)
+    chan = PipeChannel(table.new_name(), procs, readable, writable)
+    if binary:
+        chan.encoding = "binary"
+        chan.in_translation = chan.out_translation = "lf"
+    return table.add(chan)
 
 
 def open_file(interp, path, access, permissions, to_list):

@@ -13,7 +13,7 @@ import tempfile
 
 from .errors import TclError
 from .values import to_str, to_list, to_int, to_bool, make_list, TclDict
-from .channels import (channel_table, get_channel, open_file, posix_message,
+from .channels import (channel_table, get_channel, open_file, open_pipeline, posix_message,
                        posix_errorcode, python_encoding, _TRANSLATIONS)
 from .cmd_string import string_match, match_prefix, choice_list
 
@@ -104,7 +104,7 @@ def cmd_open(interp, argv):
     access = to_str(argv[2]) if len(argv) > 2 else "r"
     perms = to_int(argv[3]) if len(argv) > 3 else 0o666
     if path.startswith("|"):
-        raise TclError("command pipelines (open |...) are not supported by rqs; use exec")
+        return open_pipeline(interp, _str_list(path[1:]), access, _str_list)
     return open_file(interp, os.path.expanduser(path), access, perms, _str_list)
 
 
@@ -129,9 +129,12 @@ def cmd_close(interp, argv):
                 raise TclError(f"Half-close of {side}-side not possible, side not "
                                "opened or already closed")
         else:
-            if side == "write":
-                chan.flush()
-            setattr(chan, attr, False)
+            if hasattr(chan, "close_side"):
+                chan.close_side(side)
+            else:
+                if side == "write":
+                    chan.flush()
+                setattr(chan, attr, False)
             return None
     table.remove(name)
     try:
