@@ -117,6 +117,8 @@ BAD = [
     ("ivp sph0 surf0 -normalize tau", "τ = 0"),
     ("ivp sph0 surf0 -low 1 -high 0", "threshold band is empty"),
     ("ivpImage sph0 surf0 -normalize tau", "τ = 0"),
+    ("ivp sph0 surf0 -nsamples 10 -high nan", "threshold high must be a finite number, not NaN"),
+    ("ivpImage sph0 surf0 -low -Inf", "threshold low must be a finite number, not -Inf"),
     ("pdpImage sph0 surf0 extra", "wrong # args"),
 ]
 

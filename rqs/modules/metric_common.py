@@ -197,6 +197,10 @@ def resolve_band(reference, surface, low=None, high=None):
     high = surface.high if high is None else high
     low = 0.0 if low is None else float(low)
     high = 0.0 if high is None else float(high)
+    for name, value in (("low", low), ("high", high)):
+        if not np.isfinite(value):
+            raise TclError(f"threshold {name} must be a finite number, not "
+                           f"{format_level(value)}")
     if low > high:
         raise TclError(f"threshold band is empty: low {format_level(low)} is above "
                        f"high {format_level(high)}")
