@@ -22,6 +22,7 @@ inline bodies are compiled with their offset in the unit.
 """
 
 import bisect
+import gc
 import sys
 
 from rqs.tcl.errors import TclControl, TclError, TclExit, TCL_ERROR, TCL_OK, TCL_RETURN
@@ -211,6 +212,17 @@ class Compiler:
 
         With tail (a proc body), a final plain `return VALUE` just yields
         VALUE: the same result without a return signal."""
+        # compiling makes many long-lived objects and no garbage: keep the
+        # cyclic collector from rescanning them all again and again
+        if not gc.isenabled():
+            return self._compile_script(src, base, in_proc, tail)
+        gc.disable()
+        try:
+            return self._compile_script(src, base, in_proc, tail)
+        finally:
+            gc.enable()
+
+    def _compile_script(self, src, base, in_proc, tail):
         script = parse_script(src)
         cmds, texts, lines = [], [], []
         nl = _newlines(src)
@@ -263,14 +275,14 @@ class Compiler:
                     not any(w.expand for w in words):
                 from rqs.tcl import cmd_inline
                 fn = getattr(cmd_inline, "compile_" + name)
-                generic = self.generic_command(words, src, nl, base, in_proc)
+                generic = _Lazy(lambda: self.generic_command(words, src, nl, base, in_proc))
                 try:
                     fast = fn(self, words, src, nl, base, in_proc, generic)
                 except _NoInline:
                     fast = None
                 if fast is not None:
                     return fast
-                return generic
+                return self.generic_command(words, src, nl, base, in_proc)
         return self.generic_command(words, src, nl, base, in_proc)
 
     # -- words ----------------------------------------------------------
@@ -528,6 +540,23 @@ def _call_factory(n, literal_name, kinds):
         exec(src, env)
         fac = _FACTORIES[key] = env["factory"]
     return fac
+
+
+class _Lazy:
+    """The normal-call closure of an inlined command, compiled only if the
+    inline code ever has to fall back to it (after a redefinition)."""
+
+    __slots__ = ("make", "fn")
+
+    def __init__(self, make):
+        self.make = make
+        self.fn = None
+
+    def __call__(self, f):
+        fn = self.fn
+        if fn is None:
+            fn = self.fn = self.make()
+        return fn(f)
 
 
 class _NoInline(Exception):

@@ -16,7 +16,14 @@ the error is returned as `Script.error`.
 from rqs.tcl.errors import TclError
 from rqs.tcl.values import backslash_seq
 
+import re
+
 _SPACE = " \t\v\f\r"        # word separators (newline ends a command)
+# runs of characters with no special meaning inside a quoted / bare word
+_BRACE_RUN = re.compile(r'[^{}\\]+')
+_QUOTED_RUN = re.compile(r'[^$\[\\"]+')
+_BARE_RUN = re.compile(r'[^$\[\\ \t\v\f\r\n;]+')
+_BARE_RUN_NESTED = re.compile(r'[^$\[\\ \t\v\f\r\n;\]]+')
 _WS = " \t\v\f\r\n"
 
 
@@ -229,6 +236,9 @@ class _Parser:
                         return s[i + 1:j], j + 1
                     out.append(s[seg:j])
                     return "".join(out), j + 1
+            else:
+                j = _BRACE_RUN.match(s, j).end()
+                continue
             j += 1
         raise ParseError("missing close-brace", i, True)
 
@@ -269,13 +279,16 @@ class _Parser:
                 if c == '"':
                     i += 1
                     break
-                buf.append(c)
-                i += 1
+                # copy the run of ordinary characters at once
+                m = _QUOTED_RUN.match(s, i)
+                buf.append(m.group())
+                i = m.end()
             else:
                 if c in _WS or c == ";" or (nested and c == "]"):
                     break
-                buf.append(c)
-                i += 1
+                m = (_BARE_RUN_NESTED if nested else _BARE_RUN).match(s, i)
+                buf.append(m.group())
+                i = m.end()
         if buf:
             parts.append("".join(buf))
         return parts, i
