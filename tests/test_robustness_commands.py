@@ -358,6 +358,8 @@ ARG_CASES = [
     ("ivp sph0 surf0 -low abc", "floating-point"),
     ("ivp sph0 surf0 -nsamples 10 -low 5 -high -5", "empty"),
     ("ivp sph0 surf0 -normalize foo", 'bad value "foo"'),
+    ("ivp sph0 surf0 -nsamples 10 -seed 1 -high nan", "nan"),
+    ("ivpImage sph0 surf0 -low nan", "nan"),
     ("ivp sph0 vol1", "not a surface"),
     ("pdpImage sph0 surf0 extra", "wrong # args"),
     ("pdpImage sph0 surf1", "parametric"),
@@ -567,14 +569,18 @@ def test_random_arguments_give_a_result_or_a_clean_error(interp, before, command
     assert snapshot(interp) == before, f"{script!r} changed an existing object"
 
 
+
 # ---------------------------------------------------------------------------
 # known bugs in files QA may not edit (reported in docs/qa.md)
 # ---------------------------------------------------------------------------
 
-@pytest.mark.xfail(strict=True, reason="rqs/modules/ivp.py accepts -low/-high NaN and prints "
-                   "'{nan nan}', against C.4's %e numbers; march/track/rawcon refuse NaN "
-                   "thresholds (docs/qa.md)")
-@pytest.mark.parametrize("script", ["ivp sph0 surf0 -nsamples 10 -seed 1 -high nan",
-                                    "ivpImage sph0 surf0 -low nan"])
-def test_ivp_refuses_a_nan_threshold(interp, before, script):
-    assert_clean_error(interp, before, script, "nan")
+@pytest.mark.xfail(strict=True, reason="rqs/modules/ivp.py refuses an infinite band end "
+                   "('threshold low must be a finite number, not -Inf') although march and "
+                   "tricon make surfaces with such bands; by design note 12 tau is the band "
+                   "end nearer to F(p), here always the finite one (docs/qa.md B7)")
+def test_ivp_measures_a_surface_whose_band_is_open_below(interp, before):
+    surf = interp.eval("march vol0 -low -inf -high 0")
+    open_band = interp.eval(f"ivp sph0 {surf} -nsamples 200 -seed 5")
+    wide_band = interp.eval(f"ivp sph0 {surf} -nsamples 200 -seed 5 -low -1e300")
+    # Same samples, same tau (0) for every sample: the same value and error.
+    assert open_band.split()[-2:] == wide_band.split()[-2:]
