@@ -110,6 +110,7 @@ BAD = [
     ("pdp sph0 surf0 -nsamples abc", 'expected integer but got "abc"'),
     ("pdp sph0 surf0 -nsamples 1.5", 'expected integer but got "1.5"'),
     ("pdp sph0 surf0 -nsamples", 'value for "-nsamples" missing'),
+    ("pdp sph0 surf0 -nsamples 10000000000000", "is too many: at most 1000000000"),
     ("pdp sph0 surf0 -seed xyz", 'expected integer but got "xyz"'),
     ("pdp sph0 surf0 -seed -1", "-seed must be a non-negative integer"),
     ("ivp sph0 surf0 -seed 1.0", 'expected integer but got "1.0"'),
@@ -117,8 +118,8 @@ BAD = [
     ("ivp sph0 surf0 -normalize tau", "τ = 0"),
     ("ivp sph0 surf0 -low 1 -high 0", "threshold band is empty"),
     ("ivpImage sph0 surf0 -normalize tau", "τ = 0"),
-    ("ivp sph0 surf0 -nsamples 10 -high nan", "threshold high must be a finite number, not NaN"),
-    ("ivpImage sph0 surf0 -low -Inf", "threshold low must be a finite number, not -Inf"),
+    ("ivp sph0 surf0 -nsamples 10 -high nan", "-high must be a finite number, not NaN"),
+    ("ivpImage sph0 surf0 -low -Inf", "-low must be a finite number, not -Inf"),
     ("pdpImage sph0 surf0 extra", "wrong # args"),
 ]
 
@@ -145,6 +146,22 @@ def test_empty_open_and_uncovered_surfaces(interp):
     for cmd in ("gsap", "pdp", "ivp", "pdpImage", "ivpImage"):
         with pytest.raises(TclError, match="does not cover"):
             interp.eval(f"{cmd} sph1 surf0")
+
+
+def test_spline_overshooting_the_box_by_less_than_a_voxel_is_measured(interp):
+    # splcon's lofted spline bulges past the grid's faces; an analytic reference is defined
+    # there, so a voxel's overshoot is accepted (a volume reference would answer `bad`).
+    interp.eval("load_module splcon")
+    interp.eval("volume byte 32 32 32 -function sph0")  # vol1
+    interp.eval("splcon vol1 -low 0 -high 212")  # surf1
+    from rqs.modules.metric_common import surface_extent
+
+    lo, hi = surface_extent(registry_object(interp, "surf1"))
+    assert lo.min() < -1.5 or hi.max() > 1.5
+    assert re.fullmatch(r"gsap " + E, interp.eval("gsap sph0 surf1 -relative"))
+    assert interp.eval("lindex [pdp sph0 surf1 -nsamples 2000 -seed 1] 0") == "pdp"
+    with pytest.raises(TclError, match="does not cover"):
+        interp.eval("pdp vol1 surf1 -nsamples 2000 -seed 1")
 
 
 def test_byte_volume_band_is_reported_in_byte_levels(interp):

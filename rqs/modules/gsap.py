@@ -25,13 +25,12 @@ QUADRATURE_NODES = 24  # Gauss–Legendre nodes per patch and direction
 PATCHES_PER_BATCH = 256  # patches evaluated at once (256·576 points)
 
 
-def surface_area(surface, reference=None, handle="surface"):
+def surface_area(surface):
     """Area of a mesh (Σ facet areas, Sec. 4.3), or Eq. 4.1 with H = 1 for a parametric one.
 
     On a parametric surface each patch's ∫∫ |∂I/∂u × ∂I/∂v| du dv over [0, 1]² is done by
     tensor Gauss–Legendre quadrature: the integrand is the square root of a polynomial, smooth
-    on a regular patch, so 24×24 nodes give close to machine precision.  With a reference,
-    the quadrature points are also checked to lie inside its world.
+    on a regular patch, so 24×24 nodes give close to machine precision.
     """
     import numpy as np
 
@@ -46,9 +45,7 @@ def surface_area(surface, reference=None, handle="surface"):
     for first in range(0, npatches, PATCHES_PER_BATCH):
         ids = np.repeat(np.arange(first, min(first + PATCHES_PER_BATCH, npatches)), u.size)
         reps = len(ids) // u.size
-        points, du, dv = surface.evaluate(ids, np.tile(u, reps), np.tile(v, reps))
-        if reference is not None:
-            common.check_covers(reference, points.min(axis=0), points.max(axis=0), handle)
+        _, du, dv = surface.evaluate(ids, np.tile(u, reps), np.tile(v, reps))
         total += float(np.tile(weight, reps) @ np.linalg.norm(np.cross(du, dv), axis=1))
     return total
 
@@ -78,7 +75,7 @@ def gsap(reference, surface, relative=False, absolute=False, handle="surface"):
     """The gsap metric of a surface against a reference (a float)."""
     common.check_not_empty(surface, handle)
     common.check_surface_covered(reference, surface, handle)
-    estimate = surface_area(surface, reference, handle)
+    estimate = surface_area(surface)
     exact = ideal_surface_area(reference, surface)
     return relative_error(estimate, exact, relative, absolute, "surface area")
 

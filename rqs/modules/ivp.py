@@ -106,7 +106,8 @@ def ivp_image(reference, surface, low=None, high=None, normalize=None, handle="s
     """Per-vertex H stored on the mesh; returns (min, max)."""
     image_mesh(surface, handle)
     verts = surface.vertices
-    common.check_covers(reference, verts.min(axis=0), verts.max(axis=0), handle)
+    common.check_covers(reference, verts.min(axis=0), verts.max(axis=0), handle,
+                        common.coverage_slack(reference, surface))
     band = common.resolve_band(reference, surface, low, high)
     values = IsovalueError(reference, band, normalize)(verts)
     return store_error_image(surface, values)

@@ -99,17 +99,36 @@ def _volume_data(volume):
     return data
 
 
-def check_covers(reference, lo, hi, surface_handle="surface"):
+def coverage_slack(reference, surface):
+    """How far a surface may reach beyond the reference's world.
+
+    A volume reference has values only inside its grid (outside it answers
+    `bad`), so it must cover the surface exactly.  An analytic function is
+    defined everywhere; its world is where the data were sampled, and a
+    reconstruction may overshoot the grid by less than a voxel (a spline lofted
+    through contours on the box's faces does), so one voxel of the surface's
+    volume is allowed.
+    """
+    if reference.kind == "volume":
+        return 0.0
+    volume = getattr(surface, "volume", None)
+    spacing = getattr(volume, "spacing", None) if volume is not None else None
+    return float(np.max(spacing)) if spacing is not None else 0.0
+
+
+def check_covers(reference, lo, hi, surface_handle="surface", slack=0.0):
     """A reference whose world does not cover the surface is an error (issue 6)."""
     world = np.asarray(reference.world, dtype=np.float64)
-    tol = 1e-9 * max(1.0, float(np.max(world[1] - world[0])))
+    tol = slack + 1e-9 * max(1.0, float(np.max(world[1] - world[0])))
     lo = np.asarray(lo, dtype=np.float64)
     hi = np.asarray(hi, dtype=np.float64)
     if np.any(lo < world[0] - tol) or np.any(hi > world[1] + tol):
         ref = getattr(reference, "handle", reference.name)
+        beyond = f" (by more than {slack:g}, a voxel)" if slack else ""
         raise TclError(
             f'reference "{ref}" does not cover surface "{surface_handle}": its world is '
             f"{_box_text(world[0], world[1])} but the surface reaches {_box_text(lo, hi)}"
+            f"{beyond}"
         )
 
 
@@ -117,8 +136,22 @@ def _box_text(lo, hi):
     return "{%s} {%s}" % (" ".join("%g" % v for v in lo), " ".join("%g" % v for v in hi))
 
 
-def mesh_extent(surface):
-    """Bounding box of the vertices the polygons use."""
+EXTENT_GRID = 9  # points per patch and direction for a parametric surface's extent
+
+
+def surface_extent(surface):
+    """Bounding box of a mesh's used vertices, or of a parametric surface on a 9×9 grid per patch."""
+    if is_parametric(surface):
+        t = np.linspace(0.0, 1.0, EXTENT_GRID)
+        u, v = (a.ravel() for a in np.meshgrid(t, t, indexing="ij"))
+        lo, hi = np.full(3, np.inf), np.full(3, -np.inf)
+        npatches = int(surface.npatches)
+        for first in range(0, npatches, 4096):
+            ids = np.arange(first, min(first + 4096, npatches))
+            points, _, _ = surface.evaluate(np.repeat(ids, u.size), np.tile(u, len(ids)),
+                                            np.tile(v, len(ids)))
+            lo, hi = np.minimum(lo, points.min(axis=0)), np.maximum(hi, points.max(axis=0))
+        return lo, hi
     used = np.zeros(len(surface.vertices), dtype=bool)
     used[surface.faces.ravel()] = True
     verts = surface.vertices if used.all() else surface.vertices[used]
@@ -126,10 +159,17 @@ def mesh_extent(surface):
 
 
 def check_surface_covered(reference, surface, handle):
-    """Coverage check for a mesh up front (a parametric surface is checked per chunk)."""
-    if not is_parametric(surface):
-        lo, hi = mesh_extent(surface)
-        check_covers(reference, lo, hi, handle)
+    """The coverage check every metric makes before it measures anything."""
+    lo, hi = surface_extent(surface)
+    check_covers(reference, lo, hi, handle, coverage_slack(reference, surface))
+    return lo, hi
+
+
+def check_points_covered(reference, surface, points, handle, extent):
+    """Coverage of sampled points (parametric surfaces may bulge between grid points)."""
+    lo = np.minimum(extent[0], points.min(axis=0))
+    hi = np.maximum(extent[1], points.max(axis=0))
+    check_covers(reference, lo, hi, handle, coverage_slack(reference, surface))
 
 
 # ---------------------------------------------------------------------------
@@ -199,8 +239,7 @@ def resolve_band(reference, surface, low=None, high=None):
     high = 0.0 if high is None else float(high)
     for name, value in (("low", low), ("high", high)):
         if not np.isfinite(value):
-            raise TclError(f"threshold {name} must be a finite number, not "
-                           f"{format_level(value)}")
+            raise TclError(f"-{name} must be a finite number, not {format_level(value)}")
     if low > high:
         raise TclError(f"threshold band is empty: low {format_level(low)} is above "
                        f"high {format_level(high)}")

@@ -26,6 +26,7 @@ from rqs.tcl.errors import TclError
 from rqs.tcl.options import FLAG, INT, parse_options
 
 DEFAULT_SAMPLES = 125_000
+MAX_SAMPLES = 1_000_000_000  # about ten minutes of sampling: refuse absurd counts up front
 USAGE = "functionName surfaceName ?-nsamples N? ?-seed S? ?-status?"
 SPEC = {"-nsamples": INT, "-seed": INT, "-status": FLAG}
 
@@ -62,10 +63,11 @@ def monte_carlo(reference, surface, error_fn, nsamples, seed, handle="surface", 
     from rqs.modules.sampling import sample_chunks
 
     parametric = common.is_parametric(surface)
+    extent = common.surface_extent(surface) if parametric else None
     acc = WeightedMoments()
     for points, weights in sample_chunks(surface, nsamples, seed, progress=progress):
         if parametric:
-            common.check_covers(reference, points.min(axis=0), points.max(axis=0), handle)
+            common.check_points_covered(reference, surface, points, handle, extent)
         acc.add(finite_errors(error_fn(points)), weights)
     return acc.estimate(), acc.half_width()
 
@@ -99,6 +101,8 @@ def parse_sampling(argv, spec, start=3):
     nsamples = common.positive_int(opts.get("-nsamples", DEFAULT_SAMPLES), "-nsamples")
     if nsamples < 2:
         raise TclError("-nsamples must be at least 2: the 95% interval needs two samples")
+    if nsamples > MAX_SAMPLES:
+        raise TclError(f"-nsamples {nsamples} is too many: at most {MAX_SAMPLES}")
     seed = opts.get("-seed")
     if seed is not None:
         common.check_seed(seed)
@@ -145,7 +149,8 @@ def pdp_image(reference, surface, handle="surface"):
     """Per-vertex distances to the reference isosurface, stored on the mesh."""
     image_mesh(surface, handle)
     verts = surface.vertices
-    common.check_covers(reference, verts.min(axis=0), verts.max(axis=0), handle)
+    common.check_covers(reference, verts.min(axis=0), verts.max(axis=0), handle,
+                        common.coverage_slack(reference, surface))
     dist = DistanceToReference(reference, common.resolve_band(reference, surface))
     values = dist(verts)
     return store_error_image(surface, values)
