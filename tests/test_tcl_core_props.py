@@ -11,6 +11,7 @@
 
 import io
 import shutil
+import signal
 import subprocess
 
 import pytest
@@ -44,12 +45,30 @@ def fuzz_interp(remove=_UNSAFE):
     return interp
 
 
+class ScriptTimeout(BaseException):
+    """Raised by the alarm: a BaseException, so no command can swallow it."""
+
+
+def _alarm(signum, frame):
+    raise ScriptTimeout()
+
+
+BOUND_S = 10
+
+
 def run_safely(interp, script):
     interp.register("__probe", lambda interp, argv: "probe " + " ".join(argv[1:]))
+    old = signal.signal(signal.SIGALRM, _alarm)
+    signal.alarm(BOUND_S)
     try:
         interp.eval(script)
     except (TclError, TclExit):
         pass
+    except ScriptTimeout:
+        pytest.fail(f"script ran longer than {BOUND_S} s: {script!r}")
+    finally:
+        signal.alarm(0)
+        signal.signal(signal.SIGALRM, old)
     # still usable (the script may have renamed `set`, so probe with our own command)
     interp.set_var("::__ok", "1")
     assert interp.get_var("::__ok") == "1"

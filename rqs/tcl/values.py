@@ -420,10 +420,11 @@ def _quote_complex(s, first):
         require_escape = True
     if require_escape:
         return _escape_element(s, first)
-    if s[0] == "{" or s[0] == '"':
+    if s[0] == "{" or s[0] == '"' or (s[0] == "#" and first):
         return "{" + s + "}"
     if forbid_none and prefer_escape and not prefer_brace:
-        return _escape_element(s, first)
+        # only ] or " call for quoting: escape those, keep the balanced braces
+        return _escape_element(s, first, braces=False)
     if forbid_none or (s[0] == "#" and first):
         return "{" + s + "}"
     return s
@@ -432,14 +433,15 @@ def _quote_complex(s, first):
 _ESC_MAP = {"\f": "\\f", "\n": "\\n", "\r": "\\r", "\t": "\\t", "\v": "\\v"}
 
 
-def _escape_element(s, first):
+def _escape_element(s, first, braces=True):
     out = []
     start = 0
     if s[0] == "#" and first:
         out.append("\\#")
         start = 1
+    special = "][$; \\\"{}" if braces else "][$; \\\""
     for c in s[start:]:
-        if c in "][$; \\\"{}":
+        if c in special:
             out.append("\\" + c)
         elif c in _ESC_MAP:
             out.append(_ESC_MAP[c])

@@ -1,0 +1,3 @@
+puts [list #\" a]
+puts [list "\]{}" "a\"{b}" "\]{" "x{y}\]" "a\]\{"]
+puts [list x #\"]
