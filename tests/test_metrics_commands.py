@@ -118,8 +118,8 @@ BAD = [
     ("ivp sph0 surf0 -normalize tau", "τ = 0"),
     ("ivp sph0 surf0 -low 1 -high 0", "threshold band is empty"),
     ("ivpImage sph0 surf0 -normalize tau", "τ = 0"),
-    ("ivp sph0 surf0 -nsamples 10 -high nan", "-high must be a finite number, not NaN"),
-    ("ivpImage sph0 surf0 -low -Inf", "-low must be a finite number, not -Inf"),
+    ("ivp sph0 surf0 -nsamples 10 -high nan", "-high must be a number, not NaN"),
+    ("ivpImage sph0 surf0 -low NaN", "-low must be a number, not NaN"),
     ("pdpImage sph0 surf0 extra", "wrong # args"),
 ]
 
@@ -162,6 +162,17 @@ def test_spline_overshooting_the_box_by_less_than_a_voxel_is_measured(interp):
     assert interp.eval("lindex [pdp sph0 surf1 -nsamples 2000 -seed 1] 0") == "pdp"
     with pytest.raises(TclError, match="does not cover"):
         interp.eval("pdp vol1 surf1 -nsamples 2000 -seed 1")
+
+
+def test_a_band_open_below_is_measured(interp):
+    # -low -Inf: no grid value lies below, so only the high end (τ = 0) makes the surface.
+    interp.eval("march vol0 -low -Inf -high 0")  # surf1
+    out = interp.eval("ivp sph0 surf1 -nsamples 3000 -seed 2")
+    assert interp.eval(f"lindex {{{out}}} 2") == "-Inf 0"
+    same = interp.eval("ivp sph0 surf0 -nsamples 3000 -seed 2")
+    assert interp.eval(f"lindex {{{out}}} 3") == interp.eval(f"lindex {{{same}}} 3")
+    assert interp.eval("gsap sph0 surf1") == interp.eval("gsap sph0 surf0")
+    assert interp.eval("vp sph0 surf1") == interp.eval("vp sph0 surf0")
 
 
 def test_byte_volume_band_is_reported_in_byte_levels(interp):

@@ -238,8 +238,8 @@ def resolve_band(reference, surface, low=None, high=None):
     low = 0.0 if low is None else float(low)
     high = 0.0 if high is None else float(high)
     for name, value in (("low", low), ("high", high)):
-        if not np.isfinite(value):
-            raise TclError(f"-{name} must be a finite number, not {format_level(value)}")
+        if np.isnan(value):  # ±Inf is a band open at that end, as march accepts
+            raise TclError(f"-{name} must be a number, not NaN")
     if low > high:
         raise TclError(f"threshold band is empty: low {format_level(low)} is above "
                        f"high {format_level(high)}")
