@@ -86,3 +86,35 @@ def test_destroyed_volume(interp):
     interp.eval("vol0 destroy")
     with pytest.raises(TclError, match='volume "vol0" has no data'):
         interp.eval("track vol0")
+
+
+def test_two_sheet_hyperboloid_from_the_shell_gives_one_sheet():
+    """Sec. 6.2.4: tracking a hyperboloid of two sheets reconstructs one of them."""
+    from scipy import ndimage
+
+    from rqs.objects.registry import registry
+
+    interp = make_interp("rqs", [])
+    interp.eval("load_module track")
+    interp.eval("load_module march")
+    interp.eval("hyperboloid -radius 1.0 -height 1.0 -world {-2 -2 -2} {2 2 2}")
+    interp.eval("volume float 33 33 33 -function hyp0")
+    # F = x² + y² − z² <= −0.5: the insides of both sheets (z < −0.7 and z > 0.7).
+    tracked = registry(interp).get(interp.eval("track vol0 -low -100 -high -0.5"))
+    marched = registry(interp).get(interp.eval("march vol0 -low -100 -high -0.5"))
+    data = registry(interp).get("vol0").data
+    inside = (data >= -100) & (data <= -0.5)
+    labels, count = ndimage.label(inside)
+    assert count == 2
+    assert tracked.vertices[:, 2].max() < 0 < marched.vertices[:, 2].max()
+    assert marched.vertices[:, 2].min() < 0
+    # The tracked sheet encloses exactly the voxels of the lower piece.
+    voxel = np.prod(registry(interp).get("vol0").spacing)
+    lower = int((labels == labels[0, 16, 16]).sum())
+    assert tracked.enclosed_volume() == pytest.approx(lower * voxel)
+    # Its faces are the lower piece's boundary faces: half of all, the sheets being mirror images.
+    padded = np.pad(labels == labels[0, 16, 16], 1).astype(np.int8)
+    faces = sum(int(np.abs(np.diff(padded, axis=a)).sum()) for a in range(3))
+    padded = np.pad(inside, 1).astype(np.int8)
+    assert tracked.polygon_count == faces == sum(
+        int(np.abs(np.diff(padded, axis=a)).sum()) for a in range(3)) // 2
