@@ -39,7 +39,9 @@ def test_result_formats(interp):
     p = interp.eval("pdp sph0 surf0 -nsamples 5000 -seed 42")
     assert re.fullmatch(r"pdp \{5000 42\} \{%s %s\}" % (E, E), p)
     i = interp.eval("ivp sph0 surf0 -nsamples 5000 -seed 42 -normalize range")
-    assert re.fullmatch(r"ivp \{5000 42\} \{-10 0\} \{%s %s\}" % (E, E), i)
+    assert re.fullmatch(r"ivp \{5000 42\} \{-10.0 0.0\} \{%s %s\}" % (E, E), i)
+    # A float band prints as sthreshold prints it.
+    assert interp.eval(f"lindex {{{i}}} 2") == interp.eval("sthreshold surf0")
     # A Tcl list of three elements whose parts index as C.4 describes.
     assert interp.eval(f"llength {{{p}}}") == "3"
     assert interp.eval(f"lindex {{{p}}} 1 0") == "5000"
@@ -168,7 +170,7 @@ def test_a_band_open_below_is_measured(interp):
     # -low -Inf: no grid value lies below, so only the high end (τ = 0) makes the surface.
     interp.eval("march vol0 -low -Inf -high 0")  # surf1
     out = interp.eval("ivp sph0 surf1 -nsamples 3000 -seed 2")
-    assert interp.eval(f"lindex {{{out}}} 2") == "-Inf 0"
+    assert interp.eval(f"lindex {{{out}}} 2") == "-Inf 0.0"
     same = interp.eval("ivp sph0 surf0 -nsamples 3000 -seed 2")
     assert interp.eval(f"lindex {{{out}}} 3") == interp.eval(f"lindex {{{same}}} 3")
     assert interp.eval("gsap sph0 surf1") == interp.eval("gsap sph0 surf0")
@@ -271,3 +273,21 @@ def test_contour_loops_only_surface_is_refused():
     loops = MeshSurface(np.eye(3), loops=[[0, 1, 2]], low=-1.0, high=0.0)
     with pytest.raises(TclError, match="only contour loops"):
         gsap.gsap(Sphere(radius=1.0), loops)
+
+
+def test_gsap_and_vp_status_report_both_quantities(interp):
+    import io
+
+    surf = registry_object(interp, "surf0")
+    saved = interp.stderr
+    interp.stderr = io.StringIO()
+    try:
+        interp.eval("gsap sph0 surf0 -relative -status")
+        interp.eval("vp sph0 surf0 -status")
+        text = interp.stderr.getvalue()
+    finally:
+        interp.stderr = saved
+    area_line, volume_line = text.splitlines()
+    assert float(area_line.split()[4].rstrip(",")) == pytest.approx(surf.area(), rel=1e-8)
+    assert float(area_line.split()[-1]) == pytest.approx(4 * math.pi, rel=1e-8)
+    assert float(volume_line.split()[-1]) == pytest.approx(4 / 3 * math.pi, rel=1e-8)

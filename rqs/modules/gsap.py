@@ -8,8 +8,10 @@ Area_est is the reconstruction's area: Σ of its facets' areas for a mesh
 quadrature on each patch.  Area_ideal is the area of the
 reference isosurface F = τ inside the world box of the surface's volume
 (ideal.py).  Design note 10: with no option the result is the plain difference
-Area_est − Area_ideal; `-relative` gives Eq. 4.2 and `-abs` Eq. 4.3.  The
-result is `gsap VALUE`, VALUE printed as C's %e.
+Area_est − Area_ideal; `-relative` gives Eq. 4.2 and `-abs` Eq. 4.3 (which is
+relative too, so `-abs` with or without `-relative` is Eq. 4.3).  `-status`
+reports both areas on stderr.  The result is `gsap VALUE`, VALUE printed as
+C's %e.
 """
 
 import math
@@ -18,8 +20,8 @@ from rqs.modules import metric_common as common
 from rqs.tcl.errors import TclError
 from rqs.tcl.options import FLAG, parse_options
 
-USAGE = "functionName surfaceName ?-relative? ?-abs?"
-SPEC = {"-relative": FLAG, "-abs": FLAG}
+USAGE = "functionName surfaceName ?-relative? ?-abs? ?-status?"
+SPEC = {"-relative": FLAG, "-abs": FLAG, "-status": FLAG}
 
 QUADRATURE_NODES = 24  # Gauss–Legendre nodes per patch and direction
 PATCHES_PER_BATCH = 256  # patches evaluated at once (256·576 points)
@@ -71,20 +73,26 @@ def relative_error(estimate, exact, relative, absolute, what):
     return abs(ratio) if absolute else ratio
 
 
-def gsap(reference, surface, relative=False, absolute=False, handle="surface"):
-    """The gsap metric of a surface against a reference (a float)."""
+def gsap(reference, surface, relative=False, absolute=False, handle="surface", report=None):
+    """The gsap metric of a surface against a reference (a float).
+
+    `report(line)`, when given, receives the two areas (the -status output).
+    """
     common.check_not_empty(surface, handle)
     common.check_surface_covered(reference, surface, handle)
     estimate = surface_area(surface)
     exact = ideal_surface_area(reference, surface)
+    if report is not None:
+        report(f"gsap: area of {handle} {estimate:.9g}, ideal area {exact:.9g}")
     return relative_error(estimate, exact, relative, absolute, "surface area")
 
 
 def cmd_gsap(interp, argv):
     reference, surface = common.get_args(interp, argv, USAGE)
     opts = parse_options(argv, SPEC, start=3)
+    report = common.status_writer(interp) if opts.get("-status") else None
     value = gsap(reference, surface, opts.get("-relative", False), opts.get("-abs", False),
-                 handle=argv[2])
+                 handle=argv[2], report=report)
     if not math.isfinite(value):
         raise TclError(f"gsap is not finite ({value})")
     return f"gsap {common.fmt(value)}"

@@ -29,12 +29,12 @@ def fmt(x):
     return "%e" % x
 
 
-def format_level(x):
-    """A band end as Tcl prints a number: integers without a fraction."""
+def format_level(x, integer=False):
+    """A band end as Tcl prints a double (as sthreshold does); byte levels as integers."""
     from rqs.tcl.values import format_double
 
     x = float(x)
-    if x.is_integer() and abs(x) < 1e15:
+    if integer and x.is_integer() and abs(x) < 1e15:
         return str(int(x))
     return format_double(x)
 
@@ -196,8 +196,9 @@ class Band:
     active_low/high  whether the data cross that end (see the module docstring)
     """
 
-    def __init__(self, low, high, tau_low, tau_high, active_low, active_high):
+    def __init__(self, low, high, tau_low, tau_high, active_low, active_high, byte=False):
         self.low, self.high = low, high
+        self.byte = byte  # levels of a byte volume: printed as integers
         self.tau_low, self.tau_high = tau_low, tau_high
         self.active_low, self.active_high = active_low, active_high
 
@@ -228,7 +229,8 @@ class Band:
                 self.tau_high if self.active_high else None)
 
     def text(self):
-        return f"{format_level(self.low)} {format_level(self.high)}"
+        """`low high` for ivp's result: Tcl doubles (as sthreshold), integers for byte levels."""
+        return f"{format_level(self.low, self.byte)} {format_level(self.high, self.byte)}"
 
 
 def resolve_band(reference, surface, low=None, high=None):
@@ -254,7 +256,8 @@ def resolve_band(reference, surface, low=None, high=None):
     else:
         ref_min, ref_max = reference_range(reference)
         active_low, active_high = ref_min < tau_low, ref_max > tau_high
-    return Band(low, high, tau_low, tau_high, active_low, active_high)
+    byte = source is not None and getattr(source, "dtype", None) == "byte"
+    return Band(low, high, tau_low, tau_high, active_low, active_high, byte)
 
 
 def _data_range(volume):
@@ -294,6 +297,18 @@ class Progress:
         end = "\n" if done >= total else "\r"
         stream.write(f"{self.label}: {done}/{total} samples ({100.0 * done / total:.0f}%){end}")
         stream.flush()
+
+
+def status_writer(interp):
+    """A function writing one line to the interpreter's stderr (gsap/vp -status)."""
+    import sys
+
+    def write(line):
+        stream = getattr(interp, "stderr", None) or sys.stderr
+        stream.write(line + "\n")
+        stream.flush()
+
+    return write
 
 
 def _interactive(interp):
