@@ -20,9 +20,10 @@ shared machine this is fairer than wall time, and equal to it on an idle
 one.  Memory comes from a separate cold run of each (method, size) in a
 fresh process: the resident-set growth over the process with the volume
 already built (so it counts the output too).  Throughput is n³ / time in
-million voxels per second; "march x" is the peer's time over march's.  For march and track, work/vol is the
-peak numpy allocation during a call (tracemalloc) less the arrays of the
-surface it returns, over the volume's size: the working memory.
+million voxels per second; "march x" is the peer's time over march's.  For
+march and track, work/vol is the peak numpy allocation during a call
+(tracemalloc) less the arrays of the surface it returns, over the volume's
+size: the working memory.
 """
 
 import argparse

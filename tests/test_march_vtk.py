@@ -97,7 +97,7 @@ def test_vertices_are_shared_like_vtk():
 
 def test_cylinder_cut_by_the_grid():
     g = np.linspace(-1.2, 1.2, 25)
-    z, y, x = np.meshgrid(np.linspace(-1, 1, 17), g, g, indexing="ij")
+    _, y, x = np.meshgrid(np.linspace(-1, 1, 17), g, g, indexing="ij")
     data = (0.81 - ((x - 0.1) ** 2 + y * y)).astype(np.float32)
     assert_same_as_vtk(data, 0.0, (g[1] - g[0], g[1] - g[0], 0.125), (-1.2, -1.2, -1.0))
 

@@ -77,8 +77,8 @@ def test_sphere_face_count():
     assert surface.polygon_count == boundary_face_count(inside)
     check_closed_and_oriented(surface, int(inside.sum()))
     # Per direction, the faces equal the projected area: the same count each way.
-    normals = np.cross(surface.vertices[surface.faces[:, 1]] - surface.vertices[surface.faces[:, 0]],
-                       surface.vertices[surface.faces[:, 2]] - surface.vertices[surface.faces[:, 0]])
+    corner = surface.vertices[surface.faces]
+    normals = np.cross(corner[:, 1] - corner[:, 0], corner[:, 2] - corner[:, 0])
     for axis in range(3):
         assert (normals[:, axis] > 0).sum() == (normals[:, axis] < 0).sum()
 

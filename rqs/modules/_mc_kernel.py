@@ -260,7 +260,8 @@ def marching_cubes(data, low, high, spacing=(1.0, 1.0, 1.0), origin=(0.0, 0.0, 0
         pk[:, ny] = pk[:, ny - 1]
         words = pk.view(np.uint64)
         q, r = divmod(nx - 1, 64)
-        words[..., nx // 64] |= ((words[..., q] >> np.uint64(r)) & np.uint64(1)) << np.uint64(nx % 64)
+        last_bit = (words[..., q] >> np.uint64(r)) & np.uint64(1)
+        words[..., nx // 64] |= last_bit << np.uint64(nx % 64)
         a0, a1, a2, a3 = words[:-1, :-1], words[:-1, 1:], words[1:, :-1], words[1:, 1:]
         every = a0 & a1
         every &= a2

@@ -203,7 +203,7 @@ def face_quads(keys, padded_shape):
     Returns (faces (F, 4) into the unique corners, corners (N, 3) as lattice
     indices in x, y, z).
     """
-    pz, py, px = padded_shape
+    _, py, px = padded_shape
     cx, cy = px - 1, py - 1                                  # lattice sizes nx + 1, ny + 1
     voxel, d = np.divmod(keys, 6)
     zi, rem = np.divmod(voxel, py * px)

@@ -82,7 +82,7 @@ def _vertex_band(data, keys, faces, padded_shape, nvertices, low, high):
         # One-sided band: every 0-voxel lies beyond the finite end (NaN and the
         # grid's edge take the nearer end, which is that one too).
         return np.full(nvertices, 1 if low == -np.inf and high < np.inf else 0, dtype=np.int8)
-    pz, py, px = padded_shape
+    _, py, px = padded_shape
     voxel, d = np.divmod(keys, 6)
     zi, rem = np.divmod(voxel, py * px)
     yi, xi = np.divmod(rem, px)
