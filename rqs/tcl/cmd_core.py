@@ -7,28 +7,17 @@ with compiled code as the signals of rqs.tcl.compile.
 """
 
 import os
-import re
 
 from rqs.tcl import compile as C
 from rqs.tcl.compile import BREAK, CONTINUE, RETURN, Sig
-from rqs.tcl.errors import (TclBreak, TclContinue, TclControl, TclError, TclExit,
-                            TclReturn)
+from rqs.tcl.errors import TclControl, TclError, TclExit
 from rqs.tcl.interp import Frame, Var, _split_var
-from rqs.tcl.values import (TclDict, TclList, make_list, parse_int, to_bool, to_dict,
-                            to_int, to_list, to_str, join_list, backslash_seq)
+from rqs.tcl.values import (TclDict, TclList, make_list, parse_int, to_dict, to_int,
+                            to_list, to_str, join_list, backslash_seq)
 
 
 def wrong_args(usage):
     return TclError(f'wrong # args: should be "{usage}"', "TCL WRONGARGS")
-
-
-def _name(argv):
-    return to_str(argv[0])
-
-
-def _eval_control(interp, r):
-    """Turn a TclControl exception into its signal."""
-    return interp._control_to_signal(r)
 
 
 def string_match(pattern, s, nocase=False):
@@ -254,8 +243,7 @@ def cmd_upvar(interp, argv):
         if idx is not None:
             base = interp._resolve(target, n2, True)
             if base.value is not None:
-                raise TclError(f'can\'t upvar from variable to itself' if False else
-                               f'bad variable name "{other}": upvar won\'t create a scalar '
+                raise TclError(f'bad variable name "{other}": upvar won\'t create a scalar '
                                f'variable that looks like an array element',
                                "TCL UPVAR LOCAL_ELEMENT")
             from rqs.tcl.interp import ElemVar
@@ -337,13 +325,9 @@ def _prefix(word, choices, what, exact_only=()):
     hits = [c for c in choices if c.startswith(word)] if word else []
     if len(hits) == 1 and word not in exact_only:
         return hits[0]
-    kind = "ambiguous" if len(hits) > 1 else "unknown or ambiguous" if False else "bad"
-    if len(hits) > 1:
-        kind = "ambiguous"
+    kind = "ambiguous" if len(hits) > 1 else "bad"
     lst = ", ".join(choices[:-1]) + ", or " + choices[-1] if len(choices) > 1 else choices[0]
-    if what == "subcommand" or what == "option" and False:
-        pass
-    if kind == "ambiguous":
+    if kind == "ambiguous" and what != "subcommand":
         raise TclError(f'ambiguous {what} "{word}": must be {lst}', "TCL LOOKUP INDEX")
     if what == "subcommand":
         raise TclError(f'unknown or ambiguous subcommand "{word}": must be {lst}',
@@ -600,14 +584,6 @@ def _truth(interp, cond):
         raise
 
 
-def _loop_body(interp, body, context):
-    """Run a loop body: value or signal; raised control codes become signals."""
-    try:
-        return interp.eval_in(body, interp.frame, context)
-    except TclControl as e:
-        return interp._control_to_signal(e)
-
-
 class _Script:
     """A script a runtime loop runs many times: compiled once, recompiled
     only when the interpreter's epoch changes (a command was redefined)."""
@@ -815,8 +791,6 @@ def cmd_switch(interp, argv):
                                "TCL OPERATION SWITCH NOVAR")
             indexvar = to_str(argv[i])
         else:
-            if n - i <= 2 and False:
-                break
             raise TclError(f'bad option "{a}": must be -exact, -glob, -indexvar, -matchvar, '
                            f'-nocase, -regexp, or --', "TCL LOOKUP INDEX option " + a)
         i += 1
@@ -1000,8 +974,6 @@ def parse_return_options(args):
             opts[k] = args[i + 1]
         i += 2
     value = args[i] if i < n else ""
-    if i + 1 == n - 0 and False:
-        pass
     code = _code_value(opts.get("-code", 0))
     lv = opts.get("-level", 1)
     level = parse_int(to_str(lv))
@@ -1558,7 +1530,7 @@ def _glob_filter(names, pattern):
 
 
 def _defined_vars(d):
-    return [k for k, c in d.items() if c.defined() or (c.ns is not None and False)]
+    return [k for k, c in d.items() if c.defined()]
 
 
 def cmd_info(interp, argv):
@@ -1704,8 +1676,6 @@ def _info_level(interp, a):
         raise TclError(f'expected integer but got "{s}"', "TCL VALUE NUMBER")
     target = n if n > 0 else f.level + n
     if target <= 0 or target > f.level:
-        if n == 0 and False:
-            return ""
         raise TclError(f'bad level "{s}"', "TCL LOOKUP LEVEL " + s)
     fr = f
     while fr.level > target:
@@ -1811,8 +1781,8 @@ def _ns_inscope(interp, a):
     frame = Frame(ns.vars, ns, cur.level + 1, cur, False, None)
     script = to_str(a[2])
     if len(a) > 3:
-        script = join_list([script] + [to_str(x) for x in a[3:]]) if False else \
-            to_str(a[2]) + " " + join_list([to_str(x) for x in a[3:]])
+        # the extra arguments are appended as list elements
+        script = to_str(a[2]) + " " + join_list([to_str(x) for x in a[3:]])
     return interp.eval_in(script, frame, f'in namespace inscope "{ns.name}" script')
 
 
@@ -2046,11 +2016,6 @@ _NS = {"current": _ns_current, "eval": _ns_eval, "exists": _ns_exists, "delete":
 
 
 # ====================================================================== misc
-
-def cmd_unknown_default(interp, argv):
-    name = to_str(argv[1]) if len(argv) > 1 else ""
-    raise TclError(f'invalid command name "{name}"', "TCL LOOKUP COMMAND " + name)
-
 
 COMMANDS = {
     "set": cmd_set, "unset": cmd_unset, "incr": cmd_incr, "append": cmd_append,

@@ -12,7 +12,6 @@ the unit's lines as tclsh does for compiled code.
 
 import sys
 
-from rqs.tcl import compile as C
 from rqs.tcl.compile import BREAK, CONTINUE, RETURN, Sig, log_error
 from rqs.tcl.errors import TclBreak, TclContinue, TclControl, TclError, TclReturn
 from rqs.tcl.values import TclList, to_int, to_list, to_str, parse_int

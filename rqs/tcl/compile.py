@@ -23,11 +23,10 @@ inline bodies are compiled with their offset in the unit.
 
 import bisect
 import gc
-import sys
 
-from rqs.tcl.errors import TclControl, TclError, TclExit, TCL_ERROR, TCL_OK, TCL_RETURN
-from rqs.tcl.parser import CmdSub, VarRef, parse_script
-from rqs.tcl.values import TclList, to_list, to_str, to_int, parse_int
+from rqs.tcl.errors import TclControl, TclError, TclExit
+from rqs.tcl.parser import VarRef, parse_script
+from rqs.tcl.values import to_list, to_str
 
 DIRECT = 2      # `in_proc` value for direct evaluation (a file's top level)
 # commands still inlined in direct evaluation: they hold no nested scripts
@@ -589,7 +588,3 @@ def _sig_exception(interp, sig):
     value, code, level, opts = interp.ret
     return TclReturn(value, code, level, opts)
 
-
-def signal_of(interp, r):
-    """Normalize a result that may be a TclControl exception's signal."""
-    return r

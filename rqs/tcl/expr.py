@@ -14,12 +14,12 @@ conditions of if/while/for, with fast paths for integer comparisons.
 """
 
 import math
+import re
 
-from rqs.tcl import compile as C
 from rqs.tcl.errors import TclError
-from rqs.tcl.parser import CmdSub, ParseError, VarRef, _Parser
-from rqs.tcl.values import (TclList, format_double, parse_int, parse_number, to_bool,
-                            to_double, to_int, to_list, to_str, _bool_word)
+from rqs.tcl.parser import CmdSub, ParseError, _Parser
+from rqs.tcl.values import (format_double, parse_int, parse_number, to_bool, to_list,
+                            to_str, _bool_word)
 
 _BINPREC = {
     "||": 2, "&&": 3, "|": 4, "^": 5, "&": 6, "in": 7, "ni": 7, "eq": 8, "ne": 8,
@@ -49,7 +49,6 @@ def _err(src, msg, pos=None):
                     "TCL PARSE EXPR")
 
 
-import re
 _NUM_RE = re.compile(
     r"0[xX][0-9a-fA-F]+|0[oO][0-7]+|0[bB][01]+|"
     r"(?:[0-9]+\.?[0-9]*|\.[0-9]+)(?:[eE][+-]?[0-9]+)?")
@@ -431,18 +430,6 @@ def op_bor(a, b):
 
 def op_bxor(a, b):
     return intarg(a, "^") ^ intarg(b, "^")
-
-
-def _cmp(a, b):
-    """-1/0/1 comparing as numbers when both are numeric, else as strings."""
-    x = num_or_none(a)
-    if x is not None:
-        y = num_or_none(b)
-        if y is not None:
-            return (x > y) - (x < y)
-    sa = to_str(a)
-    sb = to_str(b)
-    return (sa > sb) - (sa < sb)
 
 
 def op_lt(a, b):

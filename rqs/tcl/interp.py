@@ -17,8 +17,8 @@ import sys
 import traceback
 
 from rqs.tcl import compile as C
-from rqs.tcl.errors import (TCL_BREAK, TCL_CONTINUE, TCL_ERROR, TCL_OK, TCL_RETURN,
-                            TclBreak, TclContinue, TclControl, TclError, TclExit, TclReturn)
+from rqs.tcl.errors import (TCL_ERROR, TclBreak, TclContinue, TclControl, TclError,
+                            TclExit, TclReturn)
 from rqs.tcl.values import (TclDict, TclList, to_dict, to_list, to_str, make_list)
 
 MAX_NESTING = 1000
@@ -202,13 +202,6 @@ class Interp:
                 ns.children[part] = child
             ns = child
         return ns
-
-    def _lookup_ns(self, name, ns):
-        """Resolve a relative namespace name from ns, then from ::."""
-        r = self.find_namespace(name, ns)
-        if r is None and not name.startswith("::") and ns is not self.global_ns:
-            r = self.find_namespace(name, self.global_ns)
-        return r
 
     @staticmethod
     def split_qualified(name):
@@ -500,8 +493,8 @@ class Interp:
         return r
 
     def eval_file(self, path, encoding="utf-8"):
-        """`source path`: evaluate a file at the current level."""
-        from rqs.tcl.cmd_core import source_file
+        """Evaluate a script file as tclsh does (its top level evaluated
+        command by command, `(file "path" line N)` in ::errorInfo)."""
         return to_str(self.eval_value_file(path, encoding))
 
     def eval_value_file(self, path, encoding="utf-8"):
@@ -776,10 +769,6 @@ class Interp:
         while f.level > target:
             f = f.up
         return f
-
-
-class _StrCall:
-    pass
 
 
 def _call_strargs(interp, func, argv):

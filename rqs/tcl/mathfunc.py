@@ -11,7 +11,7 @@ import time
 
 from rqs.tcl import expr as E
 from rqs.tcl.errors import TclError
-from rqs.tcl.values import parse_number, to_bool, to_double, to_str, TclList
+from rqs.tcl.values import parse_number, to_bool, to_str
 
 _ARITY = {}
 
