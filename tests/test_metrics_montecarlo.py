@@ -184,3 +184,12 @@ def test_spline_surface_plugs_in():
     expected = np.average(np.linalg.norm(points, axis=1) - 0.2, weights=weights)
     assert value == pytest.approx(expected, rel=1e-9)
     assert error > 0
+
+
+def test_degenerate_parametric_surface_is_an_error():
+    from rqs.tcl.errors import TclError
+
+    flat = np.zeros((1, 4, 4, 3))  # every control point at the origin: zero area
+    spline = SplineSurface(flat, low=-1.0, high=0.0)
+    with pytest.raises(TclError, match="zero area"):
+        pdp.pdp(Sphere(radius=0.5, world=BOX), spline, 1000, seed=1)

@@ -69,6 +69,9 @@ def monte_carlo(reference, surface, error_fn, nsamples, seed, handle="surface", 
         if parametric:
             common.check_points_covered(reference, surface, points, handle, extent)
         acc.add(finite_errors(error_fn(points)), weights)
+    if not acc.mean[1] > 0.0:
+        raise TclError(f'surface "{handle}" has zero area: |∂I/∂u × ∂I/∂v| vanished at '
+                       "every sample")
     return acc.estimate(), acc.half_width()
 
 
