@@ -110,95 +110,189 @@ def _format_integer(number, conv, size, flags, precision):
     return sign + prefix, digits
 
 
-def tcl_format(fmt, args):
-    """Return the string `format fmt ?arg ...?` produces (args are Tcl values)."""
-    out = []
+class _Spec:
+    """One parsed % conversion of a format string.
+
+    `position` is the XPG index (0-based) or None; `width` and `precision`
+    are ints, "*" or None; `error` is the (message, errorcode) of the error
+    the format string itself causes at this conversion (raised after the
+    argument checks that tclsh makes first), `mixed` one raised before them.
+    Errors are kept as data and raised fresh, since a raised TclError
+    collects its own ::errorInfo."""
+
+    __slots__ = ("position", "flags", "width", "precision", "size", "conv",
+                 "error", "mixed", "pyspec")
+
+    def __init__(self):
+        self.position = None
+        self.flags = ""
+        self.width = None
+        self.precision = None
+        self.size = ""
+        self.conv = None
+        self.error = None
+        self.mixed = None
+        self.pyspec = None      # Python % spec giving C's result in the common cases
+
+
+_format_cache = {}
+
+
+def _python_spec(spec):
+    """The Python % format equal to C's for this conversion where one exists
+    (fixed width and precision; integers without both - and 0)."""
+    if spec.width == "*" or spec.precision == "*":
+        return None
+    if spec.conv in "diuoxX" and "-" in spec.flags and "0" in spec.flags:
+        return None
+    if spec.conv in "oxX" and ("#" in spec.flags or "+" in spec.flags or " " in spec.flags
+                               or spec.size == "ll"):
+        return None
+    if spec.conv in "dioxX" and spec.precision is not None and "0" in spec.flags:
+        return None
+    if spec.conv not in "dioxXeEfgG":
+        return None
+    text = "%" + "".join(c for c in "-+ #0" if c in spec.flags)
+    if spec.width:
+        text += str(spec.width)
+    if spec.precision is not None:
+        text += "." + str(spec.precision)
+    return text + ("d" if spec.conv == "i" else spec.conv)
+
+
+def _parse_format(fmt):
+    """The literal strings and _Spec items of a format string (cached).
+    Parsing stops at the first conversion that is an error."""
+    items = _format_cache.get(fmt)
+    if items is not None:
+        return items
+    items = []
     n = len(fmt)
     i = 0
-    arg_index = 0
-    got_xpg = False
-    got_sequential = False
+    got_xpg = got_sequential = False
     while i < n:
         pct = fmt.find("%", i)
         if pct < 0:
-            out.append(fmt[i:])
+            items.append(fmt[i:])
             break
-        out.append(fmt[i:pct])
+        if pct > i:
+            items.append(fmt[i:pct])
         i = pct + 1
         if i < n and fmt[i] == "%":
-            out.append("%")
+            items.append("%")
             i += 1
             continue
-        # XPG3 position specifier: digits followed by '$'.
+        spec = _Spec()
+        items.append(spec)
         j = i
         while j < n and fmt[j].isdigit():
             j += 1
         if j > i and j < n and fmt[j] == "$":
             if got_sequential:
-                raise _mixed_error()
+                spec.mixed = (_MIXED, "TCL FORMAT MIXEDSPECTYPES")
+                break
             got_xpg = True
-            arg_index = int(fmt[i:j]) - 1
+            spec.position = int(fmt[i:j]) - 1
             i = j + 1
         else:
             if got_xpg:
-                raise _mixed_error()
+                spec.mixed = (_MIXED, "TCL FORMAT MIXEDSPECTYPES")
+                break
             got_sequential = True
-        if arg_index < 0 or arg_index >= len(args):
-            raise _index_error(got_xpg)
-        flags = ""
         while i < n and fmt[i] in "-+ 0#":
-            flags += fmt[i]
+            spec.flags += fmt[i]
             i += 1
-        width = 0
         if i < n and fmt[i].isdigit():
             j = i
             while j < n and fmt[j].isdigit():
                 j += 1
-            width = int(fmt[i:j])
+            spec.width = int(fmt[i:j])
             i = j
         elif i < n and fmt[i] == "*":
-            if arg_index >= len(args) - 1:
-                raise _index_error(got_xpg)
-            width = get_int32(args[arg_index])
-            arg_index += 1
-            if width < 0:
-                width = -width
-                flags += "-"
+            spec.width = "*"
             i += 1
             # tclsh skips digits written after "*" (as in "%1$*2$d")
             while i < n and fmt[i].isdigit():
                 i += 1
-        precision = None
         if i < n and fmt[i] == ".":
             i += 1
             if i < n and fmt[i].isdigit():
                 j = i
                 while j < n and fmt[j].isdigit():
                     j += 1
-                precision = int(fmt[i:j])
+                spec.precision = int(fmt[i:j])
                 i = j
             elif i < n and fmt[i] == "*":
-                if arg_index >= len(args) - 1:
-                    raise _index_error(got_xpg)
-                precision = max(0, get_int32(args[arg_index]))
-                arg_index += 1
+                spec.precision = "*"
                 i += 1
             else:
-                precision = 0
-        size = ""
+                spec.precision = 0
         if i < n and fmt[i] == "h":
-            size = "h"
+            spec.size = "h"
             i += 1
         elif i < n and fmt[i] == "l":
-            size = "l"
+            spec.size = "l"
             i += 1
             if i < n and fmt[i] == "l":
-                size = "ll"
+                spec.size = "ll"
                 i += 1
         if i >= n:
-            raise TclError(_ENDED, "TCL FORMAT INCOMPLETE")
-        conv = fmt[i]
+            spec.error = (_ENDED, "TCL FORMAT INCOMPLETE")
+            break
+        spec.conv = fmt[i]
         i += 1
+        if spec.conv not in "sdiuoxXbceEfgG":
+            spec.error = ('bad field specifier "%s"' % spec.conv, "TCL FORMAT BADTYPE")
+            break
+        if spec.size == "ll" and spec.conv == "u":
+            spec.error = ("unsigned bignum format is invalid", "TCL FORMAT BADUNSIGNED")
+            break
+        if spec.size != "h":
+            spec.pyspec = _python_spec(spec)
+    if len(_format_cache) > 500:
+        _format_cache.clear()
+    _format_cache[fmt] = items
+    return items
+
+
+def tcl_format(fmt, args):
+    """Return the string `format fmt ?arg ...?` produces (args are Tcl values)."""
+    out = []
+    arg_index = 0
+    nargs = len(args)
+    got_xpg = False
+    for item in _parse_format(fmt):
+        if item.__class__ is str:
+            out.append(item)
+            continue
+        if item.mixed is not None:
+            raise TclError(*item.mixed)
+        if item.position is not None:
+            got_xpg = True
+            arg_index = item.position
+        if arg_index < 0 or arg_index >= nargs:
+            raise _index_error(got_xpg)
+        flags = item.flags
+        width = item.width
+        if width == "*":
+            if arg_index >= nargs - 1:
+                raise _index_error(got_xpg)
+            width = get_int32(args[arg_index])
+            arg_index += 1
+            if width < 0:
+                width = -width
+                flags += "-"
+        elif width is None:
+            width = 0
+        precision = item.precision
+        if precision == "*":
+            if arg_index >= nargs - 1:
+                raise _index_error(got_xpg)
+            precision = max(0, get_int32(args[arg_index]))
+            arg_index += 1
+        if item.error is not None:
+            raise TclError(*item.error)
+        conv = item.conv
         value = args[arg_index]
         arg_index += 1
         zero = "0" in flags
@@ -206,21 +300,36 @@ def tcl_format(fmt, args):
             text = values.to_str(value)
             if precision is not None:
                 text = text[:precision]
+        elif item.pyspec is not None and conv in "dioxX":
+            number = value if type(value) is int else values.to_int(value)
+            if conv in "di" and -(1 << 63) <= number < (1 << 63) or \
+                    conv in "oxX" and 0 <= number < (1 << 63):
+                out.append(item.pyspec % number)
+                continue
+            head, digits = _format_integer(number, conv, item.size, flags, precision)
+            if precision is not None:
+                zero = False
+            if zero and len(head) + len(digits) < width:
+                digits = "0" * (width - len(head) - len(digits)) + digits
+            text = head + digits
         elif conv == "c":
             code = get_int32(value)
             text = chr(code) if 0 <= code <= 0xFFFF else "\ufffd"
         elif conv in "diuoxXb":
-            if size == "ll" and conv == "u":
-                raise TclError("unsigned bignum format is invalid", "TCL FORMAT BADUNSIGNED")
-            head, digits = _format_integer(values.to_int(value), conv, size,
+            head, digits = _format_integer(values.to_int(value), conv, item.size,
                                            flags, precision)
             if precision is not None:
                 zero = False
             if zero and len(head) + len(digits) < width:
                 digits = "0" * (width - len(head) - len(digits)) + digits
             text = head + digits
-        elif conv in "eEfgG":
-            number = _get_double(value)
+        else:
+            number = value if type(value) is float else _get_double(value)
+            if number != number:
+                _get_double("nan")
+            if item.pyspec is not None and number - number == 0:
+                out.append(item.pyspec % number)
+                continue
             # C pads infinities with spaces even under the 0 flag
             allowed = "-+ #0" if math.isfinite(number) else "-+ #"
             spec = "%" + "".join(c for c in allowed if c in flags)
@@ -230,8 +339,6 @@ def tcl_format(fmt, args):
                 spec += "." + str(precision)
             text = (spec + conv) % number
             zero = False
-        else:
-            raise TclError('bad field specifier "%s"' % conv, "TCL FORMAT BADTYPE")
         if len(text) < width:
             pad = ("0" if zero else " ") * (width - len(text))
             text = text + pad if "-" in flags else pad + text
@@ -463,6 +570,26 @@ def _scan_int(text, spec):
     return value, m.end(), False
 
 
+_scan_cache = {}
+
+
+def _scan_format_cached(fmt, num_vars):
+    """_parse_scan_format, cached; a format error is cached and re-raised."""
+    key = (fmt, num_vars)
+    hit = _scan_cache.get(key)
+    if hit is None:
+        try:
+            hit = _parse_scan_format(fmt, num_vars)
+        except TclError as e:
+            hit = e
+        if len(_scan_cache) > 500:
+            _scan_cache.clear()
+        _scan_cache[key] = hit
+    if isinstance(hit, TclError):
+        raise TclError(hit.message, hit.errorcode)
+    return hit
+
+
 def tcl_scan(string, fmt, num_vars):
     """Scan `string` under `fmt`; return (values by index, conversions done).
 
@@ -470,7 +597,7 @@ def tcl_scan(string, fmt, num_vars):
     assigned); the conversion count is -1 when the input ran out before the
     first conversion, as tclsh reports.
     """
-    specs, total = _parse_scan_format(fmt, num_vars)
+    specs, total = _scan_format_cached(fmt, num_vars)
     results = [None] * total
     pos = 0
     n = len(string)
@@ -493,7 +620,10 @@ def tcl_scan(string, fmt, num_vars):
         index = spec["index"]
         if conv == "n":
             if index is not None:
-                results[index] = pos
+                # tclsh counts bytes of its internal UTF-8 here, not characters
+                done = string[:pos]
+                results[index] = pos if done.isascii() and "\0" not in done else \
+                    len(done.encode("utf-8", "surrogatepass")) + done.count("\0")
             conversions += 1
             continue
         if pos >= n:
@@ -553,17 +683,13 @@ def cmd_scan(interp, argv):
     names = argv[3:]
     results, conversions = tcl_scan(values.to_str(argv[1]),
                                     values.to_str(argv[2]), len(names))
+    # Scanned numbers stay Python int/float values: their string forms are
+    # what tclsh shows (format_double for doubles).
     if names:
         for name, value in zip(names, results):
             if value is not None:
-                interp.set_var(values.to_str(name), _scan_value(value))
+                interp.set_value(values.to_str(name), value)
         return conversions
     if conversions == -1:
         return ""
-    return values.make_list(["" if v is None else _scan_value(v) for v in results])
-
-
-def _scan_value(value):
-    if isinstance(value, float):
-        return values.format_double(value)
-    return str(value) if not isinstance(value, str) else value
+    return values.make_list(["" if v is None else v for v in results])
