@@ -279,3 +279,14 @@ def test_parametric_surface_outside_the_reference_world_is_an_error():
     small = Sphere(radius=0.5, world=((-0.9, -0.9, -0.9), (0.9, 0.9, 0.9)))
     with pytest.raises(TclError, match="does not cover"):
         gsap.gsap(small, ParametricSphere())
+
+
+def test_torus_cut_through_its_tube():
+    # Above w = h the tube's outer and inner halves share dA = s(R + s cos φ) dφ dθ over
+    # φ ∈ [φ₀, π − φ₀], sin φ₀ = h/s: removed area 2πsR(π − 2φ₀).
+    R, s, h = 0.8, 0.3, 0.1
+    t = Torus(radius=R, tube=s, world=BOX)
+    box = np.array([[-1.5, -1.5, -1.5], [1.5, 1.5, h]])
+    phi0 = math.asin(h / s)
+    expected = 4 * math.pi ** 2 * R * s - 2 * math.pi * s * R * (math.pi - 2 * phi0)
+    assert ideal.level_area(t, 0.0, box) == pytest.approx(expected, rel=1e-9)

@@ -105,14 +105,15 @@ def _critical_radii(rect):
 
 
 class Sheet:
-    """One smooth piece of a profile: t ∈ [t0, t1], z(t) increasing.
+    """One smooth piece of a profile: t ∈ [t0, t1] with z(t) increasing.
 
-    rho(t), z(t) and weight(t) = ρ·|(ρ', z')| are vectorised; t_of_z inverts z.
+    rho(t) and weight(t) = ρ·|(ρ', z')| are vectorised; t_of_z(z) is the
+    parameter at height z (z itself when the sheet is parametrised by z).
     """
 
-    def __init__(self, t0, t1, rho, z, weight, t_of_z, turning=()):
+    def __init__(self, t0, t1, rho, weight, t_of_z, turning=()):
         self.t0, self.t1 = t0, t1
-        self.rho, self.z, self.weight, self.t_of_z = rho, z, weight, t_of_z
+        self.rho, self.weight, self.t_of_z = rho, weight, t_of_z
         self.turning = tuple(turning)  # parameters where ρ(t) has an extremum
 
 
@@ -133,13 +134,13 @@ def _level_sheets(function, tau, box):
         s = math.sqrt(s2)
         return [Sheet(c - s, c + s,
                       lambda z: np.sqrt(np.maximum(s2 - (z - c) ** 2, 0.0)),
-                      _identity, lambda z: np.full_like(z, s), _identity, turning=(c,))]
+                      lambda z: np.full_like(z, s), _identity, turning=(c,))]
     if name == "cylinder":
         s2 = p["radius"] ** 2 + tau
         if s2 <= 0:
             return []
         s = math.sqrt(s2)
-        return [Sheet(z0, z1, lambda z: np.full_like(z, s), _identity,
+        return [Sheet(z0, z1, lambda z: np.full_like(z, s),
                       lambda z: np.full_like(z, s), _identity)]
     if name == "hyperboloid":
         k2 = (p["radius"] / p["height"]) ** 2
@@ -152,10 +153,10 @@ def _level_sheets(function, tau, box):
             return np.sqrt(np.maximum(tau + k2 * w * w, 0.0) + (k2 * w) ** 2)
 
         if tau > 0:
-            return [Sheet(z0, z1, rho, _identity, weight, _identity, turning=(c,))]
+            return [Sheet(z0, z1, rho, weight, _identity, turning=(c,))]
         w0 = math.sqrt(-tau / k2)
-        return [Sheet(z0, c - w0, rho, _identity, weight, _identity),
-                Sheet(c + w0, z1, rho, _identity, weight, _identity)]
+        return [Sheet(z0, c - w0, rho, weight, _identity),
+                Sheet(c + w0, z1, rho, weight, _identity)]
     if name == "torus":
         big = p["radius"]
         s2 = p["tube"] ** 2 + tau
@@ -169,9 +170,6 @@ def _level_sheets(function, tau, box):
         def t_of_z(z):
             return np.arcsin(np.clip((z - c) / s, -1.0, 1.0))
 
-        def z_of_t(t):
-            return c + s * np.sin(t)
-
         sheets = []
         for sign in (1.0, -1.0):  # outer and inner half of the tube
             def rho(t, sign=sign):
@@ -180,7 +178,7 @@ def _level_sheets(function, tau, box):
             def weight(t, rho=rho):
                 return rho(t) * s
 
-            sheets.append(Sheet(-math.pi / 2, math.pi / 2, rho, z_of_t, weight, t_of_z,
+            sheets.append(Sheet(-math.pi / 2, math.pi / 2, rho, weight, t_of_z,
                                 turning=(0.0,)))
         return sheets
     raise TclError(f"the ideal isosurface of a {name} function has no area or volume "
