@@ -1002,11 +1002,12 @@ def cmd_return(interp, argv):
     return RETURN
 
 
-def cmd_try(interp, argv):
+def parse_try(argv):
+    """(body, handlers, finally) of a try command's words (values): handlers
+    are (kind, code or pattern list, variable names, script word)."""
     n = len(argv)
     if n < 2:
         raise wrong_args("try body ?handler ...? ?finally script?")
-    body = to_str(argv[1])
     handlers = []
     fin = None
     i = 2
@@ -1024,7 +1025,7 @@ def cmd_try(interp, argv):
             else:
                 what = [to_str(x) for x in to_list(what)]
             vars_ = [to_str(x) for x in to_list(argv[i + 2])]
-            handlers.append((kw, what, vars_, to_str(argv[i + 3])))
+            handlers.append((kw, what, vars_, i + 3))
             i += 4
         elif kw == "finally":
             if i + 2 != n:
@@ -1032,18 +1033,34 @@ def cmd_try(interp, argv):
                     raise TclError('wrong # args to finally clause: must be "... finally script"',
                                    "TCL OPERATION TRY FINALLY ARGUMENTS")
                 raise TclError("finally clause must be last", "TCL OPERATION TRY FINALLY NONTERMINAL")
-            fin = to_str(argv[i + 1])
+            fin = i + 1
             i += 2
         else:
             raise TclError(f'bad handler type "{kw}": must be finally, on, or trap',
                            "TCL LOOKUP INDEX handler " + kw)
-    if handlers and handlers[-1][3] == "-":
+    if handlers and to_str(argv[handlers[-1][3]]) == "-":
         raise TclError('last non-finally clause must not have a body of "-"',
                        "TCL OPERATION TRY BADFALLTHROUGH")
-    f = interp.frame
-    # run the body
+    return 1, handlers, fin
+
+
+def cmd_try(interp, argv):
+    body, handlers, fin = parse_try(argv)
+
+    def runner(k):
+        src = to_str(argv[k])
+        return lambda f: interp._eval_unit(src, f)
+    hs = [(kw, what, vars_, None if to_str(argv[k]) == "-" else runner(k))
+          for kw, what, vars_, k in handlers]
+    return run_try(interp, interp.frame, runner(body), hs,
+                   None if fin is None else runner(fin))
+
+
+def run_try(interp, f, body, handlers, fin):
+    """Run try's body, the first matching handler and the finally script;
+    each is a callable frame -> value | signal (a handler None falls through)."""
     try:
-        r = interp._eval_unit(body, f)
+        r = body(f)
     except TclError as e:
         r = e
     except TclControl as e:
@@ -1061,7 +1078,7 @@ def cmd_try(interp, argv):
         if not match:
             continue
         j = idx
-        while handlers[j][3] == "-":
+        while handlers[j][3] is None:
             j += 1
         script = handlers[j][3]
         if len(vars_) > 2:
@@ -1071,7 +1088,7 @@ def cmd_try(interp, argv):
         if len(vars_) > 1:
             interp.write_var(f, vars_[1], TclDict(dict(opts)))
         try:
-            result = interp._eval_unit(script, f)
+            result = script(f)
         except TclError as e:
             result = e
         except TclControl as e:
@@ -1080,7 +1097,7 @@ def cmd_try(interp, argv):
     if fin is not None:
         saved_ret = interp.ret
         try:
-            fr = interp._eval_unit(fin, f)
+            fr = fin(f)
         except TclControl as e:
             fr = interp._control_to_signal(e)
         if fr.__class__ is Sig:

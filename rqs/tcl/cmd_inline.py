@@ -814,3 +814,28 @@ def compile_switch(compiler, words, src, nl, base, in_proc, generic):
                 return bodies[k](f)
         return ""
     return switch_match
+
+
+def compile_try(compiler, words, src, nl, base, in_proc, generic):
+    """try with literal handler words: bodies compiled in the enclosing unit."""
+    from rqs.tcl.cmd_core import parse_try, run_try
+    if len(words) < 2 or any(w.literal is None for w in words[1:]):
+        return None
+    try:
+        body, handlers, fin = parse_try([w.literal for w in words])
+    except TclError:
+        return None         # the normal call reports the error when run
+    interp = compiler.interp
+    run_body = _body(compiler, words[body], src, nl, base, in_proc)
+    hs = [(kw, what, vars_, None if words[k].literal == "-" else
+           _body(compiler, words[k], src, nl, base, in_proc))
+          for kw, what, vars_, k in handlers]
+    run_fin = None if fin is None else _body(compiler, words[fin], src, nl, base, in_proc)
+    EPOCH = compiler.epoch
+    ep = EPOCH[0]
+
+    def try_(f):
+        if EPOCH[0] != ep:
+            return generic(f)
+        return run_try(interp, f, run_body, hs, run_fin)
+    return try_

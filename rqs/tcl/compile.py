@@ -32,7 +32,7 @@ DIRECT = 2      # `in_proc` value for direct evaluation (a file's top level)
 # commands still inlined in direct evaluation: they hold no nested scripts
 DIRECT_INLINED = {"set", "incr", "append", "lappend", "break", "continue", "return"}
 INLINED = {"set", "incr", "append", "lappend", "if", "while", "for", "foreach", "lmap",
-           "switch",
+           "switch", "try",
            "expr", "return", "break", "continue", "catch"}
 
 
@@ -277,8 +277,8 @@ class Compiler:
                 generic = _Lazy(lambda: self.generic_command(words, src, nl, base, in_proc))
                 try:
                     fast = fn(self, words, src, nl, base, in_proc, generic)
-                except _NoInline:
-                    fast = None
+                except (_NoInline, TclError):
+                    fast = None         # the normal call reports any error at run time
                 if fast is not None:
                     return fast
                 return self.generic_command(words, src, nl, base, in_proc)
