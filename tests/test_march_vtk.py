@@ -136,3 +136,10 @@ def test_table_triangulates_the_face_rule_polygons():
         # The boundary left after cancelling diagonals runs once round each polygon.
         boundary = {(a, b) for a, b in directed if (b, a) not in directed}
         assert len(boundary) == sum(len(loop) for loop in loops)
+
+
+@pytest.mark.parametrize("shape", [(2, 3, 63), (3, 2, 64), (2, 5, 65), (4, 64, 3), (3, 3, 129)])
+def test_rows_across_word_boundaries(shape):
+    """x rows are packed 64 nodes to a word: widths around 64 and 128 change nothing."""
+    data = np.random.default_rng(sum(shape)).random(shape).astype(np.float32)
+    assert_same_as_vtk(data, 0.5)
