@@ -184,3 +184,13 @@ def test_normals_from_grey_levels_point_outward():
     assert radial.min() > 0.9
     # Outside above the band: the band end is high for every vertex.
     assert np.all(surface.vertex_band == 1)
+
+
+@pytest.mark.parametrize("shape", [(3, 4, 62), (3, 4, 63), (2, 3, 64), (2, 66, 3), (2, 2, 130)])
+def test_boundary_faces_across_word_boundaries(shape):
+    """Voxel rows are compared 64 to a word: all faces are found whatever the width."""
+    from rqs.modules._track_kernel import boundary_faces, inside_padded
+
+    data = np.random.default_rng(sum(shape)).random(shape)
+    keys = boundary_faces(inside_padded(data, 0.5, 1.0))
+    assert len(keys) == len(np.unique(keys)) == boundary_face_count(data >= 0.5)
