@@ -105,7 +105,7 @@ def cmd_open(interp, argv):
     perms = to_int(argv[3]) if len(argv) > 3 else 0o666
     if path.startswith("|"):
         return open_pipeline(interp, _str_list(path[1:]), access, _str_list)
-    return open_file(interp, os.path.expanduser(path), access, perms, _str_list)
+    return open_file(interp, _native(path), access, perms, _str_list)
 
 
 def _str_list(v):
@@ -338,7 +338,10 @@ def path_rootname(path):
 
 
 def _native(path):
-    """The path the OS sees: a leading ~ expanded."""
+    """The path the OS sees: a leading ~ expanded; like a C string, it ends
+    at a NUL character."""
+    if "\0" in path:
+        path = path[:path.index("\0")]
     return os.path.expanduser(path) if path.startswith("~") else path
 
 
