@@ -183,19 +183,6 @@ def seed_face(keys, padded, seed_voxel=None):
     return int(np.searchsorted(keys, 6 * p + 5))
 
 
-def track_faces(data, low, high, seed_voxel=None):
-    """Boundary faces of the seed's surface: (keys, padded) or None when there are none."""
-    padded = inside_padded(data, low, high)
-    if padded is None:
-        return None, None
-    keys = boundary_faces(padded)
-    if not len(keys):
-        return None, None
-    seed = seed_face(keys, padded, seed_voxel)
-    neighbours = face_neighbours(keys, padded)
-    return keys[surface_component(keys, neighbours, seed)], padded
-
-
 def face_quads(keys, padded_shape):
     """Quads of the faces: corner-lattice vertex indices (shared) and corner coordinates.
 
