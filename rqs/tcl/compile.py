@@ -261,12 +261,25 @@ class Compiler:
             return g(f)
         return tail_return
 
+    def _dict_with_body(self, words, src, nl, base, in_proc):
+        """A dict command whose body word is compiled here (see InlineBody)."""
+        from rqs.tcl.parser import Word
+        bw = words[-1]
+        runner = self.compile_script(bw.literal, self.line_of(nl, base, bw.pos) - 1, in_proc)
+        w = Word([bw.literal], braced=True, pos=bw.pos)
+        w.literal = InlineBody(bw.literal, runner)
+        return self.generic_command(list(words[:-1]) + [w], src, nl, base, in_proc)
+
     def line_of(self, nl, base, pos):
         return base + bisect.bisect_left(nl, pos) + 1
 
     def compile_command(self, cmd, src, nl, base, in_proc):
         words = cmd.words
         first = words[0]
+        if in_proc is True and first.literal == "dict" and len(words) >= 4 and \
+                words[1].literal in _DICT_BODIES and words[-1].braced and \
+                not any(w.expand for w in words):
+            return self._dict_with_body(words, src, nl, base, in_proc)
         if first.literal is not None and not first.expand:
             name = first.literal
             if name in INLINED and name not in self.shadowed and \
@@ -539,6 +552,22 @@ def _call_factory(n, literal_name, kinds):
         exec(src, env)
         fac = _FACTORIES[key] = env["factory"]
     return fac
+
+
+class InlineBody(str):
+    """A literal body word of a library command that Tcl compiles inline in a
+    proc (`dict for`, `dict map`, `dict with`, `dict update`): a string like
+    any other, carrying the body compiled in the enclosing unit, which
+    interp.eval_body runs directly (no extra trace level, unit lines)."""
+
+    def __new__(cls, text, runner):
+        self = super().__new__(cls, text)
+        self.runner = runner
+        return self
+
+
+# dict subcommands whose last word is a body Tcl 8.6 compiles inside procs
+_DICT_BODIES = {"for", "map", "with", "update"}
 
 
 class _Lazy:

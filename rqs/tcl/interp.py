@@ -487,7 +487,11 @@ class Interp:
         level.  Returns its result; raises TclBreak / TclContinue /
         TclReturn for those codes and TclError for errors.  `context` (for
         example '"dict for" body') names it in ::errorInfo."""
-        r = self.eval_in(to_str(script), self.frame, context)
+        if script.__class__ is C.InlineBody:
+            # compiled as part of the calling proc's unit: no trace line of its own
+            r = script.runner(self.frame)
+        else:
+            r = self.eval_in(to_str(script), self.frame, context)
         if r.__class__ is C.Sig:
             self.signal_to_exception(r)
         return r
