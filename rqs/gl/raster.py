@@ -362,7 +362,7 @@ def gl_raster(interp, argv):
     interp.register(path, lambda interp, words, raster=raster: widget(interp, raster, words))
     from rqs.gl import window
 
-    if window.wanted():
+    if window.wanted(interp):
         try:
             raster.window = window.open_window(raster)
         except Exception as exc:  # no usable display: keep drawing offscreen

@@ -73,11 +73,8 @@ class Session:
         if layer.batch is not None and name not in INSIDE_BEGIN:
             raise TclError(f"{name} is not allowed between glBegin and glEnd")
         result = op(layer)
-        if raster.window is not None and name in ("glEnd", "glFlush", "glFinish", "glSwap"):
-            from rqs.gl import window
-
-            raster.window.refresh()
-            window.poll()
+        if raster.window is not None:
+            raster.window.dirty = True  # repainted at the prompt, or by glFlush/glSwap
         return result
 
     def immediate(self, name):
