@@ -327,3 +327,14 @@ def test_session_with_argv(tmp_path):
     lines = run.stdout.splitlines()
     assert lines[0] == "2 0.5 args.rqs"
     assert float(lines[1]) == pytest.approx(4 * math.pi * 0.25)
+
+
+@pytest.mark.xfail(strict=True, reason="rqs/modules/ideal.py: scipy's IntegrationWarning, with "
+                   "Python source lines, reaches the user's stderr when the ideal Marschner-Lobb "
+                   "area does not converge (docs/qa.md B8)")
+def test_no_python_warning_reaches_the_user():
+    run = rqs("-c", "load_module march; load_module rqs.so InstallRQS; fmarschnerlobb\n"
+                    "volume float 14 14 14 -function ml0; set m [vol0 max]\n"
+                    "catch {gsap ml0 [march vol0 -low $m -high $m] -relative}")
+    assert run.returncode == 0
+    assert "Warning" not in run.stderr and ".py" not in run.stderr, run.stderr
