@@ -486,7 +486,12 @@ class Interp:
         """Evaluate a body (a loop body of a library command) at the current
         level.  Returns its result; raises TclBreak / TclContinue /
         TclReturn for those codes and TclError for errors.  `context` (for
-        example '"dict for" body') names it in ::errorInfo."""
+        example '"dict for" body') names it in ::errorInfo.
+
+        Pass the body word as received (not to_str of it): inside a proc the
+        compiler hands `dict for/map/with/update` a compiled.InlineBody (a
+        str subclass) that runs as part of the proc, as Tcl 8.6 compiles
+        those bodies; a caller should then add no trace line of its own."""
         if script.__class__ is C.InlineBody:
             # compiled as part of the calling proc's unit: no trace line of its own
             r = script.runner(self.frame)
