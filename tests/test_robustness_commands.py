@@ -118,6 +118,8 @@ def files(tmp_path_factory):
     (d / "neg.vdf").write_bytes(vdf_header(-4, 4, 4))
     (d / "huge.vdf").write_bytes(vdf_header(100000, 100000, 100000))
     (d / "short.raw").write_bytes(bytes(7))
+    (d / "long.raw").write_bytes(bytes(100))
+    (d / "long.vdf").write_bytes(vdf_header(4, 4, 4) + bytes(74))
     (d / "empty.ply").write_bytes(b"")
     (d / "garbage.ply").write_bytes(bytes(range(256)))
     (d / "trunc.ply").write_bytes(
@@ -147,6 +149,9 @@ FILE_CASES = [
     ("volume byte 4 4 4 -raw {d}/nonexistent.raw", "no such file"),
     ("volume byte 4 4 4 -raw {d}/short.raw", "short"),
     ("volume float 2 2 2 -raw {d}/short.raw", "short"),
+    ("volume byte 4 4 4 -raw {d}/long.raw", "a byte volume of 4x4x4 needs 64 bytes, found 100"),
+    ("volume float 2 2 2 -raw {d}/long.raw", "needs 8 float32 values = 32 bytes, found 100"),
+    ("volume byte 4 4 4 -vdf {d}/long.vdf", "too long"),
     ("vol0 read -vdf {d}/trunc.vdf", "short"),
     ("vol1 read -raw {d}/short.raw", "short"),
     ("vol0 read -vdf {d}/nonexistent.vdf", "no such file"),

@@ -132,10 +132,9 @@ def read_raw(path, dtype, width, height, depth, byteorder="little"):
     expected = count * item.itemsize
     if len(blob) != expected:
         problem = "short" if len(blob) < expected else "too long"
-        kind = "bytes" if dtype == "byte" else "float32 values"
+        need = f"{count} bytes" if dtype == "byte" else f"{count} float32 values = {expected} bytes"
         raise TclError(f'raw file "{path}" is {problem}: a {dtype} volume of '
-                       f'{width}x{height}x{depth} needs {count} {kind} = {expected} bytes, '
-                       f'found {len(blob)}')
+                       f'{width}x{height}x{depth} needs {need}, found {len(blob)}')
     data = np.frombuffer(blob, dtype=item).reshape(depth, height, width)
     return data.astype(np.uint8 if dtype == "byte" else np.float32)
 
