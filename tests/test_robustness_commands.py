@@ -575,17 +575,14 @@ def test_random_arguments_give_a_result_or_a_clean_error(interp, before, command
 
 
 
-# ---------------------------------------------------------------------------
-# known bugs in files QA may not edit (reported in docs/qa.md)
-# ---------------------------------------------------------------------------
 
-@pytest.mark.xfail(strict=True, reason="rqs/modules/ivp.py refuses an infinite band end "
-                   "('threshold low must be a finite number, not -Inf') although march and "
-                   "tricon make surfaces with such bands; by design note 12 tau is the band "
-                   "end nearer to F(p), here always the finite one (docs/qa.md B7)")
 def test_ivp_measures_a_surface_whose_band_is_open_below(interp, before):
+    # Design note 12: tau is the band end nearer to F(p), for {-Inf 0} always 0,
+    # so the result equals that of any band whose low end is far enough away.
     surf = interp.eval("march vol0 -low -inf -high 0")
     open_band = interp.eval(f"ivp sph0 {surf} -nsamples 200 -seed 5")
     wide_band = interp.eval(f"ivp sph0 {surf} -nsamples 200 -seed 5 -low -1e300")
-    # Same samples, same tau (0) for every sample: the same value and error.
     assert open_band.split()[-2:] == wide_band.split()[-2:]
+    # The band is printed as sthreshold prints it.
+    assert interp.eval(f"lindex [ivp sph0 {surf} -nsamples 10 -seed 1] 2") == \
+        interp.eval(f"sthreshold {surf}")
