@@ -133,3 +133,16 @@ def test_python_api_register_and_errors():
     assert info.value.message == "oops"
     assert "while executing" in info.value.errorinfo
     assert info.value.errorcode == "MYCODE"
+
+
+def test_wrong_init_name_is_refused_even_when_already_loaded(interp):
+    handle = interp.eval("load_module track")
+    with pytest.raises(TclError, match='has no init function "InstallFoo"'):
+        interp.eval("load_module track.so InstallFoo")
+    assert interp.eval("load_module track.so InstallTrack") == handle
+
+
+def test_image_commands_load_with_their_metric(interp):
+    handle = interp.eval("load_module pdpImage")
+    assert sorted(commands(interp, "pdp*")) == ["pdp", "pdpImage"]
+    assert interp.eval("load_module pdp.so InstallPdp") == handle

@@ -17,5 +17,8 @@ BUILTIN = {
     "vp": (("vp",), "InstallVp"),
     "pdp": (("pdp",), "InstallPdp"),
     "ivp": (("ivp",), "InstallIvp"),
+    # pdpImage and ivpImage come with pdp and ivp; their names load them too.
+    "pdpImage": (("pdp",), "InstallPdp"),
+    "ivpImage": (("ivp",), "InstallIvp"),
     "rqs": (("gsap", "vp", "pdp", "ivp"), "InstallRQS"),
 }

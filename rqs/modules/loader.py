@@ -24,10 +24,11 @@ ASSOC_KEY = "rqs.modules"
 
 
 class LoadedModule:
-    def __init__(self, handle, key, commands):
+    def __init__(self, handle, key, commands, modules):
         self.handle = handle
         self.key = key  # what identifies the same module loaded twice
         self.commands = commands
+        self.modules = modules
 
 
 class ModuleTable:
@@ -84,35 +85,43 @@ def _import_file(path, serial):
     return module
 
 
+def _check_builtin_init(filename, builtin, init):
+    dissertation_init = BUILTIN[builtin][1]
+    if init not in (None, "install", dissertation_init):
+        raise TclError(
+            f'module "{filename}" has no init function "{init}": '
+            f"use {dissertation_init} or leave it out"
+        )
+
+
 def _init_functions(filename, init):
     """[(python module, init callable)] for a load_module request."""
     builtin = _builtin_name(filename)
     if builtin is not None:
-        modules, dissertation_init = BUILTIN[builtin]
-        if init not in (None, "install", dissertation_init):
-            raise TclError(
-                f'module "{filename}" has no init function "{init}": '
-                f"use {dissertation_init} or leave it out"
-            )
+        _check_builtin_init(filename, builtin, init)
         result = []
-        for name in modules:
+        for name in BUILTIN[builtin][0]:
             module = importlib.import_module(f"rqs.modules.{name}")
             result.append((module, module.install))
-        return ("builtin", builtin), result
+        return _builtin_key(builtin), result
     path = _find_file(filename)
     module = _import_file(path, len(sys.modules))
-    names = [init] if init else ["install"]
-    for name in names:
-        func = getattr(module, name, None)
-        if callable(func):
-            return ("file", path), [(module, func)]
-    raise TclError(f'module "{filename}" has no init function "{names[0]}"')
+    name = init or "install"
+    func = getattr(module, name, None)
+    if not callable(func):
+        raise TclError(f'module "{filename}" has no init function "{name}"')
+    return ("file", path), [(module, func)]
+
+
+def _builtin_key(builtin):
+    # Names that install the same plugin files (pdp, pdpImage) are one module.
+    return ("builtin", BUILTIN[builtin][0])
 
 
 def _already_loaded_key(filename):
     builtin = _builtin_name(filename)
     if builtin is not None:
-        return ("builtin", builtin)
+        return _builtin_key(builtin)
     try:
         return ("file", _find_file(filename))
     except TclError:
@@ -123,8 +132,14 @@ def load_module(interp, filename, init=None):
     """Load a plugin and return its handle (`module0`, `module1`, ...)."""
     table = _table(interp)
     key = _already_loaded_key(filename)
-    if key in table.by_key:
-        return table.by_key[key].handle
+    loaded = table.by_key.get(key)
+    if loaded is not None:
+        builtin = _builtin_name(filename)
+        if builtin is not None:
+            _check_builtin_init(filename, builtin, init)
+        elif init and not callable(getattr(loaded.modules[0], init, None)):
+            raise TclError(f'module "{filename}" has no init function "{init}"')
+        return loaded.handle
     key, inits = _init_functions(filename, init)
 
     registered = []
@@ -154,7 +169,7 @@ def load_module(interp, filename, init=None):
 
     handle = f"module{table.count}"
     table.count += 1
-    loaded = LoadedModule(handle, key, registered)
+    loaded = LoadedModule(handle, key, registered, [module for module, _ in inits])
     table.by_handle[handle] = loaded
     table.by_key[key] = loaded
     return handle
