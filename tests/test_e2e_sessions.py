@@ -338,3 +338,39 @@ def test_no_python_warning_reaches_the_user():
                     "catch {gsap ml0 [march vol0 -low $m -high $m] -relative}")
     assert run.returncode == 0
     assert "Warning" not in run.stderr and ".py" not in run.stderr, run.stderr
+
+
+def test_spec_defaults_and_widget_answers():
+    # C.2.1: radius 1.0, point {0 0 0}, world {-1 -1 -1} {1 1 1}, height 1.0.
+    interp = make_interp("rqs", [])
+    assert interp.eval("fsphere") == "sph0"
+    assert interp.eval("fcylinder") == "cyl0"
+    assert interp.eval("hyperboloid") == "hyp0"
+    world = "{-world {-1.0 -1.0 -1.0} {1.0 1.0 1.0}}"
+    assert interp.eval("sph0 configure") == f"{{-radius 1.0}} {{-point {{0.0 0.0 0.0}}}} {world}"
+    assert interp.eval("hyp0 configure") == \
+        f"{{-radius 1.0}} {{-point {{0.0 0.0 0.0}}}} {{-height 1.0}} {world}"
+    assert [interp.eval(f"{h} name") for h in ("sph0", "cyl0", "hyp0")] == \
+        ["sphere", "cylinder", "hyperboloid"]
+    # F = x^2 + y^2 + z^2 - r^2 over the world box: min at the centre, max at a corner.
+    assert interp.eval("sph0 range") == "-1.0 2.0"
+    assert float(interp.eval("sph0 value {0.5 0.5 0.5}")) == pytest.approx(-0.25)
+    assert float(interp.eval("sph0 distance {2 0 0}")) == pytest.approx(1.0)
+    assert float(interp.eval("sph0 area")) == pytest.approx(4 * math.pi)
+    # A homogeneous point {x y z w} is (x/w, y/w, z/w) (C.1).
+    assert interp.eval("sph0 value {1 1 1 2}") == interp.eval("sph0 value {0.5 0.5 0.5}")
+    # C.2.2: voxel sizes are (max - min) / (n - 1).
+    assert interp.eval("volume byte 5 9 3 -world {0 0 0} {4 2 1}") == "vol0"
+    assert [interp.eval(f"vol0 {q}") for q in
+            ("name", "width", "height", "depth", "voxelWidth", "voxelHeight", "voxelDepth")] == \
+        ["volume", "5", "9", "3", "1.0", "0.25", "0.5"]
+    # Without -world or -function the world is {0 0 0}..{w-1 h-1 d-1} (design note 5).
+    interp.eval("volume float 4 5 6")
+    assert interp.eval("vol1 world") == "{0.0 0.0 0.0} {3.0 4.0 5.0}"
+    # With -function and no -world the volume takes the function's world.
+    interp.eval("fsphere -world {-2 -2 -2} {3 3 3}")
+    interp.eval("volume float 4 4 4 -function sph1")
+    assert interp.eval("vol2 world") == "{-2.0 -2.0 -2.0} {3.0 3.0 3.0}"
+    assert [interp.eval(f"objIs{k} sph0") for k in ("Function", "Volume", "Surface")] == \
+        ["1", "0", "0"]
+    assert interp.eval("stype sph0") == "sph0 is not a surface"  # C.2.3's wording
