@@ -112,3 +112,11 @@ def test_interactive_sessions_show_progress_on_large_volumes(interp, monkeypatch
     monkeypatch.setattr(march, "LARGE_VOLUME", 24 ** 3 + 1)
     interp.eval("march vol0 -low 0 -high 40")
     assert interp.stderr.getvalue() == ""
+
+
+def test_inverted_band_is_an_error_like_the_contour_commands(interp):
+    # QA finding I1: an inverted band is a typing slip; rawcon/tricon/splcon refuse it too.
+    interp.eval("load_module track")
+    for command in ("march", "track"):
+        with pytest.raises(TclError, match=f"{command}: -low 3.0 is greater than -high 1.0"):
+            interp.eval(f"{command} vol0 -low 3 -high 1")

@@ -109,6 +109,12 @@ def parse_band(interp, argv, extra=None):
     for label, value in (("-low", low), ("-high", high)):
         if math.isnan(value):
             raise TclError(f'{name}: {label} must be a number, not NaN')
+    if low > high:
+        # An inverted band is a typing slip, not a band the data misses.
+        from rqs.tcl.values import format_double
+
+        raise TclError(f"{name}: -low {format_double(low)} is greater than -high "
+                       f"{format_double(high)}: the threshold band is empty")
     if getattr(volume, "data", None) is None:
         raise TclError(f'{name}: volume "{argv[1]}" has no data (it was destroyed; '
                        f'use "{argv[1]} create" to reallocate it)')
