@@ -148,3 +148,14 @@ def test_variable_api_and_errorinfo():
     assert ei.value.errorinfo == ('boom\n    while executing\n"error boom"\n'
                                   '    (procedure "f" line 1)\n    invoked from within\n"f"')
     assert interp.get_var("errorInfo") == ei.value.errorinfo
+
+
+def test_python_results_become_tcl_values():
+    """internals.md: None is empty, numbers as Tcl formats them, lists as lists."""
+    interp = Interp()
+    interp.register("f", lambda interp, argv: [1e-5, 3, (1, 2.0), True, None, "a b"])
+    assert interp.eval("f") == "1e-5 3 {1 2.0} 1 {} {a b}"
+    interp.register("g", lambda interp, argv: None)
+    assert interp.eval("g") == ""
+    interp.register("h", lambda interp, argv: 1e20)
+    assert interp.eval("h") == "1e+20"

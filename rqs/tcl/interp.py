@@ -13,6 +13,7 @@ are always TclError.  The public methods (eval, get_var, ...) follow
 docs/internals.md.
 """
 
+import numbers
 import sys
 import traceback
 
@@ -791,17 +792,28 @@ def _call_strargs(interp, func, argv):
         raise TclError("too many nested evaluations (infinite loop?)", "TCL LIMIT STACK")
     except Exception as e:
         raise internal_error(e, argv)
+    return result_value(r)
+
+
+def result_value(r):
+    """The Tcl value for what a Python command returned (internals.md):
+    None is "", numbers as Tcl formats them (numpy scalars included, by
+    the number protocols), Python lists and tuples as Tcl lists."""
     if r is None:
         return ""
     t = type(r)
-    if t is str or t is int or t is float:
+    if t is str or t is int or t is float or t is TclList or t is TclDict:
         return r
     if t is bool:
         return int(r)
     if isinstance(r, (list, tuple)):
-        return make_list(list(r))
-    if t is TclList or t is TclDict:
-        return r
+        return make_list([result_value(x) for x in r])
+    if isinstance(r, str):
+        return str(r)
+    if isinstance(r, numbers.Integral):
+        return int(r)
+    if isinstance(r, numbers.Real):
+        return float(r)
     return str(r)
 
 
