@@ -63,7 +63,7 @@ def test_defaults_are_0_and_255(interp):
 
 
 def test_empty_band_is_an_empty_surface(interp):
-    for script in ("march vol0", "march vol0 -low 256 -high 300", "march vol0 -low 50 -high 40"):
+    for script in ("march vol0", "march vol0 -low 256 -high 300", "march vol1 -low 10 -high 20"):
         name = interp.eval(script)
         assert polygons(interp, name) == 0
 
