@@ -374,3 +374,20 @@ def test_spec_defaults_and_widget_answers():
     assert [interp.eval(f"objIs{k} sph0") for k in ("Function", "Volume", "Surface")] == \
         ["1", "0", "0"]
     assert interp.eval("stype sph0") == "sph0 is not a surface"  # C.2.3's wording
+
+
+@pytest.mark.parametrize("algorithm", ["march", "track", "tricon"])
+def test_gsap_and_vp_of_each_mesh_against_trimesh(session, tmp_path, algorithm):
+    surf = session.eval(f"{algorithm} vol0 -low -1 -high 0")
+    _, mesh = export(session, surf, tmp_path)   # trimesh splits track's quads
+    area, volume = 4 * math.pi * RADIUS ** 2, 4 / 3 * math.pi * RADIUS ** 3
+    gsap = float(GSAP.match(session.eval(f"gsap sph0 {surf}")).group(1))
+    assert gsap == pytest.approx(mesh.area - area, rel=1e-5)
+    if mesh.is_watertight:
+        vp = float(VP.match(session.eval(f"vp sph0 {surf}")).group(1))
+        assert vp == pytest.approx(mesh.volume - volume, rel=1e-5)
+    else:
+        # tricon tiles between slices only: no caps, no enclosed volume.
+        assert algorithm == "tricon"
+        with pytest.raises(TclError, match="not closed"):
+            session.eval(f"vp sph0 {surf}")
