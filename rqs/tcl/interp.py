@@ -14,6 +14,7 @@ docs/internals.md.
 """
 
 import numbers
+import os
 import sys
 import traceback
 
@@ -44,6 +45,23 @@ class Var:
 
     def defined(self):
         return self.value is not None or self.arr is not None
+
+
+class EnvArray(dict):
+    """The ::env array: setting or unsetting an element changes the process
+    environment too (Tcl traces env the same way), so `exec` children see it."""
+
+    def __setitem__(self, key, value):
+        os.environ[key] = to_str(value)
+        super().__setitem__(key, value)
+
+    def __delitem__(self, key):
+        os.environ.pop(key, None)
+        super().__delitem__(key)
+
+    def pop(self, key, *default):
+        os.environ.pop(key, None)
+        return super().pop(key, *default)
 
 
 class ElemVar(Var):
@@ -178,8 +196,7 @@ class Interp:
                     "machine": "x86_64", "pathSeparator": ":", "threaded": "1"}
         g["tcl_platform"] = plat
         env = Var()
-        import os
-        env.arr = dict(os.environ)
+        env.arr = EnvArray(os.environ)
         g["env"] = env
 
     # ================================================================ namespaces

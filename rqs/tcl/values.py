@@ -345,9 +345,11 @@ def to_list(v):
             if not v:
                 return []
             r = parse_list(v)
+            # parses are cached (as Tcl keeps a value's list form); bounded
             if len(_list_cache) > 2000:
                 _list_cache.clear()
-            _list_cache[v] = r
+            if len(v) < 4_000_000:
+                _list_cache[v] = r
         return r
     if t is TclDict:
         out = []
