@@ -1309,7 +1309,9 @@ class Proc:
             parts.append("?arg ...?")
         return " ".join(parts)
 
-    def __call__(self, interp, argv):
+    def call(self, interp, argv):
+        """Invoke the procedure (the command function; a bound method is the
+        quickest callable CPython has for this)."""
         caller = interp.frame
         n = len(argv) - 1
         names = self.simple_names
@@ -1355,6 +1357,8 @@ class Proc:
                     return ret[0]
             return proc_signal(interp, r, argv)
         return r
+
+    __call__ = call
 
     def bind(self, argv):
         """Local variables for a call with argv (defaults, args, arity errors)."""
@@ -1442,7 +1446,7 @@ def cmd_proc(interp, argv):
                            "TCL LOOKUP NAMESPACE " + head)
     proc = Proc(interp, tail, params, to_str(argv[3]), ns)
     target = ns.qualify(tail)
-    interp.add_command(target, proc, proc=proc)
+    interp.add_command(target, proc.call, proc=proc)
     return ""
 
 
