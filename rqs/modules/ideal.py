@@ -39,6 +39,7 @@ import numpy as np
 from rqs.tcl.errors import TclError
 
 RTOL = 1e-10
+REQUIRED_RTOL = 1e-6  # design note 10; quad aims at RTOL and must reach at least this
 _GRID = 2049  # points used to bracket the breakpoints of each profile
 
 
@@ -248,15 +249,32 @@ def _breakpoints(rho, t0, t1, radii, extra=()):
 
 
 def _integrate(fn, points):
-    from scipy.integrate import quad
+    """Σ ∫ fn over the pieces; a TclError when the accuracy of note 10 is not reached.
+
+    scipy's IntegrationWarning never reaches the user: its error estimate is
+    checked against design note 10's 1e-6 relative instead.
+    """
+    import warnings
+
+    from scipy.integrate import IntegrationWarning, quad
 
     total = 0.0
+    error = 0.0
     for a, b in zip(points[:-1], points[1:]):
         if b <= a:
             continue
-        value, _ = quad(lambda x: float(fn(np.array([x]))[0]), a, b,
-                        epsabs=0.0, epsrel=RTOL, limit=200)
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore", IntegrationWarning)
+            value, estimate = quad(lambda x: float(fn(np.array([x]))[0]), a, b,
+                                   epsabs=0.0, epsrel=RTOL, limit=200)
         total += value
+        error += estimate
+    if not error <= REQUIRED_RTOL * abs(total):
+        raise TclError(
+            "the ideal isosurface's area/volume integral did not converge: "
+            f"estimate {total:.6g} with error {error:.2g}, not within the "
+            f"{REQUIRED_RTOL:g} relative accuracy design note 10 requires"
+        )
     return total
 
 
