@@ -290,3 +290,17 @@ def test_torus_cut_through_its_tube():
     phi0 = math.asin(h / s)
     expected = 4 * math.pi ** 2 * R * s - 2 * math.pi * s * R * (math.pi - 2 * phi0)
     assert ideal.level_area(t, 0.0, box) == pytest.approx(expected, rel=1e-9)
+
+
+def test_unconverged_quadrature_is_a_tcl_error_not_a_python_warning(recwarn):
+    # QA B8: a degenerate Marschner-Lobb level (its maximum) made scipy print
+    # IntegrationWarnings with Python file names; now it is a clear Tcl error.
+    from rqs.shell import make_interp
+    from rqs.tcl.errors import TclError
+
+    interp = make_interp("rqs", [])
+    interp.eval("load_module march; load_module rqs.so InstallRQS; fmarschnerlobb")
+    interp.eval("volume float 14 14 14 -function ml0; set m [vol0 max]")
+    with pytest.raises(TclError, match="did not converge"):
+        interp.eval("gsap ml0 [march vol0 -low $m -high $m] -relative")
+    assert not [w for w in recwarn if "Integration" in type(w.message).__name__]
