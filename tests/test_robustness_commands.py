@@ -576,6 +576,27 @@ def test_random_arguments_give_a_result_or_a_clean_error(interp, before, command
 
 
 
+def test_a_flat_world_cannot_grow_nodes_along_its_flat_axis(interp, before):
+    # A one-node axis may have min = max; more nodes there would divide by 0.
+    flat = interp.eval("volume float 4 4 1 -world {0 0 0} {1 1 0}")
+    assert_clean_error(interp, before, f"{flat} create 4 4 4", "no extent along z")
+    assert interp.eval(f"{flat} depth") == "1"  # unchanged
+    assert_clean_error(interp, before, f"volume float 4 4 4 -function {flat}", "-world")
+    grown = interp.eval(f"volume float 4 4 4 -function {flat} -world {{0 0 0}} {{1 1 1}}")
+    assert interp.eval(f"{grown} voxelDepth") == "0.3333333333333333"
+    interp.eval(f"{flat} world {{0 0 0}} {{1 1 1}}")
+    interp.eval(f"{flat} create 4 4 4")
+    assert interp.eval(f"{flat} depth") == "4"
+
+
+def test_an_empty_spline_says_it_has_no_patches(interp, before):
+    empty = interp.eval("splcon vol0 -low 100 -high 200")
+    assert interp.eval(f"spline {empty} npatches") == "0"
+    for script in (f"splmesh {empty} 0", f"splcontrol {empty} 0"):
+        message = assert_clean_error(interp, before, script)
+        assert message == "patch 0 does not exist: the spline has no patches"
+
+
 def test_ivp_measures_a_surface_whose_band_is_open_below(interp, before):
     # Design note 12: tau is the band end nearer to F(p), for {-Inf 0} always 0,
     # so the result equals that of any band whose low end is far enough away.

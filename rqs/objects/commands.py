@@ -198,9 +198,12 @@ def cmd_spline(interp, argv):
 
 def _patch_index(surf, word):
     index = get_int(word)
+    if surf.npatches == 0:
+        raise TclError(f"patch {index} does not exist: the spline has no patches")
     if not 0 <= index < surf.npatches:
-        raise TclError(f"patch {index} does not exist: the spline has {surf.npatches} patches "
-                       f"(0..{surf.npatches - 1})")
+        patches = "1 patch (0)" if surf.npatches == 1 else \
+            f"{surf.npatches} patches (0..{surf.npatches - 1})"
+        raise TclError(f"patch {index} does not exist: the spline has {patches}")
     return index
 
 

@@ -25,7 +25,7 @@ from rqs.objects.datatypes import format_number, format_points, parse_point3
 from rqs.tcl.errors import TclError
 from rqs.tcl.options import STR as STRING
 from rqs.tcl.options import choice, parse_options
-from rqs.tcl.values import get_double, get_int, join_list
+from rqs.tcl.values import format_double, get_double, get_int, join_list
 
 DTYPES = {"byte": np.uint8, "float": np.float32}
 LEVELS = 255  # N of Sec. 2.2: byte values 0..255
@@ -133,8 +133,18 @@ class Volume(RQSObject):
     @classmethod
     def from_function(cls, function, dtype, width, height, depth, world=None, bad=0.0):
         """Sample a function (or a volume, trilinearly) at the nodes; world defaults to its world."""
-        vol = cls(dtype, width, height, depth,
-                  world=function.world if world is None else world, bad=bad)
+        vol = cls(dtype, width, height, depth, bad=bad)
+        if world is not None:
+            vol.set_world(world)
+        else:
+            try:
+                vol.set_world(function.world)
+            except TclError:
+                # A one-node volume's world may be flat along that axis.
+                raise TclError(
+                    f"the reference's world {format_points(*function.world)} has no extent "
+                    f"along an axis where a {width}x{height}x{depth} volume has more than "
+                    f"one node: give the new volume a -world") from None
         vol.sample(function)
         return vol
 
@@ -307,6 +317,15 @@ class Volume(RQSObject):
     def create(self, width, height, depth):
         """(Re)allocate as zeros; a default world follows the new dimensions."""
         check_dimensions(self.dtype, width, height, depth)
+        if not self.world_is_default:
+            # A world made for one node along an axis may have no extent there.
+            for axis, n in zip("xyz", (width, height, depth)):
+                lo, hi = self.world[:, "xyz".index(axis)]
+                if n > 1 and hi == lo:
+                    raise TclError(
+                        f"cannot create {width}x{height}x{depth}: the volume's world has no "
+                        f"extent along {axis} (min = max = {format_double(float(lo))}); give it "
+                        f"one first with the world subcommand")
         self.data = None  # release the old array before allocating the new one
         self.data = np.zeros((depth, height, width), dtype=DTYPES[self.dtype])
         self._dims = (width, height, depth)
