@@ -329,14 +329,14 @@ def test_session_with_argv(tmp_path):
     assert float(lines[1]) == pytest.approx(4 * math.pi * 0.25)
 
 
-@pytest.mark.xfail(strict=True, reason="rqs/modules/ideal.py: scipy's IntegrationWarning, with "
-                   "Python source lines, reaches the user's stderr when the ideal Marschner-Lobb "
-                   "area does not converge (docs/qa.md B8)")
 def test_no_python_warning_reaches_the_user():
+    # A Marschner-Lobb band at the function's maximum: the ideal area's
+    # quadrature does not converge; the user gets a Tcl error, not scipy's warning.
     run = rqs("-c", "load_module march; load_module rqs.so InstallRQS; fmarschnerlobb\n"
                     "volume float 14 14 14 -function ml0; set m [vol0 max]\n"
-                    "catch {gsap ml0 [march vol0 -low $m -high $m] -relative}")
+                    "catch {gsap ml0 [march vol0 -low $m -high $m] -relative} msg; puts $msg")
     assert run.returncode == 0
+    assert "did not converge" in run.stdout
     assert "Warning" not in run.stderr and ".py" not in run.stderr, run.stderr
 
 
