@@ -391,3 +391,24 @@ def test_gsap_and_vp_of_each_mesh_against_trimesh(session, tmp_path, algorithm):
         assert algorithm == "tricon"
         with pytest.raises(TclError, match="not closed"):
             session.eval(f"vp sph0 {surf}")
+
+
+def first_stderr_line_when_stdout_closes(command, script):
+    """Run a script whose reader stops after one line; return stderr's first line."""
+    proc = subprocess.Popen([*command, str(script)], stdout=subprocess.PIPE,
+                            stderr=subprocess.PIPE, cwd=ROOT,
+                            env={**os.environ, "PYTHONPATH": str(ROOT)})
+    proc.stdout.readline()
+    proc.stdout.close()
+    _, err = proc.communicate(timeout=120)
+    return proc.returncode, err.decode().splitlines()[0]
+
+
+@pytest.mark.xfail(strict=True, reason="rqs/tcl channels: writing to a closed pipe is "
+                   "'internal error in \"puts\": BrokenPipeError' with a Python traceback; "
+                   "tclsh 8.6 says 'error writing \"stdout\": broken pipe' (docs/qa.md B11)")
+def test_a_closed_stdout_pipe_is_a_tcl_error(tmp_path):
+    script = tmp_path / "many.tcl"
+    script.write_text('for {set i 0} {$i < 200000} {incr i} { puts "line $i" }\n')
+    expected = (1, 'error writing "stdout": broken pipe')   # tclsh 8.6's answer
+    assert first_stderr_line_when_stdout_closes([sys.executable, "-m", "rqs"], script) == expected
