@@ -436,3 +436,32 @@ def test_a_closed_stdout_gives_no_python_traceback():
                          capture_output=True, text=True, cwd=ROOT, timeout=120,
                          env={**os.environ, "PYTHONPATH": str(ROOT)})
     assert "Traceback" not in run.stderr, run.stderr
+
+
+def test_render_the_error_image_to_a_file(tmp_path):
+    # The rendering session of the README: march, pdpImage, glMeshErrorImage, glImage get.
+    out = tmp_path / "error.ppm"
+    run = rqs("-c", f"""
+        load_module march; load_module rqs.so InstallRQS
+        fsphere -radius 1.0 -world {{-1.5 -1.5 -1.5}} {{1.5 1.5 1.5}}
+        volume float 16 16 16 -function sph0
+        set s [march vol0 -low -10 -high 0]
+        glRaster .r -width 64 -height 64
+        glClearColor -color {{0 0 0 1}}
+        glEnable depth_test
+        glMatrixMode projection; glLoadIdentity; glOrtho -1.2 1.2 -1.2 1.2 -5 5
+        glMatrixMode modelview; glLoadIdentity
+        set range [pdpImage sph0 $s]
+        glMeshErrorImage $s {{*}}$range
+        glImage get {out}
+        puts $range""")
+    assert run.returncode == 0, run.stderr
+    low, high = map(float, run.stdout.split())
+    assert 0 <= low < high < 2 * 3 / 15          # within two voxels of the sphere
+    header = out.read_bytes()[:15].split()
+    assert header[:4] == [b"P6", b"64", b"64", b"255"]
+    pixels = np.frombuffer(out.read_bytes()[-64 * 64 * 3:], np.uint8).reshape(64, 64, 3)
+    assert pixels[0, 0].tolist() == [0, 0, 0]                # background at a corner
+    disc = pixels[16:48, 16:48].reshape(-1, 3)
+    assert (disc.sum(axis=1) > 0).all()                       # the sphere covers the centre
+    assert len({tuple(p) for p in disc}) > 10                 # coloured by error, not flat
