@@ -516,6 +516,48 @@ def run_after_events(interp, wait=False):
     return ran
 
 
+def queue_idle(interp, script):
+    """Queue `script` as an idle event (for fcopy -command and the like)."""
+    return _after_queue(interp).add("idle", None, script)
+
+
+def cmd_update(interp, argv):
+    """update ?idletasks?: run the queued events that are due."""
+    if len(argv) > 2:
+        raise _wrong("update ?idletasks?")
+    if len(argv) == 2:
+        word = to_str(argv[1])
+        if not word or not "idletasks".startswith(word):
+            raise TclError(f'bad option "{word}": must be idletasks',
+                           f"TCL LOOKUP INDEX option {word}")
+    run_after_events(interp)
+    return None
+
+
+def cmd_vwait(interp, argv):
+    """vwait name: run events until the variable is written."""
+    if len(argv) != 2:
+        raise _wrong("vwait name")
+    name = to_str(argv[1])
+    q = _after_queue(interp)
+
+    def state():
+        if not interp.var_exists(name):
+            return None
+        try:
+            return id(interp.get_value(name)), interp.get_var(name)
+        except TclError:
+            return ("array",)
+    before = state()
+    while True:
+        if not q.events:
+            raise TclError(f'can\'t wait for variable "{name}": would wait forever',
+                           "TCL EVENT NO_SOURCES")
+        run_after_events(interp, wait=True)
+        if state() != before:
+            return None
+
+
 def cmd_after(interp, argv):
     """after ms ?script ...? | after cancel id|script | after idle script | after info ?id?"""
     if len(argv) < 2:
@@ -566,4 +608,5 @@ def cmd_after(interp, argv):
     return make_list([script, kind])
 
 
-COMMANDS = {"clock": cmd_clock, "time": cmd_time, "after": cmd_after}
+COMMANDS = {"clock": cmd_clock, "time": cmd_time, "after": cmd_after,
+            "update": cmd_update, "vwait": cmd_vwait}

@@ -1125,7 +1125,158 @@ def _run_pipeline(interp, commands, pipe_stderr, stdin_data, stdin_file, stdout_
     return output
 
 
+# ---------------------------------------------------------------- chan, fcopy, pid, encoding
+
+def cmd_fcopy(interp, argv):
+    """fcopy input output ?-size size? ?-command callback?
+
+    The copy is done at once; with -command the callback is queued as an
+    idle event with the byte count, as the event loop would report it."""
+    usage = "fcopy input output ?-size size? ?-command callback?"
+    if len(argv) < 3 or len(argv) % 2 == 0:
+        raise _wrong(usage)
+    src = get_channel(interp, to_str(argv[1]))
+    dst = get_channel(interp, to_str(argv[2]))
+    size = None
+    callback = None
+    for k in range(3, len(argv), 2):
+        opt = match_prefix(to_str(argv[k]), ["-command", "-size"], "option")
+        if opt == "-size":
+            size = to_int(argv[k + 1])
+            if size < 0:
+                size = None
+        else:
+            callback = to_str(argv[k + 1])
+    if not src.readable:
+        raise TclError(f'channel "{src.name}" wasn\'t opened for reading')
+    if not dst.writable:
+        raise TclError(f'channel "{dst.name}" wasn\'t opened for writing')
+    data = src.read(size)
+    dst.write(data)
+    count = len(data.encode(python_encoding(dst.encoding), "rqs-tcl")) \
+        if dst.encoding != "binary" else len(data)
+    if callback is not None:
+        from .cmd_clock import queue_idle
+        queue_idle(interp, join_words([callback, str(count)]))
+        return None
+    return count
+
+
+def join_words(words):
+    from .values import join_list
+    return join_list(words)
+
+
+def cmd_pid(interp, argv):
+    """pid ?channelId?"""
+    if len(argv) > 2:
+        raise _wrong("pid ?channelId?")
+    if len(argv) == 1:
+        return os.getpid()
+    chan = get_channel(interp, to_str(argv[1]))
+    procs = getattr(chan, "procs", [])
+    return make_list([p.pid for p in procs])
+
+
+_CHAN_SUBCOMMANDS = ["blocked", "close", "configure", "copy", "create", "eof", "event",
+                     "flush", "gets", "names", "pending", "pipe", "pop", "postevent",
+                     "push", "puts", "read", "seek", "tell", "truncate"]
+
+
+def cmd_chan(interp, argv):
+    """chan subcommand ?arg ...? (the subcommands that need no event loop
+    or reflected channels)."""
+    if len(argv) < 2:
+        raise _wrong("chan subcommand ?arg ...?")
+    word = to_str(argv[1])
+    hits = [n for n in _CHAN_SUBCOMMANDS if n.startswith(word)] if word else []
+    if word not in _CHAN_SUBCOMMANDS and len(hits) != 1:
+        raise TclError(f'unknown or ambiguous subcommand "{word}": must be '
+                       f"{choice_list(_CHAN_SUBCOMMANDS)}", f"TCL LOOKUP SUBCOMMAND {word}")
+    sub = word if word in _CHAN_SUBCOMMANDS else hits[0]
+    rest = list(argv[2:])
+    plain = {"close": cmd_close, "configure": cmd_fconfigure, "copy": cmd_fcopy,
+             "eof": cmd_eof, "flush": cmd_flush, "gets": cmd_gets, "puts": cmd_puts,
+             "read": cmd_read, "seek": cmd_seek, "tell": cmd_tell}
+    if sub in plain:
+        return plain[sub](interp, [sub] + rest)
+    if sub == "names":
+        if len(rest) > 1:
+            raise _wrong("chan names ?pattern?")
+        names = list(channel_table(interp).channels)
+        if rest:
+            pat = to_str(rest[0])
+            names = [n for n in names if string_match(pat, n)]
+        return make_list(names)
+    if sub == "blocked":
+        if len(rest) != 1:
+            raise _wrong("chan blocked channelId")
+        get_channel(interp, to_str(rest[0]))
+        return 0
+    if sub == "pending":
+        if len(rest) != 2:
+            raise _wrong("chan pending mode channelId")
+        mode = match_prefix(to_str(rest[0]), ["input", "output"], "mode")
+        chan = get_channel(interp, to_str(rest[1]))
+        if mode == "input":
+            return len(chan.text) if chan.readable else -1
+        return len(getattr(chan, "wbuf", b"")) if chan.writable else -1
+    if sub == "truncate":
+        if len(rest) not in (1, 2):
+            raise _wrong("chan truncate channelId ?length?")
+        chan = get_channel(interp, to_str(rest[0]))
+        raw = getattr(chan, "raw", None)
+        if raw is None or not hasattr(raw, "truncate") or not chan.writable:
+            raise TclError(f'error during truncate on "{chan.name}": invalid argument',
+                           "POSIX EINVAL {invalid argument}")
+        chan.flush()
+        length = to_int(rest[1]) if len(rest) == 2 else chan.tell()
+        raw.truncate(length)
+        return None
+    raise TclError(f'chan {sub} is not supported by rqs (it needs the event loop or '
+                   "reflected channels)")
+
+
+_TCL_ENCODINGS = ["ascii", "binary", "cp1252", "cp437", "identity", "iso8859-1",
+                  "iso8859-15", "iso8859-2", "unicode", "utf-16", "utf-16be", "utf-16le",
+                  "utf-8"]
+
+
+def cmd_encoding(interp, argv):
+    """encoding convertto|convertfrom ?encoding? data | names | system ?encoding?
+
+    Binary strings are represented as Tcl does: one character per byte."""
+    if len(argv) < 2:
+        raise _wrong("encoding subcommand ?arg ...?")
+    sub = match_prefix(to_str(argv[1]), ["convertfrom", "convertto", "dirs", "names",
+                                          "system"], "option")
+    if sub in ("convertto", "convertfrom"):
+        if len(argv) not in (3, 4):
+            raise _wrong(f"encoding {sub} ?encoding? data")
+        name = to_str(argv[2]) if len(argv) == 4 else "utf-8"
+        codec = python_encoding(name)
+        data = to_str(argv[-1])
+        if name in ("binary", "identity"):
+            return data
+        if sub == "convertto":
+            return data.encode(codec, "rqs-tcl").decode("latin-1")
+        raw = data.encode("latin-1", "replace")
+        return raw.decode(codec, "rqs-tcl")
+    if sub == "names":
+        return make_list(list(_TCL_ENCODINGS))
+    if sub == "system":
+        if len(argv) == 3:
+            python_encoding(to_str(argv[2]))
+            return None
+        return "utf-8"
+    return make_list([])
+
+
 COMMANDS = {
+    "chan": cmd_chan,
+    "fcopy": cmd_fcopy,
+    "pid": cmd_pid,
+    "encoding": cmd_encoding,
     "puts": cmd_puts,
     "gets": cmd_gets,
     "read": cmd_read,
