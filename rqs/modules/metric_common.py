@@ -51,6 +51,10 @@ def get_args(interp, argv, usage):
         raise TclError(f'wrong # args: should be "{argv[0]} {usage}"')
     reference = get_reference(interp, argv[1])
     surface = get_surface(interp, argv[2])
+    if reference.kind == "volume":
+        data = _volume_data(reference)
+        if not (data.dtype.kind != "f" or np.isfinite(data).any()):
+            raise TclError(f'reference volume "{argv[1]}" has no finite sample')
     check_not_empty(surface, argv[2])
     return reference, surface
 
@@ -245,13 +249,16 @@ def resolve_band(reference, surface, low=None, high=None):
     if low > high:
         raise TclError(f"threshold band is empty: low {format_level(low)} is above "
                        f"high {format_level(high)}")
-    source = surface.volume
-    if source is not None and getattr(source, "data", None) is None:
-        source = None  # the volume was destroyed: fall back to the reference's range
+    # The source volume as it was when the surface was made (QA B10): a later
+    # clear, create or destroy of that volume does not change the metrics.
+    source = getattr(surface, "source", None)
+    if reference is surface.volume and reference is not None:
+        source = reference
     tau_low = to_reference_units(low, source, reference)
     tau_high = to_reference_units(high, source, reference)
-    if source is not None:
-        data_min, data_max = _data_range(source)
+    data_range = _source_range(source)
+    if data_range is not None:
+        data_min, data_max = data_range
         active_low, active_high = data_min < low, data_max > high
     else:
         ref_min, ref_max = reference_range(reference)
@@ -260,17 +267,26 @@ def resolve_band(reference, surface, low=None, high=None):
     return Band(low, high, tau_low, tau_high, active_low, active_high, byte)
 
 
-def _data_range(volume):
-    """(min, max) of a volume's samples, NaNs ignored."""
-    data = _volume_data(volume)
-    return float(np.nanmin(data)), float(np.nanmax(data))
+def _source_range(source):
+    """(min, max) of the source's finite samples, or None when there are none."""
+    if source is None:
+        return None
+    if hasattr(source, "data_range"):
+        return source.data_range
+    if getattr(source, "data", None) is None:
+        return None
+    data = _volume_data(source)
+    finite = data[np.isfinite(data)] if data.dtype.kind == "f" else data
+    if finite.size == 0:
+        return None
+    return float(finite.min()), float(finite.max())
 
 
 def world_box(reference, surface):
     """The box the ideal surface is clipped to: the world of the surface's volume."""
-    volume = surface.volume
-    if volume is not None and getattr(volume, "world", None) is not None:
-        return np.asarray(volume.world, dtype=np.float64)
+    source = getattr(surface, "source", None)
+    if source is not None and source.world is not None:
+        return np.asarray(source.world, dtype=np.float64)
     return np.asarray(reference.world, dtype=np.float64)
 
 

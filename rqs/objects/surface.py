@@ -19,6 +19,36 @@ CATMULL_ROM_BASIS = np.array(
 ) / 2.0
 
 
+class SourceRecord:
+    """A snapshot of a surface's source volume: dtype, world, scale, data range.
+
+    `to_function_units` converts the surface's band levels exactly as the
+    volume did when the surface was made (design note 6).
+    """
+
+    def __init__(self, volume):
+        import warnings
+
+        self.dtype = getattr(volume, "dtype", None)
+        self.scale = getattr(volume, "scale", None)
+        world = getattr(volume, "world", None)
+        self.world = None if world is None else np.array(world, dtype=np.float64)
+        self.data_range = None
+        data = getattr(volume, "data", None)
+        if data is not None and data.size:
+            with warnings.catch_warnings():
+                warnings.simplefilter("ignore", RuntimeWarning)  # all-NaN data
+                lo, hi = float(np.nanmin(data)), float(np.nanmax(data))
+            if not (np.isnan(lo) or np.isnan(hi)):
+                self.data_range = (lo, hi)
+
+    def to_function_units(self, level):
+        if self.scale is None:
+            return level
+        fmin, fmax = self.scale
+        return fmin + float(level) / 255.0 * (fmax - fmin)
+
+
 class Surface(RQSObject):
     kind = "surface"
     name = "surface"
@@ -27,6 +57,9 @@ class Surface(RQSObject):
         self.low = low
         self.high = high
         self.volume = volume
+        # What the metrics need of the volume, as it was when the surface was
+        # made: clearing or re-creating the volume later must not change them.
+        self.source = SourceRecord(volume) if volume is not None else None
 
     # -- Tcl widget: `surf0 name`, `surf0 threshold`; C.2.3's commands cover the rest.
 
