@@ -465,3 +465,33 @@ def test_render_the_error_image_to_a_file(tmp_path):
     disc = pixels[16:48, 16:48].reshape(-1, 3)
     assert (disc.sum(axis=1) > 0).all()                       # the sphere covers the centre
     assert len({tuple(p) for p in disc}) > 10                 # coloured by error, not flat
+
+
+def test_byte_volume_metrics_compare_in_function_units(tmp_path):
+    # Design note 6: bytes v' = floor((v - min)/(max - min) 255), min and max of the
+    # samples; a byte level L stands for F = min + L/255 (max - min), and pdp/ivp
+    # measure against the isosurface F = tau of the sphere function.
+    interp = make_interp("rqs", [])
+    interp.eval("load_module march; load_module rqs.so InstallRQS")
+    interp.eval("fsphere -radius 1.0 -world {-1.5 -1.5 -1.5} {1.5 1.5 1.5}")
+    interp.eval("volume byte 24 24 24 -function sph0")
+    nodes = np.linspace(-1.5, 1.5, 24)
+    x, y, z = np.meshgrid(nodes, nodes, nodes, indexing="ij")
+    samples = x ** 2 + y ** 2 + z ** 2 - 1.0
+    fmin, fmax = samples.min(), samples.max()
+    assert [float(v) for v in interp.eval("vol0 scale").split()] == pytest.approx([fmin, fmax])
+    level = 80
+    tau = fmin + level / 255 * (fmax - fmin)
+    surf = interp.eval(f"march vol0 -low 0 -high {level}")
+    _, mesh = export(interp, surf, tmp_path)
+    points, _ = trimesh.sample.sample_surface(mesh, 400_000, seed=11)
+    r = np.linalg.norm(points, axis=1)
+    truth_pdp = np.abs(r - math.sqrt(1 + tau)).mean()       # distance to F = tau
+    truth_ivp = (((r ** 2 - 1 - tau) / tau) ** 2).mean()     # H of design note 12
+    pdp = PDP.match(interp.eval(f"pdp sph0 {surf} -nsamples 20000 -seed 4"))
+    assert abs(float(pdp.group(3)) - truth_pdp) < 4 * float(pdp.group(4)) + 1e-3 * truth_pdp
+    ivp = IVP.match(interp.eval(f"ivp sph0 {surf} -nsamples 20000 -seed 4"))
+    assert abs(float(ivp.group(5)) - truth_ivp) < 4 * float(ivp.group(6)) + 1e-3 * truth_ivp
+    # The band ivp reports is the surface's, in byte levels.
+    assert [float(ivp.group(3)), float(ivp.group(4))] == [0.0, 80.0]
+    assert [float(v) for v in interp.eval(f"sthreshold {surf}").split()] == [0.0, 80.0]
