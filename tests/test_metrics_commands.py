@@ -291,3 +291,19 @@ def test_gsap_and_vp_status_report_both_quantities(interp):
     assert float(area_line.split()[4].rstrip(",")) == pytest.approx(surf.area(), rel=1e-8)
     assert float(area_line.split()[-1]) == pytest.approx(4 * math.pi, rel=1e-8)
     assert float(volume_line.split()[-1]) == pytest.approx(4 / 3 * math.pi, rel=1e-8)
+
+
+def test_metrics_use_the_source_volume_as_it_was_when_the_surface_was_made():
+    # QA B10: clearing or deleting the source volume later must not change a
+    # byte surface's band in function units (design note 6).
+    from rqs.shell import make_interp
+
+    interp = make_interp("rqs", [])
+    interp.eval("load_module march; load_module rqs.so InstallRQS")
+    interp.eval("fsphere -radius 0.6; volume byte 8 8 8 -function sph0")
+    interp.eval("set b [march vol0 -low 0 -high 40]")
+    before = interp.eval("pdp sph0 $b -nsamples 50 -seed 3")
+    interp.eval("vol0 clear")
+    assert interp.eval("pdp sph0 $b -nsamples 50 -seed 3") == before
+    interp.eval("objDelete vol0")
+    assert interp.eval("pdp sph0 $b -nsamples 50 -seed 3") == before
