@@ -170,9 +170,27 @@ _CLASSES = ["alnum", "alpha", "ascii", "control", "boolean", "digit", "double", 
             "false", "graph", "integer", "list", "lower", "print", "punct", "space",
             "true", "upper", "wideinteger", "wordchar", "xdigit"]
 
-_NUMBER_PREFIX = re.compile(
-    r"[ \t\n\v\f\r]*[+-]?(?:0[xX][0-9a-fA-F]*|0[bB][01]*|0[oO][0-7]*|[0-9]*\.?[0-9]*"
-    r"(?:[eE][+-]?[0-9]*)?)")
+_INT_PREFIX = re.compile(
+    r"[ \t\n\v\f\r]*[+-]?(?:0[xX][0-9a-fA-F]+|0[bB][01]+|0[oO][0-7]+|0[0-7]*|[1-9][0-9]*)")
+_DOUBLE_PREFIX = re.compile(
+    r"[ \t\n\v\f\r]*[+-]?(?:(?i:infinity|inf|nan)|0[xX][0-9a-fA-F]+|0[bB][01]+|0[oO][0-7]+"
+    r"|(?:[0-9]+\.?[0-9]*|\.[0-9]+)(?:[eE][+-]?[0-9]+)?)")
+_LEADING_OCTAL = re.compile(r"[ \t\n\v\f\r]*[+-]?0[0-7]*(?=[89])")
+
+
+def _number_failindex(s, integer):
+    """Where tclsh's number parse of s stops: after the longest complete
+    number at its start (0 when there is none), as -failindex reports."""
+    m = (_INT_PREFIX if integer else _DOUBLE_PREFIX).match(s)
+    if not m:
+        return 0
+    end = m.end()
+    if not integer:
+        octal = _LEADING_OCTAL.match(s)
+        text = m.group(0)
+        if octal and "." not in text and "e" not in text.lower():
+            end = octal.end()
+    return end
 
 
 # An integer with a leading zero and a digit 8 or 9 is not a number in Tcl.
@@ -213,12 +231,6 @@ def _list_failindex(s):
     return 0
 
 
-def _number_failindex(s):
-    """Where a number scan of s stops (the -failindex of integer/double)."""
-    m = _NUMBER_PREFIX.match(s)
-    return m.end() if m else 0
-
-
 def _string_is(cls, s):
     """(result, failindex) of `string is cls s` for a non-empty s."""
     pred = _CHAR_CLASSES.get(cls)
@@ -230,14 +242,14 @@ def _string_is(cls, s):
     if cls in ("integer", "wideinteger", "entier"):
         v = parse_int(s)
         if v is None:
-            return False, _number_failindex(s)
+            return False, _number_failindex(s, True)
         bits = {"integer": 32, "wideinteger": 64}.get(cls)
         if bits and not -(1 << bits) < v < (1 << bits):
-            return False, _number_failindex(s)
+            return False, -1        # a number, but out of range
         return True, None
     if cls == "double":
         if parse_number(s) is None or _BAD_OCTAL.match(s):
-            return False, _number_failindex(s)
+            return False, _number_failindex(s, False)
         return True, None
     if cls == "boolean":
         ok = s in ("0", "1") or is_true_string(s)
