@@ -260,3 +260,65 @@ def test_expr_shifts_agree_with_python(a, op, b):
 @given(st.integers(-50, 50), st.integers(0, 40))
 def test_expr_power_agrees_with_python(a, b):
     assert Interp().eval(f"expr {{{a} ** {b}}}") == str(a ** b)
+
+
+# ---------------------------------------------------------------- expr vs tclsh
+
+_EXPR_OPS = ["+", "-", "*", "/", "%", "**", "<<", ">>", "&", "|", "^", "<", ">", "<=", ">=",
+             "==", "!=", "&&", "||", "eq", "ne"]
+_EXPR_F1 = ["abs", "int", "double", "round", "ceil", "floor", "sqrt", "exp", "log", "sin",
+            "cos", "entier", "wide", "bool", "isqrt", "tanh", "atan"]
+_EXPR_F2 = ["pow", "fmod", "hypot", "atan2", "max", "min"]
+
+
+def _random_expr(rnd, depth=0, canonical=False):
+    """A random expression; with canonical, numbers only in their canonical
+    spelling (Tcl passes some non-canonical literals through ?: unchanged)."""
+    if depth > 3 or rnd.random() < 0.3:
+        k = rnd.randint(0, 9)
+        if k < 4:
+            return str(rnd.randint(-20, 20))
+        if k == 4:
+            return str(rnd.randint(-10 ** 20, 10 ** 20))
+        if k < 7:
+            return repr(round(rnd.uniform(-100, 100), rnd.randint(0, 4)))
+        if k == 7 and not canonical:
+            return rnd.choice(["0x1f", "0b101", "0o17", "1e3", ".5", "2.", "1e-3", "017"])
+        if k == 8 and not canonical:
+            return rnd.choice(['"3"', '"abc"', "{4}", '"1.5"', '""', '"true"', '"0x10"'])
+        return rnd.choice(["1.0", "0", "-0.0", "1e+300", "3.0"])
+    k = rnd.randint(0, 9)
+    sub = lambda: _random_expr(rnd, depth + 1, canonical)  # noqa: E731
+    if k < 5:
+        return f"({sub()} {rnd.choice(_EXPR_OPS)} {sub()})"
+    if k == 5:
+        return f"{rnd.choice('-!~+')}{sub()}"
+    if k == 6:
+        return f"{rnd.choice(_EXPR_F1)}({sub()})"
+    if k == 7:
+        return f"{rnd.choice(_EXPR_F2)}({sub()}, {sub()})"
+    if k == 8:
+        branch = lambda: _random_expr(rnd, depth + 1, True)  # noqa: E731
+        return f"({sub()} ? {branch()} : {branch()})"
+    return f"({sub()} {rnd.choice(['in', 'ni'])} {{1 2 3 abc}})"
+
+
+@pytest.mark.skipif(TCLSH is None, reason="tclsh not installed")
+@pytest.mark.parametrize("seed", [1, 2, 3, 4])
+def test_random_expressions_match_tclsh(seed):
+    """Results and error messages of 300 random expressions, against tclsh."""
+    import random
+    rnd = random.Random(seed)
+    exprs = [_random_expr(rnd) for _ in range(300)]
+    script = "".join(
+        "if {[catch {expr {%s}} r]} {puts \"E: [string map {\\n |} $r]\"} "
+        "else {puts \"V: $r\"}\n" % e for e in exprs)
+    want = subprocess.run([TCLSH], input=script.encode(), capture_output=True
+                          ).stdout.decode().splitlines()
+    interp = Interp()
+    interp.stdout = io.StringIO()
+    interp.eval(script)
+    got = interp.stdout.getvalue().splitlines()
+    bad = [(e, w, g) for e, w, g in zip(exprs, want, got) if w != g]
+    assert len(want) == len(got) == len(exprs)
+    assert bad == []

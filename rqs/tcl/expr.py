@@ -101,7 +101,7 @@ class _Lexer:
                     f'should be "${w}" or "{{{w}}}" or "{w}(...)" or ...' + hint,
                     "TCL PARSE EXPR BAREWORD")
             self.i = j
-            return _Tok("operand", ("num", v), i, j)
+            return _Tok("operand", ("num", v, text), i, j)
         if c == "$":
             ref, j = self.p._var(i)
             if ref is None:
@@ -289,13 +289,24 @@ def _nonnum(v, op):
                     "ARITH DOMAIN {non-numeric string}")
 
 
+def _nan_operand(op):
+    return TclError(f'can\'t use non-numeric floating-point value as operand of "{op}"',
+                    "ARITH DOMAIN {non-numeric floating-point value}")
+
+
 def num(v, op):
     c = v.__class__
-    if c is int or c is float:
+    if c is int:
+        return v
+    if c is float:
+        if v != v:
+            raise _nan_operand(op)
         return v
     r = parse_number(v if c is str else to_str(v))
     if r is None:
         raise _nonnum(v, op)
+    if r != r:
+        raise _nan_operand(op)
     return r
 
 
@@ -383,8 +394,11 @@ def op_mod(a, b):
 
 
 def op_pow(a, b):
+    a0 = a
     a = num(a, "**")
     b = num(b, "**")
+    if b.__class__ is int and b == 1 and a.__class__ is int:
+        return a0           # Tcl returns the base operand itself
     if a.__class__ is int and b.__class__ is int:
         if b < 0:
             if a == 0:
@@ -395,7 +409,20 @@ def op_pow(a, b):
             if a == -1:
                 return -1 if b % 2 else 1
             return 0
-        return a ** b
+        if a in (0, 1):
+            return a if b else 1
+        if a == -1:
+            return -1 if b % 2 else 1
+        # a result of over a billion bits: Tcl refuses it the same way
+        if b * (abs(a).bit_length() - 1) > 2 ** 30:
+            raise TclError("exponent too large", "ARITH DOMAIN {exponent too large}")
+        try:
+            return a ** b
+        except MemoryError:
+            raise TclError("exponent too large", "ARITH DOMAIN {exponent too large}")
+    if a == 0 and b < 0:
+        raise TclError("exponentiation of zero by negative power",
+                       "ARITH DOMAIN {exponentiation of zero by negative power}")
     try:
         return _check(math.pow(float(a), float(b)))
     except OverflowError:
@@ -404,12 +431,27 @@ def op_pow(a, b):
         raise _domain()
 
 
+_INT_MAX = 2 ** 31 - 1
+
+
+def _too_large():
+    return TclError("integer value too large to represent",
+                    "ARITH IOVERFLOW {integer value too large to represent}")
+
+
 def op_shl(a, b):
     a = intarg(a, "<<")
     b = intarg(b, "<<")
     if b < 0:
         raise TclError("negative shift argument", "NONE")
-    return a << b
+    if a == 0:
+        return 0
+    if b > _INT_MAX:
+        raise _too_large()
+    try:
+        return a << b
+    except MemoryError:
+        raise _too_large()
 
 
 def op_shr(a, b):
@@ -417,6 +459,8 @@ def op_shr(a, b):
     b = intarg(b, ">>")
     if b < 0:
         raise TclError("negative shift argument", "NONE")
+    if b > a.bit_length():
+        return -1 if a < 0 else 0
     return a >> b
 
 
@@ -515,6 +559,8 @@ def un_not(a):
     if c is int:
         return 0 if a else 1
     if c is float:
+        if a != a:
+            raise _nan_operand("!")
         return 0 if a else 1
     s = to_str(a)
     r = parse_number(s)
@@ -533,12 +579,19 @@ def un_bnot(a):
 UNOPS = {"-": un_minus, "+": un_plus, "!": un_not, "~": un_bnot}
 
 
+def not_a_number():
+    return TclError("floating point value is Not a Number",
+                    "ARITH DOMAIN {floating point value is Not a Number}")
+
+
 def truth(v):
     """Boolean value of an operand of && || ?: (tclsh's messages)."""
     c = v.__class__
     if c is int:
         return v != 0
     if c is float:
+        if v != v:
+            raise not_a_number()
         return v != 0.0
     return to_bool(v)
 
@@ -593,6 +646,14 @@ def compile_expr(compiler, src, base, in_proc):
     if node[0] in ("num", "str", "var", "cmd", "quoted"):
         # a lone operand: numeric strings are normalized
         return lambda f: result_value(g(f))
+    if "'call'" in repr(node):
+        # sqrt() of a negative number is NaN; only a NaN result is an error
+        def final_check(f):
+            r = g(f)
+            if r.__class__ is float and r != r:
+                raise _domain()
+            return r
+        return final_check
     return g
 
 
@@ -654,19 +715,30 @@ class _Ctx:
             return self.binop(node)
         if k == "?":
             c = self.cond(node[1])
-            a = self.comp(node[2])
-            b = self.comp(node[3])
+            a = self.comp_raw(node[2])
+            b = self.comp_raw(node[3])
             return lambda f: a(f) if c(f) else b(f)
         if k == "call":
             return self.call(node)
         raise AssertionError(node)
+
+    def comp_raw(self, node):
+        """A ?: branch: Tcl passes a variable's value on unchanged."""
+        if node[0] == "var":
+            return self.c.var_getter(node[1], self.src, self.nl, self.base, self.in_proc)
+        return self.comp(node)
 
     def binop(self, node):
         op, l, r = node[1], node[2], node[3]
         if op in ("&&", "||"):
             c = self.cond(node)
             return lambda f: 1 if c(f) else 0
-        a = self.comp(l)
+        if op == "**" and l[0] == "num" and len(l) > 2 and l[2] != str(l[1]):
+            # x ** 1 is x itself in Tcl, so a literal base keeps its spelling
+            text = l[2]
+            a = lambda f: text  # noqa: E731
+        else:
+            a = self.comp(l)
         b = self.comp(r)
         fn = BINOPS[op]
         vname = self.simple_var(l)

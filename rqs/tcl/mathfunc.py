@@ -24,6 +24,8 @@ def _wrong(name, few):
 def _dbl(v):
     c = v.__class__
     if c is float:
+        if v != v:
+            raise E.not_a_number()
         return v
     if c is int:
         try:
@@ -39,11 +41,35 @@ def _dbl(v):
 
 def _numv(v):
     c = v.__class__
-    if c is int or c is float:
+    if c is int:
+        return v
+    if c is float:
+        if v != v:
+            raise E.not_a_number()
         return v
     r = parse_number(to_str(v))
     if r is None:
         raise TclError(f'expected number but got "{to_str(v)}"', "TCL VALUE NUMBER")
+    if r != r:
+        raise E.not_a_number()
+    return r
+
+
+def _numv_fp(v):
+    """A number (int kept int) with the floating-point message, as min/max."""
+    c = v.__class__
+    if c is int:
+        return v
+    if c is float:
+        if v != v:
+            raise E.not_a_number()
+        return v
+    r = parse_number(to_str(v))
+    if r is None:
+        raise TclError(f'expected floating-point number but got "{to_str(v)}"',
+                       "TCL VALUE NUMBER")
+    if r != r:
+        raise E.not_a_number()
     return r
 
 
@@ -123,13 +149,19 @@ def f_double(args):
 
 
 def f_bool(args):
-    return 1 if to_bool(args[0]) else 0
+    v = args[0]
+    if v.__class__ is float and v != v:
+        raise E.not_a_number()
+    return 1 if to_bool(v) else 0
 
 
 def f_isqrt(args):
     x = _numv(args[0])
+    if x < 0:
+        raise TclError("square root of negative argument",
+                       "ARITH DOMAIN {square root of negative argument}")
     if x.__class__ is float:
-        if x != x or x == math.inf:
+        if x == math.inf:
             raise E._domain()
         x = int(x)
     if x < 0:
@@ -149,7 +181,10 @@ def f_sqrt(args):
             return math.sqrt(x)
         except OverflowError:
             return float(math.isqrt(x))
-    return _f1(math.sqrt)([x])
+    x = _dbl(x)
+    if x < 0:
+        return -math.nan        # C's sqrt: a NaN (printed -NaN), not an error
+    return math.sqrt(x)
 
 
 def _minmax(name, pick):
@@ -157,9 +192,9 @@ def _minmax(name, pick):
         if not args:
             raise TclError(f'not enough arguments to math function "{name}"',
                            "TCL WRONGARGS")
-        best = _numv(args[0])
+        best = _numv_fp(args[0])
         for a in args[1:]:
-            v = _numv(a)
+            v = _numv_fp(a)
             if pick(v, best):
                 best = v
         return best
@@ -167,7 +202,48 @@ def _minmax(name, pick):
 
 
 def f_pow(args):
-    return E.op_pow(_numv(args[0]), _numv(args[1]))
+    """pow() is C's pow on doubles (unlike the ** operator)."""
+    x, y = _dbl(args[0]), _dbl(args[1])
+    try:
+        r = math.pow(x, y)
+    except ValueError:
+        if x == 0.0 and y < 0:
+            return math.inf if (y % 2 != 1 or math.copysign(1.0, x) > 0) else -math.inf
+        raise E._domain()
+    except OverflowError:
+        return math.inf if x > 0 or float(y) % 2 == 0 else -math.inf
+    return E._check(r)
+
+
+def _int_round(args, fn, direction):
+    """floor/ceil: of an integer, the nearest double on that side of it
+    (Tcl rounds a bignum toward -Inf for floor, +Inf for ceil)."""
+    x = _numv_fp(args[0])
+    if x.__class__ is int:
+        try:
+            d = float(x)
+        except OverflowError:
+            return math.inf if x > 0 else -math.inf
+        if direction < 0 and d > x:
+            d = math.nextafter(d, -math.inf)
+        elif direction > 0 and d < x:
+            d = math.nextafter(d, math.inf)
+        return d
+    return _f1(fn)([x])
+
+
+def _ceil(x):
+    if not math.isfinite(x):
+        return x
+    r = float(math.ceil(x))
+    return math.copysign(r, x) if r == 0.0 else r
+
+
+def _floor(x):
+    if not math.isfinite(x):
+        return x
+    r = float(math.floor(x))
+    return math.copysign(r, x) if r == 0.0 else r
 
 
 def f_fmod(args):
@@ -258,11 +334,10 @@ def f_srand(interp, args):
 FUNCS = {
     "abs": (1, 1, f_abs), "acos": (1, 1, _f1(math.acos)), "asin": (1, 1, _f1(math.asin)),
     "atan": (1, 1, _f1(math.atan)), "atan2": (2, 2, _f2(math.atan2)),
-    "bool": (1, 1, f_bool), "ceil": (1, 1, _f1(lambda x: float(math.ceil(x))
-                                               if math.isfinite(x) else x)),
+    "bool": (1, 1, f_bool), "ceil": (1, 1, lambda args: _int_round(args, _ceil, 1)),
     "cos": (1, 1, _f1(math.cos)), "cosh": (1, 1, _f1(_cosh)), "double": (1, 1, f_double),
     "entier": (1, 1, f_entier), "exp": (1, 1, f_exp),
-    "floor": (1, 1, _f1(lambda x: float(math.floor(x)) if math.isfinite(x) else x)),
+    "floor": (1, 1, lambda args: _int_round(args, _floor, -1)),
     "fmod": (2, 2, f_fmod), "hypot": (2, 2, _f2(math.hypot)), "int": (1, 1, f_int),
     "isqrt": (1, 1, f_isqrt), "log": (1, 1, f_log), "log10": (1, 1, f_log10),
     "max": (0, None, _minmax("max", lambda v, b: v > b)),

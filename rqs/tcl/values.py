@@ -52,8 +52,13 @@ instead (docs/internals.md) and may return str, int, float, a Python list
 
 import math
 import re
+import sys
 
 from rqs.tcl.errors import TclError
+
+# Tcl integers have no size limit, so neither may their decimal strings
+if hasattr(sys, "set_int_max_str_digits"):
+    sys.set_int_max_str_digits(0)
 
 __all__ = [
     "TclList", "TclDict", "to_str", "to_list", "make_list", "to_dict", "make_dict",
@@ -138,7 +143,7 @@ def format_double(x):
     """Tcl 8.6 double formatting: shortest round-trip digits (as Python's repr
     finds them), fixed notation for decimal exponents -4..16, else d.ddde+N."""
     if x != x:
-        return "NaN"
+        return "-NaN" if math.copysign(1.0, x) < 0 else "NaN"
     if x == math.inf:
         return "Inf"
     if x == -math.inf:
