@@ -320,15 +320,16 @@ def _sublist_element(value, indices):
 
 # ---------------------------------------------------------------- lsort
 
-def tcl_merge_sort(items, compare):
+def tcl_merge_sort(items, compare, unique=False):
     """Tcl's lsort merge sort (tclCmdIL.c): the same comparisons in the same
-    order, so a -command sees its arguments as tclsh passes them.  Stable."""
+    order, so a -command sees its arguments as tclsh passes them.  Stable;
+    with `unique`, of two equal elements the earlier one is dropped."""
     sublists = []
     for item in items:
         merged = [item]
         j = 0
         while j < len(sublists) and sublists[j] is not None:
-            merged = _merge(sublists[j], merged, compare)
+            merged = _merge(sublists[j], merged, compare, unique)
             sublists[j] = None
             j += 1
         if j == len(sublists):
@@ -338,15 +339,21 @@ def tcl_merge_sort(items, compare):
     result = None
     for sub in sublists:
         if sub is not None:
-            result = sub if result is None else _merge(sub, result, compare)
+            result = sub if result is None else _merge(sub, result, compare, unique)
     return result or []
 
 
-def _merge(left, right, compare):
+def _merge(left, right, compare, unique):
     out = []
     i = j = 0
     while i < len(left) and j < len(right):
-        if compare(left[i], right[j]) > 0:
+        c = compare(left[i], right[j])
+        if c > 0:
+            out.append(right[j])
+            j += 1
+        elif c == 0 and unique:
+            # drop the left one, keep the right one (the later element)
+            i += 1
             out.append(right[j])
             j += 1
         else:
@@ -463,8 +470,8 @@ def cmd_lsort(interp, argv):
             except TclError:
                 raise TclError("-compare command returned non-integer result") from None
         sign = -1 if decreasing else 1
-        order = tcl_merge_sort(order, lambda a, b: sign * compare(a, b))
-        cmp_equal = lambda a, b: compare(a, b) == 0
+        order = tcl_merge_sort(order, lambda a, b: sign * compare(a, b), unique)
+        unique = False      # done by the merge, as in tclsh
     else:
         keyf = _sort_key(kind, nocase)
         keys = [keyf(k) for k in keys_src]
