@@ -162,7 +162,14 @@ def cmd_lrepeat(interp, argv):
     if count < 0:
         raise TclError(f'bad count "{to_str(argv[1])}": must be integer >= 0',
                        "TCL OPERATION LREPEAT NEGARG")
+    if count * len(argv[2:]) > _LIST_MAX:
+        raise TclError(f"max length of a Tcl list ({_LIST_MAX} elements) exceeded",
+                       "TCL MEMORY")
     return make_list(list(argv[2:]) * count)
+
+
+# tclsh 8.6 (64-bit): the most elements a list may hold
+_LIST_MAX = 536870909
 
 
 def cmd_lassign(interp, argv):

@@ -495,7 +495,11 @@ def _cmd_repeat(interp, argv):
     if len(argv) != 4:
         raise _wrong("string repeat string count")
     count = to_int(argv[3])
-    return to_str(argv[2]) * max(count, 0)
+    s = to_str(argv[2])
+    if count > 0 and len(s.encode("utf-8", "surrogatepass")) * count > 2147483647:
+        raise TclError("result exceeds max size for a Tcl value (2147483647 bytes)",
+                       "TCL MEMORY")
+    return s * max(count, 0)
 
 
 def _cmd_replace(interp, argv):
