@@ -609,10 +609,7 @@ def test_ivp_measures_a_surface_whose_band_is_open_below(interp, before):
         interp.eval(f"sthreshold {surf}")
 
 
-# ---------------------------------------------------------------------------
-# known bugs in files QA may not edit (reported in docs/qa.md)
-# ---------------------------------------------------------------------------
-
+# A reference volume whose every sample is NaN (docs/qa.md B9, fixed upstream).
 @pytest.fixture(scope="module")
 def all_nan_volume(interp):
     vol = interp.eval("volume float 6 6 6 -function sph0")
@@ -621,10 +618,8 @@ def all_nan_volume(interp):
     return vol
 
 
-@pytest.mark.xfail(strict=True, reason="metrics: a volume reference with no finite sample is "
-                   "an internal error (ValueError: zero-size array to reduction operation "
-                   "minimum) in gsap, vp, pdp and pdpImage (docs/qa.md B9)")
-@pytest.mark.parametrize("metric", ["gsap", "vp", "pdp", "pdpImage"])
+@pytest.mark.parametrize("metric", ["gsap", "vp", "pdp", "pdpImage", "ivp", "ivpImage"])
 def test_a_reference_volume_with_no_finite_value_is_refused_clearly(
         interp, before, all_nan_volume, metric):
-    assert_clean_error(interp, before, f"{metric} {all_nan_volume} surf0", all_nan_volume)
+    message = assert_clean_error(interp, before, f"{metric} {all_nan_volume} surf0")
+    assert message == f'reference volume "{all_nan_volume}" has no finite sample'

@@ -418,9 +418,9 @@ def parse_band_command(interp, argv, default_npts):
     low = opts.get("-low", DEFAULT_LOW)
     high = opts.get("-high", DEFAULT_HIGH)
     npts = opts.get("-npts", default_npts)
-    if np.isnan(low) or np.isnan(high):
-        raise TclError(f"{name}: the thresholds must be numbers, "
-                       f"got -low {format_double(low)} -high {format_double(high)}")
+    for option, value in (("-low", low), ("-high", high)):
+        if np.isnan(value):  # march's wording
+            raise TclError(f"{name}: {option} must be a number, not NaN")
     if low > high:
         raise TclError(f"{name}: -low {format_double(low)} is greater than -high "
                        f"{format_double(high)}: the threshold band is empty")
@@ -429,8 +429,8 @@ def parse_band_command(interp, argv, default_npts):
     except ValueError as exc:
         raise TclError(f"{name}: {exc}") from None
     if getattr(volume, "data", None) is None:
-        raise TclError(f'{name}: volume "{argv[1]}" has no data: it was destroyed '
-                       f'(use "create" to reallocate it)')
+        raise TclError(f'{name}: volume "{argv[1]}" has no data (it was destroyed; '
+                       f'use "{argv[1]} create" to reallocate it)')
     status = None
     if opts.get("-status"):
         stream = getattr(interp, "stderr", None) or sys.stderr

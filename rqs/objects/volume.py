@@ -179,8 +179,9 @@ class Volume(RQSObject):
 
     def require_data(self):
         if self.data is None:
-            raise TclError(f'volume "{getattr(self, "handle", "volume")}" has no data: '
-                           f'it was destroyed (use "create" to reallocate it)')
+            handle = getattr(self, "handle", "volume")
+            raise TclError(f'volume "{handle}" has no data (it was destroyed; '
+                           f'use "{handle} create" to reallocate it)')
         return self.data
 
     # -- sampling
