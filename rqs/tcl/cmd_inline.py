@@ -14,7 +14,7 @@ import sys
 
 from rqs.tcl.compile import BREAK, CONTINUE, RETURN, Sig, log_error
 from rqs.tcl.errors import TclBreak, TclContinue, TclControl, TclError, TclReturn
-from rqs.tcl.values import TclList, to_int, to_list, to_str, parse_int
+from rqs.tcl.values import TclList, to_int, to_list, to_number, to_str, parse_int
 
 _getrefcount = sys.getrefcount
 
@@ -147,18 +147,25 @@ def _incr_int(v):
 
 def incr_value(interp, f, name, index, amount):
     """incr on any variable: tclsh's messages, creates the variable at 0."""
-    amount = _incr_int(amount)
     if index is None:
         c = interp._resolve(f, name, False)
         if c is not None and c.arr is not None:
             raise TclError(f'can\'t set "{name}": variable is array', "TCL WRITE VARNAME")
+    # Tcl's order: the value must be a number, then the increment; then
+    # both must be integers
     try:
-        old = _incr_int(interp.read_var(f, name, index))
+        old = interp.read_var(f, name, index)
     except TclError as e:
         if not (e.message.endswith("no such variable") or
                 e.message.endswith("no such element in array")):
             raise
         old = 0
+    if old.__class__ is not int and to_number(old) is None:
+        _incr_int(old)
+    if amount.__class__ is not int and to_number(amount) is None:
+        _incr_int(amount)
+    old = _incr_int(old)
+    amount = _incr_int(amount)
     return interp.write_var(f, name, old + amount, index)
 
 
@@ -202,10 +209,8 @@ def compile_incr(compiler, words, src, nl, base, in_proc, generic):
             if EPOCH[0] != ep:
                 return generic(f)
             k = ag(f)
-            if k.__class__ is not int:
-                k = _incr_int(k)
             c = f.vars.get(name)
-            if c is not None:
+            if c is not None and k.__class__ is int:
                 v = c.value
                 if v.__class__ is int:
                     v += k
@@ -220,10 +225,8 @@ def compile_incr(compiler, words, src, nl, base, in_proc, generic):
             return generic(f)
         i = ig(f)
         k = amount if ag is None else ag(f)
-        if k.__class__ is not int:
-            k = _incr_int(k)
         c = f.vars.get(name)
-        if c is not None:
+        if c is not None and k.__class__ is int:
             a = c.arr
             if a is not None:
                 v = a.get(i)
