@@ -20,7 +20,7 @@ import re
 import time as _time
 
 from .errors import TclError, TclBreak, TclContinue
-from .values import to_str, to_int, to_bool, to_list, make_list, join_list
+from .values import to_str, to_int, to_bool, make_list
 from .cmd_string import choice_list
 
 
@@ -314,8 +314,6 @@ def _scan_format(text, fmt, base, tz):
             hour = hour % 12 + (12 if got[key].lower() == "pm" else 0)
     minute = int(got.get("M", 0))
     second = int(got.get("S", 0))
-    if "Y" in got or "y" in got or "m" in got or "d" in got or "j" in got:
-        pass
     seconds = _to_seconds(year, month or 1, day, hour, minute, second, tz, text)
     if "j" in got:
         seconds += (int(got["j"]) - 1) * 86400

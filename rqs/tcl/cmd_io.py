@@ -1,5 +1,5 @@
 """I/O and system commands: puts gets read open close flush eof seek tell
-fconfigure file glob pwd cd exec.
+fconfigure file glob pwd cd exec chan fcopy pid encoding.
 
 Channels are in rqs.tcl.channels.  Results and error messages follow tclsh
 8.6 on Linux (POSIX error texts in lower case, as Tcl_PosixError gives them).
@@ -12,7 +12,7 @@ import subprocess
 import tempfile
 
 from .errors import TclError
-from .values import to_str, to_list, to_int, to_bool, make_list, TclDict
+from .values import to_str, to_list, to_int, to_bool, make_list
 from .channels import (channel_table, get_channel, open_file, open_pipeline, posix_message,
                        posix_errorcode, python_encoding, _TRANSLATIONS)
 from .cmd_string import string_match, match_prefix, choice_list
@@ -762,8 +762,7 @@ def _type_ok(path, types):
         return False
     mode = st.st_mode
     if stat.S_ISLNK(mode):
-        if "l" in types:
-            pass
+        # other types apply to what the link points to
         try:
             mode = os.stat(path).st_mode
         except OSError:

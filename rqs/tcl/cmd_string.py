@@ -13,7 +13,7 @@ import unicodedata
 
 from .errors import TclError
 from .values import (to_str, to_int, to_index, to_list, parse_int, parse_number,
-                     is_true_string, make_list)
+                     is_true_string)
 
 
 def _wrong(usage):
