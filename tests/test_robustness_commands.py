@@ -189,6 +189,20 @@ def test_bad_files(interp, before, files, template, fragment):
     assert_clean_error(interp, before, template.format(d=files), fragment)
 
 
+def test_file_errors_use_tcl_wording(interp, before, files):
+    # Tcl_PosixError's lower-case texts, as tclsh's `source` gives them.
+    missing, folder = files / "missing.vdf", files
+    cases = {
+        f"volume byte 4 4 4 -vdf {missing}": f'couldn\'t read VDF file "{missing}": no such file or directory',
+        f"volume byte 4 4 4 -raw {folder}": f'couldn\'t read raw file "{folder}": illegal operation on a directory',
+        f"meshread {missing}.ply": f'couldn\'t read mesh file "{missing}.ply": no such file or directory',
+        f"meshread {folder} -format ply": f'couldn\'t read mesh file "{folder}": illegal operation on a directory',
+        f"colormap {missing}.ppm": f'couldn\'t read colormap "{missing}.ppm": no such file or directory',
+        f"source {missing}": f'couldn\'t read file "{missing}": no such file or directory',
+    }
+    for script, message in cases.items():
+        assert assert_clean_error(interp, before, script) == message
+
 # ---------------------------------------------------------------------------
 # bad arguments, command by command
 # ---------------------------------------------------------------------------

@@ -13,6 +13,7 @@ holds the formatters that turn numbers and points back into Tcl values
 the lead's shared parser (rqs.tcl.options.Kind).  It imports no numpy.
 """
 
+from rqs.tcl.channels import posix_message
 from rqs.tcl.errors import TclError
 from rqs.tcl.options import Kind
 from rqs.tcl.values import format_double, get_double, get_int, join_list, split_list
@@ -142,7 +143,7 @@ def read_ppm_colormap(path):
         with open(path, "rb") as f:
             blob = f.read()
     except OSError as err:
-        raise TclError(f'couldn\'t read colormap "{path}": {err.strerror or err}') from None
+        raise TclError(f'couldn\'t read colormap "{path}": {posix_message(err)}') from None
     magic = blob[:2]
     if magic not in (b"P3", b"P6"):
         raise TclError(f'colormap file "{path}" is not a PPM image (expected P3 or P6)')

@@ -25,6 +25,7 @@ import struct
 import numpy as np
 
 from rqs.objects.surface import MeshSurface
+from rqs.tcl.channels import posix_message
 from rqs.tcl.errors import TclError
 
 FORMATS = ("ply", "obj", "stl")
@@ -45,21 +46,21 @@ def write_mesh(mesh, path, fmt=None):
     try:
         writer(mesh, path)
     except OSError as err:
-        raise TclError(f'couldn\'t write mesh file "{path}": {err.strerror or err}') from None
+        raise TclError(f'couldn\'t write mesh file "{path}": {posix_message(err)}') from None
 
 
 def read_mesh(path, fmt=None):
     reader = {"ply": read_ply, "obj": read_obj, "stl": read_stl}[mesh_format(path, fmt)]
     if os.path.isdir(path):
-        raise TclError(f'couldn\'t read mesh file "{path}": it is a directory')
+        raise TclError(f'couldn\'t read mesh file "{path}": illegal operation on a directory')
     if not os.path.isfile(path):
-        raise TclError(f'couldn\'t read mesh file "{path}": no such file')
+        raise TclError(f'couldn\'t read mesh file "{path}": no such file or directory')
     try:
         return reader(path)
     except TclError:
         raise
     except OSError as err:
-        raise TclError(f'couldn\'t read mesh file "{path}": {err.strerror or err}') from None
+        raise TclError(f'couldn\'t read mesh file "{path}": {posix_message(err)}') from None
     except Exception as err:  # a malformed file the parsers reject in their own way
         raise TclError(f'mesh file "{path}" is malformed: {err}') from None
 

@@ -29,6 +29,7 @@ import struct
 
 import numpy as np
 
+from rqs.tcl.channels import posix_message
 from rqs.tcl.errors import TclError
 
 MAGIC = 0xFEEDBEEF
@@ -44,7 +45,7 @@ def _read(path, what):
         with open(path, "rb") as f:
             return f.read()
     except OSError as err:
-        raise TclError(f'couldn\'t read {what} file "{path}": {err.strerror or err}') from None
+        raise TclError(f'couldn\'t read {what} file "{path}": {posix_message(err)}') from None
 
 
 def _write(path, blob, what):
@@ -52,7 +53,7 @@ def _write(path, blob, what):
         with open(path, "wb") as f:
             f.write(blob)
     except OSError as err:
-        raise TclError(f'couldn\'t write {what} file "{path}": {err.strerror or err}') from None
+        raise TclError(f'couldn\'t write {what} file "{path}": {posix_message(err)}') from None
 
 
 def read_vdf(path):
