@@ -595,7 +595,7 @@ class Interp:
             return c
         if not frame.is_proc and frame.ns is not self.global_ns:
             g = self.global_ns.vars.get(name)
-            if g is not None and g.defined():
+            if g is not None:
                 return g
         if create:
             c = d[name] = Var()
