@@ -525,3 +525,27 @@ def test_the_worked_example_typed_at_the_prompt(tmp_path):
     child.sendline("exit")
     child.expect(pexpect.EOF)
     assert "{-1.5 -1.5 -1.5} {1.5 1.5 1.5}" in output, output
+
+
+def test_resampling_a_volume_on_a_coarser_grid(tmp_path):
+    # Sec. 6.1.3: trilinear resampling. On a grid whose nodes are every other node of
+    # the original, the resampled values are the original samples themselves; between
+    # nodes they are the trilinear blend (here checked against scipy's interpolator).
+    from scipy.interpolate import RegularGridInterpolator
+
+    interp = make_interp("rqs", [])
+    interp.eval("hyperboloid -radius 0.5 -height 1 -world {-1 -1 -1} {1 1 1}")
+    interp.eval("volume float 17 17 17 -function hyp0")
+    interp.eval("volume float 9 9 9 -function vol0")
+    for script in ("vol0 write -raw {0}/fine.raw", "vol1 write -raw {0}/coarse.raw"):
+        interp.eval(script.format(tmp_path))
+    fine = np.fromfile(tmp_path / "fine.raw", "<f4").reshape(17, 17, 17)
+    coarse = np.fromfile(tmp_path / "coarse.raw", "<f4").reshape(9, 9, 9)
+    np.testing.assert_array_equal(coarse, fine[::2, ::2, ::2])
+    nodes = np.linspace(-1, 1, 17)
+    trilinear = RegularGridInterpolator((nodes, nodes, nodes), fine.astype(np.float64))
+    rng = np.random.default_rng(3)
+    for x, y, z in rng.uniform(-1, 1, (20, 3)).tolist():
+        expected = trilinear([[z, y, x]])[0]                  # data is [z][y][x]
+        assert float(interp.eval(f"vol0 value {{{x!r} {y!r} {z!r}}}")) == \
+            pytest.approx(expected, rel=1e-6, abs=1e-6)
