@@ -57,9 +57,35 @@ def _set_path(d, keys, value):
     d[to_str(keys[-1])] = value
 
 
-def _var_dict(interp, name):
-    """The TclDict held by variable `name`, for in-place change."""
-    return interp.update_dict(to_str(name))
+def _var_dict(interp, name, check=None):
+    """The TclDict held by variable `name`, for in-place change.
+
+    The variable's value is checked first (parsed as a dict, then `check(d)`
+    run on it), so an error leaves the variable exactly as it was, string
+    form included, as in tclsh."""
+    name = name if type(name) is str else to_str(name)
+    try:
+        value = interp.get_value(name)
+    except TclError:
+        value = None        # unset, or an array: update_dict reports it
+    if value is not None and (check is not None or type(value) is not TclDict):
+        d = to_dict(value)
+        if check is not None:
+            check(d)
+    del value               # no extra reference, so the dict can change in place
+    return interp.update_dict(name)
+
+
+def _check_path(d, keys, final_must_exist=False):
+    """Raise if the nested key path cannot be walked (dict set/unset)."""
+    for k, key in enumerate(keys):
+        ks = to_str(key)
+        if ks not in d:
+            if final_must_exist or k < len(keys) - 1 and final_must_exist:
+                raise _not_known(ks)
+            return
+        if k < len(keys) - 1:
+            d = to_dict(d[ks])
 
 
 def _eval_body(interp, body, context=None, tail=None):
@@ -177,8 +203,10 @@ def _dict_get(interp, argv):
     if len(argv) < 3:
         raise _wrong("dict get dictionary ?key ...?")
     if len(argv) == 3:
-        to_dict(argv[2])
-        return argv[2]
+        value = argv[2]
+        if type(value) is TclDict:
+            return value
+        return make_dict(dict(to_dict(value)))      # canonical form, as tclsh
     return _get_path(argv[2], argv[3:])
 
 
@@ -187,12 +215,19 @@ def _dict_incr(interp, argv):
     n = len(argv)
     if n != 4 and n != 5:
         raise _wrong("dict incr dictVarName key ?increment?")
-    amount = to_int(argv[4]) if n == 5 else 1
-    name = argv[2]
-    td = interp.update_dict(name if type(name) is str else to_str(name))
     key = argv[3]
     if type(key) is not str:
         key = to_str(key)
+
+    def check(d):
+        # tclsh checks the value held before the increment argument
+        old = d.get(key)
+        if old is not None and type(old) is not int:
+            to_int(old)
+        if n == 5:
+            to_int(argv[4])
+    td = _var_dict(interp, argv[2], check)
+    amount = to_int(argv[4]) if n == 5 else 1
     d = td.d
     old = d.get(key)
     if old is None:
@@ -262,8 +297,12 @@ def _dict_keys(interp, argv):
 def _dict_lappend(interp, argv):
     if len(argv) < 4:
         raise _wrong("dict lappend dictVarName key ?value ...?")
-    td = _var_dict(interp, argv[2])
     key = to_str(argv[3])
+
+    def check(d):
+        if key in d:
+            to_list(d[key])
+    td = _var_dict(interp, argv[2], check)
     old = td.d.get(key)
     items = list(to_list(old)) if old is not None else []
     td.d[key] = make_list(items + list(argv[4:]))
@@ -293,10 +332,18 @@ def _dict_map(interp, argv):
 
 
 def _dict_merge(interp, argv):
-    out = {}
-    for value in argv[2:]:
-        out.update(to_dict(value))
-    return make_dict(out)
+    if len(argv) == 2:
+        return ""
+    out = dict(to_dict(argv[2]))
+    changed = False
+    for value in argv[3:]:
+        d = to_dict(value)
+        if d:
+            out.update(d)
+            changed = True
+    # tclsh returns the first dict itself (its string form kept) if nothing
+    # was merged into it
+    return make_dict(out) if changed else argv[2]
 
 
 def _dict_remove(interp, argv):
@@ -320,8 +367,10 @@ def _dict_replace(interp, argv):
 def _dict_set(interp, argv):
     if len(argv) < 5:
         raise _wrong("dict set dictVarName key ?key ...? value")
-    td = _var_dict(interp, argv[2])
-    _set_path(td.d, argv[3:-1], argv[-1])
+    keys = argv[3:-1]
+    check = (lambda d: _check_path(d, keys)) if len(keys) > 1 else None
+    td = _var_dict(interp, argv[2], check)
+    _set_path(td.d, keys, argv[-1])
     td.invalidate()
     return td
 
@@ -335,8 +384,15 @@ def _dict_size(interp, argv):
 def _dict_unset(interp, argv):
     if len(argv) < 4:
         raise _wrong("dict unset dictVarName key ?key ...?")
-    td = _var_dict(interp, argv[2])
     keys = argv[3:]
+
+    def check(d):
+        for key in keys[:-1]:
+            k = to_str(key)
+            if k not in d:
+                raise _not_known(k)
+            d = to_dict(d[k])
+    td = _var_dict(interp, argv[2], check if len(keys) > 1 else None)
     d = td.d
     for key in keys[:-1]:
         k = to_str(key)
