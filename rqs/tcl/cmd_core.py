@@ -169,11 +169,11 @@ def _link(interp, frame, local, cell, what):
     old = d.get(local)
     if old is cell:
         return
-    if old is not None and frame.is_proc:
-        if old.defined() or what == "upvar":
-            if old.defined():
-                raise TclError(f'variable "{local}" already exists', "TCL UPVAR EXISTS")
+    if old is not None and frame.is_proc and old.defined():
+        raise TclError(f'variable "{local}" already exists', "TCL UPVAR EXISTS")
     d[local] = cell
+    if frame.is_proc:
+        frame.links = True
 
 
 def cmd_global(interp, argv):
@@ -269,6 +269,8 @@ def cmd_upvar(interp, argv):
             if f.is_proc and old.defined():
                 raise TclError(f'variable "{local}" already exists', "TCL UPVAR EXISTS")
         d[local] = cell
+        if f.is_proc:
+            f.links = True
     return ""
 
 
@@ -1350,6 +1352,8 @@ class Proc:
         finally:
             interp.frame = caller
             interp.depth -= 1
+            if frame.links:
+                frame.drop_links()
         if r.__class__ is Sig:
             if r is RETURN:
                 ret = interp.ret
@@ -1530,6 +1534,8 @@ def _apply_call(interp, proc, argv, lam):
     finally:
         interp.frame = caller
         interp.depth -= 1
+        if frame.links:
+            frame.drop_links()
     if r.__class__ is Sig:
         return proc_signal(interp, r, ["apply"])
     return r

@@ -140,7 +140,7 @@ class Frame:
     """A call frame.  `vars` is the frame's own dict for procs, the
     namespace's dict otherwise.  `level` counts var frames (info level)."""
 
-    __slots__ = ("vars", "ns", "level", "up", "is_proc", "argv", "proc", "lam")
+    __slots__ = ("vars", "ns", "level", "up", "is_proc", "argv", "proc", "lam", "links")
 
     def __init__(self, vars, ns, level, up, is_proc, argv=None, proc=None):
         self.vars = vars
@@ -151,6 +151,20 @@ class Frame:
         self.argv = argv
         self.proc = proc
         self.lam = None
+        self.links = False      # set when global/upvar/variable linked a name here
+
+    def drop_links(self):
+        """At the end of a proc: a namespace variable that is still undefined
+        and that nothing else refers to disappears, as in Tcl (where a link
+        holds a reference to the variable)."""
+        for c in self.vars.values():       # (a proc's own dict, not ns.vars)
+            ns = c.ns
+            # references: ns.vars, self.vars, c and getrefcount's argument
+            if ns is not None and not c.defined() and sys.getrefcount(c) <= 4:
+                for k, v in list(ns.vars.items()):
+                    if v is c:
+                        del ns.vars[k]
+                        break
 
 
 def _split_var(name):
@@ -677,9 +691,12 @@ class Interp:
             c.value = None
             c.arr = None
             d = frame.vars
-            if d.get(name) is c and frame.is_proc:
-                del d[name]
-            elif c.ns is not None and c.ns.vars.get(name) is c and not frame.is_proc:
+            if frame.is_proc:
+                # a link to a namespace variable stays (Tcl keeps it); the
+                # undefined variable goes when the proc returns (drop_links)
+                if d.get(name) is c and c.ns is None:
+                    del d[name]
+            elif c.ns is not None and c.ns.vars.get(name) is c:
                 del c.ns.vars[name]
             return
         if c.arr is None:
