@@ -82,3 +82,40 @@ def test_bad_gl_arguments(interp, script, fragment):
                    "not complete'; the team rule asks for a clear Tcl error (docs/qa.md)")
 def test_absurd_raster_size_is_refused_clearly(interp):
     clean_error(interp, "glRaster .qa3 -width 100000 -height 100000", "100000")
+
+
+def widget_subcommands(interp, path):
+    with pytest.raises(TclError) as info:
+        interp.eval(f"{path} qa-bogus")
+    names = str(info.value).split("must be ", 1)[1].replace(", or ", ", ").replace(" or ", ", ")
+    return [n.strip() for n in names.split(",")]
+
+
+QUERIES = {"exists", "current", "active"}  # take no arguments; see the xfail below
+
+
+def test_raster_widget_and_buffer_subcommands_refuse_junk(interp):
+    subs = widget_subcommands(interp, ".qa")
+    assert {"current", "mapped", "configure", "normal", "overlay", "underlay"} <= set(subs)
+    for sub in subs:
+        if sub == "destroy":
+            continue
+        with pytest.raises(TclError) as info:
+            interp.eval(f".qa {sub} {' '.join(['x'] * 9)}")
+        assert "internal error" not in str(info.value)
+    for buffer in ("normal", "overlay", "underlay"):
+        for sub in set(widget_subcommands(interp, f".qa {buffer}")) - QUERIES:
+            with pytest.raises(TclError) as info:
+                interp.eval(f".qa {buffer} {sub} {' '.join(['x'] * 9)}")
+            assert "internal error" not in str(info.value)
+    assert interp.eval("info commands .qa") == ".qa"
+    assert interp.eval(".qa current") == "0"
+
+
+@pytest.mark.xfail(strict=True, reason="rqs/gl: buffer subcommands exists/current/active ignore "
+                   "extra arguments ('.r normal exists x x' -> 1) where '.r current x' is "
+                   "'wrong # args' (docs/qa.md I21)")
+@pytest.mark.parametrize("sub", sorted(QUERIES))
+def test_buffer_queries_refuse_extra_arguments(interp, sub):
+    with pytest.raises(TclError, match="wrong # args"):
+        interp.eval(f".qa normal {sub} x x")
