@@ -211,28 +211,37 @@ def _dict_get(interp, argv):
 
 
 def _dict_incr(interp, argv):
-    # The benchmark hot path: no helper calls when the common case applies.
+    # The benchmark hot path, written out: the held value is checked before
+    # the increment (tclsh's order) and before anything changes.
     n = len(argv)
     if n != 4 and n != 5:
         raise _wrong("dict incr dictVarName key ?increment?")
+    name = argv[2]
+    if type(name) is not str:
+        name = to_str(name)
     key = argv[3]
     if type(key) is not str:
         key = to_str(key)
-
-    def check(d):
-        # tclsh checks the value held before the increment argument
-        old = d.get(key)
-        if old is not None and type(old) is not int:
-            to_int(old)
-        if n == 5:
-            to_int(argv[4])
-    td = _var_dict(interp, argv[2], check)
+    try:
+        value = interp.get_value(name)
+    except TclError:
+        value = None        # unset, or an array: update_dict reports it
+    if value.__class__ is TclDict:
+        old = value.d.get(key)
+    elif value is not None:
+        old = to_dict(value).get(key)
+    else:
+        old = None
+    del value               # no extra reference, so the dict can change in place
+    if old is not None and old.__class__ is not int:
+        to_int(old)
     amount = to_int(argv[4]) if n == 5 else 1
+    td = interp.update_dict(name)
     d = td.d
     old = d.get(key)
     if old is None:
         d[key] = amount
-    elif type(old) is int:
+    elif old.__class__ is int:
         d[key] = old + amount
     else:
         d[key] = to_int(old) + amount
