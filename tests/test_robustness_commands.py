@@ -545,7 +545,7 @@ def test_widget_subcommand_lists_match_the_spec(interp):
 BAD_WIDGET_ARGS = [["abc"], ["1.2.3"], [""], ["{1 2}"], ["abc", "abc"], ["-bogus"], ["x"] * 7]
 
 
-@pytest.mark.parametrize("handle", ["sph0", "cyl0", "hyp0", "vol0", "vol1"])
+@pytest.mark.parametrize("handle", ["sph0", "cyl0", "hyp0", "vol0", "vol1", "surf0", "surf1", "surf2"])
 def test_widget_subcommands_with_malformed_arguments(interp, before, handle):
     for sub in subcommands(interp, handle):
         for args in BAD_WIDGET_ARGS:
