@@ -174,6 +174,9 @@ def _link(interp, frame, local, cell, what):
     d[local] = cell
     if frame.is_proc:
         frame.links = True
+        cell.links += 1
+        if old is not None and old.ns is not None:
+            old.links -= 1
 
 
 def cmd_global(interp, argv):
@@ -271,6 +274,9 @@ def cmd_upvar(interp, argv):
         d[local] = cell
         if f.is_proc:
             f.links = True
+            cell.links += 1
+            if old is not None and old.ns is not None:
+                old.links -= 1
     return ""
 
 

@@ -36,12 +36,13 @@ class Var:
     `value` holds a scalar, `arr` (a dict) an array; both None: undefined.
     """
 
-    __slots__ = ("value", "arr", "ns")
+    __slots__ = ("value", "arr", "ns", "links")
 
     def __init__(self, value=None):
         self.value = value
         self.arr = None
         self.ns = None          # namespace that owns it (None for proc locals)
+        self.links = 0          # proc frames linking it (global/upvar/variable)
 
     def defined(self):
         return self.value is not None or self.arr is not None
@@ -74,6 +75,7 @@ class ElemVar(Var):
         self.key = key
         self.arr = None
         self.ns = None
+        self.links = 0
 
     @property
     def value(self):
@@ -159,8 +161,10 @@ class Frame:
         holds a reference to the variable)."""
         for c in self.vars.values():       # (a proc's own dict, not ns.vars)
             ns = c.ns
-            # references: ns.vars, self.vars, c and getrefcount's argument
-            if ns is not None and not c.defined() and sys.getrefcount(c) <= 4:
+            if ns is None:
+                continue
+            c.links -= 1
+            if c.links <= 0 and not c.defined():
                 for k, v in list(ns.vars.items()):
                     if v is c:
                         del ns.vars[k]
