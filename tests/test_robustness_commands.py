@@ -637,3 +637,21 @@ def test_a_reference_volume_with_no_finite_value_is_refused_clearly(
         interp, before, all_nan_volume, metric):
     message = assert_clean_error(interp, before, f"{metric} {all_nan_volume} surf0")
     assert message == f'reference volume "{all_nan_volume}" has no finite sample'
+
+
+def test_a_surface_is_measured_the_same_after_its_volume_changes(interp, before):
+    # docs/qa.md B10 (fixed upstream): a surface carries what the metrics need from
+    # its source volume, so clearing, destroying or deleting the volume later does
+    # not change its measures (byte levels keep their function units).
+    import warnings
+
+    vol = interp.eval("volume byte 8 8 8 -function sph0")
+    surf = interp.eval(f"march {vol} -low 0 -high 40")
+    first = interp.eval(f"pdp sph0 {surf} -nsamples 50 -seed 3")
+    first_ivp = interp.eval(f"ivp sph0 {surf} -nsamples 50 -seed 3")
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        for change in (f"{vol} bad 7", f"{vol} clear", f"{vol} destroy", f"objDelete {vol}"):
+            interp.eval(change)
+            assert interp.eval(f"pdp sph0 {surf} -nsamples 50 -seed 3") == first, change
+            assert interp.eval(f"ivp sph0 {surf} -nsamples 50 -seed 3") == first_ivp, change
