@@ -568,6 +568,9 @@ def cmd_lsearch(interp, argv):
     first = 0
     if start is not None:
         first = max(to_index(start, n), 0)
+        if first > n - 1:
+            # tclsh returns "no match" before looking at the pattern
+            return "" if (inline or want_all) else -1
     if index:
         keys = lambda k: _sublist_element(items[k], index)
     else:
@@ -585,29 +588,31 @@ def cmd_lsearch(interp, argv):
         return k
 
     if mode == "sorted" and not want_all and not negate:
+        # Tcl's binary search over [first, n): the leftmost equal element,
+        # or with -bisect the last element <= pattern (>= when decreasing),
+        # else first - 1.
         keyf = _sort_key(kind, nocase)
         target = keyf(pattern)
-        lo, hi = first, n
-        # Binary search for the last element <= target (>= when decreasing).
-        while lo < hi:
-            mid = (lo + hi) // 2
+        lower, upper = first - 1, n
+        index = -1
+        while lower + 1 < upper:
+            mid = (lower + upper) // 2
             km = keyf(keys(mid))
-            before = km >= target if decreasing else km <= target
-            if before:
-                lo = mid + 1
+            if km == target:
+                index = mid
+                if bisect:
+                    lower = mid
+                else:
+                    upper = mid
+            elif (km < target) != decreasing:
+                lower = mid
             else:
-                hi = mid
-        found = lo - 1
-        if bisect:
-            if found < first:
-                return "" if inline else -1
-            return result_of(found)
-        if found >= first and keyf(keys(found)) == target:
-            # Tcl returns the first of equal elements.
-            while found - 1 >= first and keyf(keys(found - 1)) == target:
-                found -= 1
-            return result_of(found)
-        return "" if inline else -1
+                upper = mid
+        if bisect and index < 0:
+            index = lower
+        if index < 0:
+            return "" if inline else -1
+        return result_of(index)
 
     matcher = _element_matcher(mode, kind, nocase, pattern)
     hits = []
