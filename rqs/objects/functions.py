@@ -364,10 +364,12 @@ class Hyperboloid(Function):
     subcommands = _subcommands("radius", "point", "height")
 
     def validated(self, params):
-        out = super().validated(params)
-        if out["height"] <= 0 or out["radius"] <= 0:
-            raise TclError("hyperboloid radius and height must both be > 0")
-        return out
+        for name in ("radius", "height"):  # F divides by h, and r = 0 has no cone
+            value = float(params[name])
+            if not (math.isfinite(value) and value > 0):
+                raise TclError(f"hyperboloid radius and height must both be finite numbers "
+                               f"> 0, not {name} {format_number(value)}")
+        return super().validated(params)
 
     @property
     def slope(self):
@@ -558,8 +560,12 @@ class MarschnerLobb(Function):
     def validated(self, params):
         out = super().validated(params)
         out["alpha"], out["fm"] = float(out["alpha"]), float(out["fm"])
-        if not (math.isfinite(out["alpha"]) and out["alpha"] > -1 and math.isfinite(out["fm"])):
-            raise TclError("marschner-lobb alpha must be > -1 and fm finite")
+        if not (math.isfinite(out["alpha"]) and out["alpha"] > -1):
+            raise TclError(f"marschner-lobb alpha must be a finite number > -1, "
+                           f"not {format_number(out['alpha'])}")
+        if not math.isfinite(out["fm"]):
+            raise TclError(f"marschner-lobb fm must be a finite number, "
+                           f"not {format_number(out['fm'])}")
         return out
 
     def grid_value(self, xs, ys, zs):
