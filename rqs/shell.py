@@ -51,11 +51,24 @@ def make_interp(argv0, args, interactive=False):
     return interp
 
 
+def _flush(stream):
+    """Flush a standard stream that may be closed or missing (fd closed at start)."""
+    try:
+        if stream is not None:
+            stream.flush()
+    except (OSError, ValueError):
+        pass
+
+
 def _report_error(interp, error):
     info = error.errorinfo or error.message
-    sys.stdout.flush()
-    sys.stderr.write(info + "\n")
-    sys.stderr.flush()
+    _flush(sys.stdout)
+    if sys.stderr is not None:
+        try:
+            sys.stderr.write(info + "\n")
+        except (OSError, ValueError):
+            pass
+    _flush(sys.stderr)
 
 
 def _run(interp, action):
@@ -79,7 +92,7 @@ def _finish(interp, code):
     flush = getattr(interp, "flush_channels", None)
     if flush is not None:
         flush()
-    sys.stdout.flush()
+    _flush(sys.stdout)
     return code
 
 
