@@ -146,3 +146,11 @@ def test_image_commands_load_with_their_metric(interp):
     handle = interp.eval("load_module pdpImage")
     assert sorted(commands(interp, "pdp*")) == ["pdp", "pdpImage"]
     assert interp.eval("load_module pdp.so InstallPdp") == handle
+
+
+def test_a_path_to_a_builtin_plugin_is_that_builtin(interp):
+    # QA I22: one plugin, one handle, whichever way it is named.
+    import rqs.modules.march as march
+
+    handle = interp.eval("load_module march")
+    assert interp.eval(f"load_module {march.__file__}") == handle

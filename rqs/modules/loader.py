@@ -45,9 +45,23 @@ def _table(interp):
     return table
 
 
+_BUILTIN_DIR = os.path.dirname(os.path.abspath(__file__))
+
+
 def _builtin_name(filename):
+    """The BUILTIN name a load_module argument stands for, or None.
+
+    A path to one of the built-in plugin files counts too, so the same
+    plugin is never loaded twice under two handles.
+    """
+    if os.sep in filename:
+        path = os.path.abspath(filename)
+        stem = os.path.splitext(os.path.basename(path))[0]
+        if os.path.dirname(path) == _BUILTIN_DIR and BUILTIN.get(stem, ((),))[0] == (stem,):
+            return stem
+        return None
     stem = filename[:-3] if filename.endswith(".so") else filename
-    return stem if stem in BUILTIN and os.sep not in filename else None
+    return stem if stem in BUILTIN else None
 
 
 def _find_file(filename):
