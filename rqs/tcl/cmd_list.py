@@ -566,6 +566,10 @@ def cmd_lsearch(interp, argv):
     pattern = argv[-1]
     n = len(items)
     first = 0
+    if mode == "regexp":
+        # tclsh compiles the pattern before anything else can end the search
+        from .regex import compile_regex
+        compile_regex(to_str(pattern), nocase=nocase)
     if start is not None:
         first = max(to_index(start, n), 0)
         if first > n - 1:
@@ -594,12 +598,12 @@ def cmd_lsearch(interp, argv):
         keyf = _sort_key(kind, nocase)
         target = keyf(pattern)
         lower, upper = first - 1, n
-        index = -1
+        found = -1
         while lower + 1 < upper:
             mid = (lower + upper) // 2
             km = keyf(keys(mid))
             if km == target:
-                index = mid
+                found = mid
                 if bisect:
                     lower = mid
                 else:
@@ -608,11 +612,11 @@ def cmd_lsearch(interp, argv):
                 lower = mid
             else:
                 upper = mid
-        if bisect and index < 0:
-            index = lower
-        if index < 0:
+        if bisect and found < 0:
+            found = lower
+        if found < 0:
             return "" if inline else -1
-        return result_of(index)
+        return result_of(found)
 
     matcher = _element_matcher(mode, kind, nocase, pattern)
     hits = []
