@@ -101,3 +101,12 @@ def test_invalid_raster_position_draws_nothing(interp, tmp_path):
         interp.eval(f"glImage put {tmp_path / 'missing.ppm'}")
     with pytest.raises(TclError, match="bad command"):
         interp.eval(f"glImage take {path}")
+
+
+def test_get_refuses_a_name_whose_format_it_cannot_tell(interp, tmp_path):
+    # QA B4: as meshwrite does; no suffix or .ppm/.pgm/.pnm is PNM, .png is PNG.
+    with pytest.raises(TclError, match="cannot tell the image format"):
+        interp.eval(f"glImage get {tmp_path / 'out.xyz'}")
+    assert not (tmp_path / "out.xyz").exists()
+    interp.eval(f"glImage get {tmp_path / 'plain'}")
+    assert (tmp_path / "plain").read_bytes().startswith(b"P6")

@@ -77,9 +77,6 @@ def test_bad_gl_arguments(interp, script, fragment):
     clean_error(interp, script, fragment)
 
 
-@pytest.mark.xfail(strict=True, reason="rqs/gl: an absurd raster size reaches moderngl and "
-                   "comes back as 'internal error in \"glRaster\": Error: the framebuffer is "
-                   "not complete'; the team rule asks for a clear Tcl error (docs/qa.md)")
 def test_absurd_raster_size_is_refused_clearly(interp):
     clean_error(interp, "glRaster .qa3 -width 100000 -height 100000", "100000")
 
@@ -91,7 +88,7 @@ def widget_subcommands(interp, path):
     return [n.strip() for n in names.split(",")]
 
 
-QUERIES = {"exists", "current", "active"}  # take no arguments; see the xfail below
+QUERIES = {"exists", "current", "active"}  # take no arguments
 
 
 def test_raster_widget_and_buffer_subcommands_refuse_junk(interp):
@@ -112,9 +109,6 @@ def test_raster_widget_and_buffer_subcommands_refuse_junk(interp):
     assert interp.eval(".qa current") == "0"
 
 
-@pytest.mark.xfail(strict=True, reason="rqs/gl: buffer subcommands exists/current/active ignore "
-                   "extra arguments ('.r normal exists x x' -> 1) where '.r current x' is "
-                   "'wrong # args' (docs/qa.md I21)")
 @pytest.mark.parametrize("sub", sorted(QUERIES))
 def test_buffer_queries_refuse_extra_arguments(interp, sub):
     with pytest.raises(TclError, match="wrong # args"):

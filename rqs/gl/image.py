@@ -121,7 +121,7 @@ def image_get(interp, argv):
     x, y = opts.get("-x", 0), opts.get("-y", 0)
     w = opts.get("-width", raster.width - x)
     h = opts.get("-height", raster.height - y)
-    png = path.lower().endswith(".png")
+    png = _is_png(path)
     if opts.get("-composite"):
         full = raster.composite()
         if w <= 0 or h <= 0 or x < 0 or y < 0 or x + w > raster.width or y + h > raster.height:
@@ -140,6 +140,22 @@ def image_get(interp, argv):
     else:
         _save(path, px[..., :3], png)
     return None
+
+
+PNM_SUFFIXES = (".ppm", ".pgm", ".pnm")
+
+
+def _is_png(path):
+    """PNG for a .png name, PNM for .ppm/.pgm/.pnm or no suffix; else an error (QA B4)."""
+    import os
+
+    suffix = os.path.splitext(path)[1].lower()
+    if suffix == ".png":
+        return True
+    if suffix in PNM_SUFFIXES or suffix == "":
+        return False
+    raise TclError(f'cannot tell the image format of "{path}": use a name ending in '
+                   ".ppm, .pgm, .pnm or .png")
 
 
 def _write(fn, path):

@@ -176,6 +176,18 @@ class Layer:
             context().copy_framebuffer(self.front_fbo, self.fbo)
 
 
+def check_raster_size(width, height):
+    """Refuse a size the GL cannot allocate before anything is allocated (QA B3)."""
+    if width < 1 or height < 1:
+        raise TclError(f"bad raster size {width}x{height}: must be at least 1x1")
+    from rqs.gl.context import get_context
+
+    limit = int(get_context().info["GL_MAX_RENDERBUFFER_SIZE"])
+    if width > limit or height > limit:
+        raise TclError(f"bad raster size {width}x{height}: this OpenGL allows at most "
+                       f"{limit}x{limit} pixels")
+
+
 class Raster:
     """A glRaster widget: size, buffers, display lists and the active buffer."""
 
@@ -185,8 +197,7 @@ class Raster:
         self.width = opts.get("-width", DEFAULT_SIZE)
         self.height = opts.get("-height", DEFAULT_SIZE)
         self.cursor = opts.get("-cursor", "")
-        if self.width < 1 or self.height < 1:
-            raise TclError(f"bad raster size {self.width}x{self.height}: must be at least 1x1")
+        check_raster_size(self.width, self.height)
         buffer_opts = {k: opts.get(k, v) for k, v in RASTER_DEFAULTS.items()}
         check_buffer_options(buffer_opts)
         self.layers = {"normal": Layer(self, "normal", buffer_opts)}
@@ -288,8 +299,7 @@ def _configure(raster, argv):
             raster.window.set_cursor(raster.cursor)
     width = opts.get("-width", raster.width)
     height = opts.get("-height", raster.height)
-    if width < 1 or height < 1:
-        raise TclError(f"bad raster size {width}x{height}: must be at least 1x1")
+    check_raster_size(width, height)
     if (width, height) != (raster.width, raster.height):
         raster.width, raster.height = width, height
         for layer in raster.layers.values():
@@ -306,6 +316,8 @@ def _buffer_command(interp, raster, name, argv):
                        'exists|current|active|create|configure ?arg ...?"')
     op = match_choice(argv[2], ("exists", "current", "active", "create", "configure"))
     layer = raster.layers.get(name)
+    if op in ("exists", "current", "active") and len(argv) > 3:
+        raise TclError(f'wrong # args: should be "{path} {name} {op}"')
     if op == "exists":
         return 1 if layer is not None else 0
     if op == "create":
