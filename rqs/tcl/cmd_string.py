@@ -658,10 +658,10 @@ def cmd_string(interp, argv):
 
 
 def _commands():
-    from .format import cmd_format, cmd_scan
+    from .format import cmd_format, cmd_scan, cmd_binary
     from .regex import cmd_regexp, cmd_regsub
     return {"string": cmd_string, "format": cmd_format, "scan": cmd_scan,
-            "regexp": cmd_regexp, "regsub": cmd_regsub}
+            "regexp": cmd_regexp, "regsub": cmd_regsub, "binary": cmd_binary}
 
 
 COMMANDS = _commands()
