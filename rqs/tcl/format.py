@@ -1,4 +1,6 @@
-"""Tcl's `format` command: the printf-like formatter of Tcl 8.6.
+"""Tcl's `format`, `scan` and `binary` commands.
+
+`format` is the printf-like formatter of Tcl 8.6:
 
 `tcl_format(fmt, args)` formats the Tcl values `args` under the format string
 `fmt` exactly as tclsh 8.6 (64-bit Linux) does:
