@@ -14,8 +14,13 @@
 - `%c` of a code point outside the Basic Multilingual Plane (or negative) gives
   U+FFFD, as Tcl 8.6 built with TCL_UTF_MAX=3 does.
 
+`tcl_scan(string, fmt, nvars)` is `scan`: every conversion, widths,
+`%[...]` sets, `%n`, XPG positions and tclsh's -1 end-of-input rule.
+`binary_format` / `binary_scan` are `binary format` / `binary scan` over
+binary strings (one character per byte).
+
 Errors carry tclsh's messages (`bad field specifier "q"`, `not enough
-arguments for all format specifiers`, ...).
+arguments for all format specifiers`, ...) and error codes.
 """
 
 import math
