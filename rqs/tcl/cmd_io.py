@@ -6,10 +6,7 @@ Channels are in rqs.tcl.channels.  Results and error messages follow tclsh
 """
 
 import os
-import shutil
 import stat
-import subprocess
-import tempfile
 
 from .errors import TclError
 from .values import to_str, to_list, to_int, to_bool, make_list
@@ -386,6 +383,7 @@ def _delete(path, force):
     try:
         if stat.S_ISDIR(st.st_mode):
             if force:
+                import shutil
                 shutil.rmtree(native)
             else:
                 os.rmdir(native)
@@ -396,6 +394,7 @@ def _delete(path, force):
 
 
 def _copy_or_rename(argv, name):
+    import shutil
     args = [to_str(a) for a in argv[2:]]
     force = False
     while args and args[0].startswith("-"):
@@ -614,6 +613,7 @@ def _file_attributes(interp, argv):
 def _file_tempfile(interp, argv):
     if len(argv) > 4:
         raise _wrong("file tempfile ?varName? ?template?")
+    import tempfile
     fd, path = tempfile.mkstemp(prefix="tcl_")
     os.close(fd)
     name = open_file(interp, path, "w+", 0o600, _str_list)
@@ -1037,6 +1037,7 @@ def cmd_exec(interp, argv):
 
 def _run_pipeline(interp, commands, pipe_stderr, stdin_data, stdin_file, stdout_file,
                   stderr_file, stderr_to_stdout, background, ignorestderr, keepnewline):
+    import subprocess
     procs = []
     prev = stdin_file if stdin_file is not None else (
         subprocess.PIPE if stdin_data is not None else None)
