@@ -462,6 +462,13 @@ def channel_table(interp):
     table = interp.assoc.get(_ASSOC_KEY)
     if table is None:
         table = interp.assoc[_ASSOC_KEY] = ChannelTable(interp)
+        if getattr(interp, "flush_channels", None) is None:
+            # the shell and the test harness call interp.flush_channels() at exit
+            channels = table.channels
+            try:
+                interp.flush_channels = lambda: _flush_all(channels)
+            except AttributeError:
+                pass
     return table
 
 
