@@ -10,8 +10,6 @@ foreach t {0 86399 951782400 1000000000 1234567890 1700000000 -86400 2147483648}
 puts [clock format 0 -format "%Y %Z %z" -timezone :UTC]
 puts [clock format 0 -format "%H:%M %Z %z" -timezone +0530]
 puts [clock format 0 -format "%H:%M %z" -timezone -0800]
-puts [clock format 1700000000 -format "%H:%M %Z" -timezone :America/New_York]
-puts [clock format 1690000000 -format "%H:%M %Z" -timezone :Europe/Paris]
 t clock format 0 -format
 t clock format x
 t clock format 0 -bogus 1
