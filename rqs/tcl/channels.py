@@ -88,6 +88,24 @@ def python_encoding(name):
 # Stands for a data LF inside buffered input in cr/crlf translation.
 _DATA_LF = "\ufdd0"
 
+_system_encoding = None
+
+
+def system_encoding():
+    """Tcl's system encoding, from the locale as tclsh derives it: utf-8 for
+    a UTF-8 locale, iso8859-1 for the C/POSIX locale or an unset one."""
+    global _system_encoding
+    if _system_encoding is None:
+        value = ""
+        for var in ("LC_ALL", "LC_CTYPE", "LANG"):
+            value = os.environ.get(var, "")
+            if value:
+                break
+        text = value.lower().replace("-", "")
+        _system_encoding = "utf-8" if "utf8" in text else "iso8859-1"
+    return _system_encoding
+
+
 _TRANSLATIONS = ("auto", "binary", "cr", "lf", "crlf", "platform")
 
 
@@ -100,7 +118,7 @@ class Channel:
         self.writable = writable
         self.buffering = "full"
         self.buffersize = 4096
-        self.encoding = "utf-8"
+        self.encoding = system_encoding()
         self.blocking = True
         self.in_translation = "auto"
         self.out_translation = "lf"
@@ -400,6 +418,16 @@ class StdChannel(Channel):
 
     def _write_text(self, s):
         stream = self._stream()
+        codec = python_encoding(self.encoding)
+        raw = getattr(stream, "buffer", None)
+        stream_codec = (getattr(stream, "encoding", None) or "utf-8").lower().replace("_", "-")
+        if raw is not None and codecs.lookup(stream_codec).name != codecs.lookup(codec).name:
+            # the channel's encoding differs from the stream's: write bytes
+            stream.flush()
+            raw.write(s.encode(codec, "rqs-tcl"))
+            if self.buffering != "full":
+                raw.flush()
+            return
         stream.write(s)
         if self.buffering == "none" or (self.buffering == "line" and "\n" in s):
             stream.flush()

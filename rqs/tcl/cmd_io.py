@@ -1253,7 +1253,8 @@ def cmd_encoding(interp, argv):
     if sub in ("convertto", "convertfrom"):
         if len(argv) not in (3, 4):
             raise _wrong(f"encoding {sub} ?encoding? data")
-        name = to_str(argv[2]) if len(argv) == 4 else "utf-8"
+        from .channels import system_encoding
+        name = to_str(argv[2]) if len(argv) == 4 else system_encoding()
         codec = python_encoding(name)
         data = to_str(argv[-1])
         if name in ("binary", "identity"):
@@ -1268,7 +1269,8 @@ def cmd_encoding(interp, argv):
         if len(argv) == 3:
             python_encoding(to_str(argv[2]))
             return None
-        return "utf-8"
+        from .channels import system_encoding
+        return system_encoding()
     return make_list([])
 
 

@@ -1,3 +1,5 @@
+# non-ASCII output: UTF-8 whatever the locale
+fconfigure stdout -encoding utf-8
 proc t {args} { if {[catch {uplevel 1 $args} r]} {set r "ERR $r"}; puts "[list $args] -> <[string map {\x00 \\0} $r]>" }
 proc hex {s} { binary scan $s H* h; return $h }
 t hex [binary format a5 abc]
