@@ -783,7 +783,17 @@ def _type_ok(path, types):
 
 def _glob_one(base, pattern, types):
     """Matches of one brace-free pattern, relative to directory `base`
-    ('' for the current directory); results keep the pattern's form."""
+    ('' for the current directory); results keep the pattern's form
+    (a trailing "/" asks for directories and is kept, as in tclsh)."""
+    if pattern == "":
+        return ["."] if not base else []
+    if pattern.endswith("/") and pattern.strip("/"):
+        stripped = pattern.rstrip("/")
+        found = _glob_one(base, stripped, types)
+        if not any(c in _GLOB_SPECIAL for c in stripped.rsplit("/", 1)[-1]):
+            return [f + "/" for f in found]     # a literal name is only checked to exist
+        return [f + "/" for f in found
+                if os.path.isdir(os.path.join(base, f) if base and not f.startswith("/") else f)]
     absolute = pattern.startswith("/")
     parts = [p for p in pattern.split("/") if p]
     prefix = "/" if absolute else ""
@@ -866,7 +876,13 @@ def cmd_glob(interp, argv):
                        "TCL OPERATION GLOB BADOPTIONCOMBINATION")
     patterns = [to_str(a) for a in args]
     if join:
-        patterns = [path_join(patterns)] if patterns else []
+        # -join puts a separator after each non-empty part, as tclsh joins
+        joined = ""
+        for part in patterns:
+            if joined and not joined.endswith("/"):
+                joined += "/"
+            joined += part
+        patterns = [joined] if patterns else []
     results = []
     for pattern in patterns:
         for expanded in _expand_braces(pattern):
