@@ -203,6 +203,17 @@ def test_file_errors_use_tcl_wording(interp, before, files):
     for script, message in cases.items():
         assert assert_clean_error(interp, before, script) == message
 
+def test_a_vdf_description_with_a_bogus_scale_is_a_plain_vdf(interp, before, tmp_path):
+    # rqs writes "rqs scale=MIN,MAX" into the 80-character string (finite, MIN <= MAX);
+    # anything else there is someone's text, not a quantization range.
+    for text in (b"rqs scale=nan,nan", b"rqs scale=abc,def", b"rqs scale=3,1", b"rqs scale=1e400,2"):
+        path = tmp_path / "bogus.vdf"
+        header = struct.pack(">I80s3i6f2i", 0xFEEDBEEF, text, 2, 2, 2, 0, 0, 0, 1, 1, 1, 0, 0)
+        path.write_bytes(header + bytes(range(8)))
+        vol = interp.eval(f"volume byte 1 1 1 -vdf {path}")
+        assert interp.eval(f"{vol} scale") == "", text
+        assert interp.eval(f"{vol} range") == "0.0 7.0"
+
 # ---------------------------------------------------------------------------
 # bad arguments, command by command
 # ---------------------------------------------------------------------------

@@ -24,6 +24,7 @@ Every malformed file raises TclError naming the file and the problem; the
 reader builds a fresh array and never touches a volume until it succeeds.
 """
 
+import math
 import re
 import struct
 
@@ -95,6 +96,10 @@ def read_vdf(path):
         try:
             scale = (float(match.group(1)), float(match.group(2)))
         except ValueError:
+            scale = None
+        # Only a range rqs could have written: finite, min <= max (else a plain VDF).
+        if scale is not None and not (math.isfinite(scale[0]) and math.isfinite(scale[1])
+                                      and scale[0] <= scale[1]):
             scale = None
     return {"data": data.copy(), "world": world, "description": text,
             "scale": scale, "byteorder": order}
