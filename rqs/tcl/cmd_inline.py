@@ -63,7 +63,7 @@ def _cond(compiler, w, src, nl, base, in_proc):
     from rqs.tcl import expr as E
     if w.literal is not None:
         b = compiler.line_of(nl, base, w.pos) - 1
-        return E.compile_cond(compiler, w.literal, b, in_proc)
+        return E.compile_cond(compiler, w.literal, b, in_proc, inline=True)
     g = compiler.word_getter(w, src, nl, base, in_proc)
     cexpr = compiler.expr
 
@@ -163,10 +163,22 @@ def incr_value(interp, f, name, index, amount):
     if old.__class__ is not int and to_number(old) is None:
         _incr_int(old)
     if amount.__class__ is not int and to_number(amount) is None:
-        _incr_int(amount)
+        _increment(amount)
     old = _incr_int(old)
-    amount = _incr_int(amount)
+    amount = _increment(amount)
     return interp.write_var(f, name, old + amount, index)
+
+
+def _increment(amount):
+    """The increment as an integer; its error traced as tclsh's."""
+    if amount.__class__ is int:
+        return amount
+    try:
+        return _incr_int(amount)
+    except TclError as e:
+        e.errorinfo = e.message + "\n    (reading increment)"
+        e.logged = False
+        raise
 
 
 def compile_incr(compiler, words, src, nl, base, in_proc, generic):
@@ -356,7 +368,7 @@ def compile_expr(compiler, words, src, nl, base, in_proc, generic):
         return None
     from rqs.tcl import expr as E
     b = compiler.line_of(nl, base, words[1].pos) - 1
-    e = E.compile_expr(compiler, words[1].literal, b, in_proc)
+    e = E.compile_expr(compiler, words[1].literal, b, in_proc, inline=True)
     EPOCH = compiler.epoch
     ep = EPOCH[0]
 
@@ -687,7 +699,7 @@ def compile_foreach(compiler, words, src, nl, base, in_proc, generic, kind="fore
 
 
 def compile_catch(compiler, words, src, nl, base, in_proc, generic):
-    if len(words) not in (2, 3, 4) or words[1].literal is None:
+    if len(words) not in (2, 3, 4):
         return None
     if len(words) > 2 and not in_proc:
         return None         # Tcl compiles it only where it has local variables
@@ -695,6 +707,20 @@ def compile_catch(compiler, words, src, nl, base, in_proc, generic):
         if w.literal is None or "::" in w.literal or "(" in w.literal:
             return None
     body = _body(compiler, words[1], src, nl, base, in_proc)
+    if words[1].literal is None:
+        # a script from a substitution runs as its own unit; the catch
+        # command itself is then logged before the error is caught (as
+        # Tcl's compiled catch does)
+        text, line = compiler.current
+        dyn = body
+
+        def body(f):
+            try:
+                return dyn(f)
+            except TclError as e:
+                if not e.logged:
+                    log_error(e, text, line)
+                raise
     rvar = words[2].literal if len(words) > 2 else None
     ovar = words[3].literal if len(words) > 3 else None
     interp = compiler.interp

@@ -287,6 +287,7 @@ class Compiler:
                     not any(w.expand for w in words):
                 from rqs.tcl import cmd_inline
                 fn = getattr(cmd_inline, "compile_" + name)
+                self.current = (cmd.text, base + cmd.line)
                 generic = _Lazy(lambda: self.generic_command(words, src, nl, base, in_proc))
                 try:
                     fast = fn(self, words, src, nl, base, in_proc, generic)

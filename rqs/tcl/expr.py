@@ -628,8 +628,41 @@ def result_value(v):
 
 # ====================================================================== compile
 
-def compile_expr(compiler, src, base, in_proc):
-    """Closure frame -> value for expression src (cached by the caller)."""
+def _constant(node):
+    """Whether node holds only literals and operators (Tcl folds those)."""
+    k = node[0]
+    if k in ("num", "str"):
+        return True
+    if k in ("var", "cmd", "quoted", "call"):
+        return False
+    return all(_constant(x) for x in node[1:] if isinstance(x, tuple))
+
+
+def _folded(g, node, inline):
+    """An operator expression on literals evaluated now, as Tcl's compiler
+    folds it.  In compiled code an error found so arrives already traced,
+    so the command is logged as "invoked from within"."""
+    if node[0] not in ("bin", "un", "?") or not _constant(node):
+        return g
+    try:
+        value = g(None)
+    except TclError as e:
+        if not inline:
+            return g
+        msg, code = e.message, e.errorcode
+
+        def folded_error(f):
+            err = TclError(msg, code)
+            err.errorinfo = msg
+            err.logged = False
+            raise err
+        return folded_error
+    return lambda f: value
+
+
+def compile_expr(compiler, src, base, in_proc, inline=False):
+    """Closure frame -> value for expression src (cached by the caller);
+    inline: compiled into a script (not run by the expr command)."""
     try:
         node = parse_expr(src)
     except TclError as e:
@@ -641,7 +674,7 @@ def compile_expr(compiler, src, base, in_proc):
             err.logged = False
             raise err
         return fail
-    ctx = _Ctx(compiler, base, in_proc, src)
+    ctx = _Ctx(compiler, base, in_proc, src, inline)
     g = ctx.comp(node)
     if node[0] in ("num", "str", "var", "cmd", "quoted"):
         # a lone operand: numeric strings are normalized
@@ -657,15 +690,15 @@ def compile_expr(compiler, src, base, in_proc):
     return g
 
 
-def compile_cond(compiler, src, base, in_proc):
+def compile_cond(compiler, src, base, in_proc, inline=False):
     """Closure frame -> bool for a condition."""
     try:
         node = parse_expr(src)
     except TclError:
-        g = compile_expr(compiler, src, base, in_proc)
+        g = compile_expr(compiler, src, base, in_proc, inline)
         return lambda f: truth(g(f))
-    ctx = _Ctx(compiler, base, in_proc, src)
-    return ctx.cond(node)
+    ctx = _Ctx(compiler, base, in_proc, src, inline)
+    return _folded(ctx.cond(node), node, inline)
 
 
 def _trunc(s):
@@ -673,7 +706,8 @@ def _trunc(s):
 
 
 class _Ctx:
-    def __init__(self, compiler, base, in_proc, src):
+    def __init__(self, compiler, base, in_proc, src, inline=False):
+        self.inline = inline
         self.c = compiler
         self.base = base
         self.in_proc = in_proc
@@ -682,6 +716,13 @@ class _Ctx:
         self.nl = _newlines(src)
 
     def comp(self, node):
+        k = node[0]
+        if k in ("bin", "un", "?") and _constant(node):
+            # constant subexpressions are folded, as Tcl's compiler does
+            return _folded(self.comp_op(node), node, self.inline)
+        return self.comp_op(node)
+
+    def comp_op(self, node):
         k = node[0]
         if k == "num":
             v = node[1]
