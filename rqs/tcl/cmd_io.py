@@ -274,12 +274,16 @@ def _fconfig_option(word):
 
 # ---------------------------------------------------------------- paths
 
+def _components(path):
+    """The non-empty /-separated parts of a path, as written."""
+    return [c for c in path.split("/") if c]
+
+
 def path_split(path):
-    """`file split`: the path's elements ('/' first for absolute paths)."""
-    parts = []
-    if path.startswith("/"):
-        parts.append("/")
-    for k, part in enumerate(p for p in path.split("/") if p):
+    """`file split`: the path's elements ('/' first for absolute paths; a
+    later element starting with ~ is written ./~ so it is not a user)."""
+    parts = ["/"] if path.startswith("/") else []
+    for part in _components(path):
         if parts and part.startswith("~"):
             part = "./" + part
         parts.append(part)
@@ -287,46 +291,65 @@ def path_split(path):
 
 
 def path_join(elements):
-    """`file join`: join elements, an absolute element restarting the path."""
-    result = ""
+    """`file join`: an absolute element (or one starting with ~) restarts the
+    path; separators are collapsed and trailing ones dropped (but a lone
+    ~user keeps its slash, as in tclsh); an element "./~x" joined after
+    others loses its "./"."""
+    absolute = False
+    comps = []
+    trailing = False
     for element in elements:
-        for k, part in enumerate(path_split(element)):
-            if part == "/" or (k == 0 and part.startswith("~")):
-                result = part
-            elif part.startswith("./~") and not result:
-                result = part[2:] if k == 0 else part
-            else:
-                if result and not result.endswith("/"):
-                    result += "/"
-                result += part
-    return result
+        parts = _components(element)
+        if comps and len(parts) > 1 and parts[0] == "." and parts[1].startswith("~"):
+            parts = parts[1:]       # "./~x" joined after something is just ~x
+        if element.startswith("/"):
+            absolute, comps = True, parts
+        elif element.startswith("~"):
+            absolute, comps = False, parts
+        else:
+            comps = comps + parts
+        if parts:
+            trailing = element.endswith("/")
+    text = "/".join(comps)
+    if not absolute and len(comps) == 1 and comps[0].startswith("~") and trailing:
+        text += "/"
+    return "/" + text if absolute else text
+
+
+def _home_of(component):
+    """The home directory a ~ or ~user component names (tclsh's error if none)."""
+    expanded = os.path.expanduser(component)
+    if expanded == component:
+        raise TclError(f'user "{component[1:]}" doesn\'t exist')
+    return expanded
 
 
 def path_dirname(path):
-    parts = path_split(path)
-    if len(parts) <= 1:
-        if parts and (parts[0] == "/" or parts[0].startswith("~")):
-            return parts[0]
+    comps = _components(path)
+    absolute = path.startswith("/")
+    if len(comps) <= 1:
+        if absolute:
+            return "/"
+        if comps and comps[0].startswith("~"):
+            return os.path.dirname(_home_of(comps[0]).rstrip("/")) or "/"
         return "."
-    return path_join(parts[:-1])
+    return ("/" if absolute else "") + "/".join(comps[:-1])
 
 
 def path_tail(path):
-    parts = path_split(path)
-    if not parts or parts[-1] == "/":
+    comps = _components(path)
+    if not comps:
         return ""
-    tail = parts[-1]
-    if len(parts) == 1 and tail.startswith("~"):
-        return ""
-    return tail[2:] if tail.startswith("./~") else tail
+    if len(comps) == 1 and comps[0].startswith("~") and not path.startswith("/"):
+        return os.path.basename(_home_of(comps[0]).rstrip("/"))
+    return path_split(path)[-1]
 
 
 def path_extension(path):
-    tail = path_tail(path) if path else ""
+    """The extension of the last element as written ("" after a trailing /)."""
+    tail = path[path.rfind("/") + 1:]
     k = tail.rfind(".")
-    if k < 0:
-        return ""
-    return tail[k:]
+    return tail[k:] if k >= 0 else ""
 
 
 def path_rootname(path):
@@ -334,12 +357,21 @@ def path_rootname(path):
     return path[:len(path) - len(ext)] if ext else path
 
 
+def _nativename(path):
+    p = _native(path)
+    text = "/".join(_components(p))
+    return "/" + text if p.startswith("/") else text
+
+
 def _native(path):
     """The path the OS sees: a leading ~ expanded; like a C string, it ends
     at a NUL character."""
     if "\0" in path:
         path = path[:path.index("\0")]
-    return os.path.expanduser(path) if path.startswith("~") else path
+    if path.startswith("~"):
+        first, sep, rest = path.partition("/")
+        return _home_of(first) + sep + rest
+    return path
 
 
 def _normalize(path):
@@ -661,7 +693,7 @@ _FILE_SUBCOMMANDS = {
     "lstat": _file_stat(False),
     "mkdir": _file_mkdir,
     "mtime": _file_time("mtime"),
-    "nativename": _file_one("file nativename name", _native),
+    "nativename": _file_one("file nativename name", _nativename),
     "normalize": _file_one("file normalize name", _normalize),
     "owned": _file_one("file owned name", _file_owned),
     "pathtype": _file_one("file pathtype name", _file_pathtype),
