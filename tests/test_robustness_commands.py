@@ -125,6 +125,7 @@ def files(tmp_path_factory):
     (d / "trunc.ply").write_bytes(
         b"ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nend_header\n1\n")
     (d / "bad.obj").write_text("v 1 2\nf 1 2 9\n")
+    (d / "nan.obj").write_text("v 0 0 0\nv 1 0 nan\nv 0 1 0\nf 1 2 3\n")
     (d / "trunc.ppm").write_bytes(b"P6\n4 1\n255\n\x00\x01")
     (d / "square.ppm").write_bytes(b"P3\n2 2\n255\n0 0 0 1 1 1 2 2 2 3 3 3\n")
     (d / "letters.ppm").write_bytes(b"P3\n2 1\n255\n0 0 x 1 1 1\n")
@@ -161,6 +162,7 @@ FILE_CASES = [
     ("meshread {d}/trunc.ply", "ply"),
     ("meshread {d}/bad.obj", "line 1"),
     ("meshread {d}/bad.obj -format foo", "foo"),
+    ("meshread {d}/nan.obj", "not a finite point (vertex 1 of 3)"),
     ("meshread {d}/trunc.stl", "truncated"),
     ("meshread {d}/short_vertex.stl", "malformed vertex"),
     ("meshread {d} -format ply", "directory"),

@@ -56,13 +56,18 @@ def read_mesh(path, fmt=None):
     if not os.path.isfile(path):
         raise TclError(f'couldn\'t read mesh file "{path}": no such file or directory')
     try:
-        return reader(path)
+        mesh = reader(path)
     except TclError:
         raise
     except OSError as err:
         raise TclError(f'couldn\'t read mesh file "{path}": {posix_message(err)}') from None
     except Exception as err:  # a malformed file the parsers reject in their own way
         raise TclError(f'mesh file "{path}" is malformed: {err}') from None
+    bad = ~np.isfinite(mesh.vertices).all(axis=1)
+    if bad.any():
+        raise TclError(f'mesh file "{path}" has a vertex that is not a finite point '
+                       f'(vertex {int(np.argmax(bad))} of {len(bad)})')
+    return mesh
 
 
 # ---------------------------------------------------------------- PLY
