@@ -151,6 +151,11 @@ def incr_value(interp, f, name, index, amount):
         c = interp._resolve(f, name, False)
         if c is not None and c.arr is not None:
             raise TclError(f'can\'t set "{name}": variable is array', "TCL WRITE VARNAME")
+    else:
+        # Tcl makes the array before it looks at the values
+        c = interp._resolve(f, name, True)
+        if c.value is None and c.arr is None:
+            c.arr = {}
     # Tcl's order: the value must be a number, then the increment; then
     # both must be integers
     try:

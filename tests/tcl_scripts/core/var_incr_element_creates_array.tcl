@@ -1,0 +1,1 @@
+catch {incr arr(y) x} m; puts $m; puts [info exists arr]; puts [array exists arr]; puts [array names arr]; catch {puts $arr(x)} m; puts $m; proc p {} { catch {incr q(y) x}; array exists q }; puts [p]; catch {incr s x}; puts [info exists s]
