@@ -482,6 +482,35 @@ def compile_while(compiler, words, src, nl, base, in_proc, generic):
     EPOCH = compiler.epoch
     ep = EPOCH[0]
 
+    single = getattr(body, "single", None)
+    if single is not None:
+        bc, bt, bl = single
+
+        def while_single(f):
+            if EPOCH[0] != ep:
+                return generic(f)
+            while cond(f):
+                try:
+                    r = bc(f)
+                except TclError as e:
+                    if not e.logged:
+                        log_error(e, bt, bl)
+                    raise
+                except TclBreak:
+                    break
+                except TclContinue:
+                    continue
+                except TclReturn as e:
+                    return _sig_of(interp, e)
+                if r.__class__ is Sig:
+                    if r is BREAK:
+                        break
+                    if r is RETURN:
+                        return r
+                r = None
+            return ""
+        return while_single
+
     def while_(f):
         if EPOCH[0] != ep:
             return generic(f)
