@@ -71,13 +71,13 @@ def test_splcon_with_spline_commands(interp):
     assert np.abs(np.linalg.norm(obj.vertices, axis=1) - 1.0).max() < 0.03
     control = registry(interp).get(interp.eval(f"splcontrol {spline} 7"))
     assert len(control.vertices) == 16
-    assert interp.eval(f"spline [splcon vol0 -low -1e30 -high 0 -npts 8] npatches") == str(8 * (slices - 1))
+    assert interp.eval("spline [splcon vol0 -low -1e30 -high 0 -npts 8] npatches") == str(8 * (slices - 1))
 
 
 def test_empty_results(interp):
     handle = interp.eval("tricon vol0 -low 100 -high 200")
     assert interp.eval(f"mstats {handle}").startswith("{vertices 0} {polygons 0}")
-    assert interp.eval(f"spline [splcon vol0 -low 100 -high 200] npatches") == "0"
+    assert interp.eval("spline [splcon vol0 -low 100 -high 200] npatches") == "0"
     assert registry(interp).get(interp.eval("rawcon vol0 -low 100 -high 200")).loops == []
 
 

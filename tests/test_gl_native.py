@@ -61,27 +61,27 @@ glRotate -angle 20 -x 0 -y 1 -z 0
 {cube()}
 """
 
-SPOT_SCENE = f"""
+SPOT_SCENE = """
 glMatrixMode projection
 glLoadIdentity
 glOrtho -1.5 1.5 -1.5 1.5 -10 10
 glMatrixMode modelview
 glLoadIdentity
-glClearColor -color {{0 0 0 1}}
+glClearColor -color {0 0 0 1}
 glEnable lighting
 glEnable light2
-glLight light2 position {{0 0 3 1}}
-glLight light2 diffuse {{1 1 1 1}}
-glLight light2 spot_direction {{0 0 -1}}
+glLight light2 position {0 0 3 1}
+glLight light2 diffuse {1 1 1 1}
+glLight light2 spot_direction {0 0 -1}
 glLight light2 spot_cutoff 25
 glLight light2 spot_exponent 4
 glLight light2 quadratic_attenuation 0.05
 glLightModel light_model_local_viewer true
-glLightModel light_model_ambient {{0.1 0.05 0.05 1}}
+glLightModel light_model_ambient {0.1 0.05 0.05 1}
 glEnable color_material
 glColorMaterial front ambient_and_diffuse
-glColor {{0.9 0.8 0.3}}
-glNormal {{0 0 1}}
+glColor {0.9 0.8 0.3}
+glNormal {0 0 1}
 """ + "\n".join(
     "glBegin triangle_strip\n" + "\n".join(
         f"glVertex {{{x:.3f} {y:.3f} 0}}\nglVertex {{{x:.3f} {y + 0.2:.3f} 0}}"

@@ -163,7 +163,7 @@ def test_volume_errors_leave_nothing_behind(interp, tmp_path):
     assert "memory" in error_of(interp, "volume float 100000 100000 100000")
     assert error_of(interp, "volume byte 2 2") == \
         'wrong # args: should be "volume type width height depth ?options?"'
-    assert "only one of" in error_of(interp, f"volume byte 2 2 2 -vdf a -raw b")
+    assert "only one of" in error_of(interp, "volume byte 2 2 2 -vdf a -raw b")
     assert error_of(interp, "volume byte 2 2 2 -function nothing") == \
         '"nothing" is not a function or volume object'
     assert 'bad option "-size"' in error_of(interp, "volume byte 2 2 2 -size 3")

@@ -1,6 +1,5 @@
 """The rqs command line: batch runs compared with tclsh, -c, stdin, start-up weight."""
 
-import os
 import shutil
 import subprocess
 import sys

@@ -219,7 +219,7 @@ CONTOUR_HELP = """glContour volumeName ?options?
   -high value      high end of the threshold band (default 255.0)
   -slice value     the z slice to contour (default 0, the first)
   -npts value      resample each contour to value points uniform in arc length
-                   (default -1: keep the points as found)
+                   (default 0: keep the points as found)
   -display mode    polygon, spline (the fitted uniform cubic B-spline) or control
                    (its control polygon); default polygon"""
 
@@ -240,15 +240,13 @@ def gl_contour(interp, argv):
     z = opts.get("-slice", 0)
     if not 0 <= z < depth:
         raise TclError(f"glContour: -slice {z} is outside the volume's slices 0..{depth - 1}")
-    npts = opts.get("-npts", -1)
-    if npts in (1, 2):
-        raise TclError("glContour: -npts must be at least 3 (a closed contour needs 3 points), "
-                       "or 0 or less to keep the contour's points")
+    npts = opts.get("-npts", 0)
+    low, high = opts.get("-low", 0.0), opts.get("-high", 255.0)
     display = opts.get("-display", "polygon")
-    from rqs.objects.contours import slice_contours
+    from rqs.objects.contours import check_band, slice_contours
 
-    curves = slice_contours(volume, z, opts.get("-low", 0.0), opts.get("-high", 255.0),
-                            npts=max(npts, 0))
+    check_band("glContour", low, high, npts)  # the rules of rawcon, tricon and splcon
+    curves = slice_contours(volume, z, low, high, npts=npts)
     loops = [_display_curve(c, display) for c in curves if len(c) >= 3]
     S = session(interp)
     S.submit("glContour", lambda layer: _draw_loops(layer, loops))

@@ -233,7 +233,7 @@ def fragment_source(f):
 def geometry_source(f):
     two = f.lighting and f.two_side
     prim = "line_strip" if f.gs == "line" else "points"
-    src = [_defines(f), f"layout(triangles) in;", f"layout({prim}, max_vertices = 6) out;",
+    src = [_defines(f), "layout(triangles) in;", f"layout({prim}, max_vertices = 6) out;",
            "uniform bool u_ccw;", "uniform bool u_draw_front;", "uniform bool u_draw_back;",
            "uniform float u_point_size;"]
     if f.nclip:

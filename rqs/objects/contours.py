@@ -393,6 +393,23 @@ def volume_contours(volume_or_array, low=DEFAULT_LOW, high=DEFAULT_HIGH, npts=0,
 # ----------------------------------------------------------------------------
 
 
+def check_band(name, low, high, npts=0):
+    """TclError for a NaN or inverted band or a bad -npts, worded as march words them."""
+    from rqs.tcl.errors import TclError
+    from rqs.tcl.values import format_double
+
+    for option, value in (("-low", low), ("-high", high)):
+        if np.isnan(value):
+            raise TclError(f"{name}: {option} must be a number, not NaN")
+    if low > high:
+        raise TclError(f"{name}: -low {format_double(low)} is greater than -high "
+                       f"{format_double(high)}: the threshold band is empty")
+    try:
+        check_npts(npts)
+    except ValueError as exc:
+        raise TclError(f"{name}: {exc}") from None
+
+
 def parse_band_command(interp, argv, default_npts):
     """`cmd volumeName ?-low v? ?-high v? ?-npts n? ?-status?` -> (volume, low, high, npts, status).
 
@@ -405,7 +422,6 @@ def parse_band_command(interp, argv, default_npts):
     from rqs.objects.registry import get_volume
     from rqs.tcl.errors import TclError
     from rqs.tcl.options import DOUBLE, FLAG, INT, parse_options
-    from rqs.tcl.values import format_double
 
     name = argv[0]
     if len(argv) < 2:
@@ -418,16 +434,7 @@ def parse_band_command(interp, argv, default_npts):
     low = opts.get("-low", DEFAULT_LOW)
     high = opts.get("-high", DEFAULT_HIGH)
     npts = opts.get("-npts", default_npts)
-    for option, value in (("-low", low), ("-high", high)):
-        if np.isnan(value):  # march's wording
-            raise TclError(f"{name}: {option} must be a number, not NaN")
-    if low > high:
-        raise TclError(f"{name}: -low {format_double(low)} is greater than -high "
-                       f"{format_double(high)}: the threshold band is empty")
-    try:
-        check_npts(npts)
-    except ValueError as exc:
-        raise TclError(f"{name}: {exc}") from None
+    check_band(name, low, high, npts)
     if getattr(volume, "data", None) is None:
         raise TclError(f'{name}: volume "{argv[1]}" has no data (it was destroyed; '
                        f'use "{argv[1]} create" to reallocate it)')

@@ -143,7 +143,6 @@ class MeshSurface(Surface):
         faces = self.faces
         if len(faces) == 0:
             return 0
-        k = faces.shape[1]
         edges = np.stack([faces, np.roll(faces, -1, axis=1)], axis=2).reshape(-1, 2)
         edges.sort(axis=1)
         _, counts = np.unique(edges, axis=0, return_counts=True)
