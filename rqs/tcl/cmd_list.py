@@ -293,6 +293,34 @@ def dictionary_compare(left, right):
     return diff
 
 
+def dictionary_key(s):
+    """A sort key ordering strings exactly as dictionary_compare does: tokens
+    are lower-cased characters or digit runs (compared by value, placed among
+    the characters where digits are), then the tie-breakers (leading zeros,
+    upper before lower case) in the order they occur."""
+    primary = []
+    secondary = []
+    i = 0
+    n = len(s)
+    while i < n:
+        c = s[i]
+        if c.isdigit() and c.isascii():
+            j = i
+            while j < n and s[j].isdigit() and s[j].isascii():
+                j += 1
+            run = s[i:j]
+            digits = run.lstrip("0") or "0"
+            primary.append((48, len(digits), digits))
+            secondary.append(len(run) - len(digits))
+            i = j
+        else:
+            low = c.lower()
+            primary.append((ord(low[0]),))
+            secondary.append(0 if c.isupper() else 1)
+            i += 1
+    return (primary, secondary)
+
+
 def _real_key(v):
     x = to_double(v)
     if math.isnan(x):
@@ -307,7 +335,7 @@ def _sort_key(kind, nocase):
     if kind == "real":
         return _real_key
     if kind == "dictionary":
-        return lambda v: functools.cmp_to_key(dictionary_compare)(to_str(v))
+        return lambda v: dictionary_key(to_str(v))
     if nocase:
         return lambda v: to_str(v).lower()
     return to_str
