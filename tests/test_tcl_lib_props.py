@@ -187,3 +187,14 @@ def test_dict_incr_counts_like_counter(keys):
         want[str(k)] = want.get(str(k), 0) + 1
     assert {k: int(v) for k, v in got.items()} == want
     assert list(got) == list(want)
+
+
+@given(st.text(alphabet="aAbB019 0_-.zZ", max_size=8), st.text(alphabet="aAbB019 0_-.zZ", max_size=8))
+def test_dictionary_sort_key_agrees_with_compare(a, b):
+    # lsort -dictionary sorts by dictionary_key; dictionary_compare is the
+    # direct transcription of Tcl's DictionaryCompare (checked against tclsh
+    # by the differential scripts): both must order every pair alike.
+    from rqs.tcl.cmd_list import dictionary_compare, dictionary_key
+    c = dictionary_compare(a, b)
+    ka, kb = dictionary_key(a), dictionary_key(b)
+    assert ((c > 0) - (c < 0)) == ((ka > kb) - (ka < kb))
