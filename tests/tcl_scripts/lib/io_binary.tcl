@@ -7,6 +7,6 @@ set f [open $path rb]
 set data [read $f]
 close $f
 puts [string length $data]
-binary_free: foreach c [split $data ""] { puts -nonewline "[scan $c %c] " }
+foreach c [split $data ""] { puts -nonewline "[scan $c %c] " }
 puts ""
 file delete $path
