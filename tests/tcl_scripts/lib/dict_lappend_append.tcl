@@ -8,6 +8,6 @@ t llength [dict get $d k]
 t dict append d s x
 t dict append d s y z
 t dict get $d s
-set bad {k "a {b"}
+set bad [list k "a \{b"]
 t dict lappend bad k c
 t dict append d
