@@ -91,6 +91,11 @@ _DATA_LF = "\ufdd0"
 _system_encoding = None
 
 
+def python_codec(tcl_name):
+    """The Python codec for a Tcl encoding name (names Python knows pass through)."""
+    return _ENCODINGS.get(tcl_name, tcl_name)
+
+
 def system_encoding():
     """Tcl's system encoding, from the locale as tclsh derives it: utf-8 for
     a UTF-8 locale, iso8859-1 for the C/POSIX locale or an unset one."""

@@ -1221,9 +1221,19 @@ def cmd_subst(interp, argv):
                  "-nocommands" not in opts, "-novariables" not in opts)
 
 
-def source_file(interp, path, encoding="utf-8"):
+def source_file(interp, path, encoding=None):
+    """Read and evaluate a script file; like tclsh, in the system encoding by default."""
+    from rqs.tcl.channels import python_codec, system_encoding
+
+    codec = python_codec(encoding or system_encoding())
     try:
-        with open(path, encoding=encoding, errors="surrogateescape", newline="") as fh:
+        import codecs
+
+        codecs.lookup(codec)
+    except LookupError:
+        raise TclError(f'unknown encoding "{encoding}"', f"TCL LOOKUP ENCODING {encoding}")
+    try:
+        with open(path, encoding=codec, errors="surrogateescape", newline="") as fh:
             text = fh.read()
     except FileNotFoundError:
         raise TclError(f'couldn\'t read file "{path}": no such file or directory',
@@ -1261,7 +1271,7 @@ def source_file(interp, path, encoding="utf-8"):
 
 def cmd_source(interp, argv):
     args = [to_str(a) for a in argv[1:]]
-    enc = "utf-8"
+    enc = None
     if len(args) == 3 and args[0] == "-encoding":
         enc = args[1]
         args = args[2:]

@@ -537,12 +537,12 @@ class Interp:
             self.signal_to_exception(r)
         return r
 
-    def eval_file(self, path, encoding="utf-8"):
+    def eval_file(self, path, encoding=None):
         """Evaluate a script file as tclsh does (its top level evaluated
         command by command, `(file "path" line N)` in ::errorInfo)."""
         return to_str(self.eval_value_file(path, encoding))
 
-    def eval_value_file(self, path, encoding="utf-8"):
+    def eval_value_file(self, path, encoding=None):
         from rqs.tcl.cmd_core import source_file
         try:
             r = source_file(self, path, encoding)

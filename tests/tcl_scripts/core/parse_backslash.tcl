@@ -1,3 +1,5 @@
+# Locale independent: tclsh writes stdout in the system encoding (iso8859-1 under LANG=C).
+fconfigure stdout -encoding utf-8
 puts "a\tb|"
 puts "\x41\x4a\x4aZ"
 puts "\u00e9\u0041"
