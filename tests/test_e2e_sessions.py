@@ -497,18 +497,12 @@ def test_byte_volume_metrics_compare_in_function_units(tmp_path):
     assert [float(v) for v in interp.eval(f"sthreshold {surf}").split()] == [0.0, 80.0]
 
 
-@pytest.mark.xfail(strict=True, reason="rqs/tcl: info complete of a script ending in "
-                   "backslash-newline is 1; tclsh 8.6 gives 0 (docs/qa.md B13)")
 def test_info_complete_sees_a_trailing_backslash_newline():
     interp = make_interp("rqs", [])
     # tclsh 8.6: info complete "puts a \\\n" -> 0 (the newline is escaped)
     assert interp.eval('info complete "puts a \\\\\\n"') == "0"
 
 
-@pytest.mark.xfail(strict=True, reason="rqs/shell.py REPL runs a line ending in a backslash "
-                   "at once, so Sec. 5.2.3's two-line fsphere command makes a sphere with the "
-                   "default world and then fails on '-world'; tclsh continues the line "
-                   "(docs/qa.md B13)")
 def test_the_worked_example_typed_at_the_prompt(tmp_path):
     pexpect = pytest.importorskip("pexpect")
     env = dict(os.environ, HOME=str(tmp_path), TERM="dumb", PYTHONPATH=str(ROOT))

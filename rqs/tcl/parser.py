@@ -445,7 +445,23 @@ _Parser.script_one = _script_one
 
 
 def is_complete(src):
-    """Tcl's `info complete`: false when a brace, quote or bracket is open."""
+    """Tcl's `info complete`: false when a brace, quote or bracket is open,
+    or when the script ends in a backslash-newline (the command continues)."""
+    if not _complete_words(src):
+        return False
+    return not _ends_in_continuation(src)
+
+
+def _ends_in_continuation(src):
+    """True for a script whose last two characters are an unescaped backslash
+    and a newline, as tclsh's parser marks them incomplete."""
+    if not src.endswith("\\\n"):
+        return False
+    run = len(src) - 1 - len(src[:-1].rstrip("\\"))
+    return run % 2 == 1
+
+
+def _complete_words(src):
     p = _Parser(src)
     i = 0
     while True:
