@@ -404,9 +404,6 @@ def first_stderr_line_when_stdout_closes(command, script):
     return proc.returncode, err.decode().splitlines()[0]
 
 
-@pytest.mark.xfail(strict=True, reason="rqs/tcl channels: writing to a closed pipe is "
-                   "'internal error in \"puts\": BrokenPipeError' with a Python traceback; "
-                   "tclsh 8.6 says 'error writing \"stdout\": broken pipe' (docs/qa.md B11)")
 def test_a_closed_stdout_pipe_is_a_tcl_error(tmp_path):
     script = tmp_path / "many.tcl"
     script.write_text('for {set i 0} {$i < 200000} {incr i} { puts "line $i" }\n')
@@ -414,9 +411,6 @@ def test_a_closed_stdout_pipe_is_a_tcl_error(tmp_path):
     assert first_stderr_line_when_stdout_closes([sys.executable, "-m", "rqs"], script) == expected
 
 
-@pytest.mark.xfail(strict=True, reason="rqs/tcl channels: a full disk on stdout is 'internal "
-                   "error in \"puts\": OSError: [Errno 28]' with a Python traceback; tclsh 8.6 "
-                   "says 'error writing \"stdout\": no space left on device' (docs/qa.md B11)")
 def test_a_full_disk_on_stdout_is_a_tcl_error(tmp_path):
     script = tmp_path / "hello.tcl"
     script.write_text("puts hello\n")
@@ -428,9 +422,6 @@ def test_a_full_disk_on_stdout_is_a_tcl_error(tmp_path):
     assert run.stderr.splitlines()[0] == 'error writing "stdout": no space left on device'
 
 
-@pytest.mark.xfail(strict=True, reason="rqs/shell.py: with stdout closed, puts and the error "
-                   "report crash with Python tracebacks (AttributeError: 'NoneType' object has "
-                   "no attribute 'write' / 'flush'); tclsh exits 0 silently (docs/qa.md B12)")
 def test_a_closed_stdout_gives_no_python_traceback():
     run = subprocess.run(["bash", "-c", f"{sys.executable} -m rqs -c 'puts hi' >&-"],
                          capture_output=True, text=True, cwd=ROOT, timeout=120,

@@ -423,6 +423,14 @@ class StdChannel(Channel):
 
     def _write_text(self, s):
         stream = self._stream()
+        if stream is None:  # the process started with this descriptor closed
+            return
+        try:
+            self._write_to(stream, s)
+        except OSError as e:
+            raise self._write_error(e) from None
+
+    def _write_to(self, stream, s):
         codec = python_encoding(self.encoding)
         raw = getattr(stream, "buffer", None)
         stream_codec = (getattr(stream, "encoding", None) or "utf-8").lower().replace("_", "-")
@@ -437,9 +445,28 @@ class StdChannel(Channel):
         if self.buffering == "none" or (self.buffering == "line" and "\n" in s):
             stream.flush()
 
+    def _write_error(self, e):
+        """Tcl's `error writing "stdout": broken pipe`; what could not be written is dropped."""
+        stream = self._stream()
+        try:
+            # Point the descriptor at /dev/null so Python's own flush at exit is quiet.
+            devnull = os.open(os.devnull, os.O_WRONLY)
+            os.dup2(devnull, stream.fileno())
+            os.close(devnull)
+        except (OSError, ValueError, AttributeError):
+            pass
+        return TclError(f'error writing "{self.name}": {posix_message(e)}', posix_errorcode(e))
+
     def flush(self):
-        if self.writable:
-            self._stream().flush()
+        if not self.writable:
+            return
+        stream = self._stream()
+        if stream is None:
+            return
+        try:
+            stream.flush()
+        except OSError as e:
+            raise self._write_error(e) from None
 
     def _fill(self):
         line = self._stream().readline()
