@@ -17,7 +17,6 @@ import shutil
 import subprocess
 import sys
 import tempfile
-import time
 
 TIMER = """
 set __t0 [clock microseconds]

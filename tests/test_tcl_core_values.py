@@ -11,7 +11,7 @@ import subprocess
 import pytest
 
 from rqs.tcl import Interp, TclError
-from rqs.tcl.values import (TclList, format_double, join_list, split_list, to_bool,
+from rqs.tcl.values import (TclList, format_double, split_list, to_bool,
                             to_double, to_index, to_int)
 
 TCLSH = shutil.which("tclsh")

@@ -188,7 +188,7 @@ def _clock_format(interp, argv):
     try:
         return clock_format(seconds, fmt, _zone_from(opts))
     except (OverflowError, ValueError, OSError):
-        raise TclError(f'integer value too large to represent') from None
+        raise TclError('integer value too large to represent') from None
 
 
 # ---------------------------------------------------------------- scan

@@ -912,7 +912,7 @@ def catch_result(interp, f, r, rvar, ovar):
         try:
             interp.write_var(f, rvar, value)
         except TclError:
-            raise TclError(f"couldn't save command result in variable", "TCL OPERATION CATCH")
+            raise TclError("couldn't save command result in variable", "TCL OPERATION CATCH")
     if ovar is not None:
         try:
             interp.write_var(f, ovar, _options_dict(opts))
@@ -1143,7 +1143,7 @@ def cmd_eval(interp, argv):
 
 def subst(interp, s, backslashes=True, commands=True, variables=True):
     """Tcl's subst on string s."""
-    from rqs.tcl.parser import _Parser, ParseError
+    from rqs.tcl.parser import _Parser
     p = _Parser(s)
     out = []
     i = 0
@@ -1190,7 +1190,7 @@ def subst(interp, s, backslashes=True, commands=True, variables=True):
 
 
 def _subst_part(interp, part):
-    from rqs.tcl.parser import CmdSub, VarRef
+    from rqs.tcl.parser import VarRef
     if type(part) is str:
         return part
     if type(part) is VarRef:
@@ -1436,7 +1436,7 @@ def _parse_params(interp, name, spec):
     for p in to_list(spec):
         parts = to_list(p)
         if not parts:
-            raise TclError(f'argument with no name', "TCL OPERATION PROC FORMALNAME")
+            raise TclError('argument with no name', "TCL OPERATION PROC FORMALNAME")
         if len(parts) > 2:
             raise TclError(f'too many fields in argument specifier "{to_str(p)}"',
                            "TCL OPERATION PROC FORMALARGUMENTFORMAT")
@@ -1507,14 +1507,10 @@ def cmd_apply(interp, argv):
             nsname = "::" + nsname
         ns = interp.find_namespace(nsname, interp.global_ns, create=True)
     proc = Proc(interp, "lambda", params, to_str(parts[1]), ns)
-    try:
-        return _apply_call(interp, proc, argv, lam)
-    except TclError as e:
-        raise
+    return _apply_call(interp, proc, argv, lam)
 
 
 def _apply_call(interp, proc, argv, lam):
-    fake = [f"apply {to_str(lam)}"] + list(argv[2:])
     caller = interp.frame
     n = len(argv) - 2
     if n < proc.nreq or (n > len(proc.fixed) and not proc.has_args):

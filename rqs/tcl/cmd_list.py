@@ -6,7 +6,6 @@ Every command follows tclsh 8.6: the same results, the same list quoting
 sort (as Tcl's merge sort); `-unique` keeps the last of equal elements.
 """
 
-import functools
 import math
 
 from .errors import TclError

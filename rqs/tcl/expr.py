@@ -105,7 +105,7 @@ class _Lexer:
         if c == "$":
             ref, j = self.p._var(i)
             if ref is None:
-                raise _err(s, f'invalid character "$"')
+                raise _err(s, 'invalid character "$"')
             self.i = j
             return _Tok("operand", ("var", ref), i, j)
         if c == "[":

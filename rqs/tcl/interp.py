@@ -639,7 +639,7 @@ class Interp:
                                f"TCL LOOKUP VARNAME {name}")
             if c.arr is not None:
                 raise TclError(f'can\'t read "{name}": variable is array',
-                               f"TCL READ VARNAME")
+                               "TCL READ VARNAME")
             return c.value
         c = self._resolve(frame, name, False)
         if c is None or not c.defined():
@@ -652,7 +652,7 @@ class Interp:
         v = arr.get(index)
         if v is None:
             raise TclError(f'can\'t read "{name}({index})": no such element in array',
-                           f"TCL READ VARNAME")
+                           "TCL READ VARNAME")
         return v
 
     def write_var(self, frame, name, value, index=None):

@@ -440,7 +440,6 @@ def _opcmd(op):
             return 1
         return chain
     if op in ("%", "<<", ">>", "!=", "ne", "in", "ni"):
-        usage = "list value" if op in ("in", "ni") else "value value"
 
         def binary(interp, argv):
             if len(argv) != 3:
