@@ -307,3 +307,21 @@ def test_metrics_use_the_source_volume_as_it_was_when_the_surface_was_made():
     assert interp.eval("pdp sph0 $b -nsamples 50 -seed 3") == before
     interp.eval("objDelete vol0")
     assert interp.eval("pdp sph0 $b -nsamples 50 -seed 3") == before
+
+
+def test_ivp_of_a_surface_without_a_band_asks_for_one(tmp_path):
+    # QA I20: C.4's -low/-high default to the reconstruction's band; a mesh read
+    # from OBJ has none, so ivp must be told it rather than assume tau = 0.
+    from rqs.shell import make_interp
+    from rqs.tcl.errors import TclError
+
+    interp = make_interp("rqs", [])
+    interp.eval("load_module march; load_module rqs.so InstallRQS")
+    interp.eval("fsphere; volume float 10 10 10 -function sph0")
+    interp.eval(f"set s [march vol0 -low -1 -high 0]; meshwrite $s {tmp_path / 'm.obj'}")
+    interp.eval(f"set r [meshread {tmp_path / 'm.obj'}]")
+    for command in ("ivp sph0 $r -nsamples 100 -seed 1", "ivpImage sph0 $r"):
+        with pytest.raises(TclError, match="has no threshold band: give -low and -high"):
+            interp.eval(command)
+    given = interp.eval("ivp sph0 $r -nsamples 100 -seed 1 -low -1 -high 0")
+    assert given == interp.eval("ivp sph0 $s -nsamples 100 -seed 1")

@@ -77,6 +77,15 @@ class IsovalueError:
         return scaled * scaled
 
 
+def _check_has_band(surface, low, high, handle):
+    """C.4: -low/-high default to the reconstruction's band; a surface read from
+    a file without one (OBJ, STL) must be given them (QA I20)."""
+    missing = [name for name, given, own in (("-low", low, surface.low), ("-high", high, surface.high))
+               if given is None and own is None]
+    if missing:
+        raise TclError(f'surface "{handle}" has no threshold band: give {" and ".join(missing)}')
+
+
 def ivp(reference, surface, nsamples=DEFAULT_SAMPLES, seed=None, low=None, high=None,
         normalize=None, handle="surface", progress=None):
     """(band, value, error, seed) of ivp; a fresh seed is drawn when none is given."""
@@ -84,6 +93,7 @@ def ivp(reference, surface, nsamples=DEFAULT_SAMPLES, seed=None, low=None, high=
 
     common.check_not_empty(surface, handle)
     common.check_surface_covered(reference, surface, handle)
+    _check_has_band(surface, low, high, handle)
     band = common.resolve_band(reference, surface, low, high)
     error_fn = IsovalueError(reference, band, normalize)
     seed = fresh_seed() if seed is None else seed
@@ -108,6 +118,7 @@ def ivp_image(reference, surface, low=None, high=None, normalize=None, handle="s
     verts = surface.vertices
     common.check_covers(reference, verts.min(axis=0), verts.max(axis=0), handle,
                         common.coverage_slack(reference, surface))
+    _check_has_band(surface, low, high, handle)
     band = common.resolve_band(reference, surface, low, high)
     values = IsovalueError(reference, band, normalize)(verts)
     return store_error_image(surface, values)
