@@ -89,9 +89,9 @@ def parse_band(interp, argv, extra=None):
     Shared by march and track.  Every check happens before any work, so a
     bad call creates nothing and changes nothing.
     """
-    import math
     import sys
 
+    from rqs.objects.contours import check_band
     from rqs.objects.registry import get_volume
     from rqs.tcl.errors import TclError
     from rqs.tcl.options import DOUBLE, FLAG, parse_options
@@ -106,15 +106,9 @@ def parse_band(interp, argv, extra=None):
     opts = parse_options(argv, spec, start=2)
     low = opts.get("-low", DEFAULT_LOW)
     high = opts.get("-high", DEFAULT_HIGH)
-    for label, value in (("-low", low), ("-high", high)):
-        if math.isnan(value):
-            raise TclError(f'{name}: {label} must be a number, not NaN')
-    if low > high:
-        # An inverted band is a typing slip, not a band the data misses.
-        from rqs.tcl.values import format_double
-
-        raise TclError(f"{name}: -low {format_double(low)} is greater than -high "
-                       f"{format_double(high)}: the threshold band is empty")
+    # NaN and inverted bands (a typing slip, not a band the data miss) are
+    # refused in the same words by every reconstruction command.
+    check_band(name, low, high)
     if getattr(volume, "data", None) is None:
         raise TclError(f'{name}: volume "{argv[1]}" has no data (it was destroyed; '
                        f'use "{argv[1]} create" to reallocate it)')
