@@ -437,14 +437,20 @@ class Volume(RQSObject):
             return ""
         return join_list([format_number(v) for v in self.scale])
 
-    def _w_write(self, interp, handle, args):
-        usage = f'wrong # args: should be "{handle} write -vdf|-raw fileName ?-byteorder big|little?"'
+    @staticmethod
+    def _file_options(handle, verb, args):
+        """`-vdf FILE | -raw FILE ?-byteorder big|little?` of the write and read subcommands."""
+        usage = f'wrong # args: should be "{handle} {verb} -vdf|-raw fileName ?-byteorder big|little?"'
         if len(args) < 2:
             raise TclError(usage)
         opts = parse_options(args, {"-vdf": STRING, "-raw": STRING,
                                     "-byteorder": choice("big", "little")}, 0)
         if ("-vdf" in opts) == ("-raw" in opts):
             raise TclError(usage)
+        return opts
+
+    def _w_write(self, interp, handle, args):
+        opts = self._file_options(handle, "write", args)
         from rqs.objects import vdf
 
         if "-vdf" in opts:
@@ -457,13 +463,7 @@ class Volume(RQSObject):
         """`vol0 read -vdf FILE` (takes the file's dimensions, world and scale) or
         `vol0 read -raw FILE ?-byteorder big|little?` (the volume's own dimensions).
         The volume changes only once the whole file has been read and checked."""
-        usage = f'wrong # args: should be "{handle} read -vdf|-raw fileName ?-byteorder big|little?"'
-        if len(args) < 2:
-            raise TclError(usage)
-        opts = parse_options(args, {"-vdf": STRING, "-raw": STRING,
-                                    "-byteorder": choice("big", "little")}, 0)
-        if ("-vdf" in opts) == ("-raw" in opts):
-            raise TclError(usage)
+        opts = self._file_options(handle, "read", args)
         from rqs.objects import vdf
 
         if "-vdf" in opts:
