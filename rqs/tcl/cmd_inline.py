@@ -257,19 +257,24 @@ def compile_incr(compiler, words, src, nl, base, in_proc, generic):
 
 # ------------------------------------------------------------------ append, lappend
 
-def compile_append(compiler, words, src, nl, base, in_proc, generic):
-    if len(words) < 3:
+def _scalar_and_one_value(compiler, words, src, nl, base, in_proc):
+    """(variable name, value getter) for `cmd scalarVar value`, else None
+    (the command then runs as a normal call)."""
+    if len(words) != 3:
         return None
     t = _var_target(compiler, words[1], src, nl, base, in_proc)
     if t is None or t[0] != "scalar":
         return None
-    name = t[1]
-    gs = [compiler.word_getter(w, src, nl, base, in_proc) for w in words[2:]]
+    return t[1], compiler.word_getter(words[2], src, nl, base, in_proc)
+
+
+def compile_append(compiler, words, src, nl, base, in_proc, generic):
+    target = _scalar_and_one_value(compiler, words, src, nl, base, in_proc)
+    if target is None:
+        return None
+    name, g = target
     EPOCH = compiler.epoch
     ep = EPOCH[0]
-    if len(gs) != 1:
-        return None
-    g = gs[0]
 
     def append(f):
         if EPOCH[0] != ep:
@@ -291,18 +296,12 @@ def compile_append(compiler, words, src, nl, base, in_proc, generic):
 
 
 def compile_lappend(compiler, words, src, nl, base, in_proc, generic):
-    if len(words) < 3:
+    target = _scalar_and_one_value(compiler, words, src, nl, base, in_proc)
+    if target is None:
         return None
-    t = _var_target(compiler, words[1], src, nl, base, in_proc)
-    if t is None or t[0] != "scalar":
-        return None
-    name = t[1]
-    gs = [compiler.word_getter(w, src, nl, base, in_proc) for w in words[2:]]
+    name, g = target
     EPOCH = compiler.epoch
     ep = EPOCH[0]
-    if len(gs) != 1:
-        return None
-    g = gs[0]
 
     def lappend(f):
         if EPOCH[0] != ep:
