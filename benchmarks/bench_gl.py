@@ -62,7 +62,7 @@ def write_ppm(path, rgb_bottom_first):
 def bench_rqs(vertices, faces, normals, size, frames, out):
     from rqs import Interp
     import rqs.gl
-    from rqs.objects.registry import registry
+    from rqs.modules.registry import registry
     from rqs.objects.surface import MeshSurface
 
     interp = Interp()

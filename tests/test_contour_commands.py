@@ -9,7 +9,7 @@ import io
 import numpy as np
 import pytest
 
-from rqs.objects.registry import registry
+from rqs.modules.registry import registry
 from rqs.shell import make_interp
 from rqs.tcl.errors import TclError
 

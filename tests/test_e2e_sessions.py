@@ -194,7 +194,7 @@ def test_each_algorithm_makes_the_surface_the_spec_names(session, algorithm):
 
 def test_rawcon_contours_lie_on_the_sphere_slices(session):
     surf = session.eval("rawcon vol0 -low -1 -high 0")
-    from rqs.objects.registry import registry
+    from rqs.modules.registry import registry
 
     mesh = registry(session).get(surf)
     assert len(mesh.faces) == 0 and len(mesh.loops) > 0

@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from rqs.objects.registry import registry
+from rqs.modules.registry import registry
 from rqs.objects.surface import MeshSurface
 from rqs.objects.volume import Volume
 from rqs.tcl.errors import TclError

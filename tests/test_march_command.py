@@ -31,7 +31,7 @@ def surfaces(interp):
 
 
 def test_march_returns_a_mesh_with_the_band_as_given(interp):
-    from rqs.objects.registry import registry
+    from rqs.modules.registry import registry
 
     assert interp.eval("march vol0 -low 0 -high 40") == "surf0"
     assert interp.eval("objName surf0") == "mesh"
@@ -49,7 +49,7 @@ def test_march_returns_a_mesh_with_the_band_as_given(interp):
 
 
 def test_defaults_are_0_and_255(interp):
-    from rqs.objects.registry import registry
+    from rqs.modules.registry import registry
 
     interp.eval("march vol0")               # every byte value is inside 0..255: nothing to cut
     assert float(interp.eval("slow surf0")) == 0.0 and float(interp.eval("shigh surf0")) == 255.0

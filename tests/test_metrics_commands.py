@@ -27,7 +27,7 @@ def interp():
 
 
 def registry_object(interp, handle):
-    from rqs.objects.registry import registry
+    from rqs.modules.registry import registry
 
     return registry(interp).get(handle)
 

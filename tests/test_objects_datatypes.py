@@ -2,7 +2,7 @@
 
 import pytest
 
-from rqs.objects.datatypes import (format_colormap, parse_colormap, parse_point, parse_point3,
+from rqs.modules.datatypes import (format_colormap, parse_colormap, parse_point, parse_point3,
                                    parse_rgb, parse_rgba, read_ppm_colormap)
 from rqs.tcl.errors import TclError
 

@@ -8,7 +8,7 @@ import sys
 import numpy as np
 import pytest
 
-from rqs.objects.registry import registry
+from rqs.modules.registry import registry
 from rqs.objects.surface import MeshSurface, SplineSurface
 from rqs.tcl.errors import TclError
 

@@ -24,7 +24,7 @@ def surfaces(interp):
 
 
 def test_track_returns_a_quad_mesh(interp):
-    from rqs.objects.registry import registry
+    from rqs.modules.registry import registry
 
     assert interp.eval("track vol0 -low 0 -high 40") == "surf0"
     surface = registry(interp).get("surf0")
@@ -43,7 +43,7 @@ def test_track_returns_a_quad_mesh(interp):
 
 
 def test_normals_and_seed_options(interp):
-    from rqs.objects.registry import registry
+    from rqs.modules.registry import registry
 
     interp.eval("track vol0 -low 0 -high 40 -normals -seed {10 10 10}")
     surface = registry(interp).get("surf0")
@@ -92,7 +92,7 @@ def test_two_sheet_hyperboloid_from_the_shell_gives_one_sheet():
     """Sec. 6.2.4: tracking a hyperboloid of two sheets reconstructs one of them."""
     from scipy import ndimage
 
-    from rqs.objects.registry import registry
+    from rqs.modules.registry import registry
 
     interp = make_interp("rqs", [])
     interp.eval("load_module track")

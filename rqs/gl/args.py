@@ -1,6 +1,6 @@
 """Argument checking shared by the GL commands."""
 
-from rqs.objects.datatypes import parse_point, parse_rgba
+from rqs.modules.datatypes import parse_point, parse_rgba
 from rqs.tcl.errors import TclError
 from rqs.tcl.options import STR as STR_KIND  # noqa: F401  (string options)
 from rqs.tcl.options import choice_list

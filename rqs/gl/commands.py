@@ -428,7 +428,7 @@ def gl_add_color(interp, argv):
 
 
 def gl_add_colors(interp, argv):
-    from rqs.objects.datatypes import parse_colormap
+    from rqs.modules.datatypes import parse_colormap
 
     A.nargs(argv, (1,), "colormap")
     layer = _index_layer(interp, "glAddColors")

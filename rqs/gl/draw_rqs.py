@@ -14,7 +14,7 @@ import numpy as np
 from rqs.gl import colormaps
 from rqs.gl.pipeline import Buffers
 from rqs.gl.session import context, pipeline, session
-from rqs.objects.registry import get_surface, get_volume
+from rqs.modules.registry import get_surface, get_volume
 from rqs.tcl.errors import TclError
 from rqs.tcl.options import DOUBLE, FLAG, INT, choice, parse_options
 
@@ -168,7 +168,7 @@ def gl_mesh_error_image(interp, argv):
     vmin, vmax = A.double(argv[2]), A.double(argv[3])
     cmap = None
     if len(argv) == 6:
-        from rqs.objects.datatypes import parse_colormap
+        from rqs.modules.datatypes import parse_colormap
 
         if argv[4] != "-colormap":
             raise TclError(f'bad option "{argv[4]}": must be -colormap')

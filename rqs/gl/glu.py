@@ -17,7 +17,7 @@ import numpy as np
 from rqs.gl import args as A
 from rqs.gl import matrices as M
 from rqs.gl.session import pipeline, session
-from rqs.objects.datatypes import POINT3
+from rqs.modules.datatypes import POINT3
 from rqs.tcl.errors import TclError
 from rqs.tcl.options import DOUBLE, INT, choice, parse_options
 

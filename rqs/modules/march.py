@@ -92,7 +92,7 @@ def parse_band(interp, argv, extra=None):
     import sys
 
     from rqs.objects.contours import check_band
-    from rqs.objects.registry import get_volume
+    from rqs.modules.registry import get_volume
     from rqs.tcl.errors import TclError
     from rqs.tcl.options import DOUBLE, FLAG, parse_options
 
@@ -128,7 +128,7 @@ def _interactive(interp):
 
 
 def march_command(interp, argv):
-    from rqs.objects.registry import registry
+    from rqs.modules.registry import registry
 
     volume, low, high, _, status = parse_band(interp, argv)
     if status:

@@ -40,7 +40,7 @@ def rawcon(volume, low=DEFAULT_LOW, high=DEFAULT_HIGH, npts=0, spacing=None, ori
 
 def rawcon_command(interp, argv):
     from rqs.objects.contours import parse_band_command
-    from rqs.objects.registry import registry
+    from rqs.modules.registry import registry
 
     volume, low, high, npts, status = parse_band_command(interp, argv, default_npts=0)
     surface = rawcon(volume, low, high, npts, status=status)

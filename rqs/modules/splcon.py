@@ -83,7 +83,7 @@ def splcon(volume, low=DEFAULT_LOW, high=DEFAULT_HIGH, npts=DEFAULT_NPTS, spacin
 
 def splcon_command(interp, argv):
     from rqs.objects.contours import parse_band_command
-    from rqs.objects.registry import registry
+    from rqs.modules.registry import registry
 
     volume, low, high, npts, status = parse_band_command(interp, argv, default_npts=DEFAULT_NPTS)
     surface = splcon(volume, low, high, npts, status=status)

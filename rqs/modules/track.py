@@ -132,7 +132,7 @@ def track_volume(volume, low=DEFAULT_LOW, high=DEFAULT_HIGH, normals=False, seed
 
 def track_command(interp, argv):
     from rqs.modules.march import parse_band
-    from rqs.objects.registry import registry
+    from rqs.modules.registry import registry
     from rqs.tcl.errors import TclError
     from rqs.tcl.options import FLAG, Kind, parse_point
 

@@ -134,7 +134,7 @@ def tricon(volume, low=DEFAULT_LOW, high=DEFAULT_HIGH, npts=0, spacing=None, ori
 
 def tricon_command(interp, argv):
     from rqs.objects.contours import parse_band_command
-    from rqs.objects.registry import registry
+    from rqs.modules.registry import registry
 
     volume, low, high, npts, status = parse_band_command(interp, argv, default_npts=0)
     surface = tricon(volume, low, high, npts, status=status)

@@ -7,10 +7,10 @@ call leaves existing objects as they were.
 
 import numpy as np
 
-from rqs.objects.datatypes import (WORLD, format_colormap, format_number, format_points,
+from rqs.modules.datatypes import (WORLD, format_colormap, format_number, format_points,
                                    read_ppm_colormap)
 from rqs.objects.functions import Cylinder, Hyperboloid, MarschnerLobb, Sphere, Torus
-from rqs.objects.registry import get_reference, get_surface, registry
+from rqs.modules.registry import get_reference, get_surface, registry
 from rqs.objects.surface import MeshSurface, SplineSurface
 from rqs.objects.volume import DTYPES, Volume, check_dimensions
 from rqs.tcl.errors import TclError

@@ -31,7 +31,7 @@ import math
 import numpy as np
 
 from rqs.objects.base import RQSObject
-from rqs.objects.datatypes import (POINT3, WORLD, format_number, format_point,
+from rqs.modules.datatypes import (POINT3, WORLD, format_number, format_point,
                                    format_points, parse_point3)
 from rqs.tcl.errors import TclError
 from rqs.tcl.options import DOUBLE, match_choice, parse_options

@@ -68,7 +68,7 @@ class Surface(RQSObject):
         return self.name
 
     def _w_threshold(self, interp, handle, args):
-        from rqs.objects.datatypes import format_number
+        from rqs.modules.datatypes import format_number
         from rqs.tcl.values import join_list
 
         _no_args(handle, "threshold", args)
@@ -177,7 +177,7 @@ class MeshSurface(Surface):
 
     def _w_data(self, interp, handle, args):
         """`surf0 data`: names of the per-vertex arrays; `surf0 data NAME`: their {min max}."""
-        from rqs.objects.datatypes import format_number
+        from rqs.modules.datatypes import format_number
         from rqs.tcl.errors import TclError
         from rqs.tcl.values import join_list
 

@@ -21,7 +21,7 @@ import os
 import numpy as np
 
 from rqs.objects.base import RQSObject
-from rqs.objects.datatypes import format_number, format_points, parse_point3
+from rqs.modules.datatypes import format_number, format_points, parse_point3
 from rqs.tcl.errors import TclError
 from rqs.tcl.options import STR as STRING
 from rqs.tcl.options import choice, parse_options

@@ -1,0 +1,149 @@
+"""Which contour on slice z continues which contour on slice z+1.
+
+The dissertation's contour methods assumed one contour per slice and could
+not cope with several (Sec. 6.3.2).  Here contours on adjacent slices are
+paired by the overlap of the regions they enclose:
+
+1. Each contour's enclosed region is the set of grid nodes inside the
+   closed curve (scan-line fill, even-odd rule, nodes on the curve
+   included).  A curve that encloses no node is given the node nearest its
+   centroid, so every contour has a region.
+2. Only contours of the same orientation are paired: counter-clockwise
+   outer boundaries with outer boundaries, clockwise hole boundaries with
+   hole boundaries (tiling a boundary to a hole would turn the surface
+   inside out).
+3. overlap(a, b) = number of nodes in both regions, the slices' grids
+   being the same x, y grid.  Pairs with overlap > 0 are taken greedily in
+   decreasing overlap, each contour at most once: a one-to-one matching.
+
+Branching policy: where one contour above meets two below (or the
+reverse), the pair with the larger overlap is tiled or lofted; the other
+contour is left without a partner across that gap, so the surface stays
+open there, as it does at the first and last contour of an object (no end
+caps, as in the dissertation).  Nothing is merged or split.
+"""
+
+import numpy as np
+
+from rqs.objects.contours import signed_area
+
+
+def enclosed_nodes(curve, shape):
+    """Sorted flat indices (y*nx + x) of grid nodes inside the closed curve (K, 2) in index units."""
+    ny, nx = shape
+    x0, y0 = curve[:, 0], curve[:, 1]
+    x1, y1 = np.roll(x0, -1), np.roll(y0, -1)
+    # Rows r crossed by each edge under the half-open rule ymin <= r < ymax.
+    lo = np.ceil(np.minimum(y0, y1)).astype(np.int64)
+    hi = np.ceil(np.maximum(y0, y1)).astype(np.int64)
+    counts = np.maximum(hi - lo, 0)
+    edge = np.repeat(np.arange(len(x0)), counts)
+    if edge.size == 0:
+        return _nearest_node(curve, shape)
+    first = np.repeat(np.cumsum(counts) - counts, counts)
+    rows = lo[edge] + (np.arange(edge.size) - first)
+    xa, ya, xb, yb = x0[edge], y0[edge], x1[edge], y1[edge]
+    xs = xa + (rows - ya) * (xb - xa) / (yb - ya)
+    order = np.lexsort((xs, rows))
+    rows, xs = rows[order], xs[order]
+    # Each row holds an even number of crossings; fill between pairs.
+    r, left, right = rows[0::2], np.ceil(xs[0::2] - 1e-9), np.floor(xs[1::2] + 1e-9)
+    left = np.clip(left, 0, nx - 1).astype(np.int64)
+    right = np.clip(right, -1, nx - 1).astype(np.int64)
+    length = np.maximum(right - left + 1, 0)
+    ok = (r >= 0) & (r < ny) & (length > 0)
+    r, left, length = r[ok], left[ok], length[ok]
+    if length.sum() == 0:
+        return _nearest_node(curve, shape)
+    start = np.repeat(r * nx + left, length)
+    offset = np.arange(length.sum()) - np.repeat(np.cumsum(length) - length, length)
+    return np.unique(start + offset)
+
+
+def _nearest_node(curve, shape):
+    ny, nx = shape
+    cx, cy = curve[:, :2].mean(axis=0)
+    x = int(np.clip(np.rint(cx), 0, nx - 1))
+    y = int(np.clip(np.rint(cy), 0, ny - 1))
+    return np.array([y * nx + x], dtype=np.int64)
+
+
+def slice_regions(curves, shape):
+    """(incidence, outer) of one slice's curves.
+
+    incidence: sparse (ny*nx, len(curves)) matrix, 1 where a grid node lies
+    in a curve's enclosed region (a node may lie in several nested curves);
+    outer: bool per curve, True for counter-clockwise (outer) boundaries.
+    """
+    from scipy import sparse
+
+    regions = [enclosed_nodes(c, shape) for c in curves]
+    rows = np.concatenate(regions) if regions else np.zeros(0, dtype=np.int64)
+    cols = np.repeat(np.arange(len(curves)), [len(r) for r in regions])
+    incidence = sparse.csr_matrix((np.ones(len(rows)), (rows, cols)),
+                                  shape=(shape[0] * shape[1], len(curves)))
+    outer = np.array([signed_area(c) > 0 for c in curves], dtype=bool)
+    return incidence, outer
+
+
+def match_regions(lower, upper):
+    """One-to-one pairs (a, b) from two slices' slice_regions, sorted by a.
+
+    The product of the incidence matrices counts the common nodes of every
+    pair at once; same-orientation pairs with overlap > 0 are taken
+    greedily, largest first.
+    """
+    (inc_l, outer_l), (inc_u, outer_u) = lower, upper
+    if inc_l.shape[1] == 0 or inc_u.shape[1] == 0:
+        return []
+    overlap = (inc_l.T @ inc_u).tocoo()
+    same = outer_l[overlap.row] == outer_u[overlap.col]
+    candidates = sorted((-int(n), int(a), int(b))
+                        for n, a, b in zip(overlap.data[same], overlap.row[same], overlap.col[same])
+                        if n > 0)
+    used_l, used_u, pairs = set(), set(), []
+    for _, a, b in candidates:
+        if a not in used_l and b not in used_u:
+            used_l.add(a)
+            used_u.add(b)
+            pairs.append((a, b))
+    return sorted(pairs)
+
+
+def match_slices(lower, upper, shape):
+    """One-to-one pairs (a, b): contour lower[a] continues as upper[b].
+
+    lower, upper: lists of (K, 2) index-coordinate contours of two adjacent
+    slices with grid shape (ny, nx).
+    """
+    return match_regions(slice_regions(lower, shape), slice_regions(upper, shape))
+
+
+def match_volume(slices, shape):
+    """Pairs for every gap: result[z] lists (a, b) joining slices[z][a] to slices[z+1][b]."""
+    regions = [slice_regions(curves, shape) for curves in slices]
+    return [match_regions(regions[z], regions[z + 1]) for z in range(len(slices) - 1)]
+
+
+def chains(slices, matches):
+    """Maximal runs of matched contours: lists of (z, index) in increasing z.
+
+    Every contour belongs to exactly one chain (a lone contour is a chain
+    of length one).
+    """
+    successor = {}
+    has_pred = set()
+    for z, pairs in enumerate(matches):
+        for a, b in pairs:
+            successor[(z, a)] = (z + 1, b)
+            has_pred.add((z + 1, b))
+    result = []
+    for z, curves in enumerate(slices):
+        for i in range(len(curves)):
+            if (z, i) in has_pred:
+                continue
+            run = [(z, i)]
+            while run[-1] in successor:
+                run.append(successor[run[-1]])
+            result.append(run)
+    return result

@@ -1,0 +1,107 @@
+"""Monte Carlo estimation of surface averages with a 95% confidence interval.
+
+Appendix B of the dissertation estimates an integral by the mean of N random
+evaluations and bounds it with Student's t: with sample mean m and sample
+standard deviation s the true mean lies in m ± t*·s/√N with 95% confidence,
+t* = Student_idf(N − 1, 0.975) (B.3; design note 12 keeps the exact t* rather
+than B.4's approximation t* ≈ 2).
+
+The metrics of Eq. 4.6 and 4.7 are area-weighted means of an error H over a
+surface.  Samples drawn uniformly by area (meshes) all carry weight 1; samples
+drawn uniformly in (patch, u, v) carry the weight w = |∂I/∂u × ∂I/∂v| of
+Eq. 4.1.  Both cases use the ratio estimator
+
+    m = Σ wᵢHᵢ / Σ wᵢ,
+
+whose standard error (delta method) is s/√N with
+
+    s² = Var(wH − m·w) / (mean w)²
+       = [Var(wH) − 2m·Cov(wH, w) + m²·Var(w)] / (mean w)²;
+
+with w ≡ 1 this is the ordinary sample variance of H.
+
+Samples arrive in chunks.  Each chunk's means and centred co-moments are
+computed in two passes over the chunk (stable), and chunks are merged with the
+exact pairwise update of Chan, Golub and LeVeque — the one-pass alternative to
+B.4's sum-of-squares formula that avoids its round-off, like Welford's method.
+"""
+
+import numpy as np
+
+
+class WeightedMoments:
+    """Running count, means and co-moments of the pair (wH, w) over chunks."""
+
+    def __init__(self):
+        self.n = 0
+        self.mean = np.zeros(2)
+        self.comoment = np.zeros((2, 2))  # Σ (xᵢ − x̄)(xᵢ − x̄)ᵀ
+
+    def add(self, h, w=None):
+        """Add a chunk of errors h (n,) with weights w (n,) (None: all 1)."""
+        h = np.asarray(h, dtype=np.float64).ravel()
+        if w is None:
+            w = np.ones_like(h)
+        else:
+            w = np.asarray(w, dtype=np.float64).ravel()
+        n_b = h.size
+        if n_b == 0:
+            return
+        x = np.stack([w * h, w])
+        mean_b = x.mean(axis=1)
+        centred = x - mean_b[:, None]
+        m2_b = centred @ centred.T
+        n_a = self.n
+        n = n_a + n_b
+        delta = mean_b - self.mean
+        self.mean = self.mean + delta * (n_b / n)
+        self.comoment = self.comoment + m2_b + np.outer(delta, delta) * (n_a * n_b / n)
+        self.n = n
+
+    def merge(self, other):
+        """Combine with another accumulator (the same exact update)."""
+        if other.n == 0:
+            return
+        n_a, n_b = self.n, other.n
+        n = n_a + n_b
+        delta = other.mean - self.mean
+        self.mean = self.mean + delta * (n_b / n)
+        self.comoment = self.comoment + other.comoment + np.outer(delta, delta) * (n_a * n_b / n)
+        self.n = n
+
+    def estimate(self):
+        """The weighted mean m of H."""
+        mean_wh, mean_w = self.mean
+        return float(mean_wh / mean_w)
+
+    def std(self):
+        """s of the module docstring (sample form, divisor N − 1)."""
+        if self.n < 2:
+            return float("nan")
+        cov = self.comoment / (self.n - 1)
+        m = self.estimate()
+        var = cov[0, 0] - 2.0 * m * cov[0, 1] + m * m * cov[1, 1]
+        return float(np.sqrt(max(var, 0.0)) / self.mean[1])
+
+    def half_width(self, confidence=0.95):
+        """t(1 − α/2, N − 1)·s/√N, the half-width of the confidence interval."""
+        if self.n < 2:
+            return float("inf")
+        return float(critical_value(self.n, confidence) * self.std() / np.sqrt(self.n))
+
+
+def critical_value(n, confidence=0.95):
+    """Student_idf(N − 1, 1 − α/2) of Appendix B.3 (scipy.stats.t)."""
+    from scipy.stats import t
+
+    return float(t.ppf(0.5 + confidence / 2.0, n - 1))
+
+
+def estimate_mean(h, w=None, chunk=1 << 18):
+    """(value, half-width) of the weighted mean of h — a convenience for arrays."""
+    acc = WeightedMoments()
+    h = np.asarray(h, dtype=np.float64)
+    for start in range(0, h.size, chunk):
+        stop = start + chunk
+        acc.add(h[start:stop], None if w is None else np.asarray(w)[start:stop])
+    return acc.estimate(), acc.half_width()
