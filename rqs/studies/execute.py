@@ -1,0 +1,189 @@
+"""Running a study: in this process, in a local process pool, or on a Dask cluster.
+
+Every point is evaluated by `evaluate` wherever it runs, and its row is stored
+the moment it comes back, so a study stopped at any point keeps what it
+finished; running it again with the same output computes only the rest.
+Rows do not depend on where, in what order or by how many workers the points
+ran (except the ``seconds_*`` timings).
+"""
+
+import os
+import sys
+import time
+from dataclasses import dataclass, field
+
+from rqs.errors import InputError, MissingExtraError, RQSError
+from rqs.progress import report
+from rqs.studies.design import point_id, point_seed
+from rqs.studies.status import StatusLine
+from rqs.studies.store import ID, RowStore
+
+# Threads per worker: the workers are the parallelism, so numerical libraries
+# must not each start one thread per core on top of them.
+_THREAD_VARS = ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS")
+
+
+class WorkerLost(RQSError, RuntimeError):
+    """A worker process died mid-point; the rows finished so far are kept."""
+
+
+def _plain(value):
+    """numpy scalars and arrays as the JSON types a table holds."""
+    if hasattr(value, "tolist"):
+        return value.tolist()
+    return value
+
+
+def evaluate(point, params, seed):
+    """Evaluate one point: (its results, the error it raised or None, seconds)."""
+    start = time.perf_counter()
+    try:
+        results = {key: _plain(value) for key, value in point(dict(params), seed).items()}
+        error = None
+    except Exception as exc:  # noqa: BLE001 -- a point that fails is a row with its reason, not a dead study
+        results, error = {}, f"{type(exc).__name__}: {exc}"
+    return results, error, time.perf_counter() - start
+
+
+def _row(pid, params, seed, outcome):
+    results, error, seconds = outcome
+    row = {ID: pid, **params, "seed": seed}
+    clash = sorted(key for key in results if key in row)
+    if clash:
+        results, error = {}, f"the point function returned parameter names as results: {clash}"
+    row.update(results)
+    row["error"] = error
+    row["seconds_total"] = seconds
+    return row
+
+
+def _limit_threads():
+    for var in _THREAD_VARS:
+        os.environ.setdefault(var, "1")
+
+
+def _serial(point, todo):
+    for pid, params, seed in todo:
+        yield pid, evaluate(point, params, seed)
+
+
+def _pool(point, todo, jobs):
+    import multiprocessing
+    from concurrent.futures import ProcessPoolExecutor, as_completed
+    from concurrent.futures.process import BrokenProcessPool
+
+    # spawn, never fork: a forked GL context hangs Mesa (design note 13).
+    executor = ProcessPoolExecutor(jobs, mp_context=multiprocessing.get_context("spawn"),
+                                   initializer=_limit_threads)
+    try:
+        futures = {executor.submit(evaluate, point, params, seed): pid
+                   for pid, params, seed in todo}
+        for future in as_completed(futures):
+            try:
+                outcome = future.result()
+            except BrokenProcessPool:
+                raise WorkerLost("a worker process died (killed, or out of memory); the "
+                                 "finished points are saved: run the study again to "
+                                 "compute the rest") from None
+            yield futures[future], outcome
+    finally:
+        executor.shutdown(wait=False, cancel_futures=True)
+
+
+def _dask(point, todo, address):
+    try:
+        from distributed import Client, as_completed
+    except ImportError:
+        raise MissingExtraError("distributed", "dask", "running a study on a Dask cluster") from None
+    try:
+        client = Client(address, timeout=30)
+    except (OSError, TimeoutError) as exc:
+        raise InputError(f'cannot reach the Dask scheduler "{address}": {exc}') from None
+    futures = {}
+    try:
+        for pid, params, seed in todo:
+            futures[client.submit(evaluate, point, params, seed, pure=False)] = pid
+        for future in as_completed(futures):
+            try:
+                outcome = future.result()
+            except Exception as exc:  # noqa: BLE001 -- the task itself never raises: the worker was lost
+                raise WorkerLost(f"the Dask cluster lost a point ({type(exc).__name__}: "
+                                 f"{exc}); the finished points are saved: run the study "
+                                 f"again to compute the rest") from None
+            yield futures[future], outcome
+    finally:
+        client.cancel(list(futures))
+        client.close()
+
+
+@dataclass
+class StudyResult:
+    """What a study run produced: its rows in study order and where they are."""
+
+    rows: list
+    csv: str
+    jsonl: str
+    computed: int  # points evaluated in this run
+    reused: int  # points found done in the output
+    failed: list = field(default_factory=list)  # rows whose point raised
+    seconds: float = 0.0
+
+
+def _scheduler(scheduler):
+    if scheduler is None:
+        scheduler = os.environ.get("RQS_SCHEDULER", "")
+    return scheduler or None
+
+
+def run_study(study, output, *, jobs=None, scheduler=None, progress=None, status=None):
+    """Run every point of ``study`` not already in ``output``; return a `StudyResult`.
+
+    ``output`` names the tables (``NAME.csv``, ``NAME.jsonl``; an extension
+    given is dropped).  ``jobs`` worker processes (default: every core; 1
+    runs the points in this process).  ``scheduler`` is a dask.distributed
+    scheduler address (default: the environment's ``RQS_SCHEDULER``; ``""``
+    forces local work).  ``progress(done, total)`` counts points;
+    ``status`` shows a line on stderr (default: when stderr is a terminal).
+    """
+    start = time.perf_counter()
+    points = study.points()
+    ids = [point_id(p) for p in points]
+    store = RowStore(output, study.describe())
+    todo = [(pid, p, point_seed(study.seed, p))
+            for pid, p in zip(ids, points) if pid not in store.rows]
+    total, done = len(points), len(points) - len(todo)
+    if jobs is None:
+        jobs = len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else os.cpu_count()
+    if not isinstance(jobs, int) or jobs < 1:
+        raise InputError(f"jobs must be a positive integer, not {jobs!r}")
+    address = _scheduler(scheduler)
+    if status is None:
+        status = sys.stderr.isatty()
+    line = StatusLine(sys.stderr, total, done) if status else None
+    report(progress, done, total)
+
+    if address and todo:
+        finished = _dask(study.point, todo, address)
+    elif jobs == 1 or len(todo) <= 1:
+        finished = _serial(study.point, todo)
+    else:
+        finished = _pool(study.point, todo, min(jobs, len(todo)))
+    by_id = {pid: (params, seed) for pid, params, seed in todo}
+    try:
+        for pid, outcome in finished:
+            row = _row(pid, *by_id[pid], outcome)
+            store.add(row)
+            done += 1
+            report(progress, done, total)
+            if line:
+                line.update(row)
+    finally:
+        finished.close()  # stops the workers now, not when the traceback is freed
+        if line:
+            line.close()
+    store.finish(ids)
+    rows = [store.rows[pid] for pid in ids]
+    return StudyResult(rows=rows, csv=store.csv_path, jsonl=store.jsonl_path,
+                       computed=len(todo), reused=total - len(todo),
+                       failed=[row for row in rows if row.get("error")],
+                       seconds=time.perf_counter() - start)
