@@ -1,35 +1,29 @@
-"""Register the built-in commands of a new interpreter.
+"""The built-in commands of a new interpreter, gathered from the command
+families (one module each), and the inline compilers of the core commands.
 
-The core commands (rqs.tcl.cmd_core), the math functions and operators
-(rqs.tcl.mathfunc), then every library module `rqs.tcl.cmd_*` that exists:
-each exposes `COMMANDS = {name: func}` with func(interp, argv_values).
-A library module that is not there yet is skipped; an error *inside* one
-is not hidden.
+Each family module exposes `COMMANDS = {name: func}` with func(interp,
+argv_values); rqs.tcl.interp calls `install` for every new interpreter and
+hands INLINE to its compiler.  Command modules never import the
+interpreter: it is passed to every command.
 """
 
-import importlib
+from rqs.tcl import (cmd_binary, cmd_clock, cmd_control, cmd_dict, cmd_exec, cmd_file,
+                     cmd_format, cmd_info, cmd_io, cmd_list, cmd_namespace, cmd_proc,
+                     cmd_regexp, cmd_string, cmd_var, compile_control, compile_vars,
+                     mathfunc)
 
-LIBRARY_MODULES = ("cmd_string", "cmd_list", "cmd_dict", "cmd_io", "cmd_clock")
+FAMILIES = (cmd_var, cmd_control, cmd_proc, cmd_info, cmd_namespace, cmd_string,
+            cmd_format, cmd_binary, cmd_regexp, cmd_list, cmd_dict, cmd_io, cmd_file,
+            cmd_exec, cmd_clock)
 
-
-def _load(name):
-    full = "rqs.tcl." + name
-    try:
-        return importlib.import_module(full)
-    except ModuleNotFoundError as e:
-        if e.name == full:
-            return None
-        raise
+# commands the compiler may compile inline (rqs.tcl.compile)
+INLINE = {name[len("compile_"):]: func
+          for module in (compile_vars, compile_control)
+          for name, func in vars(module).items() if name.startswith("compile_")}
 
 
 def install(interp):
-    from rqs.tcl import cmd_core, mathfunc
-    for name, func in cmd_core.COMMANDS.items():
-        interp.add_command("::" + name, func)
-    mathfunc.install(interp)
-    for modname in LIBRARY_MODULES:
-        mod = _load(modname)
-        if mod is None:
-            continue
-        for name, func in mod.COMMANDS.items():
+    for module in FAMILIES:
+        for name, func in module.COMMANDS.items():
             interp.add_command(name if name.startswith("::") else "::" + name, func)
+    mathfunc.install(interp)

@@ -21,7 +21,7 @@ import os
 import sys
 import weakref
 
-from .errors import TclError
+from rqs.tcl.errors import TclError
 
 _ASSOC_KEY = "rqs.tcl.channels"
 

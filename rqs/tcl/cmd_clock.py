@@ -19,9 +19,9 @@ import datetime
 import re
 import time as _time
 
-from .errors import TclError, TclBreak, TclContinue
-from .values import to_str, to_int, to_bool, make_list
-from .cmd_string import choice_list
+from rqs.tcl.errors import TclError, TclBreak, TclContinue
+from rqs.tcl.values import format_double, make_list, to_bool, to_int, to_str
+from rqs.tcl.cmdargs import choice_list
 
 
 def _wrong(usage, code="TCL WRONGARGS"):
@@ -593,7 +593,6 @@ def cmd_time(interp, argv):
     total = (_time.perf_counter_ns() - start) // 1000
     if count == 1:
         return f"{total} microseconds per iteration"
-    from .values import format_double
     return f"{format_double(total / count)} microseconds per iteration"
 
 

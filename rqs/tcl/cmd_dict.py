@@ -7,10 +7,11 @@ TclDict through `interp.update_dict` and mutate it in place, so 200,000
 `dict incr` calls on one variable take amortized O(1) each.
 """
 
-from .errors import TclError, TclBreak, TclContinue
-from .values import (TclDict, to_str, to_list, make_dict, make_list, to_int, to_bool)
-from .values import to_dict as _values_to_dict
-from .cmd_string import string_match, choice_list
+from rqs.tcl.cmdargs import choice_list
+from rqs.tcl.errors import TclError, TclBreak, TclContinue
+from rqs.tcl.strmatch import string_match
+from rqs.tcl.values import (TclDict, to_str, to_list, make_dict, make_list, to_int, to_bool)
+from rqs.tcl.values import to_dict as _values_to_dict
 
 
 def to_dict(value):

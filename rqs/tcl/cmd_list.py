@@ -8,10 +8,11 @@ sort (as Tcl's merge sort); `-unique` keeps the last of equal elements.
 
 import math
 
-from .errors import TclError
-from .values import (TclList, to_str, to_list, make_list, to_int, to_double,
+from rqs.tcl.errors import TclError
+from rqs.tcl.values import (concat, TclList, to_str, to_list, make_list, to_int, to_double,
                      to_index, join_list)
-from .cmd_string import string_match
+from rqs.tcl.regex import compile_regex
+from rqs.tcl.strmatch import string_match
 
 
 def _wrong(usage):
@@ -67,12 +68,7 @@ def cmd_lindex(interp, argv):
 
 def cmd_concat(interp, argv):
     """concat ?arg ...?: join the trimmed arguments with single spaces."""
-    parts = []
-    for arg in argv[1:]:
-        s = to_str(arg).strip(" \t\n\r\v\f")
-        if s:
-            parts.append(s)
-    return " ".join(parts)
+    return concat(argv[1:])
 
 
 def cmd_join(interp, argv):
@@ -595,7 +591,6 @@ def cmd_lsearch(interp, argv):
     first = 0
     if mode == "regexp":
         # tclsh compiles the pattern before anything else can end the search
-        from .regex import compile_regex
         compile_regex(to_str(pattern), nocase=nocase)
     if start is not None:
         first = max(to_index(start, n), 0)
@@ -662,7 +657,6 @@ def cmd_lsearch(interp, argv):
 def _element_matcher(mode, kind, nocase, pattern):
     """A predicate telling whether an element matches `pattern` under `mode`."""
     if mode == "regexp":
-        from .regex import compile_regex
         rx = compile_regex(to_str(pattern), nocase=nocase)
         return lambda v: rx.search(to_str(v)) is not None
     if mode == "glob":

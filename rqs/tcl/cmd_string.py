@@ -11,103 +11,14 @@ messages; subcommand names may be abbreviated to a unique prefix.
 import re
 import unicodedata
 
-from .errors import TclError
-from .values import (to_str, to_int, to_index, to_list, parse_int, parse_number,
+from rqs.tcl.cmdargs import choice_list, get_index, wrong_args
+from rqs.tcl.errors import TclError
+from rqs.tcl.strmatch import string_match
+from rqs.tcl.values import (to_bool, to_str, to_int, to_index, to_list, parse_int, parse_number,
                      is_true_string)
 
 
-def _wrong(usage):
-    return TclError(f'wrong # args: should be "{usage}"', "TCL WRONGARGS")
-
-
-def choice_list(options):
-    """Tcl's 'a, b, or c' rendering of a list of choices."""
-    if len(options) == 1:
-        return options[0]
-    if len(options) == 2:
-        return f"{options[0]} or {options[1]}"
-    return ", ".join(options[:-1]) + ", or " + options[-1]
-
-
-def match_prefix(word, options, what):
-    """Resolve `word` to one of `options` (unique prefixes allowed) or raise
-    tclsh's 'bad WHAT "word": must be ...' error."""
-    if word in options:
-        return word
-    hits = [o for o in options if o.startswith(word)] if word else []
-    if len(hits) == 1:
-        return hits[0]
-    kind = "ambiguous" if len(hits) > 1 else "bad"
-    raise TclError(f'{kind} {what} "{word}": must be {choice_list(options)}',
-                   f"TCL LOOKUP INDEX {what} {word}")
-
-
 # ---------------------------------------------------------------- glob matching
-
-_glob_cache = {}
-
-
-def _glob_to_regex(pattern):
-    """Translate a Tcl glob pattern to a Python regular expression source."""
-    out = []
-    i = 0
-    n = len(pattern)
-    while i < n:
-        c = pattern[i]
-        if c == "*":
-            while i < n and pattern[i] == "*":
-                i += 1
-            out.append(".*")
-            continue
-        if c == "?":
-            out.append(".")
-        elif c == "[":
-            # Tcl: the set ends at "]" or at the end of the pattern; a
-            # character that reaches the end of the set fails the match.
-            i += 1
-            parts = []
-            while i < n and pattern[i] != "]":
-                start = pattern[i]
-                i += 1
-                if i < n and pattern[i] == "-":
-                    i += 1
-                    if i >= n:
-                        return "(?!)"
-                    lo, hi = sorted((start, pattern[i]))
-                    i += 1
-                    parts.append(re.escape(lo) + "-" + re.escape(hi))
-                else:
-                    parts.append(re.escape(start))
-            if not parts:
-                return "(?!)"
-            out.append("[" + "".join(parts) + "]")
-        elif c == "\\":
-            i += 1
-            if i >= n:
-                return "(?!)"
-            out.append(re.escape(pattern[i]))
-        else:
-            out.append(re.escape(c))
-        i += 1
-    return "".join(out)
-
-
-def string_match(pattern, s, nocase=False):
-    """Tcl's glob match of the whole string `s` against `pattern`."""
-    if pattern == "*":
-        return True
-    key = (pattern, nocase)
-    rx = _glob_cache.get(key)
-    if rx is None:
-        if not any(c in pattern for c in "*?[\\") and not nocase:
-            return pattern == s
-        flags = re.S | (re.I if nocase else 0)
-        rx = re.compile(_glob_to_regex(pattern), flags)
-        if len(_glob_cache) > 1000:
-            _glob_cache.clear()
-        _glob_cache[key] = rx
-    return rx.fullmatch(s) is not None
-
 
 # ---------------------------------------------------------------- character classes
 
@@ -256,7 +167,6 @@ def _string_is(cls, s):
         return ok, (None if ok else 0)
     if cls in ("true", "false"):
         if s in ("0", "1") or is_true_string(s):
-            from .values import to_bool
             ok = to_bool(s) == (cls == "true")
         else:
             ok = False
@@ -273,8 +183,8 @@ def _string_is(cls, s):
 def _cmd_is(interp, argv):
     usage = "string is class ?-strict? ?-failindex var? str"
     if len(argv) < 4:
-        raise _wrong(usage)
-    cls = match_prefix(to_str(argv[2]), _CLASSES, "class")
+        raise wrong_args(usage)
+    cls = get_index(to_str(argv[2]), _CLASSES, "class")
     strict = False
     failvar = None
     i = 3
@@ -285,7 +195,7 @@ def _cmd_is(interp, argv):
             strict = True
         elif opt == "-failindex":
             if i + 1 >= last:
-                raise _wrong(usage)
+                raise wrong_args(usage)
             i += 1
             failvar = to_str(argv[i])
         else:
@@ -306,14 +216,14 @@ def _cmd_is(interp, argv):
 
 def _cmd_length(interp, argv):
     if len(argv) != 3:
-        raise _wrong("string length string")
+        raise wrong_args("string length string")
     s = argv[2]
     return len(s if type(s) is str else to_str(s))
 
 
 def _cmd_bytelength(interp, argv):
     if len(argv) != 3:
-        raise _wrong("string bytelength string")
+        raise wrong_args("string bytelength string")
     s = to_str(argv[2])
     # Tcl's internal modified UTF-8: NUL takes two bytes, BMP characters only.
     return len(s.encode("utf-8", "surrogatepass")) + s.count("\0")
@@ -326,7 +236,7 @@ def _cmd_cat(interp, argv):
 def _compare_args(argv, name):
     usage = f"string {name} ?-nocase? ?-length int? string1 string2"
     if len(argv) < 4:
-        raise _wrong(usage)
+        raise wrong_args(usage)
     nocase = False
     length = None
     i = 2
@@ -336,7 +246,7 @@ def _compare_args(argv, name):
             nocase = True
         elif opt and "-length".startswith(opt) and len(opt) > 1:
             if i + 1 >= len(argv) - 2:
-                raise _wrong(usage)
+                raise wrong_args(usage)
             i += 1
             length = to_int(argv[i])
         else:
@@ -363,7 +273,7 @@ def _cmd_equal(interp, argv):
 
 def _cmd_first(interp, argv):
     if len(argv) not in (4, 5):
-        raise _wrong("string first needleString haystackString ?startIndex?")
+        raise wrong_args("string first needleString haystackString ?startIndex?")
     needle, hay = to_str(argv[2]), to_str(argv[3])
     start = 0
     if len(argv) == 5:
@@ -375,7 +285,7 @@ def _cmd_first(interp, argv):
 
 def _cmd_last(interp, argv):
     if len(argv) not in (4, 5):
-        raise _wrong("string last needleString haystackString ?startIndex?")
+        raise wrong_args("string last needleString haystackString ?startIndex?")
     needle, hay = to_str(argv[2]), to_str(argv[3])
     end = len(hay)
     if len(argv) == 5:
@@ -390,7 +300,7 @@ def _cmd_last(interp, argv):
 
 def _cmd_index(interp, argv):
     if len(argv) != 4:
-        raise _wrong("string index string charIndex")
+        raise wrong_args("string index string charIndex")
     s = to_str(argv[2])
     i = to_index(argv[3], len(s))
     return s[i] if 0 <= i < len(s) else ""
@@ -398,7 +308,7 @@ def _cmd_index(interp, argv):
 
 def _cmd_range(interp, argv):
     if len(argv) != 5:
-        raise _wrong("string range string first last")
+        raise wrong_args("string range string first last")
     s = to_str(argv[2])
     first = max(to_index(argv[3], len(s)), 0)
     last = min(to_index(argv[4], len(s)), len(s) - 1)
@@ -414,7 +324,7 @@ def _cmd_match(interp, argv):
                            f"TCL LOOKUP INDEX option {opt}")
         return 1 if string_match(to_str(argv[3]), to_str(argv[4]), True) else 0
     if len(argv) != 4:
-        raise _wrong(usage)
+        raise wrong_args(usage)
     return 1 if string_match(to_str(argv[2]), to_str(argv[3])) else 0
 
 
@@ -428,7 +338,7 @@ def _cmd_map(interp, argv):
                            f"TCL LOOKUP INDEX option {opt}")
         nocase = True
     elif len(argv) != 4:
-        raise _wrong(usage)
+        raise wrong_args(usage)
     mapping = argv[-2]
     s = argv[-1]
     return string_map(mapping, s if type(s) is str else to_str(s), nocase)
@@ -493,7 +403,7 @@ def string_map(mapping, s, nocase=False):
 
 def _cmd_repeat(interp, argv):
     if len(argv) != 4:
-        raise _wrong("string repeat string count")
+        raise wrong_args("string repeat string count")
     count = to_int(argv[3])
     s = to_str(argv[2])
     if count > 0 and len(s.encode("utf-8", "surrogatepass")) * count > 2147483647:
@@ -504,7 +414,7 @@ def _cmd_repeat(interp, argv):
 
 def _cmd_replace(interp, argv):
     if len(argv) not in (5, 6):
-        raise _wrong("string replace string first last ?string?")
+        raise wrong_args("string replace string first last ?string?")
     s = to_str(argv[2])
     n = len(s)
     first = to_index(argv[3], n)
@@ -519,14 +429,14 @@ def _cmd_replace(interp, argv):
 
 def _cmd_reverse(interp, argv):
     if len(argv) != 3:
-        raise _wrong("string reverse string")
+        raise wrong_args("string reverse string")
     return to_str(argv[2])[::-1]
 
 
 def _case_command(name, convert):
     def command(interp, argv):
         if len(argv) not in (3, 4, 5):
-            raise _wrong(f"string {name} string ?first? ?last?")
+            raise wrong_args(f"string {name} string ?first? ?last?")
         s = to_str(argv[2])
         n = len(s)
         if len(argv) == 3:
@@ -575,7 +485,7 @@ _TRIM_DEFAULT = ("\x00\t\n\v\f\r \x85\xa0\u1680\u180e\u2000\u2001\u2002\u2003\u2
 def _trim_command(name, method):
     def command(interp, argv):
         if len(argv) not in (3, 4):
-            raise _wrong(f"string {name} string ?chars?")
+            raise wrong_args(f"string {name} string ?chars?")
         chars = to_str(argv[3]) if len(argv) == 4 else _TRIM_DEFAULT
         return getattr(to_str(argv[2]), method)(chars)
     return command
@@ -583,7 +493,7 @@ def _trim_command(name, method):
 
 def _cmd_wordstart(interp, argv):
     if len(argv) != 4:
-        raise _wrong("string wordstart string index")
+        raise wrong_args("string wordstart string index")
     s = to_str(argv[2])
     i = to_index(argv[3], len(s))
     if i >= len(s):
@@ -597,7 +507,7 @@ def _cmd_wordstart(interp, argv):
 
 def _cmd_wordend(interp, argv):
     if len(argv) != 4:
-        raise _wrong("string wordend string index")
+        raise wrong_args("string wordend string index")
     s = to_str(argv[2])
     i = to_index(argv[3], len(s))
     if i < 0:
@@ -642,7 +552,7 @@ _SUBCOMMAND_NAMES = sorted(_SUBCOMMANDS)
 def cmd_string(interp, argv):
     """string subcommand ?arg ...?"""
     if len(argv) < 2:
-        raise _wrong("string subcommand ?arg ...?")
+        raise wrong_args("string subcommand ?arg ...?")
     name = argv[1]
     func = _SUBCOMMANDS.get(name) if type(name) is str else None
     if func is None:
@@ -657,11 +567,4 @@ def cmd_string(interp, argv):
     return func(interp, argv)
 
 
-def _commands():
-    from .format import cmd_format, cmd_scan, cmd_binary
-    from .regex import cmd_regexp, cmd_regsub
-    return {"string": cmd_string, "format": cmd_format, "scan": cmd_scan,
-            "regexp": cmd_regexp, "regsub": cmd_regsub, "binary": cmd_binary}
-
-
-COMMANDS = _commands()
+COMMANDS = {"string": cmd_string}

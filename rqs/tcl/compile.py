@@ -24,54 +24,16 @@ inline bodies are compiled with their offset in the unit.
 import bisect
 import gc
 
-from rqs.tcl.errors import TclControl, TclError, TclExit
-from rqs.tcl.parser import VarRef, parse_script
+from rqs.tcl import expr as E
+from rqs.tcl.errors import TclError
+from rqs.tcl.execute import BREAK, CONTINUE, RETURN, Sig, command_exception, log_error, \
+    signal_exception
+from rqs.tcl.parser import VarRef, Word, newlines, parse_script
 from rqs.tcl.values import to_list, to_str
 
 DIRECT = 2      # `in_proc` value for direct evaluation (a file's top level)
 # commands still inlined in direct evaluation: they hold no nested scripts
 DIRECT_INLINED = {"set", "incr", "append", "lappend", "break", "continue", "return"}
-INLINED = {"set", "incr", "append", "lappend", "if", "while", "for", "foreach", "lmap",
-           "switch", "try",
-           "expr", "return", "break", "continue", "catch"}
-
-
-class Sig:
-    """A control signal returned by compiled code instead of a value."""
-
-    __slots__ = ("name",)
-
-    def __init__(self, name):
-        self.name = name
-
-    def __repr__(self):
-        return self.name
-
-
-BREAK = Sig("break")
-CONTINUE = Sig("continue")
-RETURN = Sig("return")
-
-_LIMIT = 150
-
-
-def _cmd_text(text):
-    b = text.encode("utf-8")
-    if len(b) <= _LIMIT:
-        return text
-    cut = b[:_LIMIT].decode("utf-8", "ignore")
-    return cut + "..."
-
-
-def log_error(e, text, line):
-    """Record the failing command of the current unit in e.errorinfo."""
-    t = _cmd_text(text)
-    if e._info is None:
-        e._info = f'{e.message}\n    while executing\n"{t}"'
-    else:
-        e.errorinfo += f'\n    invoked from within\n"{t}"'
-    e.logged = True
-    e.line = line
 
 
 def _empty_runner(f):
@@ -150,10 +112,14 @@ def _make_runner(cmds, texts, lines, interp):
 
 
 class Compiler:
-    """Compiles scripts for one interpreter, caching by source text."""
+    """Compiles scripts for one interpreter, caching by source text.
 
-    def __init__(self, interp):
+    `inline` maps a command name to its inline compiler (rqs.tcl.builtins
+    gathers them from rqs.tcl.compile_vars and rqs.tcl.compile_control)."""
+
+    def __init__(self, interp, inline):
         self.interp = interp
+        self.inline = inline
         self.units = {}
         self.bodies = {}
         self.exprs = {}
@@ -169,7 +135,7 @@ class Compiler:
         r = self.units.get(key)
         if r is None or r.epoch != self.epoch[0]:
             r = self.compile_script(src, 0, DIRECT if direct else False)
-            r = _Unit(r, self.epoch[0])
+            r = Unit(r, self.epoch[0])
             if len(self.units) > 5000:
                 self.units.clear()
             self.units[key] = r
@@ -178,7 +144,7 @@ class Compiler:
     def proc_body(self, src):
         r = self.bodies.get(src)
         if r is None or r.epoch != self.epoch[0]:
-            r = _Unit(self.compile_script(src, 0, True), self.epoch[0])
+            r = Unit(self.compile_script(src, 0, True), self.epoch[0])
             if len(self.bodies) > 5000:
                 self.bodies.clear()
             self.bodies[src] = r
@@ -186,7 +152,6 @@ class Compiler:
 
     def expr(self, src):
         """Compiled expression (closure frame -> value), cached."""
-        from rqs.tcl import expr as E
         r = self.exprs.get(src)
         if r is None or r[1] != self.epoch[0]:
             r = (E.compile_expr(self, src, 0, False), self.epoch[0])
@@ -197,7 +162,6 @@ class Compiler:
 
     def cond(self, src):
         """Compiled condition (closure frame -> bool), cached."""
-        from rqs.tcl import expr as E
         key = ("cond", src)
         r = self.exprs.get(key)
         if r is None or r[1] != self.epoch[0]:
@@ -224,7 +188,7 @@ class Compiler:
     def _compile_script(self, src, base, in_proc, tail):
         script = parse_script(src)
         cmds, texts, lines = [], [], []
-        nl = _newlines(src)
+        nl = newlines(src)
         last = len(script.commands) - 1 if tail and script.error is None else -1
         for k, cmd in enumerate(script.commands):
             line = base + cmd.line
@@ -263,7 +227,6 @@ class Compiler:
 
     def _dict_with_body(self, words, src, nl, base, in_proc):
         """A dict command whose body word is compiled here (see InlineBody)."""
-        from rqs.tcl.parser import Word
         bw = words[-1]
         runner = self.compile_script(bw.literal, self.line_of(nl, base, bw.pos) - 1, in_proc)
         w = Word([bw.literal], braced=True, pos=bw.pos)
@@ -282,16 +245,15 @@ class Compiler:
             return self._dict_with_body(words, src, nl, base, in_proc)
         if first.literal is not None and not first.expand:
             name = first.literal
-            if name in INLINED and name not in self.shadowed and \
+            fn = self.inline.get(name)
+            if fn is not None and name not in self.shadowed and \
                     (in_proc != DIRECT or name in DIRECT_INLINED) and \
                     not any(w.expand for w in words):
-                from rqs.tcl import cmd_inline
-                fn = getattr(cmd_inline, "compile_" + name)
                 self.current = (cmd.text, base + cmd.line)
                 generic = _Lazy(lambda: self.generic_command(words, src, nl, base, in_proc))
                 try:
                     fast = fn(self, words, src, nl, base, in_proc, generic)
-                except (_NoInline, TclError):
+                except TclError:
                     fast = None         # the normal call reports any error at run time
                 if fast is not None:
                     return fast
@@ -323,7 +285,7 @@ class Compiler:
         script = parse_script(p.script)
         if len(script.commands) == 1 and script.error is None and in_proc != DIRECT:
             cmd = script.commands[0]
-            c0 = self.compile_command(cmd, p.script, _newlines(p.script), line0, in_proc)
+            c0 = self.compile_command(cmd, p.script, newlines(p.script), line0, in_proc)
             t0, l0 = cmd.text, line0 + cmd.line
             interp = self.interp
 
@@ -337,7 +299,7 @@ class Compiler:
                 if r.__class__ is Sig:
                     if r is not RETURN:
                         interp.sig_cmd = (t0, l0)
-                    raise _sig_exception(interp, r)
+                    raise signal_exception(interp, r)
                 return r
             return cmdsub1
         runner = self.compile_script(p.script, line0, in_proc)
@@ -345,7 +307,7 @@ class Compiler:
         def cmdsub(f):
             r = runner(f)
             if r.__class__ is Sig:
-                raise _sig_exception(self.interp, r)
+                raise signal_exception(self.interp, r)
             return r
         return cmdsub
 
@@ -405,7 +367,6 @@ class Compiler:
         interp = self.interp
         lookup = interp.lookup_command
         unknown = interp.unknown
-        control = interp._control_to_signal
         CMD_EPOCH = self.cmd_epoch
         getters = [self.word_getter(w, src, nl, base, in_proc) for w in words]
         expand = [w.expand for w in words]
@@ -429,16 +390,10 @@ class Compiler:
                 return r
             try:
                 r = cmd.func(interp, argv)
-            except TclControl as e:
-                return control(e)
-            except (TclError, TclExit, KeyboardInterrupt):
+            except TclError:
                 raise
-            except RecursionError:
-                raise TclError("too many nested evaluations (infinite loop?)",
-                               "TCL LIMIT STACK")
             except Exception as e:
-                from rqs.tcl.interp import internal_error
-                raise internal_error(e, argv)
+                return command_exception(interp, e, argv)
             if r is None:
                 return ""
             return r
@@ -462,17 +417,16 @@ class Compiler:
             kinds = tuple("v" if _plain_var(w) else "g" for w in words)
             varnames = [w.parts[0].name if k == "v" else None for w, k in zip(words, kinds)]
             factory = _call_factory(n, lit is not None, kinds)
-            return factory(interp, lookup, unknown, control, CMD_EPOCH, site,
+            return factory(interp, lookup, unknown, CMD_EPOCH, site,
                            lit, getters, varnames, interp.read_var)
         return lambda f: call(f, [g(f) for g in getters])
 
 
-from rqs.tcl.parser import Word as _Word
-_RETURN_WORD = _Word(["return"])
+_RETURN_WORD = Word(["return"])
 _FACTORIES = {}
 
 _CALL_TEMPLATE = """
-def factory(interp, lookup, unknown, control, CMD_EPOCH, site, name0, getters, varnames,
+def factory(interp, lookup, unknown, CMD_EPOCH, site, name0, getters, varnames,
             read_var):
     {unpack}
     {unpack_names}
@@ -494,15 +448,10 @@ def factory(interp, lookup, unknown, control, CMD_EPOCH, site, name0, getters, v
             return "" if r is None else r
         try:
             r = cmd.func(interp, argv)
-        except TclControl as e:
-            return control(e)
-        except (TclError, TclExit, KeyboardInterrupt):
+        except TclError:
             raise
-        except RecursionError:
-            raise TclError("too many nested evaluations (infinite loop?)", "TCL LIMIT STACK")
         except Exception as e:
-            from rqs.tcl.interp import internal_error
-            raise internal_error(e, argv)
+            return command_exception(interp, e, argv)
         if r is None:
             return ""
         return r
@@ -548,7 +497,7 @@ def _call_factory(n, literal_name, kinds):
                                     reads="".join(reads) or "        pass",
                                     args=", ".join(args),
                                     namecheck="" if literal_name else " and site[3] == argv[0]")
-        env = {"TclControl": TclControl, "TclError": TclError, "TclExit": TclExit,
+        env = {"TclError": TclError, "command_exception": command_exception,
                "to_str": to_str}
         exec(src, env)
         fac = _FACTORIES[key] = env["factory"]
@@ -588,33 +537,9 @@ class _Lazy:
         return fn(f)
 
 
-class _NoInline(Exception):
-    """Raised by an inline compiler when the words do not allow inlining."""
-
-
-class _Unit:
+class Unit:
     __slots__ = ("run", "epoch")
 
     def __init__(self, run, epoch):
         self.run = run
         self.epoch = epoch
-
-
-def _newlines(src):
-    out = []
-    i = src.find("\n")
-    while i >= 0:
-        out.append(i)
-        i = src.find("\n", i + 1)
-    return out
-
-
-def _sig_exception(interp, sig):
-    from rqs.tcl.errors import TclBreak, TclContinue, TclReturn
-    if sig is BREAK:
-        return TclBreak()
-    if sig is CONTINUE:
-        return TclContinue()
-    value, code, level, opts = interp.ret
-    return TclReturn(value, code, level, opts)
-

@@ -16,11 +16,15 @@ docs/internals.md.
 import numbers
 import os
 import sys
-import traceback
 
-from rqs.tcl import compile as C
+from rqs.tcl import builtins
+from rqs.tcl.cmd_proc import source_file
+from rqs.tcl.compile import Compiler, InlineBody
 from rqs.tcl.errors import (TCL_ERROR, TclBreak, TclContinue, TclControl, TclError,
-                            TclExit, TclReturn)
+                            TclExit)
+from rqs.tcl.execute import (BREAK, CONTINUE, RETURN, Sig, command_exception, internal_error,
+                             log_error, signal_exception)
+from rqs.tcl.state import EnvArray, Frame, Namespace, Command, Var, split_var
 from rqs.tcl.values import (TclDict, TclList, to_dict, to_list, to_str, make_list)
 
 MAX_NESTING = 1000
@@ -28,156 +32,6 @@ MAX_NESTING = 1000
 # Each Tcl nesting level costs several Python frames; 1000 Tcl levels must fit.
 if sys.getrecursionlimit() < 60000:
     sys.setrecursionlimit(60000)
-
-
-class Var:
-    """A variable cell; frames link the same cell for upvar/global/variable.
-
-    `value` holds a scalar, `arr` (a dict) an array; both None: undefined.
-    """
-
-    __slots__ = ("value", "arr", "ns", "links")
-
-    def __init__(self, value=None):
-        self.value = value
-        self.arr = None
-        self.ns = None          # namespace that owns it (None for proc locals)
-        self.links = 0          # proc frames linking it (global/upvar/variable)
-
-    def defined(self):
-        return self.value is not None or self.arr is not None
-
-
-class EnvArray(dict):
-    """The ::env array: setting or unsetting an element changes the process
-    environment too (Tcl traces env the same way), so `exec` children see it."""
-
-    def __setitem__(self, key, value):
-        os.environ[key] = to_str(value)
-        super().__setitem__(key, value)
-
-    def __delitem__(self, key):
-        os.environ.pop(key, None)
-        super().__delitem__(key)
-
-    def pop(self, key, *default):
-        os.environ.pop(key, None)
-        return super().pop(key, *default)
-
-
-class ElemVar(Var):
-    """A variable linked by upvar to one element of an array variable."""
-
-    __slots__ = ("cell", "key")
-
-    def __init__(self, cell, key):
-        self.cell = cell
-        self.key = key
-        self.arr = None
-        self.ns = None
-        self.links = 0
-
-    @property
-    def value(self):
-        a = self.cell.arr
-        return None if a is None else a.get(self.key)
-
-    @value.setter
-    def value(self, v):
-        c = self.cell
-        if v is None:
-            if c.arr is not None:
-                c.arr.pop(self.key, None)
-            return
-        if c.value is not None:
-            raise TclError(f'can\'t set "{self.key}": variable isn\'t array',
-                           "TCL LOOKUP VARNAME")
-        if c.arr is None:
-            c.arr = {}
-        c.arr[self.key] = v
-
-
-class Namespace:
-    __slots__ = ("name", "parent", "children", "commands", "vars", "exports",
-                 "path", "deleted", "unknown")
-
-    def __init__(self, name, parent):
-        self.name = name            # fully qualified, "::" for the global one
-        self.parent = parent
-        self.children = {}
-        self.commands = {}
-        self.vars = {}
-        self.exports = []
-        self.path = []
-        self.deleted = False
-
-    def qualify(self, tail):
-        return ("::" + tail) if self.name == "::" else (self.name + "::" + tail)
-
-    def tail(self):
-        return self.name.rsplit("::", 1)[-1]
-
-
-class Command:
-    """A command: `func(interp, argv_values)`; `proc` set for procs;
-    `origin` is the command an imported one refers to."""
-
-    __slots__ = ("name", "func", "proc", "ns", "origin", "imports", "deleted", "strargs")
-
-    def __init__(self, name, func, ns, proc=None):
-        self.name = name
-        self.func = func
-        self.ns = ns
-        self.proc = proc
-        self.origin = None
-        self.imports = []
-        self.deleted = False
-        self.strargs = False
-
-    def fullname(self):
-        return self.ns.qualify(self.name)
-
-
-class Frame:
-    """A call frame.  `vars` is the frame's own dict for procs, the
-    namespace's dict otherwise.  `level` counts var frames (info level)."""
-
-    __slots__ = ("vars", "ns", "level", "up", "is_proc", "argv", "proc", "lam", "links")
-
-    def __init__(self, vars, ns, level, up, is_proc, argv=None, proc=None):
-        self.vars = vars
-        self.ns = ns
-        self.level = level
-        self.up = up
-        self.is_proc = is_proc
-        self.argv = argv
-        self.proc = proc
-        self.lam = None
-        self.links = False      # set when global/upvar/variable linked a name here
-
-    def drop_links(self):
-        """At the end of a proc: a namespace variable that is still undefined
-        and that nothing else refers to disappears, as in Tcl (where a link
-        holds a reference to the variable)."""
-        for c in self.vars.values():       # (a proc's own dict, not ns.vars)
-            ns = c.ns
-            if ns is None:
-                continue
-            c.links -= 1
-            if c.links <= 0 and not c.defined():
-                for k, v in list(ns.vars.items()):
-                    if v is c:
-                        del ns.vars[k]
-                        break
-
-
-def _split_var(name):
-    """'a(b)' -> ('a', 'b'); 'a' -> ('a', None)."""
-    if name.endswith(")"):
-        k = name.find("(")
-        if k > 0:
-            return name[:k], name[k + 1:-1]
-    return name, None
 
 
 class Interp:
@@ -196,8 +50,7 @@ class Interp:
         self.script_file = ""
         self.rand_seed = None
         self.sig_cmd = None             # (text, line) of the last break/continue
-        self.compiler = C.Compiler(self)
-        from rqs.tcl import builtins
+        self.compiler = Compiler(self, builtins.INLINE)
         self._installing = True
         builtins.install(self)
         self._installing = False
@@ -256,7 +109,7 @@ class Interp:
         for child in list(ns.children.values()):
             self.delete_namespace(child)
         for cmd in list(ns.commands.values()):
-            self._remove_command(cmd)
+            self.delete_command(cmd)
         ns.vars.clear()
         ns.deleted = True
         if ns.parent is not None:
@@ -299,7 +152,7 @@ class Interp:
     def _bump(self, tail):
         comp = self.compiler
         comp.cmd_epoch[0] += 1
-        if tail in C.INLINED and not self._installing:
+        if tail in comp.inline and not self._installing:
             comp.shadowed.add(tail)
             comp.epoch[0] += 1
 
@@ -313,7 +166,7 @@ class Interp:
             ns = self.find_namespace(head, None, create=True)
         old = ns.commands.get(tail)
         if old is not None:
-            self._remove_command(old)
+            self.delete_command(old)
         if strargs:
             # the public API's commands take strings; compiled code passes values
             user = func
@@ -327,12 +180,12 @@ class Interp:
         self._bump(tail)
         return cmd
 
-    def _remove_command(self, cmd):
+    def delete_command(self, cmd):
         if cmd.ns.commands.get(cmd.name) is cmd:
             del cmd.ns.commands[cmd.name]
         cmd.deleted = True
         for imp in list(cmd.imports):
-            self._remove_command(imp)
+            self.delete_command(imp)
         self._bump(cmd.name)
 
     def rename_command(self, old, new):
@@ -342,7 +195,7 @@ class Interp:
             raise TclError(f"can't {what} \"{old}\": command doesn't exist",
                            f"TCL LOOKUP COMMAND {old}")
         if new == "":
-            self._remove_command(cmd)
+            self.delete_command(cmd)
             return
         head, tail = self.split_qualified(new)
         ns = self.frame.ns if head is None else self.find_namespace(head)
@@ -372,7 +225,7 @@ class Interp:
     def unregister(self, name):
         cmd = self.lookup_command(name)
         if cmd is not None:
-            self._remove_command(cmd)
+            self.delete_command(cmd)
 
     def has_command(self, name):
         return self.lookup_command(name) is not None
@@ -392,27 +245,27 @@ class Interp:
 
     # ================================================================ invoking
     def invoke(self, cmd, argv):
-        """Call a command with argv (values); returns value or signal."""
+        """Call Command `cmd` with argv (values); returns its value (None
+        for "") or a signal.  Compiled code calls commands the same way
+        (rqs.tcl.compile) with the same translation of Python exceptions
+        (execute.command_exception)."""
         try:
             return cmd.func(self, argv)
-        except TclControl as e:
-            return self._control_to_signal(e)
-        except (TclError, TclExit, KeyboardInterrupt):
+        except TclError:
             raise
-        except RecursionError:
-            raise TclError("too many nested evaluations (infinite loop?)",
-                           "TCL LIMIT STACK")
-        except Exception as e:          # an internal failure: design note 14
-            raise internal_error(e, argv)
+        except Exception as e:
+            return command_exception(self, e, argv)
 
-    def _control_to_signal(self, e):
+    def control_signal(self, e):
+        """The signal for a TclBreak/TclContinue/TclReturn exception (a
+        return's value and options are kept in self.ret)."""
         if isinstance(e, TclBreak):
-            return C.BREAK
+            return BREAK
         if isinstance(e, TclContinue):
-            return C.CONTINUE
+            return CONTINUE
         opts = dict(e.options) if e.options else {}
         self.ret = (e.value, e.return_code, e.level, opts)
-        return C.RETURN
+        return RETURN
 
     def call_command(self, argv):
         """Invoke the command named argv[0] with argv (values); for lsort
@@ -423,7 +276,7 @@ class Interp:
             r = self.unknown(argv)
         else:
             r = self.invoke(cmd, argv)
-        if r.__class__ is C.Sig:
+        if r.__class__ is Sig:
             self.signal_to_exception(r)
         return "" if r is None else r
 
@@ -437,12 +290,8 @@ class Interp:
                        if " " not in name else "TCL LOOKUP COMMAND {%s}" % name)
 
     def signal_to_exception(self, sig):
-        if sig is C.BREAK:
-            raise TclBreak()
-        if sig is C.CONTINUE:
-            raise TclContinue()
-        value, code, level, opts = self.ret
-        raise TclReturn(value, code, level, opts)
+        """Raise the exception that carries signal `sig` through Python code."""
+        raise signal_exception(self, sig)
 
     # ================================================================ evaluation
     def eval(self, script):
@@ -457,8 +306,8 @@ class Interp:
     def eval_value(self, script, frame=None):
         frame = frame or self.frame
         try:
-            r = self._eval_unit(to_str(script), frame)
-            if r.__class__ is C.Sig:
+            r = self.eval_unit(to_str(script), frame)
+            if r.__class__ is Sig:
                 r = self._top_signal(r)
         except TclError as e:
             self.record_error(e)
@@ -471,7 +320,7 @@ class Interp:
         except (TclExit, KeyboardInterrupt):
             raise
         except TclControl as e:
-            r = self._top_signal(self._control_to_signal(e))
+            r = self._top_signal(self.control_signal(e))
         except Exception as e:
             err = internal_error(e, [script])
             self.record_error(err)
@@ -479,11 +328,11 @@ class Interp:
         return r
 
     def _top_signal(self, sig, context=None):
-        if sig is C.BREAK or sig is C.CONTINUE:
-            word = "break" if sig is C.BREAK else "continue"
+        if sig is BREAK or sig is CONTINUE:
+            word = "break" if sig is BREAK else "continue"
             e = TclError(f'invoked "{word}" outside of a loop', "TCL RESULT UNEXPECTED")
             text, line = self.sig_cmd or (word, 1)
-            C.log_error(e, text, line)
+            log_error(e, text, line)
             if context:
                 e.errorinfo += f"\n    ({context} line {line})"
             raise e
@@ -492,7 +341,7 @@ class Interp:
             raise self.return_error(value, opts)
         return value
 
-    def _eval_unit(self, script, frame, direct=False):
+    def eval_unit(self, script, frame, direct=False):
         unit = self.compiler.unit(script, direct)
         old = self.frame
         self.frame = frame
@@ -511,7 +360,7 @@ class Interp:
         """Evaluate a script as a new unit in frame; returns value or signal.
         On error appends "\\n    (CONTEXT line N)" when context is given."""
         try:
-            return self._eval_unit(script, frame, direct)
+            return self.eval_unit(script, frame, direct)
         except TclError as e:
             if context is not None:
                 e.errorinfo += f"\n    ({context} line {e.line})"
@@ -528,12 +377,12 @@ class Interp:
         compiler hands `dict for/map/with/update` a compiled.InlineBody (a
         str subclass) that runs as part of the proc, as Tcl 8.6 compiles
         those bodies; a caller should then add no trace line of its own."""
-        if script.__class__ is C.InlineBody:
+        if script.__class__ is InlineBody:
             # compiled as part of the calling proc's unit: no trace line of its own
             r = script.runner(self.frame)
         else:
             r = self.eval_in(to_str(script), self.frame, context)
-        if r.__class__ is C.Sig:
+        if r.__class__ is Sig:
             self.signal_to_exception(r)
         return r
 
@@ -543,10 +392,9 @@ class Interp:
         return to_str(self.eval_value_file(path, encoding))
 
     def eval_value_file(self, path, encoding=None):
-        from rqs.tcl.cmd_core import source_file
         try:
             r = source_file(self, path, encoding)
-            if r.__class__ is C.Sig:
+            if r.__class__ is Sig:
                 r = self._top_signal(r, f'file "{path}"')
             return r
         except TclError as e:
@@ -559,7 +407,7 @@ class Interp:
         except (TclExit, KeyboardInterrupt):
             raise
         except TclControl as e:
-            return self._top_signal(self._control_to_signal(e), f'file "{path}"')
+            return self._top_signal(self.control_signal(e), f'file "{path}"')
         except Exception as e:
             err = internal_error(e, ["source", path])
             self.record_error(err)
@@ -588,7 +436,7 @@ class Interp:
         return e
 
     # ================================================================ variables
-    def _resolve(self, frame, name, create):
+    def find_var(self, frame, name, create):
         """The Var cell for a scalar or array name (no index) or None."""
         if "::" in name:
             head, tail = self.split_qualified(name)
@@ -630,9 +478,9 @@ class Interp:
                 if v is not None:
                     return v
             else:
-                c = self._resolve(frame, name, False)
+                c = self.find_var(frame, name, False)
             if c is None or not c.defined():
-                n2, i2 = _split_var(name)
+                n2, i2 = split_var(name)
                 if i2 is not None:
                     return self.read_var(frame, n2, i2)
                 raise TclError(f'can\'t read "{name}": no such variable',
@@ -641,7 +489,7 @@ class Interp:
                 raise TclError(f'can\'t read "{name}": variable is array',
                                "TCL READ VARNAME")
             return c.value
-        c = self._resolve(frame, name, False)
+        c = self.find_var(frame, name, False)
         if c is None or not c.defined():
             raise TclError(f'can\'t read "{name}({index})": no such variable',
                            f"TCL LOOKUP VARNAME {name}")
@@ -661,16 +509,16 @@ class Interp:
             if c is not None and c.arr is None:
                 c.value = value
                 return value
-            n2, i2 = _split_var(name)
+            n2, i2 = split_var(name)
             if i2 is not None:
                 return self.write_var(frame, n2, value, i2)
-            c = self._resolve(frame, name, True)
+            c = self.find_var(frame, name, True)
             if c.arr is not None:
                 raise TclError(f'can\'t set "{name}": variable is array',
                                "TCL WRITE VARNAME")
             c.value = value
             return value
-        c = self._resolve(frame, name, True)
+        c = self.find_var(frame, name, True)
         if c.value is not None:
             raise TclError(f'can\'t set "{name}({index})": variable isn\'t array',
                            "TCL LOOKUP VARNAME")
@@ -681,10 +529,10 @@ class Interp:
 
     def unset_var_in(self, frame, name, index=None, nocomplain=False):
         if index is None:
-            n2, i2 = _split_var(name)
+            n2, i2 = split_var(name)
             if i2 is not None:
                 return self.unset_var_in(frame, n2, i2, nocomplain)
-        c = self._resolve(frame, name, False)
+        c = self.find_var(frame, name, False)
         if c is None or not c.defined():
             if nocomplain:
                 return
@@ -716,8 +564,8 @@ class Interp:
         del c.arr[index]
 
     def var_exists_in(self, frame, name):
-        n2, i2 = _split_var(name)
-        c = self._resolve(frame, n2, False)
+        n2, i2 = split_var(name)
+        c = self.find_var(frame, n2, False)
         if c is None or not c.defined():
             return False
         if i2 is None:
@@ -764,9 +612,9 @@ class Interp:
         return self._update(name, TclDict, lambda v: TclDict(dict(to_dict(v))))
 
     def _update(self, name, cls, convert):
-        n2, idx = _split_var(name)
+        n2, idx = split_var(name)
         frame = self.frame
-        c = self._resolve(frame, n2, True)
+        c = self.find_var(frame, n2, True)
         if idx is None:
             if c.arr is not None:
                 raise TclError(f'can\'t set "{name}": variable is array', "TCL WRITE VARNAME")
@@ -822,14 +670,10 @@ class Interp:
 def _call_strargs(interp, func, argv):
     try:
         r = func(interp, [to_str(a) for a in argv])
-    except TclControl as e:
-        return interp._control_to_signal(e)
-    except (TclError, TclExit, KeyboardInterrupt):
+    except TclError:
         raise
-    except RecursionError:
-        raise TclError("too many nested evaluations (infinite loop?)", "TCL LIMIT STACK")
     except Exception as e:
-        raise internal_error(e, argv)
+        return command_exception(interp, e, argv)
     return result_value(r)
 
 
@@ -853,21 +697,3 @@ def result_value(r):
     if isinstance(r, numbers.Real):
         return float(r)
     return str(r)
-
-
-def internal_error(exc, argv):
-    """A TclError for an unexpected Python exception (design note 14)."""
-    name = to_str(argv[0]) if argv else "?"
-    msg = f"internal error in \"{name}\": {type(exc).__name__}: {exc}"
-    e = TclError(msg, "RQS INTERNAL " + type(exc).__name__)
-    tb = "".join(traceback.format_exception(type(exc), exc, exc.__traceback__))
-    e.errorinfo = msg + "\n    (Python traceback)\n" + tb.rstrip("\n")
-    e.logged = False
-    e.pre_info = True
-    return e
-
-
-def _finish(e):
-    if e.errorinfo is None:
-        e.errorinfo = e.message
-    return e

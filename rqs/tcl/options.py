@@ -11,6 +11,7 @@ unique prefix, as with Tcl_GetIndexFromObj.
 """
 
 from rqs.tcl.errors import TclError
+from rqs.tcl.values import get_bool, get_double, get_int, split_list
 
 
 class Kind:
@@ -23,20 +24,14 @@ class Kind:
 
 
 def _double(word):
-    from rqs.tcl.values import get_double
-
     return get_double(word)
 
 
 def _int(word):
-    from rqs.tcl.values import get_int
-
     return get_int(word)
 
 
 def _bool(word):
-    from rqs.tcl.values import get_bool
-
     return get_bool(word)
 
 
@@ -53,8 +48,6 @@ STR = Kind(1, _str, "a string")
 
 def parse_point(word, sizes=(3,), default_w=None):
     """A point datatype (C.1): a list of numbers whose length is in `sizes`."""
-    from rqs.tcl.values import get_double, split_list
-
     items = split_list(word)
     if len(items) not in sizes:
         want = " or ".join(str(n) for n in sizes)

@@ -478,3 +478,13 @@ def _complete_words(src):
             continue
         if got is None:
             return True
+
+
+def newlines(src):
+    """The offsets of the newlines in src (line numbers by bisection)."""
+    out = []
+    i = src.find("\n")
+    while i >= 0:
+        out.append(i)
+        i = src.find("\n", i + 1)
+    return out

@@ -663,3 +663,19 @@ def to_index(v, length):
     raise TclError(
         f'bad index "{s}": must be integer?[+-]integer? or end?[+-]integer?',
         "TCL VALUE INDEX")
+
+
+def concat(args):
+    """Tcl_ConcatObj: the words trimmed of white space, joined by one space
+    (`concat`, `eval` and `uplevel` of several words)."""
+    parts = []
+    for a in args:
+        s = to_str(a).strip(" \t\n\v\f\r")
+        if s:
+            parts.append(s)
+    return " ".join(parts)
+
+
+def str_list(v):
+    """The elements of list value v as strings."""
+    return [to_str(x) for x in to_list(v)]

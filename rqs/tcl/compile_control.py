@@ -1,48 +1,19 @@
-"""Inline compilation of core commands (cf. tclCompCmds.c).
+"""Inline compilation of the control commands if while for foreach lmap
+switch try catch expr return break continue (cf. tclCompCmds.c).
 
-Each `compile_NAME(compiler, words, src, nl, base, in_proc, generic)`
-returns a closure for one command, or None to use the normal call.  Every
-closure first checks the interpreter's epoch (EPOCH[0]) so that redefining the command takes effect at
-once; `generic` is the normal call it falls back to.
-
-Bodies and conditions given as literal words are compiled here with their
-line offset in the enclosing unit, so errors in them are reported against
-the unit's lines as tclsh does for compiled code.
+Same protocol as rqs.tcl.compile_vars.  Bodies and conditions given as
+literal words are compiled here with their line offset in the enclosing
+unit, so errors in them are reported against the unit's lines as tclsh
+does for compiled code.
 """
 
-import sys
-
-from rqs.tcl.compile import BREAK, CONTINUE, RETURN, Sig, log_error
+from rqs.tcl import expr as E
+from rqs.tcl.arith import truth
+from rqs.tcl.cmd_control import catch_result, parse_try, run_try
 from rqs.tcl.errors import TclBreak, TclContinue, TclControl, TclError, TclReturn
-from rqs.tcl.values import TclList, to_int, to_list, to_number, to_str, parse_int
-
-_getrefcount = sys.getrefcount
-
-
-def _var_target(compiler, w, src, nl, base, in_proc):
-    """('scalar', name) | ('elem', name, index_getter) | None for a var-name word."""
-    if w.literal is not None:
-        name = w.literal
-        if "::" in name:
-            return None
-        if name.endswith(")"):
-            k = name.find("(")
-            if k > 0:
-                idx = name[k + 1:-1]
-                return ("elem", name[:k], lambda f: idx)
-            return None
-        if "(" in name:
-            return None
-        return ("scalar", name)
-    parts = w.parts
-    if len(parts) >= 3 and type(parts[0]) is str and type(parts[-1]) is str and \
-            parts[0].endswith("(") and parts[-1] == ")" and parts[0].count("(") == 1 \
-            and "::" not in parts[0] and len(parts[0]) > 1:
-        mid = parts[1:-1]
-        if all(type(p) is not str or ("(" not in p and ")" not in p) for p in mid):
-            ig = compiler.index_getter(mid, src, nl, base, in_proc)
-            return ("elem", parts[0][:-1], ig)
-    return None
+from rqs.tcl.execute import BREAK, CONTINUE, RETURN, Sig, log_error
+from rqs.tcl.strmatch import string_match
+from rqs.tcl.values import TclList, parse_list, to_list, to_str
 
 
 def _body(compiler, w, src, nl, base, in_proc):
@@ -60,7 +31,6 @@ def _body(compiler, w, src, nl, base, in_proc):
 
 
 def _cond(compiler, w, src, nl, base, in_proc):
-    from rqs.tcl import expr as E
     if w.literal is not None:
         b = compiler.line_of(nl, base, w.pos) - 1
         return E.compile_cond(compiler, w.literal, b, in_proc, inline=True)
@@ -68,257 +38,9 @@ def _cond(compiler, w, src, nl, base, in_proc):
     cexpr = compiler.expr
 
     def dyn(f):
-        return E.truth(cexpr(to_str(g(f)))(f))
+        return truth(cexpr(to_str(g(f)))(f))
     return dyn
 
-
-# ------------------------------------------------------------------ set
-
-def compile_set(compiler, words, src, nl, base, in_proc, generic):
-    if len(words) not in (2, 3):
-        return None
-    t = _var_target(compiler, words[1], src, nl, base, in_proc)
-    if t is None:
-        return None
-    interp = compiler.interp
-    read_var = interp.read_var
-    write_var = interp.write_var
-    EPOCH = compiler.epoch
-    ep = EPOCH[0]
-    if t[0] == "scalar":
-        name = t[1]
-        if len(words) == 2:
-            def get(f):
-                if EPOCH[0] != ep:
-                    return generic(f)
-                c = f.vars.get(name)
-                if c is not None:
-                    v = c.value
-                    if v is not None:
-                        return v
-                return read_var(f, name)
-            return get
-        g = compiler.word_getter(words[2], src, nl, base, in_proc)
-
-        def set_(f):
-            if EPOCH[0] != ep:
-                return generic(f)
-            v = g(f)
-            c = f.vars.get(name)
-            if c is not None and c.arr is None:
-                c.value = v
-                return v
-            return write_var(f, name, v)
-        return set_
-    name, ig = t[1], t[2]
-    if len(words) == 2:
-        def getelem(f):
-            if EPOCH[0] != ep:
-                return generic(f)
-            return read_var(f, name, ig(f))
-        return getelem
-    g = compiler.word_getter(words[2], src, nl, base, in_proc)
-
-    def setelem(f):
-        if EPOCH[0] != ep:
-            return generic(f)
-        i = ig(f)
-        v = g(f)
-        c = f.vars.get(name)
-        if c is not None:
-            a = c.arr
-            if a is not None:
-                a[i] = v
-                return v
-        return write_var(f, name, v, i)
-    return setelem
-
-
-# ------------------------------------------------------------------ incr
-
-def _incr_int(v):
-    """to_int with incr's errorCode (Tcl's incr reports TCL VALUE INTEGER)."""
-    try:
-        return to_int(v)
-    except TclError as e:
-        e.errorcode = "TCL VALUE INTEGER"
-        raise
-
-
-def incr_value(interp, f, name, index, amount):
-    """incr on any variable: tclsh's messages, creates the variable at 0."""
-    if index is None:
-        c = interp._resolve(f, name, False)
-        if c is not None and c.arr is not None:
-            raise TclError(f'can\'t set "{name}": variable is array', "TCL WRITE VARNAME")
-    else:
-        # Tcl makes the array before it looks at the values
-        c = interp._resolve(f, name, True)
-        if c.value is None and c.arr is None:
-            c.arr = {}
-    # Tcl's order: the value must be a number, then the increment; then
-    # both must be integers
-    try:
-        old = interp.read_var(f, name, index)
-    except TclError as e:
-        if not (e.message.endswith("no such variable") or
-                e.message.endswith("no such element in array")):
-            raise
-        old = 0
-    if old.__class__ is not int and to_number(old) is None:
-        _incr_int(old)
-    if amount.__class__ is not int and to_number(amount) is None:
-        _increment(amount)
-    old = _incr_int(old)
-    amount = _increment(amount)
-    return interp.write_var(f, name, old + amount, index)
-
-
-def _increment(amount):
-    """The increment as an integer; its error traced as tclsh's."""
-    if amount.__class__ is int:
-        return amount
-    try:
-        return _incr_int(amount)
-    except TclError as e:
-        e.errorinfo = e.message + "\n    (reading increment)"
-        e.logged = False
-        raise
-
-
-def compile_incr(compiler, words, src, nl, base, in_proc, generic):
-    if len(words) not in (2, 3):
-        return None
-    t = _var_target(compiler, words[1], src, nl, base, in_proc)
-    if t is None:
-        return None
-    interp = compiler.interp
-    EPOCH = compiler.epoch
-    ep = EPOCH[0]
-    amount = 1
-    ag = None
-    if len(words) == 3:
-        if words[2].literal is not None:
-            amount = parse_int(words[2].literal)
-            if amount is None:
-                return None
-        else:
-            ag = compiler.word_getter(words[2], src, nl, base, in_proc)
-    if t[0] == "scalar":
-        name = t[1]
-        if ag is None:
-            k = amount
-
-            def incr(f):
-                if EPOCH[0] != ep:
-                    return generic(f)
-                c = f.vars.get(name)
-                if c is not None:
-                    v = c.value
-                    if v.__class__ is int:
-                        v += k
-                        c.value = v
-                        return v
-                return incr_value(interp, f, name, None, k)
-            return incr
-
-        def incr_dyn(f):
-            if EPOCH[0] != ep:
-                return generic(f)
-            k = ag(f)
-            c = f.vars.get(name)
-            if c is not None and k.__class__ is int:
-                v = c.value
-                if v.__class__ is int:
-                    v += k
-                    c.value = v
-                    return v
-            return incr_value(interp, f, name, None, k)
-        return incr_dyn
-    name, ig = t[1], t[2]
-
-    def incr_elem(f):
-        if EPOCH[0] != ep:
-            return generic(f)
-        i = ig(f)
-        k = amount if ag is None else ag(f)
-        c = f.vars.get(name)
-        if c is not None and k.__class__ is int:
-            a = c.arr
-            if a is not None:
-                v = a.get(i)
-                if v.__class__ is int:
-                    v += k
-                    a[i] = v
-                    return v
-        return incr_value(interp, f, name, i, k)
-    return incr_elem
-
-
-# ------------------------------------------------------------------ append, lappend
-
-def _scalar_and_one_value(compiler, words, src, nl, base, in_proc):
-    """(variable name, value getter) for `cmd scalarVar value`, else None
-    (the command then runs as a normal call)."""
-    if len(words) != 3:
-        return None
-    t = _var_target(compiler, words[1], src, nl, base, in_proc)
-    if t is None or t[0] != "scalar":
-        return None
-    return t[1], compiler.word_getter(words[2], src, nl, base, in_proc)
-
-
-def compile_append(compiler, words, src, nl, base, in_proc, generic):
-    target = _scalar_and_one_value(compiler, words, src, nl, base, in_proc)
-    if target is None:
-        return None
-    name, g = target
-    EPOCH = compiler.epoch
-    ep = EPOCH[0]
-
-    def append(f):
-        if EPOCH[0] != ep:
-            return generic(f)
-        x = g(f)
-        if x.__class__ is not str:
-            x = to_str(x)
-        c = f.vars.get(name)
-        if c is not None:
-            v = c.value
-            if v.__class__ is str:
-                # drop the variable's reference so CPython can grow v in place
-                c.value = None
-                v += x
-                c.value = v
-                return v
-        return generic(f)
-    return append
-
-
-def compile_lappend(compiler, words, src, nl, base, in_proc, generic):
-    target = _scalar_and_one_value(compiler, words, src, nl, base, in_proc)
-    if target is None:
-        return None
-    name, g = target
-    EPOCH = compiler.epoch
-    ep = EPOCH[0]
-
-    def lappend(f):
-        if EPOCH[0] != ep:
-            return generic(f)
-        x = g(f)
-        c = f.vars.get(name)
-        if c is not None:
-            v = c.value
-            if v.__class__ is TclList and _getrefcount(v) <= 3:
-                v.items.append(x)
-                v._s = None
-                return v
-        return generic(f)
-    return lappend
-
-
-# ------------------------------------------------------------------ control
 
 def compile_break(compiler, words, src, nl, base, in_proc, generic):
     if len(words) != 1:
@@ -370,7 +92,6 @@ def compile_return(compiler, words, src, nl, base, in_proc, generic):
 def compile_expr(compiler, words, src, nl, base, in_proc, generic):
     if len(words) != 2 or words[1].literal is None:
         return None
-    from rqs.tcl import expr as E
     b = compiler.line_of(nl, base, words[1].pos) - 1
     e = E.compile_expr(compiler, words[1].literal, b, in_proc, inline=True)
     EPOCH = compiler.epoch
@@ -381,10 +102,6 @@ def compile_expr(compiler, words, src, nl, base, in_proc, generic):
             return generic(f)
         return e(f)
     return ex
-
-
-def _sig_of(interp, e):
-    return interp._control_to_signal(e)
 
 
 def compile_if(compiler, words, src, nl, base, in_proc, generic):
@@ -500,7 +217,7 @@ def compile_while(compiler, words, src, nl, base, in_proc, generic):
                 except TclContinue:
                     continue
                 except TclReturn as e:
-                    return _sig_of(interp, e)
+                    return interp.control_signal(e)
                 if r.__class__ is Sig:
                     if r is BREAK:
                         break
@@ -521,7 +238,7 @@ def compile_while(compiler, words, src, nl, base, in_proc, generic):
             except TclContinue:
                 continue
             except TclReturn as e:
-                return _sig_of(interp, e)
+                return interp.control_signal(e)
             if r.__class__ is Sig:
                 if r is BREAK:
                     break
@@ -568,7 +285,7 @@ def compile_for(compiler, words, src, nl, base, in_proc, generic):
                 except TclContinue:
                     r = None
                 except TclReturn as e:
-                    return _sig_of(interp, e)
+                    return interp.control_signal(e)
                 if r.__class__ is Sig:
                     if r is BREAK:
                         break
@@ -604,7 +321,7 @@ def compile_for(compiler, words, src, nl, base, in_proc, generic):
             except TclContinue:
                 r = None
             except TclReturn as e:
-                return _sig_of(interp, e)
+                return interp.control_signal(e)
             if r.__class__ is Sig:
                 if r is BREAK:
                     break
@@ -675,7 +392,7 @@ def compile_foreach(compiler, words, src, nl, base, in_proc, generic, kind="fore
         except TclContinue:
             return CONTINUE
         except TclReturn as e:
-            return _sig_of(interp, e)
+            return interp.control_signal(e)
 
     if single:
         name = varlists[0][0]
@@ -759,7 +476,6 @@ def compile_catch(compiler, words, src, nl, base, in_proc, generic):
     interp = compiler.interp
     EPOCH = compiler.epoch
     ep = EPOCH[0]
-    from rqs.tcl.cmd_core import catch_result
 
     def catch(f):
         if EPOCH[0] != ep:
@@ -771,15 +487,13 @@ def compile_catch(compiler, words, src, nl, base, in_proc, generic):
             interp.depth = depth
             return catch_result(interp, f, e, rvar, ovar)
         except TclControl as e:
-            return catch_result(interp, f, interp._control_to_signal(e), rvar, ovar)
+            return catch_result(interp, f, interp.control_signal(e), rvar, ovar)
         return catch_result(interp, f, r, rvar, ovar)
     return catch
 
 
 def compile_switch(compiler, words, src, nl, base, in_proc, generic):
     """switch with literal patterns and bodies (-exact, -glob, -nocase, --)."""
-    from rqs.tcl.values import parse_list
-    from rqs.tcl.cmd_core import string_match
     i = 1
     n = len(words)
     mode = "-exact"
@@ -880,7 +594,6 @@ def compile_switch(compiler, words, src, nl, base, in_proc, generic):
 
 def compile_try(compiler, words, src, nl, base, in_proc, generic):
     """try with literal handler words: bodies compiled in the enclosing unit."""
-    from rqs.tcl.cmd_core import parse_try, run_try
     if len(words) < 2 or any(w.literal is None for w in words[1:]):
         return None
     try:

@@ -1,0 +1,611 @@
+"""Control and error commands: if while for foreach lmap break continue switch,
+catch error throw return try (cf. tclCmdIL.c, tclCmdMZ.c).
+
+Loops exchange break/continue/return with compiled code as the signals of
+rqs.tcl.execute.  The inline compilations of the same commands are in
+rqs.tcl.compile_control; they share catch_result and run_try with these.
+"""
+
+from rqs.tcl.cmdargs import wrong_args
+from rqs.tcl.errors import TclControl, TclError
+from rqs.tcl.execute import BREAK, CONTINUE, RETURN, Sig
+from rqs.tcl.regex import compile_regex
+from rqs.tcl.strmatch import string_match
+from rqs.tcl.values import TclDict, make_list, parse_int, to_dict, to_list, to_str
+
+
+def cmd_if(interp, argv):
+    """if: conditions are tested in order up to the first true one; the rest
+    of the command is still checked for syntax before the body runs."""
+    n = len(argv)
+    i = 1
+    chosen = None
+    while True:
+        if i >= n:
+            raise TclError(f'wrong # args: no expression after "{to_str(argv[i - 1])}" argument',
+                           "TCL WRONGARGS")
+        cond = argv[i]
+        i += 1
+        if i < n and to_str(argv[i]) == "then":
+            i += 1
+        if i >= n:
+            raise TclError(f'wrong # args: no script following "{to_str(argv[i - 1])}" argument',
+                           "TCL WRONGARGS")
+        body = argv[i]
+        i += 1
+        if chosen is None and _truth(interp, cond):
+            chosen = (body, None)
+        if i >= n:
+            break
+        kw = to_str(argv[i])
+        if kw == "elseif":
+            i += 1
+            continue
+        if kw == "else":
+            i += 1
+            if i >= n:
+                raise TclError('wrong # args: no script following "else" argument',
+                               "TCL WRONGARGS")
+        if i != n - 1:
+            raise TclError("wrong # args: extra words after \"else\" clause in \"if\" command",
+                           "TCL WRONGARGS")
+        if chosen is None:
+            chosen = (argv[i], None)
+        break
+    if chosen is None:
+        return ""
+    return interp.eval_in(to_str(chosen[0]), interp.frame, chosen[1])
+
+
+def _truth(interp, cond):
+    try:
+        return interp.compiler.cond(to_str(cond))(interp.frame)
+    except TclError as e:
+        e.logged = False        # the expression was its own evaluation unit
+        raise
+
+
+class _Script:
+    """A script a runtime loop runs many times: compiled once, recompiled
+    only when the interpreter's epoch changes (a command was redefined)."""
+
+    __slots__ = ("interp", "src", "context", "run", "epoch")
+
+    def __init__(self, interp, src, context):
+        self.interp = interp
+        self.src = src
+        self.context = context
+        self.epoch = -1
+        self.run = None
+
+    def __call__(self, f):
+        comp = self.interp.compiler
+        if self.epoch != comp.epoch[0]:
+            self.run = comp.unit(self.src)
+            self.epoch = comp.epoch[0]
+        try:
+            return self.run(f)
+        except TclError as e:
+            if self.context is not None:
+                e.errorinfo += f"\n    ({self.context} line {e.line})"
+            e.logged = False
+            raise
+        except TclControl as e:
+            return self.interp.control_signal(e)
+
+
+class _Cond:
+    """A loop condition evaluated many times (compiled once)."""
+
+    __slots__ = ("interp", "src", "fn", "epoch")
+
+    def __init__(self, interp, src):
+        self.interp = interp
+        self.src = src
+        self.epoch = -1
+        self.fn = None
+
+    def __call__(self, f):
+        comp = self.interp.compiler
+        if self.epoch != comp.epoch[0]:
+            self.fn = comp.cond(self.src)
+            self.epoch = comp.epoch[0]
+        try:
+            return self.fn(f)
+        except TclError as e:
+            e.logged = False
+            raise
+
+
+def cmd_while(interp, argv):
+    if len(argv) != 3:
+        raise wrong_args("while test command")
+    cond = _Cond(interp, to_str(argv[1]))
+    body = _Script(interp, to_str(argv[2]), '"while" body')
+    f = interp.frame
+    while cond(f):
+        r = body(f)
+        if r.__class__ is Sig:
+            if r is BREAK:
+                break
+            if r is RETURN:
+                return r
+        r = None
+    return ""
+
+
+def cmd_for(interp, argv):
+    if len(argv) != 5:
+        raise wrong_args("for start test next command")
+    start, cond, nxt, body = (to_str(a) for a in argv[1:])
+    f = interp.frame
+    r = interp.eval_in(start, f, '"for" initial command')
+    if r.__class__ is Sig:
+        return r
+    cond = _Cond(interp, cond)
+    body = _Script(interp, body, '"for" body')
+    nxt = _Script(interp, nxt, '"for" loop-end command')
+    while cond(f):
+        r = body(f)
+        if r.__class__ is Sig:
+            if r is BREAK:
+                break
+            if r is RETURN:
+                return r
+        r = None
+        r = nxt(f)
+        if r.__class__ is Sig:
+            if r is BREAK:
+                break
+            if r is RETURN:
+                return r
+        r = None
+    return ""
+
+
+def _foreach_setup(interp, argv, usage):
+    if len(argv) < 4 or len(argv) % 2 != 0:
+        raise wrong_args(usage)
+    varlists = []
+    lists = []
+    for k in range(1, len(argv) - 1, 2):
+        names = [to_str(x) for x in to_list(argv[k])]
+        if not names:
+            raise TclError(f"{to_str(argv[0])} varlist is empty", "TCL OPERATION FOREACH NEEDVARS")
+        varlists.append(names)
+        lists.append(to_list(argv[k + 1]))
+    rounds = 0
+    for names, items in zip(varlists, lists):
+        rounds = max(rounds, (len(items) + len(names) - 1) // len(names))
+    return varlists, lists, rounds
+
+
+def _assign_round(interp, varlists, lists, r_i):
+    f = interp.frame
+    for names, items in zip(varlists, lists):
+        for j, nm in enumerate(names):
+            idx = r_i * len(names) + j
+            try:
+                interp.write_var(f, nm, items[idx] if idx < len(items) else "")
+            except TclError:
+                raise TclError(f'couldn\'t set loop variable: "{nm}"', "TCL WRITE VARNAME")
+
+
+def cmd_foreach(interp, argv):
+    varlists, lists, rounds = _foreach_setup(
+        interp, argv, "foreach varList list ?varList list ...? command")
+    body = _Script(interp, to_str(argv[-1]), '"foreach" body')
+    f = interp.frame
+    for r_i in range(rounds):
+        _assign_round(interp, varlists, lists, r_i)
+        r = body(f)
+        if r.__class__ is Sig:
+            if r is BREAK:
+                break
+            if r is RETURN:
+                return r
+    return ""
+
+
+def cmd_lmap(interp, argv):
+    varlists, lists, rounds = _foreach_setup(
+        interp, argv, "lmap varList list ?varList list ...? command")
+    body = _Script(interp, to_str(argv[-1]), '"lmap" body')
+    f = interp.frame
+    out = []
+    for r_i in range(rounds):
+        _assign_round(interp, varlists, lists, r_i)
+        r = body(f)
+        if r.__class__ is Sig:
+            if r is BREAK:
+                break
+            if r is RETURN:
+                return r
+            continue
+        out.append(r)
+    return make_list(out)
+
+
+def cmd_break(interp, argv):
+    if len(argv) != 1:
+        raise wrong_args("break")
+    return BREAK
+
+
+def cmd_continue(interp, argv):
+    if len(argv) != 1:
+        raise wrong_args("continue")
+    return CONTINUE
+
+
+_SWITCH_OPTS = ["-exact", "-glob", "-indexvar", "-matchvar", "-nocase", "-regexp", "--"]
+
+
+def cmd_switch(interp, argv):
+    i = 1
+    mode = "-exact"
+    nocase = False
+    matchvar = indexvar = None
+    n = len(argv)
+    # the last two words are never options (switch -- x is string "--", patterns "x")
+    while i < n - 2:
+        a = to_str(argv[i])
+        if not a.startswith("-"):
+            break
+        if a == "--":
+            i += 1
+            break
+        if a in ("-exact", "-glob", "-regexp"):
+            mode = a
+        elif a == "-nocase":
+            nocase = True
+        elif a == "-matchvar":
+            i += 1
+            if i >= n:
+                raise TclError('missing variable name argument to -matchvar option',
+                               "TCL OPERATION SWITCH NOVAR")
+            matchvar = to_str(argv[i])
+        elif a == "-indexvar":
+            i += 1
+            if i >= n:
+                raise TclError('missing variable name argument to -indexvar option',
+                               "TCL OPERATION SWITCH NOVAR")
+            indexvar = to_str(argv[i])
+        else:
+            raise TclError(f'bad option "{a}": must be -exact, -glob, -indexvar, -matchvar, '
+                           f'-nocase, -regexp, or --', "TCL LOOKUP INDEX option " + a)
+        i += 1
+    if (matchvar or indexvar) and mode != "-regexp":
+        opt = "-matchvar" if matchvar else "-indexvar"
+        raise TclError(f"{opt} option requires -regexp option", "TCL OPERATION SWITCH MODERX")
+    if n - i < 2:
+        raise wrong_args("switch ?-option ...? string ?pattern body ...? ?default body?")
+    string = to_str(argv[i])
+    i += 1
+    if n - i == 1:
+        pairs = list(to_list(argv[i]))
+        if len(pairs) == 0:
+            raise wrong_args("switch ?-option ...? string {?pattern body ...? ?default body?}")
+    else:
+        pairs = list(argv[i:])
+    if len(pairs) % 2:
+        raise TclError("extra switch pattern with no body", "TCL OPERATION SWITCH BADARM")
+    if to_str(pairs[-1]) == "-":
+        raise TclError(f'no body specified for pattern "{to_str(pairs[-2])}"',
+                       "TCL OPERATION SWITCH FALLTHROUGH")
+    cmp_s = string.lower() if nocase else string
+    for k in range(0, len(pairs), 2):
+        pat = to_str(pairs[k])
+        hit = False
+        if k == len(pairs) - 2 and pat == "default":
+            hit = True
+        elif mode == "-exact":
+            hit = (pat.lower() if nocase else pat) == cmp_s
+        elif mode == "-glob":
+            hit = string_match(pat, string, nocase)
+        else:
+            m = _regex_match(interp, pat, string, nocase)
+            if m is not None:
+                hit = True
+                ng = getattr(m, "ngroups", None)
+                if ng is None:
+                    ng = m.re.groups
+                if matchvar:
+                    interp.write_var(interp.frame, matchvar,
+                                     make_list([m.group(g) or "" for g in range(ng + 1)]))
+                if indexvar:
+                    spans = [m.span(g) for g in range(ng + 1)]
+                    interp.write_var(interp.frame, indexvar, make_list(
+                        [make_list([a, b - 1 if a >= 0 else -1]) for a, b in spans]))
+        if hit:
+            j = k + 1
+            while j < len(pairs) and to_str(pairs[j]) == "-":
+                j += 2
+            if j >= len(pairs):
+                raise TclError(f'no body specified for pattern "{to_str(pairs[j - 1])}"',
+                               "TCL OPERATION SWITCH FALLTHROUGH")
+            return interp.eval_in(to_str(pairs[j]), interp.frame,
+                                  f'"{_trunc(to_str(pairs[k]), 50)}" arm')
+    if matchvar:
+        interp.write_var(interp.frame, matchvar, "")
+    if indexvar:
+        interp.write_var(interp.frame, indexvar, "")
+    return ""
+
+
+def _trunc(s, n):
+    return s if len(s) <= n else s[:n] + "..."
+
+
+def _regex_match(interp, pat, s, nocase):
+    return compile_regex(pat, nocase=nocase).search(s)
+
+
+def _options_dict(d):
+    return TclDict(dict(d))
+
+
+def error_options(interp, e):
+    opts = {"-code": 1, "-level": 0}
+    opts["-errorcode"] = e.errorcode
+    opts["-errorinfo"] = e.errorinfo if e.errorinfo is not None else e.message
+    opts["-errorline"] = e.line
+    return opts
+
+
+def catch_result(interp, f, r, rvar, ovar):
+    """Store catch's result/options for r (value, signal or TclError); return the code."""
+    if isinstance(r, TclError):
+        interp.record_error(r)
+        code = 1
+        value = r.message
+        opts = error_options(interp, r)
+    elif r.__class__ is Sig:
+        if r is BREAK:
+            code, value, opts = 3, "", {"-code": 3, "-level": 0}
+        elif r is CONTINUE:
+            code, value, opts = 4, "", {"-code": 4, "-level": 0}
+        else:
+            value, rcode, level, ropts = interp.ret
+            code = 2
+            opts = {"-code": rcode, "-level": level}
+            if ropts:
+                for k, v in ropts.items():
+                    if k not in ("-code", "-level"):
+                        opts[k] = v
+            if rcode == 1 and "-errorcode" not in opts:
+                opts["-errorcode"] = "NONE"
+            if level == 0:
+                code = rcode
+    else:
+        code, value, opts = 0, r, {"-code": 0, "-level": 0}
+    if rvar is not None:
+        try:
+            interp.write_var(f, rvar, value)
+        except TclError:
+            raise TclError("couldn't save command result in variable", "TCL OPERATION CATCH")
+    if ovar is not None:
+        try:
+            interp.write_var(f, ovar, _options_dict(opts))
+        except TclError:
+            raise TclError("couldn't save return options in variable", "TCL OPERATION CATCH")
+    return code
+
+
+def cmd_catch(interp, argv):
+    if len(argv) < 2 or len(argv) > 4:
+        raise wrong_args("catch script ?resultVarName? ?optionVarName?")
+    rvar = to_str(argv[2]) if len(argv) > 2 else None
+    ovar = to_str(argv[3]) if len(argv) > 3 else None
+    f = interp.frame
+    try:
+        r = interp.eval_unit(to_str(argv[1]), f)
+    except TclError as e:
+        return catch_result(interp, f, e, rvar, ovar)
+    except TclControl as e:
+        return catch_result(interp, f, interp.control_signal(e), rvar, ovar)
+    return catch_result(interp, f, r, rvar, ovar)
+
+
+def cmd_error(interp, argv):
+    if len(argv) < 2 or len(argv) > 4:
+        raise wrong_args("error message ?errorInfo? ?errorCode?")
+    e = TclError(to_str(argv[1]), to_str(argv[3]) if len(argv) > 3 else "NONE")
+    if len(argv) > 2 and to_str(argv[2]) != "":
+        e.errorinfo = to_str(argv[2])
+        e.logged = True
+    raise e
+
+
+def cmd_throw(interp, argv):
+    if len(argv) != 3:
+        raise wrong_args("throw type message")
+    if not to_list(argv[1]):
+        raise TclError("type must be non-empty list", "TCL OPERATION THROW BADEXCEPTION")
+    raise TclError(to_str(argv[2]), to_str(argv[1]))
+
+
+_CODES = {"ok": 0, "error": 1, "return": 2, "break": 3, "continue": 4}
+
+
+def _code_value(v):
+    s = to_str(v)
+    if s in _CODES:
+        return _CODES[s]
+    i = parse_int(s)
+    if i is None:
+        raise TclError(f'bad completion code "{s}": must be ok, error, return, break, '
+                       f'continue, or an integer', "TCL RESULT ILLEGAL_CODE")
+    return i
+
+
+def parse_return_options(args):
+    """(options dict, value) for `return`'s arguments."""
+    opts = {}
+    i = 0
+    n = len(args)
+    while i + 1 < n:
+        k = to_str(args[i])
+        if k == "-options":
+            d = to_dict(args[i + 1])
+            opts.update(d)
+        else:
+            opts[k] = args[i + 1]
+        i += 2
+    value = args[i] if i < n else ""
+    code = _code_value(opts.get("-code", 0))
+    lv = opts.get("-level", 1)
+    level = parse_int(to_str(lv))
+    if level is None or level < 0:
+        raise TclError(f'bad -level value: expected non-negative integer but got "{to_str(lv)}"',
+                       "TCL RESULT ILLEGAL_LEVEL")
+    return opts, code, level, value
+
+
+def cmd_return(interp, argv):
+    opts, code, level, value = parse_return_options(argv[1:])
+    extra = {k: v for k, v in opts.items() if k not in ("-code", "-level")}
+    if level == 0:
+        if code == 0:
+            return value
+        if code == 1:
+            raise interp.return_error(value, extra)
+        if code == 3:
+            return BREAK
+        if code == 4:
+            return CONTINUE
+        if code == 2:
+            interp.ret = (value, 0, 1, extra)
+            return RETURN
+    interp.ret = (value, code, level, extra)
+    return RETURN
+
+
+def parse_try(argv):
+    """(body, handlers, finally) of a try command's words (values): handlers
+    are (kind, code or pattern list, variable names, script word)."""
+    n = len(argv)
+    if n < 2:
+        raise wrong_args("try body ?handler ...? ?finally script?")
+    handlers = []
+    fin = None
+    i = 2
+    while i < n:
+        kw = to_str(argv[i])
+        if kw == "on" or kw == "trap":
+            if i + 4 > n:
+                raise TclError(f'wrong # args to {kw} clause: must be "... {kw} '
+                               f'{"code" if kw == "on" else "pattern"} variableList script"',
+                               "TCL OPERATION TRY ON ARGUMENTS" if kw == "on" else
+                               "TCL OPERATION TRY TRAP ARGUMENTS")
+            what = argv[i + 1]
+            if kw == "on":
+                what = _code_value(what)
+            else:
+                what = [to_str(x) for x in to_list(what)]
+            vars_ = [to_str(x) for x in to_list(argv[i + 2])]
+            handlers.append((kw, what, vars_, i + 3))
+            i += 4
+        elif kw == "finally":
+            if i + 2 != n:
+                if i + 1 >= n:
+                    raise TclError('wrong # args to finally clause: must be "... finally script"',
+                                   "TCL OPERATION TRY FINALLY ARGUMENTS")
+                raise TclError("finally clause must be last", "TCL OPERATION TRY FINALLY NONTERMINAL")
+            fin = i + 1
+            i += 2
+        else:
+            raise TclError(f'bad handler type "{kw}": must be finally, on, or trap',
+                           "TCL LOOKUP INDEX handler " + kw)
+    if handlers and to_str(argv[handlers[-1][3]]) == "-":
+        raise TclError('last non-finally clause must not have a body of "-"',
+                       "TCL OPERATION TRY BADFALLTHROUGH")
+    return 1, handlers, fin
+
+
+def cmd_try(interp, argv):
+    body, handlers, fin = parse_try(argv)
+
+    def runner(k):
+        src = to_str(argv[k])
+        return lambda f: interp.eval_unit(src, f)
+    hs = [(kw, what, vars_, None if to_str(argv[k]) == "-" else runner(k))
+          for kw, what, vars_, k in handlers]
+    return run_try(interp, interp.frame, runner(body), hs,
+                   None if fin is None else runner(fin))
+
+
+def run_try(interp, f, body, handlers, fin):
+    """Run try's body, the first matching handler and the finally script;
+    each is a callable frame -> value | signal (a handler None falls through)."""
+    try:
+        r = body(f)
+    except TclError as e:
+        r = e
+    except TclControl as e:
+        r = interp.control_signal(e)
+    code, value, opts = _outcome(interp, r)
+    result = r
+    for idx, (kw, what, vars_, script) in enumerate(handlers):
+        if kw == "on":
+            match = what == code
+        else:
+            if code != 1:
+                continue
+            ec = [to_str(x) for x in to_list(opts.get("-errorcode", "NONE"))]
+            match = ec[:len(what)] == what
+        if not match:
+            continue
+        j = idx
+        while handlers[j][3] is None:
+            j += 1
+        script = handlers[j][3]
+        if len(vars_) > 2:
+            raise TclError("bad variable list", "TCL OPERATION TRY BADVARS")
+        if vars_:
+            interp.write_var(f, vars_[0], value)
+        if len(vars_) > 1:
+            interp.write_var(f, vars_[1], TclDict(dict(opts)))
+        try:
+            result = script(f)
+        except TclError as e:
+            result = e
+        except TclControl as e:
+            result = interp.control_signal(e)
+        break
+    if fin is not None:
+        saved_ret = interp.ret
+        try:
+            fr = fin(f)
+        except TclControl as e:
+            fr = interp.control_signal(e)
+        if fr.__class__ is Sig:
+            return fr
+        interp.ret = saved_ret
+    if isinstance(result, TclError):
+        raise result
+    return result
+
+
+def _outcome(interp, r):
+    if isinstance(r, TclError):
+        interp.record_error(r)
+        return 1, r.message, error_options(interp, r)
+    if r.__class__ is Sig:
+        if r is BREAK:
+            return 3, "", {"-code": 3, "-level": 0}
+        if r is CONTINUE:
+            return 4, "", {"-code": 4, "-level": 0}
+        value, rcode, level, ropts = interp.ret
+        opts = {"-code": rcode, "-level": level}
+        opts.update({k: v for k, v in (ropts or {}).items() if k not in ("-code", "-level")})
+        return 2, value, opts
+    return 0, r, {"-code": 0, "-level": 0}
+
+
+COMMANDS = {
+    "if": cmd_if, "while": cmd_while, "for": cmd_for, "foreach": cmd_foreach,
+    "lmap": cmd_lmap, "break": cmd_break, "continue": cmd_continue, "switch": cmd_switch,
+    "catch": cmd_catch, "error": cmd_error, "throw": cmd_throw, "return": cmd_return,
+    "try": cmd_try,
+}

@@ -1,0 +1,209 @@
+"""The `info` command (cf. tclCmdIL.c)."""
+
+import os
+import socket
+import sys
+
+from rqs.tcl.cmdargs import Ensemble, wrong_args
+from rqs.tcl.errors import TclError
+from rqs.tcl.mathfunc import FUNCS
+from rqs.tcl.parser import is_complete
+from rqs.tcl.strmatch import string_match
+from rqs.tcl.values import make_list, parse_int, to_str
+
+
+def _glob_filter(names, pattern):
+    if pattern is None:
+        return names
+    return [n for n in names if string_match(pattern, n)]
+
+
+def _defined_vars(d):
+    return [k for k, c in d.items() if c.defined()]
+
+
+def _get_proc(interp, name):
+    cmd = interp.lookup_command(name)
+    if cmd is None or cmd.proc is None:
+        raise TclError(f'"{name}" isn\'t a procedure', "TCL LOOKUP PROCEDURE " + name)
+    return cmd.proc
+
+
+def _info_args(interp, a):
+    if len(a) != 1:
+        raise wrong_args("info args procname")
+    p = _get_proc(interp, to_str(a[0]))
+    return make_list([nm for nm, d in p.params])
+
+
+def _info_body(interp, a):
+    if len(a) != 1:
+        raise wrong_args("info body procname")
+    return _get_proc(interp, to_str(a[0])).body
+
+
+def _info_default(interp, a):
+    if len(a) != 3:
+        raise wrong_args("info default procname arg varname")
+    pname, arg, var = to_str(a[0]), to_str(a[1]), to_str(a[2])
+    p = _get_proc(interp, pname)
+    for nm, d in p.params:
+        if nm == arg:
+            try:
+                interp.write_var(interp.frame, var, "" if d is None else d)
+            except TclError:
+                raise TclError(f'couldn\'t store default value in variable "{var}"',
+                               "TCL OPERATION INFO DEFAULT")
+            return 0 if d is None else 1
+    raise TclError(f'procedure "{pname}" doesn\'t have an argument "{arg}"',
+                   "TCL LOOKUP ARGUMENT " + arg)
+
+
+def _info_commands(interp, a, procs_only=False):
+    if len(a) > 1:
+        raise wrong_args("info procs ?pattern?" if procs_only else "info commands ?pattern?")
+    pat = to_str(a[0]) if a else None
+    ns = interp.frame.ns
+    if pat is not None and "::" in pat:
+        head, tail = interp.split_qualified(pat)
+        tns = interp.find_namespace(head or "::", ns)
+        if tns is None:
+            return ""
+        out = [tns.qualify(n) for n, c in tns.commands.items()
+               if (not procs_only or c.proc is not None) and string_match(tail, n)]
+        return make_list(out)
+    names = []
+    seen = set()
+    for n, c in ns.commands.items():
+        if not procs_only or c.proc is not None:
+            names.append(n)
+            seen.add(n)
+    if ns is not interp.global_ns and not procs_only:
+        for n, c in interp.global_ns.commands.items():
+            if n not in seen:
+                names.append(n)
+    return make_list(_glob_filter(names, pat))
+
+
+def _info_complete(interp, a):
+    if len(a) != 1:
+        raise wrong_args("info complete command")
+    return 1 if is_complete(to_str(a[0])) else 0
+
+
+def _info_exists(interp, a):
+    if len(a) != 1:
+        raise wrong_args("info exists varName")
+    return 1 if interp.var_exists_in(interp.frame, to_str(a[0])) else 0
+
+
+def _info_globals(interp, a):
+    if len(a) > 1:
+        raise wrong_args("info globals ?pattern?")
+    names = _defined_vars(interp.global_ns.vars)
+    return make_list(_glob_filter(names, to_str(a[0]) if a else None))
+
+
+def _info_locals(interp, a):
+    if len(a) > 1:
+        raise wrong_args("info locals ?pattern?")
+    f = interp.frame
+    if not f.is_proc:
+        return ""
+    names = [k for k, c in f.vars.items() if c.defined() and c.ns is None]
+    return make_list(_glob_filter(names, to_str(a[0]) if a else None))
+
+
+def _info_vars(interp, a):
+    if len(a) > 1:
+        raise wrong_args("info vars ?pattern?")
+    f = interp.frame
+    pat = to_str(a[0]) if a else None
+    if pat is not None and "::" in pat:
+        head, tail = interp.split_qualified(pat)
+        tns = interp.find_namespace(head or "::", f.ns)
+        if tns is None:
+            return ""
+        return make_list([tns.qualify(k) for k, c in tns.vars.items()
+                          if (c.defined() or True) and string_match(tail, k)])
+    if f.is_proc:
+        names = [k for k, c in f.vars.items() if c.defined() or c.ns is not None]
+    else:
+        names = [k for k, c in f.vars.items() if c.defined() or f.ns is not interp.global_ns]
+        if f.ns is not interp.global_ns:
+            # a namespace sees the global variables too
+            for k, c in interp.global_ns.vars.items():
+                if c.defined() and k not in names:
+                    names.append(k)
+    return make_list(_glob_filter(names, pat))
+
+
+def _info_level(interp, a):
+    f = interp.frame
+    if not a:
+        return f.level
+    if len(a) != 1:
+        raise wrong_args("info level ?number?")
+    s = to_str(a[0])
+    n = parse_int(s)
+    if n is None:
+        raise TclError(f'expected integer but got "{s}"', "TCL VALUE NUMBER")
+    target = n if n > 0 else f.level + n
+    if target <= 0 or target > f.level:
+        raise TclError(f'bad level "{s}"', "TCL LOOKUP LEVEL " + s)
+    fr = f
+    while fr.level > target:
+        fr = fr.up
+    while fr is not None and not fr.is_proc and fr.argv is None and fr.level == target:
+        break
+    if fr.argv is None:
+        return ""
+    if fr.lam is not None:
+        return make_list(["apply"] + list(fr.argv[1:]))
+    return make_list(list(fr.argv))
+
+
+def _info_script(interp, a):
+    if len(a) > 1:
+        raise wrong_args("info script ?filename?")
+    if a:
+        interp.script_file = to_str(a[0])
+    return interp.script_file
+
+
+def _simple(value, usage):
+    def fn(interp, a):
+        if a:
+            raise wrong_args(usage)
+        return value() if callable(value) else value
+    return fn
+
+
+def _info_functions(interp, a):
+    names = list(FUNCS) + ["rand", "srand"]
+    return make_list(_glob_filter(names, to_str(a[0]) if a else None))
+
+
+cmd_info = Ensemble("info", {
+    "args": _info_args, "body": _info_body, "default": _info_default,
+    "commands": _info_commands,
+    "procs": lambda interp, a: _info_commands(interp, a, True),
+    "complete": _info_complete, "exists": _info_exists, "globals": _info_globals,
+    "locals": _info_locals, "vars": _info_vars, "level": _info_level,
+    "script": _info_script, "functions": _info_functions,
+    "patchlevel": _simple("8.6.13", "info patchlevel"),
+    "tclversion": _simple("8.6", "info tclversion"),
+    "nameofexecutable": _simple(lambda: os.path.abspath(sys.argv[0])
+                                if sys.argv and sys.argv[0] else "",
+                                "info nameofexecutable"),
+    "hostname": _simple(lambda: socket.gethostname(), "info hostname"),
+    "sharedlibextension": _simple(".so", "info sharedlibextension"),
+    "library": _simple("", "info library"),
+    "cmdcount": _simple(0, "info cmdcount"),
+}, names=["args", "body", "class", "cmdcount", "commands", "complete", "coroutine", "default",
+          "errorstack", "exists", "frame", "functions", "globals", "hostname", "level",
+          "library", "loaded", "locals", "nameofexecutable", "object", "patchlevel", "procs",
+          "script", "sharedlibextension", "tclversion", "vars"], skip=2)
+
+
+COMMANDS = {"info": cmd_info}

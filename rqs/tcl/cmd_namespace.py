@@ -1,0 +1,285 @@
+"""The `namespace` command (cf. tclNamesp.c)."""
+
+from rqs.tcl.cmdargs import Ensemble, wrong_args
+from rqs.tcl.errors import TclError
+from rqs.tcl.state import Frame, split_var
+from rqs.tcl.strmatch import string_match
+from rqs.tcl.values import concat, join_list, make_list, to_list, to_str
+
+
+def _ns_or_error(interp, name):
+    ns = interp.find_namespace(name)
+    if ns is None:
+        raise TclError(f'namespace "{name}" not found in "{interp.frame.ns.name}"',
+                       "TCL LOOKUP NAMESPACE " + name)
+    return ns
+
+
+def _ns_current(interp, a):
+    if len(a) != 1:
+        raise wrong_args("namespace current")
+    return interp.frame.ns.name
+
+
+def _ns_eval(interp, a):
+    if len(a) < 3:
+        raise wrong_args("namespace eval name arg ?arg...?")
+    name = to_str(a[1])
+    ns = interp.find_namespace(name, None, create=True)
+    script = to_str(a[2]) if len(a) == 3 else concat(a[2:])
+    cur = interp.frame
+    frame = Frame(ns.vars, ns, cur.level + 1, cur, False, None)
+    return interp.eval_in(script, frame, f'in namespace eval "{ns.name}" script')
+
+
+def _ns_inscope(interp, a):
+    if len(a) < 3:
+        raise wrong_args("namespace inscope name arg ?arg...?")
+    name = to_str(a[1])
+    ns = interp.find_namespace(name)
+    if ns is None:
+        raise TclError(f'namespace "{name}" not found in "{interp.frame.ns.name}"')
+    cur = interp.frame
+    frame = Frame(ns.vars, ns, cur.level + 1, cur, False, None)
+    script = to_str(a[2])
+    if len(a) > 3:
+        # the extra arguments are appended as list elements
+        script = to_str(a[2]) + " " + join_list([to_str(x) for x in a[3:]])
+    return interp.eval_in(script, frame, f'in namespace inscope "{ns.name}" script')
+
+
+def _ns_exists(interp, a):
+    if len(a) != 2:
+        raise wrong_args("namespace exists name")
+    return 1 if interp.find_namespace(to_str(a[1])) is not None else 0
+
+
+def _ns_delete(interp, a):
+    for x in a[1:]:
+        name = to_str(x)
+        ns = interp.find_namespace(name)
+        if ns is None:
+            raise TclError(f'unknown namespace "{name}" in namespace delete command',
+                           "TCL LOOKUP NAMESPACE " + name)
+        if ns is interp.global_ns:
+            interp.delete_namespace(ns)
+            continue
+        interp.delete_namespace(ns)
+    return ""
+
+
+def _ns_qualifiers(interp, a):
+    if len(a) != 2:
+        raise wrong_args("namespace qualifiers string")
+    s = to_str(a[1])
+    k = s.rfind("::")
+    if k < 0:
+        return ""
+    head = s[:k]
+    while head.endswith(":"):
+        head = head[:-1]
+    return head
+
+
+def _ns_tail(interp, a):
+    if len(a) != 2:
+        raise wrong_args("namespace tail string")
+    s = to_str(a[1])
+    k = s.rfind("::")
+    return s if k < 0 else s[k + 2:]
+
+
+def _ns_parent(interp, a):
+    if len(a) > 2:
+        raise wrong_args("namespace parent ?name?")
+    ns = interp.frame.ns if len(a) == 1 else _ns_or_error(interp, to_str(a[1]))
+    return "" if ns.parent is None else ns.parent.name
+
+
+def _ns_children(interp, a):
+    if len(a) > 3:
+        raise wrong_args("namespace children ?name? ?pattern?")
+    ns = interp.frame.ns if len(a) < 2 else _ns_or_error(interp, to_str(a[1]))
+    names = [c.name for c in ns.children.values()]
+    if len(a) == 3:
+        pat = to_str(a[2])
+        if not pat.startswith("::"):
+            pat = ns.qualify(pat)
+        names = [n for n in names if string_match(pat, n)]
+    return make_list(sorted(names))
+
+
+def _ns_code(interp, a):
+    if len(a) != 2:
+        raise wrong_args("namespace code arg")
+    s = to_str(a[1])
+    if s.startswith("::namespace inscope "):
+        return s
+    return make_list(["::namespace", "inscope", interp.frame.ns.name, s])
+
+
+def _ns_which(interp, a):
+    args = [to_str(x) for x in a[1:]]
+    kind = "-command"
+    if len(args) == 2 and args[0] in ("-command", "-variable"):
+        kind = args[0]
+        args = args[1:]
+    if len(args) != 1:
+        raise wrong_args("namespace which ?-command? ?-variable? name")
+    name = args[0]
+    if kind == "-command":
+        cmd = interp.lookup_command(name)
+        return "" if cmd is None else cmd.fullname()
+    f = interp.frame
+    n2, _ = split_var(name)
+    cell = interp.find_var(f, name, False)
+    if cell is None or (not cell.defined() and cell.ns is None):
+        return ""
+    if cell.ns is None:
+        return ""
+    ns = cell.ns
+    for k, c in ns.vars.items():
+        if c is cell:
+            return ns.qualify(k)
+    return ""
+
+
+def _ns_export(interp, a):
+    ns = interp.frame.ns
+    args = [to_str(x) for x in a[1:]]
+    if not args:
+        return make_list(list(ns.exports))
+    if args[0] == "-clear":
+        ns.exports = []
+        args = args[1:]
+    for p in args:
+        if "::" in p:
+            raise TclError(f'invalid export pattern "{p}": pattern can\'t specify a namespace',
+                           "TCL EXPORT INVALID")
+        if p not in ns.exports:
+            ns.exports.append(p)
+    return ""
+
+
+def _ns_import(interp, a):
+    args = [to_str(x) for x in a[1:]]
+    force = False
+    if args and args[0] == "-force":
+        force = True
+        args = args[1:]
+    cur = interp.frame.ns
+    if not args:
+        return make_list([n for n, c in cur.commands.items() if c.origin is not None])
+    for pat in args:
+        head, tail = interp.split_qualified(pat)
+        if head is None:
+            raise TclError(f'no namespace specified in import pattern "{pat}"',
+                           "TCL IMPORT ORIGIN")
+        src = interp.find_namespace(head, cur)
+        if src is None:
+            raise TclError(f'unknown namespace in import pattern "{pat}"',
+                           "TCL LOOKUP NAMESPACE " + pat)
+        if src is cur:
+            raise TclError('import pattern "%s" tries to import from namespace "%s" into itself'
+                           % (pat, src.tail()), "TCL IMPORT SELF")
+        for n, c in list(src.commands.items()):
+            if not string_match(tail, n):
+                continue
+            if not any(string_match(e, n) for e in src.exports):
+                continue
+            if n in cur.commands and not force:
+                ex = cur.commands[n]
+                if ex.origin is not None and _origin(ex) is _origin(c):
+                    continue
+                raise TclError(f'can\'t import command "{n}": already exists',
+                               "TCL IMPORT OVERWRITE")
+            target = _origin(c)
+
+            def make(target):
+                return lambda interp, argv: interp.invoke(target, argv)
+            imp = interp.add_command(cur.qualify(n), make(target), proc=target.proc)
+            imp.origin = target
+            target.imports.append(imp)
+    return ""
+
+
+def _origin(c):
+    while c.origin is not None:
+        c = c.origin
+    return c
+
+
+def _ns_forget(interp, a):
+    cur = interp.frame.ns
+    for x in a[1:]:
+        pat = to_str(x)
+        head, tail = interp.split_qualified(pat)
+        if head is None:
+            for n, c in list(cur.commands.items()):
+                if c.origin is not None and string_match(pat, n):
+                    interp.delete_command(c)
+            continue
+        src = interp.find_namespace(head, cur)
+        if src is None:
+            raise TclError(f'unknown namespace in namespace forget pattern "{pat}"',
+                           "TCL LOOKUP NAMESPACE " + pat)
+        for n, c in list(cur.commands.items()):
+            if c.origin is not None and string_match(tail, n) and _origin(c).ns is src:
+                interp.delete_command(c)
+    return ""
+
+
+def _ns_origin(interp, a):
+    if len(a) != 2:
+        raise wrong_args("namespace origin name")
+    name = to_str(a[1])
+    cmd = interp.lookup_command(name)
+    if cmd is None:
+        raise TclError(f'invalid command name "{name}"', "TCL LOOKUP COMMAND " + name)
+    return _origin(cmd).fullname()
+
+
+def _ns_path(interp, a):
+    ns = interp.frame.ns
+    if len(a) == 1:
+        return make_list([p.name for p in ns.path])
+    if len(a) != 2:
+        raise wrong_args("namespace path ?pathList?")
+    out = []
+    for x in to_list(a[1]):
+        p = interp.find_namespace(to_str(x))
+        if p is None:
+            raise TclError(f'namespace "{to_str(x)}" not found in "{ns.name}"',
+                           "TCL LOOKUP NAMESPACE " + to_str(x))
+        out.append(p)
+    ns.path = out
+    interp.compiler.cmd_epoch[0] += 1
+    return ""
+
+
+def _ns_upvar(interp, a):
+    if len(a) < 2 or len(a) % 2 != 0:
+        raise wrong_args("namespace upvar ns ?otherVar myVar ...?")
+    ns = _ns_or_error(interp, to_str(a[1]))
+    f = interp.frame
+    for i in range(2, len(a), 2):
+        other = to_str(a[i])
+        local = to_str(a[i + 1])
+        cell = interp.find_var(Frame(ns.vars, ns, 0, None, False), other, True)
+        f.vars[local] = cell
+    return ""
+
+
+cmd_namespace = Ensemble("namespace", {
+    "children": _ns_children, "code": _ns_code, "current": _ns_current,
+    "delete": _ns_delete, "eval": _ns_eval, "exists": _ns_exists, "export": _ns_export,
+    "forget": _ns_forget, "import": _ns_import, "inscope": _ns_inscope,
+    "origin": _ns_origin, "parent": _ns_parent, "path": _ns_path,
+    "qualifiers": _ns_qualifiers, "tail": _ns_tail, "upvar": _ns_upvar, "which": _ns_which,
+}, names=["children", "code", "current", "delete", "ensemble", "eval", "exists", "export",
+          "forget", "import", "inscope", "origin", "parent", "path", "qualifiers", "tail",
+          "unknown", "upvar", "which"], skip=1)
+
+
+COMMANDS = {"namespace": cmd_namespace}
+

@@ -1,0 +1,466 @@
+"""Procedures and evaluation: proc apply tailcall rename, eval uplevel subst
+source expr exit (cf. tclProc.c, tclBasic.c).
+"""
+
+
+import codecs
+
+from rqs.tcl.channels import python_codec, system_encoding
+from rqs.tcl.cmdargs import wrong_args
+from rqs.tcl.compile import Unit
+from rqs.tcl.errors import TclControl, TclError, TclExit
+from rqs.tcl.execute import BREAK, CONTINUE, RETURN, Sig
+from rqs.tcl.parser import VarRef, _Parser
+from rqs.tcl.state import Frame, Var
+from rqs.tcl.values import TclList, backslash_seq, concat, to_int, to_list, to_str
+
+
+def _is_level(s):
+    return (s.startswith("#") and s[1:].isdigit()) or s.isdigit() or \
+        (s.startswith("-") and s[1:].isdigit())
+
+
+def cmd_uplevel(interp, argv):
+    if len(argv) < 2:
+        raise wrong_args("uplevel ?level? command ?arg ...?")
+    args = argv[1:]
+    s = to_str(args[0])
+    if len(args) > 1 and _is_level(s):
+        target = interp.level_frame(s)
+        args = args[1:]
+    elif len(args) > 1 and s.startswith("#"):
+        target = interp.level_frame(s)
+        args = args[1:]
+    else:
+        target = interp.level_frame("1") if interp.frame.level >= 1 else None
+        if target is None:
+            raise TclError('bad level "1"', "TCL LOOKUP LEVEL 1")
+    script = to_str(args[0]) if len(args) == 1 else concat(args)
+    return interp.eval_in(script, target, '"uplevel" body')
+
+
+def cmd_eval(interp, argv):
+    if len(argv) < 2:
+        raise wrong_args("eval arg ?arg ...?")
+    script = to_str(argv[1]) if len(argv) == 2 else concat(argv[1:])
+    return interp.eval_in(script, interp.frame, '"eval" body')
+
+
+def subst(interp, s, backslashes=True, commands=True, variables=True):
+    """Tcl's subst on string s."""
+    p = _Parser(s)
+    out = []
+    i = 0
+    n = len(s)
+    f = interp.frame
+    while i < n:
+        c = s[i]
+        if c == "\\" and backslashes:
+            rep, i = backslash_seq(s, i)
+            out.append(rep)
+        elif c == "$" and variables:
+            ref, j = p._var(i)
+            if ref is None:
+                out.append("$")
+                i += 1
+                continue
+            if ref.index is None:
+                out.append(to_str(interp.read_var(f, ref.name)))
+            else:
+                idx = "".join(_subst_part(interp, x) for x in ref.index)
+                out.append(to_str(interp.read_var(f, ref.name, idx)))
+            i = j
+        elif c == "[" and commands:
+            _, j = p.script(i + 1, True)
+            try:
+                r = interp.eval_unit(s[i + 1:j], f)
+            except TclControl as e:
+                r = interp.control_signal(e)
+            i = j + 1
+            if r.__class__ is Sig:
+                if r is BREAK:
+                    break
+                if r is CONTINUE:
+                    continue
+                return r
+            out.append(to_str(r))
+        else:
+            k = i + 1
+            while k < n and s[k] not in "\\$[":
+                k += 1
+            out.append(s[i:k])
+            i = k
+    return "".join(out)
+
+
+def _subst_part(interp, part):
+    if type(part) is str:
+        return part
+    if type(part) is VarRef:
+        if part.index is None:
+            return to_str(interp.read_var(interp.frame, part.name))
+        idx = "".join(_subst_part(interp, x) for x in part.index)
+        return to_str(interp.read_var(interp.frame, part.name, idx))
+    r = interp.eval_unit(part.script, interp.frame)
+    return "" if r.__class__ is Sig else to_str(r)
+
+
+def cmd_subst(interp, argv):
+    flags = {"-nobackslashes": True, "-nocommands": True, "-novariables": True}
+    opts = set()
+    for a in argv[1:-1]:
+        s = to_str(a)
+        full = None
+        for k in flags:
+            if k.startswith(s) and len(s) > 1:
+                full = k if full is None else "ambiguous"
+        if full is None or full == "ambiguous":
+            raise TclError(f'bad option "{s}": must be -nobackslashes, -nocommands, or '
+                           f'-novariables', "TCL LOOKUP INDEX option " + s)
+        opts.add(full)
+    if len(argv) < 2:
+        raise wrong_args("subst ?-nobackslashes? ?-nocommands? ?-novariables? string")
+    return subst(interp, to_str(argv[-1]), "-nobackslashes" not in opts,
+                 "-nocommands" not in opts, "-novariables" not in opts)
+
+
+def source_file(interp, path, encoding=None):
+    """Read and evaluate a script file; like tclsh, in the system encoding by default."""
+
+    codec = python_codec(encoding or system_encoding())
+    try:
+
+        codecs.lookup(codec)
+    except LookupError:
+        raise TclError(f'unknown encoding "{encoding}"', f"TCL LOOKUP ENCODING {encoding}")
+    try:
+        with open(path, encoding=codec, errors="surrogateescape", newline="") as fh:
+            text = fh.read()
+    except FileNotFoundError:
+        raise TclError(f'couldn\'t read file "{path}": no such file or directory',
+                       "POSIX ENOENT {no such file or directory}")
+    except IsADirectoryError:
+        raise TclError(f'couldn\'t read file "{path}": illegal operation on a directory',
+                       "POSIX EISDIR {illegal operation on a directory}")
+    except PermissionError:
+        raise TclError(f'couldn\'t read file "{path}": permission denied',
+                       "POSIX EACCES {permission denied}")
+    k = text.find("\x1a")
+    if k >= 0:
+        text = text[:k]
+    text = text.replace("\r\n", "\n")
+    old = interp.script_file
+    interp.script_file = path
+    try:
+        r = interp.eval_in(text, interp.frame, f'file "{path}"', direct=True)
+    finally:
+        interp.script_file = old
+    if r.__class__ is Sig and r is RETURN:
+        value, code, level, opts = interp.ret
+        if level <= 1:
+            if code == 1:
+                raise interp.return_error(value, opts or {})
+            if code == 0:
+                return value
+            if code == 3:
+                return BREAK
+            if code == 4:
+                return CONTINUE
+        interp.ret = (value, code, level - 1, opts)
+    return r
+
+
+def cmd_source(interp, argv):
+    args = [to_str(a) for a in argv[1:]]
+    enc = None
+    if len(args) == 3 and args[0] == "-encoding":
+        enc = args[1]
+        args = args[2:]
+    if len(args) != 1:
+        raise wrong_args("source ?-encoding name? fileName")
+    return source_file(interp, args[0], enc)
+
+
+def cmd_exit(interp, argv):
+    if len(argv) > 2:
+        raise wrong_args("exit ?returnCode?")
+    code = to_int(argv[1]) if len(argv) == 2 else 0
+    raise TclExit(code)
+
+
+def cmd_expr(interp, argv):
+    if len(argv) < 2:
+        raise wrong_args("expr arg ?arg ...?")
+    src = to_str(argv[1]) if len(argv) == 2 else " ".join(to_str(a) for a in argv[1:])
+    try:
+        return interp.compiler.expr(src)(interp.frame)
+    except TclError as e:
+        e.logged = False        # the expression was its own evaluation unit
+        raise
+
+
+class Proc:
+    """A procedure: parameters, body source, compiled body (cached)."""
+
+    def __init__(self, interp, name, params, body, ns):
+        self.name = name
+        self.body = body
+        self.ns = ns
+        self.params = params          # list of (name, default or None)
+        self.has_args = bool(params) and params[-1][0] == "args"
+        self.fixed = params[:-1] if self.has_args else params
+        self.nreq = 0
+        for i, (nm, d) in enumerate(self.fixed):
+            if d is None:
+                self.nreq = i + 1
+        self.code = None
+        self.compiler = interp.compiler
+        simple = not self.has_args and all(d is None for _, d in params)
+        self.simple_names = tuple(nm for nm, _ in params) if simple else None
+
+    def usage(self, argv0):
+        parts = [argv0]
+        for nm, d in self.fixed:
+            parts.append(nm if d is None else f"?{nm}?")
+        if self.has_args:
+            parts.append("?arg ...?")
+        return " ".join(parts)
+
+    def call(self, interp, argv):
+        """Invoke the procedure (the command function; a bound method is the
+        quickest callable CPython has for this)."""
+        caller = interp.frame
+        n = len(argv) - 1
+        names = self.simple_names
+        if names is not None and n == len(names):
+            # the common case: no defaults, no args, right count
+            if n == 1:
+                vars_ = {names[0]: Var(argv[1])}
+            elif n == 2:
+                vars_ = {names[0]: Var(argv[1]), names[1]: Var(argv[2])}
+            else:
+                vars_ = {nm: Var(v) for nm, v in zip(names, argv[1:])}
+        else:
+            vars_ = self.bind(argv)
+        frame = Frame(vars_, self.ns, caller.level + 1, caller, True, argv, self)
+        code = self.code
+        if code is None or code.epoch != self.compiler.epoch[0]:
+            ep = self.compiler.epoch[0]
+            code = self.code = Unit(
+                self.compiler.compile_script(self.body, 0, True, tail=True), ep)
+        depth = interp.depth = interp.depth + 1
+        if depth > interp.max_nesting:
+            interp.depth -= 1
+            raise TclError("too many nested evaluations (infinite loop?)", "TCL LIMIT STACK")
+        interp.frame = frame
+        try:
+            r = code.run(frame)
+        except TclError as e:
+            name = to_str(argv[0])
+            if len(name) > 60:
+                name = name[:60] + "..."
+            e.errorinfo += f'\n    (procedure "{name}" line {e.line})'
+            e.logged = False
+            raise
+        except TclControl as e:
+            r = interp.control_signal(e)
+        finally:
+            interp.frame = caller
+            interp.depth -= 1
+            if frame.links:
+                frame.drop_links()
+        if r.__class__ is Sig:
+            if r is RETURN:
+                ret = interp.ret
+                if ret[1] == 0 and ret[2] == 1:
+                    return ret[0]
+            return proc_signal(interp, r, argv)
+        return r
+
+    __call__ = call
+
+    def bind(self, argv):
+        """Local variables for a call with argv (defaults, args, arity errors)."""
+        vars_ = {}
+        n = len(argv) - 1
+        fixed = self.fixed
+        nf = len(fixed)
+        if n < self.nreq or (n > nf and not self.has_args):
+            raise TclError(f'wrong # args: should be "{self.usage(to_str(argv[0]))}"',
+                           "TCL WRONGARGS")
+        i = 1
+        for nm, d in fixed:
+            vars_[nm] = Var(argv[i] if i <= n else d)
+            i += 1
+        if self.has_args:
+            vars_["args"] = Var(TclList(list(argv[nf + 1:])) if n > nf else "")
+        return vars_
+
+
+def proc_signal(interp, r, argv):
+    """What a proc (or apply) returns when its body ends with signal r."""
+    if r is RETURN:
+        value, code, level, opts = interp.ret
+        if code == "tailcall":
+            return _do_tailcall(interp, value)
+        level -= 1
+        if level > 0:
+            interp.ret = (value, code, level, opts)
+            return RETURN
+        if code == 0:
+            return value
+        if code == 1:
+            e = interp.return_error(value, opts or {})
+            e.logged = False
+            raise e
+        if code == 3:
+            return BREAK
+        if code == 4:
+            return CONTINUE
+        if code == 2:
+            interp.ret = (value, 0, 1, opts)
+            return RETURN
+        interp.ret = (value, code, 0, opts)
+        return RETURN
+    word = "break" if r is BREAK else "continue"
+    e = TclError(f'invoked "{word}" outside of a loop', "TCL RESULT UNEXPECTED")
+    name = to_str(argv[0])
+    e.errorinfo = f'{e.message}\n    (procedure "{name}" line 1)'
+    e.logged = False
+    raise e
+
+
+def _parse_params(interp, name, spec):
+    params = []
+    for p in to_list(spec):
+        parts = to_list(p)
+        if not parts:
+            raise TclError('argument with no name', "TCL OPERATION PROC FORMALNAME")
+        if len(parts) > 2:
+            raise TclError(f'too many fields in argument specifier "{to_str(p)}"',
+                           "TCL OPERATION PROC FORMALARGUMENTFORMAT")
+        pname = to_str(parts[0])
+        if "::" in pname:
+            raise TclError(f'formal parameter "{pname}" is not a simple name',
+                           "TCL OPERATION PROC FORMALARGUMENTFORMAT")
+        if pname.endswith(")") and "(" in pname:
+            raise TclError(f'formal parameter "{pname}" is an array element',
+                           "TCL OPERATION PROC FORMALARGUMENTFORMAT")
+        params.append((pname, parts[1] if len(parts) == 2 else None))
+    return params
+
+
+def cmd_proc(interp, argv):
+    if len(argv) != 4:
+        raise wrong_args("proc name args body")
+    name = to_str(argv[1])
+    params = _parse_params(interp, name, argv[2])
+    head, tail = interp.split_qualified(name)
+    if head is None:
+        ns = interp.frame.ns
+    else:
+        ns = interp.find_namespace(head, None)
+        if ns is None:
+            raise TclError(f"can't create procedure \"{name}\": unknown namespace",
+                           "TCL LOOKUP NAMESPACE " + head)
+    proc = Proc(interp, tail, params, to_str(argv[3]), ns)
+    target = ns.qualify(tail)
+    interp.add_command(target, proc.call, proc=proc)
+    return ""
+
+
+def _do_tailcall(interp, argv):
+    return interp.call_command(argv)
+
+
+def cmd_tailcall(interp, argv):
+    f = interp.frame
+    if not f.is_proc:
+        raise TclError("tailcall can only be called from a proc, lambda or method",
+                       "TCL TAILCALL ILLEGAL")
+    if len(argv) < 2:
+        raise wrong_args("tailcall command ?arg ...?")
+    # resolve the command now, in the proc's namespace
+    cmdname = to_str(argv[1])
+    cmd = interp.lookup_command(cmdname)
+    target = list(argv[1:])
+    if cmd is not None:
+        target[0] = cmd.fullname()
+    interp.ret = (target, "tailcall", 1, None)
+    return RETURN
+
+
+def cmd_apply(interp, argv):
+    if len(argv) < 2:
+        raise wrong_args("apply lambdaExpr ?arg ...?")
+    lam = argv[1]
+    parts = to_list(lam)
+    if len(parts) not in (2, 3):
+        raise TclError(f"can't interpret \"{to_str(lam)}\" as a lambda expression",
+                       "TCL VALUE LAMBDA")
+    params = _parse_params(interp, "lambda", parts[0])
+    ns = interp.global_ns
+    if len(parts) == 3:
+        nsname = to_str(parts[2])
+        if not nsname.startswith("::"):
+            nsname = "::" + nsname
+        ns = interp.find_namespace(nsname, interp.global_ns, create=True)
+    proc = Proc(interp, "lambda", params, to_str(parts[1]), ns)
+    return _apply_call(interp, proc, argv, lam)
+
+
+def _apply_call(interp, proc, argv, lam):
+    caller = interp.frame
+    n = len(argv) - 2
+    if n < proc.nreq or (n > len(proc.fixed) and not proc.has_args):
+        usage = proc.usage("lambdaExpr").replace("lambdaExpr", "apply lambdaExpr", 1)
+        raise TclError(f'wrong # args: should be "{usage}"', "TCL WRONGARGS")
+    vars_ = {}
+    i = 2
+    for nm, d in proc.fixed:
+        vars_[nm] = Var(argv[i] if i < len(argv) else d)
+        i += 1
+    if proc.has_args:
+        rest = list(argv[2 + len(proc.fixed):])
+        vars_["args"] = Var(TclList(rest) if rest else "")
+    frame = Frame(vars_, proc.ns, caller.level + 1, caller, True, argv, proc)
+    frame.lam = lam
+    code = interp.compiler.proc_body(proc.body)
+    interp.depth += 1
+    if interp.depth > interp.max_nesting:
+        interp.depth -= 1
+        raise TclError("too many nested evaluations (infinite loop?)", "TCL LIMIT STACK")
+    interp.frame = frame
+    try:
+        r = code(frame)
+    except TclError as e:
+        t = to_str(lam)
+        if len(t) > 40:
+            t = t[:40] + "..."
+        e.errorinfo += f'\n    (lambda term "{t}" line {e.line})'
+        e.logged = False
+        raise
+    except TclControl as e:
+        r = interp.control_signal(e)
+    finally:
+        interp.frame = caller
+        interp.depth -= 1
+        if frame.links:
+            frame.drop_links()
+    if r.__class__ is Sig:
+        return proc_signal(interp, r, ["apply"])
+    return r
+
+
+def cmd_rename(interp, argv):
+    if len(argv) != 3:
+        raise wrong_args("rename oldName newName")
+    interp.rename_command(to_str(argv[1]), to_str(argv[2]))
+    return ""
+
+
+COMMANDS = {
+    "uplevel": cmd_uplevel, "eval": cmd_eval, "subst": cmd_subst, "source": cmd_source,
+    "exit": cmd_exit, "expr": cmd_expr, "proc": cmd_proc, "tailcall": cmd_tailcall,
+    "apply": cmd_apply, "rename": cmd_rename,
+}

@@ -1,0 +1,210 @@
+"""The `regexp` and `regsub` commands over rqs.tcl.regex."""
+
+from rqs.tcl.errors import TclError
+from rqs.tcl.regex import compile_regex
+from rqs.tcl.values import make_list, to_index, to_str
+
+
+_REGEXP_OPTIONS = ["-all", "-about", "-indices", "-inline", "-expanded", "-line",
+                   "-linestop", "-lineanchor", "-nocase", "-start", "--"]
+_REGSUB_OPTIONS = ["-all", "-nocase", "-expanded", "-line", "-linestop", "-lineanchor",
+                   "-start", "--"]
+
+
+def _options(argv, names, usage, minimum):
+    """Parse leading switches; returns (dict of switches, index of first arg)."""
+    opts = {"start": None}
+    i = 1
+    while i < len(argv):
+        word = to_str(argv[i])
+        if not word.startswith("-"):
+            break
+        if word not in names:
+            hits = [n for n in names if n.startswith(word)] if len(word) > 1 else []
+            if len(hits) != 1:
+                choices = ", ".join(names[:-1]) + ", or " + names[-1]
+                raise TclError(f'bad option "{word}": must be {choices}',
+                               f"TCL LOOKUP INDEX option {word}")
+            word = hits[0]
+        i += 1
+        if word == "--":
+            break
+        if word == "-start":
+            if i >= len(argv):
+                raise TclError(f'wrong # args: should be "{usage}"', "TCL WRONGARGS")
+            opts["start"] = argv[i]
+            i += 1
+        elif word == "-line":
+            opts["linestop"] = opts["lineanchor"] = True
+        else:
+            opts[word[1:]] = True
+    if len(argv) - i < minimum:
+        raise TclError(f'wrong # args: should be "{usage}"', "TCL WRONGARGS")
+    return opts, i
+
+
+def _compile_from(opts, pattern):
+    return compile_regex(to_str(pattern), nocase=opts.get("nocase", False),
+                         expanded=opts.get("expanded", False),
+                         linestop=opts.get("linestop", False),
+                         lineanchor=opts.get("lineanchor", False))
+
+
+def _start_offset(opts, s):
+    if opts["start"] is None:
+        return 0
+    # for -start, "end" is the position after the last character
+    k = to_index(opts["start"], len(s) + 1)
+    return min(max(k, 0), len(s))
+
+
+def cmd_regexp(interp, argv):
+    """regexp ?switches? exp string ?matchVar? ?subMatchVar ...?"""
+    usage = "regexp ?-option ...? exp string ?matchVar? ?subMatchVar ...?"
+    opts, i = _options(argv, _REGEXP_OPTIONS, usage, 1)
+    if opts.get("about"):
+        rx = _compile_from(opts, argv[i])
+        return make_list([rx.groups, make_list(list(rx.about))])
+    if len(argv) - i < 2:
+        raise TclError(f'wrong # args: should be "{usage}"', "TCL WRONGARGS")
+    rx = _compile_from(opts, argv[i])
+    s = to_str(argv[i + 1])
+    names = [to_str(a) for a in argv[i + 2:]]
+    inline = opts.get("inline", False)
+    if inline and names:
+        raise TclError("regexp match variables not allowed when using -inline",
+                       "TCL OPERATION REGEXP MIX_VAR_INLINE")
+    indices = opts.get("indices", False)
+    want_all = opts.get("all", False)
+    offset = _start_offset(opts, s)
+    count = 0
+    results = []
+    last = None
+    nvalues = rx.groups + 1 if inline else len(names)
+    while True:
+        m = rx.search_at(s, offset)
+        if m is None:
+            break
+        count += 1
+        last = m
+        if inline:
+            results += _match_values(m, nvalues, indices)
+        if not want_all:
+            break
+        offset = m.end() + (1 if m.end() == m.start() else 0)
+        if offset >= len(s):
+            break
+    if inline:
+        return make_list(results)
+    if last is not None:
+        for name, value in zip(names, _match_values(last, len(names), indices)):
+            interp.set_value(name, value)
+    return count if want_all else (1 if count else 0)
+
+
+def _match_values(m, count, indices):
+    """Match and group values (strings or index pairs) of one match."""
+    values = []
+    for g in range(count):
+        if g > m.ngroups:
+            values.append(make_list([-1, -1]) if indices else "")
+            continue
+        start, end = m.span(g)
+        if indices:
+            values.append(make_list([start, end - 1]) if start >= 0 else make_list([-1, -1]))
+        else:
+            values.append(m.group(g))
+    return values
+
+
+def _parse_subspec(spec):
+    """Split a regsub replacement into literal strings and group numbers."""
+    parts = []
+    text = []
+    i = 0
+    n = len(spec)
+    while i < n:
+        c = spec[i]
+        if c == "&":
+            parts.append("".join(text))
+            text = []
+            parts.append(0)
+        elif c == "\\" and i + 1 < n:
+            d = spec[i + 1]
+            if d.isdigit() and d.isascii():
+                parts.append("".join(text))
+                text = []
+                parts.append(int(d))
+                i += 1
+            elif d in "&\\":
+                text.append(d)
+                i += 1
+            else:
+                text.append(c)
+        else:
+            text.append(c)
+        i += 1
+    parts.append("".join(text))
+    return parts
+
+
+def _expand(parts, m):
+    out = []
+    for part in parts:
+        if type(part) is int:
+            if part <= m.ngroups:
+                out.append(m.group(part))
+        else:
+            out.append(part)
+    return "".join(out)
+
+
+def cmd_regsub(interp, argv):
+    """regsub ?switches? exp string subSpec ?varName?"""
+    usage = "regsub ?-option ...? exp string subSpec ?varName?"
+    opts, i = _options(argv, _REGSUB_OPTIONS, usage, 3)
+    if len(argv) - i > 4:
+        raise TclError(f'wrong # args: should be "{usage}"', "TCL WRONGARGS")
+    pattern = to_str(argv[i])
+    rx = _compile_from(opts, pattern)
+    s = to_str(argv[i + 1])
+    spec = to_str(argv[i + 2])
+    want_all = opts.get("all", False)
+    offset = _start_offset(opts, s)
+    if pattern == "" and want_all and offset == 0 and "&" not in spec and "\\" not in spec:
+        # Tcl's literal fast path: an empty pattern inserts before each character.
+        result = "".join(spec + c for c in s)
+        count = len(s)
+    else:
+        parts = _parse_subspec(spec)
+        out = [s[:offset]]
+        count = 0
+        n = len(s)
+        while offset <= n:
+            m = rx.search_at(s, offset)
+            if m is None:
+                break
+            count += 1
+            start, end = m.span()
+            out.append(s[offset:start])
+            out.append(_expand(parts, m))
+            if end == offset:
+                # an empty match at the offset: copy one character and move on
+                out.append(s[offset:offset + 1])
+                offset += 1
+            else:
+                offset = end
+                if start == end:
+                    out.append(s[offset:offset + 1])
+                    offset += 1
+            if not want_all:
+                break
+        out.append(s[offset:])
+        result = "".join(out)
+    if len(argv) - i == 4:
+        interp.set_value(to_str(argv[i + 3]), result)
+        return count
+    return result
+
+
+COMMANDS = {"regexp": cmd_regexp, "regsub": cmd_regsub}

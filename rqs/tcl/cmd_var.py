@@ -1,0 +1,448 @@
+"""Variable commands: set unset incr append lappend global variable upvar array.
+
+Each command is `func(interp, argv)` with argv a list of values; results,
+option handling and error messages follow tclsh 8.6 (cf. tclVar.c).
+"""
+
+from rqs.tcl.cmdargs import Ensemble, wrong_args
+from rqs.tcl.errors import TclError
+from rqs.tcl.regex import compile_regex
+from rqs.tcl.state import ElemVar, Var, split_var
+from rqs.tcl.strmatch import string_match
+from rqs.tcl.values import TclDict, make_list, to_list, to_number, to_int, to_str
+
+
+def cmd_set(interp, argv):
+    if len(argv) == 2:
+        return interp.read_var(interp.frame, to_str(argv[1]))
+    if len(argv) == 3:
+        return interp.write_var(interp.frame, to_str(argv[1]), argv[2])
+    raise wrong_args("set varName ?newValue?")
+
+
+def cmd_unset(interp, argv):
+    i = 1
+    nocomplain = False
+    while i < len(argv):
+        a = to_str(argv[i])
+        if a == "-nocomplain":
+            nocomplain = True
+            i += 1
+        elif a == "--":
+            i += 1
+            break
+        else:
+            break
+    for a in argv[i:]:
+        interp.unset_var_in(interp.frame, to_str(a), None, nocomplain)
+    return ""
+
+
+def cmd_incr(interp, argv):
+    if len(argv) not in (2, 3):
+        raise wrong_args("incr varName ?increment?")
+    name, idx = split_var(to_str(argv[1]))
+    amount = argv[2] if len(argv) == 3 else 1
+    return incr_value(interp, interp.frame, name, idx, amount)
+
+
+def cmd_append(interp, argv):
+    if len(argv) < 2:
+        raise wrong_args("append varName ?value ...?")
+    name = to_str(argv[1])
+    f = interp.frame
+    if len(argv) == 2:
+        return interp.read_var(f, name)
+    n2, idx = split_var(name)
+    c = interp.find_var(f, n2, False)
+    if idx is None and c is not None and c.arr is not None:
+        raise TclError(f'can\'t set "{name}": variable is array', "TCL WRITE VARNAME")
+    try:
+        old = to_str(interp.read_var(f, name))
+    except TclError as e:
+        if not (e.message.endswith("no such variable") or
+                e.message.endswith("no such element in array")):
+            raise
+        old = ""
+    return interp.write_var(f, name, old + "".join(to_str(a) for a in argv[2:]))
+
+
+def cmd_lappend(interp, argv):
+    if len(argv) < 2:
+        raise wrong_args("lappend varName ?value ...?")
+    name = to_str(argv[1])
+    if len(argv) == 2:
+        f = interp.frame
+        if interp.var_exists_in(f, name):
+            v = interp.read_var(f, name)
+            to_list(v)
+            return v
+        return interp.write_var(f, name, "")
+    lst = interp.update_list(name)
+    lst.items.extend(argv[2:])
+    lst.invalidate()
+    return lst
+
+
+def _link(interp, frame, local, cell, what):
+    """Make local name in frame refer to cell (upvar/global/variable)."""
+    if "::" in local and what != "upvar":
+        local = local.rsplit("::", 1)[-1]
+    if "(" in local and local.endswith(")"):
+        raise TclError(f"bad variable name \"{local}\": can't create a scalar variable "
+                       f"that looks like an array element", "TCL UPVAR LOCAL_ELEMENT")
+    if "::" in local:
+        raise TclError(f'bad variable name "{local}": can\'t create namespace variable '
+                       f'that refers to procedure variable', "TCL UPVAR INVERTED")
+    d = frame.vars
+    old = d.get(local)
+    if old is cell:
+        return
+    if old is not None and frame.is_proc and old.defined():
+        raise TclError(f'variable "{local}" already exists', "TCL UPVAR EXISTS")
+    d[local] = cell
+    if frame.is_proc:
+        frame.links = True
+        cell.links += 1
+        if old is not None and old.ns is not None:
+            old.links -= 1
+
+
+def cmd_global(interp, argv):
+    f = interp.frame
+    if not f.is_proc:
+        return ""
+    for a in argv[1:]:
+        name = to_str(a)
+        target = name if name.startswith("::") else "::" + name
+        cell = interp.find_var(interp.global_frame, target, True)
+        _link(interp, f, name.rsplit("::", 1)[-1], cell, "global")
+    return ""
+
+
+def cmd_variable(interp, argv):
+    f = interp.frame
+    ns = f.ns
+    args = argv[1:]
+    for i in range(0, len(args), 2):
+        name = to_str(args[i])
+        if "::" in name:
+            head, tail = interp.split_qualified(name)
+            tns = interp.find_namespace(head or "::", ns)
+            if tns is None:
+                raise TclError(f'can\'t define "{name}": parent namespace doesn\'t exist',
+                               "TCL LOOKUP VARNAME")
+        else:
+            tns, tail = ns, name
+        if "(" in tail and tail.endswith(")"):
+            raise TclError(f"can't define \"{name}\": name refers to an element in an array",
+                           "TCL UPVAR ARRAY_ELEMENT")
+        cell = tns.vars.get(tail)
+        if cell is None:
+            cell = tns.vars[tail] = Var()
+            cell.ns = tns
+        if i + 1 < len(args):
+            if cell.arr is not None:
+                raise TclError(f'can\'t set "{name}": variable is array', "TCL WRITE VARNAME")
+            cell.value = args[i + 1]
+        if f.is_proc:
+            _link(interp, f, tail, cell, "variable")
+    return ""
+
+
+def cmd_upvar(interp, argv):
+    args = argv[1:]
+    if len(args) < 2:
+        raise wrong_args("upvar ?level? otherVar localVar ?otherVar localVar ...?")
+    s = to_str(args[0])
+    if s.isdigit() or s.startswith("#"):
+        target = interp.level_frame(s)
+        args = args[1:]
+    else:
+        target = interp.level_frame("1")
+    if not args or len(args) % 2:
+        raise wrong_args("upvar ?level? otherVar localVar ?otherVar localVar ...?")
+    f = interp.frame
+    for i in range(0, len(args), 2):
+        other = to_str(args[i])
+        local = to_str(args[i + 1])
+        n2, idx = split_var(other)
+        if idx is not None:
+            base = interp.find_var(target, n2, True)
+            if base.value is not None:
+                raise TclError(f'bad variable name "{other}": upvar won\'t create a scalar '
+                               f'variable that looks like an array element',
+                               "TCL UPVAR LOCAL_ELEMENT")
+            cell = ElemVar(base, idx)
+        else:
+            cell = interp.find_var(target, other, True)
+        if target is f and local == other and "::" not in other:
+            raise TclError("can't upvar from variable to itself", "TCL UPVAR SELF")
+        if "(" in local and local.endswith(")"):
+            raise TclError(f"bad variable name \"{local}\": can't create a scalar variable "
+                           f"that looks like an array element", "TCL UPVAR LOCAL_ELEMENT")
+        if "::" in local:
+            # creates a namespace variable link
+            head, tail = interp.split_qualified(local)
+            tns = interp.find_namespace(head or "::", f.ns)
+            if tns is None:
+                raise TclError(f'can\'t create "{local}": parent namespace doesn\'t exist')
+            tns.vars[tail] = cell
+            continue
+        d = f.vars
+        old = d.get(local)
+        if old is not None and old is not cell:
+            if f.is_proc and old.defined():
+                raise TclError(f'variable "{local}" already exists', "TCL UPVAR EXISTS")
+        d[local] = cell
+        if f.is_proc:
+            f.links = True
+            cell.links += 1
+            if old is not None and old.ns is not None:
+                old.links -= 1
+    return ""
+
+
+def _incr_int(v):
+    """to_int with incr's errorCode (Tcl's incr reports TCL VALUE INTEGER)."""
+    try:
+        return to_int(v)
+    except TclError as e:
+        e.errorcode = "TCL VALUE INTEGER"
+        raise
+
+
+def incr_value(interp, f, name, index, amount):
+    """incr on any variable: tclsh's messages, creates the variable at 0."""
+    if index is None:
+        c = interp.find_var(f, name, False)
+        if c is not None and c.arr is not None:
+            raise TclError(f'can\'t set "{name}": variable is array', "TCL WRITE VARNAME")
+    else:
+        # Tcl makes the array before it looks at the values
+        c = interp.find_var(f, name, True)
+        if c.value is None and c.arr is None:
+            c.arr = {}
+    # Tcl's order: the value must be a number, then the increment; then
+    # both must be integers
+    try:
+        old = interp.read_var(f, name, index)
+    except TclError as e:
+        if not (e.message.endswith("no such variable") or
+                e.message.endswith("no such element in array")):
+            raise
+        old = 0
+    if old.__class__ is not int and to_number(old) is None:
+        _incr_int(old)
+    if amount.__class__ is not int and to_number(amount) is None:
+        _increment(amount)
+    old = _incr_int(old)
+    amount = _increment(amount)
+    return interp.write_var(f, name, old + amount, index)
+
+
+def _increment(amount):
+    """The increment as an integer; its error traced as tclsh's."""
+    if amount.__class__ is int:
+        return amount
+    try:
+        return _incr_int(amount)
+    except TclError as e:
+        e.errorinfo = e.message + "\n    (reading increment)"
+        e.logged = False
+        raise
+
+
+def _array_cell(interp, name):
+    return interp.find_var(interp.frame, name, False)
+
+
+def _arr_exists(interp, argv):
+    if len(argv) != 3:
+        raise wrong_args("array exists arrayName")
+    c = _array_cell(interp, to_str(argv[2]))
+    return 1 if c is not None and c.arr is not None else 0
+
+
+def _not_array(name):
+    return TclError(f'"{name}" isn\'t an array', "TCL LOOKUP ARRAY")
+
+
+def _arr_filter(interp, keys, mode, pattern):
+    if pattern is None:
+        return list(keys)
+    if mode == "-exact":
+        return [k for k in keys if k == pattern]
+    if mode == "-regexp":
+        rx = compile_regex(pattern)
+        return [k for k in keys if rx.search(k) is not None]
+    return [k for k in keys if string_match(pattern, k)]
+
+
+def _arr_get(interp, argv):
+    if len(argv) not in (3, 4):
+        raise wrong_args("array get arrayName ?pattern?")
+    name = to_str(argv[2])
+    c = _array_cell(interp, name)
+    if c is None or c.arr is None:
+        return ""
+    pat = to_str(argv[3]) if len(argv) == 4 else None
+    out = []
+    for k in _arr_filter(interp, c.arr.keys(), "-glob", pat):
+        out.append(k)
+        out.append(c.arr[k])
+    return make_list(out)
+
+
+def _arr_names(interp, argv):
+    if len(argv) not in (3, 4, 5):
+        raise wrong_args("array names arrayName ?mode? ?pattern?")
+    name = to_str(argv[2])
+    mode = "-glob"
+    pat = None
+    if len(argv) == 5:
+        mode = to_str(argv[3])
+        if mode not in ("-exact", "-glob", "-regexp"):
+            raise TclError(f'bad option "{mode}": must be -exact, -glob, or -regexp',
+                           "TCL LOOKUP INDEX option")
+        pat = to_str(argv[4])
+    elif len(argv) == 4:
+        pat = to_str(argv[3])
+    c = _array_cell(interp, name)
+    if c is None or c.arr is None:
+        return ""
+    return make_list(_arr_filter(interp, c.arr.keys(), mode, pat))
+
+
+def _arr_set(interp, argv):
+    if len(argv) != 4:
+        raise wrong_args("array set arrayName list")
+    name = to_str(argv[2])
+    v = argv[3]
+    items = to_list(v) if v.__class__ is not TclDict else None
+    if items is not None and len(items) % 2:
+        raise TclError("list must have an even number of elements",
+                       "TCL ARGUMENT FORMAT")
+    f = interp.frame
+    c = interp.find_var(f, name, True)
+    if c.value is not None:
+        first = to_str(items[0]) if items else (next(iter(v.d)) if items is None and v.d else "")
+        if items is None and not v.d or items == []:
+            return ""
+        raise TclError(f'can\'t set "{name}({first})": variable isn\'t array',
+                       "TCL LOOKUP VARNAME")
+    if c.arr is None:
+        c.arr = {}
+    if items is None:
+        for k, x in v.d.items():
+            c.arr[k] = x
+    else:
+        for i in range(0, len(items), 2):
+            c.arr[to_str(items[i])] = items[i + 1]
+    return ""
+
+
+def _arr_size(interp, argv):
+    if len(argv) != 3:
+        raise wrong_args("array size arrayName")
+    c = _array_cell(interp, to_str(argv[2]))
+    if c is None or c.arr is None:
+        return 0
+    return len(c.arr)
+
+
+def _arr_unset(interp, argv):
+    if len(argv) not in (3, 4):
+        raise wrong_args("array unset arrayName ?pattern?")
+    name = to_str(argv[2])
+    c = _array_cell(interp, name)
+    if c is None or c.arr is None:
+        return ""
+    if len(argv) == 3:
+        interp.unset_var_in(interp.frame, name, None, True)
+        return ""
+    pat = to_str(argv[3])
+    for k in [k for k in c.arr if string_match(pat, k)]:
+        del c.arr[k]
+    return ""
+
+
+def _arr_stats(interp, argv):
+    if len(argv) != 3:
+        raise wrong_args("array statistics arrayName")
+    name = to_str(argv[2])
+    c = _array_cell(interp, name)
+    if c is None or c.arr is None:
+        raise _not_array(name)
+    return f"{len(c.arr)} entries in table"
+
+
+def _searches(interp):
+    return interp.assoc.setdefault("tcl.array.searches", {})
+
+
+def _arr_startsearch(interp, argv):
+    if len(argv) != 3:
+        raise wrong_args("array startsearch arrayName")
+    name = to_str(argv[2])
+    c = _array_cell(interp, name)
+    if c is None or c.arr is None:
+        raise _not_array(name)
+    table = _searches(interp)
+    n = 1 + sum(1 for k in table if k.endswith("-" + name))
+    sid = f"s-{n}-{name}"
+    while sid in table:
+        n += 1
+        sid = f"s-{n}-{name}"
+    table[sid] = [name, list(c.arr.keys()), 0]
+    return sid
+
+
+def _search(interp, argv, what):
+    if len(argv) != 4:
+        raise wrong_args(f"array {what} arrayName searchId")
+    name, sid = to_str(argv[2]), to_str(argv[3])
+    c = _array_cell(interp, name)
+    if c is None or c.arr is None:
+        raise _not_array(name)
+    st = _searches(interp).get(sid)
+    if st is None or st[0] != name:
+        raise TclError(f'couldn\'t find search "{sid}"', "TCL LOOKUP ARRAYSEARCH " + sid)
+    return c, sid, st
+
+
+def _arr_nextelement(interp, argv):
+    c, sid, st = _search(interp, argv, "nextelement")
+    keys = st[1]
+    while st[2] < len(keys):
+        k = keys[st[2]]
+        st[2] += 1
+        if k in c.arr:
+            return k
+    return ""
+
+
+def _arr_anymore(interp, argv):
+    c, sid, st = _search(interp, argv, "anymore")
+    keys = st[1]
+    return 1 if any(k in c.arr for k in keys[st[2]:]) else 0
+
+
+def _arr_donesearch(interp, argv):
+    c, sid, st = _search(interp, argv, "donesearch")
+    del _searches(interp)[sid]
+    return ""
+
+
+cmd_array = Ensemble("array", {
+    "anymore": _arr_anymore, "donesearch": _arr_donesearch, "exists": _arr_exists,
+    "get": _arr_get, "names": _arr_names, "nextelement": _arr_nextelement, "set": _arr_set,
+    "size": _arr_size, "startsearch": _arr_startsearch, "statistics": _arr_stats,
+    "unset": _arr_unset})
+
+
+COMMANDS = {
+    "set": cmd_set, "unset": cmd_unset, "incr": cmd_incr, "append": cmd_append,
+    "lappend": cmd_lappend, "global": cmd_global, "variable": cmd_variable,
+    "upvar": cmd_upvar, "array": cmd_array,
+}

@@ -1,0 +1,233 @@
+"""Inline compilation of the variable commands set, incr, append, lappend
+(cf. tclCompCmds.c).
+
+Each `compile_NAME(compiler, words, src, nl, base, in_proc, generic)`
+returns a closure for one command, or None to use the normal call.  Every
+closure first checks the interpreter's epoch (EPOCH[0]) so that redefining
+the command takes effect at once; `generic` is the normal call it falls
+back to.
+"""
+
+import sys
+
+from rqs.tcl.cmd_var import incr_value
+from rqs.tcl.values import TclList, parse_int, to_str
+
+
+_getrefcount = sys.getrefcount
+
+
+def _var_target(compiler, w, src, nl, base, in_proc):
+    """('scalar', name) | ('elem', name, index_getter) | None for a var-name word."""
+    if w.literal is not None:
+        name = w.literal
+        if "::" in name:
+            return None
+        if name.endswith(")"):
+            k = name.find("(")
+            if k > 0:
+                idx = name[k + 1:-1]
+                return ("elem", name[:k], lambda f: idx)
+            return None
+        if "(" in name:
+            return None
+        return ("scalar", name)
+    parts = w.parts
+    if len(parts) >= 3 and type(parts[0]) is str and type(parts[-1]) is str and \
+            parts[0].endswith("(") and parts[-1] == ")" and parts[0].count("(") == 1 \
+            and "::" not in parts[0] and len(parts[0]) > 1:
+        mid = parts[1:-1]
+        if all(type(p) is not str or ("(" not in p and ")" not in p) for p in mid):
+            ig = compiler.index_getter(mid, src, nl, base, in_proc)
+            return ("elem", parts[0][:-1], ig)
+    return None
+
+
+def compile_set(compiler, words, src, nl, base, in_proc, generic):
+    if len(words) not in (2, 3):
+        return None
+    t = _var_target(compiler, words[1], src, nl, base, in_proc)
+    if t is None:
+        return None
+    interp = compiler.interp
+    read_var = interp.read_var
+    write_var = interp.write_var
+    EPOCH = compiler.epoch
+    ep = EPOCH[0]
+    if t[0] == "scalar":
+        name = t[1]
+        if len(words) == 2:
+            def get(f):
+                if EPOCH[0] != ep:
+                    return generic(f)
+                c = f.vars.get(name)
+                if c is not None:
+                    v = c.value
+                    if v is not None:
+                        return v
+                return read_var(f, name)
+            return get
+        g = compiler.word_getter(words[2], src, nl, base, in_proc)
+
+        def set_(f):
+            if EPOCH[0] != ep:
+                return generic(f)
+            v = g(f)
+            c = f.vars.get(name)
+            if c is not None and c.arr is None:
+                c.value = v
+                return v
+            return write_var(f, name, v)
+        return set_
+    name, ig = t[1], t[2]
+    if len(words) == 2:
+        def getelem(f):
+            if EPOCH[0] != ep:
+                return generic(f)
+            return read_var(f, name, ig(f))
+        return getelem
+    g = compiler.word_getter(words[2], src, nl, base, in_proc)
+
+    def setelem(f):
+        if EPOCH[0] != ep:
+            return generic(f)
+        i = ig(f)
+        v = g(f)
+        c = f.vars.get(name)
+        if c is not None:
+            a = c.arr
+            if a is not None:
+                a[i] = v
+                return v
+        return write_var(f, name, v, i)
+    return setelem
+
+
+def compile_incr(compiler, words, src, nl, base, in_proc, generic):
+    if len(words) not in (2, 3):
+        return None
+    t = _var_target(compiler, words[1], src, nl, base, in_proc)
+    if t is None:
+        return None
+    interp = compiler.interp
+    EPOCH = compiler.epoch
+    ep = EPOCH[0]
+    amount = 1
+    ag = None
+    if len(words) == 3:
+        if words[2].literal is not None:
+            amount = parse_int(words[2].literal)
+            if amount is None:
+                return None
+        else:
+            ag = compiler.word_getter(words[2], src, nl, base, in_proc)
+    if t[0] == "scalar":
+        name = t[1]
+        if ag is None:
+            k = amount
+
+            def incr(f):
+                if EPOCH[0] != ep:
+                    return generic(f)
+                c = f.vars.get(name)
+                if c is not None:
+                    v = c.value
+                    if v.__class__ is int:
+                        v += k
+                        c.value = v
+                        return v
+                return incr_value(interp, f, name, None, k)
+            return incr
+
+        def incr_dyn(f):
+            if EPOCH[0] != ep:
+                return generic(f)
+            k = ag(f)
+            c = f.vars.get(name)
+            if c is not None and k.__class__ is int:
+                v = c.value
+                if v.__class__ is int:
+                    v += k
+                    c.value = v
+                    return v
+            return incr_value(interp, f, name, None, k)
+        return incr_dyn
+    name, ig = t[1], t[2]
+
+    def incr_elem(f):
+        if EPOCH[0] != ep:
+            return generic(f)
+        i = ig(f)
+        k = amount if ag is None else ag(f)
+        c = f.vars.get(name)
+        if c is not None and k.__class__ is int:
+            a = c.arr
+            if a is not None:
+                v = a.get(i)
+                if v.__class__ is int:
+                    v += k
+                    a[i] = v
+                    return v
+        return incr_value(interp, f, name, i, k)
+    return incr_elem
+
+
+def _scalar_and_one_value(compiler, words, src, nl, base, in_proc):
+    """(variable name, value getter) for `cmd scalarVar value`, else None
+    (the command then runs as a normal call)."""
+    if len(words) != 3:
+        return None
+    t = _var_target(compiler, words[1], src, nl, base, in_proc)
+    if t is None or t[0] != "scalar":
+        return None
+    return t[1], compiler.word_getter(words[2], src, nl, base, in_proc)
+
+
+def compile_append(compiler, words, src, nl, base, in_proc, generic):
+    target = _scalar_and_one_value(compiler, words, src, nl, base, in_proc)
+    if target is None:
+        return None
+    name, g = target
+    EPOCH = compiler.epoch
+    ep = EPOCH[0]
+
+    def append(f):
+        if EPOCH[0] != ep:
+            return generic(f)
+        x = g(f)
+        if x.__class__ is not str:
+            x = to_str(x)
+        c = f.vars.get(name)
+        if c is not None:
+            v = c.value
+            if v.__class__ is str:
+                # drop the variable's reference so CPython can grow v in place
+                c.value = None
+                v += x
+                c.value = v
+                return v
+        return generic(f)
+    return append
+
+
+def compile_lappend(compiler, words, src, nl, base, in_proc, generic):
+    target = _scalar_and_one_value(compiler, words, src, nl, base, in_proc)
+    if target is None:
+        return None
+    name, g = target
+    EPOCH = compiler.epoch
+    ep = EPOCH[0]
+
+    def lappend(f):
+        if EPOCH[0] != ep:
+            return generic(f)
+        x = g(f)
+        c = f.vars.get(name)
+        if c is not None:
+            v = c.value
+            if v.__class__ is TclList and _getrefcount(v) <= 3:
+                v.items.append(x)
+                v._s = None
+                return v
+        return generic(f)
+    return lappend

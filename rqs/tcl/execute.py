@@ -1,0 +1,92 @@
+"""How compiled code runs: control signals, the trace, the command call.
+
+Return codes travel two ways: inside compiled code as the signal objects
+BREAK, CONTINUE and RETURN (no Python exception in hot loops), and through
+Python command functions as the exceptions of rqs.tcl.errors (TclBreak,
+TclContinue, TclReturn).  Errors are always TclError.
+"""
+
+import traceback
+
+from rqs.tcl.errors import TclBreak, TclContinue, TclControl, TclError, TclExit, TclReturn
+from rqs.tcl.values import to_str
+
+
+class Sig:
+    """A control signal returned by compiled code instead of a value."""
+
+    __slots__ = ("name",)
+
+    def __init__(self, name):
+        self.name = name
+
+    def __repr__(self):
+        return self.name
+
+
+BREAK = Sig("break")
+
+
+CONTINUE = Sig("continue")
+
+
+RETURN = Sig("return")
+
+
+_LIMIT = 150
+
+
+def _cmd_text(text):
+    b = text.encode("utf-8")
+    if len(b) <= _LIMIT:
+        return text
+    cut = b[:_LIMIT].decode("utf-8", "ignore")
+    return cut + "..."
+
+
+def log_error(e, text, line):
+    """Record the failing command of the current unit in e.errorinfo."""
+    t = _cmd_text(text)
+    if e._info is None:
+        e._info = f'{e.message}\n    while executing\n"{t}"'
+    else:
+        e.errorinfo += f'\n    invoked from within\n"{t}"'
+    e.logged = True
+    e.line = line
+
+
+def signal_exception(interp, sig):
+    """The exception that carries signal `sig` through Python code."""
+    if sig is BREAK:
+        return TclBreak()
+    if sig is CONTINUE:
+        return TclContinue()
+    value, code, level, opts = interp.ret
+    return TclReturn(value, code, level, opts)
+
+
+def internal_error(exc, argv):
+    """A TclError for an unexpected Python exception (design note 14)."""
+    name = to_str(argv[0]) if argv else "?"
+    msg = f"internal error in \"{name}\": {type(exc).__name__}: {exc}"
+    e = TclError(msg, "RQS INTERNAL " + type(exc).__name__)
+    tb = "".join(traceback.format_exception(type(exc), exc, exc.__traceback__))
+    e.errorinfo = msg + "\n    (Python traceback)\n" + tb.rstrip("\n")
+    e.logged = False
+    e.pre_info = True
+    return e
+
+
+def command_exception(interp, exc, argv):
+    """What a Python exception out of command argv means, for every place
+    that calls a command function (after letting TclError through): a
+    break/continue/return exception becomes its signal, `exit` and
+    interrupts go on, a Python stack overflow is Tcl's nesting error, and
+    anything else an internal error (design note 14)."""
+    if isinstance(exc, TclControl):
+        return interp.control_signal(exc)
+    if isinstance(exc, TclExit):
+        raise exc
+    if isinstance(exc, RecursionError):
+        raise TclError("too many nested evaluations (infinite loop?)", "TCL LIMIT STACK")
+    raise internal_error(exc, argv)
