@@ -23,6 +23,8 @@ COMMAND_MODULES = {
             "gluLookAt"),
     "draw_rqs": ("glMesh", "glMeshErrorImage", "glContour", "glVolumeSlice"),
     "image": ("glImage",),
+    "colorbar": ("glColorBar",),
+    "snapshot": ("snapshot",),
 }
 
 

@@ -168,13 +168,9 @@ def gl_mesh_error_image(interp, argv):
     vmin, vmax = A.double(argv[2]), A.double(argv[3])
     cmap = None
     if len(argv) == 6:
-        from rqs.modules.datatypes import parse_colormap
-
         if argv[4] != "-colormap":
             raise TclError(f'bad option "{argv[4]}": must be -colormap')
-        cmap = np.array(parse_colormap(argv[5]), dtype=np.uint8).reshape(-1, 3)
-        if len(cmap) == 0:
-            raise TclError("glMeshErrorImage: the colormap is empty")
+        cmap = colormaps.colormap_option(argv[5])   # a name (viridis, ...) or a colormap list
     error = surface.vertex_data.get("error")
     if error is None:
         raise TclError(f'surface "{argv[1]}" has no per-vertex error: run pdpImage or '
@@ -195,22 +191,12 @@ def gl_mesh_error_image(interp, argv):
             colors[:, 3] = 1.0
             key = ("index", vmin, vmax, layer.index_size, fingerprint(surface))
         else:
-            table = cmap if cmap is not None else _default_colormap()
+            table = cmap if cmap is not None else colormaps.named("rqs")
             idx = colormaps.scale_to_index(error, vmin, vmax, len(table))
             colors = np.hstack([table[idx] / 255.0, np.ones((len(idx), 1))])
             key = ("rgba", vmin, vmax, table.tobytes(), fingerprint(surface))
         draw_mesh(layer, surface, (key, colors))
     session(interp).submit("glMeshErrorImage", op)
-
-
-_perceptual = None
-
-
-def _default_colormap():
-    global _perceptual
-    if _perceptual is None:
-        _perceptual = colormaps.perceptual(256)
-    return _perceptual
 
 
 CONTOUR_HELP = """glContour volumeName ?options?
@@ -243,7 +229,8 @@ def gl_contour(interp, argv):
     npts = opts.get("-npts", 0)
     low, high = opts.get("-low", 0.0), opts.get("-high", 255.0)
     display = opts.get("-display", "polygon")
-    from rqs.objects.contours import check_band, slice_contours
+    from rqs.algorithms.contours import slice_contours
+    from rqs.modules.plugin import check_band
 
     check_band("glContour", low, high, npts)  # the rules of rawcon, tricon and splcon
     curves = slice_contours(volume, z, low, high, npts=npts)
@@ -255,7 +242,7 @@ def gl_contour(interp, argv):
 def _display_curve(points, display):
     if display == "polygon":
         return points
-    from rqs.modules.bspline_fit import evaluate_closed_bspline, fit_closed_bspline
+    from rqs.algorithms.bspline_fit import evaluate_closed_bspline, fit_closed_bspline
 
     control = fit_closed_bspline(points)
     if display == "control":
