@@ -1,0 +1,71 @@
+"""Replace a file only once its new contents are complete.
+
+Every file rqs writes is first written to a temporary file in the target's own
+directory (so the final rename stays on one file system), flushed to disk, and
+then renamed over the target with `os.replace`, which is atomic on POSIX and
+Windows. A failed write — a full disk, a size limit, an exception in the writer —
+removes the temporary file and leaves the old target as it was.
+
+    with atomic_write(path) as f:          # a binary file object
+        f.write(data)
+
+    with atomic_path(path) as tmp:         # a name, for libraries that write by name
+        library.save(obj, tmp)
+
+The temporary name keeps the target's whole base name as its tail, so libraries
+that choose a format or compression by extension (`.nii.gz`) choose the same.
+"""
+
+import contextlib
+import os
+import tempfile
+
+from rqs.errors import FileAccessError
+
+
+def _system_reason(err):
+    return err.strerror.lower() if getattr(err, 'strerror', None) else str(err)
+
+
+@contextlib.contextmanager
+def atomic_path(path):
+    """Yield a temporary path beside `path`; on success rename it over `path`."""
+    path = os.fspath(path)
+    directory, name = os.path.split(os.path.abspath(path))
+    try:
+        fd, tmp = tempfile.mkstemp(prefix='.', suffix='-' + name, dir=directory)
+    except OSError as err:
+        raise FileAccessError(path, f'cannot write here: {_system_reason(err)}') from None
+    os.close(fd)
+    try:
+        yield tmp
+        with open(tmp, 'rb+') as f:   # the library closed it; make it durable before the rename
+            os.fsync(f.fileno())
+        _keep_mode(path, tmp)
+        os.replace(tmp, path)
+    except BaseException as err:
+        with contextlib.suppress(OSError):
+            os.unlink(tmp)
+        if isinstance(err, OSError) and not isinstance(err, FileAccessError):
+            raise FileAccessError(path, f'write failed: {_system_reason(err)}') from None
+        raise
+
+
+@contextlib.contextmanager
+def atomic_write(path):
+    """Yield a binary file object; its contents replace `path` when the block ends."""
+    with atomic_path(path) as tmp:
+        with open(tmp, 'wb') as f:
+            yield f
+            f.flush()
+
+
+def _keep_mode(path, tmp):
+    """Give the new file the old one's permissions, or the umask's for a new file."""
+    try:
+        mode = os.stat(path).st_mode & 0o7777
+    except FileNotFoundError:
+        umask = os.umask(0)
+        os.umask(umask)
+        mode = 0o666 & ~umask
+    os.chmod(tmp, mode)

@@ -1,0 +1,75 @@
+"""Headerless raw volumes: the caller gives what a header would.
+
+    read_raw(path, shape=(depth, height, width), dtype='int16', byteorder='little',
+             offset=0, spacing=(dz, dy, dx), origin=(z0, y0, x0), mmap=None)
+
+Samples are stored x fastest ([z][y][x], C order) after `offset` bytes of header
+that are skipped. The file must hold exactly offset + depth*height*width*itemsize
+bytes, else it is refused with both sizes. A file larger than a quarter of the
+machine's memory (or any file, with mmap=True) is opened memory-mapped and
+read-only, in the file's byte order; otherwise it is read and put in the machine's
+byte order.
+"""
+
+import os
+
+import numpy as np
+
+from rqs.errors import FileFormatError, InputError
+from rqs.objects.formats.fileerrors import check_file, reading
+from rqs.objects.formats.orient import native
+from rqs.objects.formats.volumedata import VolumeData
+
+RAW_TYPES = ('uint8', 'int8', 'uint16', 'int16', 'uint32', 'int32', 'float32', 'float64')
+BYTE_ORDERS = {'little': '<', 'big': '>', 'native': '='}
+
+
+def read_raw(path, shape, dtype='uint8', byteorder='little', offset=0, spacing=(1.0, 1.0, 1.0),
+             origin=(0.0, 0.0, 0.0), mmap=None):
+    """Read a raw [z][y][x] volume of `shape` (depth, height, width)."""
+    path = str(path)
+    if str(dtype) not in RAW_TYPES:
+        raise InputError(f'unknown raw type "{dtype}": must be {", ".join(RAW_TYPES)}')
+    if byteorder not in BYTE_ORDERS:
+        raise InputError(f'unknown byte order "{byteorder}": must be little, big or native')
+    shape = tuple(int(n) for n in shape)
+    if len(shape) != 3 or min(shape) < 1:
+        raise InputError(f'a raw volume needs three sizes of at least 1, not {shape}')
+    if int(offset) < 0:
+        raise InputError(f'the header offset must be 0 or more, not {offset}')
+    spacing, origin = _triple('spacing', spacing, positive=True), _triple('origin', origin)
+    check_file(path)
+    kind = np.dtype(BYTE_ORDERS[byteorder] + np.dtype(dtype).str[1:])
+    expected = int(offset) + int(np.prod(shape)) * kind.itemsize
+    actual = os.path.getsize(path)
+    if actual != expected:
+        raise FileFormatError(path, f'has {actual} bytes, but {offset} of header and '
+                                    f'{shape[2]}x{shape[1]}x{shape[0]} {dtype} samples need '
+                                    f'{expected}')
+    if mmap is None:
+        mmap = expected > _memory() // 4
+    with reading(path, 'raw'):
+        if mmap:
+            data = np.memmap(path, dtype=kind, mode='r', offset=int(offset), shape=shape)
+        else:
+            with open(path, 'rb') as f:
+                f.seek(int(offset))
+                data = native(np.fromfile(f, dtype=kind, count=int(np.prod(shape))).reshape(shape))
+    meta = {'format': 'raw', 'datatype': str(dtype), 'byteorder': byteorder,
+            'offset': int(offset), 'memory_mapped': bool(mmap)}
+    return VolumeData(data, spacing, origin, '', '', path, meta)
+
+
+def _triple(name, values, positive=False):
+    values = tuple(float(v) for v in values)
+    if len(values) != 3 or not all(np.isfinite(values)) or (positive and min(values) <= 0):
+        need = 'three positive numbers' if positive else 'three finite numbers'
+        raise InputError(f'the {name} must be {need} (dz, dy, dx), not {values}')
+    return values
+
+
+def _memory():
+    try:
+        return os.sysconf('SC_PAGE_SIZE') * os.sysconf('SC_PHYS_PAGES')
+    except (ValueError, OSError, AttributeError):
+        return 1 << 32
