@@ -9,6 +9,8 @@ Write: an attached, gzip-compressed .nrrd with `space`, `space directions`,
 `space origin` and `space units`, so Slicer places the volume where rqs had it.
 """
 
+import zlib
+
 import numpy as np
 
 from rqs.errors import FileFormatError
@@ -35,7 +37,9 @@ def read_nrrd(path, frame=None, resample=False):
         spatial = _spatial_axes(header, dimension)
         if len(spatial) != 3:
             raise FileFormatError(path, f'has {len(spatial)} space axes; an rqs volume needs 3')
-        data, _ = nrrd.read(path, index_order='F')
+        if header.get('type') == 'block':
+            raise FileFormatError(path, 'has samples of type block; rqs reads scalar samples')
+        data = _data(nrrd, path, header)
         check_dtype(path, data.dtype)
         others = [a for a in range(dimension) if a not in spatial]
         data = np.transpose(data, spatial + others)
@@ -49,6 +53,39 @@ def read_nrrd(path, frame=None, resample=False):
     space = _SPACES.get(str(header.get('space', '')).lower(), '')
     return VolumeData(data, spacing, origin, units.pop() if len(units) == 1 else '', space,
                       path, meta)
+
+
+def _data(nrrd, path, header):
+    """The samples, with pynrrd's complaints about compressed or short data made plain."""
+    try:
+        return nrrd.read(path, index_order='F')[0]
+    except nrrd.NRRDError as err:
+        if 'Size of the data' in str(err):
+            problem = _compressed_problem(path, header)
+            raise FileFormatError(path, problem or f'header and data sizes disagree: {err}') \
+                from None
+        raise
+    except ValueError:
+        problem = _compressed_problem(path, header)
+        if problem:
+            raise FileFormatError(path, problem) from None
+        raise
+
+
+def _compressed_problem(path, header):
+    """For attached gzip data: why the stream is cut short or corrupt, or None."""
+    if header.get('encoding') not in ('gzip', 'gz') or 'data file' in header \
+            or 'datafile' in header:
+        return None
+    with open(path, 'rb') as f:
+        blob = f.read()
+    start = blob.find(b'\n\n')
+    stream = zlib.decompressobj(16 + zlib.MAX_WBITS)
+    try:
+        stream.decompress(blob[start + 2:])
+    except zlib.error as err:
+        return f'corrupt gzip data ({err})'
+    return None if stream.eof else 'truncated gzip data (the compressed stream ends early)'
 
 
 def _spatial_axes(header, dimension):
