@@ -57,6 +57,7 @@ def test_dict_values_set_an_option_with_their_axis():
     ({"radius": [1.0]}, {"radius": 2.0}, "set by the fixed parameters and by axis"),
     ({"radius": [1.0, 1.0]}, {}, "same point twice"),
     ({"radius": [float("nan")]}, {}, "finite"),
+    ({"seed": [1, 2]}, {}, "seed cannot be a parameter"),
 ])
 def test_bad_axes_are_clear_errors(axes, fixed, message):
     with pytest.raises(InputError, match=message):
@@ -88,7 +89,7 @@ def test_rows_hold_parameters_seed_results_and_timings():
     result = run_study(study(), "out/disk", jobs=1)
     assert result.computed == 9 and result.reused == 0 and not result.failed
     for row, params in zip(result.rows, study().points()):
-        assert row["point"] == point_id(params)
+        assert row["point_id"] == point_id(params)
         assert row["seed"] == point_seed(7, params)
         assert {k: row[k] for k in params} == params
         assert row["error"] is None and row["seconds_total"] >= row["seconds_sample"] >= 0
@@ -105,7 +106,7 @@ def test_csv_and_jsonl_hold_the_same_rows_in_study_order():
     import csv
     with open(result.csv, newline="") as f:
         table = list(csv.DictReader(f))
-    assert [r["point"] for r in table] == [r["point"] for r in result.rows]
+    assert [r["point_id"] for r in table] == [r["point_id"] for r in result.rows]
     assert [float(r["area"]) for r in table] == [r["area"] for r in result.rows]
     assert table[0]["error"] == ""
 
@@ -143,7 +144,7 @@ def test_the_scheduler_comes_from_rqs_scheduler(monkeypatch):
 
 def test_without_dask_the_scheduler_option_says_what_to_install(monkeypatch):
     monkeypatch.setitem(sys.modules, "distributed", None)
-    with pytest.raises(MissingExtraError, match=r'pip install "rqs\[dask\]"'):
+    with pytest.raises(MissingExtraError, match=r'pip install "rqs[-\w]*\[dask\]"'):
         run_study(study(), "out/none", scheduler="tcp://127.0.0.1:8786")
 
 

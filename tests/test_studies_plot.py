@@ -25,7 +25,7 @@ def table(values, with_error=True, extra=None):
     rows = []
     for algorithm, ys in values.items():
         for grid, y in zip((16, 24, 32, 48), ys):
-            row = {"point": f"{algorithm}{grid}", "grid": grid, "algorithm": algorithm,
+            row = {"point_id": f"{algorithm}{grid}", "grid": grid, "algorithm": algorithm,
                    "ivp": y, "seconds_total": 0.1}
             if with_error:
                 row["ivp_error"] = y / 10
@@ -126,5 +126,5 @@ def test_png_and_svg_files():
 def test_without_matplotlib_the_error_says_what_to_install(monkeypatch):
     import sys
     monkeypatch.setitem(sys.modules, "matplotlib.figure", None)
-    with pytest.raises(MissingExtraError, match=r'pip install "rqs\[plot\]"'):
+    with pytest.raises(MissingExtraError, match=r'pip install "rqs[-\w]*\[plot\]"'):
         study_figure(table(VALUES), "grid", "ivp")

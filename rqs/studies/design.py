@@ -18,6 +18,10 @@ from dataclasses import dataclass, field
 
 from rqs.errors import InputError
 
+ID = "point_id"  # the column a row's point id is in
+# Columns every row has besides the parameters: no parameter may take their names.
+RESERVED = (ID, "seed", "error", "seconds_total")
+
 
 def canonical(params):
     """The point's parameters as one stable string (sorted keys, exact floats)."""
@@ -111,6 +115,10 @@ class Study:
                                          f'and by axis "{axis}"')
                     owner[key] = f'axis "{axis}"'
                     params[key] = value
+            clash = sorted(set(params) & set(RESERVED))
+            if clash:
+                raise InputError(f"{', '.join(clash)} cannot be a parameter: every row has "
+                                 f"that column ({', '.join(RESERVED)})")
             result.append(params)
         ids = [point_id(p) for p in result]
         if len(set(ids)) != len(ids):

@@ -14,9 +14,9 @@ from dataclasses import dataclass, field
 
 from rqs.errors import InputError, MissingExtraError, RQSError
 from rqs.progress import report
-from rqs.studies.design import point_id, point_seed
+from rqs.studies.design import ID, RESERVED, point_id, point_seed
 from rqs.studies.status import StatusLine
-from rqs.studies.store import ID, RowStore
+from rqs.studies.store import RowStore
 
 # Threads per worker: the workers are the parallelism, so numerical libraries
 # must not each start one thread per core on top of them.
@@ -48,9 +48,9 @@ def evaluate(point, params, seed):
 def _row(pid, params, seed, outcome):
     results, error, seconds = outcome
     row = {ID: pid, **params, "seed": seed}
-    clash = sorted(key for key in results if key in row)
+    clash = sorted(key for key in results if key in row or key in RESERVED)
     if clash:
-        results, error = {}, f"the point function returned parameter names as results: {clash}"
+        results, error = {}, f"the point function returned parameter or reserved names: {clash}"
     row.update(results)
     row["error"] = error
     row["seconds_total"] = seconds

@@ -14,6 +14,7 @@ import math
 import os
 
 from rqs.errors import FileAccessError, InputError, MissingExtraError
+from rqs.studies.design import RESERVED
 
 SYMBOLS = ("o", "s", "^", "D", "v", "P", "X", "*")
 FORMATS = (".png", ".svg")
@@ -56,7 +57,7 @@ def _series(rows, x, y, series, where):
         key = (row[series], row[x])
         if key in seen:
             differ = sorted(k for k in row if not k.startswith("seconds_")
-                            and k not in ("point", "seed", y, error)
+                            and k not in (*RESERVED, y, error)
                             and row[k] != seen[key].get(k))
             raise InputError(f"{series} {row[series]} has two rows at {x} = {row[x]} "
                              f"(they differ in {', '.join(differ)}): choose one with where")

@@ -13,8 +13,7 @@ import json
 import os
 
 from rqs.errors import FileAccessError, FileFormatError, InputError
-
-ID = "point"
+from rqs.studies.design import ID
 
 
 def base_name(output):
