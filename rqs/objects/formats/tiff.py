@@ -8,6 +8,9 @@ unknown. The origin is 0. A time axis (ImageJ's T) is the frame axis; colour
 (samples or channels > 1) is refused: rqs volumes are scalar.
 """
 
+import contextlib
+import logging
+
 import numpy as np
 
 from rqs.errors import FileFormatError
@@ -26,7 +29,7 @@ def read_tiff(path, frame=None):
     tifffile = require('tifffile', 'reading TIFF stacks')
     path = str(path)
     check_file(path)
-    with reading(path, 'TIFF'):
+    with reading(path, 'TIFF'), _complaints(path):
         with tifffile.TiffFile(path) as tif:
             series = tif.series[0]
             axes, data = series.axes, series.asarray()
@@ -41,6 +44,26 @@ def read_tiff(path, frame=None):
     meta = {'format': 'tiff', 'datatype': str(data.dtype), 'axes': axes, 'frame': frame}
     return VolumeData(native(np.ascontiguousarray(data)), spacing, (0.0, 0.0, 0.0), units, '',
                       path, meta)
+
+
+@contextlib.contextmanager
+def _complaints(path):
+    """tifffile logs, rather than raises, a page it cannot reach (a truncated file)
+    and then returns fewer pages: make that an error."""
+    records = []
+    handler = logging.Handler(logging.WARNING)
+    handler.emit = records.append
+    logger = logging.getLogger('tifffile')
+    logger.addHandler(handler)
+    propagate, logger.propagate = logger.propagate, False
+    try:
+        yield
+    finally:
+        logger.removeHandler(handler)
+        logger.propagate = propagate
+    if records:
+        raise FileFormatError(path, 'is damaged or truncated (its pages and the data disagree): '
+                                    + records[0].getMessage())
 
 
 def _ratio(tags, name):
