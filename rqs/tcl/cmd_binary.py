@@ -10,6 +10,7 @@ import binascii
 import struct as _struct
 
 from rqs.tcl import values
+from rqs.tcl.cmdargs import make_ensemble, wrong_args
 from rqs.tcl.errors import TclError
 
 
@@ -270,8 +271,7 @@ def binary_scan(data_str, fmt):
 def _binary_encode(argv):
     kind = argv[2] if len(argv) > 2 else ""
     if len(argv) < 4:
-        raise TclError(f'wrong # args: should be "binary encode {kind or "format"} '
-                       '?-option value ...? data"', "TCL WRONGARGS")
+        raise wrong_args(f"binary encode {kind or 'format'} ?-option value ...? data")
     data = _to_bytes(values.to_str(argv[-1]))
     if kind == "hex":
         return data.hex()
@@ -293,8 +293,7 @@ def _binary_encode(argv):
 def _binary_decode(argv):
     kind = argv[2] if len(argv) > 2 else ""
     if len(argv) < 4:
-        raise TclError(f'wrong # args: should be "binary decode {kind or "format"} '
-                       '?-option value ...? data"', "TCL WRONGARGS")
+        raise wrong_args(f"binary decode {kind or 'format'} ?-option value ...? data")
     text = values.to_str(argv[-1])
     strict = "-strict" in [values.to_str(a) for a in argv[3:-1]]
     try:
@@ -311,37 +310,31 @@ def _binary_decode(argv):
     raise TclError(f'bad format "{kind}": must be base64, hex, or uuencode')
 
 
-def cmd_binary(interp, argv):
-    """binary format|scan|encode|decode ..."""
-    if len(argv) < 2:
-        raise TclError('wrong # args: should be "binary subcommand ?arg ...?"', "TCL WRONGARGS")
-    sub = values.to_str(argv[1])
-    names = ["decode", "encode", "format", "scan"]
-    hits = [x for x in names if x.startswith(sub)] if sub else []
-    if sub not in names and len(hits) != 1:
-        raise TclError(f'unknown or ambiguous subcommand "{sub}": must be decode, encode, '
-                       "format, or scan", f"TCL LOOKUP SUBCOMMAND {sub}")
-    sub = sub if sub in names else hits[0]
-    if sub == "format":
-        if len(argv) < 3:
-            raise TclError('wrong # args: should be "binary format formatString ?arg ...?"',
-                           "TCL WRONGARGS")
-        return binary_format(values.to_str(argv[2]), argv[3:])
-    if sub == "scan":
-        if len(argv) < 4:
-            raise TclError('wrong # args: should be "binary scan value formatString '
-                           '?varName ...?"', "TCL WRONGARGS")
-        fmt = values.to_str(argv[3])
-        names_ = [values.to_str(a) for a in argv[4:]]
-        found = binary_scan(values.to_str(argv[2]), fmt)
-        if len(found) > len(names_):
-            raise TclError("not enough arguments for all format specifiers",
-                           "TCL FORMAT FIELDVARMISMATCH")
-        for name, value in zip(names_, found):
-            interp.set_value(name, value)
-        return len(found)
-    return (_binary_encode if sub == "encode" else _binary_decode)(
-        [values.to_str(a) for a in argv])
+def _binary_format_cmd(interp, argv):
+    if len(argv) < 3:
+        raise wrong_args("binary format formatString ?arg ...?")
+    return binary_format(values.to_str(argv[2]), argv[3:])
+
+
+def _binary_scan_cmd(interp, argv):
+    if len(argv) < 4:
+        raise wrong_args("binary scan value formatString ?varName ...?")
+    fmt = values.to_str(argv[3])
+    names = [values.to_str(a) for a in argv[4:]]
+    found = binary_scan(values.to_str(argv[2]), fmt)
+    if len(found) > len(names):
+        raise TclError("not enough arguments for all format specifiers",
+                       "TCL FORMAT FIELDVARMISMATCH")
+    for name, value in zip(names, found):
+        interp.set_value(name, value)
+    return len(found)
+
+
+cmd_binary = make_ensemble("binary", {
+    "decode": lambda interp, argv: _binary_decode([values.to_str(a) for a in argv]),
+    "encode": lambda interp, argv: _binary_encode([values.to_str(a) for a in argv]),
+    "format": _binary_format_cmd, "scan": _binary_scan_cmd,
+})
 
 
 COMMANDS = {"binary": cmd_binary}

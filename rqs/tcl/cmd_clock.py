@@ -21,11 +21,7 @@ import time as _time
 
 from rqs.tcl.errors import TclError, TclBreak, TclContinue
 from rqs.tcl.values import format_double, make_list, to_bool, to_int, to_str
-from rqs.tcl.cmdargs import choice_list
-
-
-def _wrong(usage, code="TCL WRONGARGS"):
-    return TclError(f'wrong # args: should be "{usage}"', code)
+from rqs.tcl.cmdargs import get_index, make_ensemble, wrong_args
 
 
 # ---------------------------------------------------------------- zones
@@ -162,12 +158,10 @@ _FORMAT_USAGE = ("clock format clockval ?-format string? ?-gmt boolean? "
 def _clock_options(argv, start, allowed, usage):
     opts = {}
     if (len(argv) - start) % 2:
-        raise _wrong(usage, "CLOCK wrongNumArgs")
+        raise wrong_args(usage, "CLOCK wrongNumArgs")
     for k in range(start, len(argv), 2):
-        word = to_str(argv[k])
-        if word not in allowed:
-            raise TclError(f'bad option "{word}": must be {choice_list(allowed)}',
-                           f"CLOCK badOption {word}")
+        word = get_index(to_str(argv[k]), allowed, exact=True,
+                         code=f"CLOCK badOption {to_str(argv[k])}")
         opts[word] = argv[k + 1]
     return opts
 
@@ -180,7 +174,7 @@ def _zone_from(opts):
 
 def _clock_format(interp, argv):
     if len(argv) < 3:
-        raise _wrong(_FORMAT_USAGE, "CLOCK wrongNumArgs")
+        raise wrong_args(_FORMAT_USAGE, "CLOCK wrongNumArgs")
     seconds = to_int(argv[2])
     opts = _clock_options(argv, 3, ["-format", "-gmt", "-locale", "-timezone"],
                           _FORMAT_USAGE)
@@ -449,7 +443,7 @@ def _clock_scan(interp, argv):
     usage = ("clock scan string ?-base seconds? ?-format string? ?-gmt boolean? "
              "?-locale LOCALE? ?-timezone ZONE?")
     if len(argv) < 3:
-        raise _wrong(usage, "CLOCK wrongNumArgs")
+        raise wrong_args(usage, "CLOCK wrongNumArgs")
     opts = _clock_options(argv, 3, ["-base", "-format", "-gmt", "-locale", "-timezone"],
                           usage)
     tz = _zone_from(opts)
@@ -473,7 +467,7 @@ def _clock_add(interp, argv):
     usage = ("clock add clockval ?number units?... ?-gmt boolean? ?-locale LOCALE? "
              "?-timezone ZONE?")
     if len(argv) < 3:
-        raise _wrong(usage, "CLOCK wrongNumArgs")
+        raise wrong_args(usage, "CLOCK wrongNumArgs")
     seconds = to_int(argv[2])
     rest = list(argv[3:])
     pairs = []
@@ -482,15 +476,14 @@ def _clock_add(interp, argv):
         word = to_str(rest[0])
         if word.startswith("-") and not re.fullmatch(r"-\d+", word):
             if len(rest) < 2:
-                raise _wrong(usage, "CLOCK wrongNumArgs")
-            if word not in ("-gmt", "-locale", "-timezone"):
-                raise TclError(f'bad option "{word}": must be -gmt, -locale, or -timezone',
-                               f"CLOCK badOption {word}")
+                raise wrong_args(usage, "CLOCK wrongNumArgs")
+            get_index(word, ["-gmt", "-locale", "-timezone"], exact=True,
+                      code=f"CLOCK badOption {word}")
             opts[word] = rest[1]
             rest = rest[2:]
             continue
         if len(rest) < 2:
-            raise _wrong(usage, "CLOCK wrongNumArgs")
+            raise wrong_args(usage, "CLOCK wrongNumArgs")
         count = to_int(rest[0])
         unit = to_str(rest[1])
         if unit not in _UNITS:
@@ -533,7 +526,7 @@ def _clock_add(interp, argv):
 
 def _clock_clicks(interp, argv):
     if len(argv) > 3:
-        raise _wrong("clock clicks ?-switch?")
+        raise wrong_args("clock clicks ?-switch?")
     unit = to_str(argv[2]) if len(argv) == 3 else ""
     if unit == "-milliseconds":
         return _time.time_ns() // 1_000_000
@@ -545,7 +538,7 @@ def _clock_clicks(interp, argv):
 def _simple(name, scale):
     def sub(interp, argv):
         if len(argv) != 2:
-            raise _wrong(f"clock {name}")
+            raise wrong_args(f"clock {name}")
         return _time.time_ns() // scale
     return sub
 
@@ -556,22 +549,7 @@ _CLOCK = {
     "milliseconds": _simple("milliseconds", 1_000_000), "scan": _clock_scan,
     "seconds": _simple("seconds", 1_000_000_000),
 }
-_CLOCK_NAMES = sorted(_CLOCK)
-
-
-def cmd_clock(interp, argv):
-    """clock subcommand ?arg ...?"""
-    if len(argv) < 2:
-        raise _wrong("clock subcommand ?arg ...?")
-    name = to_str(argv[1])
-    func = _CLOCK.get(name)
-    if func is None:
-        hits = [n for n in _CLOCK_NAMES if n.startswith(name)] if name else []
-        if len(hits) != 1:
-            raise TclError(f'unknown or ambiguous subcommand "{name}": must be '
-                           f"{choice_list(_CLOCK_NAMES)}", f"TCL LOOKUP SUBCOMMAND {name}")
-        func = _CLOCK[hits[0]]
-    return func(interp, argv)
+cmd_clock = make_ensemble("clock", _CLOCK)
 
 
 # ---------------------------------------------------------------- time
@@ -579,7 +557,7 @@ def cmd_clock(interp, argv):
 def cmd_time(interp, argv):
     """time script ?count?: 'N microseconds per iteration'."""
     if len(argv) not in (2, 3):
-        raise _wrong("time command ?count?")
+        raise wrong_args("time command ?count?")
     count = to_int(argv[2]) if len(argv) == 3 else 1
     if count <= 0:
         return "0 microseconds per iteration"
@@ -646,7 +624,7 @@ def queue_idle(interp, script):
 def cmd_update(interp, argv):
     """update ?idletasks?: run the queued events that are due."""
     if len(argv) > 2:
-        raise _wrong("update ?idletasks?")
+        raise wrong_args("update ?idletasks?")
     if len(argv) == 2:
         word = to_str(argv[1])
         if not word or not "idletasks".startswith(word):
@@ -659,7 +637,7 @@ def cmd_update(interp, argv):
 def cmd_vwait(interp, argv):
     """vwait name: run events until the variable is written."""
     if len(argv) != 2:
-        raise _wrong("vwait name")
+        raise wrong_args("vwait name")
     name = to_str(argv[1])
     q = _after_queue(interp)
 
@@ -683,7 +661,7 @@ def cmd_vwait(interp, argv):
 def cmd_after(interp, argv):
     """after ms ?script ...? | after cancel id|script | after idle script | after info ?id?"""
     if len(argv) < 2:
-        raise _wrong("after option ?arg ...?")
+        raise wrong_args("after option ?arg ...?")
     word = to_str(argv[1])
     q = _after_queue(interp)
     try:
@@ -705,7 +683,7 @@ def cmd_after(interp, argv):
     word = word if word in options else hits[0]
     if word == "cancel":
         if len(argv) < 3:
-            raise _wrong("after cancel id|command")
+            raise wrong_args("after cancel id|command")
         target = " ".join(to_str(a) for a in argv[2:])
         if target in q.events:
             del q.events[target]
@@ -717,12 +695,12 @@ def cmd_after(interp, argv):
         return None
     if word == "idle":
         if len(argv) < 3:
-            raise _wrong("after idle script ?script ...?")
+            raise wrong_args("after idle script ?script ...?")
         return q.add("idle", None, " ".join(to_str(a) for a in argv[2:]))
     if len(argv) == 2:
         return make_list(list(reversed(list(q.events))))
     if len(argv) != 3:
-        raise _wrong("after info ?id?")
+        raise wrong_args("after info ?id?")
     name = to_str(argv[2])
     if name not in q.events:
         raise TclError(f'event "{name}" doesn\'t exist', f"TCL LOOKUP EVENT {name}")

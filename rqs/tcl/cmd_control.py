@@ -6,7 +6,7 @@ rqs.tcl.execute.  The inline compilations of the same commands are in
 rqs.tcl.compile_control; they share catch_result and run_try with these.
 """
 
-from rqs.tcl.cmdargs import wrong_args
+from rqs.tcl.cmdargs import get_index, wrong_args
 from rqs.tcl.errors import TclControl, TclError
 from rqs.tcl.execute import BREAK, CONTINUE, RETURN, Sig
 from rqs.tcl.regex import compile_regex
@@ -252,6 +252,7 @@ def cmd_switch(interp, argv):
         a = to_str(argv[i])
         if not a.startswith("-"):
             break
+        a = get_index(a, _SWITCH_OPTS)
         if a == "--":
             i += 1
             break
@@ -271,9 +272,6 @@ def cmd_switch(interp, argv):
                 raise TclError('missing variable name argument to -indexvar option',
                                "TCL OPERATION SWITCH NOVAR")
             indexvar = to_str(argv[i])
-        else:
-            raise TclError(f'bad option "{a}": must be -exact, -glob, -indexvar, -matchvar, '
-                           f'-nocase, -regexp, or --', "TCL LOOKUP INDEX option " + a)
         i += 1
     if (matchvar or indexvar) and mode != "-regexp":
         opt = "-matchvar" if matchvar else "-indexvar"
@@ -491,13 +489,13 @@ def parse_try(argv):
     fin = None
     i = 2
     while i < n:
-        kw = to_str(argv[i])
+        kw = get_index(to_str(argv[i]), ["finally", "on", "trap"], "handler type")
         if kw == "on" or kw == "trap":
             if i + 4 > n:
                 raise TclError(f'wrong # args to {kw} clause: must be "... {kw} '
                                f'{"code" if kw == "on" else "pattern"} variableList script"',
-                               "TCL OPERATION TRY ON ARGUMENTS" if kw == "on" else
-                               "TCL OPERATION TRY TRAP ARGUMENTS")
+                               "TCL OPERATION TRY ON ARGUMENT" if kw == "on" else
+                               "TCL OPERATION TRY TRAP ARGUMENT")
             what = argv[i + 1]
             if kw == "on":
                 what = _code_value(what)
@@ -510,13 +508,10 @@ def parse_try(argv):
             if i + 2 != n:
                 if i + 1 >= n:
                     raise TclError('wrong # args to finally clause: must be "... finally script"',
-                                   "TCL OPERATION TRY FINALLY ARGUMENTS")
+                                   "TCL OPERATION TRY FINALLY ARGUMENT")
                 raise TclError("finally clause must be last", "TCL OPERATION TRY FINALLY NONTERMINAL")
             fin = i + 1
             i += 2
-        else:
-            raise TclError(f'bad handler type "{kw}": must be finally, on, or trap',
-                           "TCL LOOKUP INDEX handler " + kw)
     if handlers and to_str(argv[handlers[-1][3]]) == "-":
         raise TclError('last non-finally clause must not have a body of "-"',
                        "TCL OPERATION TRY BADFALLTHROUGH")

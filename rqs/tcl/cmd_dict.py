@@ -7,7 +7,7 @@ TclDict through `interp.update_dict` and mutate it in place, so 200,000
 `dict incr` calls on one variable take amortized O(1) each.
 """
 
-from rqs.tcl.cmdargs import choice_list
+from rqs.tcl.cmdargs import make_ensemble, wrong_args
 from rqs.tcl.errors import TclError, TclBreak, TclContinue
 from rqs.tcl.strmatch import string_match
 from rqs.tcl.values import (TclDict, to_str, to_list, make_dict, make_list, to_int, to_bool)
@@ -26,10 +26,6 @@ def to_dict(value):
             raise TclError("dict element in" + msg[len("list element in"):],
                            "TCL VALUE DICTIONARY") from None
         raise
-
-
-def _wrong(usage):
-    return TclError(f'wrong # args: should be "{usage}"', "TCL WRONGARGS")
 
 
 def _not_known(key):
@@ -110,7 +106,7 @@ def _two_vars(value, what):
 
 def _dict_append(interp, argv):
     if len(argv) < 4:
-        raise _wrong("dict append dictVarName key ?value ...?")
+        raise wrong_args("dict append dictVarName key ?value ...?")
     td = _var_dict(interp, argv[2])
     key = to_str(argv[3])
     old = td.d.get(key)
@@ -121,7 +117,7 @@ def _dict_append(interp, argv):
 
 def _dict_create(interp, argv):
     if len(argv) % 2:
-        raise _wrong("dict create ?key value ...?")
+        raise wrong_args("dict create ?key value ...?")
     d = {}
     for k in range(2, len(argv), 2):
         d[to_str(argv[k])] = argv[k + 1]
@@ -130,7 +126,7 @@ def _dict_create(interp, argv):
 
 def _dict_exists(interp, argv):
     if len(argv) < 4:
-        raise _wrong("dict exists dictionary key ?key ...?")
+        raise wrong_args("dict exists dictionary key ?key ...?")
     value = argv[2]
     for key in argv[3:]:
         try:
@@ -146,7 +142,7 @@ def _dict_exists(interp, argv):
 
 def _dict_filter(interp, argv):
     if len(argv) < 4:
-        raise _wrong("dict filter dictionary filterType ?arg ...?")
+        raise wrong_args("dict filter dictionary filterType ?arg ...?")
     d = to_dict(argv[2])
     kind = to_str(argv[3])
     kinds = ["key", "script", "value"]
@@ -164,7 +160,7 @@ def _dict_filter(interp, argv):
                 out[k] = v
         return make_dict(out)
     if len(argv) != 6:
-        raise _wrong("dict filter dictionary script {keyVarName valueVarName} filterScript")
+        raise wrong_args("dict filter dictionary script {keyVarName valueVarName} filterScript")
     kname, vname = _two_vars(argv[4], "filter")
     body = argv[5]
     out = {}
@@ -184,7 +180,7 @@ def _dict_filter(interp, argv):
 
 def _dict_for(interp, argv):
     if len(argv) != 5:
-        raise _wrong("dict for {keyVarName valueVarName} dictionary script")
+        raise wrong_args("dict for {keyVarName valueVarName} dictionary script")
     kname, vname = _two_vars(argv[2], "for")
     d = to_dict(argv[3])
     body = argv[4]
@@ -202,7 +198,7 @@ def _dict_for(interp, argv):
 
 def _dict_get(interp, argv):
     if len(argv) < 3:
-        raise _wrong("dict get dictionary ?key ...?")
+        raise wrong_args("dict get dictionary ?key ...?")
     if len(argv) == 3:
         value = argv[2]
         if type(value) is TclDict:
@@ -216,7 +212,7 @@ def _dict_incr(interp, argv):
     # the increment (tclsh's order) and before anything changes.
     n = len(argv)
     if n != 4 and n != 5:
-        raise _wrong("dict incr dictVarName key ?increment?")
+        raise wrong_args("dict incr dictVarName key ?increment?")
     name = argv[2]
     if type(name) is not str:
         name = to_str(name)
@@ -252,7 +248,7 @@ def _dict_incr(interp, argv):
 
 def _dict_info(interp, argv):
     if len(argv) != 3:
-        raise _wrong("dict info dictionary")
+        raise wrong_args("dict info dictionary")
     d = to_dict(argv[2])
     return hash_table_stats(list(d))
 
@@ -296,7 +292,7 @@ def hash_table_stats(keys):
 
 def _dict_keys(interp, argv):
     if len(argv) not in (3, 4):
-        raise _wrong("dict keys dictionary ?pattern?")
+        raise wrong_args("dict keys dictionary ?pattern?")
     d = to_dict(argv[2])
     if len(argv) == 4:
         pat = to_str(argv[3])
@@ -306,7 +302,7 @@ def _dict_keys(interp, argv):
 
 def _dict_lappend(interp, argv):
     if len(argv) < 4:
-        raise _wrong("dict lappend dictVarName key ?value ...?")
+        raise wrong_args("dict lappend dictVarName key ?value ...?")
     key = to_str(argv[3])
 
     def check(d):
@@ -322,7 +318,7 @@ def _dict_lappend(interp, argv):
 
 def _dict_map(interp, argv):
     if len(argv) != 5:
-        raise _wrong("dict map {keyVarName valueVarName} dictionary script")
+        raise wrong_args("dict map {keyVarName valueVarName} dictionary script")
     kname, vname = _two_vars(argv[2], "map")
     d = to_dict(argv[3])
     body = argv[4]
@@ -358,7 +354,7 @@ def _dict_merge(interp, argv):
 
 def _dict_remove(interp, argv):
     if len(argv) < 3:
-        raise _wrong("dict remove dictionary ?key ...?")
+        raise wrong_args("dict remove dictionary ?key ...?")
     d = dict(to_dict(argv[2]))
     for key in argv[3:]:
         d.pop(to_str(key), None)
@@ -367,7 +363,7 @@ def _dict_remove(interp, argv):
 
 def _dict_replace(interp, argv):
     if len(argv) < 3 or len(argv) % 2 == 0:
-        raise _wrong("dict replace dictionary ?key value ...?")
+        raise wrong_args("dict replace dictionary ?key value ...?")
     d = dict(to_dict(argv[2]))
     for k in range(3, len(argv), 2):
         d[to_str(argv[k])] = argv[k + 1]
@@ -376,7 +372,7 @@ def _dict_replace(interp, argv):
 
 def _dict_set(interp, argv):
     if len(argv) < 5:
-        raise _wrong("dict set dictVarName key ?key ...? value")
+        raise wrong_args("dict set dictVarName key ?key ...? value")
     keys = argv[3:-1]
     check = (lambda d: _check_path(d, keys)) if len(keys) > 1 else None
     td = _var_dict(interp, argv[2], check)
@@ -387,13 +383,13 @@ def _dict_set(interp, argv):
 
 def _dict_size(interp, argv):
     if len(argv) != 3:
-        raise _wrong("dict size dictionary")
+        raise wrong_args("dict size dictionary")
     return len(to_dict(argv[2]))
 
 
 def _dict_unset(interp, argv):
     if len(argv) < 4:
-        raise _wrong("dict unset dictVarName key ?key ...?")
+        raise wrong_args("dict unset dictVarName key ?key ...?")
     keys = argv[3:]
 
     def check(d):
@@ -418,7 +414,7 @@ def _dict_unset(interp, argv):
 
 def _dict_values(interp, argv):
     if len(argv) not in (3, 4):
-        raise _wrong("dict values dictionary ?pattern?")
+        raise wrong_args("dict values dictionary ?pattern?")
     d = to_dict(argv[2])
     if len(argv) == 4:
         pat = to_str(argv[3])
@@ -428,7 +424,7 @@ def _dict_values(interp, argv):
 
 def _dict_update(interp, argv):
     if len(argv) < 6 or len(argv) % 2 == 1:
-        raise _wrong("dict update dictVarName key varName ?key varName ...? script")
+        raise wrong_args("dict update dictVarName key varName ?key varName ...? script")
     name = to_str(argv[2])
     d = to_dict(interp.get_value(name))
     pairs = [(to_str(argv[k]), to_str(argv[k + 1])) for k in range(3, len(argv) - 1, 2)]
@@ -451,7 +447,7 @@ def _dict_update(interp, argv):
 
 def _dict_with(interp, argv):
     if len(argv) < 4:
-        raise _wrong("dict with dictVarName ?key ...? script")
+        raise wrong_args("dict with dictVarName ?key ...? script")
     name = to_str(argv[2])
     keys = argv[3:-1]
     inner = to_dict(_get_path(interp.get_value(name), keys))
@@ -490,25 +486,7 @@ _SUBCOMMANDS = {
     "set": _dict_set, "size": _dict_size, "unset": _dict_unset, "update": _dict_update,
     "values": _dict_values, "with": _dict_with,
 }
-_NAMES = sorted(_SUBCOMMANDS)
-
-
-def cmd_dict(interp, argv):
-    """dict subcommand ?arg ...?"""
-    if len(argv) < 2:
-        raise _wrong("dict subcommand ?arg ...?")
-    name = argv[1]
-    func = _SUBCOMMANDS.get(name) if type(name) is str else None
-    if func is None:
-        name = to_str(name)
-        func = _SUBCOMMANDS.get(name)
-    if func is None:
-        hits = [n for n in _NAMES if n.startswith(name)] if name else []
-        if len(hits) != 1:
-            raise TclError(f'unknown or ambiguous subcommand "{name}": must be '
-                           f"{choice_list(_NAMES)}", f"TCL LOOKUP SUBCOMMAND {name}")
-        func = _SUBCOMMANDS[hits[0]]
-    return func(interp, argv)
+cmd_dict = make_ensemble("dict", _SUBCOMMANDS)
 
 
 COMMANDS = {"dict": cmd_dict}

@@ -4,7 +4,7 @@ background jobs, CHILDSTATUS errors)."""
 import os
 
 from rqs.tcl.channels import get_channel, posix_errorcode, posix_message
-from rqs.tcl.cmdargs import wrong_args
+from rqs.tcl.cmdargs import get_index, wrong_args
 from rqs.tcl.errors import TclError
 from rqs.tcl.paths import native_path
 from rqs.tcl.values import make_list, to_str
@@ -27,16 +27,13 @@ def cmd_exec(interp, argv):
     args = [to_str(a) for a in argv[1:]]
     ignorestderr = keepnewline = False
     while args and args[0].startswith("-"):
-        if args[0] == "-ignorestderr":
-            ignorestderr = True
-        elif args[0] == "-keepnewline":
-            keepnewline = True
-        elif args[0] == "--":
-            args.pop(0)
+        opt = get_index(args.pop(0), ["-ignorestderr", "-keepnewline", "--"], exact=True)
+        if opt == "--":
             break
+        if opt == "-ignorestderr":
+            ignorestderr = True
         else:
-            raise TclError(f'bad option "{args[0]}": must be -ignorestderr, -keepnewline, or --')
-        args.pop(0)
+            keepnewline = True
     if not args:
         raise wrong_args("exec ?-option ...? arg ?arg ...?")
     background = False

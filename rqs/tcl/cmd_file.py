@@ -8,7 +8,7 @@ import os
 import stat
 
 from rqs.tcl.channels import channel_table, open_file, posix_errorcode, posix_message
-from rqs.tcl.cmdargs import choice_list, get_index, wrong_args
+from rqs.tcl.cmdargs import get_index, make_ensemble, wrong_args
 from rqs.tcl.errors import TclError
 from rqs.tcl.paths import (native_path, native_name, normalize_path, path_dirname,
                            path_extension, path_join, path_rootname, path_split, path_tail)
@@ -65,15 +65,11 @@ def _copy_or_rename(argv, name):
     args = [to_str(a) for a in argv[2:]]
     force = False
     while args and args[0].startswith("-"):
-        if args[0] == "-force":
-            force = True
-        elif args[0] == "--":
-            args = args[1:]
-            break
-        else:
-            raise TclError(f'bad option "{args[0]}": must be -force or --',
-                           f"TCL LOOKUP INDEX option {args[0]}")
+        opt = get_index(args[0], ["-force", "--"], exact=True)
         args = args[1:]
+        if opt == "--":
+            break
+        force = True
     if len(args) < 2:
         raise wrong_args(f"file {name} ?-option value ...? source ?source ...? target")
     *sources, target = args
@@ -150,15 +146,11 @@ def _file_delete(interp, argv):
     args = [to_str(a) for a in argv[2:]]
     force = False
     while args and args[0].startswith("-"):
-        if args[0] == "-force":
-            force = True
-        elif args[0] == "--":
-            args = args[1:]
-            break
-        else:
-            raise TclError(f'bad option "{args[0]}": must be -force or --',
-                           f"TCL LOOKUP INDEX option {args[0]}")
+        opt = get_index(args[0], ["-force", "--"], exact=True)
         args = args[1:]
+        if opt == "--":
+            break
+        force = True
     for p in args:
         _delete(p, force)
     return None
@@ -349,23 +341,7 @@ _FILE_SUBCOMMANDS = {
 }
 
 
-_FILE_NAMES = sorted(_FILE_SUBCOMMANDS)
-
-
-def cmd_file(interp, argv):
-    """file subcommand ?arg ...?"""
-    if len(argv) < 2:
-        raise wrong_args("file subcommand ?arg ...?")
-    name = to_str(argv[1])
-    func = _FILE_SUBCOMMANDS.get(name)
-    if func is None:
-        hits = [n for n in _FILE_NAMES if n.startswith(name)] if name else []
-        if len(hits) != 1:
-            raise TclError(f'unknown or ambiguous subcommand "{name}": must be '
-                           f"{choice_list(_FILE_NAMES)}",
-                           f"TCL LOOKUP SUBCOMMAND {name}")
-        func = _FILE_SUBCOMMANDS[hits[0]]
-    return func(interp, argv)
+cmd_file = make_ensemble("file", _FILE_SUBCOMMANDS)
 
 
 def _expand_braces(pattern):

@@ -25,6 +25,7 @@ import math
 import re as _re
 
 from rqs.tcl import values
+from rqs.tcl.cmdargs import wrong_args
 from rqs.tcl.errors import TclError
 
 _BAD_INDEX = ("not enough arguments for all format specifiers",
@@ -355,8 +356,7 @@ def tcl_format(fmt, args):
 def cmd_format(interp, argv):
     """format formatString ?arg ...?"""
     if len(argv) < 2:
-        raise TclError('wrong # args: should be "format formatString ?arg ...?"',
-                       "TCL WRONGARGS")
+        raise wrong_args("format formatString ?arg ...?")
     return tcl_format(values.to_str(argv[1]), argv[2:])
 
 
@@ -683,8 +683,7 @@ def tcl_scan(string, fmt, num_vars):
 def cmd_scan(interp, argv):
     """scan string format ?varName ...?"""
     if len(argv) < 3:
-        raise TclError('wrong # args: should be "scan string format ?varName ...?"',
-                       "TCL WRONGARGS")
+        raise wrong_args("scan string format ?varName ...?")
     names = argv[3:]
     results, conversions = tcl_scan(values.to_str(argv[1]),
                                     values.to_str(argv[2]), len(names))

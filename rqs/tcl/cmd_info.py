@@ -4,7 +4,7 @@ import os
 import socket
 import sys
 
-from rqs.tcl.cmdargs import Ensemble, wrong_args
+from rqs.tcl.cmdargs import make_ensemble, wrong_args
 from rqs.tcl.errors import TclError
 from rqs.tcl.mathfunc import FUNCS
 from rqs.tcl.parser import is_complete
@@ -184,7 +184,7 @@ def _info_functions(interp, a):
     return make_list(_glob_filter(names, to_str(a[0]) if a else None))
 
 
-cmd_info = Ensemble("info", {
+cmd_info = make_ensemble("info", {
     "args": _info_args, "body": _info_body, "default": _info_default,
     "commands": _info_commands,
     "procs": lambda interp, a: _info_commands(interp, a, True),

@@ -9,7 +9,7 @@ from rqs.tcl.channels import (channel_table, get_channel, open_file, open_pipeli
                               posix_message, posix_errorcode, python_encoding,
                               system_encoding, _TRANSLATIONS)
 from rqs.tcl.cmd_clock import queue_idle
-from rqs.tcl.cmdargs import choice_list, get_index, wrong_args
+from rqs.tcl.cmdargs import get_index, make_ensemble, prefix_matches, wrong_args
 from rqs.tcl.errors import TclError
 from rqs.tcl.paths import native_path
 from rqs.tcl.strmatch import string_match
@@ -254,9 +254,8 @@ def cmd_fconfigure(interp, argv):
 
 
 def _fconfig_option(word):
-    if word in _FCONFIG_OPTIONS:
-        return word
-    hits = [o for o in _FCONFIG_OPTIONS if o.startswith(word)] if len(word) > 1 else []
+    # tclsh: a prefix of two characters or more; its own wording, no errorcode
+    hits = prefix_matches(word, _FCONFIG_OPTIONS) if len(word) > 1 else []
     if len(hits) == 1:
         return hits[0]
     raise TclError(f'bad option "{word}": should be one of -blocking, -buffering, '
@@ -297,63 +296,74 @@ def cmd_fcopy(interp, argv):
     return count
 
 
-_CHAN_SUBCOMMANDS = ["blocked", "close", "configure", "copy", "create", "eof", "event",
-                     "flush", "gets", "names", "pending", "pipe", "pop", "postevent",
-                     "push", "puts", "read", "seek", "tell", "truncate"]
+def _chan_names(interp, argv):
+    if len(argv) > 3:
+        raise wrong_args("chan names ?pattern?")
+    names = list(channel_table(interp).channels)
+    if len(argv) == 3:
+        pat = to_str(argv[2])
+        names = [n for n in names if string_match(pat, n)]
+    return make_list(names)
 
 
-def cmd_chan(interp, argv):
-    """chan subcommand ?arg ...? (the subcommands that need no event loop
-    or reflected channels)."""
-    if len(argv) < 2:
-        raise wrong_args("chan subcommand ?arg ...?")
-    word = to_str(argv[1])
-    hits = [n for n in _CHAN_SUBCOMMANDS if n.startswith(word)] if word else []
-    if word not in _CHAN_SUBCOMMANDS and len(hits) != 1:
-        raise TclError(f'unknown or ambiguous subcommand "{word}": must be '
-                       f"{choice_list(_CHAN_SUBCOMMANDS)}", f"TCL LOOKUP SUBCOMMAND {word}")
-    sub = word if word in _CHAN_SUBCOMMANDS else hits[0]
-    rest = list(argv[2:])
-    plain = {"close": cmd_close, "configure": cmd_fconfigure, "copy": cmd_fcopy,
-             "eof": cmd_eof, "flush": cmd_flush, "gets": cmd_gets, "puts": cmd_puts,
-             "read": cmd_read, "seek": cmd_seek, "tell": cmd_tell}
-    if sub in plain:
-        return plain[sub](interp, [sub] + rest)
-    if sub == "names":
-        if len(rest) > 1:
-            raise wrong_args("chan names ?pattern?")
-        names = list(channel_table(interp).channels)
-        if rest:
-            pat = to_str(rest[0])
-            names = [n for n in names if string_match(pat, n)]
-        return make_list(names)
-    if sub == "blocked":
-        if len(rest) != 1:
-            raise wrong_args("chan blocked channelId")
-        get_channel(interp, to_str(rest[0]))
-        return 0
-    if sub == "pending":
-        if len(rest) != 2:
-            raise wrong_args("chan pending mode channelId")
-        mode = get_index(to_str(rest[0]), ["input", "output"], "mode")
-        chan = get_channel(interp, to_str(rest[1]))
-        if mode == "input":
-            return len(chan.text) if chan.readable else -1
-        return len(getattr(chan, "wbuf", b"")) if chan.writable else -1
-    if sub == "truncate":
-        if len(rest) not in (1, 2):
-            raise wrong_args("chan truncate channelId ?length?")
-        chan = get_channel(interp, to_str(rest[0]))
-        raw = getattr(chan, "raw", None)
-        if raw is None or not hasattr(raw, "truncate") or not chan.writable:
-            raise TclError(f'error during truncate on "{chan.name}": invalid argument',
-                           "POSIX EINVAL {invalid argument}")
-        chan.flush()
-        length = to_int(rest[1]) if len(rest) == 2 else chan.tell()
-        raw.truncate(length)
-        return None
-    raise TclError(f'chan {sub} is not supported by rqs (it needs the event loop or '
-                   "reflected channels)")
+def _chan_blocked(interp, argv):
+    if len(argv) != 3:
+        raise wrong_args("chan blocked channelId")
+    get_channel(interp, to_str(argv[2]))
+    return 0
+
+
+def _chan_pending(interp, argv):
+    if len(argv) != 4:
+        raise wrong_args("chan pending mode channelId")
+    mode = get_index(to_str(argv[2]), ["input", "output"], "mode")
+    chan = get_channel(interp, to_str(argv[3]))
+    if mode == "input":
+        return len(chan.text) if chan.readable else -1
+    return len(getattr(chan, "wbuf", b"")) if chan.writable else -1
+
+
+def _chan_truncate(interp, argv):
+    if len(argv) not in (3, 4):
+        raise wrong_args("chan truncate channelId ?length?")
+    chan = get_channel(interp, to_str(argv[2]))
+    raw = getattr(chan, "raw", None)
+    if raw is None or not hasattr(raw, "truncate") or not chan.writable:
+        raise TclError(f'error during truncate on "{chan.name}": invalid argument',
+                       "POSIX EINVAL {invalid argument}")
+    chan.flush()
+    length = to_int(argv[3]) if len(argv) == 4 else chan.tell()
+    raw.truncate(length)
+    return None
+
+
+def _chan_unsupported(name):
+    def sub(interp, argv):
+        raise TclError(f"chan {name} is not supported by rqs (it needs the event loop or "
+                       "reflected channels)")
+    return sub
+
+
+def _same_as(name, func):
+    """`chan NAME ...` is the command NAME with the same arguments."""
+    def sub(interp, argv):
+        return func(interp, [name] + list(argv[2:]))
+    return sub
+
+
+# chan: the subcommands that need no event loop or reflected channels
+cmd_chan = make_ensemble("chan", {
+    "blocked": _chan_blocked, "close": _same_as("close", cmd_close),
+    "configure": _same_as("configure", cmd_fconfigure), "copy": _same_as("copy", cmd_fcopy),
+    "create": _chan_unsupported("create"), "eof": _same_as("eof", cmd_eof),
+    "event": _chan_unsupported("event"), "flush": _same_as("flush", cmd_flush),
+    "gets": _same_as("gets", cmd_gets), "names": _chan_names,
+    "pending": _chan_pending, "pipe": _chan_unsupported("pipe"), "pop": _chan_unsupported("pop"),
+    "postevent": _chan_unsupported("postevent"), "push": _chan_unsupported("push"),
+    "puts": _same_as("puts", cmd_puts), "read": _same_as("read", cmd_read),
+    "seek": _same_as("seek", cmd_seek), "tell": _same_as("tell", cmd_tell),
+    "truncate": _chan_truncate,
+})
 
 
 _TCL_ENCODINGS = ["ascii", "binary", "cp1252", "cp437", "identity", "iso8859-1",
@@ -361,34 +371,37 @@ _TCL_ENCODINGS = ["ascii", "binary", "cp1252", "cp437", "identity", "iso8859-1",
                   "utf-8"]
 
 
-def cmd_encoding(interp, argv):
-    """encoding convertto|convertfrom ?encoding? data | names | system ?encoding?
-
-    Binary strings are represented as Tcl does: one character per byte."""
-    if len(argv) < 2:
-        raise wrong_args("encoding subcommand ?arg ...?")
-    sub = get_index(to_str(argv[1]), ["convertfrom", "convertto", "dirs", "names",
-                                          "system"], "option")
-    if sub in ("convertto", "convertfrom"):
+def _convert(direction):
+    """encoding convertto|convertfrom ?encoding? data: binary strings are
+    represented as Tcl does, one character per byte."""
+    def sub(interp, argv):
         if len(argv) not in (3, 4):
-            raise wrong_args(f"encoding {sub} ?encoding? data")
+            raise wrong_args(f"encoding {direction} ?encoding? data")
         name = to_str(argv[2]) if len(argv) == 4 else system_encoding()
         codec = python_encoding(name)
         data = to_str(argv[-1])
         if name in ("binary", "identity"):
             return data
-        if sub == "convertto":
+        if direction == "convertto":
             return data.encode(codec, "rqs-tcl").decode("latin-1")
         raw = data.encode("latin-1", "replace")
         return raw.decode(codec, "rqs-tcl")
-    if sub == "names":
-        return make_list(list(_TCL_ENCODINGS))
-    if sub == "system":
-        if len(argv) == 3:
-            python_encoding(to_str(argv[2]))
-            return None
-        return system_encoding()
-    return make_list([])
+    return sub
+
+
+def _encoding_system(interp, argv):
+    if len(argv) == 3:
+        python_encoding(to_str(argv[2]))
+        return None
+    return system_encoding()
+
+
+cmd_encoding = make_ensemble("encoding", {
+    "convertfrom": _convert("convertfrom"), "convertto": _convert("convertto"),
+    "dirs": lambda interp, argv: make_list([]),
+    "names": lambda interp, argv: make_list(list(_TCL_ENCODINGS)),
+    "system": _encoding_system,
+})
 
 
 COMMANDS = {

@@ -8,15 +8,12 @@ sort (as Tcl's merge sort); `-unique` keeps the last of equal elements.
 
 import math
 
+from rqs.tcl.cmdargs import get_index, wrong_args
 from rqs.tcl.errors import TclError
 from rqs.tcl.values import (concat, TclList, to_str, to_list, make_list, to_int, to_double,
                      to_index, join_list)
 from rqs.tcl.regex import compile_regex
 from rqs.tcl.strmatch import string_match
-
-
-def _wrong(usage):
-    return TclError(f'wrong # args: should be "{usage}"', "TCL WRONGARGS")
 
 
 def _call_prefix(interp, prefix, args):
@@ -34,7 +31,7 @@ def cmd_list(interp, argv):
 def cmd_llength(interp, argv):
     """llength list"""
     if len(argv) != 2:
-        raise _wrong("llength list")
+        raise wrong_args("llength list")
     return len(to_list(argv[1]))
 
 
@@ -55,7 +52,7 @@ def index_path(value, indices):
 def cmd_lindex(interp, argv):
     """lindex list ?index ...?"""
     if len(argv) < 2:
-        raise _wrong("lindex list ?index ...?")
+        raise wrong_args("lindex list ?index ...?")
     if len(argv) == 2:
         return argv[1]
     if len(argv) == 3:
@@ -74,7 +71,7 @@ def cmd_concat(interp, argv):
 def cmd_join(interp, argv):
     """join list ?joinString?"""
     if len(argv) not in (2, 3):
-        raise _wrong("join list ?joinString?")
+        raise wrong_args("join list ?joinString?")
     sep = to_str(argv[2]) if len(argv) == 3 else " "
     return sep.join(to_str(x) for x in to_list(argv[1]))
 
@@ -82,7 +79,7 @@ def cmd_join(interp, argv):
 def cmd_split(interp, argv):
     """split string ?splitChars?"""
     if len(argv) not in (2, 3):
-        raise _wrong("split string ?splitChars?")
+        raise wrong_args("split string ?splitChars?")
     s = to_str(argv[1])
     chars = to_str(argv[2]) if len(argv) == 3 else " \n\t\r"
     if not s:
@@ -104,7 +101,7 @@ def cmd_split(interp, argv):
 def cmd_lrange(interp, argv):
     """lrange list first last"""
     if len(argv) != 4:
-        raise _wrong("lrange list first last")
+        raise wrong_args("lrange list first last")
     items = to_list(argv[1])
     n = len(items)
     first = max(to_index(argv[2], n), 0)
@@ -119,7 +116,7 @@ def cmd_lrange(interp, argv):
 def cmd_linsert(interp, argv):
     """linsert list index ?element ...?"""
     if len(argv) < 3:
-        raise _wrong("linsert list index ?element ...?")
+        raise wrong_args("linsert list index ?element ...?")
     items = to_list(argv[1])
     n = len(items)
     # "end" means after the last element for linsert
@@ -131,7 +128,7 @@ def cmd_linsert(interp, argv):
 def cmd_lreplace(interp, argv):
     """lreplace list first last ?element ...?"""
     if len(argv) < 4:
-        raise _wrong("lreplace list first last ?element ...?")
+        raise wrong_args("lreplace list first last ?element ...?")
     items = to_list(argv[1])
     n = len(items)
     first = min(max(to_index(argv[2], n), 0), n)
@@ -145,14 +142,14 @@ def cmd_lreplace(interp, argv):
 def cmd_lreverse(interp, argv):
     """lreverse list"""
     if len(argv) != 2:
-        raise _wrong("lreverse list")
+        raise wrong_args("lreverse list")
     return make_list(list(reversed(to_list(argv[1]))))
 
 
 def cmd_lrepeat(interp, argv):
     """lrepeat count ?value ...?"""
     if len(argv) < 2:
-        raise _wrong("lrepeat count ?value ...?")
+        raise wrong_args("lrepeat count ?value ...?")
     count = to_int(argv[1])
     if count < 0:
         raise TclError(f'bad count "{to_str(argv[1])}": must be integer >= 0',
@@ -170,7 +167,7 @@ _LIST_MAX = 536870909
 def cmd_lassign(interp, argv):
     """lassign list ?varName ...?: returns the unassigned elements."""
     if len(argv) < 2:
-        raise _wrong("lassign list ?varName ...?")
+        raise wrong_args("lassign list ?varName ...?")
     items = to_list(argv[1])
     names = argv[2:]
     for k, name in enumerate(names):
@@ -200,7 +197,7 @@ def _lset_path(value, indices, new):
 def cmd_lset(interp, argv):
     """lset listVar ?index? ?index ...? value"""
     if len(argv) < 3:
-        raise _wrong("lset listVar ?index? ?index ...? value")
+        raise wrong_args("lset listVar ?index? ?index ...? value")
     name = to_str(argv[1])
     new = argv[-1]
     if len(argv) == 3:
@@ -399,25 +396,10 @@ _LSORT_OPTIONS = ["-ascii", "-command", "-decreasing", "-dictionary", "-increasi
                   "-unique"]
 
 
-def _match_option(word, options, what="option"):
-    """Resolve `word` against `options` allowing unique prefixes."""
-    if word in options:
-        return word
-    hits = [o for o in options if o.startswith(word)] if word else []
-    if len(hits) == 1:
-        return hits[0]
-    if len(options) == 1:
-        choices = options[0]
-    else:
-        choices = ", ".join(options[:-1]) + (", or " if len(options) > 2 else " or ") + options[-1]
-    kind = "ambiguous " + what if len(hits) > 1 else "bad " + what
-    raise TclError(f'{kind} "{word}": must be {choices}', f"TCL LOOKUP INDEX {what} {word}")
-
-
 def cmd_lsort(interp, argv):
     """lsort ?-option value ...? list"""
     if len(argv) < 2:
-        raise _wrong("lsort ?-option value ...? list")
+        raise wrong_args("lsort ?-option value ...? list")
     kind = "ascii"
     nocase = decreasing = unique = want_indices = False
     command = None
@@ -426,7 +408,7 @@ def cmd_lsort(interp, argv):
     i = 1
     last = len(argv) - 1
     while i < last:
-        opt = _match_option(to_str(argv[i]), _LSORT_OPTIONS)
+        opt = get_index(to_str(argv[i]), _LSORT_OPTIONS)
         if opt in ("-ascii", "-dictionary", "-integer", "-real"):
             kind = opt[1:]
         elif opt == "-nocase":
@@ -535,7 +517,7 @@ def cmd_lsearch(interp, argv):
     """lsearch ?-option value ...? list pattern"""
     usage = "lsearch ?-option value ...? list pattern"
     if len(argv) < 3:
-        raise _wrong(usage)
+        raise wrong_args(usage)
     mode = "glob"
     kind = "ascii"
     nocase = want_all = inline = negate = decreasing = subindices = bisect = False
@@ -544,7 +526,7 @@ def cmd_lsearch(interp, argv):
     i = 1
     last = len(argv) - 2
     while i < last:
-        opt = _match_option(to_str(argv[i]), _LSEARCH_OPTIONS)
+        opt = get_index(to_str(argv[i]), _LSEARCH_OPTIONS)
         if opt in ("-exact", "-glob", "-regexp", "-sorted"):
             mode = opt[1:]
         elif opt in ("-ascii", "-dictionary", "-integer", "-real"):

@@ -1,6 +1,6 @@
 """The `namespace` command (cf. tclNamesp.c)."""
 
-from rqs.tcl.cmdargs import Ensemble, wrong_args
+from rqs.tcl.cmdargs import make_ensemble, wrong_args
 from rqs.tcl.errors import TclError
 from rqs.tcl.state import Frame, split_var
 from rqs.tcl.strmatch import string_match
@@ -270,7 +270,7 @@ def _ns_upvar(interp, a):
     return ""
 
 
-cmd_namespace = Ensemble("namespace", {
+cmd_namespace = make_ensemble("namespace", {
     "children": _ns_children, "code": _ns_code, "current": _ns_current,
     "delete": _ns_delete, "eval": _ns_eval, "exists": _ns_exists, "export": _ns_export,
     "forget": _ns_forget, "import": _ns_import, "inscope": _ns_inscope,

@@ -6,7 +6,7 @@ source expr exit (cf. tclProc.c, tclBasic.c).
 import codecs
 
 from rqs.tcl.channels import python_codec, system_encoding
-from rqs.tcl.cmdargs import wrong_args
+from rqs.tcl.cmdargs import get_index, wrong_args
 from rqs.tcl.compile import Unit
 from rqs.tcl.errors import TclControl, TclError, TclExit
 from rqs.tcl.execute import BREAK, CONTINUE, RETURN, Sig
@@ -105,19 +105,11 @@ def _subst_part(interp, part):
     return "" if r.__class__ is Sig else to_str(r)
 
 
+_SUBST_OPTIONS = ["-nobackslashes", "-nocommands", "-novariables"]
+
+
 def cmd_subst(interp, argv):
-    flags = {"-nobackslashes": True, "-nocommands": True, "-novariables": True}
-    opts = set()
-    for a in argv[1:-1]:
-        s = to_str(a)
-        full = None
-        for k in flags:
-            if k.startswith(s) and len(s) > 1:
-                full = k if full is None else "ambiguous"
-        if full is None or full == "ambiguous":
-            raise TclError(f'bad option "{s}": must be -nobackslashes, -nocommands, or '
-                           f'-novariables', "TCL LOOKUP INDEX option " + s)
-        opts.add(full)
+    opts = {get_index(to_str(a), _SUBST_OPTIONS) for a in argv[1:-1]}
     if len(argv) < 2:
         raise wrong_args("subst ?-nobackslashes? ?-nocommands? ?-novariables? string")
     return subst(interp, to_str(argv[-1]), "-nobackslashes" not in opts,
@@ -286,8 +278,7 @@ class Proc:
         fixed = self.fixed
         nf = len(fixed)
         if n < self.nreq or (n > nf and not self.has_args):
-            raise TclError(f'wrong # args: should be "{self.usage(to_str(argv[0]))}"',
-                           "TCL WRONGARGS")
+            raise wrong_args(self.usage(to_str(argv[0])))
         i = 1
         for nm, d in fixed:
             vars_[nm] = Var(argv[i] if i <= n else d)
@@ -414,7 +405,7 @@ def _apply_call(interp, proc, argv, lam):
     n = len(argv) - 2
     if n < proc.nreq or (n > len(proc.fixed) and not proc.has_args):
         usage = proc.usage("lambdaExpr").replace("lambdaExpr", "apply lambdaExpr", 1)
-        raise TclError(f'wrong # args: should be "{usage}"', "TCL WRONGARGS")
+        raise wrong_args(usage)
     vars_ = {}
     i = 2
     for nm, d in proc.fixed:

@@ -1,5 +1,6 @@
 """The `regexp` and `regsub` commands over rqs.tcl.regex."""
 
+from rqs.tcl.cmdargs import get_switch, wrong_args
 from rqs.tcl.errors import TclError
 from rqs.tcl.regex import compile_regex
 from rqs.tcl.values import make_list, to_index, to_str
@@ -19,19 +20,13 @@ def _options(argv, names, usage, minimum):
         word = to_str(argv[i])
         if not word.startswith("-"):
             break
-        if word not in names:
-            hits = [n for n in names if n.startswith(word)] if len(word) > 1 else []
-            if len(hits) != 1:
-                choices = ", ".join(names[:-1]) + ", or " + names[-1]
-                raise TclError(f'bad option "{word}": must be {choices}',
-                               f"TCL LOOKUP INDEX option {word}")
-            word = hits[0]
+        word = get_switch(word, names)
         i += 1
         if word == "--":
             break
         if word == "-start":
             if i >= len(argv):
-                raise TclError(f'wrong # args: should be "{usage}"', "TCL WRONGARGS")
+                raise wrong_args(usage)
             opts["start"] = argv[i]
             i += 1
         elif word == "-line":
@@ -39,7 +34,7 @@ def _options(argv, names, usage, minimum):
         else:
             opts[word[1:]] = True
     if len(argv) - i < minimum:
-        raise TclError(f'wrong # args: should be "{usage}"', "TCL WRONGARGS")
+        raise wrong_args(usage)
     return opts, i
 
 
@@ -66,7 +61,7 @@ def cmd_regexp(interp, argv):
         rx = _compile_from(opts, argv[i])
         return make_list([rx.groups, make_list(list(rx.about))])
     if len(argv) - i < 2:
-        raise TclError(f'wrong # args: should be "{usage}"', "TCL WRONGARGS")
+        raise wrong_args(usage)
     rx = _compile_from(opts, argv[i])
     s = to_str(argv[i + 1])
     names = [to_str(a) for a in argv[i + 2:]]
@@ -164,7 +159,7 @@ def cmd_regsub(interp, argv):
     usage = "regsub ?-option ...? exp string subSpec ?varName?"
     opts, i = _options(argv, _REGSUB_OPTIONS, usage, 3)
     if len(argv) - i > 4:
-        raise TclError(f'wrong # args: should be "{usage}"', "TCL WRONGARGS")
+        raise wrong_args(usage)
     pattern = to_str(argv[i])
     rx = _compile_from(opts, pattern)
     s = to_str(argv[i + 1])

@@ -11,7 +11,7 @@ messages; subcommand names may be abbreviated to a unique prefix.
 import re
 import unicodedata
 
-from rqs.tcl.cmdargs import choice_list, get_index, wrong_args
+from rqs.tcl.cmdargs import get_index, get_switch, make_ensemble, wrong_args
 from rqs.tcl.errors import TclError
 from rqs.tcl.strmatch import string_match
 from rqs.tcl.values import (to_bool, to_str, to_int, to_index, to_list, parse_int, parse_number,
@@ -241,17 +241,13 @@ def _compare_args(argv, name):
     length = None
     i = 2
     while i < len(argv) - 2:
-        opt = to_str(argv[i])
-        if opt and "-nocase".startswith(opt) and len(opt) > 1:
+        if get_switch(to_str(argv[i]), ["-nocase", "-length"]) == "-nocase":
             nocase = True
-        elif opt and "-length".startswith(opt) and len(opt) > 1:
+        else:
             if i + 1 >= len(argv) - 2:
                 raise wrong_args(usage)
             i += 1
             length = to_int(argv[i])
-        else:
-            raise TclError(f'bad option "{opt}": must be -nocase or -length',
-                           f"TCL LOOKUP INDEX option {opt}")
         i += 1
     a, b = to_str(argv[-2]), to_str(argv[-1])
     if length is not None and length >= 0:
@@ -318,10 +314,7 @@ def _cmd_range(interp, argv):
 def _cmd_match(interp, argv):
     usage = "string match ?-nocase? pattern string"
     if len(argv) == 5:
-        opt = to_str(argv[2])
-        if len(opt) < 2 or not "-nocase".startswith(opt):
-            raise TclError(f'bad option "{opt}": must be -nocase',
-                           f"TCL LOOKUP INDEX option {opt}")
+        get_switch(to_str(argv[2]), ["-nocase"])
         return 1 if string_match(to_str(argv[3]), to_str(argv[4]), True) else 0
     if len(argv) != 4:
         raise wrong_args(usage)
@@ -332,10 +325,7 @@ def _cmd_map(interp, argv):
     usage = "string map ?-nocase? charMap string"
     nocase = False
     if len(argv) == 5:
-        opt = to_str(argv[2])
-        if len(opt) < 2 or not "-nocase".startswith(opt):
-            raise TclError(f'bad option "{opt}": must be -nocase',
-                           f"TCL LOOKUP INDEX option {opt}")
+        get_switch(to_str(argv[2]), ["-nocase"])
         nocase = True
     elif len(argv) != 4:
         raise wrong_args(usage)
@@ -546,25 +536,7 @@ _SUBCOMMANDS = {
     "wordend": _cmd_wordend,
     "wordstart": _cmd_wordstart,
 }
-_SUBCOMMAND_NAMES = sorted(_SUBCOMMANDS)
-
-
-def cmd_string(interp, argv):
-    """string subcommand ?arg ...?"""
-    if len(argv) < 2:
-        raise wrong_args("string subcommand ?arg ...?")
-    name = argv[1]
-    func = _SUBCOMMANDS.get(name) if type(name) is str else None
-    if func is None:
-        name = to_str(name)
-        func = _SUBCOMMANDS.get(name)
-    if func is None:
-        hits = [n for n in _SUBCOMMAND_NAMES if n.startswith(name)] if name else []
-        if len(hits) != 1:
-            raise TclError(f'unknown or ambiguous subcommand "{name}": must be '
-                           f"{choice_list(_SUBCOMMAND_NAMES)}", f"TCL LOOKUP SUBCOMMAND {name}")
-        func = _SUBCOMMANDS[hits[0]]
-    return func(interp, argv)
+cmd_string = make_ensemble("string", _SUBCOMMANDS)
 
 
 COMMANDS = {"string": cmd_string}

@@ -4,7 +4,7 @@ Each command is `func(interp, argv)` with argv a list of values; results,
 option handling and error messages follow tclsh 8.6 (cf. tclVar.c).
 """
 
-from rqs.tcl.cmdargs import Ensemble, wrong_args
+from rqs.tcl.cmdargs import get_index, make_ensemble, wrong_args
 from rqs.tcl.errors import TclError
 from rqs.tcl.regex import compile_regex
 from rqs.tcl.state import ElemVar, Var, split_var
@@ -301,10 +301,7 @@ def _arr_names(interp, argv):
     mode = "-glob"
     pat = None
     if len(argv) == 5:
-        mode = to_str(argv[3])
-        if mode not in ("-exact", "-glob", "-regexp"):
-            raise TclError(f'bad option "{mode}": must be -exact, -glob, or -regexp',
-                           "TCL LOOKUP INDEX option")
+        mode = get_index(to_str(argv[3]), ["-exact", "-glob", "-regexp"])
         pat = to_str(argv[4])
     elif len(argv) == 4:
         pat = to_str(argv[3])
@@ -434,7 +431,7 @@ def _arr_donesearch(interp, argv):
     return ""
 
 
-cmd_array = Ensemble("array", {
+cmd_array = make_ensemble("array", {
     "anymore": _arr_anymore, "donesearch": _arr_donesearch, "exists": _arr_exists,
     "get": _arr_get, "names": _arr_names, "nextelement": _arr_nextelement, "set": _arr_set,
     "size": _arr_size, "startsearch": _arr_startsearch, "statistics": _arr_stats,

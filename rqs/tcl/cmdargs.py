@@ -12,8 +12,7 @@ The models are Tcl's Tcl_WrongNumArgs and Tcl_GetIndexFromObj
            bad option "x": must be -ascii or -command           (TCL LOOKUP INDEX option x)
            ambiguous option "-a": must be ...
 
-    ARRAY = Ensemble("array", {"exists": arr_exists, "get": arr_get, ...})
-    COMMANDS = {"array": ARRAY}     # an Ensemble is a command function
+    cmd_array = make_ensemble("array", {"exists": arr_exists, "get": arr_get, ...})
         -> `array e a` calls arr_exists(interp, argv) with argv the whole
            command; `array` alone is a wrong # args error naming the
            ensemble and an unknown name is Tcl's
@@ -21,12 +20,13 @@ The models are Tcl's Tcl_WrongNumArgs and Tcl_GetIndexFromObj
 """
 
 from rqs.tcl.errors import TclError
-from rqs.tcl.values import to_str
+from rqs.tcl.values import join_list, to_str
 
 
-def wrong_args(usage):
-    """Tcl's wrong-number-of-arguments error for a command's usage line."""
-    return TclError(f'wrong # args: should be "{usage}"', "TCL WRONGARGS")
+def wrong_args(usage, code="TCL WRONGARGS"):
+    """Tcl's wrong-number-of-arguments error for a command's usage line
+    (`clock`, written in Tcl, reports the code CLOCK wrongNumArgs)."""
+    return TclError(f'wrong # args: should be "{usage}"', code)
 
 
 def choice_list(names):
@@ -47,56 +47,70 @@ def prefix_matches(word, names):
     return [n for n in names if n.startswith(word)] if word else []
 
 
-def get_index(word, names, what="option", code=None):
-    """Resolve `word` to one of `names` (an exact match or a unique prefix),
-    else raise Tcl_GetIndexFromObj's error: 'bad WHAT "word": must be ...'
-    or 'ambiguous WHAT ...', errorcode TCL LOOKUP INDEX WHAT word (or
-    `code` where a command reports another)."""
-    hits = prefix_matches(word, names)
+def get_index(word, names, what="option", exact=False, code=None):
+    """Resolve `word` to one of `names` (an exact match or, unless `exact`,
+    a unique prefix), else raise Tcl_GetIndexFromObj's error:
+    'bad WHAT "word": must be ...' or 'ambiguous WHAT ...', errorcode
+    TCL LOOKUP INDEX WHAT word (or `code` where a command reports another)."""
+    hits = [word] if word in names else [] if exact else prefix_matches(word, names)
     if len(hits) == 1:
         return hits[0]
-    kind = "ambiguous" if hits else "bad"
-    raise TclError(f'{kind} {what} "{word}": must be {choice_list(names)}',
-                   code if code is not None else f"TCL LOOKUP INDEX {what} {word}")
+    raise index_error(word, names, what, "ambiguous" if hits else "bad", code)
+
+
+def get_switch(word, names):
+    """The rule of the commands Tcl compiles (regexp, regsub, string
+    compare/equal/match/map): a switch abbreviated to two characters or
+    more that names one of `names`; anything else, ambiguous too, is a
+    'bad option' error."""
+    hits = prefix_matches(word, names) if len(word) > 1 else []
+    if len(hits) != 1:
+        raise index_error(word, names)
+    return hits[0]
+
+
+def index_error(word, names, what="option", kind="bad", code=None):
+    """The error get_index raises, for commands with their own matching rule."""
+    return TclError(f'{kind} {what} "{word}": must be {choice_list(names)}',
+                    code if code is not None else
+                    join_list(["TCL", "LOOKUP", "INDEX", what, word]))
 
 
 def unknown_subcommand(word, names):
     """The error of an ensemble for a word that selects none of `names`."""
     return TclError(f'unknown or ambiguous subcommand "{word}": must be '
-                    f"{choice_list(names)}", f"TCL LOOKUP SUBCOMMAND {word}")
+                    f"{choice_list(names)}", join_list(["TCL", "LOOKUP", "SUBCOMMAND", word]))
 
 
-class Ensemble:
-    """A command made of subcommands (TclMakeEnsemble): `table` maps each
-    full subcommand name to `func(interp, argv)`, argv the whole command.
-    `names` is the list the error message shows (default: sorted table
-    keys); a name listed but not in the table is a subcommand Tcl has and
-    rqs does not.  An instance is itself the command function.  With
-    `skip`, a subcommand gets argv[skip:] instead of the whole command."""
+def make_ensemble(name, table, names=None, skip=0):
+    """A command made of subcommands (TclMakeEnsemble).  `table` maps each
+    full subcommand name to `func(interp, argv)`, argv the whole command
+    (argv[skip:] with `skip`).  `names` is the list the error message shows
+    (default: the sorted table keys); a name listed but not in the table
+    is a subcommand Tcl has and rqs does not.  The result is the command
+    function; its `.subcommands` is the table."""
+    table = dict(table)
+    names = sorted(table) if names is None else list(names)
+    usage = f"{name} subcommand ?arg ...?"
 
-    def __init__(self, name, table, names=None, skip=0):
-        self.name = name
-        self.skip = skip
-        self.table = dict(table)
-        self.names = sorted(self.table) if names is None else list(names)
-        self.usage = f"{name} subcommand ?arg ...?"
-
-    def lookup(self, word):
-        """The function of subcommand `word` (full name or unique prefix)."""
-        func = self.table.get(word)
-        if func is not None:
-            return func
-        hits = prefix_matches(word, self.names)
+    def lookup(word):
+        hits = prefix_matches(word, names)
         if len(hits) != 1:
-            raise unknown_subcommand(word, self.names)
-        func = self.table.get(hits[0])
+            raise unknown_subcommand(word, names)
+        func = table.get(hits[0])
         if func is None:
-            raise TclError(f"{self.name} {hits[0]} is not supported by rqs", "RQS UNSUPPORTED")
+            raise TclError(f"{name} {hits[0]} is not supported by rqs", "RQS UNSUPPORTED")
         return func
 
-    def __call__(self, interp, argv):
+    def ensemble(interp, argv):
         if len(argv) < 2:
-            raise wrong_args(self.usage)
+            raise wrong_args(usage)
         word = argv[1]
-        func = self.lookup(word if word.__class__ is str else to_str(word))
-        return func(interp, argv[self.skip:] if self.skip else argv)
+        func = table.get(word) if word.__class__ is str else None
+        if func is None:
+            func = lookup(to_str(word))
+        return func(interp, argv[skip:] if skip else argv)
+
+    ensemble.subcommands = table
+    ensemble.__name__ = ensemble.__qualname__ = "cmd_" + name
+    return ensemble

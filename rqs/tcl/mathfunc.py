@@ -10,6 +10,7 @@ import math
 import time
 
 from rqs.tcl import arith as E
+from rqs.tcl.cmdargs import wrong_args
 from rqs.tcl.errors import TclError
 from rqs.tcl.values import parse_number, to_bool, to_str
 
@@ -383,7 +384,7 @@ def _opcmd(op):
     name = f"::tcl::mathop::{op}"
 
     def wrong(usage):
-        return TclError(f'wrong # args: should be "{name} {usage}"', "TCL WRONGARGS")
+        return wrong_args(f"{name} {usage}")
 
     if op in ("+", "*", "&", "|", "^"):
         ident = {"+": 0, "*": 1, "&": -1, "|": 0, "^": 0}[op]

@@ -10,6 +10,7 @@ and `value for "-low" missing`.  An option may be abbreviated to any
 unique prefix, as with Tcl_GetIndexFromObj.
 """
 
+from rqs.tcl.cmdargs import choice_list, get_index  # noqa: F401 (choice_list: API)
 from rqs.tcl.errors import TclError
 from rqs.tcl.values import get_bool, get_double, get_int, split_list
 
@@ -75,24 +76,10 @@ def choice(*words):
     return Kind(1, convert, "one of " + ", ".join(words))
 
 
-def choice_list(names):
-    names = list(names)
-    if len(names) == 1:
-        return names[0]
-    if len(names) == 2:
-        return f"{names[0]} or {names[1]}"
-    return ", ".join(names[:-1]) + ", or " + names[-1]
-
-
 def match_choice(word, names, what="option"):
-    """Exact match or unique prefix of one of `names`, else Tcl's 'bad ...' error."""
-    if word in names:
-        return word
-    matches = [n for n in names if word and n.startswith(word)]
-    if len(matches) == 1:
-        return matches[0]
-    adjective = "ambiguous" if len(matches) > 1 else "bad"
-    raise TclError(f'{adjective} {what} "{word}": must be {choice_list(sorted(names))}')
+    """Exact match or unique prefix of one of `names` (listed sorted in the
+    error), else Tcl's 'bad ...' / 'ambiguous ...' error."""
+    return get_index(word, sorted(names), what)
 
 
 def parse_options(argv, spec, start=1):
