@@ -87,7 +87,10 @@ def test_oblique_resampling_is_exact_for_a_linear_field(tmp_path):
     affine[:3, 3] = (4, -3, 1)
     ijk = np.indices((12, 10, 6)).reshape(3, -1)
     world = affine[:3, :3] @ ijk + affine[:3, 3:]
-    field = (lambda x, y, z: 100 + 2 * x - 3 * y + 0.5 * z)
+
+    def field(x, y, z):
+        return 100 + 2 * x - 3 * y + 0.5 * z
+
     data = field(*world).reshape(12, 10, 6)
     volume = read_nifti(_save(tmp_path / 'oblique.nii', data, affine), resample=True)
     assert volume.meta['resampled'] is True

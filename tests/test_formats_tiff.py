@@ -56,7 +56,8 @@ def test_colour_and_unsupported_datatypes(tmp_path):
     tifffile.imwrite(tmp_path / 'rgb.tif', np.zeros((3, 4, 5, 3), np.uint8), photometric='rgb')
     with pytest.raises(FileFormatError, match=r'rgb.tif: has colour'):
         read_tiff(tmp_path / 'rgb.tif')
-    tifffile.imwrite(tmp_path / 'c.tif', np.zeros((3, 4, 5), np.complex64), photometric='minisblack')
+    tifffile.imwrite(tmp_path / 'c.tif', np.zeros((3, 4, 5), np.complex64),
+                     photometric='minisblack')
     with pytest.raises(FileFormatError, match=r'c.tif: has samples of type complex64'):
         read_tiff(tmp_path / 'c.tif')
     tifffile.imwrite(tmp_path / 'flat.tif', np.zeros((4, 5), np.uint8))

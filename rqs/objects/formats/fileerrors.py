@@ -39,7 +39,8 @@ def reading(path, what):
     except OSError as err:
         if err.errno is not None:
             other = getattr(err, 'filename', None)
-            where = f' ({other})' if other and os.path.abspath(other) != os.path.abspath(path) else ''
+            elsewhere = other and os.path.abspath(other) != os.path.abspath(path)
+            where = f' ({other})' if elsewhere else ''
             raise FileAccessError(path, reason(err) + where) from None
         text = str(err)
         if 'gzip' in text.lower() or 'compressed' in text.lower():

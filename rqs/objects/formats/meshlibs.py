@@ -35,7 +35,8 @@ def to_pyvista(vertices, faces, normals=None, point_data=None, lines=None):
     pyvista = require('pyvista', 'to_pyvista')
     mesh = mesh_data(vertices, faces, normals, point_data, lines)
     faces = flat_cells(mesh.connectivity, mesh.offsets) if len(mesh.offsets) else None
-    lines = flat_cells(mesh.line_connectivity, mesh.line_offsets) if len(mesh.line_offsets) else None
+    lines = (flat_cells(mesh.line_connectivity, mesh.line_offsets) if len(mesh.line_offsets)
+             else None)
     poly = pyvista.PolyData(mesh.vertices.copy(), faces=faces, lines=lines)
     for name, values in mesh.point_data.items():
         poly.point_data[name] = values

@@ -104,7 +104,7 @@ def write_nifti(path, data, spacing=(1.0, 1.0, 1.0), origin=(0.0, 0.0, 0.0), uni
     affine = nifti_affine(spacing, origin, space)
     kind = nib.Nifti2Image if max(data.shape) > 32767 else nib.Nifti1Image
     image = kind(np.transpose(data, (2, 1, 0)), affine)
-    image.header.set_xyzt_units(xyz={'mm': 'mm', 'm': 'meter', 'um': 'micron'}.get(units, 'unknown'))
+    image.header.set_xyzt_units(xyz={v: k for k, v in _UNITS.items()}.get(units, 'unknown'))
     image.set_sform(affine, code='scanner')
     image.set_qform(affine, code='scanner')
     with atomic_path(path) as tmp:

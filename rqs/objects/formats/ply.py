@@ -8,7 +8,8 @@ per-vertex scalar MeshLab shows and colours by (Render > Color > Per Vertex,
 Filters > Quality), given as an array or as the name of one of `point_data`'s;
 red green blue (alpha) (uchar) when `colors` (n, 3|4 uint8, e.g. an error image
 through the current colormap) are given; then every other point-data array as a
-property of its own type (2-D arrays as NAME_0, NAME_1, ...). face: vertex_indices.
+property of its own type (2-D arrays as NAME_0, NAME_1, ...; blanks in names
+become '_', as PLY names are single ASCII words). face: vertex_indices.
 """
 
 import numpy as np
@@ -34,11 +35,12 @@ def write_ply(path, vertices, faces=None, normals=None, point_data=None, quality
         columns += [(axis, mesh.normals[:, i], 'f8') for i, axis in enumerate(('nx', 'ny', 'nz'))]
     others = dict(mesh.point_data)
     if quality is not None:
-        values = others.pop(quality) if isinstance(quality, str) and quality in others else quality
-        values = np.asarray(values, dtype=np.float64)
-        if isinstance(quality, str) and quality not in mesh.point_data:
-            raise InputError(f'quality "{quality}" is not one of the point data '
-                             f'({", ".join(mesh.point_data) or "none"})')
+        if isinstance(quality, str):
+            if quality not in others:
+                raise InputError(f'quality "{quality}" is not one of the point data '
+                                 f'({", ".join(mesh.point_data) or "none"})')
+            quality = others.pop(quality)
+        values = np.asarray(quality, dtype=np.float64)
         if values.shape != (n,):
             raise InputError(f'quality must have one value per vertex ({n}), not {values.shape}')
         columns.append(('quality', values, 'f4'))
@@ -50,6 +52,7 @@ def write_ply(path, vertices, faces=None, normals=None, point_data=None, quality
         names = ('red', 'green', 'blue', 'alpha')[:colors.shape[1]]
         columns += [(c, colors[:, i], 'u1') for i, c in enumerate(names)]
     for name, values in others.items():
+        name = _ply_name(name)
         kind = _PLY_TYPES[values.dtype.name]
         if values.ndim == 1:
             columns.append((name, values, kind))
@@ -64,12 +67,20 @@ def write_ply(path, vertices, faces=None, normals=None, point_data=None, quality
         vertex[name] = values
     sizes = np.diff(mesh.offsets, prepend=0)
     length_type = 'u1' if sizes.max(initial=0) < 256 else 'u4'
-    face = PlyElement.describe(_faces(mesh, sizes), 'face', len_types={'vertex_indices': length_type},
+    face = PlyElement.describe(_faces(mesh, sizes), 'face',
+                               len_types={'vertex_indices': length_type},
                                val_types={'vertex_indices': 'i4'})
     ply = PlyData([PlyElement.describe(vertex, 'vertex'), face], text=not binary,
                   comments=['written by rqs'])
     with atomic_write(path) as f:
         ply.write(f)
+
+
+def _ply_name(name):
+    """PLY names are ASCII words: blanks become '_'."""
+    if not name.isascii():
+        raise InputError(f'point data "{name}": PLY property names must be ASCII')
+    return '_'.join(name.split()) if name.strip() else '_'
 
 
 def _faces(mesh, sizes):

@@ -36,7 +36,8 @@ def read_tiff(path, frame=None):
             page = tif.pages[0]
             imagej = tif.imagej_metadata or {}
             resolution = (_ratio(page.tags, 'XResolution'), _ratio(page.tags, 'YResolution'))
-            unit_code = int(page.tags['ResolutionUnit'].value) if 'ResolutionUnit' in page.tags else 2
+            tags = page.tags
+            unit_code = int(tags['ResolutionUnit'].value) if 'ResolutionUnit' in tags else 2
     check_dtype(path, data.dtype)
     data = _stack(path, data, axes)
     data = data[frame_index(path, data.shape, frame)]

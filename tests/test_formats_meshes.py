@@ -1,0 +1,172 @@
+"""Mesh export with per-vertex data, read back by the viewers' own readers: VTK's
+XML and legacy PolyData readers (ParaView's), plyfile, VTK's PLY reader and, where
+installed, MeshLab itself (pymeshlab); and the trimesh / PyVista conversions."""
+
+import numpy as np
+import pytest
+
+from rqs.errors import InputError
+from rqs.objects.formats import (from_pyvista, from_trimesh, to_pyvista, to_trimesh, write_ply,
+                                 write_vtk, write_vtp)
+
+vtk = pytest.importorskip('vtk')
+from vtk.util.numpy_support import vtk_to_numpy  # noqa: E402
+
+RNG = np.random.default_rng(19)
+
+
+@pytest.fixture(scope='module')
+def sphere():
+    """A marching-cubes sphere (scikit-image) with an error image and band ends."""
+    measure = pytest.importorskip('skimage.measure')
+    z, y, x = np.mgrid[-1:1:24j, -1:1:24j, -1:1:24j]
+    vertices, faces, normals, _ = measure.marching_cubes(x * x + y * y + z * z, 0.5)
+    error = np.linalg.norm(vertices - vertices.mean(0), axis=1)
+    point_data = {'error': error, 'band': RNG.integers(0, 2, len(vertices)).astype(np.uint8),
+                  'uv coords%': RNG.random((len(vertices), 2)).astype(np.float32),
+                  'id': np.arange(len(vertices), dtype=np.int64)}
+    return vertices.astype(np.float64), faces, normals.astype(np.float64), point_data
+
+
+def _read(reader, path):
+    reader.SetFileName(str(path))
+    reader.Update()
+    return reader.GetOutput()
+
+
+def _check_polydata(poly, vertices, faces, normals, point_data, lines=None):
+    np.testing.assert_array_equal(vtk_to_numpy(poly.GetPoints().GetData()), vertices)
+    polys = poly.GetPolys()
+    np.testing.assert_array_equal(vtk_to_numpy(polys.GetConnectivityArray()),
+                                  np.concatenate([np.ravel(f) for f in faces]))
+    np.testing.assert_array_equal(np.diff(vtk_to_numpy(polys.GetOffsetsArray())),
+                                  [len(f) for f in faces])
+    data = poly.GetPointData()
+    np.testing.assert_array_equal(vtk_to_numpy(data.GetNormals()), normals)
+    assert data.GetNormals().GetName() == 'Normals'
+    for name, values in point_data.items():
+        array = data.GetArray(name)
+        assert array is not None, name
+        back = vtk_to_numpy(array)
+        assert back.dtype == values.dtype
+        np.testing.assert_array_equal(back.reshape(values.shape), values)
+    if lines is not None:
+        np.testing.assert_array_equal(vtk_to_numpy(poly.GetLines().GetConnectivityArray()),
+                                      np.concatenate(lines))
+
+
+@pytest.mark.parametrize('writer, reader, name', [
+    (write_vtp, 'vtkXMLPolyDataReader', 'm.vtp'), (write_vtk, 'vtkPolyDataReader', 'm.vtk')])
+def test_vtk_readers_see_every_array_with_its_values(tmp_path, sphere, writer, reader, name):
+    vertices, faces, normals, point_data = sphere
+    writer(tmp_path / name, vertices, faces, normals, point_data)
+    _check_polydata(_read(getattr(vtk, reader)(), tmp_path / name), vertices, faces, normals,
+                    point_data)
+
+
+@pytest.mark.parametrize('writer, reader, name', [
+    (write_vtp, 'vtkXMLPolyDataReader', 'p.vtp'), (write_vtk, 'vtkPolyDataReader', 'p.vtk')])
+def test_mixed_polygons_and_loops(tmp_path, writer, reader, name):
+    vertices = RNG.random((7, 3))
+    faces = [[0, 1, 2, 3], [3, 4, 5], [0, 5, 6, 1, 2]]
+    lines = [[0, 1, 2, 0], [4, 5, 6]]
+    data = {'v': RNG.random(7)}
+    writer(tmp_path / name, vertices, faces, vertices, data, lines)
+    _check_polydata(_read(getattr(vtk, reader)(), tmp_path / name), vertices, faces, vertices,
+                    data, lines)
+
+
+def test_ply_quality_and_colours(tmp_path, sphere):
+    from plyfile import PlyData
+
+    vertices, faces, normals, point_data = sphere
+    colors = RNG.integers(0, 256, (len(vertices), 3)).astype(np.uint8)
+    write_ply(tmp_path / 'e.ply', vertices, faces, normals, point_data, quality='error',
+              colors=colors)
+    vertex = PlyData.read(str(tmp_path / 'e.ply'))['vertex'].data
+    np.testing.assert_array_equal(vertex['quality'], point_data['error'].astype(np.float32))
+    np.testing.assert_array_equal(np.stack([vertex['red'], vertex['green'], vertex['blue']], 1),
+                                  colors)
+    np.testing.assert_array_equal(vertex['band'], point_data['band'])
+    np.testing.assert_array_equal(vertex['uv_coords%_1'], point_data['uv coords%'][:, 1])
+    assert 'error' not in vertex.dtype.names            # it is the quality
+    poly = _read(vtk.vtkPLYReader(), tmp_path / 'e.ply')   # VTK keeps colours and normals
+    np.testing.assert_array_equal(vtk_to_numpy(poly.GetPointData().GetArray('RGB')), colors)
+    np.testing.assert_allclose(vtk_to_numpy(poly.GetPointData().GetNormals()), normals,
+                               rtol=1e-6)
+    assert poly.GetNumberOfPolys() == len(faces)
+
+
+def test_meshlab_reads_quality_and_colours(tmp_path, sphere):
+    pymeshlab = pytest.importorskip('pymeshlab')
+    vertices, faces, normals, point_data = sphere
+    colors = RNG.integers(0, 256, (len(vertices), 3)).astype(np.uint8)
+    write_ply(tmp_path / 'e.ply', vertices, faces, normals, point_data, quality='error',
+              colors=colors)
+    meshes = pymeshlab.MeshSet()
+    meshes.load_new_mesh(str(tmp_path / 'e.ply'))
+    mesh = meshes.current_mesh()
+    assert (mesh.vertex_number(), mesh.face_number()) == (len(vertices), len(faces))
+    assert mesh.has_vertex_scalar()
+    np.testing.assert_allclose(mesh.vertex_scalar_array(), point_data['error'], rtol=1e-6)
+    np.testing.assert_allclose(mesh.vertex_color_matrix()[:, :3] * 255, colors, atol=1e-3)
+
+
+def test_ply_quality_may_be_an_array_and_a_bad_one_is_refused(tmp_path):
+    vertices, faces = RNG.random((4, 3)), [[0, 1, 2], [0, 2, 3]]
+    write_ply(tmp_path / 'q.ply', vertices, faces, quality=np.arange(4.0))
+    with pytest.raises(InputError, match='quality "nope" is not one of the point data'):
+        write_ply(tmp_path / 'q.ply', vertices, faces, quality='nope')
+    with pytest.raises(InputError, match=r'colors must be \(4, 3\) or \(4, 4\) uint8'):
+        write_ply(tmp_path / 'q.ply', vertices, faces, colors=np.zeros((4, 3)))
+
+
+@pytest.mark.parametrize('writer', [write_vtp, write_vtk, write_ply])
+@pytest.mark.parametrize('arguments, message', [
+    ((np.zeros((4, 2)), [[0, 1, 2]]), r'vertices must be an \(n, 3\) array'),
+    ((np.zeros((4, 3)), [[0, 1, 4]]), r'faces refer to vertex 4, but there are 4 vertices'),
+    ((np.zeros((4, 3)), [[0, 1]]), r'faces needs at least 3 vertices'),
+    ((np.zeros((4, 3)), [[0, 1, 2]], np.zeros((3, 3))), r'normals must be \(4, 3\)'),
+    ((np.zeros((4, 3)), [[0, 1, 2]], None, {'e': np.zeros(5)}), 'point data "e" must have one')])
+def test_bad_meshes_are_refused_and_the_old_file_kept(tmp_path, writer, arguments, message):
+    (tmp_path / 'old').write_bytes(b'old')
+    with pytest.raises(InputError, match=message):
+        writer(tmp_path / 'old', *arguments)
+    assert (tmp_path / 'old').read_bytes() == b'old'
+
+
+def test_trimesh_round_trip(sphere):
+    trimesh = pytest.importorskip('trimesh')
+    vertices, faces, normals, point_data = sphere
+    mesh = to_trimesh(vertices, faces, normals, point_data)
+    assert isinstance(mesh, trimesh.Trimesh)
+    np.testing.assert_array_equal(mesh.faces, faces)
+    np.testing.assert_array_equal(mesh.vertex_normals, normals)
+    np.testing.assert_array_equal(mesh.vertex_attributes['error'], point_data['error'])
+    back = from_trimesh(mesh)
+    np.testing.assert_array_equal(back.vertices, vertices)
+    np.testing.assert_array_equal(np.reshape(back.connectivity, (-1, 3)), faces)
+    np.testing.assert_array_equal(back.point_data['band'], point_data['band'])
+
+
+def test_trimesh_fans_polygons_keeping_the_area():
+    pytest.importorskip('trimesh')
+    square = np.array([[0, 0, 0], [2, 0, 0], [2, 3, 0], [0, 3, 0], [1, 4, 0]], float)
+    mesh = to_trimesh(square, [[0, 1, 2, 3], [3, 2, 4]])
+    assert len(mesh.faces) == 3 and mesh.area == pytest.approx(6 + 1)
+
+
+def test_pyvista_round_trip(sphere):
+    pyvista = pytest.importorskip('pyvista')
+    vertices, faces, normals, point_data = sphere
+    lines = [[0, 1, 2, 0]]
+    poly = to_pyvista(vertices, faces, normals, point_data, lines)
+    assert isinstance(poly, pyvista.PolyData)
+    assert poly.n_points == len(vertices) and poly.n_lines == 1
+    np.testing.assert_array_equal(poly.point_data['error'], point_data['error'])
+    np.testing.assert_array_equal(poly.point_normals, normals)
+    back = from_pyvista(poly)
+    np.testing.assert_array_equal(np.reshape(back.connectivity, (-1, 3)), faces)
+    np.testing.assert_array_equal(back.normals, normals)
+    np.testing.assert_array_equal(back.point_data['uv coords%'], point_data['uv coords%'])
+    assert 'Normals' not in back.point_data and [list(line) for line in back.lines] == lines
