@@ -8,7 +8,7 @@ rqs.tcl.compile_control; they share catch_result and run_try with these.
 
 from rqs.tcl.cmdargs import get_index, wrong_args
 from rqs.tcl.errors import TclControl, TclError
-from rqs.tcl.execute import BREAK, CONTINUE, RETURN, Sig
+from rqs.tcl.execute import BREAK, CONTINUE, RETURN, Sig, loop_exit
 from rqs.tcl.regex import compile_regex
 from rqs.tcl.strmatch import string_match
 from rqs.tcl.values import TclDict, make_list, parse_int, to_dict, to_list, to_str
@@ -125,11 +125,8 @@ def cmd_while(interp, argv):
     f = interp.frame
     while cond(f):
         r = body(f)
-        if r.__class__ is Sig:
-            if r is BREAK:
-                break
-            if r is RETURN:
-                return r
+        if r.__class__ is Sig and r is not CONTINUE:
+            return loop_exit(r)
         r = None
     return ""
 
@@ -147,18 +144,12 @@ def cmd_for(interp, argv):
     nxt = _Script(interp, nxt, '"for" loop-end command')
     while cond(f):
         r = body(f)
-        if r.__class__ is Sig:
-            if r is BREAK:
-                break
-            if r is RETURN:
-                return r
+        if r.__class__ is Sig and r is not CONTINUE:
+            return loop_exit(r)
         r = None
         r = nxt(f)
-        if r.__class__ is Sig:
-            if r is BREAK:
-                break
-            if r is RETURN:
-                return r
+        if r.__class__ is Sig and r is not CONTINUE:
+            return loop_exit(r)
         r = None
     return ""
 
@@ -199,11 +190,8 @@ def cmd_foreach(interp, argv):
     for r_i in range(rounds):
         _assign_round(interp, varlists, lists, r_i)
         r = body(f)
-        if r.__class__ is Sig:
-            if r is BREAK:
-                break
-            if r is RETURN:
-                return r
+        if r.__class__ is Sig and r is not CONTINUE:
+            return loop_exit(r)
     return ""
 
 
@@ -216,13 +204,10 @@ def cmd_lmap(interp, argv):
     for r_i in range(rounds):
         _assign_round(interp, varlists, lists, r_i)
         r = body(f)
-        if r.__class__ is Sig:
-            if r is BREAK:
-                break
-            if r is RETURN:
-                return r
-            continue
-        out.append(r)
+        if r.__class__ is not Sig:
+            out.append(r)
+        elif r is not CONTINUE:
+            return loop_exit(r, make_list(out))
     return make_list(out)
 
 

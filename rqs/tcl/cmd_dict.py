@@ -8,7 +8,8 @@ TclDict through `interp.update_dict` and mutate it in place, so 200,000
 """
 
 from rqs.tcl.cmdargs import make_ensemble, wrong_args
-from rqs.tcl.errors import TclError, TclBreak, TclContinue
+from rqs.tcl.errors import TclError
+from rqs.tcl.execute import CONTINUE, Sig, loop_exit
 from rqs.tcl.strmatch import string_match
 from rqs.tcl.values import (TclDict, to_str, to_list, make_dict, make_list, to_int, to_bool)
 from rqs.tcl.values import to_dict as _values_to_dict
@@ -85,13 +86,12 @@ def _check_path(d, keys, final_must_exist=False):
             d = to_dict(d[ks])
 
 
-def _eval_body(interp, body, context=None, tail=None):
+def _eval_body(interp, body, tail):
     """Run a body; `tail` is a fixed errorInfo line such as '(body of "dict with")'."""
     try:
-        return interp.eval_body(body, context)
+        return interp.eval_body(body)
     except TclError as e:
-        if tail is not None and e.errorinfo is not None:
-            e.errorinfo += f"\n    {tail}"
+        e.errorinfo += f"\n    {tail}"
         raise
 
 
@@ -167,12 +167,11 @@ def _dict_filter(interp, argv):
     for k, v in list(d.items()):
         interp.set_value(kname, k)
         interp.set_value(vname, v)
-        try:
-            result = _eval_body(interp, body, '"dict filter" script')
-        except TclBreak:
-            break
-        except TclContinue:
-            continue
+        result = interp.run_body(body, '"dict filter" script')
+        if result.__class__ is Sig:
+            if result is CONTINUE:
+                continue
+            return loop_exit(result, make_dict(out))
         if to_bool(result):
             out[k] = v
     return make_dict(out)
@@ -187,12 +186,9 @@ def _dict_for(interp, argv):
     for k, v in list(d.items()):
         interp.set_value(kname, k)
         interp.set_value(vname, v)
-        try:
-            _eval_body(interp, body, '"dict for" body')
-        except TclBreak:
-            break
-        except TclContinue:
-            continue
+        r = interp.run_body(body, '"dict for" body')
+        if r.__class__ is Sig and r is not CONTINUE:
+            return loop_exit(r, None)
     return None
 
 
@@ -326,12 +322,11 @@ def _dict_map(interp, argv):
     for k, v in list(d.items()):
         interp.set_value(kname, k)
         interp.set_value(vname, v)
-        try:
-            result = _eval_body(interp, body, '"dict map" body')
-        except TclBreak:
-            return ""
-        except TclContinue:
-            continue
+        result = interp.run_body(body, '"dict map" body')
+        if result.__class__ is Sig:
+            if result is CONTINUE:
+                continue
+            return loop_exit(result)
         # the key is what the key variable holds after the body
         out[to_str(interp.get_value(kname))] = result
     return make_dict(out)
@@ -432,7 +427,7 @@ def _dict_update(interp, argv):
         if key in d:
             interp.set_value(var, d[key])
     try:
-        result = _eval_body(interp, argv[-1], tail='(body of "dict update")')
+        result = _eval_body(interp, argv[-1], '(body of "dict update")')
     finally:
         if interp.var_exists(name):
             td = interp.update_dict(name)
@@ -455,7 +450,7 @@ def _dict_with(interp, argv):
     for key, value in inner.items():
         interp.set_value(key, value)
     try:
-        result = _eval_body(interp, argv[-1], tail='(body of "dict with")')
+        result = _eval_body(interp, argv[-1], '(body of "dict with")')
     finally:
         if interp.var_exists(name):
             td = interp.update_dict(name)

@@ -10,8 +10,8 @@ does for compiled code.
 from rqs.tcl import expr as E
 from rqs.tcl.arith import truth
 from rqs.tcl.cmd_control import catch_result, parse_try, run_try
-from rqs.tcl.errors import TclBreak, TclContinue, TclControl, TclError, TclReturn
-from rqs.tcl.execute import BREAK, CONTINUE, RETURN, Sig, log_error
+from rqs.tcl.errors import TclControl, TclError
+from rqs.tcl.execute import BREAK, CONTINUE, RETURN, Sig, log_error, loop_exit
 from rqs.tcl.strmatch import string_match
 from rqs.tcl.values import TclList, parse_list, to_list, to_str
 
@@ -212,17 +212,10 @@ def compile_while(compiler, words, src, nl, base, in_proc, generic):
                     if not e.logged:
                         log_error(e, bt, bl)
                     raise
-                except TclBreak:
-                    break
-                except TclContinue:
-                    continue
-                except TclReturn as e:
-                    return interp.control_signal(e)
-                if r.__class__ is Sig:
-                    if r is BREAK:
-                        break
-                    if r is RETURN:
-                        return r
+                except TclControl as e:
+                    r = interp.control_signal(e)
+                if r.__class__ is Sig and r is not CONTINUE:
+                    return loop_exit(r)
                 r = None
             return ""
         return while_single
@@ -233,17 +226,10 @@ def compile_while(compiler, words, src, nl, base, in_proc, generic):
         while cond(f):
             try:
                 r = body(f)
-            except TclBreak:
-                break
-            except TclContinue:
-                continue
-            except TclReturn as e:
-                return interp.control_signal(e)
-            if r.__class__ is Sig:
-                if r is BREAK:
-                    break
-                if r is RETURN:
-                    return r
+            except TclControl as e:
+                r = interp.control_signal(e)
+            if r.__class__ is Sig and r is not CONTINUE:
+                return loop_exit(r)
             r = None
         return ""
     return while_
@@ -280,17 +266,10 @@ def compile_for(compiler, words, src, nl, base, in_proc, generic):
                     if not e.logged:
                         log_error(e, bt, bl)
                     raise
-                except TclBreak:
-                    break
-                except TclContinue:
-                    r = None
-                except TclReturn as e:
-                    return interp.control_signal(e)
-                if r.__class__ is Sig:
-                    if r is BREAK:
-                        break
-                    if r is RETURN:
-                        return r
+                except TclControl as e:
+                    r = interp.control_signal(e)
+                if r.__class__ is Sig and r is not CONTINUE:
+                    return loop_exit(r)
                 r = None
                 try:
                     r = sc(f)
@@ -298,11 +277,8 @@ def compile_for(compiler, words, src, nl, base, in_proc, generic):
                     if not e.logged:
                         log_error(e, st_, sl)
                     raise
-                if r.__class__ is Sig:
-                    if r is BREAK:
-                        break
-                    if r is RETURN:
-                        return r
+                if r.__class__ is Sig and r is not CONTINUE:
+                    return loop_exit(r)
                 r = None
             return ""
         return for_single
@@ -316,24 +292,14 @@ def compile_for(compiler, words, src, nl, base, in_proc, generic):
         while cond(f):
             try:
                 r = body(f)
-            except TclBreak:
-                break
-            except TclContinue:
-                r = None
-            except TclReturn as e:
-                return interp.control_signal(e)
-            if r.__class__ is Sig:
-                if r is BREAK:
-                    break
-                if r is RETURN:
-                    return r
+            except TclControl as e:
+                r = interp.control_signal(e)
+            if r.__class__ is Sig and r is not CONTINUE:
+                return loop_exit(r)
             r = None
             r = step(f)
-            if r.__class__ is Sig:
-                if r is BREAK:
-                    break
-                if r is RETURN:
-                    return r
+            if r.__class__ is Sig and r is not CONTINUE:
+                return loop_exit(r)
             r = None
         return ""
     return for_
@@ -387,11 +353,7 @@ def compile_foreach(compiler, words, src, nl, base, in_proc, generic, kind="fore
                 e.errorinfo += f'\n    ("{kind}" body line {e.line})'
                 e.logged = False
             raise
-        except TclBreak:
-            return BREAK
-        except TclContinue:
-            return CONTINUE
-        except TclReturn as e:
+        except TclControl as e:
             return interp.control_signal(e)
 
     if single:
@@ -410,13 +372,11 @@ def compile_foreach(compiler, words, src, nl, base, in_proc, generic, kind="fore
                 else:
                     write_var(f, name, x)
                 r = run_body(f)
-                if r.__class__ is Sig:
-                    if r is BREAK:
-                        break
-                    if r is RETURN:
-                        return r
-                elif collect:
-                    out.append(r)
+                if r.__class__ is not Sig:
+                    if collect:
+                        out.append(r)
+                elif r is not CONTINUE:
+                    return loop_exit(r, TclList(out) if collect else "")
                 r = None
             return TclList(out) if collect else ""
         return foreach1
@@ -436,13 +396,11 @@ def compile_foreach(compiler, words, src, nl, base, in_proc, generic, kind="fore
                     idx = r_i * len(names) + j
                     write_var(f, nm, items[idx] if idx < len(items) else "")
             r = run_body(f)
-            if r.__class__ is Sig:
-                if r is BREAK:
-                    break
-                if r is RETURN:
-                    return r
-            elif collect:
-                out.append(r)
+            if r.__class__ is not Sig:
+                if collect:
+                    out.append(r)
+            elif r is not CONTINUE:
+                return loop_exit(r, TclList(out) if collect else "")
             r = None
         return TclList(out) if collect else ""
     return foreachn

@@ -90,3 +90,16 @@ def command_exception(interp, exc, argv):
     if isinstance(exc, RecursionError):
         raise TclError("too many nested evaluations (infinite loop?)", "TCL LIMIT STACK")
     raise internal_error(exc, argv)
+
+
+def loop_exit(sig, result=""):
+    """What a loop returns when its body (or step) ended with `sig`, BREAK or
+    RETURN (CONTINUE just goes on with the next round): the loop's own
+    result after `break`, the signal itself for `return`.  Every loop
+    writes its body's outcome as
+
+        r = body(f)
+        if r.__class__ is Sig and r is not CONTINUE:
+            return loop_exit(r)
+    """
+    return result if sig is BREAK else sig

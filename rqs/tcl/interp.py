@@ -20,10 +20,9 @@ import sys
 from rqs.tcl import builtins
 from rqs.tcl.cmd_proc import source_file
 from rqs.tcl.compile import Compiler, InlineBody
-from rqs.tcl.errors import (TCL_ERROR, TclBreak, TclContinue, TclControl, TclError,
-                            TclExit)
-from rqs.tcl.execute import (BREAK, CONTINUE, RETURN, Sig, command_exception, internal_error,
-                             log_error, signal_exception)
+from rqs.tcl.errors import TCL_ERROR, TclBreak, TclContinue, TclError
+from rqs.tcl.execute import (BREAK, CONTINUE, RETURN, Sig, command_exception, log_error,
+                             signal_exception)
 from rqs.tcl.state import EnvArray, Frame, Namespace, Command, Var, split_var
 from rqs.tcl.values import (TclDict, TclList, to_dict, to_list, to_str, make_list)
 
@@ -304,28 +303,27 @@ class Interp:
         return to_str(self.eval_value(script))
 
     def eval_value(self, script, frame=None):
+        """eval returning the result value (not its string)."""
         frame = frame or self.frame
+        return self._top_level(lambda: self.eval_unit(to_str(script), frame), [script])
+
+    def _top_level(self, run, argv, context=None):
+        """Run a top-level evaluation (eval_value, eval_value_file) as tclsh's
+        top level does: `return` gives its value, break/continue are errors,
+        and every error is recorded in ::errorInfo/::errorCode."""
         try:
-            r = self.eval_unit(to_str(script), frame)
+            try:
+                r = run()
+            except TclError:
+                raise
+            except Exception as e:
+                r = command_exception(self, e, argv)
             if r.__class__ is Sig:
-                r = self._top_signal(r)
+                r = self._top_signal(r, context)
+            return r
         except TclError as e:
             self.record_error(e)
             raise
-        except RecursionError:
-            e = TclError("too many nested evaluations (infinite loop?)", "TCL LIMIT STACK")
-            e.errorinfo = e.message
-            self.record_error(e)
-            raise e
-        except (TclExit, KeyboardInterrupt):
-            raise
-        except TclControl as e:
-            r = self._top_signal(self.control_signal(e))
-        except Exception as e:
-            err = internal_error(e, [script])
-            self.record_error(err)
-            raise err
-        return r
 
     def _top_signal(self, sig, context=None):
         if sig is BREAK or sig is CONTINUE:
@@ -367,21 +365,26 @@ class Interp:
             e.logged = False
             raise
 
-    def eval_body(self, script, context=None):
+    def run_body(self, script, context=None):
         """Evaluate a body (a loop body of a library command) at the current
-        level.  Returns its result; raises TclBreak / TclContinue /
-        TclReturn for those codes and TclError for errors.  `context` (for
-        example '"dict for" body') names it in ::errorInfo.
+        level; returns its value or signal (execute.loop_exit says what a
+        loop does with one).  `context` (for example '"dict for" body')
+        names it in ::errorInfo.
 
         Pass the body word as received (not to_str of it): inside a proc the
-        compiler hands `dict for/map/with/update` a compiled.InlineBody (a
+        compiler hands `dict for/map/with/update` a compile.InlineBody (a
         str subclass) that runs as part of the proc, as Tcl 8.6 compiles
         those bodies; a caller should then add no trace line of its own."""
         if script.__class__ is InlineBody:
             # compiled as part of the calling proc's unit: no trace line of its own
-            r = script.runner(self.frame)
-        else:
-            r = self.eval_in(to_str(script), self.frame, context)
+            return script.runner(self.frame)
+        return self.eval_in(to_str(script), self.frame, context)
+
+    def eval_body(self, script, context=None):
+        """run_body for Python code: returns the body's value; raises
+        TclBreak / TclContinue / TclReturn for those codes and TclError
+        for errors."""
+        r = self.run_body(script, context)
         if r.__class__ is Sig:
             self.signal_to_exception(r)
         return r
@@ -392,26 +395,8 @@ class Interp:
         return to_str(self.eval_value_file(path, encoding))
 
     def eval_value_file(self, path, encoding=None):
-        try:
-            r = source_file(self, path, encoding)
-            if r.__class__ is Sig:
-                r = self._top_signal(r, f'file "{path}"')
-            return r
-        except TclError as e:
-            self.record_error(e)
-            raise
-        except RecursionError:
-            e = TclError("too many nested evaluations (infinite loop?)", "TCL LIMIT STACK")
-            self.record_error(e)
-            raise e
-        except (TclExit, KeyboardInterrupt):
-            raise
-        except TclControl as e:
-            return self._top_signal(self.control_signal(e), f'file "{path}"')
-        except Exception as e:
-            err = internal_error(e, ["source", path])
-            self.record_error(err)
-            raise err
+        return self._top_level(lambda: source_file(self, path, encoding), ["source", path],
+                               f'file "{path}"')
 
     def record_error(self, e):
         if e.errorinfo is None:
