@@ -31,3 +31,13 @@ def test_a_missing_library_names_the_extra(monkeypatch, module, extra, call):
     with pytest.raises(MissingExtraError, match=rf'\[{extra}\]') as info:
         call()
     assert info.value.extra == extra
+
+
+def test_sample_files_of_installed_packages(monkeypatch):
+    from rqs.objects.formats.samples import sample_path
+
+    assert sample_path('anatomical').endswith('anatomical.nii')
+    monkeypatch.setattr('importlib.util.find_spec', lambda name: None)
+    with pytest.raises(MissingExtraError, match=r'MNI152 T1 template needs the Python package '
+                                                r'"nilearn".*\[demo\]'):
+        sample_path('mni152')
