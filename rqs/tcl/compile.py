@@ -21,14 +21,13 @@ within"); the unit's caller adds its own context line, e.g.
 inline bodies are compiled with their offset in the unit.
 """
 
-import bisect
 import gc
 
 from rqs.tcl import expr as E
 from rqs.tcl.errors import TclError
 from rqs.tcl.execute import BREAK, CONTINUE, RETURN, Sig, command_exception, log_error, \
     signal_exception
-from rqs.tcl.parser import VarRef, Word, newlines, parse_script
+from rqs.tcl.parser import Context, VarRef, Word, parse_script
 from rqs.tcl.values import to_list, to_str
 
 DIRECT = 2      # `in_proc` value for direct evaluation (a file's top level)
@@ -188,16 +187,16 @@ class Compiler:
     def _compile_script(self, src, base, in_proc, tail):
         script = parse_script(src)
         cmds, texts, lines = [], [], []
-        nl = newlines(src)
+        ctx = Context(src, base, in_proc)
         last = len(script.commands) - 1 if tail and script.error is None else -1
         for k, cmd in enumerate(script.commands):
             line = base + cmd.line
             if k == last and len(cmd.words) == 2 and cmd.words[0].literal == "return" \
                     and "return" not in self.shadowed and not cmd.words[1].expand \
                     and not (cmd.words[1].literal or "").startswith("-"):
-                cmds.append(self._tail_return(cmd.words[1], src, nl, base, in_proc))
+                cmds.append(self._tail_return(cmd.words[1], ctx))
             else:
-                cmds.append(self.compile_command(cmd, src, nl, base, in_proc))
+                cmds.append(self.compile_command(cmd, ctx))
             texts.append(cmd.text)
             lines.append(line)
         if script.error is not None:
@@ -213,9 +212,9 @@ class Compiler:
             return _make_direct_runner(cmds, texts, lines, self.interp)
         return _make_runner(cmds, texts, lines, self.interp)
 
-    def _tail_return(self, word, src, nl, base, in_proc):
-        g = self.word_getter(word, src, nl, base, in_proc)
-        generic = self.generic_command([_RETURN_WORD, word], src, nl, base, in_proc)
+    def _tail_return(self, word, ctx):
+        g = self.word_getter(word, ctx)
+        generic = self.generic_command([_RETURN_WORD, word], ctx)
         EPOCH = self.epoch
         ep = EPOCH[0]
 
@@ -225,67 +224,64 @@ class Compiler:
             return g(f)
         return tail_return
 
-    def _dict_with_body(self, words, src, nl, base, in_proc):
+    def _dict_with_body(self, words, ctx):
         """A dict command whose body word is compiled here (see InlineBody)."""
         bw = words[-1]
-        runner = self.compile_script(bw.literal, self.line_of(nl, base, bw.pos) - 1, in_proc)
+        runner = self.compile_script(bw.literal, ctx.line_of(bw.pos) - 1, ctx.in_proc)
         w = Word([bw.literal], braced=True, pos=bw.pos)
         w.literal = InlineBody(bw.literal, runner)
-        return self.generic_command(list(words[:-1]) + [w], src, nl, base, in_proc)
+        return self.generic_command(list(words[:-1]) + [w], ctx)
 
-    def line_of(self, nl, base, pos):
-        return base + bisect.bisect_left(nl, pos) + 1
-
-    def compile_command(self, cmd, src, nl, base, in_proc):
+    def compile_command(self, cmd, ctx):
         words = cmd.words
         first = words[0]
-        if in_proc is True and first.literal == "dict" and len(words) >= 4 and \
+        if ctx.in_proc is True and first.literal == "dict" and len(words) >= 4 and \
                 words[1].literal in _DICT_BODIES and words[-1].braced and \
                 not any(w.expand for w in words):
-            return self._dict_with_body(words, src, nl, base, in_proc)
+            return self._dict_with_body(words, ctx)
         if first.literal is not None and not first.expand:
             name = first.literal
             fn = self.inline.get(name)
             if fn is not None and name not in self.shadowed and \
-                    (in_proc != DIRECT or name in DIRECT_INLINED) and \
+                    (ctx.in_proc != DIRECT or name in DIRECT_INLINED) and \
                     not any(w.expand for w in words):
-                self.current = (cmd.text, base + cmd.line)
-                generic = _Lazy(lambda: self.generic_command(words, src, nl, base, in_proc))
+                self.current = (cmd.text, ctx.base + cmd.line)
+                generic = _Lazy(lambda: self.generic_command(words, ctx))
                 try:
-                    fast = fn(self, words, src, nl, base, in_proc, generic)
+                    fast = fn(self, words, ctx, generic)
                 except TclError:
                     fast = None         # the normal call reports any error at run time
                 if fast is not None:
                     return fast
-                return self.generic_command(words, src, nl, base, in_proc)
-        return self.generic_command(words, src, nl, base, in_proc)
+                return self.generic_command(words, ctx)
+        return self.generic_command(words, ctx)
 
     # -- words ----------------------------------------------------------
-    def word_getter(self, w, src, nl, base, in_proc):
+    def word_getter(self, w, ctx):
         """Closure frame -> value for one word (no expansion)."""
         if w.literal is not None:
             v = w.literal
             return lambda f: v
         parts = w.parts
         if len(parts) == 1:
-            return self.part_getter(parts[0], src, nl, base, in_proc)
-        getters = [self.part_getter(p, src, nl, base, in_proc) for p in parts]
+            return self.part_getter(parts[0], ctx)
+        getters = [self.part_getter(p, ctx) for p in parts]
 
         def concat(f):
             return "".join([to_str(g(f)) for g in getters])
         return concat
 
-    def part_getter(self, p, src, nl, base, in_proc):
+    def part_getter(self, p, ctx):
         if type(p) is str:
             return lambda f: p
         if type(p) is VarRef:
-            return self.var_getter(p, src, nl, base, in_proc)
+            return self.var_getter(p, ctx)
         # command substitution, part of the same unit
-        line0 = self.line_of(nl, base, p.pos) - 1
+        line0 = ctx.line_of(p.pos) - 1
         script = parse_script(p.script)
-        if len(script.commands) == 1 and script.error is None and in_proc != DIRECT:
+        if len(script.commands) == 1 and script.error is None and ctx.in_proc != DIRECT:
             cmd = script.commands[0]
-            c0 = self.compile_command(cmd, p.script, newlines(p.script), line0, in_proc)
+            c0 = self.compile_command(cmd, Context(p.script, line0, ctx.in_proc))
             t0, l0 = cmd.text, line0 + cmd.line
             interp = self.interp
 
@@ -302,7 +298,7 @@ class Compiler:
                     raise signal_exception(interp, r)
                 return r
             return cmdsub1
-        runner = self.compile_script(p.script, line0, in_proc)
+        runner = self.compile_script(p.script, line0, ctx.in_proc)
 
         def cmdsub(f):
             r = runner(f)
@@ -311,7 +307,7 @@ class Compiler:
             return r
         return cmdsub
 
-    def var_getter(self, ref, src, nl, base, in_proc):
+    def var_getter(self, ref, ctx):
         interp = self.interp
         name = ref.name
         read_var = interp.read_var
@@ -338,7 +334,7 @@ class Compiler:
                             return v
                 return read_var(f, name, idx)
             return getelem_const
-        ig = self.index_getter(idx_parts, src, nl, base, in_proc)
+        ig = self.index_getter(idx_parts, ctx)
 
         def getelem(f):
             i = ig(f)
@@ -352,23 +348,23 @@ class Compiler:
             return read_var(f, name, i)
         return getelem
 
-    def index_getter(self, parts, src, nl, base, in_proc):
+    def index_getter(self, parts, ctx):
         """Closure frame -> str for an array index."""
         if not parts:
             return lambda f: ""
         if len(parts) == 1:
-            g = self.part_getter(parts[0], src, nl, base, in_proc)
+            g = self.part_getter(parts[0], ctx)
             return lambda f: to_str(g(f))
-        gs = [self.part_getter(p, src, nl, base, in_proc) for p in parts]
+        gs = [self.part_getter(p, ctx) for p in parts]
         return lambda f: "".join([to_str(g(f)) for g in gs])
 
     # -- generic invocation ----------------------------------------------
-    def generic_command(self, words, src, nl, base, in_proc):
+    def generic_command(self, words, ctx):
         interp = self.interp
         lookup = interp.lookup_command
         unknown = interp.unknown
         CMD_EPOCH = self.cmd_epoch
-        getters = [self.word_getter(w, src, nl, base, in_proc) for w in words]
+        getters = [self.word_getter(w, ctx) for w in words]
         expand = [w.expand for w in words]
         site = [-1, None, None, None]       # epoch, namespace, command, name
 

@@ -16,25 +16,25 @@ from rqs.tcl.strmatch import string_match
 from rqs.tcl.values import TclList, parse_list, to_list, to_str
 
 
-def _body(compiler, w, src, nl, base, in_proc):
+def _body(compiler, w, ctx):
     """Runner for a literal body word, lines counted in the enclosing unit;
     a non-literal body is evaluated as its own unit at run time."""
     if w.literal is None:
-        g = compiler.word_getter(w, src, nl, base, in_proc)
+        g = compiler.word_getter(w, ctx)
         interp = compiler.interp
 
         def dynamic_body(f):
             return interp.eval_in(to_str(g(f)), f)
         return dynamic_body
-    b = compiler.line_of(nl, base, w.pos) - 1
-    return compiler.compile_script(w.literal, b, in_proc)
+    b = ctx.line_of(w.pos) - 1
+    return compiler.compile_script(w.literal, b, ctx.in_proc)
 
 
-def _cond(compiler, w, src, nl, base, in_proc):
+def _cond(compiler, w, ctx):
     if w.literal is not None:
-        b = compiler.line_of(nl, base, w.pos) - 1
-        return E.compile_cond(compiler, w.literal, b, in_proc, inline=True)
-    g = compiler.word_getter(w, src, nl, base, in_proc)
+        b = ctx.line_of(w.pos) - 1
+        return E.compile_cond(compiler, w.literal, b, ctx.in_proc, inline=True)
+    g = compiler.word_getter(w, ctx)
     cexpr = compiler.expr
 
     def dyn(f):
@@ -42,7 +42,7 @@ def _cond(compiler, w, src, nl, base, in_proc):
     return dyn
 
 
-def compile_break(compiler, words, src, nl, base, in_proc, generic):
+def compile_break(compiler, words, ctx, generic):
     if len(words) != 1:
         return None
     EPOCH = compiler.epoch
@@ -55,7 +55,7 @@ def compile_break(compiler, words, src, nl, base, in_proc, generic):
     return brk
 
 
-def compile_continue(compiler, words, src, nl, base, in_proc, generic):
+def compile_continue(compiler, words, ctx, generic):
     if len(words) != 1:
         return None
     EPOCH = compiler.epoch
@@ -68,7 +68,7 @@ def compile_continue(compiler, words, src, nl, base, in_proc, generic):
     return cont
 
 
-def compile_return(compiler, words, src, nl, base, in_proc, generic):
+def compile_return(compiler, words, ctx, generic):
     if len(words) > 2:
         return None
     interp = compiler.interp
@@ -77,7 +77,7 @@ def compile_return(compiler, words, src, nl, base, in_proc, generic):
     if len(words) == 2:
         if words[1].literal is not None and words[1].literal.startswith("-"):
             return None
-        g = compiler.word_getter(words[1], src, nl, base, in_proc)
+        g = compiler.word_getter(words[1], ctx)
     else:
         g = None
 
@@ -89,11 +89,11 @@ def compile_return(compiler, words, src, nl, base, in_proc, generic):
     return ret
 
 
-def compile_expr(compiler, words, src, nl, base, in_proc, generic):
+def compile_expr(compiler, words, ctx, generic):
     if len(words) != 2 or words[1].literal is None:
         return None
-    b = compiler.line_of(nl, base, words[1].pos) - 1
-    e = E.compile_expr(compiler, words[1].literal, b, in_proc, inline=True)
+    b = ctx.line_of(words[1].pos) - 1
+    e = E.compile_expr(compiler, words[1].literal, b, ctx.in_proc, inline=True)
     EPOCH = compiler.epoch
     ep = EPOCH[0]
 
@@ -104,7 +104,7 @@ def compile_expr(compiler, words, src, nl, base, in_proc, generic):
     return ex
 
 
-def compile_if(compiler, words, src, nl, base, in_proc, generic):
+def compile_if(compiler, words, ctx, generic):
     n = len(words)
     i = 1
     clauses = []
@@ -136,9 +136,9 @@ def compile_if(compiler, words, src, nl, base, in_proc, generic):
             els = words[i]
             break
         return None
-    conds = [_cond(compiler, c, src, nl, base, in_proc) for c, _ in clauses]
-    bodies = [_body(compiler, b, src, nl, base, in_proc) for _, b in clauses]
-    ebody = _body(compiler, els, src, nl, base, in_proc) if els is not None else None
+    conds = [_cond(compiler, c, ctx) for c, _ in clauses]
+    bodies = [_body(compiler, b, ctx) for _, b in clauses]
+    ebody = _body(compiler, els, ctx) if els is not None else None
     EPOCH = compiler.epoch
     ep = EPOCH[0]
     if len(conds) == 1 and ebody is None and getattr(bodies[0], "single", None):
@@ -189,11 +189,11 @@ def compile_if(compiler, words, src, nl, base, in_proc, generic):
     return ifn
 
 
-def compile_while(compiler, words, src, nl, base, in_proc, generic):
+def compile_while(compiler, words, ctx, generic):
     if len(words) != 3 or words[2].literal is None:
         return None
-    cond = _cond(compiler, words[1], src, nl, base, in_proc)
-    body = _body(compiler, words[2], src, nl, base, in_proc)
+    cond = _cond(compiler, words[1], ctx)
+    body = _body(compiler, words[2], ctx)
     interp = compiler.interp
     EPOCH = compiler.epoch
     ep = EPOCH[0]
@@ -235,14 +235,14 @@ def compile_while(compiler, words, src, nl, base, in_proc, generic):
     return while_
 
 
-def compile_for(compiler, words, src, nl, base, in_proc, generic):
+def compile_for(compiler, words, ctx, generic):
     if len(words) != 5 or words[1].literal is None or words[3].literal is None \
             or words[4].literal is None:
         return None
-    start = _body(compiler, words[1], src, nl, base, in_proc)
-    cond = _cond(compiler, words[2], src, nl, base, in_proc)
-    step = _body(compiler, words[3], src, nl, base, in_proc)
-    body = _body(compiler, words[4], src, nl, base, in_proc)
+    start = _body(compiler, words[1], ctx)
+    cond = _cond(compiler, words[2], ctx)
+    step = _body(compiler, words[3], ctx)
+    body = _body(compiler, words[4], ctx)
     interp = compiler.interp
     EPOCH = compiler.epoch
     ep = EPOCH[0]
@@ -305,11 +305,11 @@ def compile_for(compiler, words, src, nl, base, in_proc, generic):
     return for_
 
 
-def compile_lmap(compiler, words, src, nl, base, in_proc, generic):
-    return compile_foreach(compiler, words, src, nl, base, in_proc, generic, "lmap")
+def compile_lmap(compiler, words, ctx, generic):
+    return compile_foreach(compiler, words, ctx, generic, "lmap")
 
 
-def compile_foreach(compiler, words, src, nl, base, in_proc, generic, kind="foreach"):
+def compile_foreach(compiler, words, ctx, generic, kind="foreach"):
     """foreach (and lmap, which collects the body results)."""
     collect = kind == "lmap"
     n = len(words)
@@ -331,12 +331,12 @@ def compile_foreach(compiler, words, src, nl, base, in_proc, generic, kind="fore
             if "(" in nm or "::" in nm:
                 return None
         varlists.append(names)
-        lists.append(compiler.word_getter(words[k + 1], src, nl, base, in_proc))
+        lists.append(compiler.word_getter(words[k + 1], ctx))
     interp = compiler.interp
     write_var = interp.write_var
     bw = words[-1]
-    if in_proc:
-        body = _body(compiler, bw, src, nl, base, in_proc)
+    if ctx.in_proc:
+        body = _body(compiler, bw, ctx)
         unit = False
     else:
         body = compiler.compile_script(bw.literal, 0, False)
@@ -406,15 +406,15 @@ def compile_foreach(compiler, words, src, nl, base, in_proc, generic, kind="fore
     return foreachn
 
 
-def compile_catch(compiler, words, src, nl, base, in_proc, generic):
+def compile_catch(compiler, words, ctx, generic):
     if len(words) not in (2, 3, 4):
         return None
-    if len(words) > 2 and not in_proc:
+    if len(words) > 2 and not ctx.in_proc:
         return None         # Tcl compiles it only where it has local variables
     for w in words[2:]:
         if w.literal is None or "::" in w.literal or "(" in w.literal:
             return None
-    body = _body(compiler, words[1], src, nl, base, in_proc)
+    body = _body(compiler, words[1], ctx)
     if words[1].literal is None:
         # a script from a substitution runs as its own unit; the catch
         # command itself is then logged before the error is caught (as
@@ -450,7 +450,7 @@ def compile_catch(compiler, words, src, nl, base, in_proc, generic):
     return catch
 
 
-def compile_switch(compiler, words, src, nl, base, in_proc, generic):
+def compile_switch(compiler, words, ctx, generic):
     """switch with literal patterns and bodies (-exact, -glob, -nocase, --)."""
     i = 1
     n = len(words)
@@ -472,7 +472,7 @@ def compile_switch(compiler, words, src, nl, base, in_proc, generic):
         i += 1
     if n - i < 2:
         return None
-    sg = compiler.word_getter(words[i], src, nl, base, in_proc)
+    sg = compiler.word_getter(words[i], ctx)
     i += 1
     arms = []           # (pattern, body word text, position in src)
     if n - i == 1:
@@ -503,8 +503,8 @@ def compile_switch(compiler, words, src, nl, base, in_proc, generic):
         if body == "-":
             bodies.append(None)
         else:
-            b = compiler.line_of(nl, base, pos) - 1
-            bodies.append(compiler.compile_script(body, b, in_proc))
+            b = ctx.line_of(pos) - 1
+            bodies.append(compiler.compile_script(body, b, ctx.in_proc))
     # fall-through: an arm whose body is "-" runs the next real body
     for k in range(len(bodies) - 2, -1, -1):
         if bodies[k] is None:
@@ -550,7 +550,7 @@ def compile_switch(compiler, words, src, nl, base, in_proc, generic):
     return switch_match
 
 
-def compile_try(compiler, words, src, nl, base, in_proc, generic):
+def compile_try(compiler, words, ctx, generic):
     """try with literal handler words: bodies compiled in the enclosing unit."""
     if len(words) < 2 or any(w.literal is None for w in words[1:]):
         return None
@@ -559,11 +559,11 @@ def compile_try(compiler, words, src, nl, base, in_proc, generic):
     except TclError:
         return None         # the normal call reports the error when run
     interp = compiler.interp
-    run_body = _body(compiler, words[body], src, nl, base, in_proc)
+    run_body = _body(compiler, words[body], ctx)
     hs = [(kw, what, vars_, None if words[k].literal == "-" else
-           _body(compiler, words[k], src, nl, base, in_proc))
+           _body(compiler, words[k], ctx))
           for kw, what, vars_, k in handlers]
-    run_fin = None if fin is None else _body(compiler, words[fin], src, nl, base, in_proc)
+    run_fin = None if fin is None else _body(compiler, words[fin], ctx)
     EPOCH = compiler.epoch
     ep = EPOCH[0]
 

@@ -1,7 +1,7 @@
 """Inline compilation of the variable commands set, incr, append, lappend
 (cf. tclCompCmds.c).
 
-Each `compile_NAME(compiler, words, src, nl, base, in_proc, generic)`
+Each `compile_NAME(compiler, words, ctx, generic)`
 returns a closure for one command, or None to use the normal call.  Every
 closure first checks the interpreter's epoch (EPOCH[0]) so that redefining
 the command takes effect at once; `generic` is the normal call it falls
@@ -17,7 +17,7 @@ from rqs.tcl.values import TclList, parse_int, to_str
 _getrefcount = sys.getrefcount
 
 
-def _var_target(compiler, w, src, nl, base, in_proc):
+def _var_target(compiler, w, ctx):
     """('scalar', name) | ('elem', name, index_getter) | None for a var-name word."""
     if w.literal is not None:
         name = w.literal
@@ -38,15 +38,15 @@ def _var_target(compiler, w, src, nl, base, in_proc):
             and "::" not in parts[0] and len(parts[0]) > 1:
         mid = parts[1:-1]
         if all(type(p) is not str or ("(" not in p and ")" not in p) for p in mid):
-            ig = compiler.index_getter(mid, src, nl, base, in_proc)
+            ig = compiler.index_getter(mid, ctx)
             return ("elem", parts[0][:-1], ig)
     return None
 
 
-def compile_set(compiler, words, src, nl, base, in_proc, generic):
+def compile_set(compiler, words, ctx, generic):
     if len(words) not in (2, 3):
         return None
-    t = _var_target(compiler, words[1], src, nl, base, in_proc)
+    t = _var_target(compiler, words[1], ctx)
     if t is None:
         return None
     interp = compiler.interp
@@ -67,7 +67,7 @@ def compile_set(compiler, words, src, nl, base, in_proc, generic):
                         return v
                 return read_var(f, name)
             return get
-        g = compiler.word_getter(words[2], src, nl, base, in_proc)
+        g = compiler.word_getter(words[2], ctx)
 
         def set_(f):
             if EPOCH[0] != ep:
@@ -86,7 +86,7 @@ def compile_set(compiler, words, src, nl, base, in_proc, generic):
                 return generic(f)
             return read_var(f, name, ig(f))
         return getelem
-    g = compiler.word_getter(words[2], src, nl, base, in_proc)
+    g = compiler.word_getter(words[2], ctx)
 
     def setelem(f):
         if EPOCH[0] != ep:
@@ -103,10 +103,10 @@ def compile_set(compiler, words, src, nl, base, in_proc, generic):
     return setelem
 
 
-def compile_incr(compiler, words, src, nl, base, in_proc, generic):
+def compile_incr(compiler, words, ctx, generic):
     if len(words) not in (2, 3):
         return None
-    t = _var_target(compiler, words[1], src, nl, base, in_proc)
+    t = _var_target(compiler, words[1], ctx)
     if t is None:
         return None
     interp = compiler.interp
@@ -120,7 +120,7 @@ def compile_incr(compiler, words, src, nl, base, in_proc, generic):
             if amount is None:
                 return None
         else:
-            ag = compiler.word_getter(words[2], src, nl, base, in_proc)
+            ag = compiler.word_getter(words[2], ctx)
     if t[0] == "scalar":
         name = t[1]
         if ag is None:
@@ -172,19 +172,19 @@ def compile_incr(compiler, words, src, nl, base, in_proc, generic):
     return incr_elem
 
 
-def _scalar_and_one_value(compiler, words, src, nl, base, in_proc):
+def _scalar_and_one_value(compiler, words, ctx):
     """(variable name, value getter) for `cmd scalarVar value`, else None
     (the command then runs as a normal call)."""
     if len(words) != 3:
         return None
-    t = _var_target(compiler, words[1], src, nl, base, in_proc)
+    t = _var_target(compiler, words[1], ctx)
     if t is None or t[0] != "scalar":
         return None
-    return t[1], compiler.word_getter(words[2], src, nl, base, in_proc)
+    return t[1], compiler.word_getter(words[2], ctx)
 
 
-def compile_append(compiler, words, src, nl, base, in_proc, generic):
-    target = _scalar_and_one_value(compiler, words, src, nl, base, in_proc)
+def compile_append(compiler, words, ctx, generic):
+    target = _scalar_and_one_value(compiler, words, ctx)
     if target is None:
         return None
     name, g = target
@@ -210,8 +210,8 @@ def compile_append(compiler, words, src, nl, base, in_proc, generic):
     return append
 
 
-def compile_lappend(compiler, words, src, nl, base, in_proc, generic):
-    target = _scalar_and_one_value(compiler, words, src, nl, base, in_proc)
+def compile_lappend(compiler, words, ctx, generic):
+    target = _scalar_and_one_value(compiler, words, ctx)
     if target is None:
         return None
     name, g = target

@@ -12,7 +12,7 @@ from rqs.tcl import mathfunc
 from rqs.tcl.arith import BINOPS, UNOPS, _domain, result_value, shimmer, truth
 from rqs.tcl.errors import TclError
 from rqs.tcl.expr_parse import parse_expr
-from rqs.tcl.parser import Word, newlines
+from rqs.tcl.parser import Context, Word
 
 
 def _constant(node):
@@ -61,8 +61,7 @@ def compile_expr(compiler, src, base, in_proc, inline=False):
             err.logged = False
             raise err
         return fail
-    ctx = _Ctx(compiler, base, in_proc, src, inline)
-    g = ctx.comp(node)
+    g = _ExprCompiler(compiler, Context(src, base, in_proc), inline).comp(node)
     if node[0] in ("num", "str", "var", "cmd", "quoted"):
         # a lone operand: numeric strings are normalized
         return lambda f: result_value(g(f))
@@ -84,22 +83,22 @@ def compile_cond(compiler, src, base, in_proc, inline=False):
     except TclError:
         g = compile_expr(compiler, src, base, in_proc, inline)
         return lambda f: truth(g(f))
-    ctx = _Ctx(compiler, base, in_proc, src, inline)
-    return _folded(ctx.cond(node), node, inline)
+    ec = _ExprCompiler(compiler, Context(src, base, in_proc), inline)
+    return _folded(ec.cond(node), node, inline)
 
 
 def _trunc(s):
     return s if len(s) <= 150 else s[:150] + "..."
 
 
-class _Ctx:
-    def __init__(self, compiler, base, in_proc, src, inline=False):
+class _ExprCompiler:
+    """Compiles one expression's tree; operands are compiled by the script
+    compiler `c` in the expression's Context `ctx`."""
+
+    def __init__(self, compiler, ctx, inline=False):
         self.inline = inline
         self.c = compiler
-        self.base = base
-        self.in_proc = in_proc
-        self.src = src
-        self.nl = newlines(src)
+        self.ctx = ctx
 
     def comp(self, node):
         k = node[0]
@@ -120,12 +119,11 @@ class _Ctx:
             ref = node[1]
             if ref.index is None:
                 return self.numvar_getter(ref.name)
-            return self.c.var_getter(ref, self.src, self.nl, self.base, self.in_proc)
+            return self.c.var_getter(ref, self.ctx)
         if k == "cmd":
-            return self.c.part_getter(node[1], self.src, self.nl, self.base, self.in_proc)
+            return self.c.part_getter(node[1], self.ctx)
         if k == "quoted":
-            return self.c.word_getter(Word(node[1]), self.src, self.nl, self.base,
-                                      self.in_proc)
+            return self.c.word_getter(Word(node[1]), self.ctx)
         if k == "un":
             g = self.comp(node[2])
             fn = UNOPS[node[1]]
@@ -151,7 +149,7 @@ class _Ctx:
     def comp_raw(self, node):
         """A ?: branch: Tcl passes a variable's value on unchanged."""
         if node[0] == "var":
-            return self.c.var_getter(node[1], self.src, self.nl, self.base, self.in_proc)
+            return self.c.var_getter(node[1], self.ctx)
         return self.comp(node)
 
     def binop(self, node):

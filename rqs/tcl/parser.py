@@ -13,10 +13,11 @@ commands before it are kept (Tcl runs them before reporting the error) and
 the error is returned as `Script.error`.
 """
 
+import bisect
+import re
+
 from rqs.tcl.errors import TclError
 from rqs.tcl.values import backslash_seq
-
-import re
 
 _SPACE = " \t\v\f\r"        # word separators (newline ends a command)
 # runs of characters with no special meaning inside a quoted / bare word
@@ -488,3 +489,21 @@ def newlines(src):
         out.append(i)
         i = src.find("\n", i + 1)
     return out
+
+
+class Context:
+    """Where the words being compiled come from, passed to every compile
+    step: the newline offsets `nl` of their source text, the line `base`
+    that text starts after in its evaluation unit, and `in_proc` (True in a
+    proc body, compile.DIRECT at a file's top level, else False)."""
+
+    __slots__ = ("nl", "base", "in_proc")
+
+    def __init__(self, src, base, in_proc):
+        self.nl = newlines(src)
+        self.base = base
+        self.in_proc = in_proc
+
+    def line_of(self, pos):
+        """The unit line of offset `pos` in the source text."""
+        return self.base + bisect.bisect_left(self.nl, pos) + 1
