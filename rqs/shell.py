@@ -14,8 +14,6 @@ the object and GL commands load their implementations on first use.
 import os
 import sys
 
-from rqs import __version__
-
 PROMPT = "rqs> "
 CONTINUATION_PROMPT = "> "
 
@@ -226,7 +224,9 @@ def repl():
 def main(argv=None):
     argv = sys.argv[1:] if argv is None else argv
     if argv and argv[0] in ("--version", "-version"):
-        print(f"rqs {__version__} (Tcl 8.6 language, pure Python)")
+        from rqs.version import version_text
+
+        print(version_text())
         return 0
     if argv and argv[0] in ("--help", "-h", "-help"):
         sys.stdout.write(USAGE)
