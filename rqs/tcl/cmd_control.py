@@ -8,7 +8,7 @@ rqs.tcl.compile_control; they share catch_result and run_try with these.
 
 from rqs.tcl.cmdargs import get_index, wrong_args
 from rqs.tcl.errors import TclControl, TclError
-from rqs.tcl.execute import BREAK, CONTINUE, RETURN, Sig, loop_exit
+from rqs.tcl.execute import BREAK, CONTINUE, RETURN, Sig, complete_return, loop_exit
 from rqs.tcl.regex import compile_regex
 from rqs.tcl.strmatch import string_match
 from rqs.tcl.values import TclDict, make_list, parse_int, to_dict, to_list, to_str
@@ -449,17 +449,7 @@ def cmd_return(interp, argv):
     opts, code, level, value = parse_return_options(argv[1:])
     extra = {k: v for k, v in opts.items() if k not in ("-code", "-level")}
     if level == 0:
-        if code == 0:
-            return value
-        if code == 1:
-            raise interp.return_error(value, extra)
-        if code == 3:
-            return BREAK
-        if code == 4:
-            return CONTINUE
-        if code == 2:
-            interp.ret = (value, 0, 1, extra)
-            return RETURN
+        return complete_return(interp, value, code, extra)
     interp.ret = (value, code, level, extra)
     return RETURN
 

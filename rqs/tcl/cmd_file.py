@@ -60,8 +60,8 @@ def _delete(path, force):
         raise TclError(f'error deleting "{path}": {posix_message(e)}', posix_errorcode(e))
 
 
-def _copy_or_rename(argv, name):
-    import shutil
+def _force_option(argv):
+    """(-force given, the other words) for `file copy|rename|delete`."""
     args = [to_str(a) for a in argv[2:]]
     force = False
     while args and args[0].startswith("-"):
@@ -70,6 +70,12 @@ def _copy_or_rename(argv, name):
         if opt == "--":
             break
         force = True
+    return force, args
+
+
+def _copy_or_rename(argv, name):
+    import shutil
+    force, args = _force_option(argv)
     if len(args) < 2:
         raise wrong_args(f"file {name} ?-option value ...? source ?source ...? target")
     *sources, target = args
@@ -143,14 +149,7 @@ def _file_mkdir(interp, argv):
 
 
 def _file_delete(interp, argv):
-    args = [to_str(a) for a in argv[2:]]
-    force = False
-    while args and args[0].startswith("-"):
-        opt = get_index(args[0], ["-force", "--"], exact=True)
-        args = args[1:]
-        if opt == "--":
-            break
-        force = True
+    force, args = _force_option(argv)
     for p in args:
         _delete(p, force)
     return None

@@ -9,7 +9,7 @@ from rqs.tcl.channels import python_codec, system_encoding
 from rqs.tcl.cmdargs import get_index, wrong_args
 from rqs.tcl.compile import Unit
 from rqs.tcl.errors import TclControl, TclError, TclExit
-from rqs.tcl.execute import BREAK, CONTINUE, RETURN, Sig
+from rqs.tcl.execute import BREAK, CONTINUE, RETURN, Sig, complete_return
 from rqs.tcl.parser import VarRef, _Parser
 from rqs.tcl.state import Frame, Var
 from rqs.tcl.values import TclList, backslash_seq, concat, to_int, to_list, to_str
@@ -298,21 +298,11 @@ def proc_signal(interp, r, argv):
         if level > 0:
             interp.ret = (value, code, level, opts)
             return RETURN
-        if code == 0:
-            return value
         if code == 1:
             e = interp.return_error(value, opts or {})
             e.logged = False
             raise e
-        if code == 3:
-            return BREAK
-        if code == 4:
-            return CONTINUE
-        if code == 2:
-            interp.ret = (value, 0, 1, opts)
-            return RETURN
-        interp.ret = (value, code, 0, opts)
-        return RETURN
+        return complete_return(interp, value, code, opts)
     word = "break" if r is BREAK else "continue"
     e = TclError(f'invoked "{word}" outside of a loop', "TCL RESULT UNEXPECTED")
     name = to_str(argv[0])

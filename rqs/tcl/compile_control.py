@@ -42,30 +42,24 @@ def _cond(compiler, w, ctx):
     return dyn
 
 
-def compile_break(compiler, words, ctx, generic):
-    if len(words) != 1:
-        return None
-    EPOCH = compiler.epoch
-    ep = EPOCH[0]
+def _signal_command(sig):
+    """The inline compiler of `break` or `continue`: its signal."""
+    def compile_signal(compiler, words, ctx, generic):
+        if len(words) != 1:
+            return None
+        EPOCH = compiler.epoch
+        ep = EPOCH[0]
 
-    def brk(f):
-        if EPOCH[0] != ep:
-            return generic(f)
-        return BREAK
-    return brk
+        def signal(f):
+            if EPOCH[0] != ep:
+                return generic(f)
+            return sig
+        return signal
+    return compile_signal
 
 
-def compile_continue(compiler, words, ctx, generic):
-    if len(words) != 1:
-        return None
-    EPOCH = compiler.epoch
-    ep = EPOCH[0]
-
-    def cont(f):
-        if EPOCH[0] != ep:
-            return generic(f)
-        return CONTINUE
-    return cont
+compile_break = _signal_command(BREAK)
+compile_continue = _signal_command(CONTINUE)
 
 
 def compile_return(compiler, words, ctx, generic):

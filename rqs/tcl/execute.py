@@ -103,3 +103,20 @@ def loop_exit(sig, result=""):
             return loop_exit(r)
     """
     return result if sig is BREAK else sig
+
+
+def complete_return(interp, value, code, opts):
+    """What a `return` gives once its -level has run out (cf. Tcl's
+    TclUpdateReturnInfo): its value for -code ok, the error for -code
+    error, the break/continue signal, a plain return for -code return,
+    else the return signal with level 0 (a catch sees the code)."""
+    if code == 0:
+        return value
+    if code == 1:
+        raise interp.return_error(value, opts or {})
+    if code == 3:
+        return BREAK
+    if code == 4:
+        return CONTINUE
+    interp.ret = (value, 0, 1, opts) if code == 2 else (value, code, 0, opts)
+    return RETURN
