@@ -150,14 +150,7 @@ def source_file(interp, path, encoding=None):
     if r.__class__ is Sig and r is RETURN:
         value, code, level, opts = interp.ret
         if level <= 1:
-            if code == 1:
-                raise interp.return_error(value, opts or {})
-            if code == 0:
-                return value
-            if code == 3:
-                return BREAK
-            if code == 4:
-                return CONTINUE
+            return complete_return(interp, value, code, opts)
         interp.ret = (value, code, level - 1, opts)
     return r
 
