@@ -1,16 +1,13 @@
-"""The Tcl interpreter: namespaces, call frames, variables, the command table.
+"""The Tcl interpreter: the command table, variable access, evaluation.
 
 Scripts are parsed once and compiled to closures (rqs.tcl.compile); compiled
 scripts are cached by their source string, so a proc body or loop body is
-never re-parsed.  A command is a `Command` whose `func(interp, argv)` takes a
-list of values (rqs.tcl.values) and returns a value, None, or a control
-signal (BREAK, CONTINUE, RETURN from rqs.tcl.compile).
-
-Return codes travel two ways: inside compiled code as the signal objects
-(no Python exception in hot loops), and through Python command functions as
-the exceptions of rqs.tcl.errors (TclBreak, TclContinue, TclReturn).  Errors
-are always TclError.  The public methods (eval, get_var, ...) follow
-docs/internals.md.
+never re-parsed.  A command is a `Command` (rqs.tcl.state) whose
+`func(interp, argv)` takes a list of values (rqs.tcl.values) and returns a
+value, None, or a control signal (BREAK, CONTINUE, RETURN from
+rqs.tcl.execute).  The command families (rqs.tcl.cmd_*) get the interpreter
+passed in and use the methods docs/tcl.md lists under "Writing a command";
+the embedding API (eval, get_var, register, ...) follows docs/internals.md.
 """
 
 import numbers
@@ -105,6 +102,7 @@ class Interp:
         return head, name[k + 2:]
 
     def delete_namespace(self, ns):
+        """Delete namespace `ns` with its children, commands and variables."""
         for child in list(ns.children.values()):
             self.delete_namespace(child)
         for cmd in list(ns.commands.values()):
@@ -180,6 +178,7 @@ class Interp:
         return cmd
 
     def delete_command(self, cmd):
+        """Remove Command `cmd` (and the commands imported from it)."""
         if cmd.ns.commands.get(cmd.name) is cmd:
             del cmd.ns.commands[cmd.name]
         cmd.deleted = True
@@ -188,6 +187,7 @@ class Interp:
         self._bump(cmd.name)
 
     def rename_command(self, old, new):
+        """`rename old new` (new "" deletes), with tclsh's errors."""
         cmd = self.lookup_command(old)
         if cmd is None:
             what = "delete" if new == "" else "rename"
@@ -222,14 +222,17 @@ class Interp:
         self.add_command(name, func)
 
     def unregister(self, name):
+        """Remove command `name` if it exists."""
         cmd = self.lookup_command(name)
         if cmd is not None:
             self.delete_command(cmd)
 
     def has_command(self, name):
+        """Whether `name` resolves to a command from the current namespace."""
         return self.lookup_command(name) is not None
 
     def command_names(self):
+        """Every command's name, qualified except in the global namespace."""
         out = []
 
         def walk(ns):
@@ -340,6 +343,9 @@ class Interp:
         return value
 
     def eval_unit(self, script, frame, direct=False):
+        """Evaluate `script` as its own evaluation unit in `frame` (direct:
+        command by command, as a file's top level); returns its value or
+        signal.  Counts toward the nesting limit; adds no trace line."""
         unit = self.compiler.unit(script, direct)
         old = self.frame
         self.frame = frame
@@ -395,16 +401,19 @@ class Interp:
         return to_str(self.eval_value_file(path, encoding))
 
     def eval_value_file(self, path, encoding=None):
+        """eval_file returning the result value."""
         return self._top_level(lambda: source_file(self, path, encoding), ["source", path],
                                f'file "{path}"')
 
     def record_error(self, e):
+        """Set ::errorInfo and ::errorCode from TclError `e`."""
         if e.errorinfo is None:
             e.errorinfo = e.message
         self.set_global("errorInfo", e.errorinfo)
         self.set_global("errorCode", e.errorcode)
 
     def set_global(self, name, value):
+        """Set global scalar `name` (left alone if it is an array)."""
         c = self.global_ns.vars.get(name)
         if c is None:
             c = self.global_ns.vars[name] = Var()
@@ -422,7 +431,8 @@ class Interp:
 
     # ================================================================ variables
     def find_var(self, frame, name, create):
-        """The Var cell for a scalar or array name (no index) or None."""
+        """The Var cell (rqs.tcl.state) for a scalar or array name (no
+        index) as seen from frame, created if `create`, else None."""
         if "::" in name:
             head, tail = self.split_qualified(name)
             if head is None:
@@ -489,6 +499,7 @@ class Interp:
         return v
 
     def write_var(self, frame, name, value, index=None):
+        """Set variable name (or element name(index)) in frame; tclsh's errors."""
         if index is None:
             c = frame.vars.get(name)
             if c is not None and c.arr is None:
@@ -513,6 +524,7 @@ class Interp:
         return value
 
     def unset_var_in(self, frame, name, index=None, nocomplain=False):
+        """unset name (or name(index)) in frame; tclsh's errors unless nocomplain."""
         if index is None:
             n2, i2 = split_var(name)
             if i2 is not None:
@@ -549,6 +561,7 @@ class Interp:
         del c.arr[index]
 
     def var_exists_in(self, frame, name):
+        """info exists name (a scalar, an array or an element name(index))."""
         n2, i2 = split_var(name)
         c = self.find_var(frame, n2, False)
         if c is None or not c.defined():
@@ -559,21 +572,27 @@ class Interp:
 
     # -- public API --
     def get_var(self, name):
+        """The string value of variable `name` at the current level."""
         return to_str(self.read_var(self.frame, name))
 
     def get_value(self, name):
+        """The value of variable `name` at the current level."""
         return self.read_var(self.frame, name)
 
     def set_var(self, name, value):
+        """Set variable `name` at the current level; returns the string."""
         return to_str(self.write_var(self.frame, name, value))
 
     def set_value(self, name, value):
+        """Set variable `name` at the current level; returns the value."""
         return self.write_var(self.frame, name, value)
 
     def unset_var(self, name):
+        """unset `name` at the current level."""
         self.unset_var_in(self.frame, name)
 
     def var_exists(self, name):
+        """info exists `name` at the current level."""
         return self.var_exists_in(self.frame, name)
 
     def update_list(self, name):
@@ -626,7 +645,7 @@ class Interp:
         c.arr[idx] = nv
         return nv
 
-    def level_frame(self, spec, default_up=1):
+    def level_frame(self, spec):
         """The frame a level spec (N or #N) names, for uplevel/upvar."""
         s = to_str(spec)
         cur = self.frame
