@@ -36,12 +36,14 @@ def make_interp(argv0, args, interactive=False):
     from rqs.tcl.values import join_list
 
     import rqs.gl
+    from rqs.modules import help
     import rqs.objects
 
     interp = Interp()
     loader.install(interp)
     rqs.objects.install(interp)
     rqs.gl.install(interp)
+    help.install(interp)
     interp.set_var("::argv0", argv0)
     interp.set_var("::argv", join_list(list(args)))
     interp.set_var("::argc", str(len(args)))
@@ -110,25 +112,6 @@ def is_complete(script):
     return complete(script)
 
 
-class Completer:
-    """Tab completion of command names, object handles and $variables."""
-
-    def __init__(self, interp):
-        self.interp = interp
-        self.matches = []
-
-    def candidates(self, text):
-        if text.startswith("$"):
-            names = self.interp.eval("info vars").split()
-            return ["$" + n for n in names if n.startswith(text[1:])]
-        return [n for n in self.interp.command_names() if n.startswith(text)]
-
-    def complete(self, text, state):
-        if state == 0:
-            self.matches = sorted(set(self.candidates(text)))
-        return self.matches[state] if state < len(self.matches) else None
-
-
 def _history_path():
     return os.environ.get("RQS_HISTORY") or os.path.join(os.path.expanduser("~"), ".rqs_history")
 
@@ -144,6 +127,8 @@ def _setup_readline(interp):
     except OSError:
         pass
     readline.set_history_length(2000)
+    from rqs.completion import Completer
+
     completer = Completer(interp)
     readline.set_completer(completer.complete)
     readline.set_completer_delims(" \t\n;[]{}\"")

@@ -18,8 +18,6 @@ from rqs.gl.session import pipeline, session
 from rqs.tcl.errors import TclError
 from rqs.tcl.options import DOUBLE, INT, STR, parse_options
 
-USAGE = ("glColorBar minVal maxVal ?-colormap colormap? ?-label text? ?-x x? ?-y y? "
-         "?-width w? ?-height h?")
 BAR_WIDTH = 16
 FONT_SIZE = 12
 TEXT_COLOR = (0.9, 0.9, 0.9)
@@ -130,7 +128,9 @@ def label_room(vmin, vmax):
 
 def gl_colorbar(interp, argv):
     if len(argv) < 3:
-        raise TclError(f'wrong # args: should be "{USAGE}"')
+        from rqs.modules.help import usage
+
+        raise TclError(usage("glColorBar"))
     from rqs.gl import args as A
     from rqs.gl.colormaps import colormap_option
 

@@ -30,9 +30,6 @@ from rqs.gl import matrices
 from rqs.tcl.errors import TclError
 from rqs.tcl.options import STR, choice, parse_options
 
-USAGE = ("surfaceName ?surfaceName ...? fileName ?-error none|pdp|ivp? ?-reference name? "
-         "?-size WxH? ?-view {azimuth elevation}? ?-colormap name? ?-range {min max}? "
-         "?-labels list? ?-background colorSpec?")
 SPEC = {"-error": choice("none", "pdp", "ivp"), "-reference": STR, "-size": STR, "-view": STR,
         "-colormap": STR, "-range": STR, "-labels": STR, "-background": STR}
 PANEL = 360                      # default panel size in pixels
@@ -65,11 +62,9 @@ def display_mesh(surface, handle):
     from rqs.objects.surface import MeshSurface
 
     if not hasattr(surface, "faces"):
-        from rqs.objects.commands import spline_patch_mesh
-
         if surface.npatches == 0:
             raise TclError(f'snapshot: surface "{handle}" has no patches to draw')
-        parts = [spline_patch_mesh(surface, p, SPLINE_STEPS, SPLINE_STEPS)
+        parts = [surface.patch_mesh(p, SPLINE_STEPS, SPLINE_STEPS)
                  for p in range(surface.npatches)]
         offsets = np.cumsum([0] + [len(m.vertices) for m in parts[:-1]])
         return MeshSurface(np.concatenate([m.vertices for m in parts]),
@@ -92,14 +87,11 @@ def measured_error(metric, reference, mesh, handle):
 
     probe = MeshSurface(mesh.vertices, mesh.faces, low=mesh.low, high=mesh.high,
                         volume=mesh.volume)
-    if metric == "pdp":
-        from rqs.modules.pdp import pdp_image
+    from rqs.metrics import ivp_image, pdp_image
+    from rqs.modules.plugin import library_errors
 
-        pdp_image(reference, probe, handle)
-    else:
-        from rqs.modules.ivp import ivp_image
-
-        ivp_image(reference, probe, handle=handle)
+    with library_errors(surface=handle):
+        (pdp_image if metric == "pdp" else ivp_image)(reference, probe)
     return probe.vertex_data["error"]
 
 
@@ -234,7 +226,9 @@ def snapshot(interp, argv):
                         len(argv))
     names = argv[1:first_option]
     if len(names) < 2:
-        raise TclError(f'wrong # args: should be "{argv[0]} {USAGE}"')
+        from rqs.modules.help import usage
+
+        raise TclError(usage("snapshot"))
     *handles, path = names
     opts = parse_options(argv, SPEC, first_option)
     surfaces = [get_surface(interp, h) for h in handles]
