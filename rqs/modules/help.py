@@ -15,6 +15,7 @@ shows.
 """
 
 import re
+import textwrap
 from functools import cache
 
 from rqs.tcl.errors import TclError
@@ -215,9 +216,9 @@ def overview(interp):
                    is None)
     if other:
         lines.append("Other commands: " + " ".join(other))
-    tcl = sorted(n for n in tcl_commands() if interp.has_command(n) and not n.startswith("::"))
+    tcl = sorted(n for n in tcl_commands() if interp.has_command(n) and "::" not in n)
     lines.append("Tcl 8.6 commands (help NAME names the manual page): " + " ".join(tcl))
-    return "\n".join(lines)
+    return "\n".join(textwrap.fill(line, 100, subsequent_indent="      ") for line in lines)
 
 
 def widget_help(kind, handle=None):

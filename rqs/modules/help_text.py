@@ -86,9 +86,25 @@ fmarschnerlobb ?-alpha a? ?-fm f? ?-point {x y z}? ?-world {x y z} {x y z}?
     Result: the name
     Example: sph0 name
 <function> radius
-    The radius (sphere, cylinder, hyperboloid, torus); height, tube, alpha and fm read the others.
+    The radius (sphere, cylinder, hyperboloid, torus).
     Result: a number
     Example: sph0 radius
+<function> height
+    The hyperboloid's height (where its radius is reached).
+    Result: a number
+    Example: hyp0 height
+<function> tube
+    The torus's tube radius.
+    Result: a number
+    Example: tor0 tube
+<function> alpha
+    The Marschner-Lobb function's alpha.
+    Result: a number
+    Example: ml0 alpha
+<function> fm
+    The Marschner-Lobb function's modulation frequency.
+    Result: a number
+    Example: ml0 fm
 <function> point
     The centre (or axis point, apex).
     Result: {x y z}
@@ -132,9 +148,9 @@ volume type width height depth ?options?
     type is byte or float.  Without a source the values are 0.
     -bad value  the value that marks bad voxels (default 0)
     -world {x y z} {x y z}  the world box (default: the function's world, else 0..n-1)
-    -raw fileName  read the values from a raw file (x fastest)
-    -vdf fileName  read a VDF file (App. A.3)
-    -function functionName  sample a function (byte volumes quantize as design note 6)
+    -raw fileName  read the values from a raw file, x fastest (default: none, all 0)
+    -vdf fileName  read a VDF file, App. A.3 (default: none)
+    -function functionName  sample a function; bytes quantize as design note 6 (default: none)
     -byteorder big|little  byte order of a float -raw file (default little)
     Result: a volume handle vol0, vol1, ...
     Example: volume byte 64 64 64 -function sph0
@@ -194,10 +210,10 @@ volume type width height depth ?options?
     The value at a grid point {i j k}.
     Result: a number
     Example: vol0 value {32 32 32}
-<volume> create
-    Allocate the volume's values (zero).
+<volume> create width height depth
+    Give the volume a new size, its values all 0.
     Result: empty
-    Example: vol0 create
+    Example: vol0 create 32 32 32
 <volume> clear
     Set every value to 0.
     Result: empty
@@ -451,7 +467,7 @@ glRect x y width height
     Example: glRect 0 0 10 10
 glClearColor ?-color colorSpec?
     Set the clear colour (if given) and clear the colour buffer.
-    -color colorSpec  {r g b a} in RGBA mode, an index in colour-index mode
+    -color colorSpec  {r g b a} in RGBA mode, an index in colour-index mode (default: the last one set, at first black)
     Result: empty
     Example: glClearColor -color {0 0 0 1}
 glClearDepth ?value?
