@@ -33,7 +33,7 @@ def wrong_args(interp, script):
     try:
         interp.eval(script)
     except TclError as err:
-        m = re.fullmatch(r'wrong # args: should be "(.*)"', err.message, re.S)
+        m = re.fullmatch(r'wrong # args: should be "(.*)"', err.message, re.DOTALL)
         return m.group(1) if m else None
     return None
 
