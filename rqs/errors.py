@@ -54,7 +54,7 @@ class MissingExtraError(RQSError, ImportError):
         self.extra = extra
         self.what = what
         super().__init__(f'{what} needs the Python package "{package}": '
-                         f'install it with  pip install "rqs[{extra}]"  (or pip install {package})')
+                         f'install it with  pip install "rqs-shell[{extra}]"  (or pip install {package})')
 
     def __reduce__(self):
         return type(self), (self.package, self.extra, self.what)
