@@ -10,9 +10,9 @@ F <= 0).  Peers, in the same run:
   pymcubes  mcubes.marching_cubes (no normals)
   vtkMC     vtkMarchingCubes (normals on, its default)
   vtkFE     vtkFlyingEdges3D on one thread (sequential SMP backend; normals on)
-  march     rqs.modules.march.march_array (normals on, as the Tcl command)
+  march     rqs.algorithms.march_array (normals on, as the Tcl command)
   march-nn  the same without normals
-  track     rqs.modules.track.track_array (quads, no normals)
+  track     rqs.algorithms.track_array (quads, no normals)
 
 Times are CPU seconds of the (single-threaded) call, the best of --repeat
 rounds in which the methods take turns, in one process per size: on a
@@ -79,16 +79,16 @@ def runner(method, data):
         run.keep = (image, scalars)     # the VTK array borrows data's memory
         return run
     if method in ("march", "march-nn"):
-        import rqs.modules._mc_kernel  # noqa: F401  (imported before memory is measured)
+        import rqs.algorithms._mc_kernel  # noqa: F401  (imported before memory is measured)
         import rqs.objects.surface  # noqa: F401
-        from rqs.modules.march import march_array
+        from rqs.algorithms import march_array
         normals = method == "march"
         return lambda: len(march_array(data, low=-np.inf, high=0.0, normals=normals).faces)
     if method == "track":
-        import rqs.modules._track_kernel  # noqa: F401
+        import rqs.algorithms._track_kernel  # noqa: F401
         import rqs.objects.surface  # noqa: F401
         import scipy.sparse.csgraph  # noqa: F401
-        from rqs.modules.track import track_array
+        from rqs.algorithms import track_array
         return lambda: len(track_array(data, low=-np.inf, high=0.0).faces)
     raise ValueError(method)
 
@@ -106,8 +106,8 @@ def working_memory(method, data):
 
     if method not in ("march", "march-nn", "track"):
         return None
-    from rqs.modules.march import march_array
-    from rqs.modules.track import track_array
+    from rqs.algorithms import march_array
+    from rqs.algorithms import track_array
 
     tracemalloc.start()
     tracemalloc.reset_peak()

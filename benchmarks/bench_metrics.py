@@ -5,8 +5,8 @@
 Meshes: UV spheres of radius 1.02 (about 100k and 1M triangles) measured
 against the unit sphere.  For N = 125k, 1M and 10M samples it times
 
-  ivp     rqs.modules.ivp.ivp (sampling + F(p) + chunked statistics)
-  pdp     rqs.modules.pdp.pdp (sampling + exact sphere distance + statistics)
+  ivp     rqs.metrics.ivp (sampling + F(p) + chunked statistics)
+  pdp     rqs.metrics.pdp (sampling + exact sphere distance + statistics)
   trimesh trimesh.sample.sample_surface(mesh, N) (sampling only)
 
 each the best of 5 runs (2 at 10M) after one warm-up (so trimesh's cached face areas and
@@ -22,7 +22,7 @@ import tracemalloc
 
 import numpy as np
 
-from rqs.modules import ivp, pdp
+from rqs.metrics import ivp, pdp
 from rqs.objects.functions import Sphere
 from rqs.objects.surface import MeshSurface
 
@@ -71,15 +71,15 @@ def main(quick=False):
         tm = trimesh.Trimesh(verts, faces, process=False)
         for n in counts:
             repeats = 5 if n <= 1_000_000 else 2
-            t_ivp = best_of(lambda: ivp.ivp(sphere, mesh, n, seed=1), repeats)
-            t_pdp = best_of(lambda: pdp.pdp(sphere, mesh, n, seed=1), repeats)
+            t_ivp = best_of(lambda: ivp(sphere, mesh, nsamples=n, seed=1), repeats)
+            t_pdp = best_of(lambda: pdp(sphere, mesh, nsamples=n, seed=1), repeats)
             t_tm = best_of(lambda: trimesh.sample.sample_surface(tm, n), repeats)
             print(f"{label:>5} {len(faces):>8} {n:>9} {t_ivp:8.3f} {t_pdp:8.3f} {t_tm:10.3f} "
                   f"{t_ivp / t_tm:11.2f} {t_pdp / t_tm:11.2f}")
         # Cold: fresh objects, nothing cached on either side.
         fresh = MeshSurface(verts.copy(), faces.copy(), low=-10.0, high=0.0)
         t0 = time.perf_counter()
-        ivp.ivp(sphere, fresh, 125_000, seed=1)
+        ivp(sphere, fresh, nsamples=125_000, seed=1)
         cold_ivp = time.perf_counter() - t0
         fresh_tm = trimesh.Trimesh(verts.copy(), faces.copy(), process=False)
         t0 = time.perf_counter()
@@ -89,7 +89,7 @@ def main(quick=False):
               f"ratio {cold_ivp / cold_tm:.2f}")
         if not quick and label == "1M":
             tracemalloc.start()
-            ivp.ivp(sphere, mesh, 10_000_000, seed=1)
+            ivp(sphere, mesh, nsamples=10_000_000, seed=1)
             _, peak = tracemalloc.get_traced_memory()
             tracemalloc.stop()
             print(f"peak traced memory during ivp with 10,000,000 samples: {peak / 2**20:.0f} MiB")

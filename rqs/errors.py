@@ -15,35 +15,56 @@ class InputError(RQSError, ValueError):
     """An argument's value cannot be used: a bad band, size, dtype, axis order, ..."""
 
 
+class ParameterError(InputError):
+    """A parameter's value is out of range.
+
+    The message names the parameters as the Python API spells them (``nsamples
+    must be at least 2``); `parameters` lists those names, so the shell can
+    print its option names (``-nsamples``) in their place.
+    """
+
+    def __init__(self, message, *parameters):
+        self.parameters = parameters
+        super().__init__(message)
+
+    def __reduce__(self):
+        return type(self), (str(self), *self.parameters)
+
+
 class CoverageError(InputError):
     """A reference does not cover the surface (or the points) it is asked about."""
 
 
 class FileFormatError(InputError):
-    """A file's contents are malformed or disagree with its header."""
+    """A file's contents are malformed or disagree with its header.
 
-    def __init__(self, path, problem):
+    `what` (e.g. "VDF file") lets the shell word it as before: `VDF file "PATH" PROBLEM`.
+    """
+
+    def __init__(self, path, problem, what=None):
         self.path = str(path)
         self.problem = problem
+        self.what = what
         super().__init__(f'{self.path}: {problem}')
 
     def __reduce__(self):  # pickles across worker processes
-        return type(self), (self.path, self.problem)
+        return type(self), (self.path, self.problem, self.what)
 
 
 class FileAccessError(RQSError, OSError):
     """A file cannot be opened, read or written (the system's reason in the message)."""
 
-    def __init__(self, path, problem):
+    def __init__(self, path, problem, action=None):
         self.path = str(path)
         self.problem = problem
+        self.action = action  # e.g. "read VDF file": the shell says `couldn't read VDF file "PATH": ...`
         super().__init__(f'{self.path}: {problem}')
 
     def __str__(self):
         return f'{self.path}: {self.problem}'
 
     def __reduce__(self):
-        return type(self), (self.path, self.problem)
+        return type(self), (self.path, self.problem, self.action)
 
 
 class MissingExtraError(RQSError, ImportError):

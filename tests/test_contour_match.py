@@ -6,8 +6,8 @@ known from their geometry.
 
 import numpy as np
 
-from rqs.modules.contour_match import chains, enclosed_nodes, match_slices, match_volume
-from rqs.objects.contours import signed_area, slice_contours_index
+from rqs.algorithms.contour_match import chains, enclosed_nodes, match_slices, match_volume
+from rqs.algorithms.contours import signed_area, slice_contours_index
 
 N = 80
 Y, X = np.mgrid[0:N, 0:N].astype(float)

@@ -11,8 +11,8 @@ import numpy as np
 import pytest
 from scipy import ndimage
 
-from rqs.modules.rawcon import rawcon
-from rqs.objects.contours import signed_area
+from rqs.algorithms import rawcon
+from rqs.algorithms.contours import signed_area
 
 
 def predicted(inside):

@@ -10,7 +10,7 @@ import pytest
 from scipy import ndimage
 from skimage import measure
 
-from rqs.objects.contours import (
+from rqs.algorithms.contours import (
     best_start,
     perimeter,
     resample_closed,

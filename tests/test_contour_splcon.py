@@ -8,10 +8,10 @@ analytic sphere area for the lofted surface's area integral (Eq. 4.1, H = 1).
 import numpy as np
 import pytest
 
-from rqs.modules.bspline_fit import evaluate_closed_bspline, fit_closed_bspline, interpolation_residual
-from rqs.modules.loft import loft_patches
-from rqs.modules.splcon import splcon
-from rqs.objects.contours import slice_contours
+from rqs.algorithms.bspline_fit import evaluate_closed_bspline, fit_closed_bspline, interpolation_residual
+from rqs.algorithms.loft import loft_patches
+from rqs.algorithms import splcon
+from rqs.algorithms.contours import slice_contours
 from rqs.objects.surface import SplineSurface
 
 

@@ -9,7 +9,8 @@ holds a contour (Sec. 6.2.1, Fig. 6.4).
 import numpy as np
 import pytest
 
-from rqs.modules.tricon import tile_pair, tricon
+from rqs.algorithms import tricon
+from rqs.algorithms.tiling import tile_pair
 
 
 def circle(r, n, z, phase=0.0):

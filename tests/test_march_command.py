@@ -5,7 +5,7 @@ import io
 import numpy as np
 import pytest
 
-from rqs.modules.march import march_volume
+from rqs.algorithms import march
 from rqs.shell import make_interp
 from rqs.tcl.errors import TclError
 
@@ -40,7 +40,7 @@ def test_march_returns_a_mesh_with_the_band_as_given(interp):
     surface = registry(interp).get("surf0")
     volume = registry(interp).get("vol0")
     assert surface.volume is volume
-    expect = march_volume(volume, 0, 40)
+    expect = march(volume, 0, 40)
     assert polygons(interp, "surf0") == len(expect.faces) > 0
     assert np.array_equal(surface.vertices, expect.vertices)
     # Byte levels: 40 is F = min + 40/255 (max - min) in the sphere's units.
@@ -99,17 +99,17 @@ def test_destroyed_volume(interp):
 
 
 def test_interactive_sessions_show_progress_on_large_volumes(interp, monkeypatch):
-    import rqs.modules.march as march
+    import rqs.modules.plugin as plugin
 
     interp.stderr = io.StringIO()
     interp.eval("march vol0 -low 0 -high 40")
     assert interp.stderr.getvalue() == ""             # batch: quiet without -status
     interp.eval("set ::tcl_interactive 1")
-    monkeypatch.setattr(march, "LARGE_VOLUME", 24 ** 3)
+    monkeypatch.setattr(plugin, "LARGE_VOLUME", 24 ** 3)
     interp.eval("march vol0 -low 0 -high 40")
     assert "100%" in interp.stderr.getvalue()
     interp.stderr = io.StringIO()
-    monkeypatch.setattr(march, "LARGE_VOLUME", 24 ** 3 + 1)
+    monkeypatch.setattr(plugin, "LARGE_VOLUME", 24 ** 3 + 1)
     interp.eval("march vol0 -low 0 -high 40")
     assert interp.stderr.getvalue() == ""
 

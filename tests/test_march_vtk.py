@@ -7,8 +7,8 @@ in VTK, which is the band [threshold, +inf) here.
 import numpy as np
 import pytest
 
-from rqs.modules.march import march_array
-from rqs.modules.mc_tables import EDGES, TRIANGLES, VERTICES, polygons
+from rqs.algorithms import march_array
+from rqs.algorithms.mc_tables import EDGES, TRIANGLES, VERTICES, polygons
 
 vtk = pytest.importorskip("vtk")
 from vtk.util import numpy_support  # noqa: E402

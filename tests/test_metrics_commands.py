@@ -156,7 +156,7 @@ def test_spline_overshooting_the_box_by_less_than_a_voxel_is_measured(interp):
     interp.eval("load_module splcon")
     interp.eval("volume byte 32 32 32 -function sph0")  # vol1
     interp.eval("splcon vol1 -low 0 -high 212")  # surf1
-    from rqs.modules.metric_common import surface_extent
+    from rqs.metrics.coverage import surface_extent
 
     lo, hi = surface_extent(registry_object(interp, "surf1"))
     assert lo.min() < -1.5 or hi.max() > 1.5
@@ -266,13 +266,14 @@ def test_status_reports_progress_on_stderr(interp):
 
 
 def test_contour_loops_only_surface_is_refused():
-    from rqs.modules import gsap
+    from rqs.errors import InputError
+    from rqs.metrics import gsap
     from rqs.objects.functions import Sphere
     from rqs.objects.surface import MeshSurface
 
     loops = MeshSurface(np.eye(3), loops=[[0, 1, 2]], low=-1.0, high=0.0)
-    with pytest.raises(TclError, match="only contour loops"):
-        gsap.gsap(Sphere(radius=1.0), loops)
+    with pytest.raises(InputError, match="the surface has only contour loops"):
+        gsap(Sphere(radius=1.0), loops)
 
 
 def test_gsap_and_vp_status_report_both_quantities(interp):

@@ -5,8 +5,11 @@ import math
 import numpy as np
 import pytest
 
-from rqs.modules import gsap, ivp, pdp, sampling, vp
-from rqs.modules.march import march_volume
+from rqs.algorithms import march, track
+from rqs.errors import InputError
+from rqs.metrics import gsap, ivp, ivp_image, pdp, sampling, vp
+from rqs.metrics.band import resolve_band
+from rqs.metrics.preservation import ideal_surface_area
 from rqs.objects.functions import Sphere
 from rqs.objects.volume import Volume
 
@@ -18,17 +21,17 @@ def spheres():
     s = Sphere(radius=1.0, world=WORLD)
     out = {}
     for n in (32, 64, 128):
-        vol = Volume.from_function(s, "float", n, n, n)
-        out[n] = (vol, march_volume(vol, low=-10.0, high=0.0, normals=False))
+        vol = Volume.from_function(s, (n, n, n), "float")
+        out[n] = (vol, march(vol, -10.0, 0.0, normals=False))
     return s, out
 
 
 def test_metrics_shrink_as_grid_doubles(spheres):
     s, meshes = spheres
-    g = [abs(gsap.gsap(s, meshes[n][1], relative=True)) for n in (32, 64, 128)]
-    v = [abs(vp.vp(s, meshes[n][1], relative=True)) for n in (32, 64, 128)]
-    p = [pdp.pdp(s, meshes[n][1], 50_000, seed=1)[0] for n in (32, 64, 128)]
-    i = [ivp.ivp(s, meshes[n][1], 50_000, seed=1, normalize="range")[1] for n in (32, 64, 128)]
+    g = [abs(gsap(s, meshes[n][1], relative=True).value) for n in (32, 64, 128)]
+    v = [abs(vp(s, meshes[n][1], relative=True).value) for n in (32, 64, 128)]
+    p = [pdp(s, meshes[n][1], nsamples=50_000, seed=1).value for n in (32, 64, 128)]
+    i = [ivp(s, meshes[n][1], nsamples=50_000, seed=1, normalize="range").value for n in (32, 64, 128)]
     for series in (g, v, p, i):
         assert series[0] > series[1] > series[2] > 0
     # Marching cubes is second order: about 4x less pdp per doubling.
@@ -38,7 +41,8 @@ def test_metrics_shrink_as_grid_doubles(spheres):
 def test_pdp_equals_independent_mean_on_the_same_samples(spheres):
     s, meshes = spheres
     mesh = meshes[64][1]
-    value, error, seed = pdp.pdp(s, mesh, 80_000, seed=123)
+    result = pdp(s, mesh, nsamples=80_000, seed=123)
+    value, error, seed = result.value, result.error, result.seed
     points = np.concatenate([p for p, _ in sampling.sample_chunks(mesh, 80_000, 123)])
     exact = np.abs(np.sqrt((points ** 2).sum(axis=1)) - 1.0)
     assert value == pytest.approx(exact.mean(), rel=1e-10)
@@ -52,19 +56,19 @@ def test_gsap_vs_float_march_matches_trimesh_area(spheres):
     s, meshes = spheres
     mesh = meshes[64][1]
     tm = trimesh.Trimesh(mesh.vertices, mesh.triangles(), process=False)
-    assert gsap.gsap(s, mesh) == pytest.approx(tm.area - 4 * math.pi, rel=1e-9)
-    assert vp.vp(s, mesh) == pytest.approx(tm.volume - 4 / 3 * math.pi, rel=1e-9)
+    assert gsap(s, mesh).value == pytest.approx(tm.area - 4 * math.pi, rel=1e-9)
+    assert vp(s, mesh).value == pytest.approx(tm.volume - 4 / 3 * math.pi, rel=1e-9)
 
 
 def test_volume_reference_is_its_own_isosurface(spheres):
     s, meshes = spheres
     vol, mesh = meshes[32]
     # The reconstruction is the reference volume's isosurface: every metric is (almost) 0.
-    assert gsap.gsap(vol, mesh) == 0.0
-    assert vp.vp(vol, mesh) == 0.0
-    value, _, _ = pdp.pdp(vol, mesh, 20_000, seed=4)
+    assert gsap(vol, mesh).value == 0.0
+    assert vp(vol, mesh).value == 0.0
+    value = pdp(vol, mesh, nsamples=20_000, seed=4).value
     assert value < 1e-12
-    _, value, _, _ = ivp.ivp(vol, mesh, 20_000, seed=4, normalize="range")
+    value = ivp(vol, mesh, nsamples=20_000, seed=4, normalize="range").value
     assert value < 1e-15
 
 
@@ -73,39 +77,39 @@ def test_volume_reference_pdp_matches_analytic_distance(spheres):
     s, meshes = spheres
     fine = meshes[128][0]
     coarse = meshes[32][1]
-    against_volume = pdp.pdp(fine, coarse, 20_000, seed=8)[0]
-    against_sphere = pdp.pdp(s, coarse, 20_000, seed=8)[0]
+    against_volume = pdp(fine, coarse, nsamples=20_000, seed=8).value
+    against_sphere = pdp(s, coarse, nsamples=20_000, seed=8).value
     assert against_volume == pytest.approx(against_sphere, rel=0.15)
 
 
 def test_byte_volume_threshold_converted_to_function_units():
     # Design note 6: byte level L is τ = min + L·(max − min)/255 in the sphere's units.
     s = Sphere(radius=1.0, world=WORLD)
-    vol = Volume.from_function(s, "byte", 32, 32, 32)
+    vol = Volume.from_function(s, (32, 32, 32), "byte")
     level = 60
-    mesh = march_volume(vol, low=0, high=level, normals=False)
+    mesh = march(vol, 0, level, normals=False)
     fmin, fmax = vol.scale
     tau = fmin + level * (fmax - fmin) / 255
-    band, value, error, _ = ivp.ivp(s, mesh, 20_000, seed=3)
-    assert band.text() == "0 60"
-    assert band.tau_high == pytest.approx(tau, rel=1e-12)
+    result = ivp(s, mesh, nsamples=20_000, seed=3)
+    assert (result.low, result.high, result.byte_levels) == (0, 60, True)
+    assert result.tau_high == pytest.approx(tau, rel=1e-12)
+    band = resolve_band(s, mesh)
     assert not band.active_low and band.active_high
     # The ideal area is that of the sphere F = τ.
-    assert gsap.ideal_surface_area(s, mesh) == pytest.approx(4 * math.pi * (1 + tau), rel=1e-12)
+    assert ideal_surface_area(s, mesh) == pytest.approx(4 * math.pi * (1 + tau), rel=1e-12)
 
 
 def test_track_staircase_area_is_three_halves(spheres):
     # A staircase of voxel faces has area ∫ (|n_x| + |n_y| + |n_z|) dA, which is 3/2 of the
     # sphere's area: gsap_signed → 0.5 for surface tracking while vp → 0.
-    from rqs.modules.track import track_volume
-
     s, meshes = spheres
     vol = meshes[64][0]
-    quads = track_volume(vol, low=-10.0, high=0.0)
+    quads = track(vol, -10.0, 0.0)
     assert quads.faces.shape[1] == 4
-    assert gsap.gsap(s, quads, relative=True) == pytest.approx(0.5, abs=0.04)
-    assert abs(vp.vp(s, quads, relative=True)) < 0.03
-    value, error, _ = pdp.pdp(s, quads, 20_000, seed=2)
+    assert gsap(s, quads, relative=True).value == pytest.approx(0.5, abs=0.04)
+    assert abs(vp(s, quads, relative=True).value) < 0.03
+    result = pdp(s, quads, nsamples=20_000, seed=2)
+    value, error = result.value, result.error
     assert 0 < value < vol.spacing[0]
 
 
@@ -114,11 +118,12 @@ def test_ivp_against_a_byte_reference_volume_uses_its_levels(spheres):
     # τ = 0 in function units is the byte level (0 − min)/(max − min)·255 of the reference.
     s, meshes = spheres
     mesh = meshes[32][1]
-    ref = Volume.from_function(s, "byte", 48, 48, 48)
+    ref = Volume.from_function(s, (48, 48, 48), "byte")
     fmin, fmax = ref.scale
     tau = (0.0 - fmin) / (fmax - fmin) * 255
-    band, value, _, _ = ivp.ivp(ref, mesh, 30_000, seed=6, normalize="none")
-    assert band.tau_high == pytest.approx(tau, rel=1e-12)
+    result = ivp(ref, mesh, nsamples=30_000, seed=6, normalize="none")
+    value = result.value
+    assert result.tau_high == pytest.approx(tau, rel=1e-12)
     points = np.concatenate([p for p, _ in sampling.sample_chunks(mesh, 30_000, 6)])
     assert value == pytest.approx(np.mean((ref.value(points) - tau) ** 2), rel=1e-9)
 
@@ -126,27 +131,25 @@ def test_ivp_against_a_byte_reference_volume_uses_its_levels(spheres):
 def test_pdp_with_two_crossed_band_ends_uses_the_nearer_sheet(spheres):
     s, meshes = spheres
     vol = meshes[64][0]
-    shell = march_volume(vol, low=-0.36, high=0.44, normals=False)  # radii 0.8 and 1.2
-    value, _, _ = pdp.pdp(s, shell, 30_000, seed=3)
+    shell = march(vol, -0.36, 0.44, normals=False)  # radii 0.8 and 1.2
+    value = pdp(s, shell, nsamples=30_000, seed=3).value
     points = np.concatenate([p for p, _ in sampling.sample_chunks(shell, 30_000, 3)])
     r = np.linalg.norm(points, axis=1)
     expected = np.minimum(np.abs(r - 0.8), np.abs(r - 1.2)).mean()
     assert value == pytest.approx(expected, rel=1e-10)
-    assert gsap.ideal_surface_area(s, shell) == pytest.approx(4 * math.pi * (0.64 + 1.44), rel=1e-12)
-    assert vp.vp(s, shell, relative=True) == pytest.approx(
+    assert ideal_surface_area(s, shell) == pytest.approx(4 * math.pi * (0.64 + 1.44), rel=1e-12)
+    assert vp(s, shell, relative=True).value == pytest.approx(
         (shell.enclosed_volume() - 4 / 3 * math.pi * (1.2 ** 3 - 0.8 ** 3))
         / (4 / 3 * math.pi * (1.2 ** 3 - 0.8 ** 3)), rel=1e-9)
 
 
 def test_nan_reference_values_are_an_error_not_a_nan_result(spheres):
-    from rqs.tcl.errors import TclError
-
     s, meshes = spheres
     vol, mesh = meshes[32]
     holey = Volume.from_array(vol.data.copy(), world=vol.world)
     holey.data[:, :, 16:] = np.nan
-    with pytest.raises(TclError, match="no finite value"):
-        ivp.ivp(holey, mesh, 5000, seed=1, normalize="none")
-    with pytest.raises(TclError, match="no finite value"):
-        ivp.ivp_image(holey, mesh, normalize="none")
+    with pytest.raises(InputError, match="no finite value"):
+        ivp(holey, mesh, nsamples=5000, seed=1, normalize="none")
+    with pytest.raises(InputError, match="no finite value"):
+        ivp_image(holey, mesh, normalize="none")
     assert "error" not in mesh.vertex_data

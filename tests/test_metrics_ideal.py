@@ -5,7 +5,10 @@ import math
 import numpy as np
 import pytest
 
-from rqs.modules import gsap, ideal, metric_common, vp
+from rqs.errors import CoverageError, InputError
+from rqs.metrics import gsap, ideal, vp
+from rqs.metrics.band import resolve_band
+from rqs.metrics.preservation import ideal_enclosed_volume, ideal_surface_area, surface_area
 from rqs.objects.functions import Cylinder, Hyperboloid, Sphere, Torus
 from rqs.objects.surface import MeshSurface
 
@@ -147,46 +150,44 @@ def test_gsap_and_vp_agree_with_trimesh():
     s = Sphere(radius=1.0, world=BOX)
     mesh = MeshSurface(v, f, low=-10.0, high=0.0)
     tm = trimesh.Trimesh(v, f, process=False)
-    assert gsap.gsap(s, mesh) == pytest.approx(tm.area - 4 * math.pi, rel=1e-9)
-    assert gsap.gsap(s, mesh, relative=True) == pytest.approx((tm.area - 4 * math.pi) / (4 * math.pi), rel=1e-9)
-    assert gsap.gsap(s, mesh, absolute=True) == pytest.approx(abs(tm.area - 4 * math.pi) / (4 * math.pi), rel=1e-9)
+    assert gsap(s, mesh).value == pytest.approx(tm.area - 4 * math.pi, rel=1e-9)
+    assert gsap(s, mesh, relative=True).value == pytest.approx((tm.area - 4 * math.pi) / (4 * math.pi), rel=1e-9)
+    assert gsap(s, mesh, absolute=True).value == pytest.approx(abs(tm.area - 4 * math.pi) / (4 * math.pi), rel=1e-9)
     ideal_v = 4 / 3 * math.pi
-    assert vp.vp(s, mesh, relative=True) == pytest.approx((tm.volume - ideal_v) / ideal_v, rel=1e-9)
-    assert vp.vp(s, mesh) == pytest.approx(tm.volume - ideal_v, rel=1e-9)
+    assert vp(s, mesh, relative=True).value == pytest.approx((tm.volume - ideal_v) / ideal_v, rel=1e-9)
+    assert vp(s, mesh).value == pytest.approx(tm.volume - ideal_v, rel=1e-9)
 
 
 def test_vp_open_mesh_is_an_error():
-    from rqs.tcl.errors import TclError
-
     v, f = octahedron_sphere(1.0, 1)
     mesh = MeshSurface(v, f[:-1], low=-10.0, high=0.0)
-    with pytest.raises(TclError, match="3 boundary edges"):
-        vp.vp(Sphere(radius=1.0, world=BOX), mesh)
+    with pytest.raises(InputError, match="the surface is not closed: it has 3 boundary edges"):
+        vp(Sphere(radius=1.0, world=BOX), mesh)
 
 
 def test_band_with_both_ends_gives_both_sheets():
     # A shell 0.25 ≤ F ≤ 0.69 of the unit sphere: radii √1.25 and 1.3; both ends crossed.
     s = Sphere(radius=1.0, world=BOX)
     mesh = MeshSurface(np.eye(3), [[0, 1, 2]], low=0.25, high=0.69)
-    band = metric_common.resolve_band(s, mesh)
+    band = resolve_band(s, mesh)
     assert band.active_taus() == [0.25, 0.69]
     area = 4 * math.pi * (1.25 + 1.69)
-    assert gsap.ideal_surface_area(s, mesh) == pytest.approx(area, rel=1e-12)
+    assert ideal_surface_area(s, mesh) == pytest.approx(area, rel=1e-12)
     vol = 4 / 3 * math.pi * (1.3 ** 3 - 1.25 ** 1.5)
-    assert vp.ideal_enclosed_volume(s, mesh) == pytest.approx(vol, rel=1e-12)
+    assert ideal_enclosed_volume(s, mesh) == pytest.approx(vol, rel=1e-12)
 
 
 def test_marschner_lobb_area_against_marching_cubes_extrapolation():
     # Independent truth: march's area at 64³ and 128³, Richardson-extrapolated (second order).
-    from rqs.modules.march import march_volume
+    from rqs.algorithms import march
     from rqs.objects.functions import MarschnerLobb
     from rqs.objects.volume import Volume
 
     f = MarschnerLobb()
     areas = []
     for n in (64, 128):
-        vol = Volume.from_function(f, "float", n, n, n)
-        areas.append(march_volume(vol, low=-1.0, high=0.5, normals=False).area())
+        vol = Volume.from_function(f, (n, n, n), "float")
+        areas.append(march(vol, -1.0, 0.5, normals=False).area())
     extrapolated = (4 * areas[1] - areas[0]) / 3
     assert ideal.level_area(f, 0.5, f.world) == pytest.approx(extrapolated, rel=5e-3)
 
@@ -223,10 +224,10 @@ class ParametricSphere:
 def test_gsap_on_a_parametric_surface_uses_eq_4_1():
     surf = ParametricSphere()
     s = Sphere(radius=1.0, world=BOX)
-    assert gsap.surface_area(surf) == pytest.approx(4 * math.pi, rel=1e-12)
-    assert abs(gsap.gsap(s, surf, relative=True)) < 1e-12
+    assert surface_area(surf) == pytest.approx(4 * math.pi, rel=1e-12)
+    assert abs(gsap(s, surf, relative=True).value) < 1e-12
     s2 = Sphere(radius=0.5, world=BOX)
-    assert gsap.gsap(s2, surf, relative=True) == pytest.approx(3.0, rel=1e-12)
+    assert gsap(s2, surf, relative=True).value == pytest.approx(3.0, rel=1e-12)
 
 
 def _sqrt_quadratic_integral(A, B, w):
@@ -254,11 +255,11 @@ def test_hyperboloid_one_and_two_sheets_inside_the_sides(tau):
 
 
 def test_spline_surface_area_matches_a_fine_tessellation():
-    from rqs.modules.splcon import splcon
+    from rqs.algorithms import splcon
     from rqs.objects.volume import Volume
 
     s = Sphere(radius=1.0, world=BOX)
-    vol = Volume.from_function(s, "float", 16, 16, 16)
+    vol = Volume.from_function(s, (16, 16, 16), "float")
     spline = splcon(vol, low=-10.0, high=0.0)
     n = 32
     t = np.linspace(0, 1, n + 1)
@@ -270,15 +271,13 @@ def test_spline_surface_area_matches_a_fine_tessellation():
     a, b, c, d = g[:, :-1, :-1], g[:, 1:, :-1], g[:, 1:, 1:], g[:, :-1, 1:]
     area = 0.5 * (np.linalg.norm(np.cross(b - a, c - a), axis=-1).sum()
                   + np.linalg.norm(np.cross(c - a, d - a), axis=-1).sum())
-    assert gsap.surface_area(spline) == pytest.approx(area, rel=1e-3)
+    assert surface_area(spline) == pytest.approx(area, rel=1e-3)
 
 
 def test_parametric_surface_outside_the_reference_world_is_an_error():
-    from rqs.tcl.errors import TclError
-
     small = Sphere(radius=0.5, world=((-0.9, -0.9, -0.9), (0.9, 0.9, 0.9)))
-    with pytest.raises(TclError, match="does not cover"):
-        gsap.gsap(small, ParametricSphere())
+    with pytest.raises(CoverageError, match="the reference does not cover the surface"):
+        gsap(small, ParametricSphere())
 
 
 def test_torus_cut_through_its_tube():

@@ -3,7 +3,7 @@
 import numpy as np
 from scipy.optimize import minimize
 
-from rqs.modules.meshdistance import MeshDistance, point_triangle_distance
+from rqs.metrics.meshdistance import MeshDistance, point_triangle_distance
 
 
 def brute_triangle_distance(p, a, b, c):

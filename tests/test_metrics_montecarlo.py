@@ -6,7 +6,8 @@ import numpy as np
 import pytest
 from scipy import integrate, stats
 
-from rqs.modules import ivp, montecarlo, pdp, sampling
+from rqs.errors import InputError
+from rqs.metrics import ivp, montecarlo, pdp, sampling
 from rqs.objects.functions import Sphere
 from rqs.objects.surface import MeshSurface, SplineSurface
 
@@ -79,8 +80,9 @@ def test_ivp_planar_mesh_exact():
     s = Sphere(radius=1.0, world=BOX)
     c = z0 * z0 - 1 - tau
     exact = (2 * w ** 4 / 5 + 2 * w ** 4 / 9 + 4 * c * w * w / 3 + c * c) / tau ** 2
-    band, value, error, seed = ivp.ivp(s, mesh, 400_000, seed=11)
-    assert seed == 11 and band.tau_high == tau
+    result = ivp(s, mesh, nsamples=400_000, seed=11)
+    value, error, seed = result.value, result.error, result.seed
+    assert seed == 11 and result.tau_high == tau
     assert abs(value - exact) < 4 * error
     assert error < 0.01 * exact
 
@@ -93,7 +95,8 @@ def test_pdp_planar_mesh_against_independent_quadrature():
     exact, _ = integrate.dblquad(lambda y, x: math.sqrt(x * x + y * y + z0 * z0) - 0.5,
                                  -w, w, -w, w, epsabs=1e-12)
     exact /= (2 * w) ** 2
-    value, error, _ = pdp.pdp(s, mesh, 300_000, seed=5)
+    result = pdp(s, mesh, nsamples=300_000, seed=5)
+    value, error = result.value, result.error
     assert abs(value - exact) < 4 * error
     assert error < 1e-3
 
@@ -106,7 +109,8 @@ def test_confidence_interval_covers_truth_95_percent():
     exact = (2 * w ** 4 / 5 + 2 * w ** 4 / 9 + 4 * c * w * w / 3 + c * c) / tau ** 2
     hits = 0
     for seed in range(200):
-        _, value, error, _ = ivp.ivp(s, mesh, 2000, seed=seed)
+        result = ivp(s, mesh, nsamples=2000, seed=seed)
+        value, error = result.value, result.error
         hits += abs(value - exact) <= error
     # 95% nominal; a binomial(200, 0.95) lies in [180, 198] with probability > 0.999.
     assert 180 <= hits <= 198
@@ -115,19 +119,19 @@ def test_confidence_interval_covers_truth_95_percent():
 def test_error_shrinks_by_sqrt2_when_n_doubles():
     mesh = square_mesh(1.0, 0.4)
     s = Sphere(radius=1.0, world=BOX)
-    _, _, e1, _ = ivp.ivp(s, mesh, 100_000, seed=1)
-    _, _, e2, _ = ivp.ivp(s, mesh, 200_000, seed=2)
+    e1 = ivp(s, mesh, nsamples=100_000, seed=1).error
+    e2 = ivp(s, mesh, nsamples=200_000, seed=2).error
     assert e1 / e2 == pytest.approx(math.sqrt(2), rel=0.03)
 
 
 def test_same_seed_same_result_and_fresh_seed_reported():
     mesh = square_mesh(1.0, 0.4)
     s = Sphere(radius=1.0, world=BOX)
-    first = pdp.pdp(s, mesh, 10_000, seed=77)
-    assert pdp.pdp(s, mesh, 10_000, seed=77) == first
-    assert pdp.pdp(s, mesh, 10_000, seed=78)[0] != first[0]
-    value, error, seed = pdp.pdp(s, mesh, 10_000)
-    assert pdp.pdp(s, mesh, 10_000, seed=seed) == (value, error, seed)
+    first = pdp(s, mesh, nsamples=10_000, seed=77)
+    assert pdp(s, mesh, nsamples=10_000, seed=77) == first
+    assert pdp(s, mesh, nsamples=10_000, seed=78).value != first.value
+    fresh = pdp(s, mesh, nsamples=10_000)
+    assert pdp(s, mesh, nsamples=10_000, seed=fresh.seed) == fresh
 
 
 def test_chunking_keeps_memory_bounded_and_results_consistent():
@@ -165,7 +169,8 @@ def test_parametric_path_weights_by_area_element():
     s = Sphere(radius=1.0, world=BOX)
     c = z0 * z0 - 1 - tau
     exact = (2 / 5 + 2 / 9 + 4 * c / 3 + c * c) / tau ** 2
-    band, value, error, _ = ivp.ivp(s, surf, 400_000, seed=9)
+    result = ivp(s, surf, nsamples=400_000, seed=9)
+    value, error = result.value, result.error
     assert abs(value - exact) < 4 * error
     # Unweighted, the estimate would be far off: check the weights matter.
     points, weights = sampling.ParametricSampler(surf).sample(sampling.make_rng(1), 100_000)
@@ -179,7 +184,8 @@ def test_spline_surface_plugs_in():
     ctrl = np.stack(list(np.meshgrid(g, g, indexing="ij")) + [np.full((4, 4), 0.3)], axis=-1)
     spline = SplineSurface(ctrl[None], low=-100.0, high=0.0)
     s = Sphere(radius=0.2, world=BOX)
-    value, error, _ = pdp.pdp(s, spline, 50_000, seed=2)
+    result = pdp(s, spline, nsamples=50_000, seed=2)
+    value, error = result.value, result.error
     points, weights = sampling.ParametricSampler(spline).sample(sampling.make_rng(2), 50_000)
     expected = np.average(np.linalg.norm(points, axis=1) - 0.2, weights=weights)
     assert value == pytest.approx(expected, rel=1e-9)
@@ -187,9 +193,7 @@ def test_spline_surface_plugs_in():
 
 
 def test_degenerate_parametric_surface_is_an_error():
-    from rqs.tcl.errors import TclError
-
     flat = np.zeros((1, 4, 4, 3))  # every control point at the origin: zero area
     spline = SplineSurface(flat, low=-1.0, high=0.0)
-    with pytest.raises(TclError, match="zero area"):
-        pdp.pdp(Sphere(radius=0.5, world=BOX), spline, 1000, seed=1)
+    with pytest.raises(InputError, match="zero area"):
+        pdp(Sphere(radius=0.5, world=BOX), spline, nsamples=1000, seed=1)

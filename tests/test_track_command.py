@@ -5,7 +5,7 @@ import io
 import numpy as np
 import pytest
 
-from rqs.modules.track import track_volume
+from rqs.algorithms import track
 from rqs.shell import make_interp
 from rqs.tcl.errors import TclError
 
@@ -32,7 +32,7 @@ def test_track_returns_a_quad_mesh(interp):
     assert surface.faces.shape[1] == 4 and surface.normals is None
     assert surface.volume is volume
     assert (float(interp.eval("slow surf0")), float(interp.eval("shigh surf0"))) == (0.0, 40.0)
-    expect = track_volume(volume, 0, 40)
+    expect = track(volume, 0, 40)
     assert np.array_equal(surface.faces, expect.faces)
     polygons = interp.eval("lindex [lindex [mstats surf0] 1] 1")
     assert int(polygons) == len(expect.faces)
@@ -49,14 +49,14 @@ def test_normals_and_seed_options(interp):
     surface = registry(interp).get("surf0")
     assert surface.normals.shape == surface.vertices.shape
     assert np.allclose(np.linalg.norm(surface.normals, axis=1), 1.0)
-    assert surface.polygon_count == track_volume(registry(interp).get("vol0"), 0, 40).polygon_count
+    assert surface.polygon_count == track(registry(interp).get("vol0"), 0, 40).polygon_count
 
 
 def test_status_and_empty_band(interp):
     interp.stderr = io.StringIO()
     name = interp.eval("track vol0 -low 300 -high 400 -status")
     assert interp.eval(f"lindex [lindex [mstats {name}] 1] 1") == "0"
-    assert "track: 0 boundary faces" in interp.stderr.getvalue()
+    assert "track: 0 faces on the seed's surface" in interp.stderr.getvalue()
 
 
 @pytest.mark.parametrize("script, message", [

@@ -12,7 +12,7 @@ import numpy as np
 import pytest
 from scipy import ndimage
 
-from rqs.modules.track import track_array
+from rqs.algorithms import track_array
 
 SIX = ndimage.generate_binary_structure(3, 1)
 EIGHTEEN = ndimage.generate_binary_structure(3, 2)
@@ -189,7 +189,7 @@ def test_normals_from_grey_levels_point_outward():
 @pytest.mark.parametrize("shape", [(3, 4, 62), (3, 4, 63), (2, 3, 64), (2, 66, 3), (2, 2, 130)])
 def test_boundary_faces_across_word_boundaries(shape):
     """Voxel rows are compared 64 to a word: all faces are found whatever the width."""
-    from rqs.modules._track_kernel import boundary_faces, inside_padded
+    from rqs.algorithms._track_kernel import boundary_faces, inside_padded
 
     data = np.random.default_rng(sum(shape)).random(shape)
     keys = boundary_faces(inside_padded(data, 0.5, 1.0))

@@ -29,7 +29,9 @@ z edges of that layer, so no edge is numbered twice.
 
 import numpy as np
 
-from rqs.modules.mc_tables import EDGES, TRIANGLES, VERTICES
+from rqs.errors import InputError
+from rqs.progress import report
+from rqs.algorithms.mc_tables import EDGES, TRIANGLES, VERTICES
 
 # Extended cells per slab: about 2**19 keeps every temporary within a few
 # megabytes (near cache size) while numpy's per-call overhead stays small.
@@ -200,12 +202,12 @@ def marching_cubes(data, low, high, spacing=(1.0, 1.0, 1.0), origin=(0.0, 0.0, 0
     """Marching cubes on data[z, y, x] for the band low <= v <= high.
 
     Returns (vertices (N, 3), faces (M, 3) int64, normals (N, 3) or None,
-    vertex_band (N,) int8).  `progress(done_layers, total_layers, ntriangles)`
+    vertex_band (N,) int8).  `progress(done_layers, total_layers)` (rqs.progress)
     is called after each slab when given.
     """
     data = np.ascontiguousarray(data)
     if data.ndim != 3:
-        raise ValueError(f"expected a 3-D array [z, y, x], got shape {data.shape}")
+        raise InputError(f"expected a 3-D array [z, y, x], got shape {data.shape}")
     if data.dtype == bool:
         data = data.view(np.uint8)
     spacing = np.asarray(spacing, dtype=np.float64)
@@ -240,7 +242,7 @@ def marching_cubes(data, low, high, spacing=(1.0, 1.0, 1.0), origin=(0.0, 0.0, 0
     corner_bits = np.arange(8, dtype=np.uint8)     # shift of each corner's bit
 
     out_v, out_f, out_n, out_b = [], [], [], []
-    nvert = ntris = 0
+    nvert = 0
     carried = None          # ids of the x/y edges owned by the previous slab's top layer
     z0 = 0
     while z0 < nz:
@@ -336,9 +338,7 @@ def marching_cubes(data, low, high, spacing=(1.0, 1.0, 1.0), origin=(0.0, 0.0, 0
             if not pick.any():
                 break
             out_f.append(idmap[emit3[pick][:, None] + tri_key[j][ecode[pick]]])
-        ntris += int(counts.sum())
-        if progress is not None:
-            progress(z1, nz, ntris)
+        report(progress, z1, nz)
         z0 = z1
 
     if not out_f:

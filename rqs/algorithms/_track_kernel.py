@@ -17,7 +17,7 @@ T_a step from face to face this way):
     u a 1-voxel, w a 0-voxel    -> face n of u      (it goes straight on)
 
 Testing u first joins 1-voxels only through faces, the same choice marching
-cubes makes on an ambiguous face (rqs.modules.mc_tables).  The relation is
+cubes makes on an ambiguous face (rqs.algorithms.mc_tables).  The relation is
 symmetric, so the boundary faces split into closed surfaces; the kernel finds
 all neighbours at once with sorted-key look-ups and takes the connected
 component of the seed face (scipy.sparse.csgraph), which is the set of faces
@@ -26,7 +26,8 @@ T_Y and T_Z would reach from it.
 
 import numpy as np
 
-from rqs.modules._mc_kernel import band_thresholds, classify
+from rqs.algorithms._mc_kernel import band_thresholds, classify
+from rqs.errors import InputError
 
 # Unit step of each direction d, in (x, y, z).
 STEP = np.array([(1, 0, 0), (-1, 0, 0), (0, 1, 0), (0, -1, 0), (0, 0, 1), (0, 0, -1)])
@@ -159,7 +160,7 @@ def seed_face(keys, padded, seed_voxel=None):
     With seed_voxel (x, y, z) (node indices) the seed is that voxel's first
     boundary face in the order Z̄, Z, X̄, X, Ȳ, Y; a 1-voxel with no
     boundary face is followed down (−z) to the last 1-voxel, whose Z̄ face
-    is taken.  Raises ValueError for a seed outside the grid or the band.
+    is taken.  Raises InputError for a seed outside the grid or the band.
     """
     shape = padded.shape
     if seed_voxel is None:
@@ -167,12 +168,12 @@ def seed_face(keys, padded, seed_voxel=None):
     x, y, z = (int(c) for c in seed_voxel)
     nx, ny, nz = shape[2] - 2, shape[1] - 2, shape[0] - 2
     if not (0 <= x < nx and 0 <= y < ny and 0 <= z < nz):
-        raise ValueError(f"seed voxel {{{x} {y} {z}}} is outside the grid "
+        raise InputError(f"seed voxel {{{x} {y} {z}}} is outside the grid "
                          f"(0..{nx - 1}, 0..{ny - 1}, 0..{nz - 1})")
     p = ((z + 1) * shape[1] + (y + 1)) * shape[2] + (x + 1)
     flat = padded.reshape(-1)
     if not flat[p]:
-        raise ValueError(f"seed voxel {{{x} {y} {z}}} is not inside the band")
+        raise InputError(f"seed voxel {{{x} {y} {z}}} is not inside the band")
     for d in (5, 4, 1, 0, 3, 2):
         i = np.searchsorted(keys, 6 * p + d)
         if i < len(keys) and keys[i] == 6 * p + d:

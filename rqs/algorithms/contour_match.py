@@ -25,7 +25,7 @@ caps, as in the dissertation).  Nothing is merged or split.
 
 import numpy as np
 
-from rqs.objects.contours import signed_area
+from rqs.algorithms.contours import signed_area
 
 
 def enclosed_nodes(curve, shape):

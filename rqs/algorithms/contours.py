@@ -3,9 +3,11 @@
 Shared by rawcon, tricon, splcon (Sec. 3.3-3.4, App. C.3) and glContour
 (C.5.4).  Entry points:
 
-    slice_contours(volume_or_array, z_index, low=0, high=255, npts=0,
+    slice_contours(volume, z_index, low=0, high=255, npts=0,
                    spacing=None, origin=None) -> list of (K, 3) float64
-    volume_contours(volume_or_array, low, high, npts=0, ...) -> list per slice
+    volume_contours(volume, low, high, npts=0, ...) -> list per slice
+
+`volume` is a Volume or an array data[z, y, x] (rqs.algorithms.threshold).
 
 Marching squares on one slice
 -----------------------------
@@ -38,51 +40,26 @@ labelled by pointer doubling and ranked by list ranking, then sorted.
 
 import numpy as np
 
-from rqs.tcl.errors import TclError
+from rqs.algorithms.threshold import DEFAULT_HIGH, DEFAULT_LOW, volume_arrays
+from rqs.errors import ParameterError
+from rqs.progress import report
 
-DEFAULT_LOW = 0.0
-DEFAULT_HIGH = 255.0
 MAX_NPTS = 100_000  # points per resampled contour; far beyond any grid's detail
 
 
-class NptsError(TclError, ValueError):
-    """A bad -npts: a ValueError to the Python functions' callers, and a
-    clean Tcl error where a command lets it through (glContour)."""
-
-
-def volume_arrays(volume_or_array, spacing=None, origin=None):
-    """(data[z, y, x], spacing (dx, dy, dz), origin (x0, y0, z0)) of a volume or array.
-
-    A Volume object supplies its own spacing and origin; for a bare array the
-    defaults are unit spacing and the origin at 0 (design note 5).
-    """
-    data = getattr(volume_or_array, "data", volume_or_array)
-    if data is None:
-        raise ValueError("the volume has no data (it was destroyed)")
-    if spacing is None:
-        spacing = getattr(volume_or_array, "spacing", (1.0, 1.0, 1.0))
-    if origin is None:
-        origin = getattr(volume_or_array, "origin", (0.0, 0.0, 0.0))
-    data = np.asarray(data)
-    if data.ndim == 2:
-        data = data[np.newaxis]
-    if data.ndim != 3:
-        raise ValueError(f"expected a 3-d array data[z, y, x], got shape {data.shape}")
-    return data, np.asarray(spacing, dtype=np.float64), np.asarray(origin, dtype=np.float64)
-
-
 def check_npts(npts):
-    """Raise ValueError unless npts is 0 (keep) or an integer in 3..MAX_NPTS."""
+    """Raise ParameterError unless npts is 0 (keep) or an integer in 3..MAX_NPTS."""
     if isinstance(npts, bool) or not isinstance(npts, (int, np.integer)):
-        raise NptsError(f'expected integer but got "{npts}"')
+        raise ParameterError(f'npts must be an integer, not "{npts}"', "npts")
     if npts < 0:
-        raise NptsError(f"-npts must be 0 (keep the points found) or at least 3, got {npts}")
+        raise ParameterError(f"npts must be 0 (keep the points found) or at least 3, got {npts}",
+                             "npts")
     if npts in (1, 2):
-        raise NptsError(
-            f"-npts {npts} is too small: a closed contour needs at least 3 points (0 keeps them as found)"
-        )
+        raise ParameterError(f"npts {npts} is too small: a closed contour needs at least 3 points "
+                             "(0 keeps them as found)", "npts")
     if npts > MAX_NPTS:
-        raise NptsError(f"-npts {npts} is too large: at most {MAX_NPTS} points per contour")
+        raise ParameterError(f"npts {npts} is too large: at most {MAX_NPTS} points per contour",
+                             "npts")
 
 
 # ----------------------------------------------------------------------------
@@ -325,21 +302,35 @@ def to_world(points_index, z_index, spacing, origin):
     return out
 
 
-def slice_contours(volume_or_array, z_index, low=DEFAULT_LOW, high=DEFAULT_HIGH, npts=0,
+def slice_contours(volume, z_index, low=DEFAULT_LOW, high=DEFAULT_HIGH, npts=0,
                    spacing=None, origin=None):
     """Closed contours of the band low <= v <= high on slice z_index, in world coordinates.
 
-    volume_or_array: a Volume (its data, spacing and origin are used) or an
-    array data[z, y, x] (or [y, x] for one slice) with optional spacing
-    (dx, dy, dz) and origin (x0, y0, z0).  npts <= 0 keeps the points as
-    found (glContour's default -1 means the same); npts >= 3 resamples each
-    contour to npts points uniformly spaced in arc length; 1 or 2 raise
-    ValueError.  Returns a list of (K, 3) float64 arrays, each closed
-    (last point joins the first) and counter-clockwise around the inside.
+    Parameters
+    ----------
+    volume : Volume or ndarray
+        A Volume (its data, spacing and origin are used) or an array
+        data[z, y, x] (or [y, x] for one slice).
+    z_index : int
+        The slice, 0 <= z_index < depth.
+    low, high : float
+        The band, in the volume's units.
+    npts : int
+        <= 0 keeps the points as found (glContour's default -1 means the
+        same); >= 3 resamples each contour to npts points uniformly spaced
+        in arc length; 1 or 2 raise ParameterError.
+    spacing, origin : (3,) float, optional
+        (dx, dy, dz) and (x0, y0, z0) for a bare array.
+
+    Returns
+    -------
+    list of (K, 3) float64 arrays
+        Each closed (the last point joins the first) and counter-clockwise
+        around the inside, in world units.
     """
-    data, spacing, origin = volume_arrays(volume_or_array, spacing, origin)
+    data, spacing, origin = volume_arrays(volume, spacing, origin)
     if not 0 <= z_index < data.shape[0]:
-        raise ValueError(f"slice {z_index} is out of range 0..{data.shape[0] - 1}")
+        raise ParameterError(f"slice {z_index} is out of range 0..{data.shape[0] - 1}", "slice")
     if npts < 0:
         npts = 0
     check_npts(int(npts))
@@ -351,10 +342,11 @@ def slice_contours(volume_or_array, z_index, low=DEFAULT_LOW, high=DEFAULT_HIGH,
     return result
 
 
-def volume_contours_index(data, low=DEFAULT_LOW, high=DEFAULT_HIGH, status=None, bands=False):
+def volume_contours_index(data, low=DEFAULT_LOW, high=DEFAULT_HIGH, progress=None, bands=False):
     """Index-coordinate contours of every z slice: list (one per slice) of lists of (K, 2).
 
-    With bands=True returns (contours, bands), bands in the same nesting.
+    `progress(done_slices, depth)` after each slice.  With bands=True returns
+    (contours, bands), bands in the same nesting.
     """
     out, out_bands = [], []
     depth = data.shape[0]
@@ -362,88 +354,32 @@ def volume_contours_index(data, low=DEFAULT_LOW, high=DEFAULT_HIGH, status=None,
         curves, curve_bands = slice_contours_index(data[z], low, high, bands=True)
         out.append(curves)
         out_bands.append(curve_bands)
-        if status is not None:
-            status(f"slice {z + 1}/{depth}: {len(curves)} contour{'s' if len(curves) != 1 else ''}")
+        report(progress, z + 1, depth)
     return (out, out_bands) if bands else out
 
 
-def volume_contours(volume_or_array, low=DEFAULT_LOW, high=DEFAULT_HIGH, npts=0,
-                    spacing=None, origin=None, status=None, bands=False):
+def volume_contours(volume, low=DEFAULT_LOW, high=DEFAULT_HIGH, npts=0,
+                    spacing=None, origin=None, progress=None, bands=False):
     """World-coordinate contours of every z slice: list (one per slice) of lists of (K, 3).
 
-    npts as in slice_contours; `status`, if given, is called with one line
-    of progress per slice.  With bands=True returns (contours, bands), each
-    contour's (K,) int8 band ends (0 low, 1 high) in the same nesting.
+    npts as in slice_contours; `progress(done_slices, depth)` after each
+    slice.  With bands=True returns (contours, bands), each contour's (K,)
+    int8 band ends (0 low, 1 high) in the same nesting.
     """
-    data, spacing, origin = volume_arrays(volume_or_array, spacing, origin)
+    data, spacing, origin = volume_arrays(volume, spacing, origin)
     check_npts(npts)
+    slices, slice_bands = volume_contours_index(data, low, high, progress, bands=True)
+    out, out_bands = world_contours(slices, slice_bands, npts, spacing, origin)
+    return (out, out_bands) if bands else out
+
+
+def world_contours(slices, slice_bands, npts, spacing, origin):
+    """Index contours (and their band ends) per slice -> world contours, resampled to npts if > 0."""
     out, out_bands = [], []
-    slices, slice_bands = volume_contours_index(data, low, high, status, bands=True)
     for z, (curves, curve_bands) in enumerate(zip(slices, slice_bands)):
         if npts:
             curve_bands = [resample_band(c, b, npts) for c, b in zip(curves, curve_bands)]
             curves = [resample_closed(c, npts) for c in curves]
         out.append([to_world(c, z, spacing, origin) for c in curves])
         out_bands.append(curve_bands)
-    return (out, out_bands) if bands else out
-
-
-# ----------------------------------------------------------------------------
-# the shared Tcl command line of rawcon, tricon and splcon (App. C.3)
-# ----------------------------------------------------------------------------
-
-
-def check_band(name, low, high, npts=0):
-    """TclError for a NaN or inverted band or a bad -npts, worded as march words them."""
-    from rqs.tcl.errors import TclError
-    from rqs.tcl.values import format_double
-
-    for option, value in (("-low", low), ("-high", high)):
-        if np.isnan(value):
-            raise TclError(f"{name}: {option} must be a number, not NaN")
-    if low > high:
-        raise TclError(f"{name}: -low {format_double(low)} is greater than -high "
-                       f"{format_double(high)}: the threshold band is empty")
-    try:
-        check_npts(npts)
-    except ValueError as exc:
-        raise TclError(f"{name}: {exc}") from None
-
-
-def parse_band_command(interp, argv, default_npts):
-    """`cmd volumeName ?-low v? ?-high v? ?-npts n? ?-status?` -> (volume, low, high, npts, status).
-
-    status is None or a function writing one progress line to the
-    interpreter's stderr.  Every bad argument raises TclError before any
-    work is done, so no object is created or changed.
-    """
-    import sys
-
-    from rqs.modules.registry import get_volume
-    from rqs.tcl.errors import TclError
-    from rqs.tcl.options import DOUBLE, FLAG, INT, parse_options
-
-    name = argv[0]
-    if len(argv) < 2:
-        raise TclError(
-            f'wrong # args: should be "{name} volumeName ?-low value? ?-high value? '
-            f'?-npts value? ?-status?"'
-        )
-    volume = get_volume(interp, argv[1])
-    opts = parse_options(argv, {"-low": DOUBLE, "-high": DOUBLE, "-npts": INT, "-status": FLAG}, start=2)
-    low = opts.get("-low", DEFAULT_LOW)
-    high = opts.get("-high", DEFAULT_HIGH)
-    npts = opts.get("-npts", default_npts)
-    check_band(name, low, high, npts)
-    if getattr(volume, "data", None) is None:
-        raise TclError(f'{name}: volume "{argv[1]}" has no data (it was destroyed; '
-                       f'use "{argv[1]} create" to reallocate it)')
-    status = None
-    if opts.get("-status"):
-        stream = getattr(interp, "stderr", None) or sys.stderr
-
-        def status(line):
-            stream.write(f"{name}: {line}\n")
-            stream.flush()
-
-    return volume, low, high, npts, status
+    return out, out_bands

@@ -36,7 +36,9 @@ import math
 
 import numpy as np
 
-from rqs.tcl.errors import TclError
+from rqs.algorithms.marching_cubes import march
+from rqs.errors import InputError, RQSError
+from rqs.metrics.band import volume_data
 
 RTOL = 1e-10
 REQUIRED_RTOL = 1e-6  # design note 10; quad aims at RTOL and must reach at least this
@@ -123,7 +125,7 @@ def _identity(t):
 
 
 def _level_sheets(function, tau, box):
-    """The profile sheets of F = τ for a function of revolution, or TclError."""
+    """The profile sheets of F = τ for a function of revolution, or InputError."""
     name = function.name
     p = function.params
     c = function.center[2]
@@ -165,7 +167,7 @@ def _level_sheets(function, tau, box):
             return []
         s = math.sqrt(s2)
         if s >= big:
-            raise TclError("ideal surface of a torus whose tube radius reaches its axis "
+            raise InputError("ideal surface of a torus whose tube radius reaches its axis "
                            "(a horn or spindle torus) is not supported")
 
         def t_of_z(z):
@@ -182,7 +184,7 @@ def _level_sheets(function, tau, box):
             sheets.append(Sheet(-math.pi / 2, math.pi / 2, rho, weight, t_of_z,
                                 turning=(0.0,)))
         return sheets
-    raise TclError(f"the ideal isosurface of a {name} function has no area or volume "
+    raise InputError(f"the ideal isosurface of a {name} function has no area or volume "
                    "formula here (sphere, cylinder, hyperboloid, torus and "
                    "Marschner-Lobb are supported)")
 
@@ -215,7 +217,7 @@ def _level_sections(function, tau, box):
             return None
         s = math.sqrt(s2)
         if s >= big:
-            raise TclError("ideal volume of a torus whose tube radius reaches its axis "
+            raise InputError("ideal volume of a torus whose tube radius reaches its axis "
                            "(a horn or spindle torus) is not supported")
 
         def half(z):
@@ -249,7 +251,7 @@ def _breakpoints(rho, t0, t1, radii, extra=()):
 
 
 def _integrate(fn, points):
-    """Σ ∫ fn over the pieces; a TclError when the accuracy of note 10 is not reached.
+    """Σ ∫ fn over the pieces; an RQSError when the accuracy of note 10 is not reached.
 
     scipy's IntegrationWarning never reaches the user: its error estimate is
     checked against design note 10's 1e-6 relative instead.
@@ -270,7 +272,7 @@ def _integrate(fn, points):
         total += value
         error += estimate
     if not error <= REQUIRED_RTOL * abs(total):
-        raise TclError(
+        raise RQSError(
             "the ideal isosurface's area/volume integral did not converge: "
             f"estimate {total:.6g} with error {error:.2g}, not within the "
             f"{REQUIRED_RTOL:g} relative accuracy design note 10 requires"
@@ -499,7 +501,7 @@ def box_volume(box):
 
 
 def ideal_area(function, band, box):
-    """Σ area of F = τ over the band ends the data cross (band: metric_common.Band)."""
+    """Σ area of F = τ over the band ends the data cross (band: rqs.metrics.band.Band)."""
     return sum(level_area(function, tau, box) for tau in band.active_taus())
 
 
@@ -518,13 +520,11 @@ def ideal_volume(function, band, box):
 def reference_mesh(volume, band):
     """The marching-cubes mesh of a reference volume on the band (reference units)."""
     low, high = band.region()
-    data = volume.require_data() if hasattr(volume, "require_data") else volume.data
+    data = volume_data(volume)
     finite = data[np.isfinite(data)] if data.dtype.kind == "f" else data
     lo = float(finite.min()) - 1.0 if low is None else low
     hi = float(finite.max()) + 1.0 if high is None else high
-    from rqs.modules.march import march_volume
-
-    return march_volume(volume, low=lo, high=hi, normals=False)
+    return march(volume, lo, hi, normals=False)
 
 
 def mesh_ideal_area(volume, band):
@@ -535,6 +535,6 @@ def mesh_ideal_volume(volume, band):
     mesh = reference_mesh(volume, band)
     open_edges = mesh.boundary_edge_count()
     if open_edges:
-        raise TclError(f"the reference volume's isosurface is not closed inside its world "
+        raise InputError(f"the isosurface of this reference volume is not closed inside its world "
                        f"({open_edges} boundary edges): its enclosed volume is undefined")
     return mesh.enclosed_volume()

@@ -24,9 +24,16 @@ Samples arrive in chunks.  Each chunk's means and centred co-moments are
 computed in two passes over the chunk (stable), and chunks are merged with the
 exact pairwise update of Chan, Golub and LeVeque — the one-pass alternative to
 B.4's sum-of-squares formula that avoids its round-off, like Welford's method.
+
+`surface_mean` drives it for every local metric: it draws the samples
+(sampling.py), evaluates the metric's error function H on them and returns
+the estimate with its 95% half-width; `estimate` wraps that up as the
+metric's MonteCarloResult.
 """
 
 import numpy as np
+
+from rqs.errors import InputError, ParameterError
 
 
 class WeightedMoments:
@@ -105,3 +112,69 @@ def estimate_mean(h, w=None, chunk=1 << 18):
         stop = start + chunk
         acc.add(h[start:stop], None if w is None else np.asarray(w)[start:stop])
     return acc.estimate(), acc.half_width()
+
+
+# ---------------------------------------------------------------------------
+# The driver: sample a surface, evaluate an error, accumulate
+
+
+DEFAULT_SAMPLES = 125_000
+MAX_SAMPLES = 1_000_000_000  # about ten minutes of sampling: refuse absurd counts up front
+
+
+def check_sampling(nsamples, seed):
+    """ParameterError unless 2 <= nsamples <= MAX_SAMPLES and seed is None or >= 0."""
+    if nsamples <= 0:
+        raise ParameterError(f'nsamples must be a positive integer but got "{nsamples}"',
+                             "nsamples")
+    if nsamples < 2:
+        raise ParameterError("nsamples must be at least 2: the 95% interval needs two samples",
+                             "nsamples")
+    if nsamples > MAX_SAMPLES:
+        raise ParameterError(f"nsamples {nsamples} is too many: at most {MAX_SAMPLES}",
+                             "nsamples")
+    if seed is not None and seed < 0:
+        raise ParameterError(f'seed must be a non-negative integer but got "{seed}"', "seed")
+
+
+def finite_errors(values):
+    """The errors as float64, or an InputError where the reference has no value (NaN samples)."""
+    values = np.asarray(values, dtype=np.float64)
+    bad = ~np.isfinite(values)
+    if bad.any():
+        raise InputError(f"the reference has no finite value at {int(bad.sum())} of "
+                         f"{values.size} points on the surface (NaN samples?)")
+    return values
+
+
+def surface_mean(reference, surface, error_fn, nsamples, seed, progress=None):
+    """(value, half-width) of the area-weighted mean of error_fn(points) over the surface.
+
+    Points come from rqs.metrics.sampling in chunks; on a parametric surface
+    each chunk is checked to lie inside the reference's world (a patch may
+    bulge beyond its grid points).  `progress(done, nsamples)` after each chunk.
+    """
+    from rqs.metrics.coverage import check_points_covered, surface_extent
+    from rqs.metrics.sampling import is_parametric, sample_chunks
+
+    parametric = is_parametric(surface)
+    extent = surface_extent(surface) if parametric else None
+    acc = WeightedMoments()
+    for points, weights in sample_chunks(surface, nsamples, seed, progress=progress):
+        if parametric:
+            check_points_covered(reference, surface, points, extent)
+        acc.add(finite_errors(error_fn(points)), weights)
+    if not acc.mean[1] > 0.0:
+        raise InputError("the surface has zero area: |∂I/∂u × ∂I/∂v| vanished at every sample")
+    return acc.estimate(), acc.half_width()
+
+
+def estimate(reference, surface, error_fn, band, nsamples, seed, progress=None):
+    """The MonteCarloResult of a local metric (pdp, ivp): a fresh seed is drawn when seed is None."""
+    from rqs.metrics.results import MonteCarloResult
+    from rqs.metrics.sampling import fresh_seed
+
+    seed = fresh_seed() if seed is None else int(seed)
+    value, error = surface_mean(reference, surface, error_fn, nsamples, seed, progress)
+    return MonteCarloResult(value, error, seed, int(nsamples), band.low, band.high,
+                            band.tau_low, band.tau_high, band.byte)

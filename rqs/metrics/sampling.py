@@ -22,7 +22,8 @@ import weakref
 
 import numpy as np
 
-from rqs.tcl.errors import TclError
+from rqs.errors import InputError
+from rqs.progress import report
 
 CHUNK = 1 << 17  # samples per chunk: ~20 MB of temporaries at most
 
@@ -65,11 +66,11 @@ class MeshSampler:
         self.vertices = surface.vertices
         self.triangles = surface.triangles()
         if len(self.triangles) == 0:
-            raise TclError("surface has no polygons to sample")
+            raise InputError("the surface has no polygons to sample")
         self.cumulative = self._cumulative_areas(surface)
         self.area = float(self.cumulative[-1])
         if not self.area > 0.0:
-            raise TclError("surface has zero area: there is nothing to sample")
+            raise InputError("the surface has zero area: there is nothing to sample")
 
     def _cumulative_areas(self, surface):
         key = (id(surface.vertices), id(surface.faces), surface.vertices.shape, surface.faces.shape)
@@ -110,7 +111,7 @@ class ParametricSampler:
         self.surface = surface
         self.npatches = int(surface.npatches)
         if self.npatches <= 0:
-            raise TclError("surface has no patches to sample")
+            raise InputError("the surface has no patches to sample")
 
     def sample(self, rng, n):
         patch = rng.integers(0, self.npatches, n)
@@ -130,7 +131,7 @@ def sampler_for(surface):
 def sample_chunks(surface, nsamples, seed, chunk=CHUNK, progress=None):
     """Yield (points, weights) chunks totalling nsamples points, seeded by seed.
 
-    `progress(done, total)` is called after each chunk when given.
+    `progress(done, total)` (rqs.progress) is called after each chunk.
     """
     sampler = sampler_for(surface)
     rng = make_rng(seed)
@@ -140,5 +141,4 @@ def sample_chunks(surface, nsamples, seed, chunk=CHUNK, progress=None):
         points, weights = sampler.sample(rng, n)
         done += n
         yield points, weights
-        if progress is not None:
-            progress(done, nsamples)
+        report(progress, done, nsamples)

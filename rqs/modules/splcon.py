@@ -2,94 +2,23 @@
 
     splcon volumeName ?-low value? ?-high value? ?-npts value? ?-status?
 
-1. Contours of every slice (rqs.objects.contours), paired between adjacent
-   slices by overlap of their enclosed regions (contour_match) into chains
-   of corresponding contours.
-2. Each contour is resampled to K = -npts points (default 25) uniformly
-   spaced in arc length (Sec. 3.4.3).  Its starting point is chosen so the
-   K points line up with those of the contour below it in the chain
-   (best cyclic shift, rqs.objects.contours.best_start), so the lofted
-   surface does not twist.  With -npts 0 a chain keeps the largest point
-   count found on it, because lofting pairs control points one to one.
-3. A closed periodic uniform B-spline is fitted through each contour's K
-   points exactly, by the circulant solve of Eq. 3.5 (bspline_fit).
-4. The control polygons of a chain are lofted with Catmull-Rom splines
-   (definition 3.5, end conditions P^-1 = P^0, P^n+1 = P^n), giving K
-   bicubic patches per gap between slices (Eq. 3.9-3.11, loft).
-
-A chain of a single contour gives no patch; the first and last contour of
-a chain are not capped.
+The command over rqs.algorithms.splcon: the slice contours resampled to
+K = -npts points (default 25; 0 keeps each chain's largest count), fitted
+by closed B-splines and lofted into bicubic patches.  The result is a new
+spline surface.
 """
 
-import numpy as np
-
-from rqs.modules.bspline_fit import fit_closed_bspline
-from rqs.modules.contour_match import chains, match_volume
-from rqs.modules.loft import loft_patches
-from rqs.objects.contours import (
-    DEFAULT_HIGH,
-    DEFAULT_LOW,
-    best_start,
-    check_npts,
-    resample_closed,
-    to_world,
-    volume_arrays,
-    volume_contours_index,
-)
-
-DEFAULT_NPTS = 25
-
-
-def chain_control_polygons(curves, npts):
-    """Control polygons (n+1, K, 3) for one chain of world-coordinate contours.
-
-    Each contour is resampled to K points (K = npts, or the chain's largest
-    point count when npts is 0), starting where it best lines up with the
-    resampled contour below it, then fitted by Eq. 3.5.
-    """
-    k = npts or max(len(c) for c in curves)
-    resampled = [resample_closed(curves[0], k)]
-    for curve in curves[1:]:
-        resampled.append(resample_closed(curve, k, best_start(resampled[-1], curve)))
-    return np.stack([fit_closed_bspline(points) for points in resampled])
-
-
-def splcon(volume, low=DEFAULT_LOW, high=DEFAULT_HIGH, npts=DEFAULT_NPTS, spacing=None,
-           origin=None, status=None):
-    """SplineSurface lofting the slice contours of volume (a Volume or data[z, y, x]).
-
-    Patches are grouped chain by chain; within a chain, gap by gap, K
-    patches per gap.  A volume without two corresponding contours on
-    adjacent slices gives a surface of no patches.
-    """
-    from rqs.objects.surface import SplineSurface
-
-    check_npts(npts)
-    data, spacing, origin = volume_arrays(volume, spacing, origin)
-    slices = volume_contours_index(data, low, high, status)
-    matches = match_volume(slices, data.shape[1:])
-    patches = []
-    for run in chains(slices, matches):
-        if len(run) < 2:
-            continue
-        curves = [to_world(slices[z][i], z, spacing, origin) for z, i in run]
-        patches.append(loft_patches(chain_control_polygons(curves, npts)))
-        if status is not None:
-            status(f"chain of {len(run)} contours from slice {run[0][0]}: {len(patches[-1])} patches")
-    patches = np.concatenate(patches) if patches else np.zeros((0, 4, 4, 3))
-    owner = None if isinstance(volume, np.ndarray) else volume
-    return SplineSurface(patches, low=low, high=high, volume=owner)
+from rqs.algorithms.lofting import DEFAULT_NPTS, splcon
+from rqs.modules.plugin import reconstruct
 
 
 def splcon_command(interp, argv):
-    from rqs.objects.contours import parse_band_command
-    from rqs.modules.registry import registry
-
-    volume, low, high, npts, status = parse_band_command(interp, argv, default_npts=DEFAULT_NPTS)
-    surface = splcon(volume, low, high, npts, status=status)
-    if status:
-        status(f"{surface.npatches} patches")
-    return registry(interp).add(surface, "surf")
+    return reconstruct(
+        interp, argv,
+        lambda volume, low, high, opts, progress: splcon(volume, low, high, npts=opts["-npts"],
+                                                         progress=progress),
+        lambda surface: f"{surface.npatches} patches",
+        npts=DEFAULT_NPTS)
 
 
 def install(interp):

@@ -1,155 +1,37 @@
-"""track: surface tracking (Shu and Krueger; Sec. 3.2, App. C.3).
+"""track: surface tracking (Sec. 3.2, App. C.3) — the command over rqs.algorithms.track.
 
-    track volumeName ?-low value? ?-high value? ?-normals? ?-seed {x y z}? ?-status?
+    track volumeName ?-low value? ?-high value? ?-status? ?-normals? ?-seed {x y z}?
 
-Voxels whose value lies in the band low <= v <= high are 1-voxels, the rest
-(and everything outside the grid) 0-voxels (Sec. 3.2.1; NaN is a 0-voxel).
-A boundary face lies between a 1-voxel and a 0-voxel.  Starting from a seed
-face, tracking collects every boundary face connected to it through shared
-edges, so the result is one closed surface: a two-sheet hyperboloid gives
-one sheet (Sec. 6.2.4), a hollow sphere the sheet that holds the seed.
-
-The seed face is the Z̄ (−z) face of the first 1-voxel in scan order (x
-fastest, then y, then z), or, with -seed {x y z}, a boundary face of that
-voxel (node indices; details in rqs.modules._track_kernel.seed_face).
-
-The result is a mesh of quadrilaterals on the node-centred voxel faces
-(Sec. 2.2.1): corners at node ± ½ spacing, shared between faces, each quad
-counter-clockwise seen from outside.  -normals adds vertex normals from the
-grey-level gradient (the trilinear gradient at each voxel corner), turned to
-point outward.  Thresholds are in the volume's own units, as for march.
+-seed names a 1-voxel {x y z} in node indices whose boundary face starts the
+tracking; -normals adds outward vertex normals.  The result is the handle of
+a new mesh surface of quadrilaterals.
 """
 
-import numpy as np
-
-from rqs.modules.march import DEFAULT_HIGH, DEFAULT_LOW
-
-
-def track_array(data, spacing=(1.0, 1.0, 1.0), origin=(0.0, 0.0, 0.0), low=DEFAULT_LOW,
-                high=DEFAULT_HIGH, normals=False, seed=None, status=None, volume=None):
-    """Surface tracking on a plain array data[z, y, x]; returns a MeshSurface of quads.
-
-    seed is a voxel (x, y, z) in node indices or None; a seed outside the
-    grid or the band raises ValueError.  status, if given, receives progress lines.
-    """
-    from rqs.modules import _track_kernel as kernel
-    from rqs.objects.surface import MeshSurface
-
-    data = np.ascontiguousarray(data)
-    if data.ndim != 3:
-        raise ValueError(f"expected a 3-D array [z, y, x], got shape {data.shape}")
-    spacing = np.asarray(spacing, dtype=np.float64)
-    origin = np.asarray(origin, dtype=np.float64)
-    padded = kernel.inside_padded(data, low, high)
-    keys = kernel.boundary_faces(padded) if padded is not None else np.zeros(0, np.int64)
-    if status is not None:
-        status(f"{len(keys)} boundary faces in the volume")
-    if not len(keys):
-        if seed is not None:
-            kernel.seed_face(keys, padded if padded is not None
-                             else np.zeros(np.array(data.shape) + 2, np.uint8), seed)
-        return MeshSurface(np.zeros((0, 3)), np.zeros((0, 4), dtype=np.int64),
-                           normals=np.zeros((0, 3)) if normals else None,
-                           vertex_band=np.zeros(0, dtype=np.int8),
-                           low=low, high=high, volume=volume)
-    start = kernel.seed_face(keys, padded, seed)
-    neighbours = kernel.face_neighbours(keys, padded)
-    if status is not None:
-        status("connecting faces through shared edges")
-    keys = keys[kernel.surface_component(keys, neighbours, start)]
-    del neighbours
-    if status is not None:
-        status(f"{len(keys)} faces on the seed's surface")
-    faces, lattice = kernel.face_quads(keys, padded.shape)
-    vertices = origin + (lattice - 0.5) * spacing
-    band = _vertex_band(data, keys, faces, padded.shape, len(vertices), low, high)
-    nrm = None
-    if normals:
-        nrm = _vertex_normals(data, keys, faces, lattice, spacing)
-    return MeshSurface(vertices, faces, normals=nrm, vertex_band=band,
-                       low=low, high=high, volume=volume)
+from rqs.algorithms.tracking import track
+from rqs.modules.plugin import reconstruct
+from rqs.tcl.errors import TclError
+from rqs.tcl.options import FLAG, Kind, parse_point
 
 
-def _vertex_band(data, keys, faces, padded_shape, nvertices, low, high):
-    """Band end each vertex lies at: that of the 0-voxel across one of its faces.
-
-    1 where that voxel's value is above the band, 0 below; across the grid's
-    edge or to a NaN voxel, the end nearer the 1-voxel's value.
-    """
-    from rqs.modules._track_kernel import STEP
-
-    if low == -np.inf or high == np.inf:
-        # One-sided band: every 0-voxel lies beyond the finite end (NaN and the
-        # grid's edge take the nearer end, which is that one too).
-        return np.full(nvertices, 1 if low == -np.inf and high < np.inf else 0, dtype=np.int8)
-    _, py, px = padded_shape
-    voxel, d = np.divmod(keys, 6)
-    zi, rem = np.divmod(voxel, py * px)
-    yi, xi = np.divmod(rem, px)
-    inner = np.stack([xi - 1, yi - 1, zi - 1], axis=1)
-    outer = inner + STEP[d]
-    nz, ny, nx = data.shape
-    in_grid = np.all((outer >= 0) & (outer < np.array([nx, ny, nz])), axis=1)
-    clamp = np.clip(outer, 0, np.array([nx, ny, nz]) - 1)
-    value = data[clamp[:, 2], clamp[:, 1], clamp[:, 0]].astype(np.float64)
-    mine = data[inner[:, 2], inner[:, 1], inner[:, 0]].astype(np.float64)
-    known = in_grid & ~np.isnan(value)
-    face_band = np.where(known, value > high, (high - mine) < (mine - low)).astype(np.int8)
-    band = np.zeros(nvertices, dtype=np.int8)
-    band[faces.reshape(-1)] = np.repeat(face_band, 4)
-    return band
+def _voxel(word):
+    coords = parse_point(word, sizes=(3,))
+    if any(c != int(c) for c in coords):
+        raise TclError(f'expected a voxel {{x y z}} of integers but got "{word}"')
+    return [int(c) for c in coords]
 
 
-def _vertex_normals(data, keys, faces, lattice, spacing):
-    """Unit grey-level gradients at the vertices, each turned to agree with its faces' normals."""
-    from rqs.modules._track_kernel import STEP, corner_gradient
-
-    grad = corner_gradient(data, lattice, spacing)
-    outward = np.zeros_like(grad)
-    np.add.at(outward, faces.reshape(-1), np.repeat(STEP[keys % 6].astype(np.float64), 4, axis=0))
-    flip = np.einsum("ij,ij->i", grad, outward) < 0
-    grad[flip] *= -1.0
-    flat = np.linalg.norm(grad, axis=1) == 0
-    grad[flat] = outward[flat]
-    length = np.linalg.norm(grad, axis=1)
-    length[length == 0] = 1.0
-    return grad / length[:, None]
+EXTRA = {"-normals": FLAG, "-seed": Kind(1, _voxel, "a voxel {x y z}")}
 
 
-def track_volume(volume, low=DEFAULT_LOW, high=DEFAULT_HIGH, normals=False, seed=None,
-                 status=False):
-    """Surface tracking on a Volume; status=True writes progress to sys.stderr."""
-    import sys
-
-    if status is True:
-        def status(line):
-            sys.stderr.write(f"track: {line}\n")
-            sys.stderr.flush()
-    data = volume.require_data() if hasattr(volume, "require_data") else volume.data
-    return track_array(data, volume.spacing, volume.origin, low, high, normals=normals,
-                       seed=seed, status=status or None, volume=volume)
+def _build(volume, low, high, opts, progress):
+    return track(volume, low, high, normals=bool(opts.get("-normals")), seed=opts.get("-seed"),
+                 progress=progress)
 
 
 def track_command(interp, argv):
-    from rqs.modules.march import parse_band
-    from rqs.modules.registry import registry
-    from rqs.tcl.errors import TclError
-    from rqs.tcl.options import FLAG, Kind, parse_point
-
-    def voxel(word):
-        coords = parse_point(word, sizes=(3,))
-        if any(c != int(c) for c in coords):
-            raise TclError(f'expected a voxel {{x y z}} of integers but got "{word}"')
-        return [int(c) for c in coords]
-
-    extra = {"-normals": FLAG, "-seed": Kind(1, voxel, "a voxel {x y z}")}
-    volume, low, high, opts, status = parse_band(interp, argv, extra)
-    try:
-        surface = track_volume(volume, low, high, normals=bool(opts.get("-normals")),
-                               seed=opts.get("-seed"), status=status)
-    except ValueError as exc:
-        raise TclError(f"{argv[0]}: {exc}") from None
-    return registry(interp).add(surface, "surf")
+    return reconstruct(interp, argv, _build,
+                       lambda surface: f"{surface.polygon_count} faces on the seed's surface",
+                       extra=EXTRA, auto_status=True, unit="stage")
 
 
 def install(interp):
