@@ -118,7 +118,7 @@ def test_help_lists_modules_and_groups(interp):
     assert "C.3 Reconstruction algorithms: march track rawcon tricon splcon" in text
     assert "C.4 Metrics: gsap vp pdp ivp pdpImage ivpImage" in text
     assert re.search(r"Loaded modules: module0 \(march\)", text)
-    assert "lsort" in text.splitlines()[-1]
+    assert "lsort" in text.split("Tcl 8.6 commands")[1]
 
 
 def test_help_for_objects_tcl_commands_and_unknown_names(interp):
