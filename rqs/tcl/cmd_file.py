@@ -384,17 +384,6 @@ def _expand_braces(pattern):
 _GLOB_SPECIAL = set("*?[\\")
 
 
-def _glob_unescape(s):
-    out = []
-    i = 0
-    while i < len(s):
-        if s[i] == "\\" and i + 1 < len(s):
-            i += 1
-        out.append(s[i])
-        i += 1
-    return "".join(out)
-
-
 def _type_ok(path, types):
     if not types:
         return True

@@ -42,9 +42,6 @@ def _index_error(got_xpg):
 def _mixed_error():
     return TclError(_MIXED, "TCL FORMAT MIXEDSPECTYPES")
 
-_MASK64 = (1 << 64) - 1
-
-
 def _wrap(value, bits):
     """Truncate `value` to a signed integer of `bits` bits."""
     half = 1 << (bits - 1)

@@ -125,7 +125,7 @@ def _info_vars(interp, a):
         if tns is None:
             return ""
         return make_list([tns.qualify(k) for k, c in tns.vars.items()
-                          if (c.defined() or True) and string_match(tail, k)])
+                          if string_match(tail, k)])
     if f.is_proc:
         names = [k for k, c in f.vars.items() if c.defined() or c.ns is not None]
     else:
@@ -154,8 +154,6 @@ def _info_level(interp, a):
     fr = f
     while fr.level > target:
         fr = fr.up
-    while fr is not None and not fr.is_proc and fr.argv is None and fr.level == target:
-        break
     if fr.argv is None:
         return ""
     if fr.lam is not None:

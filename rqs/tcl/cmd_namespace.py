@@ -2,7 +2,7 @@
 
 from rqs.tcl.cmdargs import make_ensemble, wrong_args
 from rqs.tcl.errors import TclError
-from rqs.tcl.state import Frame, split_var
+from rqs.tcl.state import Frame
 from rqs.tcl.strmatch import string_match
 from rqs.tcl.values import concat, join_list, make_list, to_list, to_str
 
@@ -61,9 +61,6 @@ def _ns_delete(interp, a):
         if ns is None:
             raise TclError(f'unknown namespace "{name}" in namespace delete command',
                            "TCL LOOKUP NAMESPACE " + name)
-        if ns is interp.global_ns:
-            interp.delete_namespace(ns)
-            continue
         interp.delete_namespace(ns)
     return ""
 
@@ -131,7 +128,6 @@ def _ns_which(interp, a):
         cmd = interp.lookup_command(name)
         return "" if cmd is None else cmd.fullname()
     f = interp.frame
-    n2, _ = split_var(name)
     cell = interp.find_var(f, name, False)
     if cell is None or (not cell.defined() and cell.ns is None):
         return ""

@@ -286,7 +286,7 @@ def proc_signal(interp, r, argv):
     if r is RETURN:
         value, code, level, opts = interp.ret
         if code == "tailcall":
-            return _do_tailcall(interp, value)
+            return interp.call_command(value)
         level -= 1
         if level > 0:
             interp.ret = (value, code, level, opts)
@@ -304,7 +304,7 @@ def proc_signal(interp, r, argv):
     raise e
 
 
-def _parse_params(interp, name, spec):
+def _parse_params(spec):
     params = []
     for p in to_list(spec):
         parts = to_list(p)
@@ -328,7 +328,7 @@ def cmd_proc(interp, argv):
     if len(argv) != 4:
         raise wrong_args("proc name args body")
     name = to_str(argv[1])
-    params = _parse_params(interp, name, argv[2])
+    params = _parse_params(argv[2])
     head, tail = interp.split_qualified(name)
     if head is None:
         ns = interp.frame.ns
@@ -341,10 +341,6 @@ def cmd_proc(interp, argv):
     target = ns.qualify(tail)
     interp.add_command(target, proc.call, proc=proc)
     return ""
-
-
-def _do_tailcall(interp, argv):
-    return interp.call_command(argv)
 
 
 def cmd_tailcall(interp, argv):
@@ -372,7 +368,7 @@ def cmd_apply(interp, argv):
     if len(parts) not in (2, 3):
         raise TclError(f"can't interpret \"{to_str(lam)}\" as a lambda expression",
                        "TCL VALUE LAMBDA")
-    params = _parse_params(interp, "lambda", parts[0])
+    params = _parse_params(parts[0])
     ns = interp.global_ns
     if len(parts) == 3:
         nsname = to_str(parts[2])

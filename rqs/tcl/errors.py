@@ -41,10 +41,6 @@ class TclError(Exception):
     def errorinfo(self, value):
         self._info = value
 
-    def has_info(self):
-        """Whether a trace has been started (by the interpreter or `error`)."""
-        return self._info is not None
-
 
 class TclControl(Exception):
     """Base of the non-error return codes."""

@@ -14,9 +14,6 @@ from rqs.tcl.cmdargs import wrong_args
 from rqs.tcl.errors import TclError
 from rqs.tcl.values import parse_number, to_bool, to_str
 
-_ARITY = {}
-
-
 def _wrong(name, few):
     return TclError(f'{"not enough" if few else "too many"} arguments for math function '
                     f'"{name}"', "TCL WRONGARGS")
