@@ -139,7 +139,7 @@ class Completer:
             return self.rasters()
         if placeholder == "colormap" and command != "glAddColors":
             return ["rqs", "viridis", "cividis", "coolwarm"]
-        if placeholder == "command":      # help's argument
+        if placeholder == "command" and command == "help":
             from rqs.modules.help import WIDGET_KINDS
 
             return self.interp.command_names() + list(WIDGET_KINDS)

@@ -113,7 +113,8 @@ def test_completer_contexts_without_a_terminal(tmp_path):
     assert ask("destroy ") == [".r"]
     assert ask("unload_module ") == ["module0", "module1", "module2"]
     assert "tricon" in ask("load_module tr")
-    assert ask("help ma") == ["march"]
+    assert ask("help ma") == ["march"] and "volume" in ask("help v")
+    assert ask("spline surf1 ") == []     # spline's "command" is not help's
     assert ask("meshwrite surf0 x.ply -format ") == ["obj", "ply", "stl"]
     assert ask("march vol0 -low 0 -") == ["-high", "-status"]   # -low is given already
     assert ask("puts [march ") == ["vol0"] and ask("set a 1; gsap sph0 ") == ["surf0", "surf1"]
