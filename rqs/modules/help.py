@@ -125,6 +125,9 @@ class Synopsis:
     options     {"-name": placeholder or None (a flag)}
     """
 
+    # words that stand for "the options listed below" or for anything
+    GENERIC = ("options", "arg ...", "-option value ...")
+
     def __init__(self, entry):
         self.positional, self.options = [], {}
         words = _tokens(entry.usage)
@@ -132,18 +135,19 @@ class Synopsis:
         while i < len(words):
             word = words[i]
             inner = word[1:-1] if word.startswith("?") and word.endswith("?") else word
-            parts = inner.split(" ", 1)
-            if parts[0].startswith("-") and parts[0] not in ("-option",):
-                arg = parts[1] if len(parts) > 1 else None
-                if arg is None and inner == word and i + 1 < len(words) \
+            head, _, arg = inner.partition(" ")
+            if inner in self.GENERIC:
+                pass
+            elif head.startswith("-"):
+                if not arg and inner == word and i + 1 < len(words) \
                         and not words[i + 1].startswith(("?", "-")):
-                    arg, i = words[i + 1], i + 1      # a required -opt arg pair
-                for name in parts[0].split("|"):
-                    self.options[name] = arg
-            elif inner not in ("options", "arg ...", "-option value ..."):
-                self.positional.append((parts[0], inner.endswith("...")))
+                    arg, i = words[i + 1], i + 1      # a required pair: -vdf|-raw fileName
+                for name in head.split("|"):
+                    self.options[name] = arg or None
+            else:
+                self.positional.append((head, inner.endswith("...")))
             i += 1
-        for spelling, _ in entry.options:
+        for spelling, _ in entry.options:             # the options listed below it
             name, _, arg = spelling.partition(" ")
             for n in name.split("|"):
                 self.options.setdefault(n, arg or None)
