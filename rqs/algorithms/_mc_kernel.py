@@ -197,6 +197,15 @@ def edge_gradient(flat, start, slot, coords, fa, fb, t, dims, spacing):
     return g
 
 
+def slab_depth(shape, nbytes, slab_cells=SLAB_CELLS):
+    """Extended layers per slab of a volume (the compiled kernel cuts the same slabs)."""
+    nz, ny, nx = shape
+    layer = ny * nx
+    # Slab buffers take about 15 bytes per cell: keep them within 1/4 of the volume.
+    slab_cells = min(slab_cells, max(layer, nbytes // 60))
+    return max(1, min(nz, slab_cells // layer))
+
+
 def marching_cubes(data, low, high, spacing=(1.0, 1.0, 1.0), origin=(0.0, 0.0, 0.0),
                    normals=True, progress=None, slab_cells=SLAB_CELLS):
     """Marching cubes on data[z, y, x] for the band low <= v <= high.
@@ -220,9 +229,7 @@ def marching_cubes(data, low, high, spacing=(1.0, 1.0, 1.0), origin=(0.0, 0.0, 0
     dims = (nz, ny, nx)
     flat = data.reshape(-1)
     layer = ny * nx
-    # Slab buffers take about 15 bytes per cell: keep them within 1/4 of the volume.
-    slab_cells = min(slab_cells, max(layer, data.nbytes // 60))
-    depth = max(1, min(nz, slab_cells // layer))   # extended layers per slab
+    depth = slab_depth(data.shape, data.nbytes, slab_cells)
     nwords = nx // 64 + 1                          # room for the replicated bit at x = nx
     valid = np.zeros(nwords * 64, dtype=bool)
     valid[:nx] = True

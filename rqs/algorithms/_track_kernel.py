@@ -212,9 +212,16 @@ def face_quads(keys, padded_shape):
     unique = ordered[first]
     faces = np.empty(len(lattice), dtype=np.int64)
     faces[order] = np.cumsum(first) - 1
-    z, rem = np.divmod(unique, cy * cx)
+    return faces.reshape(-1, 4), lattice_coordinates(unique, padded_shape)
+
+
+def lattice_coordinates(lattice, padded_shape):
+    """(N, 3) x, y, z of corner-lattice indices (the corners face_quads returns)."""
+    _, py, px = padded_shape
+    cx, cy = px - 1, py - 1
+    z, rem = np.divmod(lattice, cy * cx)
     y, x = np.divmod(rem, cx)
-    return faces.reshape(-1, 4), np.stack([x, y, z], axis=1)
+    return np.stack([x, y, z], axis=1)
 
 
 def corner_gradient(data, lattice, spacing):

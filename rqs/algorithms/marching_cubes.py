@@ -52,7 +52,7 @@ def march_array(data, spacing=(1.0, 1.0, 1.0), origin=(0.0, 0.0, 0.0), low=DEFAU
     """
     import numpy as np
 
-    from rqs.algorithms._mc_kernel import marching_cubes
+    from rqs.algorithms.native.march import marching_cubes   # C where built, else numpy
     from rqs.objects.surface import MeshSurface
 
     vertices, faces, nrm, band = marching_cubes(

@@ -37,7 +37,7 @@ def track_array(data, spacing=(1.0, 1.0, 1.0), origin=(0.0, 0.0, 0.0), low=DEFAU
     a seed outside the grid or the band raises InputError.  An inverted
     band is empty (track refuses it).  ``progress(done, 3)`` marks the three stages (rqs.progress).
     """
-    from rqs.algorithms import _track_kernel as kernel
+    from rqs.algorithms.native import track as kernel        # C where built, else numpy
     from rqs.objects.surface import MeshSurface
 
     data = np.ascontiguousarray(data)

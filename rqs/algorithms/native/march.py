@@ -75,7 +75,7 @@ def _plan(data, low, high, slab_cells):
     if code is None or min(array.shape) < 2:
         return None
     band = numpy_kernel.band_thresholds(array.dtype, low, high)
-    depth = _slab_depth(array.shape, array.nbytes, slab_cells)
+    depth = numpy_kernel.slab_depth(array.shape, array.nbytes, slab_cells)
     if band is None or (depth + 1) * array.shape[1] * array.shape[2] >= MAX_SLAB_EDGES:
         return None
     return np.ascontiguousarray(array), code, band, depth
@@ -123,10 +123,3 @@ def _join(chunks, normals, mapper):
 
     list(mapper(place, range(len(parts))))
     return out
-
-
-def _slab_depth(shape, nbytes, slab_cells):
-    nz, ny, nx = shape
-    layer = ny * nx
-    slab_cells = min(slab_cells, max(layer, nbytes // 60))
-    return max(1, min(nz, slab_cells // layer))

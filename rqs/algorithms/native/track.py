@@ -72,12 +72,5 @@ def face_quads(keys, padded_shape):
     faces = np.empty((len(keys), 4), dtype=np.int64)
     block = _native.face_quads(np.ascontiguousarray(keys), keys.dtype == np.int64, *padded_shape,
                                faces)
-    return faces, _lattice_xyz(np.frombuffer(block, dtype=np.int64), padded_shape)
-
-
-def _lattice_xyz(unique, padded_shape):
-    _, py, px = padded_shape
-    cx, cy = px - 1, py - 1
-    z, rem = np.divmod(unique, cy * cx)
-    y, x = np.divmod(rem, cx)
-    return np.stack([x, y, z], axis=1)
+    return faces, numpy_kernel.lattice_coordinates(np.frombuffer(block, dtype=np.int64),
+                                                   padded_shape)
