@@ -50,7 +50,7 @@ def test_running_the_library_loads_no_tcl():
 
 
 def test_results_are_named_and_pickle(case):
-    sphere, volume, mesh = case
+    sphere, _, mesh = case
     g = metrics.gsap(sphere, mesh, relative=True)
     assert isinstance(g, metrics.GsapResult) and g.mode == "relative"
     assert g.value == pytest.approx((g.estimate - g.exact) / g.exact)

@@ -29,9 +29,9 @@ z edges of that layer, so no edge is numbered twice.
 
 import numpy as np
 
+from rqs.algorithms.mc_tables import EDGES, TRIANGLES, VERTICES
 from rqs.errors import InputError
 from rqs.progress import report
-from rqs.algorithms.mc_tables import EDGES, TRIANGLES, VERTICES
 
 # Extended cells per slab: about 2**19 keeps every temporary within a few
 # megabytes (near cache size) while numpy's per-call overhead stays small.

@@ -22,6 +22,7 @@ is exact (to rounding) for every m+1 >= 3, not a least-squares fit.
 
 import numpy as np
 
+from rqs.errors import InputError
 from rqs.objects.surface import BSPLINE_BASIS
 
 
@@ -30,7 +31,7 @@ def fit_closed_bspline(points):
     points = np.asarray(points, dtype=np.float64)
     k = len(points)
     if k < 3:
-        raise ValueError("a closed B-spline needs at least 3 points")
+        raise InputError("a closed B-spline needs at least 3 points")
     lam = (4.0 + 2.0 * np.cos(2.0 * np.pi * np.arange(k) / k)) / 6.0
     return np.real(np.fft.ifft(np.fft.fft(points, axis=0) / lam[:, None], axis=0))
 

@@ -31,7 +31,13 @@ from rqs.algorithms.contours import (
     volume_contours_index,
 )
 from rqs.algorithms.loft import loft_patches
-from rqs.algorithms.threshold import DEFAULT_HIGH, DEFAULT_LOW, check_band, owner, volume_arrays
+from rqs.algorithms.threshold import (
+    DEFAULT_HIGH,
+    DEFAULT_LOW,
+    check_band,
+    owner,
+    volume_arrays,
+)
 
 DEFAULT_NPTS = 25
 
@@ -60,16 +66,13 @@ def splcon(volume, low=DEFAULT_LOW, high=DEFAULT_HIGH, *, npts=DEFAULT_NPTS, spa
 
     Parameters
     ----------
-    volume : Volume or (nz, ny, nx) ndarray
-        A Volume, or an array data[z, y, x] with optional `spacing`
-        (dx, dy, dz) and `origin` (x0, y0, z0) in world units.
-    low, high : float
-        The band low <= v <= high, in the volume's units.
+    volume, low, high, spacing, origin, progress
+        As for rawcon: a Volume or an array data[z, y, x] (with `spacing`
+        (dx, dy, dz) and `origin` in world units), the band in its units,
+        ``progress(done_slices, depth)`` while the contours are found.
     npts : int
         K, the points per contour (default 25); 0 keeps each chain's largest
         point count.
-    progress : callable, optional
-        ``progress(done_slices, depth)`` while the contours are found (rqs.progress).
 
     Returns
     -------

@@ -19,7 +19,13 @@ surface.  The kernel (rqs.algorithms._mc_kernel) works on whole slabs with
 numpy.
 """
 
-from rqs.algorithms.threshold import DEFAULT_HIGH, DEFAULT_LOW, check_band, owner, volume_arrays
+from rqs.algorithms.threshold import (
+    DEFAULT_HIGH,
+    DEFAULT_LOW,
+    check_band,
+    owner,
+    volume_arrays,
+)
 
 
 def march_array(data, spacing=(1.0, 1.0, 1.0), origin=(0.0, 0.0, 0.0), low=DEFAULT_LOW,

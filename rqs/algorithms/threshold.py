@@ -14,7 +14,7 @@ DEFAULT_HIGH = 255.0
 
 
 def check_band(low, high):
-    """Raise ParameterError for a NaN end or an inverted band (a typing slip, not a band the data miss)."""
+    """ParameterError for a NaN end or an inverted band (a slip, not a band the data miss)."""
     for name, value in (("low", low), ("high", high)):
         if math.isnan(value):
             raise ParameterError(f"{name} must be a number, not NaN", name)

@@ -32,7 +32,13 @@ from rqs.algorithms.contours import (
     volume_contours_index,
     world_contours,
 )
-from rqs.algorithms.threshold import DEFAULT_HIGH, DEFAULT_LOW, check_band, owner, volume_arrays
+from rqs.algorithms.threshold import (
+    DEFAULT_HIGH,
+    DEFAULT_LOW,
+    check_band,
+    owner,
+    volume_arrays,
+)
 
 
 def _normalised_midpoints(curve):
@@ -88,16 +94,13 @@ def tricon(volume, low=DEFAULT_LOW, high=DEFAULT_HIGH, *, npts=0, spacing=None, 
 
     Parameters
     ----------
-    volume : Volume or (nz, ny, nx) ndarray
-        A Volume, or an array data[z, y, x] with optional `spacing`
-        (dx, dy, dz) and `origin` (x0, y0, z0) in world units.
-    low, high : float
-        The band low <= v <= high, in the volume's units.
+    volume, low, high, spacing, origin, progress
+        As for rawcon: a Volume or an array data[z, y, x] (with `spacing`
+        (dx, dy, dz) and `origin` in world units), the band in its units,
+        ``progress(done_slices, depth)`` while the contours are found.
     npts : int
         0 keeps the contours as found, K >= 3 resamples each to K points
         uniform in arc length.
-    progress : callable, optional
-        ``progress(done_slices, depth)`` while the contours are found (rqs.progress).
 
     Returns
     -------
@@ -127,7 +130,8 @@ def tricon(volume, low=DEFAULT_LOW, high=DEFAULT_HIGH, *, npts=0, spacing=None, 
             tiles = tile_pair(lower, upper, start)
             n = len(lower)
             # Renumber: lower point i -> its global index, upper n + j likewise.
-            faces.append(np.where(tiles < n, tiles + offsets[(z, a)], tiles - n + offsets[(z + 1, b)]))
+            faces.append(np.where(tiles < n, tiles + offsets[(z, a)],
+                                  tiles - n + offsets[(z + 1, b)]))
     vertices = np.concatenate(vertices) if vertices else np.zeros((0, 3))
     band = np.concatenate(bands) if bands else np.zeros(0, dtype=np.int8)
     faces = np.concatenate(faces) if faces else np.zeros((0, 3), dtype=np.int64)

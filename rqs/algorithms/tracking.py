@@ -21,7 +21,13 @@ march.
 
 import numpy as np
 
-from rqs.algorithms.threshold import DEFAULT_HIGH, DEFAULT_LOW, check_band, owner, volume_arrays
+from rqs.algorithms.threshold import (
+    DEFAULT_HIGH,
+    DEFAULT_LOW,
+    check_band,
+    owner,
+    volume_arrays,
+)
 from rqs.errors import InputError
 from rqs.progress import report
 

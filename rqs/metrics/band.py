@@ -112,8 +112,8 @@ class NoBandError(ParameterError):
 def require_band(surface, low=None, high=None):
     """NoBandError unless the surface has a band of its own or low/high make up for it
     (App. C.4: ivp's -low/-high default to the reconstruction's band)."""
-    missing = [name for name, given, own in (("low", low, surface.low), ("high", high, surface.high))
-               if given is None and own is None]
+    ends = (("low", low, surface.low), ("high", high, surface.high))
+    missing = [name for name, given, own in ends if given is None and own is None]
     if missing:
         raise NoBandError(*missing)
 

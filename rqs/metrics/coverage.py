@@ -1,4 +1,4 @@
-"""The checks every metric makes before it measures: a surface with area, a reference that covers it.
+"""What every metric checks before it measures: a surface with area, a reference covering it.
 
 Messages call the two inputs "the reference" and "the surface"; the shell's
 commands put the objects' handles in their place.
@@ -69,7 +69,7 @@ def _box_text(lo, hi):
 
 
 def surface_extent(surface):
-    """Bounding box of a mesh's used vertices, or of a parametric surface on a 9×9 grid per patch."""
+    """Bounding box of a mesh's used vertices, or of a parametric surface (9×9 points a patch)."""
     if is_parametric(surface):
         t = np.linspace(0.0, 1.0, EXTENT_GRID)
         u, v = (a.ravel() for a in np.meshgrid(t, t, indexing="ij"))

@@ -22,8 +22,18 @@ import numpy as np
 
 from rqs.errors import InputError
 from rqs.metrics.band import resolve_band
-from rqs.metrics.coverage import check_covers, check_mesh, check_not_empty, check_surface
-from rqs.metrics.montecarlo import DEFAULT_SAMPLES, check_sampling, estimate, finite_errors
+from rqs.metrics.coverage import (
+    check_covers,
+    check_mesh,
+    check_not_empty,
+    check_surface,
+)
+from rqs.metrics.montecarlo import (
+    DEFAULT_SAMPLES,
+    check_sampling,
+    estimate,
+    finite_errors,
+)
 from rqs.metrics.results import ErrorRange
 
 

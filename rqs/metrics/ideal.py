@@ -168,7 +168,7 @@ def _level_sheets(function, tau, box):
         s = math.sqrt(s2)
         if s >= big:
             raise InputError("ideal surface of a torus whose tube radius reaches its axis "
-                           "(a horn or spindle torus) is not supported")
+                             "(a horn or spindle torus) is not supported")
 
         def t_of_z(z):
             return np.arcsin(np.clip((z - c) / s, -1.0, 1.0))
@@ -185,8 +185,8 @@ def _level_sheets(function, tau, box):
                                 turning=(0.0,)))
         return sheets
     raise InputError(f"the ideal isosurface of a {name} function has no area or volume "
-                   "formula here (sphere, cylinder, hyperboloid, torus and "
-                   "Marschner-Lobb are supported)")
+                     "formula here (sphere, cylinder, hyperboloid, torus and "
+                     "Marschner-Lobb are supported)")
 
 
 def _level_sections(function, tau, box):
@@ -218,7 +218,7 @@ def _level_sections(function, tau, box):
         s = math.sqrt(s2)
         if s >= big:
             raise InputError("ideal volume of a torus whose tube radius reaches its axis "
-                           "(a horn or spindle torus) is not supported")
+                             "(a horn or spindle torus) is not supported")
 
         def half(z):
             return np.sqrt(np.maximum(s2 - (z - c) ** 2, 0.0))
@@ -325,14 +325,22 @@ def _closed_form(function, tau, box):
     return None
 
 
+def _direct(function, tau, box, which):
+    """(area, volume)[which] without the profile integrals: Marschner-Lobb's own
+    integrator, or the closed form of a surface wholly inside box; else None."""
+    if function.name == "marschner-lobb":
+        level = MarschnerLobbLevel(function, tau, box)
+        return level.area() if which == 0 else level.volume()
+    closed = _closed_form(function, tau, box)
+    return None if closed is None else closed[which]
+
+
 def level_area(function, tau, box):
     """Area of F = τ inside box (a (2, 3) array of min and max corners)."""
     box = np.asarray(box, dtype=np.float64)
-    if function.name == "marschner-lobb":
-        return MarschnerLobbLevel(function, tau, box).area()
-    closed = _closed_form(function, tau, box)
-    if closed is not None:
-        return closed[0]
+    direct = _direct(function, tau, box, 0)
+    if direct is not None:
+        return direct
     rect = _rect(function, box)
     radii = _critical_radii(rect)
     z0, z1 = box[0, 2], box[1, 2]
@@ -353,11 +361,9 @@ def level_area(function, tau, box):
 def sublevel_volume(function, tau, box):
     """Volume of {F ≤ τ} inside box."""
     box = np.asarray(box, dtype=np.float64)
-    if function.name == "marschner-lobb":
-        return MarschnerLobbLevel(function, tau, box).volume()
-    closed = _closed_form(function, tau, box)
-    if closed is not None:
-        return closed[1]
+    direct = _direct(function, tau, box, 1)
+    if direct is not None:
+        return direct
     sections = _level_sections(function, tau, box)
     if sections is None:
         return 0.0
@@ -535,6 +541,6 @@ def mesh_ideal_volume(volume, band):
     mesh = reference_mesh(volume, band)
     open_edges = mesh.boundary_edge_count()
     if open_edges:
-        raise InputError(f"the isosurface of this reference volume is not closed inside its world "
-                       f"({open_edges} boundary edges): its enclosed volume is undefined")
+        raise InputError(f"the isosurface of this reference volume is not closed inside its "
+                         f"world ({open_edges} boundary edges): its enclosed volume is undefined")
     return mesh.enclosed_volume()

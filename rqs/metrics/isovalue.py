@@ -60,6 +60,8 @@ class IsovalueError:
     def __call__(self, points):
         f = np.asarray(self.reference.value(points), dtype=np.float64)
         if len(self.taus) == 1:
+            # The common single-τ case without the where/compare passes: one
+            # subtract and one multiply per sample (bench_metrics.py times ivp).
             scaled = (f - self.taus[0]) * (1.0 / self.divisors[0])
         else:
             low_nearer = np.abs(f - self.taus[0]) <= np.abs(f - self.taus[1])

@@ -18,6 +18,8 @@ and those with d − rᵢ < u are checked exactly.  The answer is exact.
 
 import numpy as np
 
+from rqs.errors import InputError
+
 K_NEAREST = 16
 CHUNK = 1 << 15
 PAIRS_PER_BATCH = 1 << 21  # point–neighbour pairs fetched at once in the refinement
@@ -67,13 +69,6 @@ def closest_parameters(ap, ab, ac):
     return v, w
 
 
-def closest_points(p, a, b, c):
-    """Closest point on triangles (a, b, c) to points p; all arrays (n, 3)."""
-    ab, ac = b - a, c - a
-    v, w = closest_parameters(p - a, ab, ac)
-    return a + ab * v[:, None] + ac * w[:, None]
-
-
 def point_triangle_distance(p, a, b, c):
     """|p − closest point| for each row."""
     ab, ac = b - a, c - a
@@ -98,7 +93,7 @@ class MeshDistance:
         self.a, self.b, self.c = a[keep], b[keep], c[keep]
         self.ab, self.ac = self.b - self.a, self.c - self.a
         if len(self.a) == 0:
-            raise ValueError("a mesh with no triangles has no distance")
+            raise InputError("a mesh with no triangles has no distance")
         centroids = (self.a + self.b + self.c) / 3.0
         radii = np.sqrt(np.max([np.sum((v - centroids) ** 2, axis=1)
                                 for v in (self.a, self.b, self.c)], axis=0))

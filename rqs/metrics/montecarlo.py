@@ -104,16 +104,6 @@ def critical_value(n, confidence=0.95):
     return float(t.ppf(0.5 + confidence / 2.0, n - 1))
 
 
-def estimate_mean(h, w=None, chunk=1 << 18):
-    """(value, half-width) of the weighted mean of h — a convenience for arrays."""
-    acc = WeightedMoments()
-    h = np.asarray(h, dtype=np.float64)
-    for start in range(0, h.size, chunk):
-        stop = start + chunk
-        acc.add(h[start:stop], None if w is None else np.asarray(w)[start:stop])
-    return acc.estimate(), acc.half_width()
-
-
 # ---------------------------------------------------------------------------
 # The driver: sample a surface, evaluate an error, accumulate
 
@@ -165,12 +155,13 @@ def surface_mean(reference, surface, error_fn, nsamples, seed, progress=None):
             check_points_covered(reference, surface, points, extent)
         acc.add(finite_errors(error_fn(points)), weights)
     if not acc.mean[1] > 0.0:
-        raise InputError("the surface has zero area: |∂I/∂u × ∂I/∂v| vanished at every sample")
+        raise InputError("the surface has zero area: |∂I/∂u × ∂I/∂v| vanished at every "
+                         "sample")
     return acc.estimate(), acc.half_width()
 
 
 def estimate(reference, surface, error_fn, band, nsamples, seed, progress=None):
-    """The MonteCarloResult of a local metric (pdp, ivp): a fresh seed is drawn when seed is None."""
+    """The MonteCarloResult of a local metric (pdp, ivp); a fresh seed is drawn if seed is None."""
     from rqs.metrics.results import MonteCarloResult
     from rqs.metrics.sampling import fresh_seed
 

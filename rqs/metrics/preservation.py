@@ -33,9 +33,9 @@ PATCHES_PER_BATCH = 256  # patches evaluated at once (256·576 points)
 def surface_area(surface):
     """Area of a mesh (Σ facet areas, Sec. 4.3), or Eq. 4.1 with H = 1 for a parametric one.
 
-    On a parametric surface each patch's ∫∫ |∂I/∂u × ∂I/∂v| du dv over [0, 1]² is done by
-    tensor Gauss–Legendre quadrature: the integrand is the square root of a polynomial, smooth
-    on a regular patch, so 24×24 nodes give close to machine precision.
+    On a parametric surface each patch's ∫∫ |∂I/∂u × ∂I/∂v| du dv over [0, 1]² is done
+    by tensor Gauss–Legendre quadrature: the integrand is the square root of a polynomial,
+    smooth on a regular patch, so 24×24 nodes give close to machine precision.
     """
     import numpy as np
 

@@ -28,7 +28,9 @@ from rqs.progress import report
 CHUNK = 1 << 17  # samples per chunk: ~20 MB of temporaries at most
 
 # Per-mesh cumulative triangle areas, reused while the mesh's arrays are the
-# same objects (meshes are not edited in place once built).
+# same objects (meshes are not edited in place once built).  A deliberate fast
+# path: a study runs pdp and ivp on the same mesh, and bench_metrics.py compares
+# warm calls with trimesh, which caches its face areas the same way.
 _AREA_CACHE = weakref.WeakKeyDictionary()
 
 

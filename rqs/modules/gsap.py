@@ -1,4 +1,4 @@
-"""gsap — global surface area preservation (Sec. 4.2.1, App. C.4): the command over rqs.metrics.gsap.
+"""gsap — global surface area preservation (Sec. 4.2.1, App. C.4), over rqs.metrics.gsap.
 
     gsap functionName surfaceName ?-relative? ?-abs? ?-status?
 

@@ -10,8 +10,14 @@ surface's units (byte levels as integers), value and error as %e.
 ivpImage stores H at every vertex of a mesh and returns `{min max}`.
 """
 
-from rqs.modules.plugin import (SAMPLING, fmt, format_level, metric_args, metric_call,
-                                sampling_options)
+from rqs.modules.plugin import (
+    SAMPLING,
+    fmt,
+    format_level,
+    metric_args,
+    metric_call,
+    sampling_options,
+)
 from rqs.tcl.options import DOUBLE, choice, parse_options
 
 NORMALIZE = ("tau", "range", "none")  # as rqs.metrics.isovalue.NORMALIZE

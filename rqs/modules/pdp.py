@@ -1,4 +1,4 @@
-"""pdp and pdpImage — point distance preservation (Sec. 4.2.3, App. C.4): commands over rqs.metrics.pdp.
+"""pdp and pdpImage — point distance preservation (Sec. 4.2.3, App. C.4), over rqs.metrics.pdp.
 
     pdp functionName surfaceName ?-nsamples N? ?-seed S? ?-status?
     pdpImage functionName surfaceName

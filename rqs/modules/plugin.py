@@ -179,6 +179,18 @@ def reconstruct(interp, argv, build, summary, *, npts=None, extra=None, auto_sta
     return registry(interp).add(surface, "surf")
 
 
+def contour_command(algorithm, default_npts, summary):
+    """The command of a contour reconstruction (rawcon, tricon, splcon): -npts goes to npts."""
+
+    def build(volume, low, high, opts, progress):
+        return algorithm(volume, low, high, npts=opts["-npts"], progress=progress)
+
+    def command(interp, argv):
+        return reconstruct(interp, argv, build, summary, npts=default_npts)
+
+    return command
+
+
 # ---------------------------------------------------------------------------
 # Metric commands (App. C.4)
 

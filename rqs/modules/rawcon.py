@@ -8,16 +8,10 @@ to K points uniform in arc length; 0 (the default) keeps the points as found.
 """
 
 from rqs.algorithms.raw_contours import rawcon
-from rqs.modules.plugin import reconstruct
+from rqs.modules.plugin import contour_command
 
-
-def rawcon_command(interp, argv):
-    return reconstruct(
-        interp, argv,
-        lambda volume, low, high, opts, progress: rawcon(volume, low, high, npts=opts["-npts"],
-                                                         progress=progress),
-        lambda surface: f"{len(surface.loops)} contours, {len(surface.vertices)} points",
-        npts=0)
+rawcon_command = contour_command(
+    rawcon, 0, lambda surface: f"{len(surface.loops)} contours, {len(surface.vertices)} points")
 
 
 def install(interp):

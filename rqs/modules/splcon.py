@@ -9,16 +9,10 @@ spline surface.
 """
 
 from rqs.algorithms.lofting import DEFAULT_NPTS, splcon
-from rqs.modules.plugin import reconstruct
+from rqs.modules.plugin import contour_command
 
-
-def splcon_command(interp, argv):
-    return reconstruct(
-        interp, argv,
-        lambda volume, low, high, opts, progress: splcon(volume, low, high, npts=opts["-npts"],
-                                                         progress=progress),
-        lambda surface: f"{surface.npatches} patches",
-        npts=DEFAULT_NPTS)
+splcon_command = contour_command(
+    splcon, DEFAULT_NPTS, lambda surface: f"{surface.npatches} patches")
 
 
 def install(interp):

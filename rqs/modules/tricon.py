@@ -8,16 +8,10 @@ K >= 3 resamples each to K points.  The result is a new mesh surface.
 """
 
 from rqs.algorithms.tiling import tricon
-from rqs.modules.plugin import reconstruct
+from rqs.modules.plugin import contour_command
 
-
-def tricon_command(interp, argv):
-    return reconstruct(
-        interp, argv,
-        lambda volume, low, high, opts, progress: tricon(volume, low, high, npts=opts["-npts"],
-                                                         progress=progress),
-        lambda surface: f"{len(surface.faces)} triangles, {len(surface.vertices)} vertices",
-        npts=0)
+tricon_command = contour_command(
+    tricon, 0, lambda surface: f"{len(surface.faces)} triangles, {len(surface.vertices)} vertices")
 
 
 def install(interp):

@@ -1,4 +1,4 @@
-"""vp — volume preservation (Sec. 4.2.2), the metric App. C.4 omits: the command over rqs.metrics.vp.
+"""vp — volume preservation (Sec. 4.2.2; App. C.4 omits it), over rqs.metrics.vp.
 
     vp functionName surfaceName ?-relative? ?-abs? ?-status?
 

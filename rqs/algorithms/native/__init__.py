@@ -42,7 +42,10 @@ def threads():
     """Worker threads for march: $RQS_THREADS, else the cores this process may use."""
     value = os.environ.get("RQS_THREADS", "").strip()
     if value:
-        return max(1, int(value))
+        if not value.isdigit() or int(value) < 1:
+            from rqs.errors import InputError
+            raise InputError(f"RQS_THREADS must be a number of threads (1 or more), not {value!r}")
+        return int(value)
     return len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else os.cpu_count() or 1
 
 

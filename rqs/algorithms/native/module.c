@@ -204,7 +204,9 @@ static PyObject *py_surface_component(PyObject *self, PyObject *args)
         Py_BEGIN_ALLOW_THREADS
         rc = surface_component(neighbours.buf, wide, nkeys, seed, mask.buf);
         Py_END_ALLOW_THREADS
-        if (rc)
+        if (rc == -2)
+            PyErr_SetString(PyExc_ValueError, "a neighbour index is not a face");
+        else if (rc)
             PyErr_NoMemory();
     }
     PyBuffer_Release(&neighbours), PyBuffer_Release(&mask);

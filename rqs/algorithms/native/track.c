@@ -106,7 +106,7 @@ static inline ptrdiff_t find(const void *keys, int wide, ptrdiff_t lo, ptrdiff_t
         else
             hi = mid;
     }
-    while (key_at(keys, wide, lo) < key)
+    while (lo < hi && key_at(keys, wide, lo) < key)
         lo++;
     return lo;
 }
@@ -179,6 +179,10 @@ int surface_component(const void *neighbours, int wide, ptrdiff_t nkeys, ptrdiff
         for (int k = 0; k < 4; k++) {
             ptrdiff_t g = wide ? ((const int64_t *)neighbours)[4 * f + k]
                                : ((const int32_t *)neighbours)[4 * f + k];
+            if (g < 0 || g >= nkeys) {      /* not neighbours from face_neighbours */
+                free(queue);
+                return -2;
+            }
             if (!mask[g]) {
                 mask[g] = 1;
                 queue[tail++] = g;
