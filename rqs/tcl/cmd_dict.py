@@ -7,7 +7,7 @@ TclDict through `interp.update_dict` and mutate it in place, so 200,000
 `dict incr` calls on one variable take amortized O(1) each.
 """
 
-from rqs.tcl.cmdargs import make_ensemble, wrong_args
+from rqs.tcl.cmdargs import get_index, make_ensemble, wrong_args
 from rqs.tcl.errors import TclError
 from rqs.tcl.execute import CONTINUE, Sig, loop_exit
 from rqs.tcl.strmatch import string_match
@@ -140,17 +140,22 @@ def _dict_exists(interp, argv):
     return 1
 
 
+def _each_entry(interp, names, d, body, context):
+    """The rounds of dict filter/for/map: sets the key and value variables
+    `names` to each entry of d in turn and yields (key, value, the body's
+    value or signal)."""
+    kname, vname = names
+    for k, v in list(d.items()):
+        interp.set_value(kname, k)
+        interp.set_value(vname, v)
+        yield k, v, interp.run_body(body, context)
+
+
 def _dict_filter(interp, argv):
     if len(argv) < 4:
         raise wrong_args("dict filter dictionary filterType ?arg ...?")
     d = to_dict(argv[2])
-    kind = to_str(argv[3])
-    kinds = ["key", "script", "value"]
-    hits = [x for x in kinds if x.startswith(kind)] if kind else []
-    if kind not in kinds and len(hits) != 1:
-        raise TclError(f'bad filterType "{kind}": must be key, script, or value',
-                       f"TCL LOOKUP INDEX filterType {kind}")
-    kind = kind if kind in kinds else hits[0]
+    kind = get_index(to_str(argv[3]), ["key", "script", "value"], "filterType")
     if kind in ("key", "value"):
         patterns = [to_str(p) for p in argv[4:]]
         out = {}
@@ -161,13 +166,9 @@ def _dict_filter(interp, argv):
         return make_dict(out)
     if len(argv) != 6:
         raise wrong_args("dict filter dictionary script {keyVarName valueVarName} filterScript")
-    kname, vname = _two_vars(argv[4], "filter")
-    body = argv[5]
     out = {}
-    for k, v in list(d.items()):
-        interp.set_value(kname, k)
-        interp.set_value(vname, v)
-        result = interp.run_body(body, '"dict filter" script')
+    names = _two_vars(argv[4], "filter")
+    for k, v, result in _each_entry(interp, names, d, argv[5], '"dict filter" script'):
         if result.__class__ is Sig:
             if result is CONTINUE:
                 continue
@@ -180,13 +181,8 @@ def _dict_filter(interp, argv):
 def _dict_for(interp, argv):
     if len(argv) != 5:
         raise wrong_args("dict for {keyVarName valueVarName} dictionary script")
-    kname, vname = _two_vars(argv[2], "for")
-    d = to_dict(argv[3])
-    body = argv[4]
-    for k, v in list(d.items()):
-        interp.set_value(kname, k)
-        interp.set_value(vname, v)
-        r = interp.run_body(body, '"dict for" body')
+    names = _two_vars(argv[2], "for")
+    for _, _, r in _each_entry(interp, names, to_dict(argv[3]), argv[4], '"dict for" body'):
         if r.__class__ is Sig and r is not CONTINUE:
             return loop_exit(r, None)
     return None
@@ -315,20 +311,15 @@ def _dict_lappend(interp, argv):
 def _dict_map(interp, argv):
     if len(argv) != 5:
         raise wrong_args("dict map {keyVarName valueVarName} dictionary script")
-    kname, vname = _two_vars(argv[2], "map")
-    d = to_dict(argv[3])
-    body = argv[4]
+    names = _two_vars(argv[2], "map")
     out = {}
-    for k, v in list(d.items()):
-        interp.set_value(kname, k)
-        interp.set_value(vname, v)
-        result = interp.run_body(body, '"dict map" body')
+    for _, _, result in _each_entry(interp, names, to_dict(argv[3]), argv[4], '"dict map" body'):
         if result.__class__ is Sig:
             if result is CONTINUE:
                 continue
             return loop_exit(result)
         # the key is what the key variable holds after the body
-        out[to_str(interp.get_value(kname))] = result
+        out[to_str(interp.get_value(names[0]))] = result
     return make_dict(out)
 
 

@@ -380,6 +380,8 @@ def cmd_apply(interp, argv):
 
 
 def _apply_call(interp, proc, argv, lam):
+    """Call a lambda: Proc.call's frame protocol, written again because
+    Proc.call keeps it inline (proc calls are the hottest path there is)."""
     caller = interp.frame
     n = len(argv) - 2
     if n < proc.nreq or (n > len(proc.fixed) and not proc.has_args):

@@ -39,39 +39,16 @@ def _empty_runner(f):
     return ""
 
 
-def _make_direct_runner(cmds, texts, lines, interp):
-    """Runner for direct evaluation (Tcl_EvalEx, used for a file's top level):
-    every level of command substitution logs its command."""
-    cmds = tuple(cmds)
-
-    def run_direct(f):
-        i = 0
-        try:
-            r = ""
-            for c in cmds:
-                r = None
-                r = c(f)
-                if r.__class__ is Sig:
-                    if r is not RETURN:
-                        interp.sig_cmd = (texts[i], lines[i])
-                    return r
-                i += 1
-            return r
-        except TclError as e:
-            if not e.logged:
-                log_error(e, texts[i], lines[i])
-            e.line = lines[i]
-            e.logged = False
-            raise
-    return run_direct
-
-
-def _make_runner(cmds, texts, lines, interp):
-    """The runner for a list of command closures."""
+def _make_runner(cmds, texts, lines, interp, direct=False):
+    """The runner for a list of command closures.  With `direct` (Tcl_EvalEx,
+    used for a file's top level) each command is a unit of its own, so every
+    level of command substitution logs its command."""
     n = len(cmds)
     if n == 0:
         return _empty_runner
-    if n == 1:
+    if n == 1 and not direct:
+        # the body of most loops and ifs: a loop may call the one command
+        # directly (run1.single) and save a Python call per iteration
         c0 = cmds[0]
         t0 = texts[0]
         l0 = lines[0]
@@ -86,7 +63,7 @@ def _make_runner(cmds, texts, lines, interp):
                 if not e.logged:
                     log_error(e, t0, l0)
                 raise
-        run1.single = (c0, t0, l0)      # loops may call the command directly
+        run1.single = (c0, t0, l0)
         return run1
     cmds = tuple(cmds)
 
@@ -106,6 +83,9 @@ def _make_runner(cmds, texts, lines, interp):
         except TclError as e:
             if not e.logged:
                 log_error(e, texts[i], lines[i])
+            if direct:
+                e.line = lines[i]
+                e.logged = False
             raise
     return run
 
@@ -208,9 +188,7 @@ class Compiler:
             cmds.append(parse_fail)
             texts.append(script.error_text)
             lines.append(base + script.error_line)
-        if in_proc == DIRECT:
-            return _make_direct_runner(cmds, texts, lines, self.interp)
-        return _make_runner(cmds, texts, lines, self.interp)
+        return _make_runner(cmds, texts, lines, self.interp, in_proc == DIRECT)
 
     def _tail_return(self, word, ctx):
         g = self.word_getter(word, ctx)
@@ -421,6 +399,11 @@ class Compiler:
 _RETURN_WORD = Word(["return"])
 _FACTORIES = {}
 
+# A deliberate fast path (most commands have at most six words): the call
+# closure of such a command is generated from this template, once per shape
+# of its words, so the words are evaluated inline (a plain $name read from
+# its cell) and the command lookup is cached per call site.  It calls the
+# command as generic_command's call() does, through command_exception.
 _CALL_TEMPLATE = """
 def factory(interp, lookup, unknown, CMD_EPOCH, site, name0, getters, varnames,
             read_var):

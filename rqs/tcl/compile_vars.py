@@ -10,7 +10,7 @@ back to.
 
 import sys
 
-from rqs.tcl.cmd_var import incr_value
+from rqs.tcl.cmd_var import cmd_append, cmd_lappend, incr_value
 from rqs.tcl.values import TclList, parse_int, to_str
 
 
@@ -188,6 +188,7 @@ def compile_append(compiler, words, ctx, generic):
     if target is None:
         return None
     name, g = target
+    interp = compiler.interp
     EPOCH = compiler.epoch
     ep = EPOCH[0]
 
@@ -206,7 +207,8 @@ def compile_append(compiler, words, ctx, generic):
                 v += x
                 c.value = v
                 return v
-        return generic(f)
+        # the value word is evaluated already: the command gets its value
+        return cmd_append(interp, ["append", name, x])
     return append
 
 
@@ -215,6 +217,7 @@ def compile_lappend(compiler, words, ctx, generic):
     if target is None:
         return None
     name, g = target
+    interp = compiler.interp
     EPOCH = compiler.epoch
     ep = EPOCH[0]
 
@@ -229,5 +232,5 @@ def compile_lappend(compiler, words, ctx, generic):
                 v.items.append(x)
                 v._s = None
                 return v
-        return generic(f)
+        return cmd_lappend(interp, ["lappend", name, x])
     return lappend
