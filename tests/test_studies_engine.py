@@ -13,7 +13,7 @@ import numpy as np
 import pytest
 
 from rqs.errors import InputError, MissingExtraError
-from rqs.studies import Study, WorkerLost, point_id, point_seed, run_study
+from rqs.studies import Study, WorkerLost, local_pool, point_id, point_seed, run_study
 from rqs.studies.toy import disk_area
 
 AXES = {"radius": [0.5, 1.0, 2.0], "nsamples": [2000, 4000, 8000]}
@@ -130,6 +130,15 @@ def test_one_worker_two_workers_and_a_dask_cluster_give_the_same_rows():
         on_dask = run_study(study(), "out/dask", scheduler=cluster.scheduler_address)
     assert untimed(one.rows) == untimed(two.rows) == untimed(on_dask.rows)
     assert len({r["seed"] for r in one.rows}) == 9
+
+
+def test_studies_can_share_one_pool():
+    other = study(seed=8)
+    with local_pool(2) as pool:
+        first = run_study(study(), "out/shared1", pool=pool)
+        second = run_study(other, "out/shared2", pool=pool)
+    assert untimed(first.rows) == untimed(run_study(study(), "out/alone1", jobs=1).rows)
+    assert untimed(second.rows) == untimed(run_study(other, "out/alone2", jobs=1).rows)
 
 
 def test_the_scheduler_comes_from_rqs_scheduler(monkeypatch):

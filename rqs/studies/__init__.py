@@ -12,8 +12,8 @@ draws Chapter 6's figures.  Tcl-free: the shell's `sweep` command
 """
 
 from rqs.studies.design import Study, point_id, point_seed
-from rqs.studies.execute import StudyResult, WorkerLost, run_study
+from rqs.studies.execute import StudyResult, WorkerLost, local_pool, run_study
 from rqs.studies.plot import plot_study, read_table, study_figure
 
-__all__ = ["Study", "StudyResult", "WorkerLost", "plot_study", "point_id", "point_seed",
-           "read_table", "run_study", "study_figure"]
+__all__ = ["Study", "StudyResult", "WorkerLost", "local_pool", "plot_study", "point_id",
+           "point_seed", "read_table", "run_study", "study_figure"]

@@ -57,9 +57,14 @@ def _row(pid, params, seed, outcome):
     return row
 
 
-def _limit_threads():
+def _start_worker():
+    import signal
+
     for var in _THREAD_VARS:
         os.environ.setdefault(var, "1")
+    # Ctrl-C is the parent's to handle: it stops the workers (a worker that took it
+    # itself would break the pool mid-point and print a traceback).
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
 
 
 def _serial(point, todo):
@@ -67,17 +72,38 @@ def _serial(point, todo):
         yield pid, evaluate(point, params, seed)
 
 
-def _pool(point, todo, jobs):
+def _jobs(jobs):
+    """The number of workers: as given, or every core this process may use."""
+    if jobs is None:
+        return len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else os.cpu_count()
+    if not isinstance(jobs, int) or isinstance(jobs, bool) or jobs < 1:
+        raise InputError(f"jobs must be a positive integer, not {jobs!r}")
+    return jobs
+
+
+def local_pool(jobs=None):
+    """A process pool for studies: ``jobs`` workers (default every core), spawned.
+
+    Give it to several `run_study` calls (``pool=``) so they share the workers
+    and pay their start-up (importing numpy and scipy) once; close it with
+    ``shutdown()`` or a ``with`` block.
+    """
     import multiprocessing
-    from concurrent.futures import ProcessPoolExecutor, as_completed
-    from concurrent.futures.process import BrokenProcessPool
+    from concurrent.futures import ProcessPoolExecutor
 
     # spawn, never fork: a forked GL context hangs Mesa (design note 13).
-    executor = ProcessPoolExecutor(jobs, mp_context=multiprocessing.get_context("spawn"),
-                                   initializer=_limit_threads)
+    return ProcessPoolExecutor(_jobs(jobs), mp_context=multiprocessing.get_context("spawn"),
+                               initializer=_start_worker)
+
+
+def _pool(point, todo, executor, owned):
+    from concurrent.futures import as_completed
+    from concurrent.futures.process import BrokenProcessPool
+
+    futures = {}
     try:
-        futures = {executor.submit(evaluate, point, params, seed): pid
-                   for pid, params, seed in todo}
+        for pid, params, seed in todo:
+            futures[executor.submit(evaluate, point, params, seed)] = pid
         for future in as_completed(futures):
             try:
                 outcome = future.result()
@@ -86,8 +112,17 @@ def _pool(point, todo, jobs):
                                  "finished points are saved: run the study again to "
                                  "compute the rest") from None
             yield futures[future], outcome
+    except BaseException:
+        if owned:  # Ctrl-C or an error here: stop the points running now, not after them
+            for process in list(getattr(executor, "_processes", {}).values()):
+                process.terminate()
+        raise
     finally:
-        executor.shutdown(wait=False, cancel_futures=True)
+        if owned:
+            executor.shutdown(wait=False, cancel_futures=True)
+        else:  # the caller's pool goes on serving other studies
+            for future in futures:
+                future.cancel()
 
 
 def _dask(point, todo, address):
@@ -135,12 +170,14 @@ def _scheduler(scheduler):
     return scheduler or None
 
 
-def run_study(study, output, *, jobs=None, scheduler=None, progress=None, status=None):
+def run_study(study, output, *, jobs=None, pool=None, scheduler=None, progress=None,
+              status=None):
     """Run every point of ``study`` not already in ``output``; return a `StudyResult`.
 
     ``output`` names the tables (``NAME.csv``, ``NAME.jsonl``; an extension
     given is dropped).  ``jobs`` worker processes (default: every core; 1
-    runs the points in this process).  ``scheduler`` is a dask.distributed
+    runs the points in this process), or ``pool``, a `local_pool` to share with
+    other studies.  ``scheduler`` is a dask.distributed
     scheduler address (default: the environment's ``RQS_SCHEDULER``; ``""``
     forces local work).  ``progress(done, total)`` counts points;
     ``status`` shows a line on stderr (default: when stderr is a terminal).
@@ -152,10 +189,7 @@ def run_study(study, output, *, jobs=None, scheduler=None, progress=None, status
     todo = [(pid, p, point_seed(study.seed, p))
             for pid, p in zip(ids, points) if pid not in store.rows]
     total, done = len(points), len(points) - len(todo)
-    if jobs is None:
-        jobs = len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else os.cpu_count()
-    if not isinstance(jobs, int) or jobs < 1:
-        raise InputError(f"jobs must be a positive integer, not {jobs!r}")
+    jobs = _jobs(jobs)
     address = _scheduler(scheduler)
     if status is None:
         status = sys.stderr.isatty()
@@ -164,10 +198,12 @@ def run_study(study, output, *, jobs=None, scheduler=None, progress=None, status
 
     if address and todo:
         finished = _dask(study.point, todo, address)
+    elif pool is not None:
+        finished = _pool(study.point, todo, pool, owned=False)
     elif jobs == 1 or len(todo) <= 1:
         finished = _serial(study.point, todo)
     else:
-        finished = _pool(study.point, todo, min(jobs, len(todo)))
+        finished = _pool(study.point, todo, local_pool(min(jobs, len(todo))), owned=True)
     by_id = {pid: (params, seed) for pid, params, seed in todo}
     try:
         for pid, outcome in finished:
