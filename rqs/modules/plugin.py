@@ -9,7 +9,8 @@ The library (rqs.algorithms, rqs.metrics) checks every value; `library_errors`
 turns its exceptions into Tcl errors in the shell's words: a ParameterError's
 parameter names become option names (`nsamples` -> `-nsamples`), and "the
 reference" / "the surface" become the objects' handles.  Progress reaches
-the interpreter's stderr through `progress_writer` (the rqs.progress protocol).
+the interpreter's stderr through `step_progress` and `sample_progress`,
+callables of the one rqs.progress protocol progress(done, total).
 """
 
 import contextlib
