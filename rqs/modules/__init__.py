@@ -21,4 +21,6 @@ BUILTIN = {
     "pdpImage": (("pdp",), "InstallPdp"),
     "ivpImage": (("ivp",), "InstallIvp"),
     "rqs": (("gsap", "vp", "pdp", "ivp"), "InstallRQS"),
+    # Chapter 6's studies (issue 13).
+    "sweep": (("sweep",), "InstallSweep"),
 }

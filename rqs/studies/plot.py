@@ -126,11 +126,16 @@ def plot_study(table, x, y, output, **options):
     ext = os.path.splitext(output)[1].lower()
     paths = [output] if ext in FORMATS else [output + e for e in FORMATS]
     for path in paths:
-        directory = os.path.dirname(path)
-        try:
-            if directory:
-                os.makedirs(directory, exist_ok=True)
-            figure.savefig(path, dpi=120)
-        except OSError as exc:
-            raise FileAccessError(path, exc.strerror or str(exc)) from None
+        save_figure(figure, path)
     return paths
+
+
+def save_figure(figure, path, dpi=120):
+    """Write a Figure (the format from the name), making its folder."""
+    directory = os.path.dirname(os.fspath(path))
+    try:
+        if directory:
+            os.makedirs(directory, exist_ok=True)
+        figure.savefig(path, dpi=dpi)
+    except OSError as exc:
+        raise FileAccessError(path, exc.strerror or str(exc)) from None
