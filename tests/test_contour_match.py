@@ -6,7 +6,12 @@ known from their geometry.
 
 import numpy as np
 
-from rqs.algorithms.contour_match import chains, enclosed_nodes, match_slices, match_volume
+from rqs.algorithms.contour_match import (
+    chains,
+    enclosed_nodes,
+    match_slices,
+    match_volume,
+)
 from rqs.algorithms.contours import signed_area, slice_contours_index
 
 N = 80

@@ -19,6 +19,7 @@ from rqs.algorithms.contours import (
     slice_contours_index,
     volume_contours,
 )
+from rqs.errors import ParameterError
 
 
 def circle_field(n, r, cx, cy):
@@ -159,7 +160,7 @@ def test_world_coordinates_and_npts():
 
 @pytest.mark.parametrize("npts", [1, 2, -3])
 def test_bad_npts(npts):
-    with pytest.raises(ValueError, match="at least 3"):
+    with pytest.raises(ParameterError, match="at least 3"):
         volume_contours(np.zeros((2, 4, 4)), 0, 1, npts=npts)
 
 

@@ -8,10 +8,15 @@ analytic sphere area for the lofted surface's area integral (Eq. 4.1, H = 1).
 import numpy as np
 import pytest
 
-from rqs.algorithms.bspline_fit import evaluate_closed_bspline, fit_closed_bspline, interpolation_residual
-from rqs.algorithms.loft import loft_patches
 from rqs.algorithms import splcon
+from rqs.algorithms.bspline_fit import (
+    evaluate_closed_bspline,
+    fit_closed_bspline,
+    interpolation_residual,
+)
 from rqs.algorithms.contours import slice_contours
+from rqs.algorithms.loft import loft_patches
+from rqs.errors import ParameterError
 from rqs.objects.surface import SplineSurface
 
 
@@ -109,5 +114,5 @@ def test_npts_zero_and_errors_and_empty():
     assert surface.npatches == max(counts) * (len(counts) - 1)
     assert splcon(np.zeros((4, 6, 6)), 1.0, 2.0).npatches == 0
     for bad in (1, 2, -1):
-        with pytest.raises(ValueError):
+        with pytest.raises(ParameterError, match="npts"):
             splcon(field, -1e30, 0.0, npts=bad)

@@ -11,6 +11,7 @@ import pytest
 
 from rqs.algorithms import tricon
 from rqs.algorithms.tiling import tile_pair
+from rqs.errors import ParameterError
 
 
 def circle(r, n, z, phase=0.0):
@@ -130,7 +131,7 @@ def test_empty_and_npts():
     slices = np.unique(mesh.vertices[:, 2])
     assert len(mesh.vertices) == 12 * len(slices)
     assert len(mesh.faces) == 2 * 12 * (len(slices) - 1)
-    with pytest.raises(ValueError):
+    with pytest.raises(ParameterError, match="npts 2 is too small"):
         tricon(field, -1e30, 0.0, npts=2)
 
 

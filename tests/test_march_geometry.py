@@ -3,8 +3,8 @@
 import numpy as np
 import pytest
 
-from rqs.algorithms._mc_kernel import marching_cubes
 from rqs.algorithms import march_array
+from rqs.algorithms._mc_kernel import marching_cubes
 
 
 def grid(n, half=1.5):

@@ -8,7 +8,11 @@ import pytest
 from rqs.errors import CoverageError, InputError
 from rqs.metrics import gsap, ideal, vp
 from rqs.metrics.band import resolve_band
-from rqs.metrics.preservation import ideal_enclosed_volume, ideal_surface_area, surface_area
+from rqs.metrics.preservation import (
+    ideal_enclosed_volume,
+    ideal_surface_area,
+    surface_area,
+)
 from rqs.objects.functions import Cylinder, Hyperboloid, Sphere, Torus
 from rqs.objects.surface import MeshSurface
 

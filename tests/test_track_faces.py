@@ -13,6 +13,7 @@ import pytest
 from scipy import ndimage
 
 from rqs.algorithms import track_array
+from rqs.errors import InputError
 
 SIX = ndimage.generate_binary_structure(3, 1)
 EIGHTEEN = ndimage.generate_binary_structure(3, 2)
@@ -155,9 +156,9 @@ def test_seed_follows_an_interior_voxel_down():
     assert track_array(data, low=0.5, high=2).polygon_count == 10
     block = track_array(data, low=0.5, high=2, seed=(2, 2, 3))    # interior voxel
     assert block.polygon_count == boundary_face_count(data[1:5, 1:4, 1:4] > 0)
-    with pytest.raises(ValueError, match="not inside the band"):
+    with pytest.raises(InputError, match="not inside the band"):
         track_array(data, low=0.5, high=2, seed=(4, 4, 4))
-    with pytest.raises(ValueError, match="outside the grid"):
+    with pytest.raises(InputError, match="outside the grid"):
         track_array(data, low=0.5, high=2, seed=(5, 0, 0))
 
 
