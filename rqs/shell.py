@@ -31,17 +31,14 @@ Plugins on RQS_MODULE_PATH (colon-separated directories) load by file name.
 
 def make_interp(argv0, args, interactive=False):
     """A Tcl interpreter with the RQS base commands (objects, GL, modules)."""
-    from rqs.modules import loader
     from rqs.tcl.interp import Interp
     from rqs.tcl.values import join_list
 
     import rqs.gl
-    from rqs.modules import help
-    import rqs.objects
+    from rqs.modules import base_commands, help
 
     interp = Interp()
-    loader.install(interp)
-    rqs.objects.install(interp)
+    base_commands.install(interp)
     rqs.gl.install(interp)
     help.install(interp)
     interp.set_var("::argv0", argv0)

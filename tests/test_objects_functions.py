@@ -8,7 +8,7 @@ import pytest
 from scipy.optimize import minimize_scalar
 
 from rqs.objects.functions import Cylinder, Hyperboloid, MarschnerLobb, Sphere, Torus
-from rqs.tcl.errors import TclError
+from rqs.errors import InputError
 
 RNG = np.random.default_rng(12345)
 
@@ -98,7 +98,7 @@ def test_closed_form_areas():
     hyp = Hyperboloid(radius=0.7, height=1.3)
     assert hyp.area() == pytest.approx(2 * math.pi * 0.7 * math.sqrt(0.49 + 1.69), rel=1e-15)
     assert Torus(radius=0.6, tube=0.25).area() == pytest.approx(4 * math.pi ** 2 * 0.15, rel=1e-15)
-    with pytest.raises(TclError, match="no closed-form"):
+    with pytest.raises(InputError, match="no closed-form"):
         MarschnerLobb().area()
 
 
@@ -196,14 +196,14 @@ def test_marschner_lobb_distance_reaches_the_surface():
 def test_configure_is_atomic_and_validates():
     s = Sphere(radius=0.8)
     before = dict(s.params)
-    with pytest.raises(TclError):
+    with pytest.raises(InputError):
         s.configure(radius=-1.0)
-    with pytest.raises(TclError):
+    with pytest.raises(InputError):
         s.configure(world=((0, 0, 0), (1, 1, 0)))
     assert s.params == before
     s.configure(radius=2.0)
     assert s.area() == pytest.approx(16 * math.pi)
-    with pytest.raises(TclError):
+    with pytest.raises(InputError):
         Hyperboloid(height=0.0)
 
 

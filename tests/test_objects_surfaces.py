@@ -5,9 +5,9 @@ import pytest
 import trimesh
 
 from rqs.objects import meshio
-from rqs.objects.commands import mesh_stats, spline_control_mesh, spline_patch_mesh
+from rqs.modules.widgets_surface import mesh_stats
 from rqs.objects.surface import MeshSurface, SplineSurface
-from rqs.tcl.errors import TclError
+from rqs.errors import FileAccessError, FileFormatError, InputError
 
 RNG = np.random.default_rng(11)
 
@@ -40,7 +40,7 @@ def catmull_rom(t):
 def test_splmesh_vertices_are_patch_points():
     patches = RNG.standard_normal((3, 4, 4, 3))
     surf = SplineSurface(patches, low=0.0, high=10.0)
-    mesh = spline_patch_mesh(surf, 1, ucurves=4, vcurves=3)
+    mesh = surf.patch_mesh(1, ucurves=4, vcurves=3)
     assert len(mesh.vertices) == 5 * 4 and mesh.faces.shape == (12, 4)
     for index in (0, 7, 19):
         i, j = index % 5, index // 5     # u varies fastest
@@ -53,7 +53,7 @@ def test_splmesh_vertices_are_patch_points():
 def test_splmesh_orientation_follows_du_cross_dv():
     m, n = np.meshgrid(np.arange(4.0), np.arange(4.0), indexing="ij")
     net = np.stack([m, n, 0.1 * np.sin(m + 2 * n)], axis=-1)   # a gently curved sheet over xy
-    mesh = spline_patch_mesh(SplineSurface(net[None]), 0, ucurves=6, vcurves=5)
+    mesh = SplineSurface(net[None]).patch_mesh(0, ucurves=6, vcurves=5)
     assert len(mesh.vertices) == 7 * 6 and len(mesh.faces) == 30
     v = mesh.vertices
     q = mesh.faces
@@ -63,7 +63,7 @@ def test_splmesh_orientation_follows_du_cross_dv():
 
 def test_splcontrol_is_the_control_net():
     patches = RNG.standard_normal((2, 4, 4, 3))
-    mesh = spline_control_mesh(SplineSurface(patches), 1)
+    mesh = SplineSurface(patches).control_mesh(1)
     assert len(mesh.vertices) == 16 and len(mesh.faces) == 9
     np.testing.assert_array_equal(mesh.vertices, patches[1].reshape(16, 3))
     assert mesh.boundary_edge_count() == 12
@@ -144,22 +144,22 @@ def test_quads_and_loops_round_trip(tmp_path):
 
 
 def test_mesh_file_errors(tmp_path):
-    with pytest.raises(TclError, match="cannot tell the mesh format"):
+    with pytest.raises(InputError, match="cannot tell the mesh format"):
         meshio.write_mesh(MeshSurface(CUBE_V, CUBE_Q), str(tmp_path / "x.off"))
-    with pytest.raises(TclError, match="no such file"):
+    with pytest.raises(FileAccessError, match="no such file"):
         meshio.read_mesh(str(tmp_path / "none.ply"))
     bad = tmp_path / "bad.ply"
     bad.write_bytes(b"not a ply file")
-    with pytest.raises(TclError, match="bad.ply"):
+    with pytest.raises(FileFormatError, match="bad.ply"):
         meshio.read_mesh(str(bad))
     obj = tmp_path / "bad.obj"
     obj.write_text("v 0 0 0\nv 1 0 0\nf 1 2 3\n")
-    with pytest.raises(TclError, match="face index outside its 2 vertices"):
+    with pytest.raises(FileFormatError, match="face index outside its 2 vertices"):
         meshio.read_mesh(str(obj))
     obj.write_text("v 0 zero 0\n")
-    with pytest.raises(TclError, match="line 1"):
+    with pytest.raises(FileFormatError, match="line 1"):
         meshio.read_mesh(str(obj))
     stl = tmp_path / "bad.stl"
     stl.write_bytes(b"\0" * 90)
-    with pytest.raises(TclError, match="neither binary STL"):
+    with pytest.raises(FileFormatError, match="neither binary STL"):
         meshio.read_mesh(str(stl))

@@ -21,9 +21,9 @@ def interp():
         it = Interp()
     except ImportError as err:  # the interpreter is built in parallel with the objects
         pytest.skip(f"Tcl interpreter not available: {err}")
-    import rqs.objects
+    from rqs.modules import base_commands
 
-    rqs.objects.install(it)
+    base_commands.install(it)
     return it
 
 
@@ -34,11 +34,11 @@ def error_of(interp, script):
 
 
 def test_install_does_not_import_numpy():
-    code = ("import sys, rqs.objects\n"
+    code = ("import sys, rqs.modules.base_commands\n"
             "class I:\n"
             "    def __init__(self): self.names = []\n"
             "    def register(self, name, func): self.names.append(name)\n"
-            "i = I(); rqs.objects.install(i)\n"
+            "i = I(); rqs.modules.base_commands.install(i)\n"
             "print(len(i.names), 'numpy' in sys.modules)\n")
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
     count, numpy_loaded = out.stdout.split()
@@ -343,3 +343,30 @@ def test_read_into_an_existing_volume(interp, tmp_path):
         error_of(interp, script)
     np.testing.assert_array_equal(registry(interp).get("vol1").data, before)
     assert interp.eval("vol1 width") == "6"
+
+
+def test_lazy_tables_name_exactly_the_commands_their_modules_define():
+    import importlib
+
+    import rqs.gl
+    from rqs.modules.base_commands import BASE_COMMANDS
+
+    for package, table in (("rqs.modules", BASE_COMMANDS), ("rqs.gl", rqs.gl.COMMAND_MODULES)):
+        for module, names in table.items():
+            defined = importlib.import_module(f"{package}.{module}").COMMANDS
+            assert sorted(names) == sorted(defined), f"{package}.{module}"
+
+
+def test_library_errors_reach_the_shell_as_tcl_errors(interp, tmp_path):
+    # The library raises rqs.errors (a ValueError/OSError); the shell shows their
+    # message, never "internal error", and file errors in Tcl's words.
+    assert error_of(interp, "fsphere -radius -1") == \
+        "sphere radius must be a finite number >= 0, not -1.0"
+    assert error_of(interp, "fmarschnerlobb; ml0 area") == \
+        "the marschner-lobb function has no closed-form surface area"
+    assert error_of(interp, f"volume byte 2 2 2 -vdf {tmp_path}") == \
+        f'couldn\'t read VDF file "{tmp_path}": illegal operation on a directory'
+    (tmp_path / "short.vdf").write_bytes(b"\0" * 10)
+    assert error_of(interp, f"volume byte 2 2 2 -vdf {tmp_path}/short.vdf") == \
+        (f'VDF file "{tmp_path}/short.vdf" is too short for its header: '
+         f'10 bytes, expected at least 128')

@@ -8,7 +8,7 @@ import pytest
 from rqs.objects import vdf
 from rqs.objects.functions import Sphere
 from rqs.objects.volume import Volume
-from rqs.tcl.errors import TclError
+from rqs.errors import FileAccessError, FileFormatError, InputError
 
 RNG = np.random.default_rng(3)
 
@@ -36,9 +36,9 @@ def test_reads_hand_built_file_in_either_byte_order(tmp_path, order):
 @pytest.mark.parametrize("order", ["big", "little"])
 def test_write_read_round_trip_is_bit_exact(tmp_path, order):
     s = Sphere(radius=0.9, world=((-1.25, -1.5, -1.0), (1.25, 1.5, 1.0)))
-    vol = Volume.from_function(s, "byte", 9, 8, 7)
+    vol = Volume.from_function(s, (7, 8, 9), "byte")
     path = tmp_path / "v.vdf"
-    vol._w_write(None, "vol0", ["-vdf", str(path), "-byteorder", order])
+    vdf.write_vdf(vol, str(path), order)
     blob = path.read_bytes()
     assert len(blob) == 128 + 9 * 8 * 7
     prefix = ">" if order == "big" else "<"
@@ -77,19 +77,19 @@ def test_default_write_is_big_endian(tmp_path):
 def test_malformed_vdf_files(tmp_path, blob, message):
     path = tmp_path / "bad.vdf"
     path.write_bytes(blob)
-    with pytest.raises(TclError, match=message) as err:
+    with pytest.raises(FileFormatError, match=message) as err:
         vdf.read_vdf(str(path))
-    assert str(path) in err.value.message
+    assert err.value.path == str(path) and str(err.value).startswith(str(path))
 
 
 def test_unreadable_paths(tmp_path):
-    with pytest.raises(TclError, match="couldn't read VDF file .*no-such"):
+    with pytest.raises(FileAccessError, match="no-such.vdf: cannot read VDF file: no such file"):
         vdf.read_vdf(str(tmp_path / "no-such.vdf"))
-    with pytest.raises(TclError, match="couldn't read VDF file"):
+    with pytest.raises(FileAccessError, match="cannot read VDF file"):
         vdf.read_vdf(str(tmp_path))  # a directory
-    with pytest.raises(TclError, match="couldn't read raw file"):
+    with pytest.raises(FileAccessError, match="cannot read raw file"):
         vdf.read_raw(str(tmp_path / "none.raw"), "byte", 2, 2, 2)
-    with pytest.raises(TclError, match="couldn't write VDF file"):
+    with pytest.raises(FileAccessError, match="cannot write VDF file"):
         vdf.write_vdf(Volume("byte", 2, 2, 2), str(tmp_path / "missing-dir" / "x.vdf"))
 
 
@@ -112,12 +112,12 @@ def test_raw_round_trips(tmp_path, order):
 def test_raw_size_mismatch(tmp_path):
     path = tmp_path / "r.raw"
     path.write_bytes(bytes(26))
-    with pytest.raises(TclError, match="short.*27 bytes, found 26"):
+    with pytest.raises(FileFormatError, match="short.*27 bytes, found 26"):
         vdf.read_raw(str(path), "byte", 3, 3, 3)
-    with pytest.raises(TclError, match="too long.*4 float32 values = 16 bytes, found 26"):
+    with pytest.raises(FileFormatError, match="too long.*4 float32 values = 16 bytes, found 26"):
         vdf.read_raw(str(path), "float", 2, 2, 1)
 
 
 def test_float_volume_cannot_be_vdf(tmp_path):
-    with pytest.raises(TclError, match="write -raw"):
+    with pytest.raises(InputError, match="write -raw"):
         vdf.write_vdf(Volume("float", 2, 2, 2), str(tmp_path / "x.vdf"))

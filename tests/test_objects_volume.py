@@ -8,7 +8,7 @@ from scipy.interpolate import RegularGridInterpolator
 
 from rqs.objects.functions import Hyperboloid, Sphere
 from rqs.objects.volume import Volume, check_dimensions
-from rqs.tcl.errors import TclError
+from rqs.errors import InputError
 
 RNG = np.random.default_rng(7)
 WORLD = ((-1.5, -1.5, -1.5), (1.5, 1.5, 1.5))
@@ -29,7 +29,7 @@ def sphere_formula(X, Y, Z):
 
 def test_float_sampling_matches_numpy_grid():
     s = Sphere(radius=1.0, point=(0.1, -0.2, 0.0), world=WORLD)
-    vol = Volume.from_function(s, "float", 17, 12, 9)
+    vol = Volume.from_function(s, (9, 12, 17), "float")
     ref, _ = grid_values(WORLD, 17, 12, 9, sphere_formula)
     assert vol.data.dtype == np.float32 and vol.data.shape == (9, 12, 17)
     np.testing.assert_array_equal(vol.data, ref.astype(np.float32))
@@ -41,7 +41,7 @@ def test_float_sampling_matches_numpy_grid():
 
 def test_byte_quantization_is_section_2_2():
     s = Sphere(radius=1.0, point=(0.1, -0.2, 0.0), world=WORLD)
-    vol = Volume.from_function(s, "byte", 20, 21, 22)
+    vol = Volume.from_function(s, (22, 21, 20), "byte")
     ref, _ = grid_values(WORLD, 20, 21, 22, sphere_formula)
     fmin, fmax = ref.min(), ref.max()
     # v' = floor((v − min)/(max − min) · N), N = 255, written out per element.
@@ -58,7 +58,7 @@ def test_default_world_and_function_world():
     np.testing.assert_array_equal(vol.world, [[0, 0, 0], [4, 3, 2]])
     assert vol.spacing == (1.0, 1.0, 1.0)
     h = Hyperboloid(world=((-2, -1, 0), (2, 1, 3)))
-    vol = Volume.from_function(h, "float", 5, 5, 5)
+    vol = Volume.from_function(h, (5, 5, 5), "float")
     np.testing.assert_array_equal(vol.world, [[-2, -1, 0], [2, 1, 3]])
 
 
@@ -96,8 +96,8 @@ def test_trilinear_matches_independent_interpolators():
 
 def test_resampling_a_volume_is_trilinear():
     s = Sphere(world=WORLD)
-    fine = Volume.from_function(s, "float", 33, 33, 33)
-    coarse = Volume.from_function(fine, "float", 12, 10, 11)
+    fine = Volume.from_function(s, (33, 33, 33), "float")
+    coarse = Volume.from_function(fine, (11, 10, 12), "float")
     x, y, z = (np.linspace(-1.5, 1.5, n) for n in (33, 33, 33))
     oracle = RegularGridInterpolator((z, y, x), fine.data.astype(np.float64))
     _, (cx, cy, cz) = grid_values(WORLD, 12, 10, 11, sphere_formula)
@@ -109,15 +109,15 @@ def test_resampling_a_volume_is_trilinear():
 
 def test_byte_from_byte_keeps_units_and_scale():
     s = Sphere(world=WORLD)
-    src = Volume.from_function(s, "byte", 17, 17, 17)
-    dst = Volume.from_function(src, "byte", 17, 17, 17)
+    src = Volume.from_function(s, (17, 17, 17), "byte")
+    dst = Volume.from_function(src, (17, 17, 17), "byte")
     np.testing.assert_array_equal(dst.data, src.data)   # the same nodes: the same bytes
     assert dst.scale == src.scale
 
 
 def test_units_round_trip():
     s = Sphere(world=WORLD)
-    vol = Volume.from_function(s, "byte", 16, 16, 16)
+    vol = Volume.from_function(s, (16, 16, 16), "byte")
     fmin, fmax = vol.scale
     assert vol.to_function_units(0) == pytest.approx(fmin)
     assert vol.to_function_units(255) == pytest.approx(fmax)
@@ -141,19 +141,19 @@ def test_create_destroy_clear_world():
     np.testing.assert_array_equal(vol.world, [[0, 0, 0], [1, 1, 1]])  # an explicit one stays
     vol.destroy()
     assert vol.data is None
-    with pytest.raises(TclError, match="destroyed"):
+    with pytest.raises(InputError, match="destroyed"):
         vol.min()
-    with pytest.raises(TclError, match="min < max"):
+    with pytest.raises(InputError, match="min < max"):
         Volume("float", 3, 3, 3).set_world(((0, 0, 0), (1, 0, 1)))
 
 
 def test_limits_refused_before_allocation():
     for dims in ((0, 4, 4), (4, -1, 4), (4, 4, 0)):
-        with pytest.raises(TclError, match="positive"):
+        with pytest.raises(InputError, match="positive"):
             check_dimensions("byte", *dims)
-    with pytest.raises(TclError, match="memory"):
+    with pytest.raises(InputError, match="memory"):
         Volume("float", 1 << 20, 1 << 20, 1 << 10)
-    with pytest.raises(TclError, match="byte or float"):
+    with pytest.raises(InputError, match="byte or float"):
         check_dimensions("double", 2, 2, 2)
 
 

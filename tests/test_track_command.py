@@ -65,8 +65,8 @@ def test_status_and_empty_band(interp):
     ("track vol0 -high x", 'expected floating-point number but got "x"'),
     ("track vol0 -normal", None),           # a unique prefix of -normals is accepted
     ("track vol0 -seed", 'value for "-seed" missing'),
-    ("track vol0 -seed {1 2}", "expected a point of 3 numbers"),
-    ("track vol0 -seed {1 2 x}", 'expected floating-point number but got "x"'),
+    ("track vol0 -seed {1 2}", "expected a voxel {x y z} of integers"),
+    ("track vol0 -seed {1 2 x}", '"x" is not a number'),
     ("track vol0 -seed {1.5 2 3}", "expected a voxel {x y z} of integers"),
     ("track vol0 -seed {20 0 0}", r"seed voxel \{20 0 0\} is outside the grid"),
     ("track vol0 -low 0 -high 40 -seed {0 0 0}", r"seed voxel \{0 0 0\} is not inside the band"),

@@ -1,7 +1,7 @@
 """The OpenGL rendering module (Appendix C.5): glRaster, GL, GLU and RQS drawing.
 
-`install(interp)` registers every command as a small trampoline; the first
-call of any of them imports the implementation (numpy, moderngl), so the
+`install(interp)` registers every command lazily (rqs.modules.registration):
+the first call of one imports its implementation (numpy, moderngl), so the
 shell starts without them (docs/internals.md, "Start-up and registration").
 """
 
@@ -28,26 +28,12 @@ COMMAND_MODULES = {
 }
 
 
-def _trampoline(module, name):
-    impl = []   # the implementation, looked up on the first call
-
-    def command(interp, argv):
-        if not impl:
-            import importlib
-
-            impl.append(importlib.import_module(f"rqs.gl.{module}").COMMANDS[name])
-        return impl[0](interp, argv)
-    command.__name__ = name
-    return command
-
-
 def install(interp):
     """Register the C.5 commands in `interp` without importing numpy or moderngl."""
-    for module, names in COMMAND_MODULES.items():
-        for name in names:
-            if name == "destroy" and interp.has_command("destroy"):
-                continue  # a real Tk destroy, if one is ever loaded, wins
-            interp.register(name, _trampoline(module, name))
+    from rqs.modules.registration import register_lazily
+
+    # A real Tk destroy, if one is ever loaded, wins.
+    register_lazily(interp, "rqs.gl", COMMAND_MODULES, keep=("destroy",))
 
 
 def command_names():

@@ -39,13 +39,17 @@ def _numbers(items, word, form):
     return out
 
 
+def _coordinates(word, form, sizes):
+    """The numbers of a point-like list whose length is in `sizes` (the one point parser)."""
+    items = _list(word, form)
+    if len(items) not in sizes:
+        raise TclError(f'expected {form} but got "{word}"')
+    return _numbers(items, word, form)
+
+
 def parse_point(word, dims=(2, 3, 4)):
     """A point (C.1): 2 to 4 numbers; returns [x, y] or [x, y, z, w] (w = 1.0 if absent)."""
-    form = "a point " + POINT_FORM
-    items = _list(word, form)
-    if len(items) not in dims:
-        raise TclError(f'expected {form} but got "{word}"')
-    coords = _numbers(items, word, form)
+    coords = _coordinates(word, "a point " + POINT_FORM, dims)
     if len(coords) == 3:
         coords.append(1.0)
     return coords
@@ -54,14 +58,20 @@ def parse_point(word, dims=(2, 3, 4)):
 def parse_point3(word):
     """A 3-D point {x y z ?w?} as Cartesian (x/w, y/w, z/w)."""
     form = "a 3-D point {x y z ?w?}"
-    items = _list(word, form)
-    if len(items) not in (3, 4):
-        raise TclError(f'expected {form} but got "{word}"')
-    x, y, z, *rest = _numbers(items, word, form)
+    x, y, z, *rest = _coordinates(word, form, (3, 4))
     w = rest[0] if rest else 1.0
     if w == 0.0:
         raise TclError(f'expected {form} but got "{word}": w must not be 0')
     return (x / w, y / w, z / w)
+
+
+def parse_voxel(word):
+    """A grid node {i j k} of a volume, by its integer indices (track's -seed)."""
+    form = "a voxel {x y z} of integers"
+    coords = _coordinates(word, form, (3,))
+    if any(c != int(c) for c in coords):
+        raise TclError(f'expected {form} but got "{word}"')
+    return [int(c) for c in coords]
 
 
 def parse_rgb(word):
@@ -110,6 +120,12 @@ def parse_colormap(word):
     return [parse_rgb(item) for item in items[1:]]
 
 
+def no_args(handle, sub, args):
+    """A widget subcommand that takes no arguments (`sph0 radius`)."""
+    if args:
+        raise TclError(f'wrong # args: should be "{handle} {sub}"')
+
+
 def format_colormap(colours):
     return join_list([str(len(colours))] + [join_list([str(c) for c in rgb]) for rgb in colours])
 
@@ -132,6 +148,7 @@ POINT3 = Kind(1, parse_point3, "a 3-D point {x y z ?w?}")
 WORLD = Kind(2, parse_point3, "two points {xmin ymin zmin} {xmax ymax zmax}")
 RGB = Kind(1, parse_rgb, "an RGB colour")
 RGBA = Kind(1, parse_rgba, "an RGBA colour")
+VOXEL = Kind(1, parse_voxel, "a voxel {x y z}")
 
 
 def read_ppm_colormap(path):

@@ -18,6 +18,7 @@ import os
 import sys
 
 from rqs.modules import BUILTIN
+from rqs.modules.registration import translated
 from rqs.tcl.errors import TclError
 
 ASSOC_KEY = "rqs.modules"
@@ -160,7 +161,8 @@ def load_module(interp, filename, init=None):
     original_register = interp.register
 
     def recording_register(name, func):
-        original_register(name, func)
+        # A plugin's library calls raise rqs.errors; the user sees Tcl errors.
+        original_register(name, translated(func))
         if name not in registered:
             registered.append(name)
 

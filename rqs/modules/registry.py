@@ -1,10 +1,11 @@
 """The handle registry: object handles (sph0, vol0, surf0, ...) and their commands.
 
 Handles count from 0 per prefix and are never reused in a session
-(design note 4).  Each handle is also a Tcl command dispatching to the
-object's widget method; objDelete removes both.
+(design note 4).  Each handle is also a Tcl command, the object's widget
+command (rqs.modules.widgets); objDelete removes both.
 """
 
+from rqs.modules.widgets import widget_command
 from rqs.tcl.errors import TclError
 
 ASSOC_KEY = "rqs.objects"
@@ -23,7 +24,7 @@ class Registry:
         handle = f"{prefix}{number}"
         self.objects[handle] = obj
         obj.handle = handle
-        self.interp.register(handle, lambda interp, argv, obj=obj: obj.widget(interp, argv))
+        self.interp.register(handle, widget_command(obj))
         return handle
 
     def get(self, handle):

@@ -8,19 +8,11 @@ a new mesh surface of quadrilaterals.
 """
 
 from rqs.algorithms.tracking import track
+from rqs.modules.datatypes import VOXEL
 from rqs.modules.plugin import reconstruct
-from rqs.tcl.errors import TclError
-from rqs.tcl.options import FLAG, Kind, parse_point
+from rqs.tcl.options import FLAG
 
-
-def _voxel(word):
-    coords = parse_point(word, sizes=(3,))
-    if any(c != int(c) for c in coords):
-        raise TclError(f'expected a voxel {{x y z}} of integers but got "{word}"')
-    return [int(c) for c in coords]
-
-
-EXTRA = {"-normals": FLAG, "-seed": Kind(1, _voxel, "a voxel {x y z}")}
+EXTRA = {"-normals": FLAG, "-seed": VOXEL}
 
 
 def _build(volume, low, high, opts, progress):

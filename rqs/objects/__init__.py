@@ -1,31 +1,12 @@
-"""RQS objects: functions, volumes, surfaces, datatypes and the handle registry.
+"""RQS objects: the library's data — analytic functions, volumes, surfaces and their files.
 
-`install(interp)` registers the base commands of Appendix C.1–C.2.  It must
-not import numpy (start-up stays light, docs/internals.md), so each command
-is a small trampoline that imports rqs.objects.commands on its first call.
+    functions   Sphere, Cylinder, Hyperboloid, Torus, MarschnerLobb (App. A.1)
+    volume      Volume: a node-centred grid, data[z, y, x] (Sec. 2.2, App. C.2.2)
+    surface     MeshSurface, SplineSurface (App. C.2.3)
+    vdf         VDF and raw volume files (App. A.3)
+    meshio      PLY, OBJ and STL mesh files
+    formats/    standard volume formats (NIfTI, NRRD, DICOM, TIFF, ...)
+
+Nothing here knows Tcl: errors are rqs.errors' exceptions, and the shell's
+commands and widget subcommands over these classes live in rqs.modules.
 """
-
-BASE_COMMANDS = (
-    "objDelete", "objName", "objIsFunction", "objIsVolume", "objIsSurface",
-    "fsphere", "fcylinder", "hyperboloid", "ftorus", "fmarschnerlobb",
-    "volume", "stype", "slow", "shigh", "sthreshold", "mstats",
-    "spline", "splmesh", "splcontrol", "colormap",
-    # Additions: mesh files (PLY, OBJ, STL).
-    "meshread", "meshwrite",
-)
-
-
-def _trampoline(name):
-    def command(interp, argv):
-        from rqs.objects.commands import COMMANDS
-
-        return COMMANDS[name](interp, argv)
-
-    command.__name__ = name
-    return command
-
-
-def install(interp):
-    """Register the C.1–C.2 commands in `interp` (numpy is imported on first use)."""
-    for name in BASE_COMMANDS:
-        interp.register(name, _trampoline(name))

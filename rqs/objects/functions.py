@@ -30,12 +30,8 @@ import math
 
 import numpy as np
 
-from rqs.objects.base import RQSObject
-from rqs.modules.datatypes import (POINT3, WORLD, format_number, format_point,
-                                   format_points, parse_point3)
-from rqs.tcl.errors import TclError
-from rqs.tcl.options import DOUBLE, match_choice, parse_options
-from rqs.tcl.values import get_double, join_list
+from rqs.errors import InputError
+from rqs.objects.base import RQSObject, number_text, points_text
 
 DEFAULT_WORLD = ((-1.0, -1.0, -1.0), (1.0, 1.0, 1.0))
 
@@ -91,15 +87,13 @@ def _axis_terms(xs, ys, zs, a, b, c):
 class Function(RQSObject):
     """Base of the analytic functions.
 
-    `options` maps each creation/configure option to (parameter, kind);
-    `defaults` gives each parameter's default.  `params` holds the current
-    values; `configure` changes them atomically (validate first, then commit).
+    `defaults` names each parameter, in the order the shell lists its options,
+    with its default.  `params` holds the current values; `configure` changes
+    them atomically (validate first, then commit).
     """
 
     kind = "function"
-    prefix = "f"
     default_tau = 0.0  # the isovalue `distance` uses when none is given (App. A: τ = 0)
-    options = {}
     defaults = {}
 
     def __init__(self, **params):
@@ -110,20 +104,28 @@ class Function(RQSObject):
     # -- parameters
 
     def validated(self, params):
-        """Check and normalise a full parameter dict; raise TclError if unusable."""
+        """Check and normalise a full parameter dict; raise InputError if unusable."""
+        unknown = set(params) - set(self.defaults)
+        if unknown:
+            raise InputError(f"{self.name} has no parameter {', '.join(sorted(unknown))}: "
+                             f"its parameters are {', '.join(self.defaults)}")
         out = dict(params)
         for name in ("radius", "height", "tube"):
             if name in out:
                 out[name] = float(out[name])
                 if not math.isfinite(out[name]) or out[name] < 0:
-                    raise TclError(f"{self.name} {name} must be a finite number >= 0, "
-                                   f"not {format_number(out[name])}")
+                    raise InputError(f"{self.name} {name} must be a finite number >= 0, "
+                                     f"not {number_text(out[name])}")
         if "point" in out:
-            out["point"] = tuple(float(c) for c in out["point"])
-        lo, hi = (tuple(float(c) for c in p) for p in out["world"])
+            out["point"] = _triple(out["point"], f"{self.name} point")
+        world = np.asarray(out["world"], dtype=np.float64)
+        if world.shape != (2, 3):
+            raise InputError(f"{self.name} world must be two points (min, max) of x, y, z, "
+                             f"not an array of shape {world.shape}")
+        lo, hi = (tuple(float(c) for c in p) for p in world)
         if not all(math.isfinite(c) for c in lo + hi) or not all(l < h for l, h in zip(lo, hi)):
-            raise TclError(f"{self.name} world must have min < max on every axis, not "
-                           f"{format_points(lo, hi)}")
+            raise InputError(f"{self.name} world must have min < max on every axis, not "
+                             f"{points_text(lo, hi)}")
         out["world"] = (lo, hi)
         return out
 
@@ -154,109 +156,32 @@ class Function(RQSObject):
         return self.min(), self.max()
 
     def area(self):
-        raise TclError(f"the {self.name} function has no closed-form surface area")
+        raise InputError(f"the {self.name} function has no closed-form surface area")
 
-    # -- Tcl widget (C.2.1)
+    def __getstate__(self):
+        # The distance cache (a KD-tree over surface samples) is rebuilt on demand.
+        state = dict(self.__dict__)
+        state.pop("_sample_cache", None)
+        return state
 
-    @classmethod
-    def parse(cls, argv, start):
-        """Options of the creation command or `configure` as a {param: value} dict."""
-        spec = {opt: kind for opt, (_, kind) in cls.options.items()}
-        opts = parse_options(argv, spec, start)
-        return {cls.options[opt][0]: value for opt, value in opts.items()}
-
-    def format_param(self, name):
-        value = self.params[name]
-        if name == "world":
-            return format_points(*value)
-        if name == "point":
-            return format_point(value)
-        return format_number(value)
-
-    def _w_name(self, interp, handle, args):
-        self._no_args(handle, "name", args)
-        return self.name
-
-    def _w_param(name):
-        def method(self, interp, handle, args):
-            self._no_args(handle, name, args)
-            return self.format_param(name)
-        return method
-
-    def _w_min(self, interp, handle, args):
-        self._no_args(handle, "min", args)
-        return format_number(self.min())
-
-    def _w_max(self, interp, handle, args):
-        self._no_args(handle, "max", args)
-        return format_number(self.max())
-
-    def _w_range(self, interp, handle, args):
-        self._no_args(handle, "range", args)
-        return join_list([format_number(v) for v in self.range()])
-
-    def _w_area(self, interp, handle, args):
-        self._no_args(handle, "area", args)
-        return format_number(self.area())
-
-    def _w_value(self, interp, handle, args):
-        if len(args) != 1:
-            raise TclError(f'wrong # args: should be "{handle} value point"')
-        return format_number(self.value(np.array(parse_point3(args[0])))[0])
-
-    def _w_distance(self, interp, handle, args):
-        if len(args) not in (1, 2):
-            raise TclError(f'wrong # args: should be "{handle} distance point ?tau?"')
-        tau = get_double(args[1]) if len(args) == 2 else self.default_tau
-        return format_number(self.distance(np.array(parse_point3(args[0])), tau)[0])
-
-    def _config_pair(self, opt):
-        """{option value}; -world's value is two points, so it stays a flat 3-element list."""
-        param = self.options[opt][0]
-        if param == "world":
-            return f"{opt} {self.format_param(param)}"
-        return join_list([opt, self.format_param(param)])
-
-    def _w_configure(self, interp, handle, args):
-        if not args:
-            return join_list([self._config_pair(opt) for opt in self.options])
-        if len(args) == 1:
-            # As Tk: `configure -opt` reports that one option (unique prefixes too).
-            return self._config_pair(match_choice(args[0], list(self.options)))
-        self.configure(**self.parse(args, 0))
-        return ""
-
-    @staticmethod
-    def _no_args(handle, sub, args):
-        if args:
-            raise TclError(f'wrong # args: should be "{handle} {sub}"')
-
-    common_subcommands = {
-        "name": _w_name, "world": _w_param("world"), "min": _w_min, "max": _w_max,
-        "range": _w_range, "area": _w_area, "value": _w_value, "distance": _w_distance,
-        "configure": _w_configure,
-    }
+    def __repr__(self):
+        args = ", ".join(f"{k}={v!r}" for k, v in self.params.items())
+        return f"{type(self).__name__}({args})"
 
 
-def _subcommands(*params):
-    table = dict(Function.common_subcommands)
-    for name in params:
-        table[name] = Function._w_param(name)
-    return table
-
-
-_SPHERE_OPTIONS = {"-radius": ("radius", DOUBLE), "-point": ("point", POINT3),
-                   "-world": ("world", WORLD)}
+def _triple(value, what):
+    """Three finite coordinates (x, y, z) as floats."""
+    p = np.asarray(value, dtype=np.float64).reshape(-1)
+    if p.shape != (3,) or not np.all(np.isfinite(p)):
+        raise InputError(f"{what} must be three finite numbers x, y, z, not {value!r}")
+    return tuple(float(c) for c in p)
 
 
 class Sphere(Function):
     """F = (x−a)² + (y−b)² + (z−c)² − r² (App. A.1).  F = τ is the sphere of radius √(r² + τ)."""
 
     name = "sphere"
-    prefix = "sph"
-    options = _SPHERE_OPTIONS
     defaults = {"radius": 1.0, "point": (0.0, 0.0, 0.0), "world": DEFAULT_WORLD}
-    subcommands = _subcommands("radius", "point")
 
     def grid_value(self, xs, ys, zs):
         a, b, c = self.params["point"]
@@ -302,10 +227,7 @@ class Cylinder(Function):
     """F = (x−a)² + (y−b)² − r² (App. A.1), the axis parallel to z; the z of -point is ignored."""
 
     name = "cylinder"
-    prefix = "cyl"
-    options = _SPHERE_OPTIONS
     defaults = Sphere.defaults
-    subcommands = _subcommands("radius", "point")
 
     def grid_value(self, xs, ys, zs):
         a, b, c = self.params["point"]
@@ -357,18 +279,14 @@ class Hyperboloid(Function):
     """
 
     name = "hyperboloid"
-    prefix = "hyp"
-    options = {"-radius": ("radius", DOUBLE), "-point": ("point", POINT3),
-               "-height": ("height", DOUBLE), "-world": ("world", WORLD)}
     defaults = {"radius": 1.0, "point": (0.0, 0.0, 0.0), "height": 1.0, "world": DEFAULT_WORLD}
-    subcommands = _subcommands("radius", "point", "height")
 
     def validated(self, params):
         for name in ("radius", "height"):  # F divides by h, and r = 0 has no cone
             value = float(params[name])
             if not (math.isfinite(value) and value > 0):
-                raise TclError(f"hyperboloid radius and height must both be finite numbers "
-                               f"> 0, not {name} {format_number(value)}")
+                raise InputError(f"hyperboloid radius and height must both be finite numbers "
+                                 f"> 0, not {name} {number_text(value)}")
         return super().validated(params)
 
     @property
@@ -481,11 +399,7 @@ class Torus(Function):
     """
 
     name = "torus"
-    prefix = "tor"
-    options = {"-radius": ("radius", DOUBLE), "-tube": ("tube", DOUBLE),
-               "-point": ("point", POINT3), "-world": ("world", WORLD)}
     defaults = {"radius": 0.6, "tube": 0.3, "point": (0.0, 0.0, 0.0), "world": DEFAULT_WORLD}
-    subcommands = _subcommands("radius", "tube", "point")
 
     def _parts(self, p):
         d = as_points(p) - self.center
@@ -551,21 +465,17 @@ class MarschnerLobb(Function):
     """
 
     name = "marschner-lobb"
-    prefix = "ml"
-    options = {"-alpha": ("alpha", DOUBLE), "-fm": ("fm", DOUBLE),
-               "-point": ("point", POINT3), "-world": ("world", WORLD)}
     defaults = {"alpha": 0.25, "fm": 6.0, "point": (0.0, 0.0, 0.0), "world": DEFAULT_WORLD}
-    subcommands = _subcommands("alpha", "fm", "point")
 
     def validated(self, params):
         out = super().validated(params)
         out["alpha"], out["fm"] = float(out["alpha"]), float(out["fm"])
         if not (math.isfinite(out["alpha"]) and out["alpha"] > -1):
-            raise TclError(f"marschner-lobb alpha must be a finite number > -1, "
-                           f"not {format_number(out['alpha'])}")
+            raise InputError(f"marschner-lobb alpha must be a finite number > -1, "
+                             f"not {number_text(out['alpha'])}")
         if not math.isfinite(out["fm"]):
-            raise TclError(f"marschner-lobb fm must be a finite number, "
-                           f"not {format_number(out['fm'])}")
+            raise InputError(f"marschner-lobb fm must be a finite number, "
+                             f"not {number_text(out['fm'])}")
         return out
 
     def grid_value(self, xs, ys, zs):
@@ -700,4 +610,60 @@ class MarschnerLobb(Function):
         return samples, tree
 
 
-FUNCTION_CLASSES = {cls.prefix: cls for cls in (Sphere, Cylinder, Hyperboloid, Torus, MarschnerLobb)}
+
+# ---------------------------------------------------------------- the Python API's constructors
+
+def sphere(radius=1.0, point=(0.0, 0.0, 0.0), world=DEFAULT_WORLD):
+    """The sphere function F(x, y, z) = (x−a)² + (y−b)² + (z−c)² − r² (App. A.1).
+
+    Parameters
+    ----------
+    radius : float
+        r ≥ 0, in world units; F = 0 is the sphere of that radius, area 4πr².
+    point : (a, b, c)
+        The centre, in world coordinates x, y, z.
+    world : ((xmin, ymin, zmin), (xmax, ymax, zmax))
+        The domain box: where volumes sample F by default, and where min/max hold.
+
+    Returns
+    -------
+    Sphere
+        ``value(p)``, ``gradient(p)``, ``distance(p, tau)`` on (N, 3) points,
+        ``min()``, ``max()``, ``area()``; as the shell's ``fsphere``.
+    """
+    return Sphere(radius=radius, point=point, world=world)
+
+
+def cylinder(radius=1.0, point=(0.0, 0.0, 0.0), world=DEFAULT_WORLD):
+    """The cylinder function F = (x−a)² + (y−b)² − r², axis parallel to z (App. A.1).
+
+    The z of `point` is ignored; the area 2πrh takes h from the world box's z
+    extent (design note 9).  Parameters as :func:`sphere`; as ``fcylinder``.
+    """
+    return Cylinder(radius=radius, point=point, world=world)
+
+
+def hyperboloid(radius=1.0, height=1.0, point=(0.0, 0.0, 0.0), world=DEFAULT_WORLD):
+    """The hyperboloid function F = (x−a)² + (y−b)² − (r(z−c)/h)² (App. A.1).
+
+    F = 0 is the double cone with apex `point` and radius r at z = c ± h;
+    r and h must be > 0.  Other parameters as :func:`sphere`; as ``hyperboloid``.
+    """
+    return Hyperboloid(radius=radius, height=height, point=point, world=world)
+
+
+def torus(radius=0.6, tube=0.3, point=(0.0, 0.0, 0.0), world=DEFAULT_WORLD):
+    """The torus function F = (√((x−a)² + (y−b)²) − R)² + (z−c)² − r², axis parallel to z.
+
+    `radius` is R (tube centre to axis), `tube` is r; area 4π²Rr.  As ``ftorus``.
+    """
+    return Torus(radius=radius, tube=tube, point=point, world=world)
+
+
+def marschner_lobb(alpha=0.25, fm=6.0, point=(0.0, 0.0, 0.0), world=DEFAULT_WORLD):
+    """The Marschner–Lobb test signal, values in [0, 1]; the usual isovalue is 0.5.
+
+    F = (1 − sin(πz/2) + α(1 + cos(2π f_M cos(πρ/2)))) / (2(1 + α)), ρ = √(x² + y²),
+    coordinates relative to `point`.  As ``fmarschnerlobb``.
+    """
+    return MarschnerLobb(alpha=alpha, fm=fm, point=point, world=world)

@@ -15,8 +15,8 @@
          coordinates (so about 7 significant digits survive).  Reading accepts
          binary and ASCII and merges exactly equal vertices.
 
-Errors (unreadable files, malformed content, unknown formats) are TclErrors
-that name the file.
+Errors name the file: FileAccessError (cannot open), FileFormatError
+(malformed content), InputError (unknown format) from rqs.errors.
 """
 
 import os
@@ -24,9 +24,9 @@ import struct
 
 import numpy as np
 
+from rqs.errors import FileFormatError, InputError
+from rqs.objects.fileio import system_errors
 from rqs.objects.surface import MeshSurface
-from rqs.tcl.channels import posix_message
-from rqs.tcl.errors import TclError
 
 FORMATS = ("ply", "obj", "stl")
 
@@ -36,38 +36,36 @@ def mesh_format(path, fmt=None):
     if fmt is None:
         fmt = os.path.splitext(path)[1].lstrip(".").lower()
     if fmt not in FORMATS:
-        raise TclError(f'cannot tell the mesh format of "{path}": use a .ply, .obj or .stl name '
-                       f'or -format ply|obj|stl')
+        raise InputError(f'cannot tell the mesh format of "{path}": use a .ply, .obj or .stl name '
+                         f'or -format ply|obj|stl')
     return fmt
 
 
 def write_mesh(mesh, path, fmt=None):
     writer = {"ply": write_ply, "obj": write_obj, "stl": write_stl}[mesh_format(path, fmt)]
-    try:
+    with system_errors("write mesh file", path):
         writer(mesh, path)
-    except OSError as err:
-        raise TclError(f'couldn\'t write mesh file "{path}": {posix_message(err)}') from None
 
 
 def read_mesh(path, fmt=None):
     reader = {"ply": read_ply, "obj": read_obj, "stl": read_stl}[mesh_format(path, fmt)]
-    if os.path.isdir(path):
-        raise TclError(f'couldn\'t read mesh file "{path}": illegal operation on a directory')
-    if not os.path.isfile(path):
-        raise TclError(f'couldn\'t read mesh file "{path}": no such file or directory')
-    try:
-        mesh = reader(path)
-    except TclError:
-        raise
-    except OSError as err:
-        raise TclError(f'couldn\'t read mesh file "{path}": {posix_message(err)}') from None
-    except Exception as err:  # a malformed file the parsers reject in their own way
-        raise TclError(f'mesh file "{path}" is malformed: {err}') from None
+    with system_errors("read mesh file", path):
+        open(path, "rb").close()  # the system's reason for a missing file or a directory
+        try:
+            mesh = reader(path)
+        except (FileFormatError, OSError):
+            raise
+        except Exception as err:  # a malformed file the parsers reject in their own way
+            raise _malformed(path, f"is malformed: {err}", "mesh file") from None
     bad = ~np.isfinite(mesh.vertices).all(axis=1)
     if bad.any():
-        raise TclError(f'mesh file "{path}" has a vertex that is not a finite point '
-                       f'(vertex {int(np.argmax(bad))} of {len(bad)})')
+        raise _malformed(path, f"has a vertex that is not a finite point "
+                               f"(vertex {int(np.argmax(bad))} of {len(bad)})", "mesh file")
     return mesh
+
+
+def _malformed(path, problem, what):
+    return FileFormatError(path, problem, what)
 
 
 # ---------------------------------------------------------------- PLY
@@ -128,14 +126,14 @@ def _faces_from_lists(lists, nverts, path):
         return np.zeros((0, 3), dtype=np.int64)
     sizes = {len(f) for f in lists}
     if min(sizes) < 3:
-        raise TclError(f'mesh file "{path}" has a face with fewer than 3 vertices')
+        raise _malformed(path, "has a face with fewer than 3 vertices", "mesh file")
     if len(sizes) == 1 and sizes <= {3, 4}:
         faces = np.stack(lists)
     else:
         faces = np.array([[f[0], f[i], f[i + 1]] for f in lists for i in range(1, len(f) - 1)],
                          dtype=np.int64)
     if faces.size and (faces.min() < 0 or faces.max() >= nverts):
-        raise TclError(f'mesh file "{path}" has a face index outside its {nverts} vertices')
+        raise _malformed(path, f"has a face index outside its {nverts} vertices", "mesh file")
     return faces
 
 
@@ -145,15 +143,15 @@ def read_ply(path):
     try:
         ply = PlyData.read(path)
     except Exception as err:
-        raise TclError(f'mesh file "{path}" is not a readable PLY file: {err}') from None
+        raise _malformed(path, f"is not a readable PLY file: {err}", "mesh file") from None
     names = [e.name for e in ply.elements]
     if "vertex" not in names:
-        raise TclError(f'PLY file "{path}" has no vertex element')
+        raise _malformed(path, "has no vertex element", "PLY file")
     vert = ply["vertex"].data
     props = list(vert.dtype.names)
     for c in ("x", "y", "z"):
         if c not in props:
-            raise TclError(f'PLY file "{path}" lacks the vertex property "{c}"')
+            raise _malformed(path, f'lacks the vertex property "{c}"', "PLY file")
     vertices = np.stack([vert[c].astype(np.float64) for c in ("x", "y", "z")], axis=1)
     normals = None
     if all(c in props for c in ("nx", "ny", "nz")):
@@ -228,12 +226,12 @@ def read_obj(path):
                             idx = idx[:-1]
                         loops.append(np.array(idx, dtype=np.int64))
             except ValueError as err:
-                raise TclError(f'OBJ file "{path}" line {number}: {err}') from None
+                raise _malformed(path, f"line {number}: {err}", "OBJ file") from None
     n = len(vertices)
     faces = _faces_from_lists(faces, n, path)
     for loop in loops:
         if loop.size and (loop.min() < 0 or loop.max() >= n):
-            raise TclError(f'OBJ file "{path}" has a line index outside its {n} vertices')
+            raise _malformed(path, f"has a line index outside its {n} vertices", "OBJ file")
     vn = np.array(normals, dtype=np.float64) if normals and len(normals) == n else None
     return MeshSurface(np.array(vertices, dtype=np.float64).reshape(-1, 3), faces,
                        loops=loops, normals=vn)
@@ -269,7 +267,7 @@ def read_stl(path):
             return _merged(records["v"].astype(np.float64).reshape(-1, 3))
     text = blob.decode("ascii", errors="replace")
     if not text.lstrip().startswith("solid"):
-        raise TclError(f'STL file "{path}" is neither binary STL (size 84 + 50·count) nor ASCII STL')
+        raise _malformed(path, "is neither binary STL (size 84 + 50·count) nor ASCII STL", "STL file")
     coords = []
     for line in text.splitlines():
         words = line.split()
@@ -279,12 +277,13 @@ def read_stl(path):
                     raise ValueError
                 coords.append([float(w) for w in words[1:4]])
             except ValueError:
-                raise TclError(f'STL file "{path}" has a malformed vertex line: {line.strip()}') from None
+                raise _malformed(path, f"has a malformed vertex line: {line.strip()}",
+                                 "STL file") from None
     lines = text.split()
     if "endsolid" not in lines:
-        raise TclError(f'STL file "{path}" is truncated: it has no "endsolid" line')
+        raise _malformed(path, 'is truncated: it has no "endsolid" line', "STL file")
     if len(coords) % 3:
-        raise TclError(f'STL file "{path}" has {len(coords)} vertices, not a multiple of 3')
+        raise _malformed(path, f"has {len(coords)} vertices, not a multiple of 3", "STL file")
     return _merged(np.array(coords, dtype=np.float64).reshape(-1, 3))
 
 

@@ -1,11 +1,13 @@
 """Surface objects (Appendix C.2.3): polygonal meshes and spline surfaces.
 
 A surface remembers the volume and the threshold band it was reconstructed
-from (design note 7), so the metrics can recover the isovalue τ.
+from (design note 7), so the metrics can recover the isovalue τ.  The shell's
+widget subcommands over these classes are in rqs.modules.widgets_surface.
 """
 
 import numpy as np
 
+from rqs.errors import InputError
 from rqs.objects.base import RQSObject
 
 # Eq. 3.11: the uniform cubic B-spline basis (around a contour, parameter u).
@@ -60,28 +62,6 @@ class Surface(RQSObject):
         # What the metrics need of the volume, as it was when the surface was
         # made: clearing or re-creating the volume later must not change them.
         self.source = SourceRecord(volume) if volume is not None else None
-
-    # -- Tcl widget: `surf0 name`, `surf0 threshold`; C.2.3's commands cover the rest.
-
-    def _w_name(self, interp, handle, args):
-        _no_args(handle, "name", args)
-        return self.name
-
-    def _w_threshold(self, interp, handle, args):
-        from rqs.modules.datatypes import format_number
-        from rqs.tcl.values import join_list
-
-        _no_args(handle, "threshold", args)
-        return join_list(["" if v is None else format_number(v) for v in (self.low, self.high)])
-
-    subcommands = {"name": _w_name, "threshold": _w_threshold}
-
-
-def _no_args(handle, sub, args):
-    from rqs.tcl.errors import TclError
-
-    if args:
-        raise TclError(f'wrong # args: should be "{handle} {sub}"')
 
 
 class MeshSurface(Surface):
@@ -154,45 +134,8 @@ class MeshSurface(Surface):
             return np.zeros(3), np.zeros(3)
         return self.vertices.min(axis=0), self.vertices.max(axis=0)
 
-    # -- Tcl widget
-
-    def _w_stats(self, interp, handle, args):
-        """The mstats list (C.2.3)."""
-        from rqs.objects.commands import mesh_stats
-
-        _no_args(handle, "stats", args)
-        return mesh_stats(self)
-
-    def _w_write(self, interp, handle, args):
-        """`surf0 write FILE ?-format ply|obj|stl?` (format from the extension by default)."""
-        from rqs.objects import meshio
-        from rqs.tcl.errors import TclError
-        from rqs.tcl.options import choice, parse_options
-
-        if not args:
-            raise TclError(f'wrong # args: should be "{handle} write fileName ?-format ply|obj|stl?"')
-        opts = parse_options(args, {"-format": choice(*meshio.FORMATS)}, 1)
-        meshio.write_mesh(self, args[0], opts.get("-format"))
-        return ""
-
-    def _w_data(self, interp, handle, args):
-        """`surf0 data`: names of the per-vertex arrays; `surf0 data NAME`: their {min max}."""
-        from rqs.modules.datatypes import format_number
-        from rqs.tcl.errors import TclError
-        from rqs.tcl.values import join_list
-
-        if not args:
-            return join_list(sorted(self.vertex_data))
-        if len(args) != 1:
-            raise TclError(f'wrong # args: should be "{handle} data ?name?"')
-        if args[0] not in self.vertex_data:
-            raise TclError(f'"{handle}" has no vertex data "{args[0]}"')
-        values = np.asarray(self.vertex_data[args[0]], dtype=np.float64)
-        if values.size == 0:
-            return ""
-        return join_list([format_number(np.nanmin(values)), format_number(np.nanmax(values))])
-
-    subcommands = dict(Surface.subcommands, stats=_w_stats, write=_w_write, data=_w_data)
+    def __repr__(self):
+        return f"<MeshSurface {len(self.vertices)} vertices, {self.polygon_count} polygons>"
 
 
 class SplineSurface(Surface):
@@ -216,11 +159,8 @@ class SplineSurface(Surface):
     def npatches(self):
         return len(self.patches)
 
-    def _w_npatches(self, interp, handle, args):
-        _no_args(handle, "npatches", args)
-        return str(self.npatches)
-
-    subcommands = dict(Surface.subcommands, npatches=_w_npatches)
+    def __repr__(self):
+        return f"<SplineSurface {self.npatches} patches>"
 
     @staticmethod
     def _weights(basis, t):
@@ -241,3 +181,42 @@ class SplineSurface(Surface):
         du = np.einsum("nm,nk,nmkc->nc", dwu, wv, ctrl)
         dv = np.einsum("nm,nk,nmkc->nc", wu, dwv, ctrl)
         return points, du, dv
+
+    def check_patch(self, patch):
+        """The patch index as an int; an index outside 0..npatches-1 is an error."""
+        if not 0 <= patch < self.npatches:
+            if self.npatches == 0:
+                raise InputError(f"patch {patch} does not exist: the spline has no patches")
+            patches = "1 patch (0)" if self.npatches == 1 else \
+                f"{self.npatches} patches (0..{self.npatches - 1})"
+            raise InputError(f"patch {patch} does not exist: the spline has {patches}")
+        return int(patch)
+
+    def patch_mesh(self, patch, ucurves=10, vcurves=10):
+        """A (ucurves × vcurves)-quad mesh of one patch: vertices I(u, v) on the uniform
+        (ucurves+1) × (vcurves+1) parameter grid, normals ∂I/∂u × ∂I/∂v normalised."""
+        patch = self.check_patch(patch)
+        u = np.linspace(0.0, 1.0, ucurves + 1)
+        v = np.linspace(0.0, 1.0, vcurves + 1)
+        vv, uu = np.meshgrid(v, u, indexing="ij")  # row = v step, column = u step
+        uu, vv = uu.ravel(), vv.ravel()
+        points, du, dv = self.evaluate(np.full(len(uu), patch), uu, vv)
+        normals = np.cross(du, dv)
+        length = np.linalg.norm(normals, axis=1)
+        normals = np.divide(normals, length[:, None], out=np.zeros_like(normals),
+                            where=length[:, None] > 0)
+        cols = ucurves + 1
+        j, i = np.meshgrid(np.arange(vcurves), np.arange(ucurves), indexing="ij")
+        a = (j * cols + i).ravel()
+        # Counter-clockwise in (u, v), so the face normal is ∂I/∂u × ∂I/∂v.
+        faces = np.stack([a, a + 1, a + 1 + cols, a + cols], axis=1)
+        return MeshSurface(points, faces, normals=normals, low=self.low, high=self.high,
+                           volume=self.volume)
+
+    def control_mesh(self, patch):
+        """The 4×4 control polygon of one patch as a mesh of 16 vertices and 9 quads."""
+        ctrl = self.patches[self.check_patch(patch)].reshape(16, 3)  # index m*4 + n
+        m, n = np.meshgrid(np.arange(3), np.arange(3), indexing="ij")
+        a = (m * 4 + n).ravel()
+        faces = np.stack([a, a + 4, a + 5, a + 1], axis=1)
+        return MeshSurface(ctrl, faces, low=self.low, high=self.high, volume=self.volume)

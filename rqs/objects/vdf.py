@@ -20,8 +20,9 @@ Raw: width·height·depth samples and nothing else, x fastest; bytes for a
 byte volume, IEEE float32 for a float volume, little-endian unless
 `byteorder="big"` is given.
 
-Every malformed file raises TclError naming the file and the problem; the
-reader builds a fresh array and never touches a volume until it succeeds.
+A malformed file raises FileFormatError, an unreadable one FileAccessError
+(rqs.errors), naming the file and the problem; the reader builds a fresh
+array and never touches a volume until it succeeds.
 """
 
 import math
@@ -30,8 +31,8 @@ import struct
 
 import numpy as np
 
-from rqs.tcl.channels import posix_message
-from rqs.tcl.errors import TclError
+from rqs.errors import FileFormatError, InputError
+from rqs.objects.fileio import read_bytes, write_bytes
 
 MAGIC = 0xFEEDBEEF
 HEADER = struct.Struct("I80s3i6f2i")
@@ -41,54 +42,55 @@ ORDERS = {"big": ">", "little": "<"}
 SCALE_RE = re.compile(r"rqs scale=([^,\s]+),([^,\s]+)")
 
 
-def _read(path, what):
-    try:
-        with open(path, "rb") as f:
-            return f.read()
-    except OSError as err:
-        raise TclError(f'couldn\'t read {what} file "{path}": {posix_message(err)}') from None
+def _prefix(byteorder):
+    """struct/numpy's prefix for "big" or "little"."""
+    if byteorder not in ORDERS:
+        raise InputError(f'bad byte order "{byteorder}": must be big or little')
+    return ORDERS[byteorder]
 
 
-def _write(path, blob, what):
-    try:
-        with open(path, "wb") as f:
-            f.write(blob)
-    except OSError as err:
-        raise TclError(f'couldn\'t write {what} file "{path}": {posix_message(err)}') from None
+def _item(dtype, byteorder):
+    """A raw sample: a byte, or a float32 in the given byte order."""
+    prefix = _prefix(byteorder)  # checked for byte volumes too
+    return np.dtype(np.uint8) if dtype == "byte" else np.dtype(prefix + "f4")
+
+
+def _malformed(path, problem, what="VDF file"):
+    return FileFormatError(path, problem, what)
 
 
 def read_vdf(path):
     """Parse a VDF file: returns dict(data uint8 [z, y, x], world (2, 3), description, scale, byteorder)."""
-    blob = _read(path, "VDF")
+    blob = read_bytes(path, "VDF file")
     if len(blob) < HEADER_SIZE:
-        raise TclError(f'VDF file "{path}" is too short for its header: '
-                       f'{len(blob)} bytes, expected at least {HEADER_SIZE}')
+        raise _malformed(path, f"is too short for its header: "
+                               f"{len(blob)} bytes, expected at least {HEADER_SIZE}")
     for name, prefix in ORDERS.items():
         if struct.unpack(prefix + "I", blob[:4])[0] == MAGIC:
             order = name
             break
     else:
-        raise TclError(f'VDF file "{path}" has a bad magic number 0x{blob[:4].hex().upper()}: '
-                       f'expected 0xFEEDBEEF (either byte order)')
+        raise _malformed(path, f"has a bad magic number 0x{blob[:4].hex().upper()}: "
+                               f"expected 0xFEEDBEEF (either byte order)")
     fields = struct.unpack(ORDERS[order] + HEADER.format, blob[:HEADER_SIZE])
     text = fields[1].split(b"\0", 1)[0].decode("latin-1")
     dims = fields[2:5]
     world = np.array(fields[5:11], dtype=np.float64).reshape(2, 3)
     if min(dims) <= 0:
-        raise TclError(f'VDF file "{path}" has bad dimensions {dims[0]}x{dims[1]}x{dims[2]}: '
-                       f'each must be positive')
+        raise _malformed(path, f"has bad dimensions {dims[0]}x{dims[1]}x{dims[2]}: "
+                               f"each must be positive")
     if not np.all(np.isfinite(world)):
-        raise TclError(f'VDF file "{path}" has a non-finite world box')
+        raise _malformed(path, "has a non-finite world box")
     for a in range(3):
         if world[1, a] < world[0, a] or (dims[a] > 1 and world[1, a] == world[0, a]):
-            raise TclError(f'VDF file "{path}" has a bad world box: min must be below max '
-                           f'on every axis with more than one voxel')
+            raise _malformed(path, "has a bad world box: min must be below max "
+                                   "on every axis with more than one voxel")
     expected = dims[0] * dims[1] * dims[2]
     have = len(blob) - HEADER_SIZE
     if have != expected:
         problem = "short" if have < expected else "too long"
-        raise TclError(f'VDF file "{path}" is {problem}: its header says '
-                       f'{dims[0]}x{dims[1]}x{dims[2]} = {expected} bytes of data, found {have}')
+        raise _malformed(path, f"is {problem}: its header says "
+                               f"{dims[0]}x{dims[1]}x{dims[2]} = {expected} bytes of data, found {have}")
     data = np.frombuffer(blob, dtype=np.uint8, offset=HEADER_SIZE).reshape(dims[2], dims[1], dims[0])
     scale = None
     match = SCALE_RE.search(text)
@@ -107,12 +109,10 @@ def read_vdf(path):
 
 def vdf_bytes(data, world, description="", byteorder="big"):
     """The VDF encoding of a uint8 [z, y, x] array and a world box."""
-    if byteorder not in ORDERS:
-        raise TclError(f'bad byte order "{byteorder}": must be big or little')
     depth, height, width = data.shape
     text = description.encode("latin-1", errors="replace")[:80]
     w = np.asarray(world, dtype=np.float64).reshape(6)
-    header = struct.pack(ORDERS[byteorder] + HEADER.format, MAGIC, text.ljust(80, b"\0"),
+    header = struct.pack(_prefix(byteorder) + HEADER.format, MAGIC, text.ljust(80, b"\0"),
                          width, height, depth, *[float(c) for c in w], 0, 0)
     return header + np.ascontiguousarray(data, dtype=np.uint8).tobytes()
 
@@ -121,33 +121,29 @@ def write_vdf(volume, path, byteorder="big"):
     """Write a byte volume as VDF.  A float volume is refused (VDF holds bytes; use raw)."""
     data = volume.require_data()
     if volume.dtype != "byte":
-        raise TclError('VDF holds one byte per voxel: write a float volume with "write -raw"')
+        raise InputError('VDF holds one byte per voxel: write a float volume with "write -raw"')
     description = "rqs volume"
     if volume.scale is not None:
         description = f"rqs scale={volume.scale[0]!r},{volume.scale[1]!r}"
-    _write(path, vdf_bytes(data, volume.world, description, byteorder), "VDF")
+    write_bytes(path, vdf_bytes(data, volume.world, description, byteorder), "VDF file")
 
 
 def read_raw(path, dtype, width, height, depth, byteorder="little"):
     """width·height·depth samples (uint8 or float32 in `byteorder`) as a [z, y, x] array."""
-    if byteorder not in ORDERS:
-        raise TclError(f'bad byte order "{byteorder}": must be big or little')
-    blob = _read(path, "raw")
-    item = np.dtype(np.uint8) if dtype == "byte" else np.dtype(ORDERS[byteorder] + "f4")
+    item = _item(dtype, byteorder)
+    blob = read_bytes(path, "raw file")
     count = width * height * depth
     expected = count * item.itemsize
     if len(blob) != expected:
         problem = "short" if len(blob) < expected else "too long"
         need = f"{count} bytes" if dtype == "byte" else f"{count} float32 values = {expected} bytes"
-        raise TclError(f'raw file "{path}" is {problem}: a {dtype} volume of '
-                       f'{width}x{height}x{depth} needs {need}, found {len(blob)}')
+        raise _malformed(path, f"is {problem}: a {dtype} volume of "
+                               f"{width}x{height}x{depth} needs {need}, found {len(blob)}", "raw file")
     data = np.frombuffer(blob, dtype=item).reshape(depth, height, width)
     return data.astype(np.uint8 if dtype == "byte" else np.float32)
 
 
 def write_raw(volume, path, byteorder="little"):
-    if byteorder not in ORDERS:
-        raise TclError(f'bad byte order "{byteorder}": must be big or little')
     data = volume.require_data()
-    item = np.dtype(np.uint8) if volume.dtype == "byte" else np.dtype(ORDERS[byteorder] + "f4")
-    _write(path, np.ascontiguousarray(data).astype(item).tobytes(), "raw")
+    item = _item(volume.dtype, byteorder)
+    write_bytes(path, np.ascontiguousarray(data).astype(item).tobytes(), "raw file")

@@ -20,12 +20,9 @@ import os
 
 import numpy as np
 
-from rqs.objects.base import RQSObject
-from rqs.modules.datatypes import format_number, format_points, parse_point3
-from rqs.tcl.errors import TclError
-from rqs.tcl.options import STR as STRING
-from rqs.tcl.options import choice, parse_options
-from rqs.tcl.values import format_double, get_double, get_int, join_list
+from rqs.errors import InputError
+from rqs.objects.base import RQSObject, number_text, points_text
+from rqs.progress import report
 
 DTYPES = {"byte": np.uint8, "float": np.float32}
 LEVELS = 255  # N of Sec. 2.2: byte values 0..255
@@ -53,15 +50,15 @@ def available_memory():
 def check_dimensions(dtype, width, height, depth, extra_bytes_per_voxel=0):
     """Refuse non-positive dimensions or a size that would exhaust memory, before allocating."""
     if dtype not in DTYPES:
-        raise TclError(f'bad volume type "{dtype}": must be byte or float')
+        raise InputError(f'bad volume type "{dtype}": must be byte or float')
     for label, n in (("width", width), ("height", height), ("depth", depth)):
         if n <= 0:
-            raise TclError(f"volume {label} must be a positive integer, not {n}")
+            raise InputError(f"volume {label} must be a positive integer, not {n}")
     voxels = width * height * depth
     need = voxels * (np.dtype(DTYPES[dtype]).itemsize + extra_bytes_per_voxel)
     avail = available_memory()
     if avail is not None and need > 0.8 * avail:
-        raise TclError(f"a {dtype} volume of {width}x{height}x{depth} needs about "
+        raise InputError(f"a {dtype} volume of {width}x{height}x{depth} needs about "
                        f"{_human(need)} but only {_human(avail)} of memory is available")
     return voxels
 
@@ -101,7 +98,6 @@ class Volume(RQSObject):
 
     kind = "volume"
     name = "volume"
-    prefix = "vol"
 
     def __init__(self, dtype, width, height, depth, world=None, bad=0.0, data=None):
         check_dimensions(dtype, width, height, depth)
@@ -118,35 +114,119 @@ class Volume(RQSObject):
     # -- construction
 
     @classmethod
-    def from_array(cls, data, dtype=None, world=None, bad=0.0, scale=None):
-        """A volume holding `data` (indexed [z, y, x]); dtype from the array if not given."""
+    def from_array(cls, data, spacing=None, origin=None, *, world=None, dtype=None,
+                   axes="zyx", bad=0.0, scale=None):
+        """A volume holding a 3-D array.
+
+        Parameters
+        ----------
+        data : ndarray, 3-D
+            The samples, indexed ``[z, y, x]`` (x fastest, as VDF and
+            scikit-image), or ``[x, y, z]`` with ``axes="xyz"`` (as nibabel
+            returns NIfTI data); uint8 makes a byte volume, a real float or
+            integer array a float volume (stored as float32).
+        spacing : 3 floats, optional
+            Node spacing in array-axis order: ``(dz, dy, dx)`` for
+            ``axes="zyx"``, as scikit-image's ``spacing``; default 1.
+        origin : 3 floats, optional
+            World position of node ``[0, 0, 0]``, in the same axis order;
+            default 0.  With neither (and no world) the world is design
+            note 5's ``{0 0 0}..{w-1 h-1 d-1}``.
+        world : (2, 3) array, optional
+            Instead of spacing and origin: the box ``((xmin, ymin, zmin),
+            (xmax, ymax, zmax))`` the nodes span, in x, y, z order as the shell.
+        dtype : "byte" or "float", optional
+            Checked against the array: a byte volume needs uint8 data.
+        bad : float
+            The value outside the grid.
+        scale : (min, max), optional
+            The function range a byte volume was quantized from.
+
+        Raises
+        ------
+        InputError
+            For a dtype, dimension or axis order that does not fit: never a
+            silent reinterpretation.
+        """
         data = np.asarray(data)
         if data.ndim != 3:
-            raise TclError(f"volume data must be a 3-D array [z, y, x], not {data.ndim}-D")
-        if dtype is None:
-            dtype = "byte" if data.dtype == np.uint8 else "float"
+            raise InputError(f"volume data must be a 3-D array [z, y, x], not {data.ndim}-D "
+                             f"(shape {data.shape}); give a single slice an axis, "
+                             f"e.g. a[np.newaxis]")
+        if axes not in ("zyx", "xyz"):
+            raise InputError(f'axes must be "zyx" (array indexed [z, y, x]) or "xyz", not {axes!r}')
+        dtype = _volume_dtype(data, dtype)
+        if world is not None and (spacing is not None or origin is not None):
+            raise InputError("give either world or spacing/origin, not both")
+        if world is None and (spacing is not None or origin is not None):
+            world = _world_of(data.shape, spacing, origin, axes)
+        if axes == "xyz":
+            data = data.transpose(2, 1, 0)
         depth, height, width = data.shape
-        vol = cls(dtype, width, height, depth, world=world, bad=bad, data=data)
-        vol.scale = scale
+        vol = cls(dtype, width, height, depth, world=world, bad=bad,
+                  data=data if data.dtype == DTYPES[dtype] else _exact_float32(data))
+        vol.scale = None if scale is None else (float(scale[0]), float(scale[1]))
         return vol
 
     @classmethod
-    def from_function(cls, function, dtype, width, height, depth, world=None, bad=0.0):
-        """Sample a function (or a volume, trilinearly) at the nodes; world defaults to its world."""
+    def from_function(cls, function, shape, dtype="float", world=None, bad=0.0, progress=None):
+        """Sample a function (or a volume, trilinearly) at the nodes of a grid.
+
+        Parameters
+        ----------
+        function : Function or Volume
+            Anything with ``value(points) -> values`` and a ``world``.
+        shape : (depth, height, width)
+            Nodes per axis in array-axis order ``(nz, ny, nx)``, as
+            ``numpy.zeros(shape)``; the data is indexed ``[z, y, x]``.
+        dtype : "float" or "byte"
+            float32 samples, or bytes quantized as Sec. 2.2 (design note 6),
+            keeping ``scale`` so byte levels convert back to function units.
+        world : (2, 3) array, optional
+            The box the nodes span, x, y, z order; default the function's world.
+        bad : float
+            The value outside the grid.
+        progress : callable(done, total), optional
+            Called as slices are sampled (rqs.progress).
+        """
+        depth, height, width = _shape3(shape)
         vol = cls(dtype, width, height, depth, bad=bad)
         if world is not None:
             vol.set_world(world)
         else:
             try:
                 vol.set_world(function.world)
-            except TclError:
+            except InputError:
                 # A one-node volume's world may be flat along that axis.
-                raise TclError(
-                    f"the reference's world {format_points(*function.world)} has no extent "
+                raise InputError(
+                    f"the reference's world {points_text(*function.world)} has no extent "
                     f"along an axis where a {width}x{height}x{depth} volume has more than "
                     f"one node: give the new volume a -world") from None
-        vol.sample(function)
+        vol.sample(function, progress)
         return vol
+
+    @classmethod
+    def read_vdf(cls, path, dtype="byte", bad=0.0):
+        """A volume from a VDF file (App. A.3): its dimensions, world and byte scale.
+
+        `dtype` "float" holds the file's byte levels as float32 (the shell's
+        ``volume float ... -vdf FILE``).  Raises FileFormatError or FileAccessError.
+        """
+        from rqs.objects import vdf
+
+        contents = vdf.read_vdf(path)
+        return cls.from_array(contents["data"], world=contents["world"], dtype=dtype, bad=bad,
+                              scale=contents["scale"])
+
+    def write_vdf(self, path, byteorder="big"):
+        """Write this byte volume as VDF (big-endian unless asked), its scale in the description."""
+        from rqs.objects import vdf
+
+        vdf.write_vdf(self, path, byteorder)
+
+    def __repr__(self):
+        w, h, d = self.shape
+        return f"<Volume {self.dtype} {w}x{h}x{d} world {points_text(*self.world)}>"
 
     def default_world(self):
         """Design note 5: {0 0 0}..{w−1 h−1 d−1} when no world is given."""
@@ -180,13 +260,13 @@ class Volume(RQSObject):
     def require_data(self):
         if self.data is None:
             handle = getattr(self, "handle", "volume")
-            raise TclError(f'volume "{handle}" has no data (it was destroyed; '
+            raise InputError(f'volume "{handle}" has no data (it was destroyed; '
                            f'use "{handle} create" to reallocate it)')
         return self.data
 
     # -- sampling
 
-    def sample(self, function):
+    def sample(self, function, progress=None):
         """Fill the grid from F at its nodes: float32 for float, quantized (note 6) for byte.
 
         `function` is anything with value((N, 3)) -> (N,): an analytic function
@@ -197,7 +277,8 @@ class Volume(RQSObject):
         """
         source_is_byte = isinstance(function, Volume) and function.dtype == "byte"
         # A float volume is sampled straight into float32; bytes need float64 for min/max.
-        values = self._sample_values(function, np.float32 if self.dtype == "float" else np.float64)
+        values = self._sample_values(function, np.float32 if self.dtype == "float" else np.float64,
+                                     progress)
         if self.dtype == "float":
             self.data = values
             self.scale = function.scale if isinstance(function, Volume) else None
@@ -208,13 +289,13 @@ class Volume(RQSObject):
             if not np.isfinite(values).all():
                 finite = values[np.isfinite(values)]
                 if finite.size == 0:
-                    raise TclError("cannot quantize: the function has no finite value on the grid")
+                    raise InputError("cannot quantize: the function has no finite value on the grid")
                 values = np.nan_to_num(values, nan=finite.min(), posinf=finite.max(),
                                        neginf=finite.min())
             self.data, self.scale = quantize(values)
         self.data = self.data.reshape(self.shape[::-1])
 
-    def _sample_values(self, function, dtype=np.float64):
+    def _sample_values(self, function, dtype=np.float64, progress=None):
         """F at every node, [z, y, x], evaluated in blocks of slices."""
         w, h, d = self.shape
         xs, ys, zs = (self.node_coordinates(a) for a in range(3))
@@ -225,6 +306,7 @@ class Volume(RQSObject):
             # Analytic functions broadcast their separable terms over the grid.
             for k0 in range(0, d, step):
                 out[k0:k0 + step] = function.grid_value(xs, ys, zs[k0:k0 + step])
+                report(progress, min(d, k0 + step), d)
             return out
         yy, xx = np.meshgrid(ys, xs, indexing="ij")
         plane = np.stack([xx.ravel(), yy.ravel()], axis=1)
@@ -235,6 +317,7 @@ class Volume(RQSObject):
             pts[:, :2] = np.tile(plane, (n, 1))
             pts[:, 2] = np.repeat(zs[k0:k1], per_slice)
             out[k0:k1] = np.asarray(function.value(pts)).reshape(n, h, w)
+            report(progress, k1, d)
         return out
 
     # -- values
@@ -323,9 +406,9 @@ class Volume(RQSObject):
             for axis, n in zip("xyz", (width, height, depth)):
                 lo, hi = self.world[:, "xyz".index(axis)]
                 if n > 1 and hi == lo:
-                    raise TclError(
+                    raise InputError(
                         f"cannot create {width}x{height}x{depth}: the volume's world has no "
-                        f"extent along {axis} (min = max = {format_double(float(lo))}); give it "
+                        f"extent along {axis} (min = max = {number_text(lo)}); give it "
                         f"one first with the world subcommand")
         self.data = None  # release the old array before allocating the new one
         self.data = np.zeros((depth, height, width), dtype=DTYPES[self.dtype])
@@ -353,7 +436,7 @@ class Volume(RQSObject):
         for a, n in enumerate(self.shape):
             lo, hi = world[:, a]
             if not (math.isfinite(lo) and math.isfinite(hi)) or hi < lo or (n > 1 and hi == lo):
-                raise TclError("volume world must have min < max on every axis with more than "
+                raise InputError("volume world must have min < max on every axis with more than "
                                "one node (min <= max otherwise)")
         self.world = world
         self.world_is_default = False
@@ -364,136 +447,57 @@ class Volume(RQSObject):
         self.world, self.world_is_default = other.world, other.world_is_default
         self.scale, self.bad = other.scale, other.bad
 
-    # -- Tcl widget (C.2.2)
 
-    def _w_name(self, interp, handle, args):
-        _no_args(handle, "name", args)
-        return self.name
-
-    def _w_dim(axis, label):
-        def method(self, interp, handle, args):
-            _no_args(handle, label, args)
-            return str(self.shape[axis])
-        return method
-
-    def _w_voxel(axis, label):
-        def method(self, interp, handle, args):
-            _no_args(handle, label, args)
-            return format_number(self.spacing[axis])
-        return method
-
-    def _w_bad(self, interp, handle, args):
-        if len(args) > 1:
-            raise TclError(f'wrong # args: should be "{handle} bad ?value?"')
-        if args:
-            self.bad = get_double(args[0])
-        return format_number(self.bad)
-
-    def _w_world(self, interp, handle, args):
-        if len(args) not in (0, 2):
-            raise TclError(f'wrong # args: should be "{handle} world ?point point?"')
-        if args:
-            self.set_world([parse_point3(a) for a in args])
-        return format_points(*self.world)
-
-    def _w_clear(self, interp, handle, args):
-        _no_args(handle, "clear", args)
-        self.clear()
-        return ""
-
-    def _w_value(self, interp, handle, args):
-        if len(args) != 1:
-            raise TclError(f'wrong # args: should be "{handle} value point"')
-        return format_number(self.value(np.array(parse_point3(args[0])))[0])
-
-    def _w_min(self, interp, handle, args):
-        _no_args(handle, "min", args)
-        return format_number(self.min())
-
-    def _w_max(self, interp, handle, args):
-        _no_args(handle, "max", args)
-        return format_number(self.max())
-
-    def _w_range(self, interp, handle, args):
-        _no_args(handle, "range", args)
-        return join_list([format_number(v) for v in self.range()])
-
-    def _w_create(self, interp, handle, args):
-        if len(args) != 3:
-            raise TclError(f'wrong # args: should be "{handle} create width height depth"')
-        dims = [get_int(a) for a in args]
-        self.create(*dims)
-        return ""
-
-    def _w_destroy(self, interp, handle, args):
-        _no_args(handle, "destroy", args)
-        self.destroy()
-        return ""
-
-    def _w_scale(self, interp, handle, args):
-        """{min max} of the function values a byte volume was quantized from; empty if none."""
-        _no_args(handle, "scale", args)
-        if self.scale is None:
-            return ""
-        return join_list([format_number(v) for v in self.scale])
-
-    @staticmethod
-    def _file_options(handle, verb, args):
-        """`-vdf FILE | -raw FILE ?-byteorder big|little?` of the write and read subcommands."""
-        usage = f'wrong # args: should be "{handle} {verb} -vdf|-raw fileName ?-byteorder big|little?"'
-        if len(args) < 2:
-            raise TclError(usage)
-        opts = parse_options(args, {"-vdf": STRING, "-raw": STRING,
-                                    "-byteorder": choice("big", "little")}, 0)
-        if ("-vdf" in opts) == ("-raw" in opts):
-            raise TclError(usage)
-        return opts
-
-    def _w_write(self, interp, handle, args):
-        opts = self._file_options(handle, "write", args)
-        from rqs.objects import vdf
-
-        if "-vdf" in opts:
-            vdf.write_vdf(self, opts["-vdf"], opts.get("-byteorder", "big"))
-        else:
-            vdf.write_raw(self, opts["-raw"], opts.get("-byteorder", "little"))
-        return ""
-
-    def _w_read(self, interp, handle, args):
-        """`vol0 read -vdf FILE` (takes the file's dimensions, world and scale) or
-        `vol0 read -raw FILE ?-byteorder big|little?` (the volume's own dimensions).
-        The volume changes only once the whole file has been read and checked."""
-        opts = self._file_options(handle, "read", args)
-        from rqs.objects import vdf
-
-        if "-vdf" in opts:
-            contents = vdf.read_vdf(opts["-vdf"])
-            depth, height, width = contents["data"].shape
-            fresh = Volume(self.dtype, width, height, depth, world=contents["world"],
-                           bad=self.bad, data=contents["data"])
-            fresh.world_is_default = False
-            fresh.scale = contents["scale"]
-        else:
-            width, height, depth = self.shape
-            data = vdf.read_raw(opts["-raw"], self.dtype, width, height, depth,
-                                opts.get("-byteorder", "little"))
-            fresh = Volume(self.dtype, width, height, depth, world=self.world, bad=self.bad,
-                           data=data)
-            fresh.world_is_default = self.world_is_default
-        self.replace(fresh)
-        return ""
-
-    subcommands = {
-        "name": _w_name, "read": _w_read,
-        "width": _w_dim(0, "width"), "height": _w_dim(1, "height"), "depth": _w_dim(2, "depth"),
-        "voxelWidth": _w_voxel(0, "voxelWidth"), "voxelHeight": _w_voxel(1, "voxelHeight"),
-        "voxelDepth": _w_voxel(2, "voxelDepth"),
-        "bad": _w_bad, "world": _w_world, "clear": _w_clear, "value": _w_value,
-        "min": _w_min, "max": _w_max, "range": _w_range, "create": _w_create,
-        "destroy": _w_destroy, "scale": _w_scale, "write": _w_write,
-    }
+def _volume_dtype(data, dtype):
+    """The volume type for an array: uint8 is byte, other real numbers float; a mismatch is an error."""
+    kind = data.dtype
+    if kind.kind not in "uif":
+        raise InputError(f"volume data must be real numbers, not {kind}")
+    if dtype is None:
+        dtype = "byte" if kind == np.uint8 else "float"
+    if dtype not in DTYPES:
+        raise InputError(f'bad volume type "{dtype}": must be byte or float')
+    if dtype == "byte" and kind != np.uint8:
+        raise InputError(f"a byte volume needs uint8 data, not {kind}: quantize it first "
+                         f"(rqs.objects.volume.quantize) or make a float volume")
+    return dtype
 
 
-def _no_args(handle, sub, args):
-    if args:
-        raise TclError(f'wrong # args: should be "{handle} {sub}"')
+def _exact_float32(data):
+    """The samples as float32; integers beyond 2**24 would change, so they are refused."""
+    if data.dtype.kind in "ui" and data.size and \
+            max(abs(int(data.min())), abs(int(data.max()))) > 1 << 24:
+        raise InputError(f"{data.dtype} values beyond 2**24 do not fit a float volume's "
+                         f"float32 exactly: scale them first")
+    return data.astype(np.float32)
+
+
+def _shape3(shape):
+    """(depth, height, width) as three ints."""
+    try:
+        dims = tuple(int(n) for n in shape)
+        exact = len(dims) == 3 and all(n == m for n, m in zip(dims, shape))
+    except (TypeError, ValueError):
+        exact = False
+    if not exact:
+        raise InputError(f"shape must be three integers (depth, height, width) in array-axis "
+                         f"order [z, y, x], not {shape!r}")
+    return dims
+
+
+def _world_of(shape, spacing, origin, axes):
+    """The x, y, z world box (2, 3) of nodes with this spacing and origin (array-axis order)."""
+    def triple(value, default, what):
+        v = np.full(3, default) if value is None else np.asarray(value, dtype=np.float64).reshape(-1)
+        if v.shape != (3,) or not np.all(np.isfinite(v)):
+            raise InputError(f"{what} must be three finite numbers in array-axis order "
+                             f"({', '.join(axes)}), not {value!r}")
+        return v
+    step = triple(spacing, 1.0, "spacing")
+    start = triple(origin, 0.0, "origin")
+    if np.any(step <= 0):
+        raise InputError(f"spacing must be positive on every axis, not {tuple(step.tolist())}")
+    counts = np.array(shape, dtype=np.float64)
+    if axes == "zyx":  # the world box is x, y, z
+        step, start, counts = step[::-1], start[::-1], counts[::-1]
+    return np.stack([start, start + step * (counts - 1)])
