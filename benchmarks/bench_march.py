@@ -1,6 +1,6 @@
 """Benchmark: march and track against marching-cubes peers on a float32 sphere.
 
-    python3 benchmarks/bench_march.py [--sizes 128 256 384 512] [--repeat 3]
+    python3 benchmarks/bench_march.py [--sizes 256 384 512] [--repeat 5]
 
 The volume is F = x² + y² + z² − 0.8² sampled on n³ nodes over [−1, 1]³,
 float32; every method extracts the level F = 0 (march and track: the band
@@ -10,29 +10,39 @@ F <= 0).  Peers, in the same run:
   pymcubes  mcubes.marching_cubes (no normals)
   vtkMC     vtkMarchingCubes (normals on, its default)
   vtkFE     vtkFlyingEdges3D on one thread (sequential SMP backend; normals on)
-  march     rqs.algorithms.march_array (normals on, as the Tcl command)
+  march     rqs.algorithms.march_array (normals on, as the Tcl command), one thread
   march-nn  the same without normals
   track     rqs.algorithms.track_array (quads, no normals)
 
-Times are CPU seconds of the (single-threaded) call, the best of --repeat
-rounds in which the methods take turns, in one process per size: on a
-shared machine this is fairer than wall time, and equal to it on an idle
-one.  Memory comes from a separate cold run of each (method, size) in a
-fresh process: the resident-set growth over the process with the volume
-already built (so it counts the output too).  Throughput is n³ / time in
-million voxels per second; "march x" is the peer's time over march's.  For
-march and track, work/vol is the peak numpy allocation during a call
-(tracemalloc) less the arrays of the surface it returns, over the volume's
-size: the working memory.
+Times are CPU seconds of one call, the best of --repeat rounds in which the
+methods take turns, in one process per size: on a shared machine this is
+fairer than wall time, and equal to it on an idle one.  march and track run
+on one thread (RQS_THREADS=1).  Throughput is n³ / time in million voxels
+per second; "x march" is the peer's time over march's.  Memory comes from a
+separate cold run of each (method, size) in a fresh process: the peak
+resident-set growth over the process with the volume already built; for
+march and track, "extra/vol" is that growth less the arrays of the surface
+returned, over the volume's size (the working memory, C allocations included).
+
+Then the targets of issue 15 are checked from these figures, and march runs
+on 1 and on 2 threads (wall time, best of --repeat, taking turns) for the
+speedup of the threaded slabs.
 """
 
 import argparse
 import multiprocessing as mp
+import os
 import resource
 import sys
 import time
 
 METHODS = ["skimage", "pymcubes", "vtkMC", "vtkFE", "march", "march-nn", "track"]
+OURS = ("march", "march-nn", "track")
+# Targets (issue 15): march >= 1.2 x vtkFE's throughput, >= 4 x skimage's;
+# track <= 1.5 x march's time; march's and track's working memory <= 0.5 x the volume.
+TARGETS = (("vtkFE / march", 1.2, ">="), ("skimage / march", 4.0, ">="),
+           ("track / march", 1.5, "<="), ("march extra / volume", 0.5, "<="),
+           ("track extra / volume", 0.5, "<="))
 
 
 def sphere(n):
@@ -48,15 +58,15 @@ def sphere(n):
 
 
 def runner(method, data):
-    """A no-argument callable running `method` on data, returning its triangle/quad count."""
+    """A no-argument callable running `method` on data, returning what it made."""
     import numpy as np
 
     if method == "skimage":
         from skimage import measure
-        return lambda: len(measure.marching_cubes(data, 0.0)[1])
+        return lambda: measure.marching_cubes(data, 0.0)
     if method == "pymcubes":
         import mcubes
-        return lambda: len(mcubes.marching_cubes(data, 0.0)[1])
+        return lambda: mcubes.marching_cubes(data, 0.0)
     if method in ("vtkMC", "vtkFE"):
         import vtk
         from vtk.util import numpy_support
@@ -75,22 +85,22 @@ def runner(method, data):
             mc.SetInputData(image)
             mc.SetValue(0, 0.0)
             mc.Update()
-            return mc.GetOutput().GetNumberOfPolys()
+            return mc.GetOutput()
         run.keep = (image, scalars)     # the VTK array borrows data's memory
         return run
-    if method in ("march", "march-nn"):
-        import rqs.algorithms._mc_kernel  # noqa: F401  (imported before memory is measured)
-        import rqs.objects.surface  # noqa: F401
-        from rqs.algorithms import march_array
-        normals = method == "march"
-        return lambda: len(march_array(data, low=-np.inf, high=0.0, normals=normals).faces)
+    import rqs.objects.surface  # noqa: F401  (imported before memory is measured)
+    from rqs.algorithms import march_array, track_array
+    from rqs.algorithms.native import march, track  # noqa: F401
     if method == "track":
-        import rqs.algorithms._track_kernel  # noqa: F401
-        import rqs.objects.surface  # noqa: F401
         import scipy.sparse.csgraph  # noqa: F401
-        from rqs.algorithms import track_array
-        return lambda: len(track_array(data, low=-np.inf, high=0.0).faces)
-    raise ValueError(method)
+        return lambda: track_array(data, low=-np.inf, high=0.0)
+    normals = method == "march"
+    return lambda: march_array(data, low=-np.inf, high=0.0, normals=normals)
+
+
+def surface_bytes(surface):
+    return sum(a.nbytes for a in (surface.vertices, surface.faces, surface.normals,
+                                  surface.vertex_band) if a is not None)
 
 
 def rss_bytes():
@@ -98,42 +108,21 @@ def rss_bytes():
         return int(f.read().split()[1]) * resource.getpagesize()
 
 
-def working_memory(method, data):
-    """Peak bytes numpy allocates during one call beyond the surface it returns (tracemalloc)."""
-    import tracemalloc
-
-    import numpy as np
-
-    if method not in ("march", "march-nn", "track"):
-        return None
-    from rqs.algorithms import march_array
-    from rqs.algorithms import track_array
-
-    tracemalloc.start()
-    tracemalloc.reset_peak()
-    if method == "track":
-        surface = track_array(data, low=-np.inf, high=0.0)
-    else:
-        surface = march_array(data, low=-np.inf, high=0.0, normals=method == "march")
-    peak = tracemalloc.get_traced_memory()[1]
-    tracemalloc.stop()
-    result = sum(a.nbytes for a in (surface.vertices, surface.faces, surface.normals,
-                                    surface.vertex_band) if a is not None)
-    return peak - result
-
-
 def memory(method, n, queue):
-    """Cold run in a fresh process: (RSS growth, numpy working memory, face count, volume bytes)."""
+    """Cold run in a fresh process: (peak RSS growth, growth less the output, volume bytes)."""
+    os.environ["RQS_THREADS"] = "1"
     data = sphere(n)
     run = runner(method, data)
     base = max(rss_bytes(), resource.getrusage(resource.RUSAGE_SELF).ru_maxrss * 1024)
-    count = run()
-    peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss * 1024 - base
-    queue.put((max(peak, 0), working_memory(method, data), count, data.nbytes))
+    result = run()
+    peak = max(resource.getrusage(resource.RUSAGE_SELF).ru_maxrss * 1024 - base, 0)
+    extra = peak - surface_bytes(result) if method in OURS else None
+    queue.put((peak, extra, data.nbytes))
 
 
 def timings(methods, n, repeat, queue):
     """Best CPU time of each method, the methods taking turns so load hits them alike."""
+    os.environ["RQS_THREADS"] = "1"
     data = sphere(n)
     runs = {m: runner(m, data) for m in methods}
     for run in runs.values():
@@ -144,6 +133,22 @@ def timings(methods, n, repeat, queue):
             start = time.process_time()
             run()
             best[m] = min(best[m], time.process_time() - start)
+    from rqs.algorithms import native
+    queue.put((best, native.implementation()))
+
+
+def threaded(n, repeat, queue):
+    """Best wall time of march on 1 and on 2 threads, taking turns."""
+    data = sphere(n)
+    run = runner("march", data)
+    best = {1: float("inf"), 2: float("inf")}
+    run()
+    for _ in range(repeat):
+        for workers in (1, 2):
+            os.environ["RQS_THREADS"] = str(workers)
+            start = time.perf_counter()
+            run()
+            best[workers] = min(best[workers], time.perf_counter() - start)
     queue.put(best)
 
 
@@ -159,25 +164,48 @@ def in_process(target, *args):
 
 def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    parser.add_argument("--sizes", type=int, nargs="+", default=[128, 256, 384, 512])
-    parser.add_argument("--repeat", type=int, default=3)
+    parser.add_argument("--sizes", type=int, nargs="+", default=[256, 384, 512])
+    parser.add_argument("--repeat", type=int, default=5)
     parser.add_argument("--methods", nargs="+", default=METHODS, choices=METHODS)
     args = parser.parse_args(argv)
 
-    print(f"{'n':>4} {'method':>9} {'CPU s':>8} {'Mvox/s':>8} {'march x':>8} "
-          f"{'peak MiB':>9} {'peak/vol':>8} {'work/vol':>8} {'faces':>9}")
+    checks = {}
+    print(f"{'n':>4} {'method':>9} {'CPU s':>8} {'Mvox/s':>8} {'x march':>8} "
+          f"{'peak MiB':>9} {'peak/vol':>8} {'extra/vol':>9}")
     for n in args.sizes:
-        seconds = in_process(timings, args.methods, n, args.repeat)
+        seconds, kernel = in_process(timings, args.methods, n, args.repeat)
         ref = seconds.get("march")
         for m in args.methods:
-            peak, work, count, nbytes = in_process(memory, m, n)
+            peak, extra, nbytes = in_process(memory, m, n)
             rate = n ** 3 / seconds[m] / 1e6
             ratio = f"{seconds[m] / ref:8.2f}" if ref else f"{'':8}"
-            work = f"{work / nbytes:8.2f}" if work is not None else f"{'-':>8}"
+            shown = f"{extra / nbytes:9.2f}" if extra is not None else f"{'-':>9}"
             print(f"{n:>4} {m:>9} {seconds[m]:8.3f} {rate:8.1f} {ratio} "
-                  f"{peak / 2**20:9.1f} {peak / nbytes:8.2f} {work} {count:>9}")
+                  f"{peak / 2**20:9.1f} {peak / nbytes:8.2f} {shown}")
             sys.stdout.flush()
-    print("march x: the peer's time over march's (above 1: march is faster).")
+            if m in ("march", "track"):
+                checks[n, f"{m} extra / volume"] = extra / nbytes
+        for peer in ("vtkFE", "skimage", "track"):
+            if ref and peer in seconds:
+                checks[n, f"{peer} / march"] = seconds[peer] / ref
+        print(f"     (march and track ran the {kernel} kernels)")
+    print("x march: the peer's time over march's (above 1: march is faster).")
+
+    print("\nTargets (issue 15), from the figures above:")
+    for n in args.sizes:
+        for name, bound, sense in TARGETS:
+            if (n, name) in checks:
+                value = checks[n, name]
+                ok = value >= bound if sense == ">=" else value <= bound
+                print(f"{n:>4} {name:>22} {value:7.2f}  {sense} {bound:<4} "
+                      f"{'met' if ok else 'NOT MET'}")
+
+    if "march" in args.methods:
+        print("\nmarch on threads over slabs (wall s, best of --repeat):")
+        for n in args.sizes:
+            best = in_process(threaded, n, args.repeat)
+            print(f"{n:>4} 1 thread {best[1]:7.3f}  2 threads {best[2]:7.3f}  "
+                  f"speedup {best[1] / best[2]:5.2f}")
 
 
 if __name__ == "__main__":

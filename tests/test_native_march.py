@@ -123,3 +123,16 @@ def test_numpy_runs_where_the_kernel_does_not(monkeypatch):
     monkeypatch.setattr(native, "_native", None)
     assert native.implementation() == "numpy" and not native.available()
     assert_same(sphere(20), -np.inf, 0.0)
+
+
+def test_threads_come_from_rqs_threads(monkeypatch):
+    from rqs.errors import InputError
+
+    monkeypatch.setenv("RQS_THREADS", "3")
+    assert native.threads() == 3
+    for bad in ("0", "two", "-1"):
+        monkeypatch.setenv("RQS_THREADS", bad)
+        with pytest.raises(InputError, match="RQS_THREADS"):
+            native.threads()
+    monkeypatch.delenv("RQS_THREADS")
+    assert native.threads() >= 1
