@@ -7,7 +7,7 @@ import pytest
 
 from rqs.tcl.errors import TclError
 
-MODULES = ("march", "track", "rawcon", "tricon", "splcon", "rqs.so")
+MODULES = ("march", "track", "rawcon", "tricon", "splcon", "rqs.so", "sweep")
 JUNK = " x" * 9
 
 
@@ -50,7 +50,11 @@ def test_every_registered_command_has_help_matching_its_usage(interp):
     for name in names:
         entry = help.entry(name)
         shown = wrong_args(interp, name) or wrong_args(interp, name + JUNK)
-        if shown is not None:
+        if shown is not None and '" or "' in shown:   # one synopsis per subcommand form
+            forms = [help.entry(" ".join(form.split()[:2])) for form in shown.split('" or "')]
+            assert [f and f.synopsis for f in forms] == shown.split('" or "'), name
+            compared += 1
+        elif shown is not None:
             assert shown == entry.synopsis, name
             compared += 1
         else:   # it takes no arguments or only options: the synopsis must say so
@@ -109,8 +113,8 @@ def test_help_for_a_command_gives_synopsis_options_defaults_result_example(inter
         assert entry.example.split()[0] in (entry.name.split()[0], "glAddColors", "volume",
                                              "glMeshErrorImage") or entry.kind, entry.name
         for spelling, text in entry.options:
-            if " " in spelling and not spelling.startswith("-help"):
-                assert "default" in text, (entry.name, spelling)
+            if " " in spelling:
+                assert "default" in text or "required" in text, (entry.name, spelling)
 
 
 def test_help_lists_modules_and_groups(interp):

@@ -753,6 +753,41 @@ snapshot surfaceName ?surfaceName ...? fileName ?-error none|pdp|ivp? ?-referenc
     Result: the error's range {min max} (%e) when coloured, else empty
     Example: snapshot surf0 sphere.png -error pdp -reference sph0
 
+== Studies (Ch. 6)
+sweep run|plot ?arg ...?
+    Chapter 6's experiments (load_module sweep): run a study over parameter axes, or plot its table.
+    Result: as the form's
+    Example: sweep run out/grid -grid {16 32 64} -algorithm {march track}
++ sweep run OUTPUT ?option value ...?
+    Every point of the product of the axes (each option a Tcl list of values), one row each,
+    streamed to OUTPUT.csv and OUTPUT.jsonl; a study stopped part way resumes.
+    -reference list  functions with options ({hyperboloid -radius 1 -height 1}) or {file PATH} (default sphere)
+    -grid list  grid sizes n or {nx ny nz} (one of -grid and -resample; default none)
+    -resample list  resampling factors of a file reference (default none)
+    -dense n  also sample at n^3 for the ideal isosurface of a file (default: none)
+    -datatype list  float and/or byte (default float)
+    -tau list  thresholds in the reference's units (default 0)
+    -band list  byte bands {low high} instead of -tau (default none)
+    -inside below|above  which side of tau is inside (default below)
+    -algorithm list  march, track, tricon, splcon, each with options ({tricon -npts 25}) (default march)
+    -metric list  gsap, vp, pdp, ivp with options and -label (default gsap_abs, pdp, ivp)
+    -seed S  the study's seed (default 0)
+    -jobs n  worker processes (default: the cores)
+    -scheduler address  a dask.distributed scheduler (default: a local pool)
+    -status  a status line on stderr (default: when interactive)
+    Result: a dict: points computed reused failed csv jsonl seconds
+    Example: sweep run out/grid -grid {16 32 64} -metric {{gsap -abs} pdp}
++ sweep plot TABLE OUTPUT -x COLUMN -y COLUMN ?option value ...?
+    Chapter 6's figure from a study's table: -y against -x, a line per series.
+    -x column  the column along x (required)
+    -y column  the column along y (required)
+    -series column  one line per value (default algorithm)
+    -where dict  keep only rows with these column values (default: all rows)
+    -log auto|yes|no  logarithmic y (default auto)
+    -title text  the figure's title (default none)
+    Result: the files written (OUTPUT.png and OUTPUT.svg, or the one OUTPUT names)
+    Example: sweep plot out/grid.csv out/grid -x grid -y pdp
+
 == Modules (Sec. 5.2)
 load_module fileName ?initFunction?
     Load a module: a built-in name (march, track, rawcon, tricon, splcon, gsap, vp, pdp, ivp), march.so InstallMarch, rqs.so InstallRQS, or a Python file.
