@@ -23,6 +23,7 @@ _TABLES = tuple(np.ascontiguousarray(t, dtype=np.int64) for t in
                  numpy_kernel.EDGE_AXIS))
 # Chunks per call when progress is reported: about one line per tenth.
 PROGRESS_CHUNKS = 10
+CHUNKS_PER_THREAD = 4
 # Below this many nodes one thread is faster than starting more.
 THREADED_NODES = 1 << 21
 # The C kernel ranks a slab's edges in 28 bits (larger layers go to numpy).
@@ -47,7 +48,9 @@ def marching_cubes(data, low, high, spacing=(1.0, 1.0, 1.0), origin=(0.0, 0.0, 0
     workers = threads() if workers is None else max(1, int(workers))
     if array.size < THREADED_NODES:
         workers = 1
-    pieces = min(slabs, max(workers, PROGRESS_CHUNKS if progress is not None else 1))
+    # Several chunks a thread, so one held up (a shared machine) does not hold all up.
+    per_thread = CHUNKS_PER_THREAD if workers > 1 else 1
+    pieces = min(slabs, max(workers * per_thread, PROGRESS_CHUNKS if progress is not None else 1))
     bounds = [min(nz, (slabs * i // pieces) * depth) for i in range(pieces + 1)]
     args = (array.reshape(-1), code, nz, ny, nx, *thresholds_of(array.dtype, band))
     tail = (float(low), float(high), tuple(map(float, spacing)), tuple(map(float, origin)),
