@@ -249,7 +249,7 @@ def _ns_path(interp, a):
                            "TCL LOOKUP NAMESPACE " + to_str(x))
         out.append(p)
     ns.path = out
-    interp.compiler.cmd_epoch[0] += 1
+    interp.commands_changed()
     return ""
 
 

@@ -135,6 +135,8 @@ def compile_if(compiler, words, ctx, generic):
     ebody = _body(compiler, els, ctx) if els is not None else None
     EPOCH = compiler.epoch
     ep = EPOCH[0]
+    # fast paths (the benchmarks' loops): a body of one command is called
+    # directly, without its runner, which saves a Python call per round
     if len(conds) == 1 and ebody is None and getattr(bodies[0], "single", None):
         c0 = conds[0]
         bc, bt, bl = bodies[0].single
@@ -193,7 +195,7 @@ def compile_while(compiler, words, ctx, generic):
     ep = EPOCH[0]
 
     single = getattr(body, "single", None)
-    if single is not None:
+    if single is not None:      # fast path: see compile_if
         bc, bt, bl = single
 
         def while_single(f):
@@ -243,7 +245,7 @@ def compile_for(compiler, words, ctx, generic):
 
     bsingle = getattr(body, "single", None)
     ssingle = getattr(step, "single", None)
-    if bsingle is not None and ssingle is not None:
+    if bsingle is not None and ssingle is not None:     # fast path: see compile_if
         bc, bt, bl = bsingle
         sc, st_, sl = ssingle
 
@@ -337,6 +339,7 @@ def compile_foreach(compiler, words, ctx, generic, kind="foreach"):
         unit = True
     EPOCH = compiler.epoch
     ep = EPOCH[0]
+    # fast path: one loop variable is set in its cell directly
     single = len(varlists) == 1 and len(varlists[0]) == 1
 
     def run_body(f):

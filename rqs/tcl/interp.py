@@ -146,9 +146,14 @@ class Interp:
             return self.global_ns.commands.get(name)
         return None
 
+    def commands_changed(self):
+        """Make every call site look its command up again (a command table
+        or a namespace path changed)."""
+        self.compiler.cmd_epoch[0] += 1
+
     def _bump(self, tail):
         comp = self.compiler
-        comp.cmd_epoch[0] += 1
+        self.commands_changed()
         if tail in comp.inline and not self._installing:
             comp.shadowed.add(tail)
             comp.epoch[0] += 1
