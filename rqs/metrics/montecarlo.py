@@ -98,10 +98,12 @@ class WeightedMoments:
 
 
 def critical_value(n, confidence=0.95):
-    """Student_idf(N − 1, 1 − α/2) of Appendix B.3 (scipy.stats.t)."""
-    from scipy.stats import t
+    """Student_idf(N − 1, 1 − α/2) of Appendix B.3 (scipy.stats.t.ppf's own kernel:
+    scipy.special imports in a fraction of scipy.stats' time, which every new
+    worker process of a study pays)."""
+    from scipy.special import stdtrit
 
-    return float(t.ppf(0.5 + confidence / 2.0, n - 1))
+    return float(stdtrit(n - 1, 0.5 + confidence / 2.0))
 
 
 # ---------------------------------------------------------------------------
