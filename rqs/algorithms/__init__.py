@@ -29,15 +29,6 @@ _EXPORTS = {
 
 __all__ = list(_EXPORTS)
 
+from rqs.lazy import lazy_exports  # noqa: E402  (after the table it serves)
 
-def __getattr__(name):
-    module = _EXPORTS.get(name)
-    if module is None:
-        raise AttributeError(f"module 'rqs.algorithms' has no attribute {name!r}")
-    import importlib
-
-    return getattr(importlib.import_module(module), name)
-
-
-def __dir__():
-    return sorted(set(globals()) | set(__all__))
+__getattr__, __dir__ = lazy_exports(__name__, _EXPORTS)
