@@ -527,7 +527,8 @@ def test_every_rqs_command_refuses_a_pile_of_junk_arguments(interp, before):
 
 
 # destroy is Tk's: "destroy" with no window names does nothing.
-ZERO_ARG_OK = {"destroy", "fsphere", "fcylinder", "hyperboloid", "ftorus", "fmarschnerlobb", "module_info"}
+ZERO_ARG_OK = {"destroy", "fsphere", "fcylinder", "hyperboloid", "ftorus", "fmarschnerlobb", "module_info",
+               "help"}
 
 
 def test_rqs_commands_with_required_arguments_refuse_none(interp, before):

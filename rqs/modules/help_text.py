@@ -152,6 +152,7 @@ volume type width height depth ?options?
     -vdf fileName  read a VDF file, App. A.3 (default: none)
     -function functionName  sample a function; bytes quantize as design note 6 (default: none)
     -byteorder big|little  byte order of a float -raw file (default little)
+    -status  report the sampling's progress on stderr (default: at the prompt, from 256^3 nodes)
     Result: a volume handle vol0, vol1, ...
     Example: volume byte 64 64 64 -function sph0
 <volume> name

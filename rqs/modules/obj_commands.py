@@ -15,7 +15,7 @@ from rqs.objects.functions import Cylinder, Hyperboloid, MarschnerLobb, Sphere, 
 from rqs.objects.surface import MeshSurface, SplineSurface
 from rqs.objects.volume import DTYPES, Volume, check_dimensions
 from rqs.tcl.errors import TclError
-from rqs.tcl.options import DOUBLE, INT, STR, choice, match_choice, parse_options
+from rqs.tcl.options import DOUBLE, FLAG, INT, STR, choice, match_choice, parse_options
 from rqs.tcl.values import get_double, get_int
 
 
@@ -77,7 +77,7 @@ cmd_fmarschnerlobb = _function_command(MarschnerLobb, "ml")
 # ---------------------------------------------------------------- C.2.2 volumes
 
 VOLUME_OPTIONS = {"-bad": DOUBLE, "-world": WORLD, "-raw": STR, "-vdf": STR,
-                  "-function": STR, "-byteorder": choice("big", "little")}
+                  "-function": STR, "-byteorder": choice("big", "little"), "-status": FLAG}
 
 
 def cmd_volume(interp, argv):
@@ -103,7 +103,8 @@ def cmd_volume(interp, argv):
         reference = get_reference(interp, opts["-function"])
         # Byte volumes are sampled into float64 and quantized through one float64 temporary.
         check_dimensions(dtype, *dims, extra_bytes_per_voxel=16 if dtype == "byte" else 0)
-        vol = Volume.from_function(reference, dims[::-1], dtype, world=world, bad=bad)
+        vol = Volume.from_function(reference, dims[::-1], dtype, world=world, bad=bad,
+                                   progress=_sampling_progress(interp, opts, dims))
     else:
         check_dimensions(dtype, *dims)
         data = None
@@ -113,6 +114,17 @@ def cmd_volume(interp, argv):
     if world is not None:
         vol.set_world(world)
     return registry(interp).add(vol, "vol")
+
+
+def _sampling_progress(interp, opts, dims):
+    """`volume: slice k/n (p%)` lines on stderr while sampling: with -status, or in an
+    interactive session from LARGE_VOLUME nodes (256^3), as march and track do."""
+    from rqs.modules import plugin
+
+    nodes = dims[0] * dims[1] * dims[2]
+    if opts.get("-status") or (plugin.interactive(interp) and nodes >= plugin.LARGE_VOLUME):
+        return plugin.step_progress(plugin.status_writer(interp, "volume: "), "slice")
+    return None
 
 
 # ---------------------------------------------------------------- C.2.3 surfaces
