@@ -229,20 +229,28 @@ def _largest_region_seed(data, low, high):
 
 
 def _components(surface):
-    """How many connected pieces (sheets) a mesh has."""
+    """How many connected pieces (sheets) a mesh has.
+
+    Union-find by hooking and pointer jumping in numpy (scipy.sparse's
+    connected_components would cost every worker its import)."""
     import numpy as np
-    from scipy.sparse import coo_matrix
-    from scipy.sparse.csgraph import connected_components
 
     faces = np.asarray(surface.faces)
     if len(faces) == 0:
         return 0
     a = faces.ravel()
     b = np.roll(faces, -1, axis=1).ravel()  # each polygon's edges join its corners
-    n = len(surface.vertices)
-    graph = coo_matrix((np.ones(len(a)), (a, b)), shape=(n, n))
-    _, labels = connected_components(graph, directed=False)
-    return len(np.unique(labels[np.unique(faces)]))
+    root = np.arange(len(surface.vertices))
+    while True:
+        ra, rb = root[a], root[b]
+        if np.array_equal(ra, rb):
+            return len(np.unique(root[np.unique(faces)]))
+        np.minimum.at(root, np.maximum(ra, rb), np.minimum(ra, rb))
+        while True:  # point every node at its root
+            jumped = root[root]
+            if np.array_equal(jumped, root):
+                break
+            root = jumped
 
 
 def counts(surface):
