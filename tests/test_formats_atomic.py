@@ -54,7 +54,7 @@ def test_permissions_of_the_old_file_are_kept(tmp_path):
 
 def test_a_missing_directory_is_an_access_error_naming_the_file(tmp_path):
     target = tmp_path / 'no' / 'such' / 'out.bin'
-    with pytest.raises(FileAccessError, match='out.bin: cannot write here: no such file'):
+    with pytest.raises(FileAccessError, match='out.bin: cannot write file: no such file'):
         with atomic_write(target) as f:
             f.write(b'x')
 
@@ -87,7 +87,7 @@ def test_file_size_limit_keeps_the_old_file(tmp_path, signal_action):
     assert target.read_bytes() == OLD
     if signal_action == 'error':
         assert run.returncode == 0, run.stderr
-        assert f'ERROR {target}: write failed: file too large' in run.stdout
+        assert f'ERROR {target}: cannot write file: file too large' in run.stdout
         assert _leftovers(tmp_path, 'mesh.vtp') == []
     else:
         assert run.returncode < 0            # killed by SIGXFSZ, before any rename

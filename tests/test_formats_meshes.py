@@ -170,3 +170,11 @@ def test_pyvista_round_trip(sphere):
     np.testing.assert_array_equal(back.normals, normals)
     np.testing.assert_array_equal(back.point_data['uv coords%'], point_data['uv coords%'])
     assert 'Normals' not in back.point_data and [list(line) for line in back.lines] == lines
+
+
+@pytest.mark.parametrize('writer, reader, name', [
+    (write_vtp, 'vtkXMLPolyDataReader', 'z.vtp'), (write_vtk, 'vtkPolyDataReader', 'z.vtk')])
+def test_an_empty_mesh_is_an_empty_polydata(tmp_path, writer, reader, name):
+    writer(tmp_path / name, np.zeros((0, 3)), [], None, {'error': np.zeros(0)})
+    poly = _read(getattr(vtk, reader)(), tmp_path / name)
+    assert poly.GetNumberOfPoints() == 0 and poly.GetNumberOfPolys() == 0

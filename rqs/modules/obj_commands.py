@@ -6,7 +6,7 @@ creating or changing an object, so a bad call leaves existing objects as
 they were; the objects themselves are rqs.objects' library classes.
 """
 
-from rqs.modules import widgets_function
+from rqs.modules import volume_files, widgets_function
 from rqs.modules.datatypes import WORLD, format_colormap, format_number, read_ppm_colormap
 from rqs.modules.registry import get_reference, get_surface, registry
 from rqs.modules.widgets_surface import mesh_format, mesh_stats, threshold
@@ -77,7 +77,8 @@ cmd_fmarschnerlobb = _function_command(MarschnerLobb, "ml")
 # ---------------------------------------------------------------- C.2.2 volumes
 
 VOLUME_OPTIONS = {"-bad": DOUBLE, "-world": WORLD, "-raw": STR, "-vdf": STR,
-                  "-function": STR, "-byteorder": choice("big", "little"), "-status": FLAG}
+                  "-function": STR, "-byteorder": choice("big", "little"), "-status": FLAG,
+                  **volume_files.RAW_OPTIONS}
 
 
 def cmd_volume(interp, argv):
@@ -86,6 +87,10 @@ def cmd_volume(interp, argv):
     -byteorder big|little (an addition) gives the byte order of a float -raw file
     (default little); VDF files carry their own.
     """
+    if len(argv) >= 2 and volume_files.is_file_form(argv):   # volume TYPE -file FILE ...
+        dtype = match_choice(argv[1], list(DTYPES), "volume type")
+        return registry(interp).add(volume_files.volume_from_file([argv[0], dtype, *argv[2:]]),
+                                    "vol")
     if len(argv) < 5:
         raise _usage(argv, "type width height depth ?options?")
     dtype = match_choice(argv[1], list(DTYPES), "volume type")
@@ -97,7 +102,10 @@ def cmd_volume(interp, argv):
     world = opts.get("-world")
     bad = opts.get("-bad", 0.0)
     source = sources[0] if sources else None
-    if source == "-vdf":
+    if volume_files.wants_raw_options(opts):
+        check_dimensions(dtype, *dims)
+        vol = volume_files.raw_volume(opts, dtype, dims, bad)
+    elif source == "-vdf":
         vol = Volume.read_vdf(opts["-vdf"], dtype, bad)
     elif source == "-function":
         reference = get_reference(interp, opts["-function"])

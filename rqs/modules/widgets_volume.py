@@ -2,6 +2,7 @@
 
 import numpy as np
 
+from rqs.modules import volume_files
 from rqs.modules.datatypes import format_number, format_points, no_args, parse_point3
 from rqs.objects import vdf
 from rqs.objects.volume import Volume
@@ -78,6 +79,9 @@ def file_options(handle, verb, args):
 
 
 def _write(vol, handle, args):
+    if "-file" in args:                     # NIfTI or NRRD: volume_files
+        volume_files.write_file(vol, parse_options(args, volume_files.WRITE_OPTIONS, 0))
+        return ""
     opts = file_options(handle, "write", args)
     if "-vdf" in opts:
         vdf.write_vdf(vol, opts["-vdf"], opts.get("-byteorder", "big"))
@@ -90,6 +94,10 @@ def _read(vol, handle, args):
     """`vol0 read -vdf FILE` (takes the file's dimensions, world and scale) or
     `vol0 read -raw FILE ?-byteorder big|little?` (the volume's own dimensions).
     The volume changes only once the whole file has been read and checked."""
+    if "-file" in args:                     # the file's dimensions and world: volume_files
+        vol.replace(volume_files.read_file(parse_options(args, volume_files.FILE_OPTIONS, 0),
+                                           vol.dtype, vol.bad))
+        return ""
     opts = file_options(handle, "read", args)
     if "-vdf" in opts:
         fresh = Volume.read_vdf(opts["-vdf"], vol.dtype, vol.bad)

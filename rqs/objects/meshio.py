@@ -2,8 +2,9 @@
 
     PLY  binary little-endian.  vertex: x y z (double), nx ny nz (double) when
          the mesh has normals, `band` (char) when it knows vertex bands, and one
-         property per 1-D per-vertex data array (e.g. the error of pdpImage),
-         with the array's own type; 2-D arrays become NAME_0, NAME_1, ...
+         property per 1-D per-vertex data array with the array's own type
+         (the error image of pdpImage/ivpImage as `quality`, the per-vertex
+         scalar MeshLab shows); 2-D arrays become NAME_0, NAME_1, ...
          face: vertex_indices (list uchar int).  Line loops (rawcon) are a
          `loop` element with vertex_indices.  The threshold band is kept in
          comments `rqs low V` / `rqs high V`.  Everything reads back.
@@ -14,6 +15,9 @@
     STL  binary: triangles only (quads are split, loops dropped), float32
          coordinates (so about 7 significant digits survive).  Reading accepts
          binary and ASCII and merges exactly equal vertices.
+    VTP, VTK  written only (rqs.objects.formats): VTK PolyData for ParaView, XML
+         or legacy, every per-vertex array (error, band, ...) as named point data,
+         normals as Normals, loops as closed polylines.
 
 Errors name the file: FileAccessError (cannot open), FileFormatError
 (malformed content), InputError (unknown format) from rqs.errors.
@@ -28,7 +32,8 @@ from rqs.errors import FileFormatError, InputError
 from rqs.objects.fileio import system_errors
 from rqs.objects.surface import MeshSurface
 
-FORMATS = ("ply", "obj", "stl")
+FORMATS = ("ply", "obj", "stl", "vtp", "vtk")
+_PLY_NAMES = {"error": "quality"}     # MeshLab's name for a per-vertex scalar
 
 
 def mesh_format(path, fmt=None):
@@ -36,19 +41,24 @@ def mesh_format(path, fmt=None):
     if fmt is None:
         fmt = os.path.splitext(path)[1].lstrip(".").lower()
     if fmt not in FORMATS:
-        raise InputError(f'cannot tell the mesh format of "{path}": use a .ply, .obj or .stl name '
-                         f'or -format ply|obj|stl')
+        raise InputError(f'cannot tell the mesh format of "{path}": use a .ply, .obj, .stl, '
+                         f'.vtp or .vtk name or -format ply|obj|stl|vtp|vtk')
     return fmt
 
 
 def write_mesh(mesh, path, fmt=None):
-    writer = {"ply": write_ply, "obj": write_obj, "stl": write_stl}[mesh_format(path, fmt)]
+    writer = {"ply": write_ply, "obj": write_obj, "stl": write_stl, "vtp": write_vtp,
+              "vtk": write_vtk}[mesh_format(path, fmt)]
     with system_errors("write mesh file", path):
         writer(mesh, path)
 
 
 def read_mesh(path, fmt=None):
-    reader = {"ply": read_ply, "obj": read_obj, "stl": read_stl}[mesh_format(path, fmt)]
+    fmt = mesh_format(path, fmt)
+    if fmt in ("vtp", "vtk"):
+        raise InputError(f'rqs writes .{fmt} files (for ParaView) but reads only PLY, OBJ and STL: '
+                         f'cannot read "{path}"')
+    reader = {"ply": read_ply, "obj": read_obj, "stl": read_stl}[fmt]
     with system_errors("read mesh file", path):
         open(path, "rb").close()  # the system's reason for a missing file or a directory
         try:
@@ -96,6 +106,7 @@ def write_ply(mesh, path):
         if values.shape[:1] != (n,):
             continue  # not per-vertex
         cols = values.reshape(n, -1)
+        name = _PLY_NAMES.get(name, name)
         names = [name] if values.ndim == 1 else [f"{name}_{i}" for i in range(cols.shape[1])]
         columns += [(nm, _ply_type(values), cols[:, i]) for i, nm in enumerate(names)]
     vertex = np.empty(n, dtype=[(c, t) for c, t, _ in columns])
@@ -158,7 +169,8 @@ def read_ply(path):
         normals = np.stack([vert[c].astype(np.float64) for c in ("nx", "ny", "nz")], axis=1)
     band = vert["band"].astype(np.int8) if "band" in props else None
     skip = {"x", "y", "z", "nx", "ny", "nz", "band"}
-    data = {p: np.array(vert[p]) for p in props if p not in skip}
+    from_ply = {v: k for k, v in _PLY_NAMES.items()}
+    data = {from_ply.get(p, p): np.array(vert[p]) for p in props if p not in skip}
     faces = np.zeros((0, 3), dtype=np.int64)
     if "face" in names:
         face = ply["face"].data
@@ -181,6 +193,33 @@ def read_ply(path):
                 high = value
     return MeshSurface(vertices, faces, loops=loops, normals=normals, vertex_data=data,
                        vertex_band=band, low=low, high=high)
+
+
+# ---------------------------------------------------------------- VTK PolyData
+
+def _point_data(mesh):
+    """The per-vertex arrays a VTK file carries: the mesh's data and its band ends."""
+    n = len(mesh.vertices)
+    data = {k: np.asarray(v) for k, v in mesh.vertex_data.items() if np.shape(v)[:1] == (n,)}
+    if mesh.vertex_band is not None:
+        data["band"] = mesh.vertex_band
+    return data
+
+
+def write_vtp(mesh, path):
+    from rqs.objects.formats import write_vtp as write
+
+    write(path, mesh.vertices, mesh.faces, mesh.normals, _point_data(mesh), _closed(mesh.loops))
+
+
+def write_vtk(mesh, path):
+    from rqs.objects.formats import write_vtk as write
+
+    write(path, mesh.vertices, mesh.faces, mesh.normals, _point_data(mesh), _closed(mesh.loops))
+
+
+def _closed(loops):
+    return [np.append(loop, loop[0]) for loop in loops]
 
 
 # ---------------------------------------------------------------- OBJ

@@ -98,6 +98,8 @@ class Volume(RQSObject):
 
     kind = "volume"
     name = "volume"
+    units = ""   # the world box's length unit and frame ("mm", "RAS"), as a file's header said
+    space = ""
 
     def __init__(self, dtype, width, height, depth, world=None, bad=0.0, data=None):
         check_dimensions(dtype, width, height, depth)
@@ -217,6 +219,45 @@ class Volume(RQSObject):
         contents = vdf.read_vdf(path)
         return cls.from_array(contents["data"], world=contents["world"], dtype=dtype, bad=bad,
                               scale=contents["scale"])
+
+    @classmethod
+    def read(cls, path, dtype="float", fmt=None, bad=0.0, **options):
+        """A volume from a NIfTI, NRRD, TIFF, raw file or DICOM directory (rqs.objects.formats).
+
+        Size, spacing and world box come from the header (``options``: ``frame``,
+        ``resample``, ``series``; raw files ``shape``, ``dtype``, ...: see
+        `rqs.objects.formats.read_volume`).  "float" holds the samples as float32,
+        integers exactly; "byte" quantizes other than uint8 samples upward from their
+        own range (design note 6), keeping the scale so that byte levels convert back
+        to the file's units.  Raises FileFormatError, FileAccessError, MissingExtraError.
+        """
+        from rqs.objects.formats import read_volume
+
+        return cls.from_volume_data(read_volume(path, fmt, **options), dtype, bad)
+
+    @classmethod
+    def from_volume_data(cls, volume_data, dtype="float", bad=0.0):
+        """A volume from a reader's VolumeData (see `read`)."""
+        data, scale = volume_data.data, None
+        if dtype == "byte" and data.dtype != np.uint8:
+            data, scale = quantize(data)
+        vol = cls.from_array(data, volume_data.spacing, volume_data.origin, dtype=dtype, bad=bad,
+                             scale=scale)
+        vol.units, vol.space = volume_data.units, volume_data.space
+        return vol
+
+    def write_file(self, path, fmt=None):
+        """Write as NIfTI (.nii, .nii.gz) or NRRD (.nrrd) with the world box as spacing and
+        origin; a byte volume's scale becomes NIfTI's scl_slope/scl_inter."""
+        from rqs.objects.formats import write_volume
+
+        zyx = (self.spacing[::-1], tuple(self.origin[::-1]))
+        scaling = None
+        if self.scale is not None:
+            inter = self.to_function_units(0)
+            scaling = (self.to_function_units(1) - inter, inter)
+        write_volume(path, self.require_data(), *zyx, self.units, self.space, fmt,
+                     scaling)
 
     def write_vdf(self, path, byteorder="big"):
         """Write this byte volume as VDF (big-endian unless asked), its scale in the description."""
@@ -446,6 +487,7 @@ class Volume(RQSObject):
         self.dtype, self.data, self._dims = other.dtype, other.data, other._dims
         self.world, self.world_is_default = other.world, other.world_is_default
         self.scale, self.bad = other.scale, other.bad
+        self.units, self.space = other.units, other.space
 
 
 def _volume_dtype(data, dtype):

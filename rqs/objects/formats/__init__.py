@@ -67,10 +67,11 @@ def read_volume(path, fmt=None, **options):
 
 
 def write_volume(path, data, spacing=(1.0, 1.0, 1.0), origin=(0.0, 0.0, 0.0), units='mm',
-                 space='RAS', fmt=None):
-    """Write `data` [z][y][x] with spacing/origin (z, y, x) as NIfTI or NRRD."""
+                 space='RAS', fmt=None, scaling=None):
+    """Write `data` [z][y][x] with spacing/origin (z, y, x) as NIfTI or NRRD; `scaling`
+    (slope, intercept) turns stored values into real ones."""
     VOLUME_WRITERS[volume_format(path, fmt, writing=True)](path, data, spacing, origin, units,
-                                                           space)
+                                                           space, scaling)
 
 
 __all__ = ['VolumeData', 'MeshData', 'mesh_data', 'read_volume', 'write_volume', 'volume_format',

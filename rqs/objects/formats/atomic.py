@@ -4,7 +4,8 @@ Every file rqs writes is first written to a temporary file in the target's own
 directory (so the final rename stays on one file system), flushed to disk, and
 then renamed over the target with `os.replace`, which is atomic on POSIX and
 Windows. A failed write — a full disk, a size limit, an exception in the writer —
-removes the temporary file and leaves the old target as it was.
+removes the temporary file and leaves the old target as it was; the OSError
+becomes a FileAccessError for "write file" (the shell: couldn't write file "PATH": ...).
 
     with atomic_write(path) as f:          # a binary file object
         f.write(data)
@@ -21,10 +22,7 @@ import os
 import tempfile
 
 from rqs.errors import FileAccessError
-
-
-def _system_reason(err):
-    return err.strerror.lower() if getattr(err, 'strerror', None) else str(err)
+from rqs.objects.fileio import access_error
 
 
 @contextlib.contextmanager
@@ -35,7 +33,7 @@ def atomic_path(path):
     try:
         fd, tmp = tempfile.mkstemp(prefix='.', suffix='-' + name, dir=directory)
     except OSError as err:
-        raise FileAccessError(path, f'cannot write here: {_system_reason(err)}') from None
+        raise access_error('write file', path, err) from err
     os.close(fd)
     try:
         yield tmp
@@ -47,7 +45,7 @@ def atomic_path(path):
         with contextlib.suppress(OSError):
             os.unlink(tmp)
         if isinstance(err, OSError) and not isinstance(err, FileAccessError):
-            raise FileAccessError(path, f'write failed: {_system_reason(err)}') from None
+            raise access_error('write file', path, err) from err
         raise
 
 

@@ -19,12 +19,12 @@ def check_file(path, directory=False):
     """Raise FileAccessError unless `path` is a readable file (or directory)."""
     kind = 'directory' if directory else 'file'
     if not os.path.exists(path):
-        raise FileAccessError(path, 'no such file or directory')
+        raise FileAccessError(path, 'no such file or directory', 'read file')
     if os.path.isdir(path) != directory:
         raise FileAccessError(path, 'is a directory, not a file' if not directory
-                              else 'is a file, not a directory')
+                              else 'is a file, not a directory', 'read file')
     if not os.access(path, os.R_OK):
-        raise FileAccessError(path, f'permission denied (cannot read this {kind})')
+        raise FileAccessError(path, f'permission denied (cannot read this {kind})', 'read file')
 
 
 @contextlib.contextmanager
@@ -41,13 +41,13 @@ def reading(path, what):
             other = getattr(err, 'filename', None)
             elsewhere = other and os.path.abspath(other) != os.path.abspath(path)
             where = f' ({other})' if elsewhere else ''
-            raise FileAccessError(path, reason(err) + where) from None
+            raise FileAccessError(path, reason(err) + where, 'read file') from None
         text = str(err)
         if 'gzip' in text.lower() or 'compressed' in text.lower():
             raise FileFormatError(path, f'truncated or corrupt compressed data ({text})') from None
         raise FileFormatError(path, f'not a readable {what} file: {text}') from None
     except MemoryError:
-        raise FileAccessError(path, 'not enough memory to read it') from None
+        raise FileAccessError(path, 'not enough memory to read it', 'read file') from None
     except Exception as err:   # each library rejects malformed content its own way
         gzip_problem = _gzip_problem(path)
         if gzip_problem:

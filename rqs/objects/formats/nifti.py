@@ -90,11 +90,12 @@ def _check_size(path, image):
 
 
 def write_nifti(path, data, spacing=(1.0, 1.0, 1.0), origin=(0.0, 0.0, 0.0), units='mm',
-                space='RAS'):
+                space='RAS', scaling=None):
     """Write `data` [z][y][x] with `spacing`/`origin` in (z, y, x) order to `path`.
 
     `space` is the frame the coordinates are in ('RAS', 'LPS' or '' for RAS);
-    NIfTI stores RAS, so LPS coordinates are turned round.
+    NIfTI stores RAS, so LPS coordinates are turned round. `scaling` (slope,
+    intercept) maps stored values to real ones (scl_slope, scl_inter).
     """
     nib = require('nibabel', 'writing NIfTI files')
     data = np.asarray(data)
@@ -105,6 +106,8 @@ def write_nifti(path, data, spacing=(1.0, 1.0, 1.0), origin=(0.0, 0.0, 0.0), uni
     kind = nib.Nifti2Image if max(data.shape) > 32767 else nib.Nifti1Image
     image = kind(np.transpose(data, (2, 1, 0)), affine)
     image.header.set_xyzt_units(xyz={v: k for k, v in _UNITS.items()}.get(units, 'unknown'))
+    if scaling is not None:
+        image.header.set_slope_inter(*scaling)
     image.set_sform(affine, code='scanner')
     image.set_qform(affine, code='scanner')
     with atomic_path(path) as tmp:

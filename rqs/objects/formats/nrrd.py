@@ -116,13 +116,19 @@ def _affine(path, header, spatial):
 
 
 def write_nrrd(path, data, spacing=(1.0, 1.0, 1.0), origin=(0.0, 0.0, 0.0), units='mm',
-               space='RAS'):
-    """Write `data` [z][y][x] with `spacing`/`origin` in (z, y, x) order to `path`."""
+               space='RAS', scaling=None):
+    """Write `data` [z][y][x] with `spacing`/`origin` in (z, y, x) order to `path`.
+
+    NRRD has no scaling field: with `scaling` (slope, intercept) the real values
+    slope * data + intercept are written, as float32.
+    """
     nrrd = require('nrrd', 'writing NRRD files')
     data = np.asarray(data)
     if data.ndim != 3:
         raise FileFormatError(path, f'cannot write {data.ndim}-D data as a volume')
     check_dtype(path, data.dtype)
+    if scaling is not None:
+        data = (data * float(scaling[0]) + float(scaling[1])).astype(np.float32)
     if str(path).lower().endswith('.nhdr'):
         raise FileFormatError(path, 'rqs writes attached .nrrd files; use a .nrrd name')
     header = {'space': _SPACE_NAMES[space],

@@ -27,8 +27,9 @@ _LEGACY_TYPES = {'float64': 'double', 'float32': 'float', 'int8': 'char',
 
 def _arrays(mesh):
     """(name, values (n, c)) of the point data (booleans as bytes)."""
-    return [(name, (values.astype(np.uint8) if values.dtype == bool else values)
-             .reshape(len(values), -1)) for name, values in mesh.point_data.items()]
+    arrays = [(name, values.astype(np.uint8) if values.dtype == bool else values)
+              for name, values in mesh.point_data.items()]
+    return [(name, values if values.ndim == 2 else values[:, None]) for name, values in arrays]
 
 
 def write_vtp(path, vertices, faces=None, normals=None, point_data=None, lines=None):
