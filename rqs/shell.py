@@ -31,11 +31,10 @@ Plugins on RQS_MODULE_PATH (colon-separated directories) load by file name.
 
 def make_interp(argv0, args, interactive=False):
     """A Tcl interpreter with the RQS base commands (objects, GL, modules)."""
-    from rqs.tcl.interp import Interp
-    from rqs.tcl.values import join_list
-
     import rqs.gl
     from rqs.modules import base_commands, help
+    from rqs.tcl.interp import Interp
+    from rqs.tcl.values import join_list
 
     interp = Interp()
     base_commands.install(interp)

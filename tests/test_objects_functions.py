@@ -7,8 +7,8 @@ import numpy as np
 import pytest
 from scipy.optimize import minimize_scalar
 
-from rqs.objects.functions import Cylinder, Hyperboloid, MarschnerLobb, Sphere, Torus
 from rqs.errors import InputError
+from rqs.objects.functions import Cylinder, Hyperboloid, MarschnerLobb, Sphere, Torus
 
 RNG = np.random.default_rng(12345)
 

@@ -4,10 +4,10 @@ import numpy as np
 import pytest
 import trimesh
 
-from rqs.objects import meshio
-from rqs.modules.widgets_surface import mesh_stats
-from rqs.objects.surface import MeshSurface, SplineSurface
 from rqs.errors import FileAccessError, FileFormatError, InputError
+from rqs.modules.widgets_surface import mesh_stats
+from rqs.objects import meshio
+from rqs.objects.surface import MeshSurface, SplineSurface
 
 RNG = np.random.default_rng(11)
 

@@ -5,10 +5,10 @@ import struct
 import numpy as np
 import pytest
 
+from rqs.errors import FileAccessError, FileFormatError, InputError
 from rqs.objects import vdf
 from rqs.objects.functions import Sphere
 from rqs.objects.volume import Volume
-from rqs.errors import FileAccessError, FileFormatError, InputError
 
 RNG = np.random.default_rng(3)
 

@@ -6,9 +6,9 @@ import numpy as np
 import pytest
 from scipy.interpolate import RegularGridInterpolator
 
+from rqs.errors import InputError
 from rqs.objects.functions import Hyperboloid, Sphere
 from rqs.objects.volume import Volume, check_dimensions
-from rqs.errors import InputError
 
 RNG = np.random.default_rng(7)
 WORLD = ((-1.5, -1.5, -1.5), (1.5, 1.5, 1.5))

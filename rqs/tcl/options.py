@@ -1,10 +1,11 @@
 """Option parsing for RQS commands: `cmd fixed... ?-opt value? ?-flag?`.
 
-    spec = {"-low": DOUBLE, "-high": DOUBLE, "-status": FLAG,
-            "-world": points(2), "-npts": INT}
+    spec = {"-low": DOUBLE, "-high": DOUBLE, "-status": FLAG, "-npts": INT}
     opts = parse_options(argv, spec, start=2)   # {"-low": 0.0, "-status": True}
 
 Only the options given appear in the result; callers supply defaults.
+Kinds for RQS's datatypes (points, colours) live with the commands, in
+rqs.modules.datatypes: the language knows nothing of geometry.
 Errors follow Tcl's wording: `bad option "-x": must be -a, -b, or -c`
 and `value for "-low" missing`.  An option may be abbreviated to any
 unique prefix, as with Tcl_GetIndexFromObj.
@@ -12,7 +13,7 @@ unique prefix, as with Tcl_GetIndexFromObj.
 
 from rqs.tcl.cmdargs import choice_list, get_index  # noqa: F401 (choice_list: API)
 from rqs.tcl.errors import TclError
-from rqs.tcl.values import get_bool, get_double, get_int, split_list
+from rqs.tcl.values import get_bool, get_double, get_int
 
 
 class Kind:
@@ -45,26 +46,6 @@ DOUBLE = Kind(1, _double, "a floating-point number")
 INT = Kind(1, _int, "an integer")
 BOOL = Kind(1, _bool, "a boolean")
 STR = Kind(1, _str, "a string")
-
-
-def parse_point(word, sizes=(3,), default_w=None):
-    """A point datatype (C.1): a list of numbers whose length is in `sizes`."""
-    items = split_list(word)
-    if len(items) not in sizes:
-        want = " or ".join(str(n) for n in sizes)
-        raise TclError(f'expected a point of {want} numbers but got "{word}"')
-    coords = [get_double(x) for x in items]
-    if default_w is not None and len(coords) == 3:
-        coords.append(default_w)
-    return coords
-
-
-POINT = Kind(1, parse_point, "a point {x y z}")
-
-
-def points(n):
-    """An option followed by n points, e.g. -world {x y z} {x y z}."""
-    return Kind(n, parse_point, f"{n} points")
 
 
 def choice(*words):
