@@ -153,3 +153,14 @@ def test_number_text_is_tcls_double_format():
     values += [float(rng.randint(-10 ** 18, 10 ** 18)) for _ in range(5000)]
     assert [number_text(x) for x in values] == [format_double(x) for x in values]
     assert points_text((0.0, -1.0, 2.5), (1e20, 0.5, 3.0)) == "{0.0 -1.0 2.5} {1e+20 0.5 3.0}"
+
+
+def test_messages_name_the_shells_handle_only_when_there_is_one():
+    vol = Volume.from_array(np.zeros((2, 2, 2), np.float32))
+    vol.destroy()
+    with pytest.raises(InputError, match=r'volume "volume" has no data \(it was destroyed; '
+                                         r'use "volume create"'):
+        vol.min()
+    vol.handle = "vol3"
+    with pytest.raises(InputError, match='volume "vol3" has no data'):
+        vol.min()

@@ -300,7 +300,7 @@ class Volume(RQSObject):
 
     def require_data(self):
         if self.data is None:
-            handle = getattr(self, "handle", "volume")
+            handle = self.handle or "volume"  # the shell's name, if it has one
             raise InputError(f'volume "{handle}" has no data (it was destroyed; '
                            f'use "{handle} create" to reallocate it)')
         return self.data
