@@ -7,7 +7,8 @@ lower case, as Tcl_PosixError gives them).
 import os
 import stat
 
-from rqs.tcl.channels import channel_table, open_file, posix_errorcode, posix_message
+from rqs.tcl.channels import open_file, posix_errorcode, posix_message
+from rqs.tcl.cmd_io import channel_names
 from rqs.tcl.cmdargs import get_index, make_ensemble, wrong_args
 from rqs.tcl.errors import TclError
 from rqs.tcl.paths import (native_path, native_name, normalize_path, path_dirname,
@@ -280,16 +281,6 @@ def _file_tempfile(interp, argv):
     return name
 
 
-def _file_channels(interp, argv):
-    if len(argv) > 3:
-        raise wrong_args("file channels ?pattern?")
-    names = list(channel_table(interp).channels)
-    if len(argv) == 3:
-        pat = to_str(argv[2])
-        names = [n for n in names if string_match(pat, n)]
-    return make_list(names)
-
-
 def _file_access(mode):
     return lambda p: 1 if os.access(native_path(p), mode) else 0
 
@@ -304,7 +295,7 @@ def _file_owned(p):
 _FILE_SUBCOMMANDS = {
     "atime": _file_time("atime"),
     "attributes": _file_attributes,
-    "channels": _file_channels,
+    "channels": channel_names("file channels ?pattern?"),
     "copy": lambda interp, argv: _copy_or_rename(argv, "copy"),
     "delete": _file_delete,
     "dirname": _file_one("file dirname name", path_dirname),

@@ -296,14 +296,17 @@ def cmd_fcopy(interp, argv):
     return count
 
 
-def _chan_names(interp, argv):
-    if len(argv) > 3:
-        raise wrong_args("chan names ?pattern?")
-    names = list(channel_table(interp).channels)
-    if len(argv) == 3:
-        pat = to_str(argv[2])
-        names = [n for n in names if string_match(pat, n)]
-    return make_list(names)
+def channel_names(usage):
+    """`chan names ?pattern?` / `file channels ?pattern?`: the open channels."""
+    def names_command(interp, argv):
+        if len(argv) > 3:
+            raise wrong_args(usage)
+        names = list(channel_table(interp).channels)
+        if len(argv) == 3:
+            pat = to_str(argv[2])
+            names = [n for n in names if string_match(pat, n)]
+        return make_list(names)
+    return names_command
 
 
 def _chan_blocked(interp, argv):
@@ -357,7 +360,7 @@ cmd_chan = make_ensemble("chan", {
     "configure": _same_as("configure", cmd_fconfigure), "copy": _same_as("copy", cmd_fcopy),
     "create": _chan_unsupported("create"), "eof": _same_as("eof", cmd_eof),
     "event": _chan_unsupported("event"), "flush": _same_as("flush", cmd_flush),
-    "gets": _same_as("gets", cmd_gets), "names": _chan_names,
+    "gets": _same_as("gets", cmd_gets), "names": channel_names("chan names ?pattern?"),
     "pending": _chan_pending, "pipe": _chan_unsupported("pipe"), "pop": _chan_unsupported("pop"),
     "postevent": _chan_unsupported("postevent"), "push": _chan_unsupported("push"),
     "puts": _same_as("puts", cmd_puts), "read": _same_as("read", cmd_read),
