@@ -152,6 +152,14 @@ class Function(RQSObject):
         pts = np.stack([X.ravel(), Y.ravel(), Z.ravel()], axis=1)
         return self.value(pts).reshape(len(zs), len(ys), len(xs))
 
+    def min(self):
+        """The least value of F over the world box (exact: each class's `_extreme(0)`)."""
+        return self._extreme(0)
+
+    def max(self):
+        """The greatest value of F over the world box (`_extreme(1)`)."""
+        return self._extreme(1)
+
     def range(self):
         return self.min(), self.max()
 
@@ -212,12 +220,6 @@ class Sphere(Function):
         total = sum(square_range(lo[i], hi[i], c[i])[which] for i in range(3))
         return total - self.params["radius"] ** 2
 
-    def min(self):
-        return self._extreme(0)
-
-    def max(self):
-        return self._extreme(1)
-
     def area(self):
         """4πr² (App. A.1)."""
         return 4.0 * math.pi * self.params["radius"] ** 2
@@ -254,12 +256,6 @@ class Cylinder(Function):
         a, b, _ = self.params["point"]
         rho2 = radial_square_range(self.params["world"], a, b)[which]
         return rho2 - self.params["radius"] ** 2
-
-    def min(self):
-        return self._extreme(0)
-
-    def max(self):
-        return self._extreme(1)
 
     def height(self):
         """The cylinder's height: the world box's z extent (design note 9)."""
@@ -339,12 +335,6 @@ class Hyperboloid(Function):
         k2 = self.slope ** 2
         # min F = min ρ² − k² max (z−c)²; max F = max ρ² − k² min (z−c)².
         return rho2[which] - k2 * zz[1 - which]
-
-    def min(self):
-        return self._extreme(0)
-
-    def max(self):
-        return self._extreme(1)
 
     def area(self):
         """2πr√(r² + h²): the double cone between z = c − h and z = c + h (App. A.1)."""
@@ -445,12 +435,6 @@ class Torus(Function):
         zz = square_range(lo[2], hi[2], c)
         return rr[which] + zz[which] - self.params["tube"] ** 2
 
-    def min(self):
-        return self._extreme(0)
-
-    def max(self):
-        return self._extreme(1)
-
     def area(self):
         """4π²Rr (Pappus)."""
         return 4.0 * math.pi ** 2 * self.params["radius"] * self.params["tube"]
@@ -523,12 +507,6 @@ class MarschnerLobb(Function):
         if which == 0:
             return (1.0 - sz[1] + a * (1.0 + (rho[0] if a >= 0 else rho[1]))) / scale
         return (1.0 - sz[0] + a * (1.0 + (rho[1] if a >= 0 else rho[0]))) / scale
-
-    def min(self):
-        return self._extreme(0)
-
-    def max(self):
-        return self._extreme(1)
 
     default_tau = 0.5
 
