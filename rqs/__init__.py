@@ -8,7 +8,7 @@ A notebook session needs only ``import rqs``::
     rqs.gsap(s, surf).value, rqs.pdp(s, surf, seed=1).value
 
 Functions: sphere, cylinder, hyperboloid, torus, marschner_lobb.
-Data: Volume (from_function, from_array, read_vdf, write_vdf), MeshSurface,
+Data: Volume (from_function, from_array, read, write_file, read_vdf, write_vdf), MeshSurface,
 SplineSurface, read_mesh, write_mesh.
 Reconstruction: march, track, rawcon, tricon, splcon (rqs.algorithms).
 Metrics: gsap, vp, pdp, ivp, pdp_image, ivp_image and their result types
