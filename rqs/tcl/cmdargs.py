@@ -88,7 +88,7 @@ def make_ensemble(name, table, names=None, skip=0):
     (argv[skip:] with `skip`).  `names` is the list the error message shows
     (default: the sorted table keys); a name listed but not in the table
     is a subcommand Tcl has and rqs does not.  The result is the command
-    function; its `.subcommands` is the table."""
+    function."""
     table = dict(table)
     names = sorted(table) if names is None else list(names)
     usage = f"{name} subcommand ?arg ...?"
@@ -111,6 +111,5 @@ def make_ensemble(name, table, names=None, skip=0):
             func = lookup(to_str(word))
         return func(interp, argv[skip:] if skip else argv)
 
-    ensemble.subcommands = table
     ensemble.__name__ = ensemble.__qualname__ = "cmd_" + name
     return ensemble
