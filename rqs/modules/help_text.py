@@ -145,13 +145,23 @@ fmarschnerlobb ?-alpha a? ?-fm f? ?-point {x y z}? ?-world {x y z} {x y z}?
 == C.2.2 Volumes
 volume type width height depth ?options?
     A byte or float volume of width x height x depth grid points (node-centred, Sec. 2.2).
-    type is byte or float.  Without a source the values are 0.
+    type is byte or float.  Without a source the values are 0.  volume type -file fileName
+    ?options? reads a NIfTI, NRRD, TIFF file or DICOM directory, its size and world from the header.
     -bad value  the value that marks bad voxels (default 0)
     -world {x y z} {x y z}  the world box (default: the function's world, else 0..n-1)
     -raw fileName  read the values from a raw file, x fastest (default: none, all 0)
     -vdf fileName  read a VDF file, App. A.3 (default: none)
     -function functionName  sample a function; bytes quantize as design note 6 (default: none)
     -byteorder big|little  byte order of a float -raw file (default little)
+    -type uint8|int8|uint16|int16|uint32|int32|float32|float64  -raw samples (default the volume's)
+    -offset bytes  header bytes before the -raw samples (default 0)
+    -spacing {dx dy dz}  node spacing of a -raw file, instead of -world (default 1 1 1)
+    -origin {x y z}  world position of a -raw file's first node (default 0 0 0)
+    -file fileName  NIfTI, NRRD, TIFF or a DICOM directory; no width height depth (default: none)
+    -format nifti|nrrd|dicom|tiff  the -file's format (default: from its name)
+    -frame N  the frame of a 4-D -file (required for one; default: none)
+    -resample  sample an oblique -file on the axis-aligned grid (default: refuse it)
+    -series UID  the series of a DICOM directory holding several (default: its only one)
     -status  report the sampling's progress on stderr (default: at the prompt, from 256^3 nodes)
     Result: a volume handle vol0, vol1, ...
     Example: volume byte 64 64 64 -function sph0
@@ -224,11 +234,13 @@ volume type width height depth ?options?
     Result: empty
     Example: vol0 destroy
 <volume> read -vdf|-raw fileName ?-byteorder big|little?
-    Read values from a VDF or raw file of the volume's size.
+    Read values from a VDF or raw file of the volume's size.  read -file fileName ?-format F?
+    ?-frame N? ?-resample? ?-series UID? takes a NIfTI/NRRD/TIFF/DICOM file's size and world.
     Result: empty
     Example: vol0 read -vdf head.vdf
 <volume> write -vdf|-raw fileName ?-byteorder big|little?
-    Write the values as VDF (big-endian) or raw.
+    Write the values as VDF (big-endian) or raw.  write -file fileName ?-format nifti|nrrd?
+    writes NIfTI (.nii, .nii.gz) or NRRD with the world box as spacing and origin.
     -byteorder big|little  byte order of a raw float file (default little)
     Result: empty
     Example: vol0 write -vdf sphere.vdf
@@ -272,8 +284,9 @@ meshread fileName ?-format ply|obj|stl?
     Read a mesh from a PLY, OBJ or STL file (the format from the name unless given).
     Result: a new mesh handle
     Example: meshread bunny.ply
-meshwrite meshName fileName ?-format ply|obj|stl?
-    Write a mesh (PLY keeps normals and per-vertex data such as the error).
+meshwrite meshName fileName ?-format ply|obj|stl|vtp|vtk?
+    Write a mesh (PLY keeps normals and per-vertex data, the error as MeshLab's quality;
+    .vtp and .vtk are VTK PolyData for ParaView, every per-vertex array as point data).
     Result: empty
     Example: meshwrite surf0 sphere.ply
 <surface> name

@@ -234,9 +234,9 @@ def cmd_meshread(interp, argv):
 
 
 def cmd_meshwrite(interp, argv):
-    """meshwrite meshName fileName ?-format ply|obj|stl?"""
+    """meshwrite meshName fileName ?-format ply|obj|stl|vtp|vtk?"""
     if len(argv) < 3:
-        raise _usage(argv, "meshName fileName ?-format ply|obj|stl?")
+        raise _usage(argv, "meshName fileName ?-format ply|obj|stl|vtp|vtk?")
     mesh = _mesh(interp, argv[1])
     meshio.write_mesh(mesh, argv[2], mesh_format(argv, 3))
     return ""
