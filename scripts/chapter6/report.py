@@ -71,7 +71,7 @@ def _rel(path, doc):
     return os.path.relpath(path, os.path.dirname(os.path.abspath(doc)) or ".")
 
 
-def write_report(doc, s, out, files, found, stats, seconds, wall, jobs, commit):
+def write_report(doc, s, out, files, found, stats, seconds, wall, jobs, commit, note=""):
     lines = ["# Chapter 6, rerun", "",
              "Written by `python3 scripts/chapter6/run.py"
              + (" -quick" if s.name == "quick" else "") + "` (issue 13): for each figure of "
@@ -79,6 +79,7 @@ def write_report(doc, s, out, files, found, stats, seconds, wall, jobs, commit):
              "and a verdict — holds, holds in part, or does not hold — with the reason.", "",
              (f"Settings **{s.name}**; commit {commit}; {wall / 60:.1f} minutes on "
               f"{os.cpu_count()} cores ({jobs or 'all'} workers, {platform.machine()})."), "",
+             *([f"**Note.** {note}", ""] if note else []),
              SETUP.format(nsamples=f"{s.nsamples:,}", real_tau=s.real_tau, out=out), "",
              "| study | points | computed now | failed | seconds |", "|---|---|---|---|---|"]
     for name, (secs, points, computed, failed) in seconds.items():

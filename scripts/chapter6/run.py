@@ -8,9 +8,10 @@ dask.distributed scheduler; default $RQS_SCHEDULER), -out DIR (the tables,
 default out/chapter6[-quick]), -images DIR (the figures, default
 docs/images/chapter6 for the full run, else OUT/images), -doc FILE (default
 docs/chapter6.md for the full run, else OUT/chapter6.md), -status (a progress
-line per study).  A run stopped part way resumes where it stopped; -fresh
-drops the tables of an earlier run first (do so after changing the library:
-rows are reused whenever the point function and seed match).
+line per study), -note TEXT (a paragraph at the top of the report).  A run
+stopped part way resumes where it stopped; -fresh drops the tables of an
+earlier run first (do so after changing the library: rows are reused whenever
+the point function and seed match).
 """
 
 import argparse
@@ -162,6 +163,7 @@ def main(argv=None):
     parser.add_argument("-doc", default=None)
     parser.add_argument("-status", action="store_true")
     parser.add_argument("-fresh", action="store_true", help="drop an earlier run's tables")
+    parser.add_argument("-note", default="", help="a paragraph put at the top of the report")
     args = parser.parse_args(argv)
     s = studies.QUICK if args.quick else studies.FULL
     out = args.out or os.path.join("out", "chapter6" + ("-quick" if args.quick else ""))
@@ -180,7 +182,8 @@ def main(argv=None):
     files.update(draw_pictures(s, images))
     found, stats = verdicts(results)
     wall = time.perf_counter() - start
-    write_report(doc, s, out, files, found, stats, seconds, wall, args.jobs, _commit())
+    write_report(doc, s, out, files, found, stats, seconds, wall, args.jobs, _commit(),
+                 args.note)
     print(f"chapter 6 ({s.name}): {sum(n for _, n, _, _ in seconds.values())} points in "
           f"{wall:.0f} s; report {doc}")
     return results, found
