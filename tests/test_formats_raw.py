@@ -39,6 +39,8 @@ def test_memory_mapped_on_request_and_for_large_files(tmp_path, monkeypatch):
     mapped = read_raw(tmp_path / 'big.raw', (6, 7, 8), 'int16', 'big', mmap=True)
     assert isinstance(mapped.data, np.memmap) and mapped.meta['memory_mapped']
     np.testing.assert_array_equal(mapped.data, values)
+    mapped.data[0, 0, 0] += 1                   # copy-on-write: the file stays as it was
+    assert (tmp_path / 'big.raw').read_bytes() == values.astype('>i2').tobytes()
     monkeypatch.setattr(raw_module, '_memory', lambda: 4 * values.nbytes - 4)   # "too large"
     assert isinstance(read_raw(tmp_path / 'big.raw', (6, 7, 8), 'int16', 'big').data, np.memmap)
     monkeypatch.setattr(raw_module, '_memory', lambda: 4 * values.nbytes)

@@ -7,7 +7,7 @@ Samples are stored x fastest ([z][y][x], C order) after `offset` bytes of header
 that are skipped. The file must hold exactly offset + depth*height*width*itemsize
 bytes, else it is refused with both sizes. A file larger than a quarter of the
 machine's memory (or any file, with mmap=True) is opened memory-mapped and
-read-only, in the file's byte order; otherwise it is read and put in the machine's
+copy-on-write, in the file's byte order; otherwise it is read and put in the machine's
 byte order.
 """
 
@@ -50,7 +50,8 @@ def read_raw(path, shape, dtype='uint8', byteorder='little', offset=0, spacing=(
         mmap = expected > _memory() // 4
     with reading(path, 'raw'):
         if mmap:
-            data = np.memmap(path, dtype=kind, mode='r', offset=int(offset), shape=shape)
+            # copy-on-write: a volume may change its samples, the file never changes
+            data = np.memmap(path, dtype=kind, mode='c', offset=int(offset), shape=shape)
         else:
             with open(path, 'rb') as f:
                 f.seek(int(offset))
