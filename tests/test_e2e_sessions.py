@@ -266,8 +266,8 @@ def test_worked_example_script_prints_the_session():
     lines = run.stdout.splitlines()
     assert lines[:5] == ["module0", "module1", "sph0", "vol0", "surf0"]
     assert GSAP.match(lines[5]) and len(lines) == 6
-    # What the script's comment says it prints.
-    assert lines[5] == "gsap -2.955375e-02"
+    # What the script's comment says it prints: the dissertation's line.
+    assert lines[5] == "gsap 1.591412e-01"
 
 
 def test_sweep_grid_with_argv():
@@ -334,7 +334,8 @@ def test_no_python_warning_reaches_the_user():
     # quadrature does not converge; the user gets a Tcl error, not scipy's warning.
     run = rqs("-c", "load_module march; load_module rqs.so InstallRQS; fmarschnerlobb\n"
                     "volume float 14 14 14 -function ml0; set m [vol0 max]\n"
-                    "catch {gsap ml0 [march vol0 -low $m -high $m] -relative} msg; puts $msg")
+                    "catch {gsap ml0 [march vol0 -low $m -high $m] -relative -tau band} msg\n"
+                    "puts $msg")
     assert run.returncode == 0
     assert "did not converge" in run.stdout
     assert "Warning" not in run.stderr and ".py" not in run.stderr, run.stderr
@@ -459,13 +460,13 @@ def test_render_the_error_image_to_a_file(tmp_path):
 
 
 def test_byte_volume_metrics_compare_in_function_units(tmp_path):
-    # Design note 6: bytes v' = floor((v - min)/(max - min) 255), min and max of the
-    # samples; a byte level L stands for F = min + L/255 (max - min), and pdp/ivp
-    # measure against the isosurface F = tau of the sphere function.
+    # Sec. 2.2's bytes (-quantize up): v' = floor((v - min)/(max - min) 255), min and
+    # max of the samples; a byte level L stands for F = min + L/255 (max - min), and
+    # pdp -tau band and ivp measure against the isosurface F = tau of the sphere function.
     interp = make_interp("rqs", [])
     interp.eval("load_module march; load_module rqs.so InstallRQS")
     interp.eval("fsphere -radius 1.0 -world {-1.5 -1.5 -1.5} {1.5 1.5 1.5}")
-    interp.eval("volume byte 24 24 24 -function sph0")
+    interp.eval("volume byte 24 24 24 -function sph0 -quantize up")
     nodes = np.linspace(-1.5, 1.5, 24)
     x, y, z = np.meshgrid(nodes, nodes, nodes, indexing="ij")
     samples = x ** 2 + y ** 2 + z ** 2 - 1.0
@@ -479,7 +480,7 @@ def test_byte_volume_metrics_compare_in_function_units(tmp_path):
     r = np.linalg.norm(points, axis=1)
     truth_pdp = np.abs(r - math.sqrt(1 + tau)).mean()       # distance to F = tau
     truth_ivp = (((r ** 2 - 1 - tau) / tau) ** 2).mean()     # H of design note 12
-    pdp = PDP.match(interp.eval(f"pdp sph0 {surf} -nsamples 20000 -seed 4"))
+    pdp = PDP.match(interp.eval(f"pdp sph0 {surf} -nsamples 20000 -seed 4 -tau band"))
     assert abs(float(pdp.group(3)) - truth_pdp) < 4 * float(pdp.group(4)) + 1e-3 * truth_pdp
     ivp = IVP.match(interp.eval(f"ivp sph0 {surf} -nsamples 20000 -seed 4"))
     assert abs(float(ivp.group(5)) - truth_ivp) < 4 * float(ivp.group(6)) + 1e-3 * truth_ivp

@@ -81,7 +81,7 @@ def test_status_reports_progress_on_the_interpreters_stderr(interp):
     ("march sph0", '"sph0" is not a volume object'),
     ("march vol0 -low abc", 'expected floating-point number but got "abc"'),
     ("march vol0 -high", 'value for "-high" missing'),
-    ("march vol0 -bogus 3", 'bad option "-bogus": must be -high, -low, or -status'),
+    ("march vol0 -bogus 3", 'bad option "-bogus": must be -close, -high, -low, or -status'),
     ("march vol0 -low NaN", "-low must be a number"),
 ])
 def test_bad_input_is_a_clear_error_and_creates_nothing(interp, script, message):

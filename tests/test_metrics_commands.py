@@ -151,19 +151,20 @@ def test_empty_open_and_uncovered_surfaces(interp):
 
 
 def test_spline_overshooting_the_box_by_less_than_a_voxel_is_measured(interp):
-    # splcon's lofted spline bulges past the grid's faces; an analytic reference is defined
-    # there, so a voxel's overshoot is accepted (a volume reference would answer `bad`).
+    # splcon's spline lofted along the grid's faces (-close) bulges past them; an analytic
+    # reference is defined there, so a voxel's overshoot is accepted.
     interp.eval("load_module splcon")
     interp.eval("volume byte 32 32 32 -function sph0")  # vol1
-    interp.eval("splcon vol1 -low 0 -high 212")  # surf1
+    interp.eval("splcon vol1 -low 0 -high 212 -close")  # surf1
     from rqs.metrics.coverage import surface_extent
 
     lo, hi = surface_extent(registry_object(interp, "surf1"))
     assert lo.min() < -1.5 or hi.max() > 1.5
     assert re.fullmatch(r"gsap " + E, interp.eval("gsap sph0 surf1 -relative"))
     assert interp.eval("lindex [pdp sph0 surf1 -nsamples 2000 -seed 1] 0") == "pdp"
-    with pytest.raises(TclError, match="does not cover"):
-        interp.eval("pdp vol1 surf1 -nsamples 2000 -seed 1")
+    # Within half a voxel of its box a volume reference measures at the box's nearest point.
+    assert max(-1.5 - lo.min(), hi.max() - 1.5) < 3.0 / 31 / 2
+    assert interp.eval("lindex [pdp vol1 surf1 -nsamples 2000 -seed 1] 0") == "pdp"
 
 
 def test_a_band_open_below_is_measured(interp):
@@ -235,17 +236,26 @@ def test_worked_example_of_section_5_2_3(tmp_path):
     child.expect(pexpect.EOF)
     match = re.search(r"gsap (" + E + ")", transcript)
     assert match, transcript
-    # Independent truth: the same surface, area by trimesh; ideal area of F = τ, the sphere of
-    # radius √(1 + τ) with τ = min + 212·(max − min)/255, inside the cube (corner caps only).
+    assert match.group(1) == "1.591412e-01"  # as the dissertation prints it
+    # Independent truth: the same surface, area by trimesh, against the unit sphere's own
+    # area 4π (design note 10: the reference's surface F = 0).
     it = make_interp("rqs", [])
     it.eval(EXAMPLE)
     surf = registry_object(it, "surf0")
-    vol = registry_object(it, "vol0")
-    fmin, fmax = vol.scale
-    tau = fmin + 212 * (fmax - fmin) / 255
-    ideal_area = corner_area(math.sqrt(1 + tau), 1.5)
     est = trimesh.Trimesh(surf.vertices, surf.triangles(), process=False).area
-    assert float(match.group(1)) == pytest.approx((est - ideal_area) / ideal_area, rel=1e-5)
+    assert float(match.group(1)) == pytest.approx((est - 4 * math.pi) / (4 * math.pi), rel=1e-5)
+    # One option away, the other reading: Sec. 2.2's upward bytes from the sampled extremes,
+    # against the band's own isosurface F = τ, τ = min + 212·(max − min)/255, the sphere of
+    # radius √(1 + τ) inside the cube (corner caps only).
+    old = make_interp("rqs", [])
+    answer = old.eval(EXAMPLE.replace("-function sph0", "-function sph0 -quantize up")
+                      .replace("-relative", "-relative -tau band"))
+    fmin, fmax = registry_object(old, "vol0").scale
+    ideal_area = corner_area(math.sqrt(1 + fmin + 212 * (fmax - fmin) / 255), 1.5)
+    surf = registry_object(old, "surf0")
+    est = trimesh.Trimesh(surf.vertices, surf.triangles(), process=False).area
+    assert float(answer.split()[1]) == pytest.approx((est - ideal_area) / ideal_area, rel=1e-5)
+    assert answer == "gsap -2.955375e-02"
 
 
 def test_status_reports_progress_on_stderr(interp):

@@ -83,9 +83,9 @@ def test_volume_reference_pdp_matches_analytic_distance(spheres):
 
 
 def test_byte_volume_threshold_converted_to_function_units():
-    # Design note 6: byte level L is τ = min + L·(max − min)/255 in the sphere's units.
+    # Sec. 2.2's upward bytes: level L is τ = min + L·(max − min)/255 in the sphere's units.
     s = Sphere(radius=1.0, world=WORLD)
-    vol = Volume.from_function(s, (32, 32, 32), "byte")
+    vol = Volume.from_function(s, (32, 32, 32), "byte", quantize="up")
     level = 60
     mesh = march(vol, 0, level, normals=False)
     fmin, fmax = vol.scale
@@ -115,15 +115,16 @@ def test_track_staircase_area_is_three_halves(spheres):
 
 def test_ivp_against_a_byte_reference_volume_uses_its_levels(spheres):
     # Reference: a byte volume quantized from the sphere; surface: from the float volume.
-    # τ = 0 in function units is the byte level (0 − min)/(max − min)·255 of the reference.
+    # τ = 0 in function units is the byte level (0 − v0)/(v255 − v0)·255 of the reference,
+    # scale = (v0, v255); its bytes run downward, so that is the band's low end there.
     s, meshes = spheres
     mesh = meshes[32][1]
     ref = Volume.from_function(s, (48, 48, 48), "byte")
-    fmin, fmax = ref.scale
-    tau = (0.0 - fmin) / (fmax - fmin) * 255
+    v0, v255 = ref.scale
+    tau = (0.0 - v0) / (v255 - v0) * 255
     result = ivp(ref, mesh, nsamples=30_000, seed=6, normalize="none")
     value = result.value
-    assert result.tau_high == pytest.approx(tau, rel=1e-12)
+    assert result.tau_low == pytest.approx(tau, rel=1e-12)
     points = np.concatenate([p for p, _ in sampling.sample_chunks(mesh, 30_000, 6)])
     assert value == pytest.approx(np.mean((ref.value(points) - tau) ** 2), rel=1e-9)
 
@@ -132,13 +133,13 @@ def test_pdp_with_two_crossed_band_ends_uses_the_nearer_sheet(spheres):
     s, meshes = spheres
     vol = meshes[64][0]
     shell = march(vol, -0.36, 0.44, normals=False)  # radii 0.8 and 1.2
-    value = pdp(s, shell, nsamples=30_000, seed=3).value
+    value = pdp(s, shell, nsamples=30_000, seed=3, tau="band").value
     points = np.concatenate([p for p, _ in sampling.sample_chunks(shell, 30_000, 3)])
     r = np.linalg.norm(points, axis=1)
     expected = np.minimum(np.abs(r - 0.8), np.abs(r - 1.2)).mean()
     assert value == pytest.approx(expected, rel=1e-10)
     assert ideal_surface_area(s, shell) == pytest.approx(4 * math.pi * (0.64 + 1.44), rel=1e-12)
-    assert vp(s, shell, relative=True).value == pytest.approx(
+    assert vp(s, shell, relative=True, tau="band").value == pytest.approx(
         (shell.enclosed_volume() - 4 / 3 * math.pi * (1.2 ** 3 - 0.8 ** 3))
         / (4 / 3 * math.pi * (1.2 ** 3 - 0.8 ** 3)), rel=1e-9)
 

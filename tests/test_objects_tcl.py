@@ -132,10 +132,9 @@ def test_volume_from_function(interp):
     assert interp.eval("vol0 voxelWidth") == repr(3.0 / 63)
     assert interp.eval("vol0 world") == "{-1.5 -1.5 -1.5} {1.5 1.5 1.5}"
     assert interp.eval("vol0 range") == "0.0 255.0"
-    x = np.linspace(-1.5, 1.5, 64)
-    vmin = float((x ** 2).min() * 3 - 1)
-    assert interp.eval("vol0 scale") == f"{vmin!r} 5.75"
-    assert interp.eval("vol0 value {1.5 1.5 1.5}") == "255.0"
+    # Bytes run down from sph0's own max (byte 0) to its min (byte 255), design note 6.
+    assert interp.eval("vol0 scale") == "5.75 -1.0"
+    assert interp.eval("vol0 value {1.5 1.5 1.5}") == "0.0"
     assert interp.eval("vol0 value {2 0 0}") == "0.0"     # outside: bad
     assert interp.eval("vol0 bad -1") == "-1.0"
     assert interp.eval("vol0 value {2 0 0}") == "-1.0"

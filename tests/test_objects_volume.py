@@ -39,9 +39,23 @@ def test_float_sampling_matches_numpy_grid():
     assert vol.scale is None
 
 
-def test_byte_quantization_is_section_2_2():
+def test_byte_quantization_runs_down_from_the_functions_own_range():
+    """Design note 6: v' = 255 − floor((v − min)/(max − min) · 255), min and max the sphere's own."""
     s = Sphere(radius=1.0, point=(0.1, -0.2, 0.0), world=WORLD)
     vol = Volume.from_function(s, (22, 21, 20), "byte")
+    ref, _ = grid_values(WORLD, 20, 21, 22, sphere_formula)
+    fmin, fmax = s.min(), s.max()
+    assert fmin == -1.0  # the centre lies in the world: F's minimum is −r²
+    expected = np.array([min(255, max(0, 255 - math.floor((v - fmin) / (fmax - fmin) * 255)))
+                         for v in ref.ravel()], dtype=np.uint8).reshape(ref.shape)
+    np.testing.assert_array_equal(vol.data, expected)
+    assert vol.scale == (fmax, fmin)  # the values of byte 0 and byte 255
+    assert vol.to_function_units(255) == fmin and vol.to_function_units(0) == fmax
+
+
+def test_byte_quantization_is_section_2_2_as_an_option():
+    s = Sphere(radius=1.0, point=(0.1, -0.2, 0.0), world=WORLD)
+    vol = Volume.from_function(s, (22, 21, 20), "byte", quantize="up")
     ref, _ = grid_values(WORLD, 20, 21, 22, sphere_formula)
     fmin, fmax = ref.min(), ref.max()
     # v' = floor((v − min)/(max − min) · N), N = 255, written out per element.

@@ -206,9 +206,9 @@ def test_file_errors_use_tcl_wording(interp, before, files):
         assert assert_clean_error(interp, before, script) == message
 
 def test_a_vdf_description_with_a_bogus_scale_is_a_plain_vdf(interp, before, tmp_path):
-    # rqs writes "rqs scale=MIN,MAX" into the 80-character string (finite, MIN <= MAX);
-    # anything else there is someone's text, not a quantization range.
-    for text in (b"rqs scale=nan,nan", b"rqs scale=abc,def", b"rqs scale=3,1", b"rqs scale=1e400,2"):
+    # rqs writes "rqs scale=V0,V255" into the 80-character string (two finite values, V0 > V255
+    # for downward bytes); anything else there is someone's text, not a quantization scale.
+    for text in (b"rqs scale=nan,nan", b"rqs scale=abc,def", b"rqs scale=1,inf", b"rqs scale=1e400,2"):
         path = tmp_path / "bogus.vdf"
         header = struct.pack(">I80s3i6f2i", 0xFEEDBEEF, text, 2, 2, 2, 0, 0, 0, 1, 1, 1, 0, 0)
         path.write_bytes(header + bytes(range(8)))
@@ -418,7 +418,7 @@ def test_bad_arguments(interp, before, script, fragment):
 def test_an_error_names_the_valid_options(interp, before):
     # Unknown options list the valid ones, Tcl style.
     message = assert_clean_error(interp, before, "march vol0 -lo 1 -bogus")
-    assert message == 'bad option "-bogus": must be -high, -low, or -status'
+    assert message == 'bad option "-bogus": must be -close, -high, -low, or -status'
     message = assert_clean_error(interp, before, "fsphere -colour red")
     assert message == 'bad option "-colour": must be -point, -radius, or -world'
 

@@ -102,7 +102,7 @@ def test_every_widget_subcommand_has_help_matching_its_usage(interp, make, kind)
 
 def test_help_for_a_command_gives_synopsis_options_defaults_result_example(interp):
     text = interp.eval("help march")
-    assert text.splitlines()[0] == "march volumeName ?-low value? ?-high value? ?-status?"
+    assert text.splitlines()[0] == "march volumeName ?-low value? ?-high value? ?-status? ?-close?"
     assert "-low value" in text and "(default 0)" in text and "(default 255)" in text
     assert "Result: " in text and "Example: march vol0" in text
     from rqs.modules import help

@@ -15,7 +15,8 @@ def interp():
     interp = make_interp("rqs", [])
     interp.eval("load_module track.so InstallTrack")
     interp.eval("fsphere -radius 1.0 -point {0 0 0} -world {-1.5 -1.5 -1.5} {1.5 1.5 1.5}")
-    interp.eval("volume byte 20 20 20 -function sph0")
+    # Sec. 2.2's upward bytes: levels 0..40 are the sphere's inside.
+    interp.eval("volume byte 20 20 20 -function sph0 -quantize up")
     return interp
 
 
@@ -29,7 +30,7 @@ def test_track_returns_a_quad_mesh(interp):
     assert interp.eval("track vol0 -low 0 -high 40") == "surf0"
     surface = registry(interp).get("surf0")
     volume = registry(interp).get("vol0")
-    assert surface.faces.shape[1] == 4 and surface.normals is None
+    assert surface.faces.shape[1] == 4 and surface.normals.shape == surface.vertices.shape
     assert surface.volume is volume
     assert (float(interp.eval("slow surf0")), float(interp.eval("shigh surf0"))) == (0.0, 40.0)
     expect = track(volume, 0, 40)
@@ -56,7 +57,7 @@ def test_status_and_empty_band(interp):
     interp.stderr = io.StringIO()
     name = interp.eval("track vol0 -low 300 -high 400 -status")
     assert interp.eval(f"lindex [lindex [mstats {name}] 1] 1") == "0"
-    assert "track: 0 faces on the seed's surface" in interp.stderr.getvalue()
+    assert "track: 0 faces kept" in interp.stderr.getvalue()
 
 
 @pytest.mark.parametrize("script, message", [
@@ -70,7 +71,9 @@ def test_status_and_empty_band(interp):
     ("track vol0 -seed {1.5 2 3}", "expected a voxel {x y z} of integers"),
     ("track vol0 -seed {20 0 0}", r"seed voxel \{20 0 0\} is outside the grid"),
     ("track vol0 -low 0 -high 40 -seed {0 0 0}", r"seed voxel \{0 0 0\} is not inside the band"),
-    ("track vol0 -bogus", 'bad option "-bogus": must be -high, -low, -normals, -seed, or -status'),
+    ("track vol0 -bogus", ('bad option "-bogus": must be -all, -close, -high, -low, -normals, '
+                           '-seed, or -status')),
+    ("track vol0 -all -seed {10 10 10}", "-seed and -all cannot be given together"),
 ])
 def test_bad_input(interp, script, message):
     before = surfaces(interp)
@@ -100,7 +103,8 @@ def test_two_sheet_hyperboloid_from_the_shell_gives_one_sheet():
     interp.eval("hyperboloid -radius 1.0 -height 1.0 -world {-2 -2 -2} {2 2 2}")
     interp.eval("volume float 33 33 33 -function hyp0")
     # F = x² + y² − z² <= −0.5: the insides of both sheets (z < −0.7 and z > 0.7).
-    tracked = registry(interp).get(interp.eval("track vol0 -low -100 -high -0.5"))
+    # The sheets are the same size: the first in scan order; -close keeps its box faces.
+    tracked = registry(interp).get(interp.eval("track vol0 -low -100 -high -0.5 -close"))
     marched = registry(interp).get(interp.eval("march vol0 -low -100 -high -0.5"))
     data = registry(interp).get("vol0").data
     inside = (data >= -100) & (data <= -0.5)

@@ -86,7 +86,9 @@ def test_sphere_face_count():
 
 def test_block_touching_the_grid_edge_is_closed_by_the_edge():
     data = np.ones((3, 4, 5))
-    surface = track_array(data, low=0.0, high=255.0)
+    # Every face lies on the box: none by default, all with close (design note 15).
+    assert track_array(data, low=0.0, high=255.0).polygon_count == 0
+    surface = track_array(data, low=0.0, high=255.0, close=True)
     assert surface.polygon_count == 2 * (3 * 4 + 4 * 5 + 3 * 5)
     check_closed_and_oriented(surface, 60)
 
@@ -100,8 +102,9 @@ def test_two_sheet_hyperboloid_gives_one_sheet():
     ones, n = ndimage.label(inside, SIX)
     assert n == 2
     h = g[1] - g[0]
+    # The sheets are the same size: the first in scan order; close keeps its box faces.
     surface = track_array(data, spacing=(h, h, h), origin=(-2.0, -2.0, -2.0),
-                          low=-100.0, high=-0.5)
+                          low=-100.0, high=-0.5, close=True)
     total = boundary_face_count(inside)
     lower = boundary_face_count(ones == ones[0, 14, 14])
     assert surface.polygon_count == lower == total // 2
@@ -136,10 +139,11 @@ def test_tracked_surface_is_the_boundary_between_the_seed_components():
     rng = np.random.default_rng(7)
     data = ndimage.gaussian_filter(rng.random((18, 19, 20)), 1.2)
     inside = data > np.median(data)
-    surface = track_array(data, low=float(np.median(data)) + 1e-12, high=np.inf)
-    # The default seed: the −z face of the first 1-voxel in scan order; below it is
-    # the outside or a 0-voxel.
+    # Seeded at the first 1-voxel in scan order, whose −z face is a boundary face
+    # (below it is the outside or a 0-voxel); closed by the box's faces.
     first = np.unravel_index(np.flatnonzero(inside)[0], inside.shape)
+    surface = track_array(data, low=float(np.median(data)) + 1e-12, high=np.inf,
+                          seed=first[::-1], close=True)
     padded = np.pad(inside, 1)
     ones, _ = ndimage.label(padded, SIX)
     zeros, _ = ndimage.label(~padded, EIGHTEEN)
@@ -153,7 +157,9 @@ def test_seed_follows_an_interior_voxel_down():
     data = np.zeros((6, 5, 5))
     data[1:5, 1:4, 1:4] = 1.0
     data[0:2, 0, 0] = 1.0                          # a second, separate piece
-    assert track_array(data, low=0.5, high=2).polygon_count == 10
+    # By default the largest piece, the block; the small one through its seed.
+    assert track_array(data, low=0.5, high=2).polygon_count == 66
+    assert track_array(data, low=0.5, high=2, seed=(0, 0, 1), close=True).polygon_count == 10
     block = track_array(data, low=0.5, high=2, seed=(2, 2, 3))    # interior voxel
     assert block.polygon_count == boundary_face_count(data[1:5, 1:4, 1:4] > 0)
     with pytest.raises(InputError, match="not inside the band"):
@@ -166,7 +172,9 @@ def test_empty_band_and_nan():
     data = np.zeros((5, 5, 5))
     assert track_array(data, low=1.0, high=2.0).polygon_count == 0
     data[2, 2, 2] = np.nan
-    surface = track_array(data, low=-1.0, high=1.0)      # NaN is a 0-voxel: a cavity
+    # NaN is a 0-voxel: a cavity, the only surface off the box's faces.
+    assert track_array(data, low=-1.0, high=1.0).polygon_count == 6
+    surface = track_array(data, low=-1.0, high=1.0, close=True)
     assert surface.polygon_count == 6 * 25
     inner = track_array(data, low=-1.0, high=1.0, seed=(2, 2, 3))
     assert inner.polygon_count == 6 and inner.enclosed_volume() == pytest.approx(-1.0)
@@ -178,7 +186,7 @@ def test_normals_from_grey_levels_point_outward():
     data = x * x + y * y + z * z
     h = g[1] - g[0]
     surface = track_array(data, spacing=(h, h, h), origin=(-1.2, -1.2, -1.2),
-                          low=0.0, high=0.8, normals=True)
+                          low=0.0, high=0.8)
     assert np.allclose(np.linalg.norm(surface.normals, axis=1), 1.0)
     radial = np.einsum("ij,ij->i", surface.normals, surface.vertices)
     radial /= np.linalg.norm(surface.vertices, axis=1)

@@ -17,10 +17,12 @@ paired by the overlap of the regions they enclose:
    decreasing overlap, each contour at most once: a one-to-one matching.
 
 Branching policy: where one contour above meets two below (or the
-reverse), the pair with the larger overlap is tiled or lofted; the other
-contour is left without a partner across that gap, so the surface stays
-open there, as it does at the first and last contour of an object (no end
-caps, as in the dissertation).  Nothing is merged or split.
+reverse), match_volume keeps the pair with the larger overlap (splcon lofts
+chains of such pairs); the other contour is left without a partner across
+that gap, so the surface stays open there, as it does at the first and last
+contour of an object.  tricon uses partner_pairs instead, which keeps every
+contour with the one it overlaps most, so a contour that branches is divided
+among its branches (rqs.algorithms.tiling).
 """
 
 import numpy as np
@@ -147,3 +149,27 @@ def chains(slices, matches):
                 run.append(successor[run[-1]])
             result.append(run)
     return result
+
+
+def partner_pairs(lower, upper):
+    """Pairs (a, b) for tricon: each contour with the one it overlaps most on the other slice.
+
+    lower, upper: slice_regions of two adjacent slices.  Every contour that
+    overlaps a same-orientation contour across the gap is in at least one
+    pair; where a contour branches (several contours on the other slice
+    overlap it most) it is in several, and tricon divides it among them.
+    Ties go to the smaller index.  Sorted.
+    """
+    (inc_l, outer_l), (inc_u, outer_u) = lower, upper
+    if inc_l.shape[1] == 0 or inc_u.shape[1] == 0:
+        return []
+    overlap = (inc_l.T @ inc_u).tocoo()
+    keep = (outer_l[overlap.row] == outer_u[overlap.col]) & (overlap.data > 0)
+    rows, cols, counts = overlap.row[keep], overlap.col[keep], overlap.data[keep]
+    pairs = set()
+    for ends, other in ((rows, cols), (cols, rows)):
+        order = np.lexsort((other, -counts, ends))  # per contour: largest overlap first
+        first = np.r_[True, ends[order][1:] != ends[order][:-1]]
+        best = order[first]
+        pairs.update(zip(rows[best].tolist(), cols[best].tolist()))
+    return sorted(pairs)

@@ -58,7 +58,7 @@ def march_array(data, spacing=(1.0, 1.0, 1.0), origin=(0.0, 0.0, 0.0), low=DEFAU
     """
     import numpy as np
 
-    from rqs.algorithms.native.march import marching_cubes   # C where built, else numpy
+    from rqs.algorithms.native.march import marching_cubes  # C where built, else numpy
     from rqs.objects.surface import MeshSurface
 
     vertices, faces, nrm, band = marching_cubes(
@@ -67,7 +67,41 @@ def march_array(data, spacing=(1.0, 1.0, 1.0), origin=(0.0, 0.0, 0.0), low=DEFAU
                        low=low, high=high, volume=volume)
 
 
-def march(volume, low=DEFAULT_LOW, high=DEFAULT_HIGH, *, normals=True, progress=None):
+def close_with_box(data, spacing, origin, low, high, *, normals=True, progress=None,
+                   volume=None):
+    """Marching cubes closed by the box's faces (march -close, design note 15).
+
+    The grid is padded with a layer of NaN nodes (outside every band), so the
+    surface closes half a cell outside the box; each vertex on an edge to the
+    padding is then moved along that edge onto the box, which puts it on the
+    border node itself.  The closing triangles lie in the box's faces, cover
+    exactly the band's region there (the marching squares of the face's
+    nodes) and share their rim vertices with the surface: the mesh is closed.
+    Normals are the data's own gradient at the moved vertices.
+    """
+    import numpy as np
+
+    from rqs.algorithms.normals import index_coordinates, outward_normals
+    from rqs.objects.surface import area_weighted_normals
+
+    data = np.asarray(data)
+    spacing = np.asarray(spacing, dtype=np.float64)
+    origin = np.asarray(origin, dtype=np.float64)
+    work = np.float64 if data.dtype == np.float64 else np.float32
+    padded = np.pad(data.astype(work), 1, constant_values=np.nan)
+    surface = march_array(padded, spacing, origin - spacing, low, high, normals=False,
+                          progress=progress, volume=volume)
+    top = origin + (np.array(data.shape[::-1]) - 1) * spacing
+    surface.vertices = np.clip(surface.vertices, origin, top)
+    if normals:
+        index = index_coordinates(surface.vertices, spacing, origin)
+        surface.normals = outward_normals(data, index, spacing, surface.vertex_band,
+                                          area_weighted_normals(surface.vertices, surface.faces))
+    return surface
+
+
+def march(volume, low=DEFAULT_LOW, high=DEFAULT_HIGH, *, normals=True, close=False,
+          progress=None):
     """Marching-cubes isosurface of the band low <= F <= high (Sec. 3.1, Eq. 3.1).
 
     Each grid edge from an inside node Va to an outside node Vb gets one
@@ -84,6 +118,9 @@ def march(volume, low=DEFAULT_LOW, high=DEFAULT_HIGH, *, normals=True, progress=
         ±inf opens the band at that end.
     normals : bool
         Outward unit vertex normals from the central-difference gradient.
+    close : bool
+        Close the surface with the box's faces (close_with_box); by default
+        it ends at the box.
     progress : callable, optional
         ``progress(done_layers, total_layers)`` (rqs.progress).
 
@@ -99,5 +136,6 @@ def march(volume, low=DEFAULT_LOW, high=DEFAULT_HIGH, *, normals=True, progress=
     """
     check_band(low, high)
     data, spacing, origin = volume_arrays(volume)
-    return march_array(data, spacing, origin, low, high, normals=normals, progress=progress,
-                       volume=owner(volume))
+    build = close_with_box if close else march_array
+    return build(data, spacing, origin, low, high, normals=normals, progress=progress,
+                 volume=owner(volume))

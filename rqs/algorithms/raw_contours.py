@@ -2,13 +2,21 @@
 
 Each slice's closed isocurves of the band low <= v <= high (marching
 squares, rqs.algorithms.contours) become line loops of a mesh surface; no
-faces join them ("this command does not create a surface").
+faces join them ("this command does not create a surface").  Each point
+carries the volume's outward grey-level gradient as its normal.
 """
 
 import numpy as np
 
 from rqs.algorithms.contours import volume_contours
-from rqs.algorithms.threshold import DEFAULT_HIGH, DEFAULT_LOW, check_band, owner
+from rqs.algorithms.normals import index_coordinates, outward_normals
+from rqs.algorithms.threshold import (
+    DEFAULT_HIGH,
+    DEFAULT_LOW,
+    check_band,
+    owner,
+    volume_arrays,
+)
 
 
 def rawcon(volume, low=DEFAULT_LOW, high=DEFAULT_HIGH, *, npts=0, spacing=None, origin=None,
@@ -48,5 +56,8 @@ def rawcon(volume, low=DEFAULT_LOW, high=DEFAULT_HIGH, *, npts=0, spacing=None, 
         loops = [np.arange(s, s + len(c)) for s, c in zip(starts, curves)]
     else:
         vertices, band, loops = np.zeros((0, 3)), np.zeros(0, dtype=np.int8), []
-    return MeshSurface(vertices, loops=loops, vertex_band=band, low=low, high=high,
-                       volume=owner(volume))
+    data, spacing, origin = volume_arrays(volume, spacing, origin)
+    normals = outward_normals(data, index_coordinates(vertices, spacing, origin), spacing, band,
+                              np.zeros_like(vertices))
+    return MeshSurface(vertices, loops=loops, normals=normals, vertex_band=band, low=low,
+                       high=high, volume=owner(volume))

@@ -1,7 +1,7 @@
 """tricon: contour triangulation of Ganapathy and Dennehy (Sec. 3.3, App. C.3).
 
-Contours on adjacent slices (paired by rqs.algorithms.contour_match) are
-joined by elementary tiles (definition 3.3): a triangle made of one contour
+Contours on adjacent slices (paired by rqs.algorithms.contour_match, a
+contour that branches divided among its partners) are joined by elementary tiles (definition 3.3): a triangle made of one contour
 segment and two spans to a point on the other contour.  Walking both
 contours from aligned starting points, with Phi_l and Phi_u the normalised
 arc length travelled so far and phi_i, phi_j the normalised lengths of the
@@ -20,17 +20,29 @@ segment lies in exactly one tile and each span is the left span of one
 tile and the right span of the next, the two constraints of Sec. 3.3.1.
 
 The first and last contours of an object are not capped (as the
-dissertation's implementation; the open poles of Fig. 6.4).
+dissertation's implementation; the open poles of Fig. 6.4), and nothing lies
+on the box's sides, unless close=True (design note 15).
+
+Branching (issue 12).  Pairing contours one to one and tiling a contour
+whole against one of its branches made tiles run across the slab (on an MR
+brain, band 190..255, tricon's area was 2.57 times the ideal: 184 of 524
+pairs sat at a split or merge and held 90% of the tiled area).  Now a
+contour is divided among its partners by nearest point, each portion tiled
+with its own partner (brain: 1.69, march 0.93).  Eq. 3.2's walk by
+normalised arc length still assumes adjacent contours of similar shape
+(Sec. 3.3); on long wiggly contours it drifts (a shortest-span walk would
+give the brain 1.36).
 """
 
 import numpy as np
 
-from rqs.algorithms.contour_match import match_volume
+from rqs.algorithms.contour_match import partner_pairs, slice_regions
 from rqs.algorithms.contours import (
     best_start,
     check_npts,
+    resample_band,
+    resample_closed,
     volume_contours_index,
-    world_contours,
 )
 from rqs.algorithms.threshold import (
     DEFAULT_HIGH,
@@ -82,61 +94,196 @@ def nearest_vertex_at(curve, fraction):
     return int(np.argmin(np.minimum(gap, 1.0 - gap)))
 
 
+def wall_points(curve, values, low, high, resampled):
+    """Points of a slice contour (index x, y) that the slice's padding put on the grid's edge.
+
+    Such points close a contour that leaves the grid along the box's side
+    (rqs.algorithms.contours); they are not on the isosurface.  A point found
+    by marching squares is one when it sits on a border node whose value lies
+    strictly inside the band (an isosurface crossing there would need the
+    value to equal a band end); a resampled point when it lies on the border.
+    """
+    ny, nx = values.shape
+    x, y = curve[:, 0], curve[:, 1]
+    border = (x == 0) | (x == nx - 1) | (y == 0) | (y == ny - 1)
+    if resampled:
+        return border
+    node = border & (x == np.round(x)) & (y == np.round(y))
+    v = values[np.round(y[node]).astype(np.int64), np.round(x[node]).astype(np.int64)]
+    wall = np.zeros(len(curve), dtype=bool)
+    wall[node] = (v > low) & (v < high)
+    return wall
+
+
+def portions(points, partners):
+    """Divide a closed contour among the contours it continues as across a gap.
+
+    points: (K, 3) the contour; partners: list of (M_i, 3) contours on the
+    other slice.  Each point goes to its nearest partner (in x, y); a run of
+    points with the same partner, with the first point of the next run, is an
+    arc, and a partner's portion is its arcs in order: a closed polygon whose
+    closing edges are chords across the contour.  Returns (portions, hub):
+    portions[i] the local indices of partner i's portion (None if it got no
+    point), hub the cycles of run starts that the chords form where more than
+    two meet, to be filled with triangles so the cut closes.
+    """
+    if len(partners) == 1:
+        return [np.arange(len(points))], []
+    from scipy.spatial import cKDTree
+
+    owner_of = np.repeat(np.arange(len(partners)), [len(p) for p in partners])
+    _, nearest = cKDTree(np.concatenate(partners)[:, :2]).query(points[:, :2])
+    label = owner_of[nearest]
+    starts = np.flatnonzero(label != np.roll(label, 1))
+    if len(starts) == 0:
+        return [np.arange(len(points)) if i == label[0] else None
+                for i in range(len(partners))], []
+    arcs = {}
+    for s, e in zip(starts, np.roll(starts, -1)):  # an arc runs to the next run's start
+        arcs.setdefault(int(label[s]), []).append((int(s), int(e)))
+    result, chord = [None] * len(partners), {}
+    for i, runs in arcs.items():
+        result[i] = np.concatenate([np.arange(s, e + (len(points) if e <= s else 0) + 1)
+                                    % len(points) for s, e in runs])
+        for (_, e), (s, _) in zip(runs, runs[1:] + runs[:1]):
+            chord[e] = s
+    # Each run start ends one chord and begins another: the chords form cycles.
+    hub, seen = [], set()
+    for first in chord:
+        if first in seen:
+            continue
+        cycle = [first]
+        seen.add(first)
+        while chord[cycle[-1]] not in seen:
+            cycle.append(chord[cycle[-1]])
+            seen.add(cycle[-1])
+        if len(cycle) >= 3:
+            hub.append(cycle)
+    return result, hub
+
+
+def fan(cycle, reverse):
+    """Triangles (c0, c_k, c_k+1) filling a closed polygon of vertex indices; reverse flips them."""
+    c = np.asarray(cycle, dtype=np.int64)
+    k = np.arange(1, len(c) - 1)
+    tris = np.stack([np.full(len(k), c[0]), c[k], c[k + 1]], axis=1)
+    return tris[:, [0, 2, 1]] if reverse else tris
+
+
 def tricon(volume, low=DEFAULT_LOW, high=DEFAULT_HIGH, *, npts=0, spacing=None, origin=None,
-           progress=None):
+           close=False, progress=None):
     """Triangles tiling the slice contours of a volume (Ganapathy and Dennehy, Eq. 3.2).
 
-    Contours on adjacent slices are paired by overlap of their enclosed
-    regions (contour_match); each pair is joined by elementary tiles chosen
-    so the normalised arc lengths travelled on both contours stay level.
-    The upper contour of a pair starts at the vertex best aligned with the
-    lower contour's start (rqs.algorithms.contours.best_start).  No end caps.
+    Each contour is paired with the contour it overlaps most on the next
+    slice, and with every contour there that overlaps it most
+    (contour_match.partner_pairs).  A contour with several partners (a
+    branching: one contour becomes two) is divided among them by nearest
+    point (portions) and each portion is tiled with its partner; the chords of
+    the cut close it.  Each pair is joined by elementary tiles chosen so the
+    normalised arc lengths travelled on both stay level, the upper contour
+    starting at the vertex best aligned with the lower one's start
+    (rqs.algorithms.contours.best_start).
+
+    By default no surface lies on the box's sides (design note 15): tiles
+    touching a point the slice's padding put on the grid's edge are dropped,
+    and a contour with no partner above or below is left open there (no end
+    caps, Fig. 6.4).  close=True keeps those tiles and caps every open end with
+    a fan from the contour's centroid: a closed mesh.
 
     Parameters
     ----------
-    volume, low, high, spacing, origin, progress
-        As for rawcon: a Volume or an array data[z, y, x] (with `spacing`
-        (dx, dy, dz) and `origin` in world units), the band in its units,
-        ``progress(done_slices, depth)`` while the contours are found.
+    volume : Volume or (nz, ny, nx) ndarray
+        A Volume, or an array data[z, y, x] with optional `spacing`
+        (dx, dy, dz) and `origin` (x0, y0, z0) in world units.
+    low, high : float
+        The band low <= v <= high, in the volume's units.
     npts : int
         0 keeps the contours as found, K >= 3 resamples each to K points
         uniform in arc length.
+    close : bool
+        Close the surface with the box's sides and end caps.
+    progress : callable, optional
+        ``progress(done_slices, depth)`` while the contours are found (rqs.progress).
 
     Returns
     -------
     MeshSurface
-        Triangles in world units; contours with no partner are dropped.
+        Triangles in world units with outward vertex normals from the
+        volume's grey-level gradient (rqs.algorithms.normals); contours in no
+        tile are dropped.
     """
-    from rqs.objects.surface import MeshSurface
+    from rqs.algorithms.normals import outward_normals
+    from rqs.objects.surface import MeshSurface, area_weighted_normals
 
     check_band(low, high)
     check_npts(npts)
     data, spacing, origin = volume_arrays(volume, spacing, origin)
     slices, slice_bands = volume_contours_index(data, low, high, progress, bands=True)
-    matches = match_volume(slices, data.shape[1:])
-    world, per_slice_bands = world_contours(slices, slice_bands, npts, spacing, origin)
-    bands = [b for slice_bands in per_slice_bands for b in slice_bands]
-    offsets, vertices, count = {}, [], 0
-    for z, curves in enumerate(world):
-        for i, c in enumerate(curves):
-            offsets[(z, i)] = count
-            vertices.append(c)
-            count += len(c)
-    faces = []
-    for z, pairs in enumerate(matches):
+    regions = [slice_regions(curves, data.shape[1:]) for curves in slices]
+    index, bands, walls, ids, count = [], [], [], {}, 0
+    for z, (curves, curve_bands) in enumerate(zip(slices, slice_bands)):
+        if npts:
+            curve_bands = [resample_band(c, b, npts) for c, b in zip(curves, curve_bands)]
+            curves = [resample_closed(c, npts) for c in curves]
+        for i, (curve, band) in enumerate(zip(curves, curve_bands)):
+            ids[(z, i)] = np.arange(count, count + len(curve))
+            count += len(curve)
+            index.append(np.column_stack([curve, np.full(len(curve), float(z))]))
+            bands.append(band)
+            walls.append(wall_points(curve, data[z], low, high, bool(npts)))
+    index = np.concatenate(index) if index else np.zeros((0, 3))
+    band = np.concatenate(bands) if bands else np.zeros(0, dtype=np.int8)
+    wall = np.concatenate(walls) if walls else np.zeros(0, dtype=bool)
+    vertices = origin + index * spacing
+    faces, tiled_up, tiled_down = [], set(), set()
+    for z in range(len(slices) - 1):
+        pairs = partner_pairs(regions[z], regions[z + 1])
+        above, below = {}, {}
         for a, b in pairs:
-            lower, upper = world[z][a], world[z + 1][b]
-            start = nearest_vertex_at(upper, best_start(lower, upper))
-            tiles = tile_pair(lower, upper, start)
+            above.setdefault(a, []).append(b)
+            below.setdefault(b, []).append(a)
+            tiled_up.add((z, a))
+            tiled_down.add((z + 1, b))
+        part = {}
+        for (zc, c), others, up in ([((z, a), bs, True) for a, bs in above.items()]
+                                    + [((z + 1, b), as_, False) for b, as_ in below.items()]):
+            g = ids[(zc, c)]
+            zo = zc + 1 if up else zc - 1
+            pieces, hub = portions(vertices[g], [vertices[ids[(zo, o)]] for o in others])
+            for o, piece in zip(others, pieces):
+                part[(zc, c, o)] = None if piece is None else g[piece]
+            # A lower contour's tiles use its chords forward: the hub takes them backward.
+            faces.extend(fan(g[cycle], reverse=up) for cycle in hub)
+        for a, b in pairs:
+            lower, upper = part[(z, a, b)], part[(z + 1, b, a)]
+            if lower is None or upper is None:
+                continue
+            start = nearest_vertex_at(vertices[upper], best_start(vertices[lower], vertices[upper]))
+            tiles = tile_pair(vertices[lower], vertices[upper], start)
             n = len(lower)
             # Renumber: lower point i -> its global index, upper n + j likewise.
-            faces.append(np.where(tiles < n, tiles + offsets[(z, a)],
-                                  tiles - n + offsets[(z + 1, b)]))
-    vertices = np.concatenate(vertices) if vertices else np.zeros((0, 3))
-    band = np.concatenate(bands) if bands else np.zeros(0, dtype=np.int8)
+            faces.append(np.where(tiles < n, lower[np.minimum(tiles, n - 1)],
+                                  upper[np.maximum(tiles - n, 0)]))
     faces = np.concatenate(faces) if faces else np.zeros((0, 3), dtype=np.int64)
-    # Contours with no partner on either side are in no tile: drop their points.
+    if close:
+        caps, centres = [], []
+        for key, g in ids.items():
+            if (key in tiled_up) == (key in tiled_down):  # tiled on both sides, or alone
+                continue
+            centres.append(index[g].mean(axis=0))
+            ring = np.stack([np.full(len(g), count + len(caps)), g, np.roll(g, -1)], axis=1)
+            caps.append(ring if key in tiled_down else ring[:, [0, 2, 1]])
+            band = np.r_[band, band[g[0]]]
+        if caps:
+            index = np.vstack([index] + [c[None] for c in centres])
+            vertices = origin + index * spacing
+            faces = np.concatenate([faces] + caps)
+    elif len(faces):
+        faces = faces[~wall[faces].any(axis=1)]
+    # Contours in no tile (no partner, or only grid-edge points): drop their points.
     used, faces = np.unique(faces, return_inverse=True)
-    vertices, band, faces = vertices[used], band[used], faces.reshape(-1, 3)
-    return MeshSurface(vertices, faces, vertex_band=band, low=low, high=high,
+    faces = faces.reshape(-1, 3)
+    vertices, index, band = vertices[used], index[used], band[used].astype(np.int8)
+    normals = outward_normals(data, index, spacing, band, area_weighted_normals(vertices, faces))
+    return MeshSurface(vertices, faces, normals=normals, vertex_band=band, low=low, high=high,
                        volume=owner(volume))

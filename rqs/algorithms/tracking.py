@@ -2,21 +2,28 @@
 
 Voxels whose value lies in the band low <= v <= high are 1-voxels, the rest
 (and everything outside the grid) 0-voxels (Sec. 3.2.1; NaN is a 0-voxel).
-A boundary face lies between a 1-voxel and a 0-voxel.  Starting from a seed
-face, tracking collects every boundary face connected to it through shared
-edges, so the result is one closed surface: a two-sheet hyperboloid gives
-one sheet (Sec. 6.2.4), a hollow sphere the sheet that holds the seed.
+A boundary face lies between a 1-voxel and a 0-voxel.  Boundary faces
+connected through shared edges form closed surfaces ("pieces"); tracking
+from a seed face collects one of them: a two-sheet hyperboloid gives one
+sheet (Sec. 6.2.4), a hollow sphere one of its two sheets.
 
-The seed face is the Z̄ (−z) face of the first 1-voxel in scan order (x
-fastest, then y, then z), or, with seed (x, y, z), a boundary face of that
-voxel (node indices; details in rqs.algorithms._track_kernel.seed_face).
+Which piece (issue 12): by default the largest by area (on an MR brain the
+first voxel in scan order is a 26-face blob out of 331 pieces); ties go to
+the piece whose first face comes first in scan order (x fastest, then y,
+then z), so the two equal sheets of a two-sheet hyperboloid give the one at
+lower z.  seed (x, y, z) takes the piece holding a boundary face of that
+voxel (node indices; details in rqs.algorithms._track_kernel.seed_face);
+every=True keeps every piece.
+
+Box walls (design note 15): a face whose 0-voxel lies outside the grid lies
+on the voxel box (half a voxel outside the outermost nodes); such faces are
+dropped unless close=True, which keeps the closed surfaces.
 
 The result is a mesh of quadrilaterals on the node-centred voxel faces
 (Sec. 2.2.1): corners at node ± ½ spacing, shared between faces, each quad
-counter-clockwise seen from outside.  normals=True adds vertex normals from
-the grey-level gradient (the trilinear gradient at each voxel corner),
-turned to point outward.  Thresholds are in the volume's own units, as for
-march.
+counter-clockwise seen from outside, with vertex normals from the grey-level
+gradient (the trilinear gradient at each voxel corner), turned to point
+outward.  Thresholds are in the volume's own units, as for march.
 """
 
 import numpy as np
@@ -35,7 +42,8 @@ STAGES = 3  # progress(done, STAGES): boundary faces found, faces connected, qua
 
 
 def track_array(data, spacing=(1.0, 1.0, 1.0), origin=(0.0, 0.0, 0.0), low=DEFAULT_LOW,
-                high=DEFAULT_HIGH, *, normals=False, seed=None, progress=None, volume=None):
+                high=DEFAULT_HIGH, *, seed=None, every=False, close=False, progress=None,
+                volume=None):
     """Surface tracking on a plain array data[z, y, x]; returns a MeshSurface of quads.
 
     spacing is (dx, dy, dz) and origin the world position of node [0, 0, 0],
@@ -59,33 +67,40 @@ def track_array(data, spacing=(1.0, 1.0, 1.0), origin=(0.0, 0.0, 0.0), low=DEFAU
             kernel.seed_face(keys, padded if padded is not None
                              else np.zeros(np.array(data.shape) + 2, np.uint8), seed)
         report(progress, STAGES, STAGES)
-        return MeshSurface(np.zeros((0, 3)), np.zeros((0, 4), dtype=np.int64),
-                           normals=np.zeros((0, 3)) if normals else None,
-                           vertex_band=np.zeros(0, dtype=np.int8),
-                           low=low, high=high, volume=volume)
-    start = kernel.seed_face(keys, padded, seed)
+        return _empty(low, high, volume)
     neighbours = kernel.face_neighbours(keys, padded)
-    keys = keys[kernel.surface_component(keys, neighbours, start)]
+    wall = _wall_faces(keys, padded.shape)
+    if seed is not None:
+        keep = kernel.surface_component(keys, neighbours, kernel.seed_face(keys, padded, seed))
+    elif every:
+        keep = np.ones(len(keys), dtype=bool)
+    else:
+        keep = _largest_piece(keys, neighbours, wall & ~close, spacing)
     del neighbours
+    if not close:
+        keep &= ~wall
+    keys = keys[keep]
     report(progress, 2, STAGES)
+    if not len(keys):  # every face lay on the box
+        report(progress, STAGES, STAGES)
+        return _empty(low, high, volume)
     faces, lattice = kernel.face_quads(keys, padded.shape)
     vertices = origin + (lattice - 0.5) * spacing
     band = _vertex_band(data, keys, faces, padded.shape, len(vertices), low, high)
-    nrm = None
-    if normals:
-        nrm = _vertex_normals(data, keys, faces, lattice, spacing)
+    nrm = _vertex_normals(data, keys, faces, lattice, spacing)
     report(progress, STAGES, STAGES)
     return MeshSurface(vertices, faces, normals=nrm, vertex_band=band,
                        low=low, high=high, volume=volume)
 
 
-def track(volume, low=DEFAULT_LOW, high=DEFAULT_HIGH, *, normals=False, seed=None,
+def track(volume, low=DEFAULT_LOW, high=DEFAULT_HIGH, *, seed=None, every=False, close=False,
           progress=None):
-    """The closed boundary surface of the band region that holds the seed (Sec. 3.2).
+    """A boundary surface of the band's voxels, by surface tracking (Sec. 3.2).
 
     Voxels (node-centred boxes) with low <= v <= high are 1-voxels; the
-    boundary faces between 1- and 0-voxels that connect to the seed face
-    through shared edges form the surface, as quadrilaterals.
+    boundary faces between 1- and 0-voxels that connect through shared edges
+    form closed pieces, as quadrilaterals: the largest piece, the seed's, or
+    every piece; without close, less their faces on the voxel box.
 
     Parameters
     ----------
@@ -93,11 +108,13 @@ def track(volume, low=DEFAULT_LOW, high=DEFAULT_HIGH, *, normals=False, seed=Non
         The grid: a Volume, or an array data[z, y, x] on unit spacing at the origin.
     low, high : float
         The band, in the volume's units.
-    normals : bool
-        Outward unit vertex normals from the trilinear grey-level gradient.
     seed : (x, y, z) ints, optional
         A 1-voxel (node indices) whose boundary face starts the tracking;
-        default the first 1-voxel in scan order (x fastest).
+        default the largest piece (ties: the first in scan order, x fastest).
+    every : bool
+        Keep every piece (not with seed).
+    close : bool
+        Keep the faces on the voxel box, so each piece is closed.
     progress : callable, optional
         ``progress(done, 3)`` after each stage (rqs.progress).
 
@@ -105,19 +122,61 @@ def track(volume, low=DEFAULT_LOW, high=DEFAULT_HIGH, *, normals=False, seed=Non
     -------
     MeshSurface
         Quads in world units (corners at node ± ½ spacing), counter-clockwise
-        seen from outside; empty when no voxel is in the band.
+        seen from outside, with outward unit vertex normals from the trilinear
+        grey-level gradient; empty when no voxel is in the band.
 
     Raises
     ------
     ParameterError
         A NaN band end or low > high.
     InputError
-        A seed outside the grid or not inside the band.
+        A seed outside the grid or not inside the band; seed with every.
     """
     check_band(low, high)
+    if seed is not None and every:
+        raise InputError("a seed and every piece cannot be asked for together")
     data, spacing, origin = volume_arrays(volume)
-    return track_array(data, spacing, origin, low, high, normals=normals, seed=seed,
+    return track_array(data, spacing, origin, low, high, seed=seed, every=every, close=close,
                        progress=progress, volume=owner(volume))
+
+
+def _empty(low, high, volume):
+    from rqs.objects.surface import MeshSurface
+
+    return MeshSurface(np.zeros((0, 3)), np.zeros((0, 4), dtype=np.int64), normals=np.zeros((0, 3)),
+                       vertex_band=np.zeros(0, dtype=np.int8), low=low, high=high, volume=volume)
+
+
+def _wall_faces(keys, padded_shape):
+    """Faces whose 0-voxel lies outside the grid: they lie on the voxel box's sides."""
+    from rqs.algorithms._track_kernel import STEP
+
+    pz, py, px = padded_shape
+    voxel, d = np.divmod(keys, 6)
+    zi, rem = np.divmod(voxel, py * px)
+    yi, xi = np.divmod(rem, px)
+    outer = np.stack([xi, yi, zi], axis=1) + STEP[d]
+    return np.any((outer == 0) | (outer == np.array([px, py, pz]) - 1), axis=1)
+
+
+def _largest_piece(keys, neighbours, uncounted, spacing):
+    """Mask of the piece with the largest area, not counting `uncounted` faces.
+
+    The neighbour relation is symmetric and connected_components numbers the
+    pieces from face 0 up, so the first maximum is the piece whose first face
+    comes first in scan order.
+    """
+    from scipy.sparse import csr_matrix
+    from scipy.sparse.csgraph import connected_components
+
+    n = len(keys)
+    graph = csr_matrix((np.ones(4 * n, dtype=np.int8), neighbours.reshape(-1),
+                        np.arange(0, 4 * n + 1, 4)), shape=(n, n))
+    _, labels = connected_components(graph, directed=False)
+    dx, dy, dz = spacing
+    face_area = np.array([dy * dz, dy * dz, dx * dz, dx * dz, dx * dy, dx * dy])[keys % 6]
+    area = np.bincount(labels, weights=np.where(uncounted, 0.0, face_area))
+    return labels == int(np.argmax(area))
 
 
 def _vertex_band(data, keys, faces, padded_shape, nvertices, low, high):

@@ -57,6 +57,8 @@ class MeshEntry:
         self.normals = None
         if surface.normals is not None and len(surface.normals) == len(v):
             self.normals = surface.normals
+        elif len(surface.faces):
+            self.normals = surface.vertex_normals()  # lit by its area-weighted face normals
         self.fill = None
         self.lines = None
         self.expanded = None

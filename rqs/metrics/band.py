@@ -2,10 +2,16 @@
 
 A surface remembers the band [low, high] it was reconstructed with and the
 volume it came from; the metrics compare in the reference's units.  When that
-volume is a byte volume quantized from a function it keeps its (min, max)
-scale, and a byte level converts back to function units (design note 6):
-τ = min + level·(max − min)/255 (Volume.to_function_units).  A byte reference
-volume converts the other way.
+volume is a byte volume quantized from a function it keeps its scale
+(v0, v255), the function values of byte levels 0 and 255, and a byte level
+converts back to function units (design note 6): τ = v0 + level·(v255 − v0)/255
+(Volume.to_function_units).  A byte reference volume converts the other way.
+Bytes quantized downward (v0 > v255, RQS's scale) reverse the band's ends.
+
+What gsap, vp and pdp measure against (design note 10, `measured_band`): with
+a function reference, its own surface F = 0 by default, or F = τ for a given τ,
+or the band's isosurface ("band"); with a volume reference, its isosurface at
+the band.  ivp compares with the band's τ (Eq. 4.7).
 
 Which band ends make a surface: marching cubes puts a sheet at the low end
 only where some grid value lies below it, and at the high end only where some
@@ -14,7 +20,7 @@ gsap, the distance of pdp and the τ of ivp use: "active" ends.  A band with
 low = high is a single threshold τ.
 """
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
@@ -94,6 +100,18 @@ class Band:
         return (self.tau_low if self.active_low else None,
                 self.tau_high if self.active_high else None)
 
+    def at(self, tau):
+        """The band measured against F = tau: the ends the data cross move to tau.
+
+        With one crossed end the region keeps its side of tau; a band whose
+        two ends both make a sheet (a shell), or none, becomes the single level tau.
+        """
+        if self.single or self.active_low == self.active_high:
+            return replace(self, tau_low=tau, tau_high=tau, active_low=True, active_high=True)
+        if self.active_low:
+            return replace(self, tau_low=tau, tau_high=max(self.tau_high, tau))
+        return replace(self, tau_low=min(self.tau_low, tau), tau_high=tau)
+
 
 class NoBandError(ParameterError):
     """The surface has no threshold band (read from OBJ or STL) and none was given.
@@ -136,15 +154,36 @@ def resolve_band(reference, surface, low=None, high=None):
         source = reference
     tau_low = to_reference_units(low, source, reference)
     tau_high = to_reference_units(high, source, reference)
+    # A byte scale running downward (design note 6) reverses the ends.
+    reverse = tau_low > tau_high
+    if reverse:
+        tau_low, tau_high = tau_high, tau_low
     data_range = _source_range(source)
     if data_range is not None:
         data_min, data_max = data_range
         active_low, active_high = data_min < low, data_max > high
+        if reverse:
+            active_low, active_high = active_high, active_low
     else:
         ref_min, ref_max = reference_range(reference)
         active_low, active_high = ref_min < tau_low, ref_max > tau_high
     byte = source is not None and getattr(source, "dtype", None) == "byte"
     return Band(low, high, tau_low, tau_high, bool(active_low), bool(active_high), byte)
+
+
+def measured_band(reference, surface, tau=None):
+    """The Band that gsap, vp and pdp measure against (design note 10).
+
+    tau None: a function reference's own surface F = 0 (its `area`, App. A's
+    distances); a number: F = tau; "band": the band's isosurface.  A volume
+    reference is always measured at its isosurface on the band.
+    """
+    band = resolve_band(reference, surface)
+    if reference.kind == "volume" or (isinstance(tau, str) and tau == "band"):
+        return band
+    if isinstance(tau, str):
+        raise ParameterError(f'bad tau "{tau}": must be band or a number', "tau")
+    return band.at(0.0 if tau is None else float(tau))
 
 
 def _source_range(source):

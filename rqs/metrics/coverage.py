@@ -34,18 +34,26 @@ def check_mesh(surface, what):
 def coverage_slack(reference, surface):
     """How far a surface may reach beyond the reference's world.
 
-    A volume reference has values only inside its grid (outside it answers
-    `bad`), so it must cover the surface exactly.  An analytic function is
-    defined everywhere; its world is where the data were sampled, and a
-    reconstruction may overshoot the grid by less than a voxel (a spline lofted
-    through contours on the box's faces does), so one voxel of the surface's
-    volume is allowed.
+    An analytic function is defined everywhere; its world is where the data
+    were sampled, and a reconstruction may overshoot the grid by less than a
+    voxel (a spline lofted along the box's faces does), so one voxel of the
+    surface's volume is allowed.  A volume reference has values only inside
+    its grid, but track's voxel faces reach half a voxel past the outermost
+    nodes, so half a voxel is allowed there and such points are measured at
+    the nearest point of the box (clamp_to_world; issue 12).
     """
-    if reference.kind == "volume":
-        return 0.0
     volume = getattr(surface, "volume", None)
     spacing = getattr(volume, "spacing", None) if volume is not None else None
-    return float(np.max(spacing)) if spacing is not None else 0.0
+    voxel = float(np.max(spacing)) if spacing is not None else 0.0
+    return 0.5 * voxel if reference.kind == "volume" else voxel
+
+
+def clamp_to_world(reference, points):
+    """Points moved to the nearest point of a volume reference's world (a function: unchanged)."""
+    if reference.kind != "volume":
+        return points
+    world = np.asarray(reference.world, dtype=np.float64)
+    return np.clip(points, world[0], world[1])
 
 
 def check_covers(reference, surface, lo, hi):
@@ -56,7 +64,8 @@ def check_covers(reference, surface, lo, hi):
     lo = np.asarray(lo, dtype=np.float64)
     hi = np.asarray(hi, dtype=np.float64)
     if np.any(lo < world[0] - tol) or np.any(hi > world[1] + tol):
-        beyond = f" (by more than {slack:g}, a voxel)" if slack else ""
+        allowed = "half a voxel" if reference.kind == "volume" else "a voxel"
+        beyond = f" (by more than {slack:g}, {allowed})" if slack else ""
         raise CoverageError(
             f"the reference does not cover the surface: its world is "
             f"{_box_text(world[0], world[1])} but the surface reaches {_box_text(lo, hi)}"

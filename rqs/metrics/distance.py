@@ -21,12 +21,13 @@ colormap index in vertex_data["error_index"].
 import numpy as np
 
 from rqs.errors import InputError
-from rqs.metrics.band import resolve_band
+from rqs.metrics.band import measured_band
 from rqs.metrics.coverage import (
     check_covers,
     check_mesh,
     check_not_empty,
     check_surface,
+    clamp_to_world,
 )
 from rqs.metrics.montecarlo import (
     DEFAULT_SAMPLES,
@@ -56,14 +57,14 @@ class DistanceToReference:
 
     def __call__(self, points):
         if self.mesh is not None:
-            return self.mesh.distance(points)
+            return self.mesh.distance(clamp_to_world(self.reference, points))
         d = self.reference.distance(points, self.taus[0])
         for tau in self.taus[1:]:
             d = np.minimum(d, self.reference.distance(points, tau))
         return np.asarray(d, dtype=np.float64)
 
 
-def pdp(reference, surface, *, nsamples=DEFAULT_SAMPLES, seed=None, progress=None):
+def pdp(reference, surface, *, nsamples=DEFAULT_SAMPLES, seed=None, tau=None, progress=None):
     """Point distance preservation: the mean distance to the ideal surface (Sec. 4.2.3, Eq. 4.6).
 
     pdp = ∫∫ dist(I(u, v)) |∂I/∂u × ∂I/∂v| du dv / Area, estimated from
@@ -72,14 +73,17 @@ def pdp(reference, surface, *, nsamples=DEFAULT_SAMPLES, seed=None, progress=Non
     Parameters
     ----------
     reference : Function or Volume
-        The reference field F; dist is the distance to F = τ (the nearer
-        sheet of a two-ended band), or to a volume's isosurface mesh.
+        The reference field F; dist is the distance to its own surface F = 0
+        (App. A's distance functions), or to a volume's isosurface mesh.
     surface : MeshSurface or SplineSurface
         The reconstruction, with the band it was made with.
     nsamples : int
         N, 2 <= N <= 10⁹.
     seed : int, optional
         PCG64 seed (>= 0); a fresh one is drawn and reported when None.
+    tau : None, float or "band"
+        For a function reference: distance to F = 0 (None), to F = tau, or to
+        the band's isosurface (the nearer sheet of a two-ended band).
     progress : callable, optional
         ``progress(done_samples, nsamples)`` (rqs.progress).
 
@@ -97,7 +101,7 @@ def pdp(reference, surface, *, nsamples=DEFAULT_SAMPLES, seed=None, progress=Non
     """
     check_sampling(nsamples, seed)
     check_surface(reference, surface)
-    band = resolve_band(reference, surface)
+    band = measured_band(reference, surface, tau)
     return estimate(reference, surface, DistanceToReference(reference, band), band, nsamples, seed,
                     progress)
 
@@ -144,5 +148,5 @@ def pdp_image(reference, surface):
         min and max of the distances (world units).
     """
     verts = image_vertices(reference, surface)
-    dist = DistanceToReference(reference, resolve_band(reference, surface))
+    dist = DistanceToReference(reference, measured_band(reference, surface))
     return store_error_image(surface, dist(verts))

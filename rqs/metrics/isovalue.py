@@ -20,7 +20,7 @@ import numpy as np
 
 from rqs.errors import InputError, ParameterError
 from rqs.metrics.band import reference_range, require_band, resolve_band
-from rqs.metrics.coverage import check_surface
+from rqs.metrics.coverage import check_surface, clamp_to_world
 from rqs.metrics.distance import image_vertices, store_error_image
 from rqs.metrics.montecarlo import DEFAULT_SAMPLES, check_sampling, estimate
 
@@ -58,7 +58,8 @@ class IsovalueError:
             self.divisors = np.where(self.taus != 0.0, self.taus, self.range or 1.0)
 
     def __call__(self, points):
-        f = np.asarray(self.reference.value(points), dtype=np.float64)
+        f = np.asarray(self.reference.value(clamp_to_world(self.reference, points)),
+                       dtype=np.float64)
         if len(self.taus) == 1:
             # The common single-τ case without the where/compare passes: one
             # subtract and one multiply per sample (bench_metrics.py times ivp).

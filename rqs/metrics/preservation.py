@@ -10,9 +10,10 @@ Area_est is the reconstruction's area: Σ of its facets' areas for a mesh
 quadrature on each patch.  Volume_est is the volume a closed mesh encloses, by
 the divergence theorem: Σ (v₀ · (v₁ × v₂)) / 6 over triangles facing out of
 the band (the "pyramids" of Sec. 4.2.2); an open mesh encloses no volume
-(design note 11).  The ideal quantities are those of the reference isosurface
-F = τ, and of the band's region {τ_low ≤ F ≤ τ_high}, inside the world box of
-the surface's volume (ideal.py).
+(design note 11).  The ideal quantities are those of the real surface 𝓘 and
+of the band's region on its side, inside the world box of the surface's
+volume (ideal.py): for a function reference 𝓘 is its own surface F = 0, or
+F = τ with tau (band.measured_band); for a volume its isosurface at the band.
 
 Design note 10: by default the result is the plain difference estimate −
 exact; relative=True gives Eq. 4.2/4.4 and absolute=True Eq. 4.3/4.5 (which
@@ -21,7 +22,7 @@ is relative too, so absolute with or without relative is Eq. 4.3/4.5).
 
 from rqs.errors import InputError
 from rqs.metrics import ideal
-from rqs.metrics.band import resolve_band, world_box
+from rqs.metrics.band import measured_band, resolve_band, world_box
 from rqs.metrics.coverage import check_mesh, check_not_empty, check_surface
 from rqs.metrics.results import GsapResult, VpResult
 from rqs.metrics.sampling import is_parametric
@@ -93,21 +94,21 @@ def compare(estimate, exact, relative, absolute, what):
 
 
 def _global(name, result_type, estimate_fn, exact_fn, what, reference, surface, relative,
-            absolute):
+            absolute, tau):
     """The shared body of gsap and vp: measure, compare, check the value is finite."""
     import math
 
     check_not_empty(surface)
     estimate = estimate_fn(surface)
     check_surface(reference, surface)
-    exact = exact_fn(reference, surface)
+    exact = exact_fn(reference, surface, measured_band(reference, surface, tau))
     value, mode = compare(estimate, exact, relative, absolute, what)
     if not math.isfinite(value):
         raise InputError(f"{name} is not finite ({value})")
     return result_type(float(value), float(estimate), float(exact), mode)
 
 
-def gsap(reference, surface, *, relative=False, absolute=False):
+def gsap(reference, surface, *, relative=False, absolute=False, tau=None):
     """Global surface area preservation of a reconstruction (Sec. 4.2.1, Eq. 4.2-4.3).
 
     Parameters
@@ -121,6 +122,9 @@ def gsap(reference, surface, *, relative=False, absolute=False):
         (Area_est − Area_ideal) / Area_ideal (Eq. 4.2).
     absolute : bool
         |Area_est − Area_ideal| / Area_ideal (Eq. 4.3).
+    tau : None, float or "band"
+        What a function reference's ideal surface is: F = 0 (None, the
+        function's own surface), F = tau, or the band's isosurface.
 
     Returns
     -------
@@ -136,10 +140,10 @@ def gsap(reference, surface, *, relative=False, absolute=False):
         The reference's world does not hold the surface.
     """
     return _global("gsap", GsapResult, surface_area, ideal_surface_area, "surface area",
-                   reference, surface, relative, absolute)
+                   reference, surface, relative, absolute, tau)
 
 
-def vp(reference, surface, *, relative=False, absolute=False):
+def vp(reference, surface, *, relative=False, absolute=False, tau=None):
     """Volume preservation of a closed mesh (Sec. 4.2.2, Eq. 4.4-4.5).
 
     Parameters
@@ -152,6 +156,8 @@ def vp(reference, surface, *, relative=False, absolute=False):
         (Volume_est − Volume_ideal) / Volume_ideal (Eq. 4.4).
     absolute : bool
         |Volume_est − Volume_ideal| / Volume_ideal (Eq. 4.5).
+    tau : None, float or "band"
+        As gsap's: the region on the band's side of F = 0, of F = tau, or the band's.
 
     Returns
     -------
@@ -167,4 +173,4 @@ def vp(reference, surface, *, relative=False, absolute=False):
         The reference's world does not hold the surface.
     """
     return _global("vp", VpResult, enclosed_volume, ideal_enclosed_volume, "volume",
-                   reference, surface, relative, absolute)
+                   reference, surface, relative, absolute, tau)

@@ -163,6 +163,7 @@ volume type width height depth ?options?
     -resample  sample an oblique -file on the axis-aligned grid (default: refuse it)
     -series UID  the series of a DICOM directory holding several (default: its only one)
     -status  report the sampling's progress on stderr (default: at the prompt, from 256^3 nodes)
+    -quantize down|up  bytes from -function: down runs 255..0 from the function's own min to max (design note 6), up is Sec. 2.2 as printed, from the samples (default down)
     Result: a volume handle vol0, vol1, ...
     Example: volume byte 64 64 64 -function sph0
 <volume> name
@@ -211,7 +212,7 @@ volume type width height depth ?options?
     Example: vol0 range
 <volume> scale
     For a byte volume sampled from a function, the function values of bytes 0 and 255.
-    Result: {fmin fmax}, or empty
+    Result: {v0 v255}, or empty
     Example: vol0 scale
 <volume> bad ?value?
     Query or set the bad-voxel value.
@@ -315,20 +316,23 @@ meshwrite meshName fileName ?-format ply|obj|stl|vtp|vtk?
     Example: surf1 npatches
 
 == C.3 Reconstruction algorithms
-march volumeName ?-low value? ?-high value? ?-status?
+march volumeName ?-low value? ?-high value? ?-status? ?-close?
     Marching cubes (Sec. 3.1): the isosurface between inside (low <= v <= high) and outside.
     -low value  low end of the threshold band (default 0)
     -high value  high end of the band (default 255)
     -status  report progress on stderr
+    -close  close the surface with the box's faces (default: it ends at the box)
     Result: a mesh handle surf0, surf1, ...
     Example: march vol0 -low 0 -high 212
-track volumeName ?-low value? ?-high value? ?-status? ?-normals? ?-seed value?
+track volumeName ?-low value? ?-high value? ?-status? ?-normals? ?-seed value? ?-all? ?-close?
     Surface tracking (Sec. 3.2): the boundary faces of the inside voxels, as quadrilaterals.
     -low value  low end of the band (default 0)
     -high value  high end of the band (default 255)
     -status  report progress on stderr
-    -normals  add outward vertex normals
-    -seed value  a voxel {x y z} whose boundary face starts the tracking (default: all)
+    -normals  accepted; every mesh has outward vertex normals
+    -seed value  a voxel {x y z} whose piece is tracked (default: the largest piece)
+    -all  keep every piece
+    -close  keep the faces on the voxel box, closing each piece (default: dropped)
     Result: a mesh handle
     Example: track vol0 -low 0 -high 37 -normals
 rawcon volumeName ?-low value? ?-high value? ?-npts value? ?-status?
@@ -339,43 +343,48 @@ rawcon volumeName ?-low value? ?-high value? ?-npts value? ?-status?
     -status  report progress on stderr
     Result: a mesh handle of line loops
     Example: rawcon vol0 -low 0 -high 37
-tricon volumeName ?-low value? ?-high value? ?-npts value? ?-status?
+tricon volumeName ?-low value? ?-high value? ?-npts value? ?-status? ?-close?
     Contour triangulation (Sec. 3.3): the slices' contours tiled into triangles.
     -low value  low end of the band (default 0)
     -high value  high end of the band (default 255)
     -npts value  resample each contour to value points (default 0: as found)
     -status  report progress on stderr
+    -close  close with the box's sides and end caps (default: open)
     Result: a mesh handle
     Example: tricon vol0 -low 0 -high 37
-splcon volumeName ?-low value? ?-high value? ?-npts value? ?-status?
+splcon volumeName ?-low value? ?-high value? ?-npts value? ?-status? ?-close?
     Contour lofting (Sec. 3.4): B-spline contours lofted into a bicubic spline surface.
     -low value  low end of the band (default 0)
     -high value  high end of the band (default 255)
     -npts value  points per contour before fitting (default 25)
     -status  report progress on stderr
+    -close  close with the box's sides and end caps (default: open)
     Result: a spline handle
     Example: splcon vol0 -low 0 -high 37
 
 == C.4 Metrics
-gsap functionName surfaceName ?-relative? ?-abs? ?-status?
+gsap functionName surfaceName ?-relative? ?-abs? ?-tau band|value? ?-status?
     Global surface area preservation (Sec. 4.2.1): the area against the ideal surface's.
-    functionName is a function or a volume (its isosurface at the band).
+    functionName is a function (its own surface F = 0) or a volume (its isosurface at the band).
     -relative  (A_est - A_ideal) / A_ideal, Eq. 4.2 (default: A_est - A_ideal)
     -abs  the absolute value, Eq. 4.3
+    -tau band|value  a function's ideal surface is F = tau of the band, or F = value (default: F = 0)
     -status  report progress on stderr
     Result: gsap VALUE (%e)
     Example: gsap sph0 surf0 -relative
-vp functionName surfaceName ?-relative? ?-abs? ?-status?
+vp functionName surfaceName ?-relative? ?-abs? ?-tau band|value? ?-status?
     Volume preservation (Sec. 4.2.2): the enclosed volume against the ideal one.
     -relative  relative difference (default: the difference)
     -abs  the absolute value
+    -tau band|value  as gsap's (default: the band's side of F = 0)
     -status  report progress on stderr
     Result: vp VALUE (%e)
     Example: vp sph0 surf0 -relative
-pdp functionName surfaceName ?-nsamples N? ?-seed S? ?-status?
+pdp functionName surfaceName ?-nsamples N? ?-seed S? ?-tau band|value? ?-status?
     Point distance preservation (Sec. 4.2.3): the mean distance to the ideal surface, Monte Carlo.
     -nsamples N  the number of samples (default 125000)
     -seed S  the random seed (default: a fresh one, reported)
+    -tau band|value  as gsap's (default: distance to F = 0)
     -status  report progress on stderr
     Result: pdp {nsamples seed} {value error}; error is the 95% half-width
     Example: pdp sph0 surf0 -nsamples 20000 -seed 7

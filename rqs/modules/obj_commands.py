@@ -78,14 +78,16 @@ cmd_fmarschnerlobb = _function_command(MarschnerLobb, "ml")
 
 VOLUME_OPTIONS = {"-bad": DOUBLE, "-world": WORLD, "-raw": STR, "-vdf": STR,
                   "-function": STR, "-byteorder": choice("big", "little"), "-status": FLAG,
-                  **volume_files.RAW_OPTIONS}
+                  "-quantize": STR, **volume_files.RAW_OPTIONS}
 
 
 def cmd_volume(interp, argv):
     """volume type width height depth ?-bad v? ?-world p p? ?-raw f | -vdf f | -function F?
 
     -byteorder big|little (an addition) gives the byte order of a float -raw file
-    (default little); VDF files carry their own.
+    (default little); VDF files carry their own.  -quantize down|up says how
+    -function makes bytes: down (the default) is RQS's scale from the
+    function's own min and max (design note 6), up Sec. 2.2's formula as printed.
     """
     if len(argv) >= 2 and volume_files.is_file_form(argv):   # volume TYPE -file FILE ...
         dtype = match_choice(argv[1], list(DTYPES), "volume type")
@@ -102,6 +104,11 @@ def cmd_volume(interp, argv):
     world = opts.get("-world")
     bad = opts.get("-bad", 0.0)
     source = sources[0] if sources else None
+    quantize = opts.get("-quantize", "down")
+    if quantize not in ("down", "up"):
+        raise TclError(f'bad -quantize "{quantize}": must be down or up')
+    if "-quantize" in opts and (dtype != "byte" or source != "-function"):
+        raise TclError("-quantize applies to a byte volume sampled with -function")
     if volume_files.wants_raw_options(opts):
         check_dimensions(dtype, *dims)
         vol = volume_files.raw_volume(opts, dtype, dims, bad)
@@ -112,7 +119,8 @@ def cmd_volume(interp, argv):
         # Byte volumes are sampled into float64 and quantized through one float64 temporary.
         check_dimensions(dtype, *dims, extra_bytes_per_voxel=16 if dtype == "byte" else 0)
         vol = Volume.from_function(reference, dims[::-1], dtype, world=world, bad=bad,
-                                   progress=_sampling_progress(interp, opts, dims))
+                                   progress=_sampling_progress(interp, opts, dims),
+                                   quantize=quantize)
     else:
         check_dimensions(dtype, *dims)
         data = None

@@ -21,7 +21,7 @@ from rqs.algorithms.threshold import DEFAULT_HIGH, DEFAULT_LOW
 from rqs.errors import ParameterError, RQSError
 from rqs.modules.registry import get_reference, get_surface, get_volume, registry
 from rqs.tcl.errors import TclError
-from rqs.tcl.options import DOUBLE, FLAG, INT, parse_options
+from rqs.tcl.options import DOUBLE, FLAG, INT, STR, parse_options
 from rqs.tcl.values import format_double
 
 # Interactive sessions show march/track progress without -status from this many voxels (256³).
@@ -180,14 +180,17 @@ def reconstruct(interp, argv, build, summary, *, npts=None, extra=None, auto_sta
     return registry(interp).add(surface, "surf")
 
 
-def contour_command(algorithm, default_npts, summary):
-    """The command of a contour reconstruction (rawcon, tricon, splcon): -npts goes to npts."""
+def contour_command(algorithm, default_npts, summary, closable=False):
+    """The command of a contour reconstruction (rawcon, tricon, splcon): -npts goes to npts,
+    and where closable, -close to close (design note 15)."""
 
     def build(volume, low, high, opts, progress):
-        return algorithm(volume, low, high, npts=opts["-npts"], progress=progress)
+        close = {"close": bool(opts.get("-close"))} if closable else {}
+        return algorithm(volume, low, high, npts=opts["-npts"], progress=progress, **close)
 
     def command(interp, argv):
-        return reconstruct(interp, argv, build, summary, npts=default_npts)
+        return reconstruct(interp, argv, build, summary, npts=default_npts,
+                           extra={"-close": FLAG} if closable else None)
 
     return command
 
@@ -257,16 +260,29 @@ def sampling_options(interp, argv, name, spec):
     return opts, {"nsamples": nsamples, "seed": opts.get("-seed"), "progress": progress}
 
 
-GLOBAL_SPEC = {"-relative": FLAG, "-abs": FLAG, "-status": FLAG}
+def tau_option(opts):
+    """-tau band|VALUE of gsap, vp and pdp (design note 10): None when not given."""
+    from rqs.tcl.values import get_double
+
+    word = opts.get("-tau")
+    if word is None or word == "band":
+        return word
+    try:
+        return get_double(word)
+    except TclError:
+        raise TclError(f'bad -tau "{word}": must be band or a number') from None
+
+
+GLOBAL_SPEC = {"-relative": FLAG, "-abs": FLAG, "-tau": STR, "-status": FLAG}
 
 
 def global_metric_command(interp, argv, name, metric, what):
-    """gsap and vp: `name functionName surfaceName ?-relative? ?-abs? ?-status?` -> `name VALUE`."""
+    """gsap and vp: `name functionName surfaceName ?-relative? ?-abs? ?-tau band|value? ?-status?`."""
     reference, surface = metric_args(interp, argv, "functionName surfaceName ?-relative? ?-abs? "
-                                                   "?-status?")
+                                                   "?-tau band|value? ?-status?")
     opts = parse_options(argv, GLOBAL_SPEC, start=3)
     result = metric_call(argv, metric, reference, surface, relative=opts.get("-relative", False),
-                         absolute=opts.get("-abs", False))
+                         absolute=opts.get("-abs", False), tau=tau_option(opts))
     if opts.get("-status"):
         status_writer(interp)(f"{name}: {what} of {argv[2]} {result.estimate:.9g}, "
                               f"ideal {what} {result.exact:.9g}")

@@ -1,6 +1,6 @@
 """vp — volume preservation (Sec. 4.2.2; App. C.4 omits it), over rqs.metrics.vp.
 
-    vp functionName surfaceName ?-relative? ?-abs? ?-status?
+    vp functionName surfaceName ?-relative? ?-abs? ?-tau band|value? ?-status?
 
 Options and output as gsap: no option gives Volume_est − Volume_ideal,
 -relative Eq. 4.4, -abs Eq. 4.5; -status reports both volumes on stderr; the

@@ -122,7 +122,8 @@ SUBCOMMANDS = {
     "min": _query("min", lambda v: format_number(v.min())),
     "max": _query("max", lambda v: format_number(v.max())),
     "range": _query("range", lambda v: _numbers(v.range())),
-    # {min max} of the function values a byte volume was quantized from; empty if none.
+    # {v0 v255}: the function values of byte levels 0 and 255 (v0 > v255 for RQS's
+    # downward bytes, design note 6); empty if none.
     "scale": _query("scale", lambda v: "" if v.scale is None else _numbers(v.scale)),
     "bad": _bad, "world": _world, "value": _value, "create": _create,
     "clear": _action("clear", Volume.clear), "destroy": _action("destroy", Volume.destroy),

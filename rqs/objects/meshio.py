@@ -71,6 +71,8 @@ def read_mesh(path, fmt=None):
     if bad.any():
         raise _malformed(path, f"has a vertex that is not a finite point "
                                f"(vertex {int(np.argmax(bad))} of {len(bad)})", "mesh file")
+    if mesh.normals is None and len(mesh.faces):
+        mesh.normals = mesh.vertex_normals()  # a file without normals: area-weighted ones
     return mesh
 
 

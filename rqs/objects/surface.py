@@ -51,6 +51,27 @@ class SourceRecord:
         return fmin + float(level) / 255.0 * (fmax - fmin)
 
 
+def area_weighted_normals(vertices, faces):
+    """Unit vertex normals: the sum of the cross products of the faces around each vertex.
+
+    A face's cross product is twice its area times its unit normal, so the
+    sum weights each face by its area; polygons are fanned into triangles.  A
+    vertex in no face (or only in degenerate ones) gets (0, 0, 0).
+    """
+    vertices = np.asarray(vertices, dtype=np.float64)
+    faces = np.asarray(faces, dtype=np.int64)
+    out = np.zeros_like(vertices)
+    for k in range(1, faces.shape[1] - 1 if faces.size else 1):
+        tri = faces[:, [0, k, k + 1]]
+        v = vertices[tri]
+        cross = np.cross(v[:, 1] - v[:, 0], v[:, 2] - v[:, 0])
+        for corner in range(3):
+            np.add.at(out, tri[:, corner], cross)
+    length = np.linalg.norm(out, axis=1)
+    length[length == 0] = 1.0
+    return out / length[:, None]
+
+
 class Surface(RQSObject):
     kind = "surface"
     name = "surface"
@@ -91,6 +112,12 @@ class MeshSurface(Surface):
         self.normals = None if normals is None else np.asarray(normals, dtype=np.float64)
         self.vertex_data = dict(vertex_data or {})
         self.vertex_band = None if vertex_band is None else np.asarray(vertex_band, dtype=np.int8)
+
+    def vertex_normals(self):
+        """The mesh's normals, or area-weighted face normals where it has none (issue 12)."""
+        if self.normals is not None and self.normals.shape == self.vertices.shape:
+            return self.normals
+        return area_weighted_normals(self.vertices, self.faces)
 
     @property
     def polygon_count(self):
@@ -219,4 +246,5 @@ class SplineSurface(Surface):
         m, n = np.meshgrid(np.arange(3), np.arange(3), indexing="ij")
         a = (m * 4 + n).ravel()
         faces = np.stack([a, a + 4, a + 5, a + 1], axis=1)
-        return MeshSurface(ctrl, faces, low=self.low, high=self.high, volume=self.volume)
+        return MeshSurface(ctrl, faces, normals=area_weighted_normals(ctrl, faces), low=self.low,
+                           high=self.high, volume=self.volume)

@@ -14,7 +14,8 @@ then y, then z (the order of Volume.data[z, y, x]).
 The magic's byte order gives the file's byte order: either is read; files are
 written big-endian unless asked otherwise.  When a byte volume carries a
 quantization scale (design note 6), the description holds it as
-`rqs scale=MIN,MAX` (Python repr, exact) and reading restores it.
+`rqs scale=V0,V255` (the values of byte levels 0 and 255, Python repr, exact)
+and reading restores it.
 
 Raw: width·height·depth samples and nothing else, x fastest; bytes for a
 byte volume, IEEE float32 for a float volume, little-endian unless
@@ -99,9 +100,8 @@ def read_vdf(path):
             scale = (float(match.group(1)), float(match.group(2)))
         except ValueError:
             scale = None
-        # Only a range rqs could have written: finite, min <= max (else a plain VDF).
-        if scale is not None and not (math.isfinite(scale[0]) and math.isfinite(scale[1])
-                                      and scale[0] <= scale[1]):
+        # Only a scale rqs could have written: two finite values (else a plain VDF).
+        if scale is not None and not (math.isfinite(scale[0]) and math.isfinite(scale[1])):
             scale = None
     return {"data": data.copy(), "world": world, "description": text,
             "scale": scale, "byteorder": order}

@@ -9,10 +9,15 @@ A volume is a node-centred rectilinear grid of width × height × depth samples
 at world_min).  `data` is indexed [z, y, x] so x varies fastest, as in VDF;
 it is uint8 for "byte" volumes and float32 for "float" volumes.
 
-Byte volumes sampled from a function are quantized as Sec. 2.2 (design
-note 6): v' = floor((v − min)/(max − min) · 255), clamped to 0..255, with
-min and max of the sampled values; the volume keeps `scale = (min, max)` so
-a byte level converts back to function units.
+Byte volumes sampled from a function are quantized as RQS did (design note
+6, which reproduces Sec. 5.2.3's printed `gsap 1.591412e-01`):
+v' = 255 − floor((v − min)/(max − min) · 255), clamped to 0..255, with min and
+max the function object's own (over its world), so the byte scale runs
+downward.  quantize="up" is Sec. 2.2's formula as printed,
+v' = floor((v − min)/(max − min) · 255) with the sampled extremes; other data
+(a float volume resampled into bytes) quantize upward from their own range.
+The volume keeps `scale = (v0, v255)`, the function values of byte levels 0
+and 255, so a byte level L is the value v0 + L/255 · (v255 − v0).
 """
 
 import math
@@ -20,7 +25,7 @@ import os
 
 import numpy as np
 
-from rqs.errors import InputError
+from rqs.errors import InputError, ParameterError
 from rqs.objects.base import RQSObject, number_text, points_text
 from rqs.progress import report
 
@@ -70,11 +75,12 @@ def _human(n):
         n /= 1024.0
 
 
-def quantize(values, vmin=None, vmax=None):
-    """Sec. 2.2 / design note 6: floor((v − min)/(max − min)·255) clamped to 0..255, as uint8.
+def quantize(values, vmin=None, vmax=None, downward=False):
+    """floor((v − min)/(max − min)·255) (Sec. 2.2), or 255 minus it when downward (note 6).
 
-    min and max default to those of `values`; a constant field maps to 0.
-    Returns (bytes, (min, max)).
+    Clamped to 0..255, as uint8; min and max default to those of `values`; a
+    constant field maps to 0 (255 downward).  Returns (bytes, scale), scale
+    the values of bytes 0 and 255: (min, max), or (max, min) downward.
     """
     values = np.asarray(values, dtype=np.float64)
     if vmin is None:
@@ -89,8 +95,14 @@ def quantize(values, vmin=None, vmax=None):
         np.floor(q, out=q)
     else:
         q = np.zeros_like(values)
+    if downward:
+        np.subtract(LEVELS, q, out=q)
     np.clip(q, 0, LEVELS, out=q)
-    return q.astype(np.uint8), (float(vmin), float(vmax))
+    scale = (float(vmax), float(vmin)) if downward else (float(vmin), float(vmax))
+    return q.astype(np.uint8), scale
+
+
+QUANTIZE = ("down", "up")  # design note 6's default, and Sec. 2.2 as printed
 
 
 class Volume(RQSObject):
@@ -171,7 +183,8 @@ class Volume(RQSObject):
         return vol
 
     @classmethod
-    def from_function(cls, function, shape, dtype="float", world=None, bad=0.0, progress=None):
+    def from_function(cls, function, shape, dtype="float", world=None, bad=0.0, progress=None,
+                      quantize="down"):
         """Sample a function (or a volume, trilinearly) at the nodes of a grid.
 
         Parameters
@@ -182,14 +195,17 @@ class Volume(RQSObject):
             Nodes per axis in array-axis order ``(nz, ny, nx)``, as
             ``numpy.zeros(shape)``; the data is indexed ``[z, y, x]``.
         dtype : "float" or "byte"
-            float32 samples, or bytes quantized as Sec. 2.2 (design note 6),
-            keeping ``scale`` so byte levels convert back to function units.
+            float32 samples, or bytes quantized as design note 6, keeping
+            ``scale`` so byte levels convert back to function units.
         world : (2, 3) array, optional
             The box the nodes span, x, y, z order; default the function's world.
         bad : float
             The value outside the grid.
         progress : callable(done, total), optional
             Called as slices are sampled (rqs.progress).
+        quantize : "down" or "up"
+            How an analytic function becomes bytes (see sample): RQS's downward
+            scale from its own min and max, or Sec. 2.2 as printed.
         """
         depth, height, width = _shape3(shape)
         vol = cls(dtype, width, height, depth, bad=bad)
@@ -204,7 +220,7 @@ class Volume(RQSObject):
                     f"the reference's world {points_text(*function.world)} has no extent "
                     f"along an axis where a {width}x{height}x{depth} volume has more than "
                     f"one node: give the new volume a -world") from None
-        vol.sample(function, progress)
+        vol.sample(function, progress, quantize)
         return vol
 
     @classmethod
@@ -307,15 +323,19 @@ class Volume(RQSObject):
 
     # -- sampling
 
-    def sample(self, function, progress=None):
+    def sample(self, function, progress=None, direction="down"):
         """Fill the grid from F at its nodes: float32 for float, quantized (note 6) for byte.
 
         `function` is anything with value((N, 3)) -> (N,): an analytic function
         or another Volume (trilinear resampling, Sec. 6.1.3).  A byte volume
         resampled from a byte volume stays in the source's byte units (rounded
-        to the nearest level) and keeps its scale; otherwise byte volumes are
-        quantized with the min and max of the samples.
+        to the nearest level) and keeps its scale.  An analytic function is
+        quantized downward from its own min and max (direction "down", RQS's
+        scale) or upward from the sampled extremes ("up", Sec. 2.2 as
+        printed); a float volume upward from its samples' range.
         """
+        if direction not in QUANTIZE:
+            raise ParameterError(f'bad quantize "{direction}": must be down or up', "quantize")
         source_is_byte = isinstance(function, Volume) and function.dtype == "byte"
         # A float volume is sampled straight into float32; bytes need float64 for min/max.
         values = self._sample_values(function, np.float32 if self.dtype == "float" else np.float64,
@@ -333,7 +353,13 @@ class Volume(RQSObject):
                     raise InputError("cannot quantize: the function has no finite value on the grid")
                 values = np.nan_to_num(values, nan=finite.min(), posinf=finite.max(),
                                        neginf=finite.min())
-            self.data, self.scale = quantize(values)
+            if direction == "down" and not isinstance(function, Volume):
+                fmin, fmax = float(function.min()), float(function.max())
+                if not (math.isfinite(fmin) and math.isfinite(fmax)):
+                    fmin, fmax = float(values.min()), float(values.max())
+                self.data, self.scale = quantize(values, fmin, fmax, downward=True)
+            else:
+                self.data, self.scale = quantize(values)
         self.data = self.data.reshape(self.shape[::-1])
 
     def _sample_values(self, function, dtype=np.float64, progress=None):
@@ -418,7 +444,7 @@ class Volume(RQSObject):
     # -- units (design note 6)
 
     def to_function_units(self, level):
-        """A byte level in the function's units: min + level/255·(max − min).
+        """A byte level in the function's units: v0 + level/255·(v255 − v0), scale (v0, v255).
 
         Unchanged without a scale.  Scalars give floats, arrays give arrays.
         """
@@ -429,7 +455,7 @@ class Volume(RQSObject):
         return float(v) if np.ndim(v) == 0 else v
 
     def from_function_units(self, v):
-        """A function value as a (fractional) byte level: (v − min)/(max − min)·255."""
+        """A function value as a (fractional) byte level: (v − v0)/(v255 − v0)·255."""
         if self.scale is None:
             return v
         fmin, fmax = self.scale
