@@ -198,8 +198,9 @@ def band(volume, params):
     if volume.scale is None:
         low, high = (volume.min(), tau) if inside == "below" else (tau, volume.max())
         return float(low), float(high)
-    # A byte volume: tau and the function's extreme on that side, as byte levels.
-    end = volume.scale[0] if inside == "below" else volume.scale[1]
+    # A byte volume: tau and the function's extreme on that side, as byte levels
+    # (scale holds the values of bytes 0 and 255, either way round: design note 6).
+    end = min(volume.scale) if inside == "below" else max(volume.scale)
     low, high = sorted(volume.from_function_units(v) for v in (end, tau))
     return float(low), float(high)
 
