@@ -138,7 +138,7 @@ def test_error_images_are_stored_and_exported(session, tmp_path):
     per_vertex = np.abs(np.linalg.norm(mesh.vertices, axis=1) - RADIUS)
     assert (low, high) == pytest.approx((per_vertex.min(), per_vertex.max()), rel=1e-6)
     vertex = PlyData.read(path)["vertex"].data
-    np.testing.assert_allclose(vertex["error"], per_vertex, rtol=1e-6, atol=1e-12)
+    np.testing.assert_allclose(vertex["quality"], per_vertex, rtol=1e-6, atol=1e-12)  # MeshLab's name
     # ivpImage replaces it; its range covers the per-vertex ivp integrand.
     low, high = map(float, session.eval(f"ivpImage sph0 {surf}").split())
     fmin, fmax = map(float, session.eval("sph0 range").split())

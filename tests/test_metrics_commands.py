@@ -98,7 +98,7 @@ def test_error_images(interp, tmp_path):
     path = tmp_path / "err.ply"
     interp.eval(f"surf0 write {path}")
     vertex = plyfile.PlyData.read(str(path))["vertex"]
-    np.testing.assert_allclose(vertex["error"], h, rtol=1e-6)
+    np.testing.assert_allclose(vertex["quality"], h, rtol=1e-6)   # the error as MeshLab's quality
 
 
 BAD = [
