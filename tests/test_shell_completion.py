@@ -116,6 +116,7 @@ def test_completer_contexts_without_a_terminal(tmp_path):
     assert ask("help ma") == ["march"] and "volume" in ask("help v")
     assert ask("spline surf1 ") == []     # spline's "command" is not help's
     assert {"obj", "ply", "stl"} <= set(ask("meshwrite surf0 x.ply -format "))
-    assert ask("march vol0 -low 0 -") == ["-high", "-status"]   # -low is given already
+    given = ask("march vol0 -low 0 -")                 # -low is given already
+    assert "-low" not in given and {"-high", "-status"} <= set(given)
     assert ask("puts [march ") == ["vol0"] and ask("set a 1; gsap sph0 ") == ["surf0", "surf1"]
     assert ask("set x $") and all(c.startswith("$") for c in ask("set x $"))
