@@ -50,7 +50,7 @@ def test_the_first_command_installs_into_a_fresh_venv_and_runs_the_demo(tmp_path
     out = tmp_path / "out"
     run = install(venv, "rqs", str(ROOT / "scripts" / "demo.rqs"), str(out))
     assert run.returncode == 0, run.stderr
-    assert "gsap -2.955375e-02" in run.stdout and "wrote" in run.stdout
+    assert "gsap 1.591412e-01" in run.stdout and "wrote" in run.stdout   # Sec. 5.2.3
     assert (out / "demo.png").stat().st_size > 10_000
     # a second run does not install again
     assert (venv / ".rqs-installed").stat().st_mtime_ns == stamp
