@@ -19,7 +19,8 @@ A reference is a function name (sphere, cylinder, hyperboloid, torus,
 marschner-lobb, or the commands' spelling fsphere ...) with the function
 command's options (-radius -point -height -tube -alpha -fm -world), or
 `file PATH`.  A metric is gsap or vp (-relative, -abs), pdp (-nsamples) or
-ivp (-nsamples -normalize -low -high), each with -label NAME to name its
+ivp (-nsamples -normalize -low -high); gsap, vp and pdp take -tau band|VALUE
+(measure against F = tau, not F = 0); each takes -label NAME to name its
 column (default: the name, plus _abs or _rel).  `sweep run` writes
 OUTPUT.csv and OUTPUT.jsonl, resumes a study stopped part way, and returns
 a dict: points, computed, reused, failed, csv, jsonl, seconds.
@@ -44,9 +45,9 @@ FUNCTION_NAMES = {"fsphere": "sphere", "fcylinder": "cylinder", "ftorus": "torus
 # Function options: how many points (or a number) each takes.
 FUNCTION_OPTIONS = {"-radius": 0, "-height": 0, "-tube": 0, "-alpha": 0, "-fm": 0,
                     "-point": 1, "-world": 2}
-METRIC_OPTIONS = {"gsap": {"-relative": FLAG, "-abs": FLAG},
-                  "vp": {"-relative": FLAG, "-abs": FLAG},
-                  "pdp": {"-nsamples": INT},
+METRIC_OPTIONS = {"gsap": {"-relative": FLAG, "-abs": FLAG, "-tau": STR},
+                  "vp": {"-relative": FLAG, "-abs": FLAG, "-tau": STR},
+                  "pdp": {"-nsamples": INT, "-tau": STR},
                   "ivp": {"-nsamples": INT, "-normalize": choice("tau", "range", "none"),
                           "-low": DOUBLE, "-high": DOUBLE}}
 PYTHON_NAMES = {"-abs": "absolute"}
@@ -129,6 +130,8 @@ def _metric(word):
     label = opts.pop("-label", None)
     spec = {"metric": name}
     for option, value in opts.items():
+        if option == "-tau" and value != "band":
+            value = to_double(value)
         spec[PYTHON_NAMES.get(option, option[1:])] = value
     if label is None:
         label = name + ("_abs" if spec.get("absolute") else "_rel" if spec.get("relative") else "")

@@ -23,7 +23,8 @@ algorithm   "march", "track", "tricon" or "splcon"; ``npts`` for the last two;
             instead of the one holding the first inside node in scan order, which
             on real data is often a speck.
 metrics     {label: {"metric": "gsap"|"vp"|"pdp"|"ivp", options}}: gsap and vp take
-            relative/absolute, pdp nsamples, ivp nsamples/normalize/low/high.
+            relative/absolute, pdp nsamples, ivp nsamples/normalize/low/high; gsap, vp
+            and pdp tau ("band", or a value): measure against F = tau, not F = 0.
             Default: gsap_abs (absolute), pdp and ivp with 125,000 samples.
 
 Its results: for each metric label its value (and ``LABEL_error``, the 95%
@@ -43,8 +44,8 @@ CHAPTER6_WORLD = ((-1.5, -1.5, -1.5), (1.5, 1.5, 1.5))  # Sec. 6.2's sampling bo
 FUNCTIONS = {"sphere": "Sphere", "cylinder": "Cylinder", "hyperboloid": "Hyperboloid",
              "torus": "Torus", "marschner-lobb": "MarschnerLobb"}
 ALGORITHMS = {"march": (), "track": (), "tricon": ("npts",), "splcon": ("npts",)}
-METRICS = {"gsap": ("relative", "absolute"), "vp": ("relative", "absolute"),
-           "pdp": ("nsamples",), "ivp": ("nsamples", "normalize", "low", "high")}
+METRICS = {"gsap": ("relative", "absolute", "tau"), "vp": ("relative", "absolute", "tau"),
+           "pdp": ("nsamples", "tau"), "ivp": ("nsamples", "normalize", "low", "high")}
 DEFAULT_METRICS = {"gsap_abs": {"metric": "gsap", "absolute": True},
                    "pdp": {"metric": "pdp"}, "ivp": {"metric": "ivp"}}
 # The parameters this function reads besides a function's own options.

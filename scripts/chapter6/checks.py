@@ -169,7 +169,10 @@ def two_sheets(rows):
     reason = (f"track's surface has {sorted(set(track_sheets))} connected sheet(s) at every "
               f"grid, march's {sorted(set(march_sheets))}; track's mean relative gsap is "
               f"{gsap:+.2f} (claimed: about -0.5, half the ideal area)"
-              f"{'' if half else ' — the area of the box faces the surface also carries hides the missing sheet'}.")
+              + ("." if half else
+                 f": its voxel faces carry more area than the sheet they stand for (about "
+                 f"1.5x on the sphere, Fig. 6.2), so one sheet of two measures "
+                 f"{1 + gsap:.2f}x the ideal area, and gsap shows the loss only in part."))
     return Verdict(_verdict([one_sheet, half]), reason)
 
 

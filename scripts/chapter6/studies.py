@@ -70,7 +70,8 @@ QUICK = Settings(
 
 def _metrics(nsamples, *names):
     table = {"gsap_abs": {"metric": "gsap", "absolute": True},
-             "gsap_rel": {"metric": "gsap", "relative": True},
+             # against the band's own isosurface F = tau (the two sheets), not F = 0
+             "gsap_rel": {"metric": "gsap", "relative": True, "tau": "band"},
              "pdp": {"metric": "pdp", "nsamples": nsamples},
              "ivp": {"metric": "ivp", "nsamples": nsamples}}
     return {name: table[name] for name in names}
