@@ -79,12 +79,18 @@ def on_face(points, lo, hi, tol):
     return np.concatenate([np.abs(points - lo) <= tol, np.abs(points - hi) <= tol], axis=1)
 
 
+def reconstruct(shape, algorithm, tmp_path, options=""):
+    """(interp, function handle, high, F, lo, hi, h, surface handle, trimesh) of one run."""
+    interp, function, (low, high), f, lo, hi, h = setup(shape)
+    surface = interp.eval(f"{algorithm} vol0 -low {low} -high {high} {options}")
+    mesh = mesh_of(interp, surface, tmp_path, algorithm == "splcon")
+    return interp, function, high, f, lo, hi, h, surface, mesh
+
+
 @pytest.mark.parametrize("shape", SHAPES)
 @pytest.mark.parametrize("algorithm", ALGORITHMS)
 def test_no_surface_on_the_box_faces_by_default(shape, algorithm, tmp_path):
-    interp, _, (low, high), f, lo, hi, h = setup(shape)
-    surface = interp.eval(f"{algorithm} vol0 -low {low} -high {high}")
-    mesh = mesh_of(interp, surface, tmp_path, algorithm == "splcon")
+    _, _, high, f, lo, hi, h, _, mesh = reconstruct(shape, algorithm, tmp_path)
     assert len(mesh.faces) > 0
     if algorithm in ("march", "tricon"):
         # Their vertices on a face must be isosurface points (no wall runs).
@@ -105,9 +111,8 @@ def test_no_surface_on_the_box_faces_by_default(shape, algorithm, tmp_path):
 @pytest.mark.parametrize("shape", SHAPES)
 @pytest.mark.parametrize("algorithm", ALGORITHMS)
 def test_close_gives_a_watertight_surface(shape, algorithm, tmp_path):
-    interp, function, (low, high), f, lo, hi, h = setup(shape)
-    surface = interp.eval(f"{algorithm} vol0 -low {low} -high {high} -close")
-    mesh = mesh_of(interp, surface, tmp_path, algorithm == "splcon")
+    interp, function, high, f, lo, hi, h, surface, mesh = reconstruct(shape, algorithm, tmp_path,
+                                                                      "-close")
     mesh.merge_vertices(digits_vertex=7)
     mesh.update_faces(mesh.nondegenerate_faces())
     assert mesh.is_watertight and mesh.is_winding_consistent
