@@ -153,8 +153,8 @@ class Volume(RQSObject):
             Checked against the array: a byte volume needs uint8 data.
         bad : float
             The value outside the grid.
-        scale : (min, max), optional
-            The function range a byte volume was quantized from.
+        scale : (v0, v255), optional
+            The function values of byte levels 0 and 255 (design note 6).
 
         Raises
         ------
