@@ -7,7 +7,7 @@ commands put the objects' handles in their place.
 import numpy as np
 
 from rqs.errors import CoverageError, InputError
-from rqs.metrics.sampling import is_parametric
+from rqs.metrics.sampling import is_parametric, patch_grid
 
 EXTENT_GRID = 9  # points per patch and direction for a parametric surface's extent
 
@@ -81,13 +81,11 @@ def surface_extent(surface):
     """Bounding box of a mesh's used vertices, or of a parametric surface (9×9 points a patch)."""
     if is_parametric(surface):
         t = np.linspace(0.0, 1.0, EXTENT_GRID)
-        u, v = (a.ravel() for a in np.meshgrid(t, t, indexing="ij"))
         lo, hi = np.full(3, np.inf), np.full(3, -np.inf)
         npatches = int(surface.npatches)
         for first in range(0, npatches, 4096):
-            ids = np.arange(first, min(first + 4096, npatches))
-            points, _, _ = surface.evaluate(np.repeat(ids, u.size), np.tile(u, len(ids)),
-                                            np.tile(v, len(ids)))
+            points, _, _ = patch_grid(surface, first, min(first + 4096, npatches), t, t)
+            points = points.reshape(-1, 3)
             lo, hi = np.minimum(lo, points.min(axis=0)), np.maximum(hi, points.max(axis=0))
         return lo, hi
     used = np.zeros(len(surface.vertices), dtype=bool)

@@ -121,7 +121,7 @@ class MeshDistance:
     def _distance_chunk(self, p):
         n = len(p)
         k = self.k
-        centroid_dist, index = self.tree.query(p, k=k)
+        centroid_dist, index = self.tree.query(p, k=k, workers=-1)  # per point: same on any cores
         centroid_dist = centroid_dist.reshape(n, -1)
         index = index.reshape(n, -1)
         exact = self._exact(np.repeat(p, k, axis=0), index.ravel()).reshape(n, k)
@@ -136,7 +136,7 @@ class MeshDistance:
             rows_per_batch = max(1, PAIRS_PER_BATCH // k_next)  # bounded memory
             for start in range(0, len(unsure), rows_per_batch):
                 batch = unsure[start:start + rows_per_batch]
-                dist, idx = self.tree.query(p[batch], k=k_next)
+                dist, idx = self.tree.query(p[batch], k=k_next, workers=-1)
                 dist, idx = dist[:, k:], idx[:, k:]  # the first k were done already
                 # Only a triangle with |p − centroid| − radius < best can beat the bound.
                 rows, cols = np.nonzero(dist - self.radii[idx] < best[batch][:, None])

@@ -25,7 +25,7 @@ from rqs.metrics import ideal
 from rqs.metrics.band import measured_band, resolve_band, world_box
 from rqs.metrics.coverage import check_mesh, check_not_empty, check_surface
 from rqs.metrics.results import GsapResult, VpResult
-from rqs.metrics.sampling import is_parametric
+from rqs.metrics.sampling import cross_norm, is_parametric, patch_grid
 
 QUADRATURE_NODES = 24  # Gauss–Legendre nodes per patch and direction
 PATCHES_PER_BATCH = 256  # patches evaluated at once (256·576 points)
@@ -44,15 +44,12 @@ def surface_area(surface):
         return surface.area()
     x, w = np.polynomial.legendre.leggauss(QUADRATURE_NODES)
     t, wt = 0.5 * (x + 1.0), 0.5 * w
-    u, v = (a.ravel() for a in np.meshgrid(t, t, indexing="ij"))
     weight = np.outer(wt, wt).ravel()
     total = 0.0
     npatches = int(surface.npatches)
     for first in range(0, npatches, PATCHES_PER_BATCH):
-        ids = np.repeat(np.arange(first, min(first + PATCHES_PER_BATCH, npatches)), u.size)
-        reps = len(ids) // u.size
-        _, du, dv = surface.evaluate(ids, np.tile(u, reps), np.tile(v, reps))
-        total += float(np.tile(weight, reps) @ np.linalg.norm(np.cross(du, dv), axis=1))
+        _, du, dv = patch_grid(surface, first, min(first + PATCHES_PER_BATCH, npatches), t, t)
+        total += float((cross_norm(du, dv) @ weight).sum())
     return total
 
 

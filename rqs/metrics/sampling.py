@@ -38,6 +38,20 @@ def is_parametric(surface):
     return hasattr(surface, "npatches") and hasattr(surface, "evaluate")
 
 
+def patch_grid(surface, first, last, u, v):
+    """(points, ∂I/∂u, ∂I/∂v) of patches first..last-1 at every (u[a], v[b]), each
+    (P, len(u)·len(v), 3): the surface's tensor-grid evaluation where it has one
+    (SplineSurface.evaluate_grid), else `evaluate` on the repeated parameters."""
+    grid = getattr(surface, "evaluate_grid", None)
+    if grid is not None:
+        return grid(first, last, u, v)
+    uu, vv = (a.ravel() for a in np.meshgrid(u, v, indexing="ij"))
+    count = last - first
+    ids = np.repeat(np.arange(first, last), uu.size)
+    values = surface.evaluate(ids, np.tile(uu, count), np.tile(vv, count))
+    return tuple(np.asarray(a, dtype=np.float64).reshape(count, uu.size, 3) for a in values)
+
+
 def make_rng(seed):
     """numpy's PCG64 generator seeded with a non-negative integer."""
     return np.random.Generator(np.random.PCG64(seed))
@@ -53,12 +67,15 @@ def fresh_seed():
 def triangle_areas(vertices, triangles):
     """Area of each triangle, ½|(B − A) × (C − A)|."""
     a = vertices[triangles[:, 0]]
-    e1 = vertices[triangles[:, 1]] - a
-    e2 = vertices[triangles[:, 2]] - a
-    cx = e1[:, 1] * e2[:, 2] - e1[:, 2] * e2[:, 1]
-    cy = e1[:, 2] * e2[:, 0] - e1[:, 0] * e2[:, 2]
-    cz = e1[:, 0] * e2[:, 1] - e1[:, 1] * e2[:, 0]
-    return 0.5 * np.sqrt(cx * cx + cy * cy + cz * cz)
+    return 0.5 * cross_norm(vertices[triangles[:, 1]] - a, vertices[triangles[:, 2]] - a)
+
+
+def cross_norm(a, b):
+    """|a × b| over the last axis, by components (several times np.cross's speed)."""
+    cx = a[..., 1] * b[..., 2] - a[..., 2] * b[..., 1]
+    cy = a[..., 2] * b[..., 0] - a[..., 0] * b[..., 2]
+    cz = a[..., 0] * b[..., 1] - a[..., 1] * b[..., 0]
+    return np.sqrt(cx * cx + cy * cy + cz * cz)
 
 
 class MeshSampler:
@@ -120,7 +137,7 @@ class ParametricSampler:
         u = rng.random(n)
         v = rng.random(n)
         points, du, dv = self.surface.evaluate(patch, u, v)
-        weights = np.linalg.norm(np.cross(du, dv), axis=1)
+        weights = cross_norm(du, dv)
         return np.asarray(points, dtype=np.float64), weights
 
 

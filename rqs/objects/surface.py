@@ -203,11 +203,27 @@ class SplineSurface(Surface):
         patch = np.asarray(patch, dtype=np.int64)
         wu, dwu = self._weights(self.basis_u, u)
         wv, dwv = self._weights(self.basis_v, v)
-        ctrl = self.patches[patch]  # (N, 4, 4, 3)
-        points = np.einsum("nm,nk,nmkc->nc", wu, wv, ctrl)
-        du = np.einsum("nm,nk,nmkc->nc", dwu, wv, ctrl)
-        dv = np.einsum("nm,nk,nmkc->nc", wu, dwv, ctrl)
+        ctrl = self.patches.reshape(-1, 4, 12)[patch]  # (N, 4 along u, 4·3)
+        # Σ over m once for Ψ and Ψ' (one batched product), then over n for Φ and Φ'.
+        along_u = np.matmul(np.stack([wu, dwu], axis=1), ctrl).reshape(-1, 2, 4, 3)
+        points = np.einsum("nk,nkc->nc", wv, along_u[:, 0])
+        du = np.einsum("nk,nkc->nc", wv, along_u[:, 1])
+        dv = np.einsum("nk,nkc->nc", dwv, along_u[:, 0])
         return points, du, dv
+
+    def evaluate_grid(self, first, last, u, v):
+        """Points and partials of patches first..last-1 at every (u[a], v[b]), each
+        (P, len(u)·len(v), 3), row a·len(v) + b: the tensor form of `evaluate` for the
+        quadrature and extent grids, two small matrix products per patch."""
+        wu, dwu = self._weights(self.basis_u, u)  # (A, 4)
+        wv, dwv = self._weights(self.basis_v, v)  # (B, 4)
+        ctrl = self.patches[first:last]  # (P, 4 along u, 4 along v, 3)
+        count, nu, nv = len(ctrl), len(wu), len(wv)
+        along_v = np.matmul(wv, ctrl).reshape(count, 4, nv * 3)  # Σ over n, for Φ
+        along_dv = np.matmul(dwv, ctrl).reshape(count, 4, nv * 3)  # and Φ'
+        shape = (count, nu * nv, 3)
+        return (np.matmul(wu, along_v).reshape(shape), np.matmul(dwu, along_v).reshape(shape),
+                np.matmul(wu, along_dv).reshape(shape))
 
     def check_patch(self, patch):
         """The patch index as an int; an index outside 0..npatches-1 is an error."""
