@@ -305,5 +305,6 @@ def test_unconverged_quadrature_is_a_tcl_error_not_a_python_warning(recwarn):
     interp.eval("load_module march; load_module rqs.so InstallRQS; fmarschnerlobb")
     interp.eval("volume float 14 14 14 -function ml0; set m [vol0 max]")
     with pytest.raises(TclError, match="did not converge"):
-        interp.eval("gsap ml0 [march vol0 -low $m -high $m] -relative")
+        # Against the band's own level (its maximum), not ml0's F = 0 (issue 12).
+        interp.eval("gsap ml0 [march vol0 -low $m -high $m] -relative -tau band")
     assert not [w for w in recwarn if "Integration" in type(w.message).__name__]
