@@ -139,6 +139,29 @@ def finite_errors(values):
     return values
 
 
+MIN_ROWS_PER_THREAD = 8192  # below this a thread costs more than it saves
+
+
+def on_all_cores(error_fn, points):
+    """error_fn(points) evaluated over blocks of rows on every core, joined in order.
+
+    The error functions work row by row (F(p), dist(p)) in numpy loops that release
+    the GIL, so threads over row blocks return exactly the values of one call; the
+    moments are then accumulated in the same order as on one core.  The threads are
+    RQS_THREADS, else the cores (rqs.algorithms.native.threads, as march).
+    """
+    from rqs.algorithms.native import threads
+
+    count = min(threads(), len(points) // MIN_ROWS_PER_THREAD)
+    if count < 2:
+        return error_fn(points)
+    from concurrent.futures import ThreadPoolExecutor
+
+    with ThreadPoolExecutor(count) as pool:
+        parts = list(pool.map(error_fn, np.array_split(points, count)))
+    return np.concatenate([np.asarray(part, dtype=np.float64) for part in parts])
+
+
 def surface_mean(reference, surface, error_fn, nsamples, seed, progress=None):
     """(value, half-width) of the area-weighted mean of error_fn(points) over the surface.
 
@@ -155,7 +178,7 @@ def surface_mean(reference, surface, error_fn, nsamples, seed, progress=None):
     for points, weights in sample_chunks(surface, nsamples, seed, progress=progress):
         if parametric:
             check_points_covered(reference, surface, points, extent)
-        acc.add(finite_errors(error_fn(points)), weights)
+        acc.add(finite_errors(on_all_cores(error_fn, points)), weights)
     if not acc.mean[1] > 0.0:
         raise InputError("the surface has zero area: |∂I/∂u × ∂I/∂v| vanished at every "
                          "sample")
