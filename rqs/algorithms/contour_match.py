@@ -59,7 +59,10 @@ def enclosed_nodes(curve, shape):
         return _nearest_node(curve, shape)
     start = np.repeat(r * nx + left, length)
     offset = np.arange(length.sum()) - np.repeat(np.cumsum(length) - length, length)
-    return np.unique(start + offset)
+    # Already sorted (spans row by row, left to right); only two spans meeting at a node
+    # repeat it.  A linear pass instead of np.unique's hash: the same array, much faster.
+    nodes = start + offset
+    return nodes[np.r_[True, nodes[1:] != nodes[:-1]]]
 
 
 def _nearest_node(curve, shape):
