@@ -152,8 +152,12 @@ class MeshSurface(Surface):
             return 0
         edges = np.stack([faces, np.roll(faces, -1, axis=1)], axis=2).reshape(-1, 2)
         edges.sort(axis=1)
-        _, counts = np.unique(edges, axis=0, return_counts=True)
-        return int((counts == 1).sum())
+        # Each edge as one integer, sorted: runs of equal keys are the edge's uses
+        # (np.unique on rows compares them as bytes, several times slower).
+        keys = edges[:, 0] * (int(edges[:, 1].max()) + 1) + edges[:, 1]
+        keys.sort()
+        runs = np.diff(np.flatnonzero(np.r_[True, keys[1:] != keys[:-1], True]))
+        return int((runs == 1).sum())
 
     def bounds(self):
         """(min xyz, max xyz) of the vertices; zeros for an empty mesh."""
