@@ -33,3 +33,22 @@ def test_random_faces():
             faces = rng.integers(0, vertices, (500, corners))
             mesh = MeshSurface(rng.random((vertices, 3)), faces)
             assert mesh.boundary_edge_count() == unique_rows_count(faces)
+
+
+def test_mesh_distance_is_the_same_whatever_the_first_candidate_count():
+    # K_NEAREST only sets how many centroids are fetched first; the refinement makes the
+    # distance exact, so 8 (the speed setting) and 16 (the former one) agree bit for bit.
+    from rqs.metrics.meshdistance import MeshDistance
+
+    volume = rqs.Volume.from_function(rqs.sphere(radius=0.8), (24, 24, 24), "float")
+    mesh = rqs.march(volume, -1.0, 0.0)
+    distance = MeshDistance(mesh.vertices, mesh.triangles())
+    rng = np.random.default_rng(4)
+    points = rng.normal(size=(20_000, 3))
+    points *= (0.8 + rng.normal(scale=0.05, size=(len(points), 1))) / np.linalg.norm(
+        points, axis=1, keepdims=True)
+    results = []
+    for k in (16, 8):
+        distance.k = k
+        results.append(distance.distance(points))
+    assert np.array_equal(results[0], results[1])

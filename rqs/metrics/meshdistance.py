@@ -20,7 +20,7 @@ import numpy as np
 
 from rqs.errors import InputError
 
-K_NEAREST = 16
+K_NEAREST = 8  # first candidates per point: 8 beats 16 by ~25% here (exact either way)
 CHUNK = 1 << 15
 PAIRS_PER_BATCH = 1 << 21  # point–neighbour pairs fetched at once in the refinement
 
