@@ -251,22 +251,21 @@ def f_fmod(args):
     return E._check(math.fmod(x, y))
 
 
-def f_log(args):
-    x = _dbl(args[0])
+def _logarithm(log, x):
+    # tclsh: log(0) is -Inf, a negative argument a domain error
     if x <= 0:
         if x == 0:
             return -math.inf
         raise E._domain()
-    return math.log(x)
+    return log(x)
+
+
+def f_log(args):
+    return _logarithm(math.log, _dbl(args[0]))
 
 
 def f_log10(args):
-    x = _dbl(args[0])
-    if x <= 0:
-        if x == 0:
-            return -math.inf
-        raise E._domain()
-    return math.log10(x)
+    return _logarithm(math.log10, _dbl(args[0]))
 
 
 def f_exp(args):
