@@ -400,14 +400,7 @@ class _Translator:
                 atom = False
                 branch_empty = True
             elif c in "*+?":
-                if not atom:
-                    raise _bad("quantifier operand invalid")
-                greedy = True
-                if self.i < self.n and p[self.i] == "?":
-                    self.i += 1
-                    greedy = False
-                self._note_quantifier(greedy)
-                out.append(c if greedy else c + "?")
+                out.append(self._quantifier(atom, c))
                 atom = False
             elif c == "{":
                 self.i -= 1
@@ -418,14 +411,7 @@ class _Translator:
                     atom = True
                     branch_empty = False
                     continue
-                if not atom:
-                    raise _bad("quantifier operand invalid")
-                greedy = True
-                if self.i < self.n and p[self.i] == "?":
-                    self.i += 1
-                    greedy = False
-                self._note_quantifier(greedy)
-                out.append(bound if greedy else bound + "?")
+                out.append(self._quantifier(atom, bound))
                 atom = False
             elif c == ".":
                 out.append(r"[^\n]" if self.linestop else "(?s:.)")
@@ -453,13 +439,21 @@ class _Translator:
             self.about.add("REG_UUNSPEC")
         return "".join(out)
 
-    def _note_quantifier(self, greedy):
+    def _quantifier(self, atom, text):
+        """The Python form of quantifier `text` with its optional non-greedy "?"."""
+        if not atom:
+            raise _bad("quantifier operand invalid")
+        greedy = True
+        if self.i < self.n and self.p[self.i] == "?":
+            self.i += 1
+            greedy = False
         if not greedy:
             self.about.add("REG_UNONPOSIX")
         if self.first_quantifier is None:
             self.first_quantifier = greedy
             if not greedy:
                 self.about.add("REG_USHORTEST")
+        return text if greedy else text + "?"
 
 
 def _collating_element(name):
