@@ -285,9 +285,11 @@ meshread fileName ?-format ply|obj|stl?
     Read a mesh from a PLY, OBJ or STL file (the format from the name unless given).
     Result: a new mesh handle
     Example: meshread bunny.ply
-meshwrite meshName fileName ?-format ply|obj|stl|vtp|vtk?
-    Write a mesh (PLY keeps normals and per-vertex data, the error as MeshLab's quality;
-    .vtp and .vtk are VTK PolyData for ParaView, every per-vertex array as point data).
+meshwrite meshName fileName ?-format ply|obj|stl|vtp|vtk? ?-colormap NAME?
+    Write a mesh (PLY keeps normals and per-vertex data, the error as MeshLab's quality
+    and, through the colormap, as vertex colours; .vtp and .vtk are VTK PolyData for
+    ParaView, every per-vertex array as point data).
+    -colormap NAME   rqs, viridis, cividis, coolwarm or a colormap list (default rqs)
     Result: empty
     Example: meshwrite surf0 sphere.ply
 <surface> name

@@ -241,13 +241,34 @@ def cmd_meshread(interp, argv):
     return registry(interp).add(mesh, "surf")
 
 
+MESHWRITE = {"-format": choice(*meshio.FORMATS), "-colormap": STR}
+
+
 def cmd_meshwrite(interp, argv):
-    """meshwrite meshName fileName ?-format ply|obj|stl|vtp|vtk?"""
+    """meshwrite meshName fileName ?-format ply|obj|stl|vtp|vtk? ?-colormap NAME?"""
     if len(argv) < 3:
-        raise _usage(argv, "meshName fileName ?-format ply|obj|stl|vtp|vtk?")
+        raise _usage(argv, "meshName fileName ?-format ply|obj|stl|vtp|vtk? ?-colormap NAME?")
     mesh = _mesh(interp, argv[1])
-    meshio.write_mesh(mesh, argv[2], mesh_format(argv, 3))
+    opts = parse_options(argv, MESHWRITE, 3)
+    colors = None
+    if meshio.mesh_format(argv[2], opts.get("-format")) == "ply" and "error" in mesh.vertex_data:
+        colors = _error_colors(mesh.vertex_data["error"], opts.get("-colormap"))
+    meshio.write_mesh(mesh, argv[2], opts.get("-format"), colors)
     return ""
+
+
+def _error_colors(error, colormap):
+    """The error image through a colormap (glMeshErrorImage's default unless named), from
+    its finite min to its max: MeshLab shows these as the vertex colours."""
+    import numpy as np
+
+    from rqs.gl.colormaps import colormap_option, scale_to_index
+
+    table = colormap_option(colormap)
+    error = np.asarray(error, dtype=np.float64)
+    finite = error[np.isfinite(error)]
+    lo, hi = (float(finite.min()), float(finite.max())) if finite.size else (0.0, 0.0)
+    return table[scale_to_index(error, lo, hi, len(table))]
 
 
 # ---------------------------------------------------------------- C.1 colormap

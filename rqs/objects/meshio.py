@@ -46,11 +46,16 @@ def mesh_format(path, fmt=None):
     return fmt
 
 
-def write_mesh(mesh, path, fmt=None):
+def write_mesh(mesh, path, fmt=None, colors=None):
+    """Write `mesh`; `colors` ((n, 3) uint8 per vertex) go into a PLY as red/green/blue."""
+    fmt = mesh_format(path, fmt)
     writer = {"ply": write_ply, "obj": write_obj, "stl": write_stl, "vtp": write_vtp,
-              "vtk": write_vtk}[mesh_format(path, fmt)]
+              "vtk": write_vtk}[fmt]
     with system_errors("write mesh file", path):
-        writer(mesh, path)
+        if fmt == "ply":
+            writer(mesh, path, colors)
+        else:
+            writer(mesh, path)
 
 
 def read_mesh(path, fmt=None):
@@ -93,7 +98,7 @@ def _ply_type(array):
     return "f8" if kind.kind == "f" else "i4"
 
 
-def write_ply(mesh, path):
+def write_ply(mesh, path, colors=None):
     from plyfile import PlyData, PlyElement
 
     n = len(mesh.vertices)
@@ -111,6 +116,11 @@ def write_ply(mesh, path):
         name = _PLY_NAMES.get(name, name)
         names = [name] if values.ndim == 1 else [f"{name}_{i}" for i in range(cols.shape[1])]
         columns += [(nm, _ply_type(values), cols[:, i]) for i, nm in enumerate(names)]
+    if colors is not None:
+        colors = np.asarray(colors)
+        if colors.shape != (n, 3) or colors.dtype != np.uint8:
+            raise InputError(f"colors must be ({n}, 3) uint8, not {colors.shape} {colors.dtype}")
+        columns += [(c, "u1", colors[:, i]) for i, c in enumerate(("red", "green", "blue"))]
     vertex = np.empty(n, dtype=[(c, t) for c, t, _ in columns])
     for c, _, values in columns:
         vertex[c] = values
