@@ -164,6 +164,18 @@ def _python_spec(spec):
     return text + ("d" if spec.conv == "i" else spec.conv)
 
 
+def _count(fmt, i, n):
+    """The width or precision written at fmt[i] (an int, "*" or None) and the index after it."""
+    if i < n and fmt[i].isdigit():
+        j = i
+        while j < n and fmt[j].isdigit():
+            j += 1
+        return int(fmt[i:j]), j
+    if i < n and fmt[i] == "*":
+        return "*", i + 1
+    return None, i
+
+
 def _parse_format(fmt):
     """The literal strings and _Spec items of a format string (cached).
     Parsing stops at the first conversion that is an error."""
@@ -206,30 +218,14 @@ def _parse_format(fmt):
         while i < n and fmt[i] in "-+ 0#":
             spec.flags += fmt[i]
             i += 1
-        if i < n and fmt[i].isdigit():
-            j = i
-            while j < n and fmt[j].isdigit():
-                j += 1
-            spec.width = int(fmt[i:j])
-            i = j
-        elif i < n and fmt[i] == "*":
-            spec.width = "*"
-            i += 1
+        spec.width, i = _count(fmt, i, n)
+        if spec.width == "*":
             # tclsh skips digits written after "*" (as in "%1$*2$d")
             while i < n and fmt[i].isdigit():
                 i += 1
         if i < n and fmt[i] == ".":
-            i += 1
-            if i < n and fmt[i].isdigit():
-                j = i
-                while j < n and fmt[j].isdigit():
-                    j += 1
-                spec.precision = int(fmt[i:j])
-                i = j
-            elif i < n and fmt[i] == "*":
-                spec.precision = "*"
-                i += 1
-            else:
+            spec.precision, i = _count(fmt, i + 1, n)
+            if spec.precision is None:
                 spec.precision = 0
         if i < n and fmt[i] == "h":
             spec.size = "h"
