@@ -428,12 +428,8 @@ def cmd_lsort(interp, argv):
             command = argv[i]
             kind = "command"
         elif opt == "-index":
-            if i + 1 >= last:
-                raise TclError('"-index" option must be followed by list index')
+            index = _index_option(argv, i, last)
             i += 1
-            index = list(to_list(argv[i]))
-            for idx in index:
-                to_index(idx, 0)
         elif opt == "-stride":
             if i + 1 >= last:
                 raise TclError('"-stride" option must be followed by stride length')
@@ -506,6 +502,16 @@ def cmd_lsort(interp, argv):
     return make_list([elements[k] for k in order])
 
 
+def _index_option(argv, i, last):
+    """The checked list of indices given to the -index option at argv[i] (lsort, lsearch)."""
+    if i + 1 >= last:
+        raise TclError('"-index" option must be followed by list index')
+    index = list(to_list(argv[i + 1]))
+    for idx in index:
+        to_index(idx, 0)
+    return index
+
+
 # ---------------------------------------------------------------- lsearch
 
 _LSEARCH_OPTIONS = ["-all", "-ascii", "-bisect", "-decreasing", "-dictionary", "-exact",
@@ -554,12 +560,8 @@ def cmd_lsearch(interp, argv):
             i += 1
             start = argv[i]
         elif opt == "-index":
-            if i + 1 >= last:
-                raise TclError('"-index" option must be followed by list index')
+            index = _index_option(argv, i, last)
             i += 1
-            index = list(to_list(argv[i]))
-            for idx in index:
-                to_index(idx, 0)
         i += 1
     if subindices and index is None:
         raise TclError("-subindices cannot be used without -index option",
@@ -630,8 +632,6 @@ def cmd_lsearch(interp, argv):
                 return result_of(k)
             hits.append(result_of(k))
     if want_all:
-        if subindices and not inline:
-            return make_list(hits)
         return make_list(hits)
     return "" if inline else -1
 
