@@ -68,51 +68,54 @@ __all__ = [
 ]
 
 
-class TclList:
+class _Container:
+    """A list or dict value whose string form `_s` is built on first use."""
+
+    __slots__ = ("_s",)
+
+    def string(self):
+        s = self._s
+        if s is None:
+            s = self._s = self._build_string()
+        return s
+
+    def invalidate(self):
+        self._s = None
+
+
+class TclList(_Container):
     """A list value: `items` (list of values) with a lazily built string form."""
 
-    __slots__ = ("items", "_s")
+    __slots__ = ("items",)
 
     def __init__(self, items, s=None):
         self.items = items
         self._s = s
 
-    def string(self):
-        s = self._s
-        if s is None:
-            s = self._s = join_list(self.items)
-        return s
-
-    def invalidate(self):
-        self._s = None
+    def _build_string(self):
+        return join_list(self.items)
 
     def __repr__(self):
         return f"TclList({self.items!r})"
 
 
-class TclDict:
+class TclDict(_Container):
     """A dict value: `d` (ordered dict str -> value), string form cached."""
 
-    __slots__ = ("d", "_s")
+    __slots__ = ("d",)
 
     def __init__(self, d, s=None):
         self.d = d
         self._s = s
 
-    def string(self):
-        s = self._s
-        if s is None:
-            parts = []
-            first = True
-            for k, v in self.d.items():
-                parts.append(quote_element(k, first))
-                parts.append(quote_element(to_str(v)))
-                first = False
-            s = self._s = " ".join(parts)
-        return s
-
-    def invalidate(self):
-        self._s = None
+    def _build_string(self):
+        parts = []
+        first = True
+        for k, v in self.d.items():
+            parts.append(quote_element(k, first))
+            parts.append(quote_element(to_str(v)))
+            first = False
+        return " ".join(parts)
 
     def __repr__(self):
         return f"TclDict({self.d!r})"
