@@ -255,22 +255,8 @@ class _Parser:
                     raise ParseError('missing "', i, True)
                 break
             c = s[i]
-            if c == "$":
-                ref, i = self._var(i)
-                if ref is None:
-                    buf.append("$")
-                    continue
-                if buf:
-                    parts.append("".join(buf))
-                    buf = []
-                parts.append(ref)
-            elif c == "[":
-                j = self._bracket(i)
-                if buf:
-                    parts.append("".join(buf))
-                    buf = []
-                parts.append(CmdSub(s[i + 1:j], i + 1))
-                i = j + 1
+            if c == "$" or c == "[":
+                i = self._substitution(i, parts, buf)
             elif c == "\\":
                 if not quoted and i + 1 < n and s[i + 1] == "\n":
                     break
@@ -293,6 +279,25 @@ class _Parser:
         if buf:
             parts.append("".join(buf))
         return parts, i
+
+    def _substitution(self, i, parts, buf):
+        """Add the $var or [command] at s[i] to `parts` (the text gathered in
+        `buf` first, or a lone "$" to `buf`); the index after it."""
+        s = self.s
+        if s[i] == "$":
+            part, j = self._var(i)
+            if part is None:
+                buf.append("$")
+                return j
+        else:
+            j = self._bracket(i)
+            part = CmdSub(s[i + 1:j], i + 1)
+            j += 1
+        if buf:
+            parts.append("".join(buf))
+            buf.clear()
+        parts.append(part)
+        return j
 
     def _bracket(self, i):
         """Index of the ']' closing the command substitution at s[i] == '['."""
@@ -344,22 +349,8 @@ class _Parser:
             if c == ")":
                 i += 1
                 break
-            if c == "$":
-                ref, i = self._var(i)
-                if ref is None:
-                    buf.append("$")
-                    continue
-                if buf:
-                    parts.append("".join(buf))
-                    buf = []
-                parts.append(ref)
-            elif c == "[":
-                j = self._bracket(i)
-                if buf:
-                    parts.append("".join(buf))
-                    buf = []
-                parts.append(CmdSub(s[i + 1:j], i + 1))
-                i = j + 1
+            if c == "$" or c == "[":
+                i = self._substitution(i, parts, buf)
             elif c == "\\":
                 rep, i = backslash_seq(s, i)
                 buf.append(rep)
