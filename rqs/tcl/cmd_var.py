@@ -100,7 +100,12 @@ def _link(interp, frame, local, cell, what):
         return
     if old is not None and frame.is_proc and old.defined():
         raise TclError(f'variable "{local}" already exists', "TCL UPVAR EXISTS")
-    d[local] = cell
+    _bind(frame, local, cell, old)
+
+
+def _bind(frame, local, cell, old):
+    """Store the link; a proc frame counts it, to drop it when the call ends."""
+    frame.vars[local] = cell
     if frame.is_proc:
         frame.links = True
         cell.links += 1
@@ -194,12 +199,7 @@ def cmd_upvar(interp, argv):
         if old is not None and old is not cell:
             if f.is_proc and old.defined():
                 raise TclError(f'variable "{local}" already exists', "TCL UPVAR EXISTS")
-        d[local] = cell
-        if f.is_proc:
-            f.links = True
-            cell.links += 1
-            if old is not None and old.ns is not None:
-                old.links -= 1
+        _bind(f, local, cell, old)
     return ""
 
 
