@@ -24,19 +24,15 @@ def _stat(path, name, follow=True):
         raise TclError(f'could not read "{name}": {posix_message(e)}', posix_errorcode(e))
 
 
+_FILE_TYPES = ((stat.S_ISREG, "file"), (stat.S_ISDIR, "directory"), (stat.S_ISLNK, "link"),
+               (stat.S_ISCHR, "characterSpecial"), (stat.S_ISBLK, "blockSpecial"),
+               (stat.S_ISFIFO, "fifo"))
+
+
 def _file_type(mode):
-    if stat.S_ISREG(mode):
-        return "file"
-    if stat.S_ISDIR(mode):
-        return "directory"
-    if stat.S_ISLNK(mode):
-        return "link"
-    if stat.S_ISCHR(mode):
-        return "characterSpecial"
-    if stat.S_ISBLK(mode):
-        return "blockSpecial"
-    if stat.S_ISFIFO(mode):
-        return "fifo"
+    for is_type, name in _FILE_TYPES:
+        if is_type(mode):
+            return name
     return "socket"
 
 
