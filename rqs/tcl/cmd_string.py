@@ -481,11 +481,16 @@ def _trim_command(name, method):
     return command
 
 
-def _cmd_wordstart(interp, argv):
+def _string_and_index(argv, name):
+    """The string and index of `string wordstart|wordend string index`."""
     if len(argv) != 4:
-        raise wrong_args("string wordstart string index")
+        raise wrong_args(f"string {name} string index")
     s = to_str(argv[2])
-    i = to_index(argv[3], len(s))
+    return s, to_index(argv[3], len(s))
+
+
+def _cmd_wordstart(interp, argv):
+    s, i = _string_and_index(argv, "wordstart")
     if i >= len(s):
         i = len(s) - 1
     if i < 0:
@@ -496,10 +501,7 @@ def _cmd_wordstart(interp, argv):
 
 
 def _cmd_wordend(interp, argv):
-    if len(argv) != 4:
-        raise wrong_args("string wordend string index")
-    s = to_str(argv[2])
-    i = to_index(argv[3], len(s))
+    s, i = _string_and_index(argv, "wordend")
     if i < 0:
         i = 0
     if i >= len(s):
