@@ -37,7 +37,12 @@ def _dbl(v):
     return _dbl(r)
 
 
-def _numv(v):
+_FP = "floating-point number"
+
+
+def _numv(v, what="number"):
+    """A number (int kept int); `what` names the expected kind in the error
+    ("floating-point number" for min, max and the like, as tclsh says)."""
     c = v.__class__
     if c is int:
         return v
@@ -47,25 +52,7 @@ def _numv(v):
         return v
     r = parse_number(to_str(v))
     if r is None:
-        raise TclError(f'expected number but got "{to_str(v)}"', "TCL VALUE NUMBER")
-    if r != r:
-        raise E.not_a_number()
-    return r
-
-
-def _numv_fp(v):
-    """A number (int kept int) with the floating-point message, as min/max."""
-    c = v.__class__
-    if c is int:
-        return v
-    if c is float:
-        if v != v:
-            raise E.not_a_number()
-        return v
-    r = parse_number(to_str(v))
-    if r is None:
-        raise TclError(f'expected floating-point number but got "{to_str(v)}"',
-                       "TCL VALUE NUMBER")
+        raise TclError(f'expected {what} but got "{to_str(v)}"', "TCL VALUE NUMBER")
     if r != r:
         raise E.not_a_number()
     return r
@@ -190,9 +177,9 @@ def _minmax(name, pick):
         if not args:
             raise TclError(f'not enough arguments to math function "{name}"',
                            "TCL WRONGARGS")
-        best = _numv_fp(args[0])
+        best = _numv(args[0], _FP)
         for a in args[1:]:
-            v = _numv_fp(a)
+            v = _numv(a, _FP)
             if pick(v, best):
                 best = v
         return best
@@ -216,7 +203,7 @@ def f_pow(args):
 def _int_round(args, fn, direction):
     """floor/ceil: of an integer, the nearest double on that side of it
     (Tcl rounds a bignum toward -Inf for floor, +Inf for ceil)."""
-    x = _numv_fp(args[0])
+    x = _numv(args[0], _FP)
     if x.__class__ is int:
         try:
             d = float(x)
