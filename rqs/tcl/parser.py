@@ -125,17 +125,7 @@ class _Parser:
         s, n = self.s, self.n
         cmds = []
         while True:
-            # skip blanks, separators and comments before a command
-            while i < n:
-                c = s[i]
-                if c in _WS or c == ";":
-                    i += 1
-                elif c == "\\" and i + 1 < n and s[i + 1] == "\n":
-                    i += 2
-                elif c == "#":
-                    i = self._skip_comment(i)
-                else:
-                    break
+            i = self._skip_to_command(i)
             if i >= n:
                 if nested:
                     raise ParseError("missing close-bracket", i, True)
@@ -143,22 +133,42 @@ class _Parser:
             if nested and s[i] == "]":
                 return cmds, i
             start = i
-            words = []
-            while True:
-                w, i = self._word(i, nested)
-                words.append(w)
-                # blanks between words
-                while i < n:
-                    c = s[i]
-                    if c in _SPACE:
-                        i += 1
-                    elif c == "\\" and i + 1 < n and s[i + 1] == "\n":
-                        i += 2
-                    else:
-                        break
-                if i >= n or s[i] == "\n" or s[i] == ";" or (nested and s[i] == "]"):
-                    break
+            words, i = self._command_words(i, nested)
             cmds.append(Command(words, s[start:i], 0))
+
+    def _skip_to_command(self, i):
+        """Index after the blanks, separators and comments before a command."""
+        s, n = self.s, self.n
+        while i < n:
+            c = s[i]
+            if c in _WS or c == ";":
+                i += 1
+            elif c == "\\" and i + 1 < n and s[i + 1] == "\n":
+                i += 2
+            elif c == "#":
+                i = self._skip_comment(i)
+            else:
+                break
+        return i
+
+    def _command_words(self, i, nested):
+        """The words of the command at s[i] and the index of its terminator."""
+        s, n = self.s, self.n
+        words = []
+        while True:
+            w, i = self._word(i, nested)
+            words.append(w)
+            # blanks between words
+            while i < n:
+                c = s[i]
+                if c in _SPACE:
+                    i += 1
+                elif c == "\\" and i + 1 < n and s[i + 1] == "\n":
+                    i += 2
+                else:
+                    break
+            if i >= n or s[i] == "\n" or s[i] == ";" or (nested and s[i] == "]"):
+                return words, i
 
     def _skip_comment(self, i):
         s, n = self.s, self.n
@@ -388,35 +398,11 @@ def parse_script(src):
 
 def _script_one(self, i):
     """Parse one command from i: (Command | None at end, index after it)."""
-    s, n = self.s, self.n
-    while i < n:
-        c = s[i]
-        if c in _WS or c == ";":
-            i += 1
-        elif c == "\\" and i + 1 < n and s[i + 1] == "\n":
-            i += 2
-        elif c == "#":
-            i = self._skip_comment(i)
-        else:
-            break
-    if i >= n:
+    i = self._skip_to_command(i)
+    if i >= self.n:
         return None, i
-    start = i
-    words = []
-    while True:
-        w, i = self._word(i, False)
-        words.append(w)
-        while i < n:
-            c = s[i]
-            if c in _SPACE:
-                i += 1
-            elif c == "\\" and i + 1 < n and s[i + 1] == "\n":
-                i += 2
-            else:
-                break
-        if i >= n or s[i] == "\n" or s[i] == ";":
-            break
-    return Command(words, s[start:i], self.line_at(start), start), i
+    words, j = self._command_words(i, False)
+    return Command(words, self.s[i:j], self.line_at(i), i), j
 
 
 def _line_at(self, pos):
