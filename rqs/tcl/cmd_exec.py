@@ -60,6 +60,12 @@ def cmd_exec(interp, argv):
                 if i >= len(args):
                     raise TclError(f'can\'t specify "{prefix}" as last word in command')
                 return args[i]
+
+            def redirect(prefix, mode):
+                # the file opened for a redirection, closed when exec ends
+                f = _redirect_file(interp, operand(prefix), mode)
+                opened.append(f)
+                return f
             if w in ("|", "|&"):
                 if not commands[-1]:
                     raise TclError("illegal use of | or |& in command")
@@ -71,13 +77,11 @@ def cmd_exec(interp, argv):
                 chan = get_channel(interp, operand("<@"))
                 stdin_data = chan.read().encode()
             elif w.startswith("<"):
-                stdin_file = _redirect_file(interp, operand("<"), "rb")
-                opened.append(stdin_file)
+                stdin_file = redirect("<", "rb")
             elif w == "2>@1":
                 stderr_to_stdout = True
             elif w.startswith("2>>"):
-                stderr_file = _redirect_file(interp, operand("2>>"), "ab")
-                opened.append(stderr_file)
+                stderr_file = redirect("2>>", "ab")
             elif w.startswith("2>@"):
                 target = operand("2>@")
                 get_channel(interp, target)
@@ -85,25 +89,20 @@ def cmd_exec(interp, argv):
                     raise TclError("rqs exec: 2>@ supports only stderr and 1")
                 ignorestderr = True
             elif w.startswith("2>"):
-                stderr_file = _redirect_file(interp, operand("2>"), "wb")
-                opened.append(stderr_file)
+                stderr_file = redirect("2>", "wb")
             elif w.startswith(">>&"):
-                stdout_file = _redirect_file(interp, operand(">>&"), "ab")
-                opened.append(stdout_file)
+                stdout_file = redirect(">>&", "ab")
                 stderr_to_stdout = True
             elif w.startswith(">&"):
-                stdout_file = _redirect_file(interp, operand(">&"), "wb")
-                opened.append(stdout_file)
+                stdout_file = redirect(">&", "wb")
                 stderr_to_stdout = True
             elif w.startswith(">>"):
-                stdout_file = _redirect_file(interp, operand(">>"), "ab")
-                opened.append(stdout_file)
+                stdout_file = redirect(">>", "ab")
             elif w.startswith(">@"):
                 chan_name = operand(">@")
                 stdout_file = ("chan", get_channel(interp, chan_name))
             elif w.startswith(">"):
-                stdout_file = _redirect_file(interp, operand(">"), "wb")
-                opened.append(stdout_file)
+                stdout_file = redirect(">", "wb")
             else:
                 commands[-1].append(w)
             i += 1
