@@ -58,16 +58,21 @@ def _numv(v, what="number"):
     return r
 
 
+def _math_error(e):
+    """The Tcl error for the exception a Python math function raised."""
+    if isinstance(e, OverflowError):
+        return TclError("floating-point value too large to represent",
+                        "ARITH OVERFLOW {floating-point value too large to represent}")
+    return E._domain()
+
+
 def _f1(fn):
     def g(args):
         x = _dbl(args[0])
         try:
             r = fn(x)
-        except (ValueError, ZeroDivisionError):
-            raise E._domain()
-        except OverflowError:
-            raise TclError("floating-point value too large to represent",
-                           "ARITH OVERFLOW {floating-point value too large to represent}")
+        except (ValueError, ZeroDivisionError, OverflowError) as e:
+            raise _math_error(e)
         return E._check(r)
     return g
 
@@ -78,11 +83,8 @@ def _f2(fn):
         y = _dbl(args[1])
         try:
             r = fn(x, y)
-        except (ValueError, ZeroDivisionError):
-            raise E._domain()
-        except OverflowError:
-            raise TclError("floating-point value too large to represent",
-                           "ARITH OVERFLOW {floating-point value too large to represent}")
+        except (ValueError, ZeroDivisionError, OverflowError) as e:
+            raise _math_error(e)
         return E._check(r)
     return g
 
