@@ -383,30 +383,25 @@ def _opcmd(op):
                 acc = fn(acc, a)
             return acc
         return nary
-    if op in ("-",):
-        def minus(interp, argv):
+    if op in ("-", "/"):
+        # one argument: its negation, or its reciprocal
+        if op == "-":
+            unary = E.un_minus
+        else:
+            def unary(x):
+                return E.op_div(1.0, x)
+
+        def minus_or_div(interp, argv):
             args = argv[1:]
             if not args:
                 raise wrong("value ?value ...?")
             if len(args) == 1:
-                return E.un_minus(args[0])
+                return unary(args[0])
             acc = args[0]
             for a in args[1:]:
                 acc = fn(acc, a)
             return acc
-        return minus
-    if op == "/":
-        def div(interp, argv):
-            args = argv[1:]
-            if not args:
-                raise wrong("value ?value ...?")
-            if len(args) == 1:
-                return E.op_div(1.0, args[0])
-            acc = args[0]
-            for a in args[1:]:
-                acc = fn(acc, a)
-            return acc
-        return div
+        return minus_or_div
     if op == "**":
         def pw(interp, argv):
             args = argv[1:]
