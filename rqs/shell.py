@@ -156,6 +156,11 @@ def repl():
     """The interactive loop: read until `info complete`, eval, print."""
     from rqs.tcl.errors import TclError, TclExit
 
+    import signal
+
+    # Ctrl-C interrupts a command at the prompt even when the shell was started with
+    # SIGINT ignored (a parent that ignores it passes that on through exec).
+    signal.signal(signal.SIGINT, signal.default_int_handler)
     interp = make_interp("rqs", [], interactive=True)
     readline = _setup_readline(interp)
     try:

@@ -54,6 +54,23 @@ def test_ctrl_c_interrupts_a_running_command(tmp_path):
     child.expect(pexpect.EOF)
 
 
+def test_ctrl_c_works_when_the_shell_was_started_with_sigint_ignored(tmp_path):
+    import signal
+
+    env = dict(os.environ, HOME=str(tmp_path), TERM="dumb")
+    env.pop("RQS_HISTORY", None)
+    child = pexpect.spawn(sys.executable, ["-m", "rqs"], env=env, encoding="utf-8", timeout=30,
+                          preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_IGN))
+    child.expect_exact(PROMPT)
+    child.sendline("set i 0; while 1 {incr i}")
+    child.expect(pexpect.TIMEOUT, timeout=1.5)
+    child.sendintr()
+    child.expect_exact("interrupted")
+    child.expect_exact(PROMPT)
+    child.sendeof()
+    child.expect(pexpect.EOF)
+
+
 def test_history_persists_and_rqsrc_is_sourced(tmp_path):
     (tmp_path / ".rqsrc").write_text("set greeting hello-from-rqsrc\n")
     child = start(tmp_path)
