@@ -7,10 +7,24 @@ hands INLINE to its compiler.  Command modules never import the
 interpreter: it is passed to every command.
 """
 
-from rqs.tcl import (cmd_binary, cmd_clock, cmd_control, cmd_dict, cmd_exec, cmd_file,
-                     cmd_format, cmd_info, cmd_io, cmd_list, cmd_namespace, cmd_proc,
-                     cmd_regexp, cmd_string, cmd_var, compile_control, compile_vars,
-                     mathfunc)
+import rqs.tcl.cmd_binary as cmd_binary
+import rqs.tcl.cmd_clock as cmd_clock
+import rqs.tcl.cmd_control as cmd_control
+import rqs.tcl.cmd_dict as cmd_dict
+import rqs.tcl.cmd_exec as cmd_exec
+import rqs.tcl.cmd_file as cmd_file
+import rqs.tcl.cmd_format as cmd_format
+import rqs.tcl.cmd_info as cmd_info
+import rqs.tcl.cmd_io as cmd_io
+import rqs.tcl.cmd_list as cmd_list
+import rqs.tcl.cmd_namespace as cmd_namespace
+import rqs.tcl.cmd_proc as cmd_proc
+import rqs.tcl.cmd_regexp as cmd_regexp
+import rqs.tcl.cmd_string as cmd_string
+import rqs.tcl.cmd_var as cmd_var
+import rqs.tcl.compile_control as compile_control
+import rqs.tcl.compile_vars as compile_vars
+import rqs.tcl.mathfunc as mathfunc
 
 FAMILIES = (cmd_var, cmd_control, cmd_proc, cmd_info, cmd_namespace, cmd_string,
             cmd_format, cmd_binary, cmd_regexp, cmd_list, cmd_dict, cmd_io, cmd_file,

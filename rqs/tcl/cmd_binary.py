@@ -9,7 +9,7 @@ import math
 import binascii
 import struct as _struct
 
-from rqs.tcl import values
+import rqs.tcl.values as values
 from rqs.tcl.cmdargs import make_ensemble, wrong_args
 from rqs.tcl.errors import TclError
 

@@ -24,7 +24,7 @@ arguments for all format specifiers`, ...) and error codes.
 import math
 import re as _re
 
-from rqs.tcl import values
+import rqs.tcl.values as values
 from rqs.tcl.cmdargs import wrong_args
 from rqs.tcl.errors import TclError
 

@@ -23,7 +23,7 @@ inline bodies are compiled with their offset in the unit.
 
 import gc
 
-from rqs.tcl import expr as E
+import rqs.tcl.expr as E
 from rqs.tcl.errors import TclError
 from rqs.tcl.execute import BREAK, CONTINUE, RETURN, Sig, command_exception, log_error, \
     signal_exception

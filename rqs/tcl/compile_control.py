@@ -7,7 +7,7 @@ unit, so errors in them are reported against the unit's lines as tclsh
 does for compiled code.
 """
 
-from rqs.tcl import expr as E
+import rqs.tcl.expr as E
 from rqs.tcl.arith import truth
 from rqs.tcl.cmd_control import catch_result, parse_try, run_try
 from rqs.tcl.errors import TclControl, TclError

@@ -8,7 +8,7 @@ functions resolve as ::tcl::mathfunc commands (rqs.tcl.mathfunc).
 
 import operator
 
-from rqs.tcl import mathfunc
+import rqs.tcl.mathfunc as mathfunc
 from rqs.tcl.arith import BINOPS, UNOPS, _domain, result_value, shimmer, truth
 from rqs.tcl.errors import TclError
 from rqs.tcl.expr_parse import parse_expr

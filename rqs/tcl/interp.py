@@ -14,7 +14,7 @@ import numbers
 import os
 import sys
 
-from rqs.tcl import builtins
+import rqs.tcl.builtins as builtins
 from rqs.tcl.cmd_proc import source_file
 from rqs.tcl.compile import Compiler, InlineBody
 from rqs.tcl.errors import TCL_ERROR, TclBreak, TclContinue, TclError

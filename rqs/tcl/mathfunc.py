@@ -9,7 +9,7 @@ Park-Miller generator so `srand(n)` repeats tclsh's sequence.
 import math
 import time
 
-from rqs.tcl import arith as E
+import rqs.tcl.arith as E
 from rqs.tcl.cmdargs import wrong_args
 from rqs.tcl.errors import TclError
 from rqs.tcl.values import parse_number, to_bool, to_str
