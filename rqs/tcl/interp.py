@@ -103,6 +103,10 @@ class Interp:
 
     def delete_namespace(self, ns):
         """Delete namespace `ns` with its children, commands and variables."""
+        hook = ns.ondelete
+        if hook is not None:
+            ns.ondelete = None
+            hook()
         for child in list(ns.children.values()):
             self.delete_namespace(child)
         for cmd in list(ns.commands.values()):
@@ -184,6 +188,10 @@ class Interp:
 
     def delete_command(self, cmd):
         """Remove Command `cmd` (and the commands imported from it)."""
+        hook = cmd.ondelete
+        if hook is not None:
+            cmd.ondelete = None
+            hook()
         if cmd.ns.commands.get(cmd.name) is cmd:
             del cmd.ns.commands[cmd.name]
         cmd.deleted = True

@@ -80,7 +80,7 @@ class ElemVar(Var):
 
 class Namespace:
     __slots__ = ("name", "parent", "children", "commands", "vars", "exports",
-                 "path", "deleted", "unknown")
+                 "path", "deleted", "unknown", "ondelete")
 
     def __init__(self, name, parent):
         self.name = name            # fully qualified, "::" for the global one
@@ -91,6 +91,7 @@ class Namespace:
         self.exports = []
         self.path = []
         self.deleted = False
+        self.ondelete = None        # called once when deleted (a TclOO object's namespace)
 
     def qualify(self, tail):
         return ("::" + tail) if self.name == "::" else (self.name + "::" + tail)
@@ -103,7 +104,8 @@ class Command:
     """A command: `func(interp, argv_values)`; `proc` set for procs;
     `origin` is the command an imported one refers to."""
 
-    __slots__ = ("name", "func", "proc", "ns", "origin", "imports", "deleted", "strargs")
+    __slots__ = ("name", "func", "proc", "ns", "origin", "imports", "deleted", "strargs",
+                 "ondelete")
 
     def __init__(self, name, func, ns, proc=None):
         self.name = name
@@ -114,6 +116,7 @@ class Command:
         self.imports = []
         self.deleted = False
         self.strargs = False
+        self.ondelete = None        # called once when deleted (a TclOO object's command)
 
     def fullname(self):
         return self.ns.qualify(self.name)
