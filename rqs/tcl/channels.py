@@ -36,6 +36,8 @@ _ERRNO_TEXT = {
     errno.ENOTEMPTY: "directory not empty",
     errno.EROFS: "read-only file system",
     errno.ENOSPC: "no space left on device",
+    errno.EFBIG: "file too large",
+    errno.EPIPE: "broken pipe",
     errno.EBADF: "bad file number",
     errno.ESPIPE: "invalid seek",
     errno.EINVAL: "invalid argument",
@@ -259,15 +261,17 @@ class FileChannel(Channel):
                 (self.buffering == "line" and "\n" in s):
             self.flush()
 
-    def flush(self):
+    def flush(self, doing="writing"):
+        """Write the buffered output; `doing` words the error as Tcl does for the
+        command that flushed (puts: writing, flush: flushing, close: no prefix)."""
         if self.wbuf:
             data = bytes(self.wbuf)
             self.wbuf.clear()
             try:
-                self.raw.write(data)
+                _write_all(self.raw, data)
             except OSError as e:
-                raise TclError(f'error writing "{self.name}": {posix_message(e)}',
-                               posix_errorcode(e)) from None
+                prefix = f'error {doing} "{self.name}": ' if doing else ""
+                raise TclError(prefix + posix_message(e), posix_errorcode(e)) from None
 
     def _fill(self):
         self.flush()
@@ -314,9 +318,23 @@ class FileChannel(Channel):
 
     def close(self):
         try:
-            self.flush()
+            self.flush(doing="")
         finally:
             self.raw.close()
+
+
+def _write_all(raw, data):
+    """Write all of `data` or raise: a short write (a nearly full disk, a file
+    size limit) is retried with the rest, so the call that cannot go on
+    reports the system's error instead of the bytes being dropped."""
+    view = memoryview(data)
+    while view:
+        n = raw.write(view)
+        if n is None:           # a non-blocking descriptor that is full
+            raise OSError(errno.EAGAIN, os.strerror(errno.EAGAIN))
+        if n == 0:
+            raise OSError(errno.ENOSPC, os.strerror(errno.ENOSPC))
+        view = view[n:]
 
 
 class _DirectoryRaw:
@@ -355,16 +373,16 @@ class PipeChannel(FileChannel):
         self.raw = procs[-1].stdout if readable else None
         self.wraw = procs[0].stdin if writable else None
 
-    def flush(self):
+    def flush(self, doing="writing"):
         if self.wbuf and self.wraw is not None:
             data = bytes(self.wbuf)
             self.wbuf.clear()
             try:
                 self.wraw.write(data)
                 self.wraw.flush()
-            except BrokenPipeError:
-                raise TclError(f'error writing "{self.name}": broken pipe',
-                               "POSIX EPIPE {broken pipe}") from None
+            except OSError as e:
+                raise TclError(f'error {doing or "writing"} "{self.name}": {posix_message(e)}',
+                               posix_errorcode(e)) from None
 
     def _fill(self):
         if self.raw is None:

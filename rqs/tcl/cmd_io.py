@@ -5,7 +5,7 @@ Channels are in rqs.tcl.channels.  Results and error messages follow tclsh
 8.6 on Linux (POSIX error texts in lower case, as Tcl_PosixError gives them).
 """
 
-from rqs.tcl.channels import (channel_table, get_channel, open_file, open_pipeline,
+from rqs.tcl.channels import (FileChannel, channel_table, get_channel, open_file, open_pipeline,
                               posix_message, posix_errorcode, python_encoding,
                               system_encoding, _TRANSLATIONS)
 from rqs.tcl.cmd_clock import queue_idle
@@ -139,7 +139,10 @@ def cmd_flush(interp, argv):
     chan = get_channel(interp, to_str(argv[1]))
     if not chan.writable:
         raise TclError(f'channel "{chan.name}" wasn\'t opened for writing')
-    chan.flush()
+    if isinstance(chan, FileChannel):
+        chan.flush("flushing")
+    else:
+        chan.flush()
     return None
 
 
