@@ -86,3 +86,63 @@ def test_numpy_runs_where_the_kernel_does_not(monkeypatch):
     assert_same(data, 0.5, 1.5)
     monkeypatch.setattr(compiled, "_native", None)
     assert assert_same(sphere(20), -np.inf, 0.0) > 0
+
+
+def whole_tracks(monkeypatch, data, low, high, **options):
+    """track_array through the compiled kernel and through numpy's, on the same input."""
+    from rqs.algorithms.tracking import track_array
+
+    spacing = options.pop("spacing", (1.0, 1.0, 1.0))
+    origin = options.pop("origin", (0.0, 0.0, 0.0))
+    got = track_array(data, spacing, origin, low, high, **options)
+    with monkeypatch.context() as m:
+        m.setattr(compiled, "_native", None)
+        want = track_array(data, spacing, origin, low, high, **options)
+    return got, want
+
+
+def assert_same_surface(got, want):
+    for name in ("vertices", "faces", "normals", "vertex_band"):
+        a, b = getattr(got, name), getattr(want, name)
+        assert a.dtype == b.dtype and a.shape == b.shape, name
+        assert np.array_equal(a, b), name       # bit for bit: no tolerance
+
+
+@pytest.mark.parametrize("options", [
+    {}, {"close": True}, {"every": True}, {"seed": (20, 20, 4)},
+    {"spacing": (0.5, 1.25, 3.0), "origin": (-1.0, 2.0, 0.25)},
+])
+def test_whole_track_is_identical(monkeypatch, options):
+    """Pieces, box walls, corners, band ends and gradient normals: C against numpy."""
+    data = sphere(40)
+    data[:, :, 35:] = sphere(40)[:, :, :5]      # a second, smaller piece cut by the box
+    got, want = whole_tracks(monkeypatch, data, -0.3, 0.1, **options)
+    assert len(got.faces) > 0
+    assert_same_surface(got, want)
+
+
+@pytest.mark.parametrize("dtype", [np.float32, np.float64, np.uint8, np.int16, bool])
+def test_whole_track_on_random_fields(monkeypatch, dtype):
+    rng = np.random.default_rng(5)
+    data = rng.random((15, 19, 23)) * 100
+    data = data > 50 if dtype == bool else data.astype(dtype)
+    bands = [(1, 1)] if dtype == bool else [(30, 70), (-np.inf, 50), (50, np.inf)]
+    for low, high in bands:
+        for options in ({}, {"every": True, "close": True}):
+            got, want = whole_tracks(monkeypatch, data, low, high, **options)
+            assert len(got.faces) > 0
+            assert_same_surface(got, want)
+
+
+def test_whole_track_with_nan_flat_and_thin_grids(monkeypatch):
+    """NaN 0-voxels (nearer band end), flat grey levels (face normals), one-node axes."""
+    data = sphere(24, np.float64)
+    data[5:9, 3:20, 10:14] = np.nan
+    data[:, :, :6] = -0.1                                   # flat: zero gradient
+    got, want = whole_tracks(monkeypatch, data, -0.3, 0.1, every=True, close=True)
+    assert_same_surface(got, want)
+    for shape in [(1, 7, 9), (6, 1, 5), (1, 1, 4)]:
+        thin = np.random.default_rng(1).random(shape)
+        got, want = whole_tracks(monkeypatch, thin, 0.2, 0.7, every=True, close=True)
+        assert len(got.faces) > 0
+        assert_same_surface(got, want)

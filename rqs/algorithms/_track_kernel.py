@@ -224,6 +224,117 @@ def lattice_coordinates(lattice, padded_shape):
     return np.stack([x, y, z], axis=1)
 
 
+def wall_faces(keys, padded_shape):
+    """Faces whose 0-voxel lies outside the grid: they lie on the voxel box's sides."""
+    pz, py, px = padded_shape
+    voxel, d = np.divmod(keys, 6)
+    zi, rem = np.divmod(voxel, py * px)
+    yi, xi = np.divmod(rem, px)
+    outer = np.stack([xi, yi, zi], axis=1) + STEP[d]
+    return np.any((outer == 0) | (outer == np.array([px, py, pz]) - 1), axis=1)
+
+
+def face_areas(spacing):
+    """Area of a face of each direction d (the six products the kernels add up)."""
+    dx, dy, dz = (float(h) for h in spacing)
+    return (dy * dz, dy * dz, dx * dz, dx * dz, dx * dy, dx * dy)
+
+
+def largest_piece(keys, neighbours, uncounted, spacing):
+    """Mask of the piece with the largest area, not counting `uncounted` faces.
+
+    The neighbour relation is symmetric and connected_components numbers the
+    pieces from face 0 up, so the first maximum is the piece whose first face
+    comes first in scan order.
+    """
+    from scipy.sparse import csr_matrix
+    from scipy.sparse.csgraph import connected_components
+
+    n = len(keys)
+    graph = csr_matrix((np.ones(4 * n, dtype=np.int8), neighbours.reshape(-1),
+                        np.arange(0, 4 * n + 1, 4)), shape=(n, n))
+    _, labels = connected_components(graph, directed=False)
+    face_area = np.array(face_areas(spacing))[keys % 6]
+    area = np.bincount(labels, weights=np.where(uncounted, 0.0, face_area))
+    return labels == int(np.argmax(area))
+
+
+def band_constant(low, high):
+    """The band end of every vertex of a one-sided band (0 low, 1 high), else None.
+
+    Every 0-voxel lies beyond the finite end (NaN and the grid's edge take the
+    nearer end, which is that one too).
+    """
+    if low == -np.inf or high == np.inf:
+        return 1 if low == -np.inf and high < np.inf else 0
+    return None
+
+
+def vertex_band(data, keys, faces, padded_shape, nvertices, low, high):
+    """Band end each vertex lies at: that of the 0-voxel across one of its faces.
+
+    1 where that voxel's value is above the band, 0 below; across the grid's
+    edge or to a NaN voxel, the end nearer the 1-voxel's value.  A vertex of
+    several faces takes the last one's.
+    """
+    constant = band_constant(low, high)
+    if constant is not None:
+        return np.full(nvertices, constant, dtype=np.int8)
+    _, py, px = padded_shape
+    voxel, d = np.divmod(keys, 6)
+    zi, rem = np.divmod(voxel, py * px)
+    yi, xi = np.divmod(rem, px)
+    inner = np.stack([xi - 1, yi - 1, zi - 1], axis=1)
+    outer = inner + STEP[d]
+    nz, ny, nx = data.shape
+    in_grid = np.all((outer >= 0) & (outer < np.array([nx, ny, nz])), axis=1)
+    clamp = np.clip(outer, 0, np.array([nx, ny, nz]) - 1)
+    value = data[clamp[:, 2], clamp[:, 1], clamp[:, 0]].astype(np.float64)
+    mine = data[inner[:, 2], inner[:, 1], inner[:, 0]].astype(np.float64)
+    known = in_grid & ~np.isnan(value)
+    face_band = np.where(known, value > high, (high - mine) < (mine - low)).astype(np.int8)
+    band = np.zeros(nvertices, dtype=np.int8)
+    band[faces.reshape(-1)] = np.repeat(face_band, 4)
+    return band
+
+
+def _length(v):
+    """Row lengths of v (K, 3), summed in the order the compiled kernel sums them."""
+    return np.sqrt((v[:, 0] * v[:, 0] + v[:, 1] * v[:, 1]) + v[:, 2] * v[:, 2])
+
+
+def vertex_normals(data, keys, faces, lattice, spacing):
+    """Unit grey-level gradients at the vertices, each turned to agree with its faces' normals.
+
+    A vertex's faces' outward normals are summed; where the gradient is zero
+    (flat grey levels, or not finite) that sum is the normal.
+    """
+    grad = corner_gradient(data, lattice, spacing)
+    corner_dirs = np.repeat(STEP[keys % 6].astype(np.float64), 4, axis=0)
+    flat_faces = faces.reshape(-1)
+    outward = np.stack([np.bincount(flat_faces, weights=corner_dirs[:, a], minlength=len(grad))
+                        for a in range(3)], axis=1)
+    dot = (grad[:, 0] * outward[:, 0] + grad[:, 1] * outward[:, 1]) + grad[:, 2] * outward[:, 2]
+    grad[dot < 0] *= -1.0
+    flat = _length(grad) == 0
+    grad[flat] = outward[flat]
+    length = _length(grad)
+    length[length == 0] = 1.0
+    return grad / length[:, None]
+
+
+def vertex_arrays(data, keys, faces, lattice, padded_shape, spacing, origin, low, high):
+    """(vertices (N, 3) in world units, normals (N, 3), band (N,) int8) of track's quads.
+
+    lattice: the corners face_quads returns; spacing (dx, dy, dz) and origin
+    as for track_array.
+    """
+    spacing = np.asarray(spacing, dtype=np.float64)
+    vertices = np.asarray(origin, dtype=np.float64) + (lattice - 0.5) * spacing
+    band = vertex_band(data, keys, faces, padded_shape, len(vertices), low, high)
+    return vertices, vertex_normals(data, keys, faces, lattice, spacing), band
+
+
 def corner_gradient(data, lattice, spacing):
     """Grey-level gradient at voxel corners: the gradient of the trilinear cell they centre.
 

@@ -69,13 +69,13 @@ def track_array(data, spacing=(1.0, 1.0, 1.0), origin=(0.0, 0.0, 0.0), low=DEFAU
         report(progress, STAGES, STAGES)
         return _empty(low, high, volume)
     neighbours = kernel.face_neighbours(keys, padded)
-    wall = _wall_faces(keys, padded.shape)
+    wall = kernel.wall_faces(keys, padded.shape)
     if seed is not None:
         keep = kernel.surface_component(keys, neighbours, kernel.seed_face(keys, padded, seed))
     elif every:
         keep = np.ones(len(keys), dtype=bool)
     else:
-        keep = _largest_piece(keys, neighbours, wall & ~close, spacing)
+        keep = kernel.largest_piece(keys, neighbours, wall & ~close, spacing)
     del neighbours
     if not close:
         keep &= ~wall
@@ -84,10 +84,8 @@ def track_array(data, spacing=(1.0, 1.0, 1.0), origin=(0.0, 0.0, 0.0), low=DEFAU
     if not len(keys):  # every face lay on the box
         report(progress, STAGES, STAGES)
         return _empty(low, high, volume)
-    faces, lattice = kernel.face_quads(keys, padded.shape)
-    vertices = origin + (lattice - 0.5) * spacing
-    band = _vertex_band(data, keys, faces, padded.shape, len(vertices), low, high)
-    nrm = _vertex_normals(data, keys, faces, lattice, spacing)
+    vertices, faces, nrm, band = kernel.surface(data, keys, padded.shape, spacing, origin,
+                                                low, high)
     report(progress, STAGES, STAGES)
     return MeshSurface(vertices, faces, normals=nrm, vertex_band=band,
                        low=low, high=high, volume=volume)
@@ -145,81 +143,3 @@ def _empty(low, high, volume):
 
     return MeshSurface(np.zeros((0, 3)), np.zeros((0, 4), dtype=np.int64), normals=np.zeros((0, 3)),
                        vertex_band=np.zeros(0, dtype=np.int8), low=low, high=high, volume=volume)
-
-
-def _wall_faces(keys, padded_shape):
-    """Faces whose 0-voxel lies outside the grid: they lie on the voxel box's sides."""
-    from rqs.algorithms._track_kernel import STEP
-
-    pz, py, px = padded_shape
-    voxel, d = np.divmod(keys, 6)
-    zi, rem = np.divmod(voxel, py * px)
-    yi, xi = np.divmod(rem, px)
-    outer = np.stack([xi, yi, zi], axis=1) + STEP[d]
-    return np.any((outer == 0) | (outer == np.array([px, py, pz]) - 1), axis=1)
-
-
-def _largest_piece(keys, neighbours, uncounted, spacing):
-    """Mask of the piece with the largest area, not counting `uncounted` faces.
-
-    The neighbour relation is symmetric and connected_components numbers the
-    pieces from face 0 up, so the first maximum is the piece whose first face
-    comes first in scan order.
-    """
-    from scipy.sparse import csr_matrix
-    from scipy.sparse.csgraph import connected_components
-
-    n = len(keys)
-    graph = csr_matrix((np.ones(4 * n, dtype=np.int8), neighbours.reshape(-1),
-                        np.arange(0, 4 * n + 1, 4)), shape=(n, n))
-    _, labels = connected_components(graph, directed=False)
-    dx, dy, dz = spacing
-    face_area = np.array([dy * dz, dy * dz, dx * dz, dx * dz, dx * dy, dx * dy])[keys % 6]
-    area = np.bincount(labels, weights=np.where(uncounted, 0.0, face_area))
-    return labels == int(np.argmax(area))
-
-
-def _vertex_band(data, keys, faces, padded_shape, nvertices, low, high):
-    """Band end each vertex lies at: that of the 0-voxel across one of its faces.
-
-    1 where that voxel's value is above the band, 0 below; across the grid's
-    edge or to a NaN voxel, the end nearer the 1-voxel's value.
-    """
-    from rqs.algorithms._track_kernel import STEP
-
-    if low == -np.inf or high == np.inf:
-        # One-sided band: every 0-voxel lies beyond the finite end (NaN and the
-        # grid's edge take the nearer end, which is that one too).
-        return np.full(nvertices, 1 if low == -np.inf and high < np.inf else 0, dtype=np.int8)
-    _, py, px = padded_shape
-    voxel, d = np.divmod(keys, 6)
-    zi, rem = np.divmod(voxel, py * px)
-    yi, xi = np.divmod(rem, px)
-    inner = np.stack([xi - 1, yi - 1, zi - 1], axis=1)
-    outer = inner + STEP[d]
-    nz, ny, nx = data.shape
-    in_grid = np.all((outer >= 0) & (outer < np.array([nx, ny, nz])), axis=1)
-    clamp = np.clip(outer, 0, np.array([nx, ny, nz]) - 1)
-    value = data[clamp[:, 2], clamp[:, 1], clamp[:, 0]].astype(np.float64)
-    mine = data[inner[:, 2], inner[:, 1], inner[:, 0]].astype(np.float64)
-    known = in_grid & ~np.isnan(value)
-    face_band = np.where(known, value > high, (high - mine) < (mine - low)).astype(np.int8)
-    band = np.zeros(nvertices, dtype=np.int8)
-    band[faces.reshape(-1)] = np.repeat(face_band, 4)
-    return band
-
-
-def _vertex_normals(data, keys, faces, lattice, spacing):
-    """Unit grey-level gradients at the vertices, each turned to agree with its faces' normals."""
-    from rqs.algorithms._track_kernel import STEP, corner_gradient
-
-    grad = corner_gradient(data, lattice, spacing)
-    outward = np.zeros_like(grad)
-    np.add.at(outward, faces.reshape(-1), np.repeat(STEP[keys % 6].astype(np.float64), 4, axis=0))
-    flip = np.einsum("ij,ij->i", grad, outward) < 0
-    grad[flip] *= -1.0
-    flat = np.linalg.norm(grad, axis=1) == 0
-    grad[flat] = outward[flat]
-    length = np.linalg.norm(grad, axis=1)
-    length[length == 0] = 1.0
-    return grad / length[:, None]

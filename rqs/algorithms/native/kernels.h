@@ -79,5 +79,13 @@ int surface_component(const void *neighbours, int wide, ptrdiff_t nkeys, ptrdiff
                       uint8_t *mask);
 ptrdiff_t face_quads(const void *keys, int wide, ptrdiff_t nkeys, ptrdiff_t pz, ptrdiff_t py,
                      ptrdiff_t px, int64_t *faces, Buf *unique);
+void wall_faces(const void *keys, int wide, ptrdiff_t nkeys, ptrdiff_t pz, ptrdiff_t py,
+                ptrdiff_t px, uint8_t *wall);
+int largest_piece(const void *neighbours, int wide, const void *keys, ptrdiff_t nkeys,
+                  const uint8_t *uncounted, const double area[6], uint8_t *mask);
+int track_vertices(const Volume *v, const void *keys, int wide, ptrdiff_t nkeys,
+                   const int64_t *faces, const int64_t *unique, ptrdiff_t nvert, ptrdiff_t py,
+                   ptrdiff_t px, const double spacing[3], const double origin[3], double low,
+                   double high, int band_const, double *vertices, double *normals, int8_t *band);
 
 #endif

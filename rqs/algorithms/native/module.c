@@ -237,6 +237,87 @@ static PyObject *py_face_quads(PyObject *self, PyObject *args)
     return result;
 }
 
+static PyObject *py_wall_faces(PyObject *self, PyObject *args)
+{
+    Py_buffer keys, wall;
+    Py_ssize_t pz, py, px;
+    int wide, ok = 0;
+    if (!PyArg_ParseTuple(args, "y*pnnnw*", &keys, &wide, &pz, &py, &px, &wall))
+        return NULL;
+    Py_ssize_t nkeys = keys.len / (wide ? 8 : 4);
+    if (pz < 3 || py < 3 || px < 3 || wall.len != nkeys)
+        PyErr_SetString(PyExc_ValueError, "output buffer does not match the keys");
+    else {
+        Py_BEGIN_ALLOW_THREADS
+        wall_faces(keys.buf, wide, nkeys, pz, py, px, wall.buf);
+        Py_END_ALLOW_THREADS
+        ok = 1;
+    }
+    PyBuffer_Release(&keys), PyBuffer_Release(&wall);
+    return ok ? Py_NewRef(Py_None) : NULL;
+}
+
+static PyObject *py_largest_piece(PyObject *self, PyObject *args)
+{
+    Py_buffer neighbours, keys, uncounted, mask;
+    int wide, rc = -1;
+    double area[6];
+    if (!PyArg_ParseTuple(args, "y*py*y*(dddddd)w*", &neighbours, &wide, &keys, &uncounted,
+                          &area[0], &area[1], &area[2], &area[3], &area[4], &area[5], &mask))
+        return NULL;
+    Py_ssize_t item = wide ? 8 : 4, nkeys = keys.len / item;
+    if (neighbours.len != 4 * nkeys * item || uncounted.len != nkeys || mask.len != nkeys)
+        PyErr_SetString(PyExc_ValueError, "neighbours, keys and masks do not agree");
+    else {
+        Py_BEGIN_ALLOW_THREADS
+        rc = largest_piece(neighbours.buf, wide, keys.buf, nkeys, uncounted.buf, area, mask.buf);
+        Py_END_ALLOW_THREADS
+        if (rc == -2)
+            PyErr_SetString(PyExc_ValueError, "a neighbour index is not a face");
+        else if (rc)
+            PyErr_NoMemory();
+    }
+    PyBuffer_Release(&neighbours), PyBuffer_Release(&keys);
+    PyBuffer_Release(&uncounted), PyBuffer_Release(&mask);
+    return rc ? NULL : Py_NewRef(Py_None);
+}
+
+static PyObject *py_track_vertices(PyObject *self, PyObject *args)
+{
+    Py_buffer data, keys, faces, unique, vertices, normals, band;
+    int dtype, wide, band_const, rc = -1;
+    Py_ssize_t nz, ny, nx, pz, py, px;
+    double spacing[3], origin[3], low, high;
+    Volume v;
+    if (!PyArg_ParseTuple(args, "y*innn" "y*py*y*nnn" "(ddd)(ddd)ddi" "w*w*w*",
+                          &data, &dtype, &nz, &ny, &nx, &keys, &wide, &faces, &unique,
+                          &pz, &py, &px, &spacing[0], &spacing[1], &spacing[2],
+                          &origin[0], &origin[1], &origin[2], &low, &high, &band_const,
+                          &vertices, &normals, &band))
+        return NULL;
+    Py_ssize_t nkeys = keys.len / (wide ? 8 : 4), nvert = unique.len / 8;
+    if (parse_volume(&data, dtype, nz, ny, nx, 0.0, 0.0, &v) == 0) {
+        if (pz != nz + 2 || py != ny + 2 || px != nx + 2 || faces.len != 32 * nkeys
+            || vertices.len != 24 * nvert || normals.len != 24 * nvert || band.len != nvert)
+            PyErr_SetString(PyExc_ValueError, "track arrays do not agree");
+        else {
+            Py_BEGIN_ALLOW_THREADS
+            rc = track_vertices(&v, keys.buf, wide, nkeys, faces.buf, unique.buf, nvert, py, px,
+                                spacing, origin, low, high, band_const, vertices.buf, normals.buf,
+                                band.buf);
+            Py_END_ALLOW_THREADS
+            if (rc == -2)
+                PyErr_SetString(PyExc_ValueError, "a face corner is not a vertex");
+            else if (rc)
+                PyErr_NoMemory();
+        }
+    }
+    PyBuffer_Release(&data), PyBuffer_Release(&keys), PyBuffer_Release(&faces);
+    PyBuffer_Release(&unique), PyBuffer_Release(&vertices), PyBuffer_Release(&normals);
+    PyBuffer_Release(&band);
+    return rc ? NULL : Py_NewRef(Py_None);
+}
+
 static PyMethodDef methods[] = {
     {"march", py_march, METH_VARARGS, "Marching cubes over a run of slabs."},
     {"classify_padded", py_classify_padded, METH_VARARGS, "1-voxels into a padded byte volume."},
@@ -244,6 +325,9 @@ static PyMethodDef methods[] = {
     {"face_neighbours", py_face_neighbours, METH_VARARGS, "The face across each face edge."},
     {"surface_component", py_surface_component, METH_VARARGS, "Faces connected to the seed."},
     {"face_quads", py_face_quads, METH_VARARGS, "Quads on shared lattice corners."},
+    {"wall_faces", py_wall_faces, METH_VARARGS, "Faces on the voxel box."},
+    {"largest_piece", py_largest_piece, METH_VARARGS, "Faces of the largest piece by area."},
+    {"track_vertices", py_track_vertices, METH_VARARGS, "Positions, band ends, normals."},
     {NULL, NULL, 0, NULL},
 };
 
@@ -254,7 +338,7 @@ static struct PyModuleDef module = {
 
 /* Bumped whenever a function's arguments or results change, so a module left
  * over from an older build is not used by a newer wrapper (it falls back to numpy). */
-#define INTERFACE 1
+#define INTERFACE 2
 
 PyMODINIT_FUNC PyInit__native(void)
 {

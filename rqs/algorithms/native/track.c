@@ -3,6 +3,7 @@
  * 1-voxel volume, the sorted boundary face keys 6 p + d, the face across
  * each edge, the seed's connected component and the shared quad corners.
  * Keys are int32 (`wide` 0) or int64 (`wide` 1), as the numpy kernel chooses. */
+#include <math.h>
 #include <stdlib.h>
 
 #include "kernels.h"
@@ -300,4 +301,188 @@ ptrdiff_t face_quads(const void *keys, int wide, ptrdiff_t nkeys, ptrdiff_t pz, 
         free(ring[r].row_hi);
     }
     return error ? -1 : n;
+}
+
+/* Voxel (x, y, z) and direction d of a face key on a padded grid of rows px, layers py px. */
+static inline void key_voxel(int64_t key, ptrdiff_t py, ptrdiff_t px, ptrdiff_t xyz[3], int *d)
+{
+    int64_t v = key / 6;
+    *d = (int)(key - 6 * v);
+    xyz[2] = (ptrdiff_t)(v / (py * px));
+    xyz[1] = (ptrdiff_t)((v / px) % py);
+    xyz[0] = (ptrdiff_t)(v % px);
+}
+
+void wall_faces(const void *keys, int wide, ptrdiff_t nkeys, ptrdiff_t pz, ptrdiff_t py,
+                ptrdiff_t px, uint8_t *wall)
+{
+    const ptrdiff_t top[3] = {px - 1, py - 1, pz - 1};
+    for (ptrdiff_t f = 0; f < nkeys; f++) {
+        ptrdiff_t xyz[3];
+        int d, on = 0;
+        key_voxel(key_at(keys, wide, f), py, px, xyz, &d);
+        for (int a = 0; a < 3; a++) {
+            ptrdiff_t o = xyz[a] + STEP[d][a];
+            on |= (o == 0) | (o == top[a]);
+        }
+        wall[f] = (uint8_t)on;
+    }
+}
+
+int largest_piece(const void *neighbours, int wide, const void *keys, ptrdiff_t nkeys,
+                  const uint8_t *uncounted, const double area[6], uint8_t *mask)
+{
+    /* Pieces are numbered from face 0 up (scipy's connected_components order); each
+     * piece's area is summed in face order, as np.bincount sums, so the first largest
+     * is the one numpy picks. */
+    ptrdiff_t *label = malloc((nkeys > 0 ? nkeys : 1) * sizeof *label);
+    ptrdiff_t *queue = malloc((nkeys > 0 ? nkeys : 1) * sizeof *queue);
+    double *sum = NULL;
+    ptrdiff_t pieces = 0;
+    int rc = -1;
+    if (!label || !queue)
+        goto done;
+    for (ptrdiff_t f = 0; f < nkeys; f++)
+        label[f] = -1;
+    for (ptrdiff_t s = 0; s < nkeys; s++) {
+        if (label[s] >= 0)
+            continue;
+        ptrdiff_t head = 0, tail = 0;
+        label[s] = pieces;
+        queue[tail++] = s;
+        while (head < tail) {
+            ptrdiff_t f = queue[head++];
+            for (int k = 0; k < 4; k++) {
+                ptrdiff_t g = wide ? ((const int64_t *)neighbours)[4 * f + k]
+                                   : ((const int32_t *)neighbours)[4 * f + k];
+                if (g < 0 || g >= nkeys) {
+                    rc = -2;
+                    goto done;
+                }
+                if (label[g] < 0) {
+                    label[g] = pieces;
+                    queue[tail++] = g;
+                }
+            }
+        }
+        pieces++;
+    }
+    sum = calloc(pieces > 0 ? pieces : 1, sizeof *sum);
+    if (!sum)
+        goto done;
+    for (ptrdiff_t f = 0; f < nkeys; f++)
+        sum[label[f]] += uncounted[f] ? 0.0 : area[key_at(keys, wide, f) % 6];
+    ptrdiff_t best = 0;
+    for (ptrdiff_t p = 1; p < pieces; p++)
+        if (sum[p] > sum[best])
+            best = p;
+    for (ptrdiff_t f = 0; f < nkeys; f++)
+        mask[f] = (uint8_t)(label[f] == best);
+    rc = 0;
+done:
+    free(label), free(queue), free(sum);
+    return rc;
+}
+
+/* Gradient of the trilinear cell centred on lattice corner (i, j, k), as
+ * _track_kernel.corner_gradient sums it: four differences per axis in a fixed
+ * order, from 0, over 4 h; a value that is not finite becomes 0. */
+static void corner_gradient(const Volume *v, const ptrdiff_t c[3], const double h[3], double g[3])
+{
+    const ptrdiff_t n[3] = {v->nx, v->ny, v->nz};
+    ptrdiff_t lo[3], hi[3];
+    for (int a = 0; a < 3; a++) {
+        ptrdiff_t top = n[a] - 2 > 0 ? n[a] - 2 : 0, l = c[a] - 1;
+        lo[a] = l < 0 ? 0 : l > top ? top : l;
+        hi[a] = lo[a] + 1 < n[a] - 1 ? lo[a] + 1 : n[a] - 1;
+    }
+    double f[2][2][2];      /* f[a][b][c]: x index a, y b, z c */
+    for (int a = 0; a < 2; a++)
+        for (int b = 0; b < 2; b++)
+            for (int cc = 0; cc < 2; cc++)
+                f[a][b][cc] = fetch(v, ((cc ? hi[2] : lo[2]) * v->ny + (b ? hi[1] : lo[1])) * v->nx
+                                           + (a ? hi[0] : lo[0]));
+    double sx = 0.0, sy = 0.0, sz = 0.0;
+    for (int a = 0; a < 2; a++)
+        for (int b = 0; b < 2; b++) {
+            sx += f[1][a][b] - f[0][a][b];
+            sy += f[a][1][b] - f[a][0][b];
+            sz += f[a][b][1] - f[a][b][0];
+        }
+    g[0] = sx / (4 * h[0]);
+    g[1] = sy / (4 * h[1]);
+    g[2] = sz / (4 * h[2]);
+    for (int a = 0; a < 3; a++)
+        if (!isfinite(g[a]))
+            g[a] = 0.0;
+}
+
+int track_vertices(const Volume *v, const void *keys, int wide, ptrdiff_t nkeys,
+                   const int64_t *faces, const int64_t *unique, ptrdiff_t nvert, ptrdiff_t py,
+                   ptrdiff_t px, const double spacing[3], const double origin[3], double low,
+                   double high, int band_const, double *vertices, double *normals, int8_t *band)
+{
+    /* _track_kernel.vertex_arrays, vertex by vertex: positions, the band end across a
+     * face (the last face listing the vertex wins, as numpy's assignment), and the
+     * corner gradient turned to agree with the summed outward normals of its faces. */
+    const ptrdiff_t cx = px - 1, cy = py - 1;
+    for (ptrdiff_t i = 0; i < 4 * nkeys; i++)
+        if (faces[i] < 0 || faces[i] >= nvert)
+            return -2;
+    int8_t *outward = calloc(nvert > 0 ? 3 * nvert : 1, 1);
+    if (!outward)
+        return -1;
+    for (ptrdiff_t f = 0; f < nkeys; f++) {
+        ptrdiff_t xyz[3];
+        int d;
+        key_voxel(key_at(keys, wide, f), py, px, xyz, &d);
+        int8_t face_band = (int8_t)band_const;
+        if (band_const < 0) {
+            const ptrdiff_t n[3] = {v->nx, v->ny, v->nz};
+            ptrdiff_t in[3], out[3], clamp[3];
+            int in_grid = 1;
+            for (int a = 0; a < 3; a++) {
+                in[a] = xyz[a] - 1;
+                out[a] = in[a] + STEP[d][a];
+                in_grid &= out[a] >= 0 && out[a] < n[a];
+                clamp[a] = out[a] < 0 ? 0 : out[a] > n[a] - 1 ? n[a] - 1 : out[a];
+            }
+            double value = fetch(v, (clamp[2] * v->ny + clamp[1]) * v->nx + clamp[0]);
+            double mine = fetch(v, (in[2] * v->ny + in[1]) * v->nx + in[0]);
+            face_band = (int8_t)(in_grid && !isnan(value) ? value > high
+                                                           : (high - mine) < (mine - low));
+        }
+        for (int c = 0; c < 4; c++) {
+            int64_t u = faces[4 * f + c];
+            band[u] = face_band;
+            for (int a = 0; a < 3; a++)
+                outward[3 * u + a] = (int8_t)(outward[3 * u + a] + STEP[d][a]);
+        }
+    }
+    for (ptrdiff_t u = 0; u < nvert; u++) {
+        int64_t l = unique[u];
+        ptrdiff_t c[3] = {(ptrdiff_t)(l % cx), (ptrdiff_t)((l / cx) % cy),
+                          (ptrdiff_t)(l / (cx * cy))};
+        double g[3], o[3];
+        for (int a = 0; a < 3; a++) {
+            vertices[3 * u + a] = origin[a] + ((double)c[a] - 0.5) * spacing[a];
+            o[a] = outward[3 * u + a];
+        }
+        corner_gradient(v, c, spacing, g);
+        if ((g[0] * o[0] + g[1] * o[1]) + g[2] * o[2] < 0)
+            for (int a = 0; a < 3; a++)
+                g[a] = -g[a];
+        double length = sqrt((g[0] * g[0] + g[1] * g[1]) + g[2] * g[2]);
+        if (length == 0) {
+            for (int a = 0; a < 3; a++)
+                g[a] = o[a];
+            length = sqrt((g[0] * g[0] + g[1] * g[1]) + g[2] * g[2]);
+            if (length == 0)
+                length = 1.0;
+        }
+        for (int a = 0; a < 3; a++)
+            normals[3 * u + a] = g[a] / length;
+    }
+    free(outward);
+    return 0;
 }

@@ -74,3 +74,57 @@ def face_quads(keys, padded_shape):
                                faces)
     return faces, numpy_kernel.lattice_coordinates(np.frombuffer(block, dtype=np.int64),
                                                    padded_shape)
+
+
+def wall_faces(keys, padded_shape):
+    """Mask of the faces whose 0-voxel lies outside the grid (on the voxel box)."""
+    if _native is None:
+        return numpy_kernel.wall_faces(keys, padded_shape)
+    wall = np.empty(len(keys), dtype=bool)
+    _native.wall_faces(np.ascontiguousarray(keys), keys.dtype == np.int64, *padded_shape,
+                       wall.view(np.uint8))
+    return wall
+
+
+def largest_piece(keys, neighbours, uncounted, spacing):
+    """Mask of the piece with the largest area, not counting `uncounted` faces."""
+    if _native is None:
+        return numpy_kernel.largest_piece(keys, neighbours, uncounted, spacing)
+    mask = np.empty(len(keys), dtype=bool)
+    _native.largest_piece(np.ascontiguousarray(neighbours), neighbours.dtype == np.int64,
+                          np.ascontiguousarray(keys),
+                          np.ascontiguousarray(uncounted, dtype=bool).view(np.uint8),
+                          numpy_kernel.face_areas(spacing), mask.view(np.uint8))
+    return mask
+
+
+def surface(data, keys, padded_shape, spacing, origin, low, high):
+    """(vertices, faces, normals, band) of the quads on faces `keys` (world units).
+
+    The compiled path builds the corners and everything at them in two calls,
+    without the numpy kernel's (N, 3) lattice and gradient temporaries.
+    """
+    code = dtype_code(data.dtype) if _native is not None else None
+    if code is None:
+        faces, lattice = face_quads(keys, padded_shape)
+        vertices, normals, band = numpy_kernel.vertex_arrays(data, keys, faces, lattice,
+                                                             padded_shape, spacing, origin,
+                                                             low, high)
+        return vertices, faces, normals, band
+    if data.dtype == bool:
+        data = data.view(np.uint8)
+    keys = np.ascontiguousarray(keys)
+    wide = keys.dtype == np.int64
+    faces = np.empty((len(keys), 4), dtype=np.int64)
+    unique = _native.face_quads(keys, wide, *padded_shape, faces)
+    nvert = len(memoryview(unique)) // 8
+    vertices = np.empty((nvert, 3))
+    normals = np.empty((nvert, 3))
+    band = np.empty(nvert, dtype=np.int8)
+    constant = numpy_kernel.band_constant(low, high)
+    data = np.ascontiguousarray(data)
+    _native.track_vertices(data.reshape(-1), code, *data.shape, keys, wide, faces, unique,
+                           *padded_shape, tuple(map(float, spacing)), tuple(map(float, origin)),
+                           float(low), float(high), -1 if constant is None else constant,
+                           vertices, normals, band)
+    return vertices, faces, normals, band
