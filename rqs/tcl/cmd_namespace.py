@@ -1,6 +1,7 @@
 """The `namespace` command (cf. tclNamesp.c)."""
 
 from rqs.tcl.cmdargs import make_ensemble, wrong_args
+from rqs.tcl.ensemble import ns_ensemble
 from rqs.tcl.errors import TclError
 from rqs.tcl.state import Frame
 from rqs.tcl.strmatch import string_match
@@ -268,7 +269,7 @@ def _ns_upvar(interp, a):
 
 cmd_namespace = make_ensemble("namespace", {
     "children": _ns_children, "code": _ns_code, "current": _ns_current,
-    "delete": _ns_delete, "eval": _ns_eval, "exists": _ns_exists, "export": _ns_export,
+    "delete": _ns_delete, "ensemble": ns_ensemble, "eval": _ns_eval, "exists": _ns_exists, "export": _ns_export,
     "forget": _ns_forget, "import": _ns_import, "inscope": _ns_inscope,
     "origin": _ns_origin, "parent": _ns_parent, "path": _ns_path,
     "qualifiers": _ns_qualifiers, "tail": _ns_tail, "upvar": _ns_upvar, "which": _ns_which,

@@ -76,10 +76,18 @@ def index_error(word, names, what="option", kind="bad", code=None):
                     join_list(["TCL", "LOOKUP", "INDEX", what, word]))
 
 
+def ensemble_choices(names):
+    """An ensemble's list of choices (tclEnsemble.c): 'x', 'a, or b', 'a, b, or c'."""
+    names = list(names)
+    if len(names) == 1:
+        return names[0]
+    return ", ".join(names[:-1]) + ", or " + names[-1]
+
+
 def unknown_subcommand(word, names):
     """The error of an ensemble for a word that selects none of `names`."""
     return TclError(f'unknown or ambiguous subcommand "{word}": must be '
-                    f"{choice_list(names)}", join_list(["TCL", "LOOKUP", "SUBCOMMAND", word]))
+                    f"{ensemble_choices(names)}", join_list(["TCL", "LOOKUP", "SUBCOMMAND", word]))
 
 
 def make_ensemble(name, table, names=None, skip=0):
@@ -88,7 +96,7 @@ def make_ensemble(name, table, names=None, skip=0):
     (argv[skip:] with `skip`).  `names` is the list the error message shows
     (default: the sorted table keys); a name listed but not in the table
     is a subcommand Tcl has and rqs does not.  The result is the command
-    function."""
+    function; rqs.tcl.ensemble adds each subcommand as ::tcl::NAME::SUB."""
     table = dict(table)
     names = sorted(table) if names is None else list(names)
     usage = f"{name} subcommand ?arg ...?"
@@ -112,4 +120,8 @@ def make_ensemble(name, table, names=None, skip=0):
         return func(interp, argv[skip:] if skip else argv)
 
     ensemble.__name__ = ensemble.__qualname__ = "cmd_" + name
+    # what rqs.tcl.ensemble reads to make it a real ensemble (::tcl::NAME::SUB)
+    ensemble.ensemble_name = name
+    ensemble.ensemble_table = table
+    ensemble.ensemble_skip = skip
     return ensemble
