@@ -13,6 +13,7 @@ import subprocess
 import sys
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -77,3 +78,79 @@ def test_write_past_the_file_size_limit_is_an_error(tmp_path, name):
               f'catch {{close $f}}\nputs [file size out.txt]\n')
     out = same_as_tclsh(script, tmp_path, fsize=4096)
     assert "file too large" in out
+
+
+# Every writer, made to fail midway by a file size limit the new contents
+# cross: the old file must stay byte for byte and no temporary file be left.
+WRITERS = {
+    "meshwrite.ply": "meshwrite $s {F}",
+    "meshwrite.obj": "meshwrite $s {F}",
+    "meshwrite.stl": "meshwrite $s {F}",
+    "meshwrite.vtp": "meshwrite $s {F}",
+    "meshwrite.vtk": "meshwrite $s {F}",
+    "surfwrite.ply": "$s write {F}",
+    "volume.vdf": "vol0 write -vdf {F}",
+    "volume.raw": "vol1 write -raw {F}",
+    "volume.nii": "vol1 write -file {F}",
+    "volume.nrrd": "vol1 write -file {F}",
+    "image.ppm": "glImage get {F}",
+    "image.png": "glImage get {F}",
+}
+OLD = b"the old contents, which must survive\n"
+LIMIT = 2048
+
+
+def test_every_writer_keeps_the_old_file_when_a_write_fails_midway(tmp_path):
+    for name in WRITERS:
+        (tmp_path / name).write_bytes(OLD)
+    noise = np.random.default_rng(0).integers(0, 256, (96, 96, 3), dtype=np.uint8)
+    (tmp_path / "in" / "noise.ppm").parent.mkdir()
+    (tmp_path / "in" / "noise.ppm").write_bytes(b"P6\n96 96\n255\n" + noise.tobytes())
+    lines = ["load_module march; load_module rqs.so InstallRQS",
+             "fsphere -radius 1.0 -world {-1.5 -1.5 -1.5} {1.5 1.5 1.5}",
+             "volume byte 24 24 24 -function sph0",
+             "volume float 24 24 24 -function sph0",
+             "set s [march vol1 -low -10 -high 0]",
+             "glRaster .r -width 96 -height 96",
+             "glImage put in/noise.ppm"]   # a PNG of noise does not compress
+    for name, command in WRITERS.items():
+        lines.append(f"puts [list {name} [catch {{{command.format(F=name)}}} m] $m]")
+    env = dict(os.environ, PYTHONPATH=str(ROOT), PYTHONDONTWRITEBYTECODE="1")
+    p = subprocess.run(rqs_command(), input="\n".join(lines) + "\n", text=True,
+                       capture_output=True, cwd=tmp_path, env=env, timeout=120,
+                       preexec_fn=_limit_file_size(LIMIT))
+    assert p.returncode == 0, p.stderr
+    results = {}
+    for line in p.stdout.splitlines():
+        name, code, message = line.split(" ", 2)
+        results[name] = (code, message)
+    assert sorted(results) == sorted(WRITERS), p.stdout + p.stderr
+    for name, (code, message) in results.items():
+        assert code == "1", f"{name}: the write should have failed: {message}"
+        assert "file too large" in message.lower(), (name, message)
+        assert name in message, (name, message)       # the error names the target
+        assert "Traceback" not in message and "internal error" not in message
+        assert (tmp_path / name).read_bytes() == OLD, name
+    assert sorted(os.listdir(tmp_path)) == sorted([*WRITERS, "in"]), "a temporary file was left"
+
+
+def test_a_successful_write_replaces_the_file_and_leaves_no_temporary(tmp_path):
+    for name in WRITERS:
+        (tmp_path / name).write_bytes(OLD)
+    from rqs.shell import make_interp
+    interp = make_interp("rqs", [])
+    old = os.getcwd()
+    os.chdir(tmp_path)
+    try:
+        interp.eval("load_module march; load_module rqs.so InstallRQS")
+        interp.eval("fsphere -radius 1.0 -world {-1.5 -1.5 -1.5} {1.5 1.5 1.5}")
+        interp.eval("volume byte 8 8 8 -function sph0; volume float 8 8 8 -function sph0")
+        interp.eval("set s [march vol1 -low -10 -high 0]")
+        interp.eval("glRaster .r -width 16 -height 16")
+        for name, command in WRITERS.items():
+            interp.eval(command.format(F=name))
+    finally:
+        os.chdir(old)
+    for name in WRITERS:
+        assert (tmp_path / name).read_bytes() != OLD, name
+    assert sorted(os.listdir(tmp_path)) == sorted(WRITERS)

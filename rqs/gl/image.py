@@ -22,6 +22,7 @@ import os
 import numpy as np
 
 from rqs.gl.session import pipeline, session
+from rqs.objects.formats.atomic import atomic_path
 from rqs.tcl.errors import TclError
 from rqs.tcl.options import FLAG, INT, parse_options
 
@@ -136,7 +137,7 @@ def image_get(interp, argv):
         if png:
             _save_index_png(path, px, layer)
         else:
-            _write(lambda: write_pnm(path, px, maxval=max(maxval, 1)), path)
+            _write(lambda tmp: write_pnm(tmp, px, maxval=max(maxval, 1)), path)
     else:
         _save(path, px[..., :3], png)
     return None
@@ -159,20 +160,25 @@ def _is_png(path):
 
 
 def _write(fn, path):
+    """`fn(name)` writes the image to a temporary file beside `path`, which then
+    replaces it (formats.atomic): a write that fails midway keeps the old file."""
     try:
-        fn()
+        with atomic_path(path) as tmp:
+            fn(tmp)
     except OSError as err:
-        raise TclError(f'couldn\'t write image "{path}": {err.strerror or err}') from None
+        cause = err.__cause__ if isinstance(err.__cause__, OSError) else err
+        raise TclError(f'couldn\'t write image "{path}": '
+                       f'{(cause.strerror or str(cause)).lower()}') from None
 
 
 def _save(path, rgb, png):
     if png:
         from PIL import Image
 
-        _write(lambda: Image.fromarray(np.ascontiguousarray(rgb, dtype=np.uint8), "RGB").save(path),
-               path)
+        _write(lambda tmp: Image.fromarray(np.ascontiguousarray(rgb, dtype=np.uint8),
+                                          "RGB").save(tmp), path)
     else:
-        _write(lambda: write_pnm(path, rgb), path)
+        _write(lambda tmp: write_pnm(tmp, rgb), path)
 
 
 def _save_index_png(path, indices, layer):
@@ -183,7 +189,7 @@ def _save_index_png(path, indices, layer):
         img.putpalette(layer.colormap.reshape(-1).tolist())
     else:
         img = Image.fromarray(indices.astype(np.uint16))
-    _write(lambda: img.save(path), path)
+    _write(lambda tmp: img.save(tmp), path)
 
 
 # --- glImage put ---------------------------------------------------------------------

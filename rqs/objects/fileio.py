@@ -33,7 +33,3 @@ def read_bytes(path, what):
     with system_errors(f"read {what}", path), open(path, "rb") as f:
         return f.read()
 
-
-def write_bytes(path, blob, what):
-    with system_errors(f"write {what}", path), open(path, "wb") as f:
-        f.write(blob)

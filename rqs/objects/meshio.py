@@ -51,11 +51,18 @@ def write_mesh(mesh, path, fmt=None, colors=None):
     fmt = mesh_format(path, fmt)
     writer = {"ply": write_ply, "obj": write_obj, "stl": write_stl, "vtp": write_vtp,
               "vtk": write_vtk}[fmt]
-    with system_errors("write mesh file", path):
-        if fmt == "ply":
-            writer(mesh, path, colors)
-        else:
+    from rqs.objects.formats.atomic import atomic_path
+
+    if fmt in ("vtp", "vtk"):       # formats.vtk writes atomically itself
+        with system_errors("write mesh file", path):
             writer(mesh, path)
+        return
+    # Written beside the target and renamed over it: a failed write keeps the old file.
+    with system_errors("write mesh file", path), atomic_path(path, "write mesh file") as tmp:
+        if fmt == "ply":
+            writer(mesh, tmp, colors)
+        else:
+            writer(mesh, tmp)
 
 
 def read_mesh(path, fmt=None):

@@ -33,7 +33,8 @@ import struct
 import numpy as np
 
 from rqs.errors import FileFormatError, InputError
-from rqs.objects.fileio import read_bytes, write_bytes
+from rqs.objects.fileio import read_bytes
+from rqs.objects.formats.atomic import write_bytes
 
 MAGIC = 0xFEEDBEEF
 HEADER = struct.Struct("I80s3i6f2i")

@@ -14,6 +14,7 @@ import math
 import os
 
 from rqs.errors import FileAccessError, InputError, MissingExtraError
+from rqs.objects.formats.atomic import atomic_path
 from rqs.studies.design import RESERVED
 
 SYMBOLS = ("o", "s", "^", "D", "v", "P", "X", "*")
@@ -136,6 +137,9 @@ def save_figure(figure, path, dpi=120):
     try:
         if directory:
             os.makedirs(directory, exist_ok=True)
-        figure.savefig(path, dpi=dpi)
+        with atomic_path(path) as tmp:  # a failed save keeps the old figure
+            figure.savefig(tmp, dpi=dpi)
+    except FileAccessError:
+        raise
     except OSError as exc:
         raise FileAccessError(path, exc.strerror or str(exc)) from None

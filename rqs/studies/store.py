@@ -9,10 +9,12 @@ reuses them only when they are the same study's.
 """
 
 import csv
+import io
 import json
 import os
 
 from rqs.errors import FileAccessError, FileFormatError, InputError
+from rqs.objects.formats.atomic import atomic_write
 from rqs.studies.design import ID
 
 
@@ -84,8 +86,7 @@ class RowStore:
             with open(self.meta_path, encoding="utf-8") as f:
                 old = json.load(f)
         except FileNotFoundError:
-            with open(self.meta_path, "w", encoding="utf-8") as f:
-                json.dump(description, f, indent=1)
+            _replace(self.meta_path, json.dumps(description, indent=1))
             return
         except json.JSONDecodeError:
             raise FileFormatError(self.meta_path, "not a study description (JSON)") from None
@@ -103,17 +104,16 @@ class RowStore:
         self.columns = []
         for row in rows:
             self._add_columns(row)
-        with open(self.jsonl_path, "w", encoding="utf-8") as f:
-            for row in rows:
-                f.write(json.dumps(row) + "\n")
+        _replace(self.jsonl_path, "".join(json.dumps(row) + "\n" for row in rows))
         self._rewrite_csv(rows)
 
     def _rewrite_csv(self, rows):
-        with open(self.csv_path, "w", encoding="utf-8", newline="") as f:
-            writer = csv.DictWriter(f, self.columns)
-            writer.writeheader()
-            for row in rows:
-                writer.writerow({k: _cell(v) for k, v in row.items()})
+        text = io.StringIO(newline="")
+        writer = csv.DictWriter(text, self.columns)
+        writer.writeheader()
+        for row in rows:
+            writer.writerow({k: _cell(v) for k, v in row.items()})
+        _replace(self.csv_path, text.getvalue())
 
     def add(self, row):
         """Store a finished point's row in both tables at once."""
@@ -131,3 +131,10 @@ class RowStore:
         rank = {pid: i for i, pid in enumerate(order)}
         rows = sorted(self.rows.values(), key=lambda r: rank.get(r[ID], len(rank)))
         self._rewrite(rows)
+
+
+def _replace(path, text):
+    """A whole table written anew replaces the old one only once complete (formats.atomic);
+    rows appended as points finish are a log that a resumed study reads back."""
+    with atomic_write(path) as f:
+        f.write(text.encode("utf-8"))

@@ -13,6 +13,8 @@ becomes a FileAccessError for "write file" (the shell: couldn't write file "PATH
     with atomic_path(path) as tmp:         # a name, for libraries that write by name
         library.save(obj, tmp)
 
+    write_bytes(path, blob, "VDF file")    # the whole contents at once
+
 The temporary name keeps the target's whole base name as its tail, so libraries
 that choose a format or compression by extension (`.nii.gz`) choose the same.
 """
@@ -22,18 +24,19 @@ import os
 import tempfile
 
 from rqs.errors import FileAccessError
-from rqs.objects.fileio import access_error
+from rqs.objects.fileio import access_error, system_errors
 
 
 @contextlib.contextmanager
-def atomic_path(path):
-    """Yield a temporary path beside `path`; on success rename it over `path`."""
+def atomic_path(path, action='write file'):
+    """Yield a temporary path beside `path`; on success rename it over `path`.
+    `action` words the FileAccessError of a failure ("write mesh file")."""
     path = os.fspath(path)
     directory, name = os.path.split(os.path.abspath(path))
     try:
         fd, tmp = tempfile.mkstemp(prefix='.', suffix='-' + name, dir=directory)
     except OSError as err:
-        raise access_error('write file', path, err) from err
+        raise access_error(action, path, err) from err
     os.close(fd)
     try:
         yield tmp
@@ -45,17 +48,23 @@ def atomic_path(path):
         with contextlib.suppress(OSError):
             os.unlink(tmp)
         if isinstance(err, OSError) and not isinstance(err, FileAccessError):
-            raise access_error('write file', path, err) from err
+            raise access_error(action, path, err) from err
         raise
 
 
 @contextlib.contextmanager
-def atomic_write(path):
+def atomic_write(path, action='write file'):
     """Yield a binary file object; its contents replace `path` when the block ends."""
-    with atomic_path(path) as tmp:
+    with atomic_path(path, action) as tmp:
         with open(tmp, 'wb') as f:
             yield f
             f.flush()
+
+
+def write_bytes(path, blob, what):
+    """Replace `path` with `blob`; `what` ("VDF file") words the error."""
+    with system_errors(f"write {what}", path), atomic_write(path, f"write {what}") as f:
+        f.write(blob)
 
 
 def _keep_mode(path, tmp):
