@@ -83,10 +83,10 @@ def _edge_points(values, inside, low, high, axis):
     level = np.where(v_out < low, low, high)
     with np.errstate(invalid="ignore", divide="ignore"):
         t_in = (level - v_in) / (v_out - v_in)  # distance from the inside node
-    t_in = np.nan_to_num(np.clip(t_in, 0.0, 1.0), nan=0.0)
-    t = np.where(ia, t_in, 1.0 - t_in)
-    # Band end: the one crossed; on padding edges (v_out == v_in) the nearer.
-    at_high = np.where(v_out == v_in, np.abs(v_in - high) < np.abs(v_in - low), v_out > high)
+        t_in = np.nan_to_num(np.clip(t_in, 0.0, 1.0), nan=0.0)
+        t = np.where(ia, t_in, 1.0 - t_in)
+        # Band end: the one crossed; on padding edges (v_out == v_in) the nearer.
+        at_high = np.where(v_out == v_in, np.abs(v_in - high) < np.abs(v_in - low), v_out > high)
     return cross, t, at_high
 
 
@@ -120,6 +120,31 @@ def _cycles(nxt):
 
 def slice_contours_index(values, low=DEFAULT_LOW, high=DEFAULT_HIGH, bands=False):
     """Contours of one 2-d slice values[y, x] in grid-index coordinates (x, y).
+
+    Returns a list of (K, 2) float64 arrays, each a closed curve (the last
+    point joins the first, not repeated), oriented with the inside on the
+    left; with bands=True (curves, band_lists) as _slice_contours_numpy.
+    The compiled kernel runs where it is built, else numpy (same output).
+    """
+    values = np.asarray(values)
+    curves, curve_bands = _slice(values[None], 0, low, high)
+    return (curves, curve_bands) if bands else curves
+
+
+def _slice(data, z, low, high):
+    """(curves, bands) of slice z of data[z, y, x], compiled where it can run."""
+    from rqs.algorithms.native import contours as kernel
+
+    found = kernel.slice_contours(data, z, low, high)
+    if found is None:
+        found = _slice_contours_numpy(data[z], low, high, bands=True)
+    return found
+
+
+def _slice_contours_numpy(values, low=DEFAULT_LOW, high=DEFAULT_HIGH, bands=False):
+    """Contours of one 2-d slice values[y, x] in grid-index coordinates (x, y): numpy.
+
+    The reference the compiled kernel (native/contours.c) is held to.
 
     Returns a list of (K, 2) float64 arrays, each a closed curve (the last
     point joins the first, not repeated), oriented with the inside on the
@@ -351,7 +376,7 @@ def volume_contours_index(data, low=DEFAULT_LOW, high=DEFAULT_HIGH, progress=Non
     out, out_bands = [], []
     depth = data.shape[0]
     for z in range(depth):
-        curves, curve_bands = slice_contours_index(data[z], low, high, bands=True)
+        curves, curve_bands = _slice(data, z, low, high)
         out.append(curves)
         out_bands.append(curve_bands)
         report(progress, z + 1, depth)

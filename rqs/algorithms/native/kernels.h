@@ -88,4 +88,9 @@ int track_vertices(const Volume *v, const void *keys, int wide, ptrdiff_t nkeys,
                    ptrdiff_t px, const double spacing[3], const double origin[3], double low,
                    double high, int band_const, double *vertices, double *normals, int8_t *band);
 
+/* Marching squares on slice z: curves appended to points (x, y doubles), band (int8)
+ * and lengths (int64); returns the number of curves, -1 when out of memory. */
+ptrdiff_t slice_contours(const Volume *v, ptrdiff_t z, double low, double high, Buf *points,
+                         Buf *band, Buf *lengths);
+
 #endif

@@ -318,6 +318,34 @@ static PyObject *py_track_vertices(PyObject *self, PyObject *args)
     return rc ? NULL : Py_NewRef(Py_None);
 }
 
+static PyObject *py_slice_contours(PyObject *self, PyObject *args)
+{
+    Py_buffer data;
+    int dtype;
+    Py_ssize_t nz, ny, nx, z, n = -1;
+    double low, high;
+    Volume v;
+    Buf points = {0}, band = {0}, lengths = {0};
+    if (!PyArg_ParseTuple(args, "y*innnndd", &data, &dtype, &nz, &ny, &nx, &z, &low, &high))
+        return NULL;
+    if (parse_volume(&data, dtype, nz, ny, nx, 0.0, 0.0, &v) == 0) {
+        if (z < 0 || z >= nz || (ny + 2) * (nx + 2) > (1 << 29))
+            PyErr_SetString(PyExc_ValueError, "slice out of range or too large");
+        else {
+            Py_BEGIN_ALLOW_THREADS
+            n = slice_contours(&v, z, low, high, &points, &band, &lengths);
+            Py_END_ALLOW_THREADS
+            if (n < 0)
+                PyErr_NoMemory();
+        }
+    }
+    PyBuffer_Release(&data);
+    PyObject *result = n < 0 ? NULL : Py_BuildValue("NNN", block_from(&points),
+                                                    block_from(&band), block_from(&lengths));
+    free(points.p), free(band.p), free(lengths.p);
+    return result;
+}
+
 static PyMethodDef methods[] = {
     {"march", py_march, METH_VARARGS, "Marching cubes over a run of slabs."},
     {"classify_padded", py_classify_padded, METH_VARARGS, "1-voxels into a padded byte volume."},
@@ -328,17 +356,18 @@ static PyMethodDef methods[] = {
     {"wall_faces", py_wall_faces, METH_VARARGS, "Faces on the voxel box."},
     {"largest_piece", py_largest_piece, METH_VARARGS, "Faces of the largest piece by area."},
     {"track_vertices", py_track_vertices, METH_VARARGS, "Positions, band ends, normals."},
+    {"slice_contours", py_slice_contours, METH_VARARGS, "Marching squares on one z slice."},
     {NULL, NULL, 0, NULL},
 };
 
 static struct PyModuleDef module = {
-    PyModuleDef_HEAD_INIT, "_native", "Compiled kernels of march and track.", -1, methods,
+    PyModuleDef_HEAD_INIT, "_native", "Compiled kernels of march, track and the slice contours.", -1, methods,
     NULL, NULL, NULL, NULL,
 };
 
 /* Bumped whenever a function's arguments or results change, so a module left
  * over from an older build is not used by a newer wrapper (it falls back to numpy). */
-#define INTERFACE 2
+#define INTERFACE 3
 
 PyMODINIT_FUNC PyInit__native(void)
 {

@@ -1,0 +1,176 @@
+/* Marching squares on one z slice with exactly the output of the numpy kernel
+ * (rqs.algorithms.contours._slice_contours_numpy, whose notes give the rules).
+ *
+ * The slice is padded by a ring of outside nodes that repeat their neighbour's
+ * value.  Crossing points are numbered as numpy numbers them (the horizontal
+ * edges row by row, then the vertical ones), each cell's segments link a
+ * crossing to the next, and the cycles come out in order of their first
+ * crossing, each starting there; a point equal to the one before it is dropped
+ * and curves of fewer than 3 points with it. */
+#include <math.h>
+#include <stdlib.h>
+
+#include "kernels.h"
+
+typedef struct {
+    double x, y;
+} Point;
+
+/* The crossing on the edge from node a to node b (exactly one inside): t from a,
+ * and whether the band end crossed is high (numpy's _edge_points). */
+static inline void crossing(double va, double vb, int ia, double low, double high, double *t,
+                            int8_t *at_high)
+{
+    double v_in = ia ? va : vb, v_out = ia ? vb : va;
+    double level = v_out < low ? low : high;
+    double t_in = (level - v_in) / (v_out - v_in);
+    if (isnan(t_in))
+        t_in = 0.0;
+    else {      /* np.clip's max-then-min, signed zeros included */
+        t_in = t_in > 0.0 ? t_in : 0.0;
+        t_in = t_in < 1.0 ? t_in : 1.0;
+    }
+    *t = ia ? t_in : 1.0 - t_in;
+    *at_high = (int8_t)(v_out == v_in ? fabs(v_in - high) < fabs(v_in - low) : v_out > high);
+}
+
+static inline double clip(double p, double top)
+{
+    p = p > 0.0 ? p : 0.0;
+    return p < top ? p : top;
+}
+
+ptrdiff_t slice_contours(const Volume *v, ptrdiff_t z, double low, double high, Buf *points,
+                         Buf *band, Buf *lengths)
+{
+    const ptrdiff_t nx = v->nx, ny = v->ny, hx = nx + 2, hy = ny + 2;
+    const ptrdiff_t n_h = hy * (hx - 1), n_edges = n_h + (hy - 1) * hx;
+    const ptrdiff_t base = z * ny * nx;
+    double *val = malloc(hy * hx * sizeof *val);
+    uint8_t *in = calloc(hy * hx, 1);
+    int32_t *compact = malloc(n_edges * sizeof *compact);
+    Point *pt = NULL;
+    int8_t *hi_end = NULL;
+    int32_t *nxt = NULL;
+    uint8_t *seen = NULL;
+    ptrdiff_t ncurves = -1, count = 0, cap = 0;
+    if (!val || !in || !compact)
+        goto done;
+    int any = 0;
+    for (ptrdiff_t Y = 0; Y < hy; Y++) {
+        ptrdiff_t y = Y == 0 ? 0 : Y > ny ? ny - 1 : Y - 1;
+        for (ptrdiff_t X = 0; X < hx; X++) {
+            ptrdiff_t x = X == 0 ? 0 : X > nx ? nx - 1 : X - 1;
+            double value = fetch(v, base + y * nx + x);
+            val[Y * hx + X] = value;
+            if (Y > 0 && Y <= ny && X > 0 && X <= nx) {
+                uint8_t inside = (uint8_t)((value >= low) & (value <= high));
+                in[Y * hx + X] = inside;
+                any |= inside;
+            }
+        }
+    }
+    if (!any) {
+        ncurves = 0;
+        goto done;
+    }
+    /* Number the crossings: horizontal edges (Y, X)-(Y, X+1), then vertical (Y, X)-(Y+1, X). */
+    for (int pass = 0; pass < 2; pass++) {
+        const ptrdiff_t rows = pass ? hy - 1 : hy, cols = pass ? hx : hx - 1;
+        const ptrdiff_t step = pass ? hx : 1, first = pass ? n_h : 0;
+        for (ptrdiff_t Y = 0; Y < rows; Y++)
+            for (ptrdiff_t X = 0; X < cols; X++) {
+                ptrdiff_t a = Y * hx + X;
+                int ia = in[a], ib = in[a + step];
+                if (ia == ib)
+                    continue;
+                if (count == cap) {
+                    cap = cap ? 2 * cap : 1024;
+                    Point *p2 = realloc(pt, cap * sizeof *pt);
+                    int8_t *h2 = p2 ? realloc(hi_end, cap) : NULL;
+                    if (p2)
+                        pt = p2;
+                    if (h2)
+                        hi_end = h2;
+                    if (!p2 || !h2)
+                        goto done;
+                }
+                double t;
+                crossing(val[a], val[a + step], ia, low, high, &t, &hi_end[count]);
+                double px = pass ? (double)X : X + t, py = pass ? Y + t : (double)Y;
+                pt[count].x = clip(px - 1.0, nx - 1.0);
+                pt[count].y = clip(py - 1.0, ny - 1.0);
+                compact[first + Y * cols + X] = (int32_t)count++;
+            }
+    }
+    nxt = malloc((count ? count : 1) * sizeof *nxt);
+    seen = calloc(count ? count : 1, 1);
+    if (!nxt || !seen)
+        goto done;
+    /* Segments of each cell, corners c0 (Y, X) c1 (Y, X+1) c2 (Y+1, X+1) c3 (Y+1, X),
+     * edge e_k from c_k to c_k+1. */
+    for (ptrdiff_t Y = 0; Y + 1 < hy; Y++)
+        for (ptrdiff_t X = 0; X + 1 < hx; X++) {
+            const ptrdiff_t a = Y * hx + X;
+            const int c[4] = {in[a], in[a + 1], in[a + hx + 1], in[a + hx]};
+            const int kase = c[0] | c[1] << 1 | c[2] << 2 | c[3] << 3;
+            if (kase == 0 || kase == 15)
+                continue;
+            const ptrdiff_t e[4] = {Y * (hx - 1) + X, n_h + Y * hx + X + 1,
+                                    (Y + 1) * (hx - 1) + X, n_h + Y * hx + X};
+            if (kase == 5 || kase == 10) {      /* saddle: each inside corner apart */
+                for (int k = 0; k < 4; k++)
+                    if (c[k])
+                        nxt[compact[e[k]]] = compact[e[(k + 3) % 4]];
+                continue;
+            }
+            ptrdiff_t start = 0, end = 0;
+            for (int k = 0; k < 4; k++) {
+                if (c[k] && !c[(k + 1) % 4])
+                    start = e[k];
+                if (!c[k] && c[(k + 1) % 4])
+                    end = e[k];
+            }
+            nxt[compact[start]] = compact[end];
+        }
+    ncurves = 0;
+    for (ptrdiff_t s = 0; s < count; s++) {
+        if (seen[s])
+            continue;
+        ptrdiff_t length = 0, kept = 0, q = s;
+        do {        /* the cycle's length, and the point before its start */
+            seen[q] = 1;
+            length++;
+            if (nxt[q] == s)
+                break;
+            q = nxt[q];
+        } while (1);
+        const size_t mark_points = points->n, mark_band = band->n;
+        Point prev = pt[q];
+        q = s;
+        for (ptrdiff_t i = 0; i < length; i++, q = nxt[q]) {
+            if (pt[q].x != prev.x || pt[q].y != prev.y) {
+                if (buf_push(points, &pt[q], sizeof pt[q]) || buf_push(band, &hi_end[q], 1)) {
+                    ncurves = -1;
+                    goto done;
+                }
+                kept++;
+            }
+            prev = pt[q];
+        }
+        if (kept >= 3) {
+            int64_t k64 = kept;
+            if (buf_push(lengths, &k64, sizeof k64)) {
+                ncurves = -1;
+                goto done;
+            }
+            ncurves++;
+        } else {
+            points->n = mark_points;
+            band->n = mark_band;
+        }
+    }
+done:
+    free(val), free(in), free(compact), free(pt), free(hi_end), free(nxt), free(seen);
+    return ncurves;
+}
