@@ -15,9 +15,11 @@ import rqs.tcl.cmd_exec as cmd_exec
 import rqs.tcl.cmd_file as cmd_file
 import rqs.tcl.cmd_format as cmd_format
 import rqs.tcl.cmd_info as cmd_info
+import rqs.tcl.cmd_interp as cmd_interp
 import rqs.tcl.cmd_io as cmd_io
 import rqs.tcl.cmd_list as cmd_list
 import rqs.tcl.cmd_namespace as cmd_namespace
+import rqs.tcl.cmd_prefix as cmd_prefix
 import rqs.tcl.cmd_proc as cmd_proc
 import rqs.tcl.cmd_regexp as cmd_regexp
 import rqs.tcl.cmd_string as cmd_string
@@ -27,11 +29,11 @@ import rqs.tcl.compile_control as compile_control
 import rqs.tcl.compile_vars as compile_vars
 import rqs.tcl.ensemble as ensemble
 import rqs.tcl.mathfunc as mathfunc
-import rqs.tcl.oo as oo
+import rqs.tcl.oo_define as oo_define
 
 FAMILIES = (cmd_var, cmd_control, cmd_proc, cmd_info, cmd_namespace, cmd_string,
             cmd_format, cmd_binary, cmd_regexp, cmd_list, cmd_dict, cmd_io, cmd_file,
-            cmd_exec, cmd_clock, cmd_trace)
+            cmd_exec, cmd_clock, cmd_trace, cmd_interp, cmd_prefix)
 
 # commands the compiler may compile inline (rqs.tcl.compile)
 INLINE = {name[len("compile_"):]: func
@@ -45,4 +47,4 @@ def install(interp):
             interp.add_command(name if name.startswith("::") else "::" + name, func)
     mathfunc.install(interp)
     ensemble.install(interp)
-    oo.install(interp)          # TclOO: ::oo::object, ::oo::class, oo::define
+    oo_define.install(interp)   # TclOO: ::oo::object, ::oo::class, oo::define

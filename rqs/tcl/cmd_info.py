@@ -7,6 +7,7 @@ import sys
 from rqs.tcl.cmdargs import make_ensemble, wrong_args
 from rqs.tcl.errors import TclError
 from rqs.tcl.mathfunc import FUNCS
+from rqs.tcl.oo_info import info_class, info_object
 from rqs.tcl.parser import is_complete
 from rqs.tcl.strmatch import string_match
 from rqs.tcl.values import make_list, parse_int, to_str
@@ -198,6 +199,7 @@ cmd_info = make_ensemble("info", {
     "sharedlibextension": _simple(".so", "info sharedlibextension"),
     "library": _simple("", "info library"),
     "cmdcount": _simple(0, "info cmdcount"),
+    "class": info_class, "object": info_object,
 }, names=["args", "body", "class", "cmdcount", "commands", "complete", "coroutine", "default",
           "errorstack", "exists", "frame", "functions", "globals", "hostname", "level",
           "library", "loaded", "locals", "nameofexecutable", "object", "patchlevel", "procs",

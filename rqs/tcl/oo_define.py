@@ -1,0 +1,415 @@
+"""oo::define and oo::objdefine (cf. tclOODefineCmds.c of Tcl 8.6).
+
+A definition script runs in the namespace ::oo::define (::oo::objdefine)
+in a DefineFrame that names the object being defined; the definition
+commands there read it from the frame.  The slots (superclass, mixin,
+filter, variable) take `-append`, `-clear` and `-set`; a bare list is
+`-set` for superclass and mixin, `-append` for filter and variable, as in
+Tcl 8.6.13.
+"""
+
+from rqs.tcl import oo
+from rqs.tcl.cmdargs import prefix_matches, wrong_args
+from rqs.tcl.errors import TclError
+from rqs.tcl.state import Frame
+from rqs.tcl.values import make_list, to_str
+
+
+class DefineFrame(Frame):
+    """The frame of a definition script: `target` is the object defined,
+    `on_object` whether it is oo::objdefine (or `self` in oo::define)."""
+
+    __slots__ = ("target", "on_object", "single")
+
+
+def _context(interp):
+    f = interp.frame
+    if f.__class__ is not DefineFrame:
+        raise TclError("this command may only be called from within the context of an "
+                       "::oo::define or ::oo::objdefine command", "TCL OO MONKEY_BUSINESS")
+    return f
+
+
+def _target_class(interp, what):
+    f = _context(interp)
+    if f.on_object:
+        raise TclError("attempt to misuse API", "TCL OO MONKEY_BUSINESS")
+    t = f.target
+    if not t.is_class():
+        raise TclError(f"{what} only makes sense on classes", "TCL OO MONKEY_BUSINESS")
+    return t
+
+
+def _table(interp):
+    """The method table being defined: the class's or the object's."""
+    f = _context(interp)
+    t = f.target
+    if f.on_object:
+        return t, t.methods
+    return t, t.c_methods
+
+
+def define_script(interp, target, script, on_object, single_argv=None):
+    """Run a definition script (or, with single_argv, one definition
+    command) for target."""
+    ooi = oo.get_oo(interp)
+    nsname = "::oo::objdefine" if on_object else "::oo::define"
+    ns = interp.find_namespace(nsname)
+    caller = interp.frame
+    frame = DefineFrame(ns.vars, ns, caller.level, caller, False)
+    frame.target = target
+    frame.on_object = on_object
+    frame.single = single_argv is not None
+    try:
+        if single_argv is not None:
+            interp.frame = frame
+            try:
+                name = to_str(single_argv[0])
+                cmd = _find_definer(interp, ns, name)
+                return interp.invoke(cmd, [cmd.name] + list(single_argv[1:]))
+            finally:
+                interp.frame = caller
+        try:
+            return interp.eval_unit(script, frame)
+        except TclError as e:
+            kind = "class" if target.is_class() and not on_object else "object"
+            e.errorinfo += f'\n    (in definition script for {kind} "{target.name()}" ' \
+                           f'line {e.line})'
+            e.logged = False
+            raise
+    finally:
+        ooi.changed()
+
+
+def _find_definer(interp, ns, name):
+    cmd = ns.commands.get(name)
+    if cmd is not None:
+        return cmd
+    hits = prefix_matches(name, sorted(ns.commands))
+    if len(hits) == 1:
+        return ns.commands[hits[0]]
+    raise TclError(f'invalid command name "{name}"', make_list(["TCL", "LOOKUP", "COMMAND",
+                                                                 name]))
+
+
+def _definer_unknown(interp, argv):
+    """Unknown commands in a definition script: unique prefixes of the
+    definition commands work (Tcl's ::oo::UnknownDefinition)."""
+    f = interp.frame
+    name = to_str(argv[0])
+    if f.__class__ is DefineFrame:
+        cmd = _find_definer(interp, f.ns, name)
+        return interp.invoke(cmd, [cmd.name] + list(argv[1:]))
+    raise TclError(f'invalid command name "{name}"', make_list(["TCL", "LOOKUP", "COMMAND",
+                                                                 name]))
+
+
+def cmd_define(interp, argv):
+    if len(argv) < 3:
+        raise wrong_args("oo::define className arg ?arg ...?")
+    cls = oo.get_class(interp, to_str(argv[1]))
+    if len(argv) == 3:
+        return define_script(interp, cls, to_str(argv[2]), False)
+    return define_script(interp, cls, None, False, argv[2:])
+
+
+def cmd_objdefine(interp, argv):
+    if len(argv) < 3:
+        raise wrong_args("oo::objdefine objectName arg ?arg ...?")
+    obj = oo.get_object(interp, to_str(argv[1]))
+    if len(argv) == 3:
+        return define_script(interp, obj, to_str(argv[2]), True)
+    return define_script(interp, obj, None, True, argv[2:])
+
+
+# ---------------------------------------------------------------- methods
+
+def d_method(interp, argv):
+    if len(argv) != 4:
+        f = interp.frame
+        pre = ""
+        if f.__class__ is DefineFrame and f.single:
+            pre = ("oo::objdefine " if f.on_object else "oo::define ") + \
+                  _short(f.target) + " "
+        raise wrong_args(pre + "method name args body")
+    owner, table = _table(interp)
+    name = to_str(argv[1])
+    table.put(name, oo.make_body_method(interp, name, argv[2], argv[3], owner))
+    return ""
+
+
+def _short(obj):
+    n = obj.name()
+    return n[2:] if n.startswith("::") and n.count("::") == 1 else n
+
+
+def d_forward(interp, argv):
+    if len(argv) < 3:
+        raise wrong_args("forward name cmdName ?arg ...?")
+    owner, table = _table(interp)
+    name = to_str(argv[1])
+    m = oo.Method(name, oo.is_public_name(name), "forward", owner)
+    m.prefix = list(argv[2:])
+    table.put(name, m)
+    return ""
+
+
+def d_constructor(interp, argv):
+    if len(argv) != 3:
+        raise wrong_args("constructor arguments body")
+    cls = _target_class(interp, "constructor")
+    if to_str(argv[2]) == "":
+        cls.ctor = None
+    else:
+        cls.ctor = oo.make_body_method(interp, "<constructor>", argv[1], argv[2], cls, False)
+    return ""
+
+
+def d_destructor(interp, argv):
+    if len(argv) != 2:
+        raise wrong_args("destructor body")
+    cls = _target_class(interp, "destructor")
+    if to_str(argv[1]) == "":
+        cls.dtor = None
+    else:
+        cls.dtor = oo.make_body_method(interp, "<destructor>", "", argv[1], cls, False)
+    return ""
+
+
+def _set_export(interp, argv, public):
+    word = "export" if public else "unexport"
+    if len(argv) < 2:
+        raise wrong_args(f"{word} name ?name ...?")
+    owner, table = _table(interp)
+    for a in argv[1:]:
+        name = to_str(a)
+        m = table.get(name)
+        if m is None:
+            table.put(name, oo.Method(name, public, None, owner))
+        else:
+            m.public = public
+    return ""
+
+
+def d_export(interp, argv):
+    return _set_export(interp, argv, True)
+
+
+def d_unexport(interp, argv):
+    return _set_export(interp, argv, False)
+
+
+def d_deletemethod(interp, argv):
+    if len(argv) < 2:
+        raise wrong_args("deletemethod name ?name ...?")
+    owner, table = _table(interp)
+    for a in argv[1:]:
+        name = to_str(a)
+        if table.get(name) is None or table[name].kind is None:
+            raise TclError(f"method {name} does not exist", "TCL LOOKUP METHOD " + name)
+        table.drop(name)
+    return ""
+
+
+def d_renamemethod(interp, argv):
+    if len(argv) != 3:
+        raise wrong_args("renamemethod oldName newName")
+    owner, table = _table(interp)
+    old, new = to_str(argv[1]), to_str(argv[2])
+    m = table.get(old)
+    if m is None or m.kind is None:
+        raise TclError(f"method {old} does not exist", "TCL LOOKUP METHOD " + old)
+    if new in table:
+        raise TclError(f"method called {new} already exists", "TCL OO DUPLICATE_METHOD")
+    table.drop(old)
+    m.name = new
+    if m.proc is not None:
+        m.proc.name = new
+    table.put(new, m)
+    return ""
+
+
+def d_self(interp, argv):
+    f = _context(interp)
+    if len(argv) < 2:
+        raise wrong_args("self arg ?arg ...?")
+    target = f.target
+    if len(argv) == 2:
+        return define_script(interp, target, to_str(argv[1]), True)
+    return define_script(interp, target, None, True, argv[1:])
+
+
+def d_class(interp, argv):
+    f = _context(interp)
+    if len(argv) != 2:
+        raise wrong_args("class className")
+    obj = f.target
+    cls = oo.get_class(interp, to_str(argv[1]))
+    if cls is obj.cls:
+        return ""
+    ooi = oo.get_oo(interp)
+    if obj.is_class() != cls.derives_from(ooi.cls):
+        if obj.is_class():
+            raise TclError("may not change a class object into a non-class object",
+                           "TCL OO TRANSMUTATION")
+        raise TclError("may not change a non-class object into a class object",
+                       "TCL OO TRANSMUTATION")
+    if obj in obj.cls.instances:
+        obj.cls.instances.remove(obj)
+    obj.cls = cls
+    cls.instances.append(obj)
+    return ""
+
+
+# ---------------------------------------------------------------- slots
+
+_SLOT_OPS = ["-append", "-clear", "-set"]
+
+
+def _slot(interp, argv, default, getter, setter):
+    """A slot command: OP ?item ...? with OP one of -append -clear -set
+    (a bare list takes `default`)."""
+    args = [to_str(a) for a in argv[1:]]
+    op = default
+    if args and args[0].startswith("-"):
+        op = args[0]
+        args = args[1:]
+        if op not in _SLOT_OPS:
+            raise TclError(f'unknown method "{op}": must be -append, -clear or -set',
+                           make_list(["TCL", "LOOKUP", "METHOD", op]))
+    if op == "-clear":
+        if args:
+            raise wrong_args(f"{to_str(argv[0]).rsplit('::', 1)[-1]} -clear")
+        setter([])
+    elif op == "-append":
+        setter(getter() + args)
+    else:
+        setter(args)
+    return ""
+
+
+def d_superclass(interp, argv):
+    cls = _target_class(interp, "superclass")
+    ooi = oo.get_oo(interp)
+
+    def setter(names):
+        supers = []
+        for n in names:
+            s = oo.get_class(interp, n)
+            if s in supers:
+                raise TclError("class should only be a direct superclass once",
+                               "TCL OO REPETITIOUS")
+            if s.derives_from(cls):
+                raise TclError("attempt to form circular dependency graph", "TCL OO LOOP")
+            supers.append(s)
+        if cls is ooi.object:
+            raise TclError("may not modify the superclass of the root object",
+                           "TCL OO MONKEY_BUSINESS")
+        if not supers:
+            supers = [ooi.cls] if cls.derives_from(ooi.cls) and cls is not ooi.cls \
+                and ooi.cls in cls.supers else [ooi.object]
+        for s in cls.supers:
+            if cls in s.subs:
+                s.subs.remove(cls)
+        cls.supers = supers
+        for s in supers:
+            s.subs.append(cls)
+        ooi.changed()
+
+    return _slot(interp, argv, "-set", lambda: [s.name() for s in cls.supers], setter)
+
+
+def _mixin_setter(interp, owner, on_class):
+    ooi = oo.get_oo(interp)
+
+    def setter(names):
+        classes = []
+        for n in names:
+            c = oo.get_class(interp, n)
+            if on_class and c.derives_from(owner):
+                raise TclError("may not mix a class into itself", "TCL OO SELF_MIXIN")
+            if c not in classes:
+                classes.append(c)
+        old = owner.c_mixins if on_class else owner.mixins
+        for c in old:
+            if owner in c.mixin_users:
+                c.mixin_users.remove(owner)
+        if on_class:
+            owner.c_mixins = classes
+        else:
+            owner.mixins = classes
+        for c in classes:
+            c.mixin_users.append(owner)
+        ooi.changed()
+    return setter
+
+
+def d_mixin(interp, argv):
+    f = _context(interp)
+    t = f.target
+    if f.on_object:
+        return _slot(interp, argv, "-set", lambda: [c.name() for c in t.mixins],
+                     _mixin_setter(interp, t, False))
+    cls = _target_class(interp, "mixin")
+    return _slot(interp, argv, "-set", lambda: [c.name() for c in cls.c_mixins],
+                 _mixin_setter(interp, cls, True))
+
+
+def d_filter(interp, argv):
+    f = _context(interp)
+    t = f.target
+    attr = "filters" if f.on_object else "c_filters"
+
+    def setter(names):
+        out = []
+        for n in names:
+            if n not in out:
+                out.append(n)
+        setattr(t, attr, out)
+        oo.get_oo(interp).changed()
+    return _slot(interp, argv, "-append", lambda: list(getattr(t, attr)), setter)
+
+
+def d_variable(interp, argv):
+    f = _context(interp)
+    t = f.target
+    attr = "variables" if f.on_object else "c_variables"
+
+    def setter(names):
+        out = []
+        for n in names:
+            if "::" in n:
+                raise TclError(f'invalid declared variable name "{n}": must not contain '
+                               f'namespace separators', "TCL OO BAD_DECLVAR")
+            if "(" in n and n.endswith(")"):
+                raise TclError(f'invalid declared variable name "{n}": must not refer to '
+                               f'an array element', "TCL OO BAD_DECLVAR")
+            if n not in out:
+                out.append(n)
+        setattr(t, attr, out)
+        oo.get_oo(interp).changed()
+    return _slot(interp, argv, "-append", lambda: list(getattr(t, attr)), setter)
+
+
+DEFINE = {
+    "constructor": d_constructor, "deletemethod": d_deletemethod, "destructor": d_destructor,
+    "export": d_export, "filter": d_filter, "forward": d_forward, "method": d_method,
+    "mixin": d_mixin, "renamemethod": d_renamemethod, "self": d_self,
+    "superclass": d_superclass, "unexport": d_unexport, "variable": d_variable,
+}
+OBJDEFINE = {
+    "class": d_class, "deletemethod": d_deletemethod, "export": d_export,
+    "filter": d_filter, "forward": d_forward, "method": d_method, "mixin": d_mixin,
+    "renamemethod": d_renamemethod, "unexport": d_unexport, "variable": d_variable,
+}
+
+
+def install(interp):
+    """All of TclOO: the object system (rqs.tcl.oo), then the definition commands."""
+    oo.install(interp)
+    oo.get_oo(interp).define = define_script
+    interp.add_command("::oo::define", cmd_define)
+    interp.add_command("::oo::objdefine", cmd_objdefine)
+    for nsname, table in (("::oo::define", DEFINE), ("::oo::objdefine", OBJDEFINE)):
+        for name, func in table.items():
+            interp.add_command(f"{nsname}::{name}", func)
