@@ -242,10 +242,16 @@ def builtin_ensemble(interp, func):
     table = getattr(func, "ensemble_table", None)
     if table is None:
         return None
-    name = func.ensemble_name
-    ens = Ensemble(interp.find_namespace("::tcl::" + name, interp.global_ns, create=True))
-    ens.map = {sub: [f"::tcl::{name}::{sub}"] for sub in table}
+    ns = _builtin_namespace(func.ensemble_name)
+    ens = Ensemble(interp.find_namespace(ns, interp.global_ns, create=True))
+    ens.map = {sub: [f"{ns}::{sub}"] for sub in table}
     return ens
+
+
+def _builtin_namespace(name):
+    """Where a built-in ensemble's subcommands live: ::tcl::string for
+    `string`, ::tcl::prefix for `tcl::prefix`."""
+    return "::tcl::" + name.rsplit("::", 1)[-1]
 
 
 def lookup_ensemble(interp, name):
@@ -361,11 +367,12 @@ def _direct(name, sub, func, skip):
 
 def install(interp):
     """Add each built-in ensemble's subcommands as ::tcl::NAME::SUB."""
-    for cmd in list(interp.global_ns.commands.values()):
+    tcl_ns = interp.find_namespace("::tcl", interp.global_ns, create=True)
+    for cmd in list(interp.global_ns.commands.values()) + list(tcl_ns.commands.values()):
         table = getattr(cmd.func, "ensemble_table", None)
         if table is None:
             continue
         name = cmd.func.ensemble_name
+        ns = _builtin_namespace(name)
         for sub, func in table.items():
-            interp.add_command(f"::tcl::{name}::{sub}",
-                               _direct(name, sub, func, cmd.func.ensemble_skip))
+            interp.add_command(f"{ns}::{sub}", _direct(name, sub, func, cmd.func.ensemble_skip))
