@@ -9,6 +9,7 @@ from rqs.tcl.errors import TclError
 from rqs.tcl.regex import compile_regex
 from rqs.tcl.state import ElemVar, Var, split_var
 from rqs.tcl.strmatch import string_match
+from rqs.tcl.trace import array_op
 from rqs.tcl.values import TclDict, make_list, to_list, to_number, to_int, to_str
 
 
@@ -254,7 +255,10 @@ def _increment(amount):
 
 
 def _array_cell(interp, name):
-    return interp.find_var(interp.frame, name, False)
+    c = interp.find_var(interp.frame, name, False)
+    if c is not None and c.traced:
+        array_op(interp, c, name)
+    return c
 
 
 def _arr_exists(interp, argv):
@@ -322,6 +326,8 @@ def _arr_set(interp, argv):
                        "TCL ARGUMENT FORMAT")
     f = interp.frame
     c = interp.find_var(f, name, True)
+    if c.traced:
+        array_op(interp, c, name)
     if c.value is not None:
         first = to_str(items[0]) if items else (next(iter(v.d)) if items is None and v.d else "")
         if items is None and not v.d or items == []:
