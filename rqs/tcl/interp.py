@@ -21,7 +21,8 @@ from rqs.tcl.errors import TCL_ERROR, TclBreak, TclContinue, TclError
 from rqs.tcl.execute import (BREAK, CONTINUE, RETURN, Sig, command_exception, log_error,
                              signal_exception)
 from rqs.tcl.state import EnvArray, Frame, Namespace, Command, Var, split_var
-from rqs.tcl.values import (TclDict, TclList, to_dict, to_list, to_str, make_list)
+from rqs.tcl.trace import var_unset
+from rqs.tcl.values import (TclDict, TclList, join_list, to_dict, to_list, to_str, make_list)
 
 MAX_NESTING = 1000
 
@@ -188,6 +189,8 @@ class Interp:
 
     def delete_command(self, cmd):
         """Remove Command `cmd` (and the commands imported from it)."""
+        if cmd.traces is not None:
+            cmd.traces.deleted(self, cmd)       # its delete traces (rqs.tcl.cmd_trace)
         hook = cmd.ondelete
         if hook is not None:
             cmd.ondelete = None
@@ -216,6 +219,7 @@ class Interp:
         if tail in ns.commands:
             raise TclError(f"can't rename to \"{new}\": command already exists",
                            "TCL OPERATION RENAME TARGET_EXISTS")
+        oldfull = cmd.fullname()
         del cmd.ns.commands[cmd.name]
         self._bump(cmd.name)
         cmd.name = tail
@@ -224,6 +228,8 @@ class Interp:
         if cmd.proc is not None:
             cmd.proc.ns_cmd = cmd
         self._bump(tail)
+        if cmd.traces is not None:
+            cmd.traces.renamed(self, oldfull, cmd.fullname())   # rename traces
 
     # -- public API (docs/internals.md) --
     def register(self, name, func):
@@ -301,8 +307,8 @@ class Interp:
         name = to_str(argv[0])
         if cmd is not None:
             return self.invoke(cmd, ["unknown"] + list(argv))
-        raise TclError(f'invalid command name "{name}"', f"TCL LOOKUP COMMAND {name}"
-                       if " " not in name else "TCL LOOKUP COMMAND {%s}" % name)
+        raise TclError(f'invalid command name "{name}"',
+                       join_list(["TCL", "LOOKUP", "COMMAND", name]))
 
     def signal_to_exception(self, sig):
         """Raise the exception that carries signal `sig` through Python code."""
@@ -560,6 +566,8 @@ class Interp:
                     del d[name]
             elif c.ns is not None and c.ns.vars.get(name) is c:
                 del c.ns.vars[name]
+            if c.traced:
+                var_unset(self, c, name)        # its unset traces (rqs.tcl.trace)
             return
         if c.arr is None:
             if nocomplain:

@@ -18,6 +18,7 @@ class Var:
     """
 
     __slots__ = ("value", "arr", "ns", "links")
+    traced = False              # True for rqs.tcl.trace.TracedVar (a traced cell)
 
     def __init__(self, value=None):
         self.value = value
@@ -105,7 +106,7 @@ class Command:
     `origin` is the command an imported one refers to."""
 
     __slots__ = ("name", "func", "proc", "ns", "origin", "imports", "deleted", "strargs",
-                 "ondelete")
+                 "ondelete", "traces")
 
     def __init__(self, name, func, ns, proc=None):
         self.name = name
@@ -117,6 +118,7 @@ class Command:
         self.deleted = False
         self.strargs = False
         self.ondelete = None        # called once when deleted (a TclOO object's command)
+        self.traces = None          # rqs.tcl.cmd_trace.CommandTraces once traced
 
     def fullname(self):
         return self.ns.qualify(self.name)
@@ -146,6 +148,8 @@ class Frame:
         for c in self.vars.values():       # (a proc's own dict, not ns.vars)
             ns = c.ns
             if ns is None:
+                if c.traced:
+                    c.frame_ends(self)      # a traced local's unset traces
                 continue
             c.links -= 1
             if c.links <= 0 and not c.defined():
