@@ -125,6 +125,10 @@ def cmd_close(interp, argv):
                 setattr(chan, attr, False)
             return None
     table.remove(name)
+    if getattr(chan, "shares", 0):
+        # shared with another interpreter (interp share): that one keeps it open
+        chan.shares -= 1
+        return None
     try:
         chan.close()
     except OSError as e:
