@@ -142,7 +142,8 @@ class Object:
         return False
 
     def isa(self, cls):
-        return any(c is cls or c.derives_from(cls) for c in [self.cls] + self.mixins)
+        """info object isa typeof: through the class only, not the object's mixins."""
+        return self.cls.derives_from(cls)
 
 
 class Class(Object):
@@ -169,6 +170,19 @@ class Class(Object):
         if self is other:
             return True
         return any(c.derives_from(other) for c in self.supers + self.c_mixins)
+
+
+def make_class(obj):
+    """Turn an Object into a Class in place (oo::objdefine OBJ class oo::class)."""
+    if obj.is_class():
+        return
+    keep = obj.__dict__.copy()
+    obj.__class__ = Class
+    Class.__init__(obj, obj.oo, obj.cls, obj.ns)
+    obj.__dict__.update(keep)
+    o = obj.oo.object
+    obj.supers = [o]
+    o.subs.append(obj)
 
 
 class MethodFrame(Frame):
@@ -890,10 +904,7 @@ def cmd_self(interp, argv):
 
 
 def _declarer_name(ctx, m):
-    d = m.declarer
-    if d.is_class() and (d.c_methods.get(m.name) is m or ctx.special):
-        return d.name()
-    return "object" if ctx.special is None and d.methods.get(m.name) is m else d.name()
+    return m.declarer.name()
 
 
 def render_chain(ctx):
@@ -906,9 +917,15 @@ def render_chain(ctx):
             dname = d.name()
         else:
             dname = "object"
-        out.append(make_list([kind, ctx.special or m.name, dname,
-                              "method" if m.kind == "method" else m.kind]))
+        out.append(make_list([kind, ctx.special or m.name, dname, method_type(m)]))
     return make_list(out)
+
+
+def method_type(m):
+    """What [info class methodtype] says of m."""
+    if m.kind == "core":
+        return f'core method: "{m.name}"'
+    return m.kind
 
 
 def _next_error(ctx):
@@ -942,7 +959,8 @@ def cmd_nextto(interp, argv):
         if ctx.chain[i][0].declarer is cls:
             raise TclError(f'method implementation by "{cname}" not reachable from here',
                            "TCL OO CLASS_NOT_REACHABLE")
-    raise TclError(f'"{cname}" is not in context', "TCL OO CLASS_NOT_THERE")
+    raise TclError(f'method has no non-filter implementation by "{cname}"',
+                   "TCL OO CLASS_NOT_THERE")
 
 
 # ============================================================ oo::copy

@@ -19,7 +19,7 @@ class DefineFrame(Frame):
     """The frame of a definition script: `target` is the object defined,
     `on_object` whether it is oo::objdefine (or `self` in oo::define)."""
 
-    __slots__ = ("target", "on_object", "single")
+    __slots__ = ("target", "on_object", "single")      # single: "oo::define C" or None
 
 
 def _context(interp):
@@ -49,9 +49,9 @@ def _table(interp):
     return t, t.c_methods
 
 
-def define_script(interp, target, script, on_object, single_argv=None):
+def define_script(interp, target, script, on_object, single_argv=None, head=None):
     """Run a definition script (or, with single_argv, one definition
-    command) for target."""
+    command, `head` the words that named it) for target."""
     ooi = oo.get_oo(interp)
     nsname = "::oo::objdefine" if on_object else "::oo::define"
     ns = interp.find_namespace(nsname)
@@ -59,7 +59,7 @@ def define_script(interp, target, script, on_object, single_argv=None):
     frame = DefineFrame(ns.vars, ns, caller.level, caller, False)
     frame.target = target
     frame.on_object = on_object
-    frame.single = single_argv is not None
+    frame.single = head if single_argv is not None else None
     try:
         if single_argv is not None:
             interp.frame = frame
@@ -110,7 +110,7 @@ def cmd_define(interp, argv):
     cls = oo.get_class(interp, to_str(argv[1]))
     if len(argv) == 3:
         return define_script(interp, cls, to_str(argv[2]), False)
-    return define_script(interp, cls, None, False, argv[2:])
+    return define_script(interp, cls, None, False, argv[2:], _head(argv))
 
 
 def cmd_objdefine(interp, argv):
@@ -119,33 +119,35 @@ def cmd_objdefine(interp, argv):
     obj = oo.get_object(interp, to_str(argv[1]))
     if len(argv) == 3:
         return define_script(interp, obj, to_str(argv[2]), True)
-    return define_script(interp, obj, None, True, argv[2:])
+    return define_script(interp, obj, None, True, argv[2:], _head(argv))
+
+
+def _head(argv):
+    return f"{to_str(argv[0])} {to_str(argv[1])}"
+
+
+def _wrong(interp, usage):
+    """wrong # args; in the one-command form tclsh names the whole command."""
+    f = interp.frame
+    if f.__class__ is DefineFrame and f.single:
+        return wrong_args(f"{f.single} {usage}")
+    return wrong_args(usage)
 
 
 # ---------------------------------------------------------------- methods
 
 def d_method(interp, argv):
     if len(argv) != 4:
-        f = interp.frame
-        pre = ""
-        if f.__class__ is DefineFrame and f.single:
-            pre = ("oo::objdefine " if f.on_object else "oo::define ") + \
-                  _short(f.target) + " "
-        raise wrong_args(pre + "method name args body")
+        raise _wrong(interp, "method name args body")
     owner, table = _table(interp)
     name = to_str(argv[1])
     table.put(name, oo.make_body_method(interp, name, argv[2], argv[3], owner))
     return ""
 
 
-def _short(obj):
-    n = obj.name()
-    return n[2:] if n.startswith("::") and n.count("::") == 1 else n
-
-
 def d_forward(interp, argv):
     if len(argv) < 3:
-        raise wrong_args("forward name cmdName ?arg ...?")
+        raise _wrong(interp, "forward name cmdName ?arg ...?")
     owner, table = _table(interp)
     name = to_str(argv[1])
     m = oo.Method(name, oo.is_public_name(name), "forward", owner)
@@ -156,7 +158,7 @@ def d_forward(interp, argv):
 
 def d_constructor(interp, argv):
     if len(argv) != 3:
-        raise wrong_args("constructor arguments body")
+        raise _wrong(interp, "constructor arguments body")
     cls = _target_class(interp, "constructor")
     if to_str(argv[2]) == "":
         cls.ctor = None
@@ -167,7 +169,7 @@ def d_constructor(interp, argv):
 
 def d_destructor(interp, argv):
     if len(argv) != 2:
-        raise wrong_args("destructor body")
+        raise _wrong(interp, "destructor body")
     cls = _target_class(interp, "destructor")
     if to_str(argv[1]) == "":
         cls.dtor = None
@@ -179,7 +181,7 @@ def d_destructor(interp, argv):
 def _set_export(interp, argv, public):
     word = "export" if public else "unexport"
     if len(argv) < 2:
-        raise wrong_args(f"{word} name ?name ...?")
+        raise _wrong(interp, f"{word} name ?name ...?")
     owner, table = _table(interp)
     for a in argv[1:]:
         name = to_str(a)
@@ -201,7 +203,7 @@ def d_unexport(interp, argv):
 
 def d_deletemethod(interp, argv):
     if len(argv) < 2:
-        raise wrong_args("deletemethod name ?name ...?")
+        raise _wrong(interp, "deletemethod name ?name ...?")
     owner, table = _table(interp)
     for a in argv[1:]:
         name = to_str(a)
@@ -213,7 +215,7 @@ def d_deletemethod(interp, argv):
 
 def d_renamemethod(interp, argv):
     if len(argv) != 3:
-        raise wrong_args("renamemethod oldName newName")
+        raise _wrong(interp, "renamemethod oldName newName")
     owner, table = _table(interp)
     old, new = to_str(argv[1]), to_str(argv[2])
     m = table.get(old)
@@ -232,7 +234,7 @@ def d_renamemethod(interp, argv):
 def d_self(interp, argv):
     f = _context(interp)
     if len(argv) < 2:
-        raise wrong_args("self arg ?arg ...?")
+        raise _wrong(interp, "self arg ?arg ...?")
     target = f.target
     if len(argv) == 2:
         return define_script(interp, target, to_str(argv[1]), True)
@@ -242,18 +244,13 @@ def d_self(interp, argv):
 def d_class(interp, argv):
     f = _context(interp)
     if len(argv) != 2:
-        raise wrong_args("class className")
+        raise _wrong(interp, "class className")
     obj = f.target
     cls = oo.get_class(interp, to_str(argv[1]))
     if cls is obj.cls:
         return ""
-    ooi = oo.get_oo(interp)
-    if obj.is_class() != cls.derives_from(ooi.cls):
-        if obj.is_class():
-            raise TclError("may not change a class object into a non-class object",
-                           "TCL OO TRANSMUTATION")
-        raise TclError("may not change a non-class object into a class object",
-                       "TCL OO TRANSMUTATION")
+    if cls.derives_from(oo.get_oo(interp).cls):
+        oo.make_class(obj)          # Tcl 8.6.13 lets an object become a class
     if obj in obj.cls.instances:
         obj.cls.instances.remove(obj)
     obj.cls = cls
@@ -279,7 +276,7 @@ def _slot(interp, argv, default, getter, setter):
                            make_list(["TCL", "LOOKUP", "METHOD", op]))
     if op == "-clear":
         if args:
-            raise wrong_args(f"{to_str(argv[0]).rsplit('::', 1)[-1]} -clear")
+            raise _wrong(interp, f"{to_str(argv[0]).rsplit('::', 1)[-1]} -clear")
         setter([])
     elif op == "-append":
         setter(getter() + args)
@@ -293,6 +290,9 @@ def d_superclass(interp, argv):
     ooi = oo.get_oo(interp)
 
     def setter(names):
+        if cls is ooi.object:
+            raise TclError("may not modify the superclass of the root object",
+                           "TCL OO MONKEY_BUSINESS")
         supers = []
         for n in names:
             s = oo.get_class(interp, n)
@@ -302,9 +302,6 @@ def d_superclass(interp, argv):
             if s.derives_from(cls):
                 raise TclError("attempt to form circular dependency graph", "TCL OO LOOP")
             supers.append(s)
-        if cls is ooi.object:
-            raise TclError("may not modify the superclass of the root object",
-                           "TCL OO MONKEY_BUSINESS")
         if not supers:
             supers = [ooi.cls] if cls.derives_from(ooi.cls) and cls is not ooi.cls \
                 and ooi.cls in cls.supers else [ooi.object]

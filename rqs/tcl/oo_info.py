@@ -46,13 +46,13 @@ def _definition(m):
 
 def _forward(m):
     if m.kind != "forward":
-        raise TclError(f'"{m.name}" is not a forwarded method',
+        raise TclError("prefix argument list not available for this kind of method",
                        make_list(["TCL", "LOOKUP", "METHOD", m.name]))
     return make_list(m.prefix)
 
 
 def _methodtype(m):
-    return "method" if m.kind == "method" else m.kind
+    return oo.method_type(m)
 
 
 def _list_methods(interp, a, usage, listing, all_names):
