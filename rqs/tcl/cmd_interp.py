@@ -669,10 +669,10 @@ _LIMIT_USAGE = "interp limit path limitType ?-option value ...?"
 def _limit(interp, child, args, usage_head):
     if not args:
         raise wrong_args(f"{usage_head} limitType ?-option value ...?")
+    kind = get_index(to_str(args[0]), ["commands", "time"], "limit type")
     if child is interp:
         raise TclError("limits on current interpreter inaccessible",
                        "TCL OPERATION INTERP SELF")
-    kind = get_index(to_str(args[0]), ["commands", "time"], "limit type")
     rec = record(child)
     if rec.limits is None:
         rec.limits = Limits(child)
@@ -777,7 +777,10 @@ def _bgerror(interp, child, args, usage):
         raise wrong_args(usage)
     rec = record(child)
     if args:
-        words = to_list(args[0])
+        try:
+            words = to_list(args[0])
+        except TclError:
+            words = []
         if not words:
             raise TclError("cmdPrefix must be list of length >= 1",
                            "TCL OPERATION INTERP BGERRORFORMAT")
@@ -789,13 +792,14 @@ def _debug(interp, child, args, usage):
     rec = record(child)
     if not args:
         return join_list(["-frame", str(rec.debug_frame)])
-    get_index(to_str(args[0]), ["-frame"], "option")
+    get_index(to_str(args[0]), ["-frame"], "debug option")
     if len(args) == 1:
         return rec.debug_frame
     if len(args) > 2:
         raise wrong_args(usage)
     from rqs.tcl.values import to_bool
-    rec.debug_frame = 1 if to_bool(args[1]) else 0
+    if to_bool(args[1]):
+        rec.debug_frame = 1     # a one-way switch, as in Tcl
     return rec.debug_frame
 
 
@@ -805,7 +809,7 @@ def _hide(interp, child, args, usage):
     if record(interp).safe:
         raise _unsafe("permission denied: safe interpreter cannot hide commands")
     name = to_str(args[0])
-    token = to_str(args[1]) if len(args) == 2 else name.rsplit("::", 1)[-1]
+    token = to_str(args[1]) if len(args) == 2 else name
     return hide_command(child, name, token, interp)
 
 
@@ -984,7 +988,8 @@ def cmd_interp(interp, argv):
         child = get_interp(interp, argv[2])
         return _limit(interp, child, list(argv[3:]), f"interp limit {to_str(argv[2])}")
     usage = _PATH_USAGE[opt]
-    if len(argv) < 3 or (opt == "marktrusted" and len(argv) != 3):
+    if len(argv) < 3 or (opt == "marktrusted" and len(argv) != 3) \
+            or (opt == "recursionlimit" and len(argv) > 4):
         raise wrong_args(f"interp {opt} {usage}")
     child = get_interp(interp, argv[2])
     if opt == "eval" and len(argv) < 4:
