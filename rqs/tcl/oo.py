@@ -671,7 +671,7 @@ def destroy(interp, obj, from_command=False, from_namespace=False):
     oo = obj.oo
     err = None
     ctx = build_chain(obj, None, DTOR)
-    if ctx is not None and not from_namespace:
+    if ctx is not None:
         try:
             r = invoke(interp, ctx, 0, [obj.name(), "destroy"], 2)
             if r.__class__ is Sig:
@@ -681,15 +681,20 @@ def destroy(interp, obj, from_command=False, from_namespace=False):
         except TclControl:
             pass
     if obj.is_class():
-        for inst in list(obj.instances):
-            destroy(interp, inst)
-        for sub in list(obj.subs):
-            destroy(interp, sub)
-        for user in list(obj.mixin_users):
+        # as Tcl: classes mixing this one in and subclasses go first, the
+        # newest first, then the instances, the newest first
+        for user in reversed(list(obj.mixin_users)):
             if user.is_class() and obj in user.c_mixins:
-                user.c_mixins.remove(obj)
+                destroy(interp, user)
+        for sub in reversed(list(obj.subs)):
+            destroy(interp, sub)
+        for inst in reversed(list(obj.instances)):
+            destroy(interp, inst)
+        for user in list(obj.mixin_users):
             if obj in user.mixins:
                 user.mixins.remove(obj)
+            if user.is_class() and obj in user.c_mixins:
+                user.c_mixins.remove(obj)
         for s in obj.supers:
             if obj in s.subs:
                 s.subs.remove(obj)
