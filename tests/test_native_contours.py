@@ -89,3 +89,22 @@ def test_numpy_runs_where_the_kernel_does_not():
     assert compiled.slice_contours(values[None], 0, 5, 20) is None
     (curve,) = contours.slice_contours_index(values, 5, 20)
     assert np.array_equal(curve, contours._slice_contours_numpy(values, 5, 20)[0])
+
+
+@pytest.mark.parametrize("dtype", [np.float32, np.float64, np.uint8, np.int16, bool])
+def test_gradients_at_points_are_identical(dtype):
+    """The normals of rawcon, tricon and march -close: trilinear node gradients."""
+    from rqs.algorithms import normals
+    from rqs.algorithms.native.normals import gradient_at
+
+    rng = np.random.default_rng(9)
+    data = rng.random((9, 11, 13)) * 50
+    data = data > 25 if dtype == bool else data.astype(dtype)
+    points = rng.random((500, 3)) * [14, 12, 10] - 1       # some outside: clipped
+    points[:20] = np.floor(points[:20])                      # on nodes and the top faces
+    for spacing in [(1.0, 1.0, 1.0), (0.5, 2.0, 0.0)]:
+        got = gradient_at(data, points, spacing)
+        assert np.array_equal(got, normals._gradient_at_numpy(data, points, spacing))
+    thin = rng.random((1, 1, 6))
+    assert np.array_equal(gradient_at(thin, points[:50], (1, 1, 1)),
+                          normals._gradient_at_numpy(thin, points[:50], (1, 1, 1)))

@@ -35,7 +35,18 @@ def node_gradients(data, nodes, spacing):
 
 
 def gradient_at(data, points, spacing):
-    """Trilinearly interpolated node gradients at points (K, 3) in index coordinates x, y, z."""
+    """Trilinearly interpolated node gradients at points (K, 3) in index coordinates x, y, z.
+
+    The compiled kernel runs where it is built, else numpy (the same bits).
+    """
+    from rqs.algorithms.native.normals import gradient_at as compiled
+
+    found = compiled(data, points, spacing)
+    return _gradient_at_numpy(data, points, spacing) if found is None else found
+
+
+def _gradient_at_numpy(data, points, spacing):
+    """gradient_at in numpy: the reference the compiled kernel is held to."""
     nz, ny, nx = data.shape
     top = np.array([nx - 1, ny - 1, nz - 1])
     p = np.clip(points, 0, top)

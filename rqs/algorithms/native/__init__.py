@@ -15,7 +15,7 @@ reference the tests hold the C kernels to.
 import os
 
 # The interface of _native this wrapper calls (module.c's INTERFACE).
-INTERFACE = 3
+INTERFACE = 4
 
 try:
     from rqs.algorithms.native import _native

@@ -174,3 +174,61 @@ done:
     free(val), free(in), free(compact), free(pt), free(hi_end), free(nxt), free(seen);
     return ncurves;
 }
+
+/* Central-difference gradient at node (x, y, z), one-sided on the border, as
+ * normals.node_gradients computes it: 0 on a one-node axis or a zero spacing. */
+static void node_gradient(const Volume *v, const ptrdiff_t node[3], const double h[3],
+                          double g[3])
+{
+    const ptrdiff_t n[3] = {v->nx, v->ny, v->nz}, stride[3] = {1, v->nx, v->nx * v->ny};
+    const ptrdiff_t at = node[0] + node[1] * stride[1] + node[2] * stride[2];
+    for (int a = 0; a < 3; a++) {
+        if (n[a] < 2 || h[a] == 0) {
+            g[a] = 0.0;
+            continue;
+        }
+        ptrdiff_t up = node[a] + 1 < n[a] - 1 ? node[a] + 1 : n[a] - 1;
+        ptrdiff_t down = node[a] - 1 > 0 ? node[a] - 1 : 0;
+        double diff = fetch(v, at + (up - node[a]) * stride[a])
+                      - fetch(v, at + (down - node[a]) * stride[a]);
+        g[a] = diff / ((double)(up - down) * h[a]);
+    }
+}
+
+void gradient_at(const Volume *v, const double *points, ptrdiff_t npoints, const double h[3],
+                 double *out)
+{
+    /* normals.gradient_at point by point: clip into the grid, the cell's base node,
+     * and the eight nodes' gradients weighted ((wx wy) wz) and summed in
+     * np.ndindex(2, 2, 2) order from 0. */
+    const ptrdiff_t top[3] = {v->nx - 1, v->ny - 1, v->nz - 1};
+    for (ptrdiff_t i = 0; i < npoints; i++) {
+        ptrdiff_t base[3];
+        double frac[3], sum[3] = {0.0, 0.0, 0.0};
+        for (int a = 0; a < 3; a++) {
+            double p = points[3 * i + a];
+            p = p > 0.0 ? p : 0.0;
+            p = p < (double)top[a] ? p : (double)top[a];
+            ptrdiff_t b = (ptrdiff_t)floor(p), cap = top[a] - 1 > 0 ? top[a] - 1 : 0;
+            base[a] = b < cap ? b : cap;
+            frac[a] = p - (double)base[a];
+        }
+        for (int cx = 0; cx < 2; cx++)
+            for (int cy = 0; cy < 2; cy++)
+                for (int cz = 0; cz < 2; cz++) {
+                    const int c[3] = {cx, cy, cz};
+                    ptrdiff_t node[3];
+                    double w[3], g[3];
+                    for (int a = 0; a < 3; a++) {
+                        node[a] = base[a] + c[a] < top[a] ? base[a] + c[a] : top[a];
+                        w[a] = c[a] ? frac[a] : 1.0 - frac[a];
+                    }
+                    double weight = (w[0] * w[1]) * w[2];
+                    node_gradient(v, node, h, g);
+                    for (int a = 0; a < 3; a++)
+                        sum[a] += weight * g[a];
+                }
+        for (int a = 0; a < 3; a++)
+            out[3 * i + a] = sum[a];
+    }
+}

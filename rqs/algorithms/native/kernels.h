@@ -93,4 +93,8 @@ int track_vertices(const Volume *v, const void *keys, int wide, ptrdiff_t nkeys,
 ptrdiff_t slice_contours(const Volume *v, ptrdiff_t z, double low, double high, Buf *points,
                          Buf *band, Buf *lengths);
 
+/* Trilinear node gradients at points (K, 3) in index x, y, z (rqs.algorithms.normals). */
+void gradient_at(const Volume *v, const double *points, ptrdiff_t npoints, const double h[3],
+                 double *out);
+
 #endif

@@ -346,6 +346,30 @@ static PyObject *py_slice_contours(PyObject *self, PyObject *args)
     return result;
 }
 
+static PyObject *py_gradient_at(PyObject *self, PyObject *args)
+{
+    Py_buffer data, points, out;
+    int dtype, ok = 0;
+    Py_ssize_t nz, ny, nx;
+    double h[3];
+    Volume v;
+    if (!PyArg_ParseTuple(args, "y*innny*(ddd)w*", &data, &dtype, &nz, &ny, &nx, &points,
+                          &h[0], &h[1], &h[2], &out))
+        return NULL;
+    if (parse_volume(&data, dtype, nz, ny, nx, 0.0, 0.0, &v) == 0) {
+        if (points.len % 24 || out.len != points.len)
+            PyErr_SetString(PyExc_ValueError, "points and output do not agree");
+        else {
+            Py_BEGIN_ALLOW_THREADS
+            gradient_at(&v, points.buf, points.len / 24, h, out.buf);
+            Py_END_ALLOW_THREADS
+            ok = 1;
+        }
+    }
+    PyBuffer_Release(&data), PyBuffer_Release(&points), PyBuffer_Release(&out);
+    return ok ? Py_NewRef(Py_None) : NULL;
+}
+
 static PyMethodDef methods[] = {
     {"march", py_march, METH_VARARGS, "Marching cubes over a run of slabs."},
     {"classify_padded", py_classify_padded, METH_VARARGS, "1-voxels into a padded byte volume."},
@@ -357,6 +381,7 @@ static PyMethodDef methods[] = {
     {"largest_piece", py_largest_piece, METH_VARARGS, "Faces of the largest piece by area."},
     {"track_vertices", py_track_vertices, METH_VARARGS, "Positions, band ends, normals."},
     {"slice_contours", py_slice_contours, METH_VARARGS, "Marching squares on one z slice."},
+    {"gradient_at", py_gradient_at, METH_VARARGS, "Trilinear node gradients at points."},
     {NULL, NULL, 0, NULL},
 };
 
@@ -367,7 +392,7 @@ static struct PyModuleDef module = {
 
 /* Bumped whenever a function's arguments or results change, so a module left
  * over from an older build is not used by a newer wrapper (it falls back to numpy). */
-#define INTERFACE 3
+#define INTERFACE 4
 
 PyMODINIT_FUNC PyInit__native(void)
 {
