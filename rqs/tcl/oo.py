@@ -1058,6 +1058,7 @@ def install(interp):
     core_method(cobj, "create", _m_create)
     core_method(cobj, "new", _m_new)
     core_method(cobj, "createWithNamespace", _m_create_ns, False)
+    cobj.methods.put("new", Method("new", False, None, cobj))     # no `oo::class new`
     ctor = Method("<constructor>", False, "core", cobj)
     ctor.func = _class_ctor
     cobj.ctor = ctor

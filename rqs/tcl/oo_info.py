@@ -61,7 +61,7 @@ def _list_methods(interp, a, usage, listing, all_names):
         raise wrong_args(usage)
     all_, private = False, False
     for w in a[1:]:
-        opt = get_index(to_str(w), ["-all", "-private"], "option")
+        opt = get_index(to_str(w), ["-all", "-localprivate", "-private"], "option")
         if opt == "-all":
             all_ = True
         else:
@@ -157,7 +157,9 @@ def io_isa(interp, a):
         return int(o.is_class())
     if cat == "metaclass":
         return int(o.is_class() and o.derives_from(ooi.cls))
-    c = oo.get_class(interp, to_str(a[2]))
+    c = oo.lookup_object(interp, to_str(a[2]))
+    if c is None or not c.is_class():
+        return 0
     if cat == "mixin":
         return int(c in o.mixins)
     return int(o.isa(c))
