@@ -15,7 +15,7 @@ from rqs.tcl.cmdargs import get_index, get_switch, make_ensemble, wrong_args
 from rqs.tcl.errors import TclError
 from rqs.tcl.strmatch import string_match
 from rqs.tcl.values import (to_bool, to_str, to_int, to_index, to_list, parse_int, parse_number,
-                     is_true_string)
+                     is_true_string, join_list)
 
 
 # ---------------------------------------------------------------- glob matching
@@ -181,30 +181,27 @@ def _string_is(cls, s):
 
 
 def _cmd_is(interp, argv):
-    usage = "string is class ?-strict? ?-failindex var? str"
-    if len(argv) < 4:
-        raise wrong_args(usage)
+    if len(argv) < 4 or len(argv) > 7:
+        raise wrong_args("string is class ?-strict? ?-failindex var? str")
     cls = get_index(to_str(argv[2]), _CLASSES, "class")
     strict = False
     failvar = None
     i = 3
     last = len(argv) - 1
     while i < last:
-        opt = to_str(argv[i])
-        if opt == "-strict":
+        if get_index(to_str(argv[i]), ["-strict", "-failindex"], "option") == "-strict":
             strict = True
-        elif opt == "-failindex":
-            if i + 1 >= last:
-                raise wrong_args(usage)
-            i += 1
-            failvar = to_str(argv[i])
         else:
-            raise TclError(f'bad option "{opt}": must be -strict or -failindex',
-                           f"TCL LOOKUP INDEX option {opt}")
+            i += 1
+            if i >= last:
+                raise wrong_args(join_list(["string", "is", to_str(argv[2])])
+                                 + " ?-strict? ?-failindex var? str")
+            failvar = to_str(argv[i])
         i += 1
     s = to_str(argv[last])
     if not s:
-        ok, where = (not strict), 0
+        # the empty string is a list even under -strict
+        ok, where = (not strict or cls == "list"), 0
     else:
         ok, where = _string_is(cls, s)
     if not ok and failvar is not None:
@@ -235,7 +232,7 @@ def _cmd_cat(interp, argv):
 
 def _compare_args(argv, name):
     usage = f"string {name} ?-nocase? ?-length int? string1 string2"
-    if len(argv) < 4:
+    if len(argv) < 4 or len(argv) > 7:
         raise wrong_args(usage)
     nocase = False
     length = None
@@ -288,7 +285,7 @@ def _cmd_last(interp, argv):
         last = to_index(argv[4], len(hay))
         if last < 0:
             return -1
-        end = min(last + len(needle), len(hay))
+        end = min(last + 1, len(hay))     # the match lies at or before startIndex
     if not needle:
         return -1
     return hay.rfind(needle, 0, end)

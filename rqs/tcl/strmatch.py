@@ -61,12 +61,13 @@ def string_match(pattern, s, nocase=False):
     if pattern == "*":
         return True
     key = (pattern, nocase)
+    if nocase:
+        s = s.lower()       # Tcl folds both sides, range ends too: [A-z] is [a-z]
     rx = _glob_cache.get(key)
     if rx is None:
         if not any(c in pattern for c in "*?[\\") and not nocase:
             return pattern == s
-        flags = re.S | (re.I if nocase else 0)
-        rx = re.compile(_glob_to_regex(pattern), flags)
+        rx = re.compile(_glob_to_regex(pattern.lower() if nocase else pattern), re.S)
         if len(_glob_cache) > 1000:
             _glob_cache.clear()
         _glob_cache[key] = rx

@@ -647,7 +647,7 @@ def to_index(v, length):
     The result may lie outside 0..length-1; callers decide what that means.
     """
     t = type(v)
-    if t is int:
+    if t is int and -0x80000000 <= v <= 0x7FFFFFFF:
         return v
     s = v if t is str else to_str(v)
     m = _INDEX_RE.match(s)
@@ -656,16 +656,30 @@ def to_index(v, length):
         if end:
             b = length - 1
         else:
-            b = parse_int(base)
+            b = _index_int(base)
         if b is not None:
             if op is None:
                 return b
-            o = parse_int(off)
+            o = _index_int(off)
             if o is not None:
                 return b + o if op == "+" else b - o
+    hint = s[4:] if s.startswith("end") and len(s) > 4 else s.split("+")[0]
     raise TclError(
-        f'bad index "{s}": must be integer?[+-]integer? or end?[+-]integer?',
+        f'bad index "{s}": must be integer?[+-]integer? or end?[+-]integer?'
+        + (" (looks like invalid octal number)" if _BAD_OCTAL.match(hint) else ""),
         "TCL VALUE INDEX")
+
+
+_BAD_OCTAL = re.compile(r"[ \t\n\v\f\r]*[+-]?0[oO]?[0-7]*[89][0-9]*[ \t\n\v\f\r]*\Z")
+
+
+def _index_int(word):
+    """An integer of an index as Tcl 8.6 reads it (Tcl_GetIntFromObj): up
+    to 32 bits of magnitude, wrapped to a signed 32-bit int; else None."""
+    n = parse_int(word)
+    if n is None or not -0xFFFFFFFF <= n <= 0xFFFFFFFF:
+        return None
+    return (n + 0x80000000) % 0x100000000 - 0x80000000
 
 
 def concat(args):
