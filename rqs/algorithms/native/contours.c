@@ -40,13 +40,42 @@ static inline double clip(double p, double top)
     return p < top ? p : top;
 }
 
+/* in[x] = (low <= row[x] <= high) compared as doubles, as numpy compares the
+ * float64 slice; returns whether any node is inside. */
+#define INSIDE_ROW(T)                                                     \
+    {                                                                     \
+        const T *restrict r = (const T *)v->data + start;                 \
+        uint8_t any = 0;                                                  \
+        for (ptrdiff_t x = 0; x < v->nx; x++) {                           \
+            double value = (double)r[x];                                  \
+            uint8_t b = (uint8_t)((value >= low) & (value <= high));      \
+            in[x] = b;                                                    \
+            any |= b;                                                     \
+        }                                                                 \
+        return any;                                                       \
+    }
+
+static int inside_row(const Volume *v, ptrdiff_t start, double low, double high,
+                      uint8_t *restrict in)
+{
+    switch (v->dtype) {
+    case T_U1: INSIDE_ROW(uint8_t)
+    case T_I1: INSIDE_ROW(int8_t)
+    case T_U2: INSIDE_ROW(uint16_t)
+    case T_I2: INSIDE_ROW(int16_t)
+    case T_U4: INSIDE_ROW(uint32_t)
+    case T_I4: INSIDE_ROW(int32_t)
+    case T_F4: INSIDE_ROW(float)
+    default:   INSIDE_ROW(double)
+    }
+}
+
 ptrdiff_t slice_contours(const Volume *v, ptrdiff_t z, double low, double high, Buf *points,
                          Buf *band, Buf *lengths)
 {
     const ptrdiff_t nx = v->nx, ny = v->ny, hx = nx + 2, hy = ny + 2;
     const ptrdiff_t n_h = hy * (hx - 1), n_edges = n_h + (hy - 1) * hx;
     const ptrdiff_t base = z * ny * nx;
-    double *val = malloc(hy * hx * sizeof *val);
     uint8_t *in = calloc(hy * hx, 1);
     int32_t *compact = malloc(n_edges * sizeof *compact);
     Point *pt = NULL;
@@ -54,32 +83,39 @@ ptrdiff_t slice_contours(const Volume *v, ptrdiff_t z, double low, double high, 
     int32_t *nxt = NULL;
     uint8_t *seen = NULL;
     ptrdiff_t ncurves = -1, count = 0, cap = 0;
-    if (!val || !in || !compact)
+    if (!in || !compact)
         goto done;
-    int any = 0;
-    for (ptrdiff_t Y = 0; Y < hy; Y++) {
-        ptrdiff_t y = Y == 0 ? 0 : Y > ny ? ny - 1 : Y - 1;
-        for (ptrdiff_t X = 0; X < hx; X++) {
-            ptrdiff_t x = X == 0 ? 0 : X > nx ? nx - 1 : X - 1;
-            double value = fetch(v, base + y * nx + x);
-            val[Y * hx + X] = value;
-            if (Y > 0 && Y <= ny && X > 0 && X <= nx) {
-                uint8_t inside = (uint8_t)((value >= low) & (value <= high));
-                in[Y * hx + X] = inside;
-                any |= inside;
-            }
-        }
+    /* Inside nodes on the padded grid, and the padded box [y0, y1] x [x0, x1] holding
+     * every crossing and every cell with one (the inside nodes' box, one node wider). */
+    ptrdiff_t y0 = hy, y1 = -1, x0 = hx, x1 = -1;
+    for (ptrdiff_t y = 0; y < ny; y++) {
+        uint8_t *row = in + (y + 1) * hx + 1;
+        if (!inside_row(v, base + y * nx, low, high, row))
+            continue;
+        y0 = y0 < y ? y0 : y, y1 = y;
+        ptrdiff_t lo = 0, hi = nx - 1;
+        while (!row[lo])
+            lo++;
+        while (!row[hi])
+            hi--;
+        x0 = x0 < lo ? x0 : lo, x1 = x1 > hi ? x1 : hi;
     }
-    if (!any) {
+    if (y1 < 0) {
         ncurves = 0;
         goto done;
     }
+    /* Inside nodes padded (y, x) are y0 + 1 .. y1 + 1, x0 + 1 .. x1 + 1: widen by one. */
+    x1 += 2, y1 += 2;
+#define VALUE(Y, X) fetch(v, base + ((Y) == 0 ? 0 : (Y) > ny ? ny - 1 : (Y) - 1) * nx \
+                             + ((X) == 0 ? 0 : (X) > nx ? nx - 1 : (X) - 1))
     /* Number the crossings: horizontal edges (Y, X)-(Y, X+1), then vertical (Y, X)-(Y+1, X). */
     for (int pass = 0; pass < 2; pass++) {
         const ptrdiff_t rows = pass ? hy - 1 : hy, cols = pass ? hx : hx - 1;
         const ptrdiff_t step = pass ? hx : 1, first = pass ? n_h : 0;
-        for (ptrdiff_t Y = 0; Y < rows; Y++)
-            for (ptrdiff_t X = 0; X < cols; X++) {
+        const ptrdiff_t rows_end = y1 < rows ? y1 + (pass ? 0 : 1) : rows;
+        const ptrdiff_t cols_end = x1 < cols ? x1 + (pass ? 1 : 0) : cols;
+        for (ptrdiff_t Y = y0; Y < rows_end; Y++)
+            for (ptrdiff_t X = x0; X < cols_end; X++) {
                 ptrdiff_t a = Y * hx + X;
                 int ia = in[a], ib = in[a + step];
                 if (ia == ib)
@@ -96,7 +132,8 @@ ptrdiff_t slice_contours(const Volume *v, ptrdiff_t z, double low, double high, 
                         goto done;
                 }
                 double t;
-                crossing(val[a], val[a + step], ia, low, high, &t, &hi_end[count]);
+                crossing(VALUE(Y, X), pass ? VALUE(Y + 1, X) : VALUE(Y, X + 1), ia, low, high,
+                         &t, &hi_end[count]);
                 double px = pass ? (double)X : X + t, py = pass ? Y + t : (double)Y;
                 pt[count].x = clip(px - 1.0, nx - 1.0);
                 pt[count].y = clip(py - 1.0, ny - 1.0);
@@ -109,8 +146,8 @@ ptrdiff_t slice_contours(const Volume *v, ptrdiff_t z, double low, double high, 
         goto done;
     /* Segments of each cell, corners c0 (Y, X) c1 (Y, X+1) c2 (Y+1, X+1) c3 (Y+1, X),
      * edge e_k from c_k to c_k+1. */
-    for (ptrdiff_t Y = 0; Y + 1 < hy; Y++)
-        for (ptrdiff_t X = 0; X + 1 < hx; X++) {
+    for (ptrdiff_t Y = y0; Y < y1; Y++)
+        for (ptrdiff_t X = x0; X < x1; X++) {
             const ptrdiff_t a = Y * hx + X;
             const int c[4] = {in[a], in[a + 1], in[a + hx + 1], in[a + hx]};
             const int kase = c[0] | c[1] << 1 | c[2] << 2 | c[3] << 3;
@@ -170,8 +207,9 @@ ptrdiff_t slice_contours(const Volume *v, ptrdiff_t z, double low, double high, 
             band->n = mark_band;
         }
     }
+#undef VALUE
 done:
-    free(val), free(in), free(compact), free(pt), free(hi_end), free(nxt), free(seen);
+    free(in), free(compact), free(pt), free(hi_end), free(nxt), free(seen);
     return ncurves;
 }
 
