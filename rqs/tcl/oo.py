@@ -102,13 +102,14 @@ class Method:
     record that only says whether the name is exported."""
 
     __slots__ = ("name", "public", "kind", "proc", "body", "params", "prefix", "func",
-                 "declarer")
+                 "declarer", "on_class")
 
-    def __init__(self, name, public, kind, declarer):
+    def __init__(self, name, public, kind, declarer, on_class=True):
         self.name = name
         self.public = public
         self.kind = kind
         self.declarer = declarer        # the Class or Object defining it
+        self.on_class = on_class        # a class's method (not one of an object's own)
         self.proc = self.body = self.params = self.prefix = self.func = None
 
 
@@ -371,21 +372,27 @@ def call_method(interp, obj, name, argv, skip, public):
 
 
 def invoke(interp, ctx, index, argv, skip):
-    """Run entry `index` of the chain (filters set the object's filter state
-    for their duration, as TclOOInvokeContext does)."""
+    """Run entry `index` of the chain (a filter sets the object's filter
+    state for its duration, as TclOOInvokeContext does)."""
     m, is_filter, _ = ctx.chain[index]
     obj = ctx.obj
     was = obj.filtering
+    if was is is_filter:
+        return _run(interp, ctx, index, m, argv, skip)
     obj.filtering = is_filter
     try:
-        kind = m.kind
-        if kind == "method":
-            return run_body_method(interp, ctx, index, m, argv, skip)
-        if kind == "forward":
-            return run_forward(interp, ctx, m, argv, skip)
-        return m.func(interp, ctx, index, argv, skip)
+        return _run(interp, ctx, index, m, argv, skip)
     finally:
         obj.filtering = was
+
+
+def _run(interp, ctx, index, m, argv, skip):
+    kind = m.kind
+    if kind == "method":
+        return run_body_method(interp, ctx, index, m, argv, skip)
+    if kind == "forward":
+        return run_forward(interp, ctx, m, argv, skip)
+    return m.func(interp, ctx, index, argv, skip)
 
 
 def call_usage(argv, skip):
@@ -394,8 +401,7 @@ def call_usage(argv, skip):
 
 def _trace_line(ctx, m):
     d = m.declarer
-    kind = "class" if d.is_class() and m is not None and d.c_methods.get(m.name) is m \
-        or ctx.special else "object"
+    kind = "class" if m.on_class else "object"
     if ctx.special == "<constructor>":
         return f'\n    (class "{d.name()}" constructor line '
     if ctx.special == "<destructor>":
@@ -416,9 +422,7 @@ def run_body_method(interp, ctx, index, m, argv, skip):
     obj = ctx.obj
     frame = MethodFrame(vars_, obj.ns, caller.level + 1, caller, True, argv, proc)
     frame.oo = (ctx, index)
-    declared = m.declarer.c_variables if (m.declarer.is_class() and
-                                          m.declarer.c_methods.get(m.name) is m
-                                          or ctx.special) else m.declarer.variables
+    declared = m.declarer.c_variables if m.on_class else m.declarer.variables
     if declared:
         nsvars = obj.ns.vars
         for name in declared:
@@ -473,8 +477,9 @@ def run_forward(interp, ctx, m, argv, skip):
     return interp.invoke(cmd, full)
 
 
-def make_body_method(interp, name, params, body, declarer, public=None):
-    m = Method(name, is_public_name(name) if public is None else public, "method", declarer)
+def make_body_method(interp, name, params, body, declarer, public=None, on_class=True):
+    m = Method(name, is_public_name(name) if public is None else public, "method", declarer,
+               on_class)
     m.params = to_str(params)
     m.body = to_str(body)
     m.proc = Proc(interp, name, _parse_params(params), m.body, declarer.ns)
@@ -581,10 +586,22 @@ def get_class(interp, name):
 
 
 def _object_command(obj):
+    oo = obj.oo
+
     def objcmd(interp, argv):
         if len(argv) < 2:
             raise wrong_args(f"{to_str(argv[0])} method ?arg ...?")
-        return call_method(interp, obj, to_str(argv[1]), argv, 2, True)
+        name = argv[1]
+        if name.__class__ is not str:
+            name = to_str(name)
+        # the common case: a cached chain whose first entry is a body method
+        if obj.chain_epoch == oo.epoch and not obj.filtering:
+            ctx = obj.chains.get((name, True, True))
+            if ctx is not None and not ctx.unknown:
+                m = ctx.chain[0][0]
+                if m.kind == "method" and not ctx.chain[0][1]:
+                    return run_body_method(interp, ctx, 0, m, argv, 2)
+        return call_method(interp, obj, name, argv, 2, True)
     objcmd.oo_object = obj
     return objcmd
 
@@ -875,7 +892,7 @@ def cmd_self(interp, argv):
         return m.name
     if sub == "class":
         d = m.declarer
-        if not (d.is_class() and (d.c_methods.get(m.name) is m or ctx.special)):
+        if not m.on_class:
             raise TclError("method not defined by a class", "TCL OO UNMATCHED_CONTEXT")
         return d.name()
     if sub == "caller":
@@ -917,11 +934,7 @@ def render_chain(ctx):
     out = []
     for m, is_filter, decl in ctx.chain:
         kind = "filter" if is_filter else "unknown" if ctx.unknown else "method"
-        d = m.declarer
-        if d.is_class() and (d.c_methods.get(m.name) is m or ctx.special):
-            dname = d.name()
-        else:
-            dname = "object"
+        dname = m.declarer.name() if m.on_class else "object"
         out.append(make_list([kind, ctx.special or m.name, dname, method_type(m)]))
     return make_list(out)
 
@@ -1012,9 +1025,9 @@ def cmd_copy(interp, argv):
 
 def _copy_method(interp, m, owner):
     if m.kind == "method":
-        c = make_body_method(interp, m.name, m.params, m.body, owner, m.public)
+        c = make_body_method(interp, m.name, m.params, m.body, owner, m.public, m.on_class)
     else:
-        c = Method(m.name, m.public, m.kind, owner)
+        c = Method(m.name, m.public, m.kind, owner, m.on_class)
         c.prefix, c.func = m.prefix, m.func
     return c
 
@@ -1058,7 +1071,7 @@ def install(interp):
     core_method(cobj, "create", _m_create)
     core_method(cobj, "new", _m_new)
     core_method(cobj, "createWithNamespace", _m_create_ns, False)
-    cobj.methods.put("new", Method("new", False, None, cobj))     # no `oo::class new`
+    cobj.methods.put("new", Method("new", False, None, cobj, False))     # no `oo::class new`
     ctor = Method("<constructor>", False, "core", cobj)
     ctor.func = _class_ctor
     cobj.ctor = ctor

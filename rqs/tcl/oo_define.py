@@ -141,7 +141,8 @@ def d_method(interp, argv):
         raise _wrong(interp, "method name args body")
     owner, table = _table(interp)
     name = to_str(argv[1])
-    table.put(name, oo.make_body_method(interp, name, argv[2], argv[3], owner))
+    table.put(name, oo.make_body_method(interp, name, argv[2], argv[3], owner, None,
+                                        table is not owner.methods))
     return ""
 
 
@@ -150,7 +151,7 @@ def d_forward(interp, argv):
         raise _wrong(interp, "forward name cmdName ?arg ...?")
     owner, table = _table(interp)
     name = to_str(argv[1])
-    m = oo.Method(name, oo.is_public_name(name), "forward", owner)
+    m = oo.Method(name, oo.is_public_name(name), "forward", owner, table is not owner.methods)
     m.prefix = list(argv[2:])
     table.put(name, m)
     return ""
@@ -187,7 +188,7 @@ def _set_export(interp, argv, public):
         name = to_str(a)
         m = table.get(name)
         if m is None:
-            table.put(name, oo.Method(name, public, None, owner))
+            table.put(name, oo.Method(name, public, None, owner, table is not owner.methods))
         else:
             m.public = public
     return ""
