@@ -4,6 +4,10 @@
                              a script piped on stdin runs in batch
     rqs FILE ?arg ...?       run FILE with argv0, argv, argc set as tclsh sets them
     rqs -c SCRIPT ?arg ...?  run one script
+    rqs --safe ?--output DIR? FILE ?arg ...?
+                             run an untrusted FILE in a safe interpreter
+                             (rqs.sandbox): it reads only FILE and the files
+                             named by its args, and writes only under DIR
     rqs --version | --help
 
 In batch an uncaught error prints ::errorInfo to stderr and exits 1, as
@@ -20,6 +24,7 @@ CONTINUATION_PROMPT = "> "
 USAGE = """\
 usage: rqs [FILE [arg ...]]
        rqs -c SCRIPT [arg ...]
+       rqs --safe [--output DIR] FILE [arg ...]
        rqs --version | --help
 
 Without FILE, rqs reads commands from a terminal with the prompt `rqs> `
@@ -95,6 +100,29 @@ def _finish(interp, code):
 def run_file(path, args):
     interp = make_interp(path, args)
     return _run(interp, lambda: interp.eval_file(path))
+
+
+def run_safe_file(path, args, output=None):
+    """`rqs --safe`: FILE in a safe interpreter that reads only FILE and the
+    files its arguments name, and writes only under `output`."""
+    from rqs.sandbox import SafeShell
+
+    readable = [path] + [a for a in args if os.path.isfile(a)]
+    shell = SafeShell(readable, output, argv0=path, args=args)
+    return _run(shell, lambda: shell.eval_file(path))
+
+
+def _safe_main(argv):
+    output = None
+    if argv and argv[0] in ("--output", "-output"):
+        if len(argv) < 2:
+            sys.stderr.write("rqs: --output needs a directory\n" + USAGE)
+            return 2
+        output, argv = argv[1], argv[2:]
+    if not argv:
+        sys.stderr.write("rqs: --safe needs a script file\n" + USAGE)
+        return 2
+    return run_safe_file(argv[0], argv[1:], output)
 
 
 def run_script(script, args, argv0="rqs"):
@@ -217,6 +245,8 @@ def main(argv=None):
     if argv and argv[0] in ("--help", "-h", "-help"):
         sys.stdout.write(USAGE)
         return 0
+    if argv and argv[0] in ("--safe", "-safe"):
+        return _safe_main(argv[1:])
     if argv and argv[0] == "-c":
         if len(argv) < 2:
             sys.stderr.write("rqs: -c needs a script\n" + USAGE)

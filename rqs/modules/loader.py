@@ -145,6 +145,10 @@ def _already_loaded_key(filename):
 
 def load_module(interp, filename, init=None):
     """Load a plugin and return its handle (`module0`, `module1`, ...)."""
+    if interp.assoc.get("rqs.safe") is not None and _builtin_name(filename) is None:
+        # an untrusted script (rqs --safe, rqs.sandbox) runs no code of its choosing
+        raise TclError(f'couldn\'t load module "{filename}": a safe interpreter loads '
+                       "built-in modules only")
     table = _table(interp)
     key = _already_loaded_key(filename)
     loaded = table.by_key.get(key)

@@ -290,6 +290,17 @@ def child_eval(parent, child, script):
     return run_in(parent, child, lambda: child.eval_unit(script, child.frame))
 
 
+def invoke_hidden(parent, child, words):
+    """Call hidden command words[0] of child at its current level (for a
+    trusted parent's checked aliases, as Tcl's safe base does)."""
+    token = to_str(words[0])
+    cmd = record(child).hidden.get(token)
+    if cmd is None:
+        raise TclError(f'invalid hidden command name "{token}"',
+                       join_list(["TCL", "LOOKUP", "HIDDENTOKEN", token]))
+    return run_in(parent, child, lambda: child.invoke(cmd, list(words)))
+
+
 def _eval(interp, child, args, usage):
     if not args:
         raise wrong_args(usage)
