@@ -266,7 +266,7 @@ def _info(interp, argv):
         return make_list([make_list([make_list(t.ops_list()), t.command])
                           for t in vtrace.traces_of(interp, name)])
     cmd = _command(interp, name)
-    names = EXEC_OPS if kind == "execution" else CMD_OPS
+    names = EXEC_OPS if kind == "execution" else ("rename", "delete")
     out = []
     for ops, prefix in (cmd.traces.traces if cmd.traces is not None else []):
         mine = [op for op in names if op in ops]
@@ -277,7 +277,7 @@ def _info(interp, argv):
 
 def _kind(argv, sub):
     if len(argv) < 3:
-        raise wrong_args(f"trace {sub} type name opList command")
+        raise wrong_args(f"trace {sub} type ?arg ...?")
     kind = get_index(to_str(argv[2]), ["execution", "command", "variable"], "option")
     if len(argv) != 6:
         raise wrong_args(f"trace {sub} {kind} name opList command")
