@@ -359,11 +359,7 @@ def d_filter(interp, argv):
     attr = "filters" if f.on_object else "c_filters"
 
     def setter(names):
-        out = []
-        for n in names:
-            if n not in out:
-                out.append(n)
-        setattr(t, attr, out)
+        setattr(t, attr, list(names))       # duplicates stay, as in tclsh
         oo.get_oo(interp).changed()
     return _slot(interp, argv, "-append", lambda: list(getattr(t, attr)), setter)
 
