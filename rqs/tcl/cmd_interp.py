@@ -115,6 +115,13 @@ def _child_error(interp, child, message, code):
     return e
 
 
+def _get_int(word):
+    try:
+        return to_int(word)
+    except TclError as e:
+        raise TclError(e.message, "TCL VALUE INTEGER") from None
+
+
 def _unsafe(message):
     return TclError(message, "TCL OPERATION INTERP UNSAFE")
 
@@ -266,6 +273,7 @@ def run_in(parent, child, run):
                        "TCL IDELETE {attempt to call eval in deleted interpreter}")
     limits = rec.limits
     rec.running += 1
+    profile = sys.getprofile()
     try:
         if limits is not None and limits.active():
             r = limits.run(run)
@@ -280,6 +288,8 @@ def run_in(parent, child, run):
         rec.running -= 1
         if rec.running == 0:
             rec.cancel = None
+        if rec.deleted:
+            sys.setprofile(profile)
     if child is parent:
         return r
     return _transfer(parent, child, r)
@@ -326,8 +336,10 @@ class Alias:
         except TclError as e:
             raise self._rewrite(e, argv)
         srec = record(interp)
-        if srec.deleted:
-            raise TclError("attempt to call eval in deleted interpreter", "TCL IDELETE")
+        if srec.deleted and srec.running:
+            # the interpreter deleted itself: its next command fails (Tcl checks
+            # before each command), but this one completes
+            sys.setprofile(_deleted_guard)
         if srec.cancel is not None:
             message, code = srec.cancel
             srec.cancel = None
@@ -376,6 +388,14 @@ class Alias:
         if cmd is not None and not cmd.deleted and cmd not in srec.hidden.values():
             cmd.ondelete = None
             self.source.delete_command(cmd)
+
+
+def _deleted_guard(frame, event, arg):
+    """Profile function armed when an interpreter deleted itself through an
+    alias: the next command it would run raises Tcl's error instead."""
+    if event == "call" and _counts(frame.f_code):
+        sys.setprofile(None)
+        raise TclError("attempt to call eval in deleted interpreter", "TCL IDELETE")
 
 
 def _invoke_words(interp, words):
@@ -623,8 +643,7 @@ class Limits:
     def _hook(self, frame, event, arg):
         if event != "call":
             return
-        code = frame.f_code
-        if code.co_filename not in _COUNTED and not code.co_name.startswith("cmd_"):
+        if not _counts(frame.f_code):
             return
         self.count += 1
         self.ticks += 1
@@ -661,6 +680,12 @@ class Limits:
 
 
 _COUNTED = set()
+
+
+def _counts(code):
+    """Whether a call of `code` is a step of Tcl evaluation (compiled code or
+    a command function)."""
+    return code.co_filename in _COUNTED or code.co_name.startswith("cmd_")
 
 
 def _counted_files():
@@ -724,7 +749,7 @@ def _limit(interp, child, args, usage_head):
         if s == "" and name != "-granularity":
             pending[name] = None
             continue
-        n = to_int(word)
+        n = _get_int(word)
         if name == "-granularity" and n < 1:
             raise TclError("granularity must be at least 1", "TCL OPERATION INTERP BADVALUE")
         if name == "-value" and n < 0:
@@ -771,7 +796,7 @@ def _recursionlimit(interp, child, args, usage):
         return child.max_nesting
     if record(interp).safe:
         raise _unsafe("permission denied: safe interpreters cannot change recursion limit")
-    n = to_int(args[0])
+    n = _get_int(args[0])
     if n <= 0:
         raise TclError("recursion limit must be > 0", "TCL OPERATION INTERP BADLIMIT")
     if n > 0x7FFFFFFF:
