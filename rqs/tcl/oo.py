@@ -623,8 +623,9 @@ def new_object(interp, cls, name=None, nsname=None, args=(), argv=None, skip=0):
         argv, skip = list(args), 0
     if name is not None:
         head, tail = interp.split_qualified(name)
-        ns0 = interp.frame.ns if head is None else interp.find_namespace(head)
-        if ns0 is None or tail == "":
+        # as tclsh: a missing namespace in the name is created
+        ns0 = interp.frame.ns if head is None else interp.find_namespace(head, None, True)
+        if tail == "":
             raise TclError(f"can't create object \"{name}\": bad command name",
                            "TCL OO OVERWRITE_OBJECT")
         if tail in ns0.commands:
@@ -877,7 +878,7 @@ def cmd_self(interp, argv):
     if len(argv) == 1:
         return obj.name()
     if len(argv) > 2:
-        raise wrong_args("self ?subcommand?")
+        raise wrong_args("self subcommand")
     sub = get_index(to_str(argv[1]), ["call", "caller", "class", "filter", "method",
                                       "namespace", "next", "object", "target"],
                     "subcommand")
