@@ -19,6 +19,7 @@ import rqs.tcl.cmd_interp as cmd_interp
 import rqs.tcl.cmd_io as cmd_io
 import rqs.tcl.cmd_list as cmd_list
 import rqs.tcl.cmd_namespace as cmd_namespace
+import rqs.tcl.cmd_package as cmd_package
 import rqs.tcl.cmd_prefix as cmd_prefix
 import rqs.tcl.cmd_proc as cmd_proc
 import rqs.tcl.cmd_regexp as cmd_regexp
@@ -26,6 +27,7 @@ import rqs.tcl.cmd_string as cmd_string
 import rqs.tcl.cmd_trace as cmd_trace
 import rqs.tcl.cmd_var as cmd_var
 import rqs.tcl.compile_control as compile_control
+import rqs.tcl.compile_ensemble as compile_ensemble
 import rqs.tcl.compile_vars as compile_vars
 import rqs.tcl.ensemble as ensemble
 import rqs.tcl.mathfunc as mathfunc
@@ -33,11 +35,12 @@ import rqs.tcl.oo_define as oo_define
 
 FAMILIES = (cmd_var, cmd_control, cmd_proc, cmd_info, cmd_namespace, cmd_string,
             cmd_format, cmd_binary, cmd_regexp, cmd_list, cmd_dict, cmd_io, cmd_file,
-            cmd_exec, cmd_clock, cmd_trace, cmd_interp, cmd_prefix)
+            cmd_exec, cmd_clock, cmd_trace, cmd_interp, cmd_prefix,
+            cmd_package)
 
 # commands the compiler may compile inline (rqs.tcl.compile)
 INLINE = {name[len("compile_"):]: func
-          for module in (compile_vars, compile_control)
+          for module in (compile_vars, compile_control, compile_ensemble)
           for name, func in vars(module).items() if name.startswith("compile_")}
 
 

@@ -58,7 +58,7 @@ def _prefix_match(interp, a):
             error_opts = list(to_list(a[i + 1]))
             if len(error_opts) % 2:
                 raise TclError("error options must have an even number of elements",
-                               "TCL VALUE DICTIONARY FORMAT")
+                               "TCL VALUE DICTIONARY")
         i += 2
     table = [to_str(x) for x in to_list(a[n - 2])]
     key = to_str(a[n - 1])

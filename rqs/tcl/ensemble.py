@@ -146,8 +146,9 @@ class Ensemble:
             return make_list(list(self.subcommands))
         return make_list(list(self.unknown))
 
-    def configure(self, name, value):
-        """Set option `name` (checked: a bad value changes nothing)."""
+    def configure(self, name, value, ns):
+        """Set option `name` (checked: a bad value changes nothing); the
+        command names of a -map are qualified relative to namespace `ns`."""
         if name == "-map":
             m = {}
             for k, v in to_dict(value).items():
@@ -157,7 +158,7 @@ class Ensemble:
                                    "lists", "TCL ENSEMBLE EMPTY_TARGET")
                 w0 = to_str(words[0])
                 if not w0.startswith("::"):
-                    words[0] = self.ns.qualify(w0)
+                    words[0] = ns.qualify(w0)
                 m[k] = words
             self.map = m
         elif name == "-parameters":
@@ -282,7 +283,7 @@ def _ens_create(interp, a):
             if not name.startswith("::"):
                 name = ns.qualify(name)
         else:
-            ens.configure(opt, args[i + 1])
+            ens.configure(opt, args[i + 1], ns)
     cmd = interp.add_command(name, ens)
     ens.cmd = cmd
     _delete_with_namespace(interp, ns, cmd)
@@ -317,7 +318,8 @@ def _ens_configure(interp, a):
     new = Ensemble(ens.ns)
     new.__dict__.update(ens.__dict__)
     for i in range(3, len(a), 2):
-        new.configure(get_index(to_str(a[i]), _CONFIG_OPTIONS, "option"), a[i + 1])
+        new.configure(get_index(to_str(a[i]), _CONFIG_OPTIONS, "option"), a[i + 1],
+                      interp.frame.ns)
     if isinstance(cmd.func, Ensemble):
         cmd.func.__dict__.update(new.__dict__)
     else:
@@ -351,7 +353,7 @@ def ns_ensemble(interp, a):
 def _direct(name, sub, func, skip):
     """The command ::tcl::NAME::SUB: the subcommand function called with
     the argv it expects; its usage errors name the command as called."""
-    lead = [name, sub] if not skip else [sub]
+    lead = [name, sub][skip:]
     usage_head = f'wrong # args: should be "{name} {sub}'
 
     def direct(interp, argv):
