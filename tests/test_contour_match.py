@@ -70,3 +70,21 @@ def test_chains_follow_matches():
     assert lengths == [1, 2, 3]
     for run in runs:
         assert [z for z, _ in run] == list(range(run[0][0], run[0][0] + len(run)))
+
+
+def test_overlaps_count_the_common_nodes_of_nested_regions():
+    """overlaps against counting each pair's common nodes directly (np.intersect1d)."""
+    from rqs.algorithms.contour_match import overlaps, slice_regions
+
+    def nested(dx):
+        return disc(40 + dx, 40, 30) & ~disc(40 + dx, 40, 18) | disc(40 + dx, 40, 8) \
+            | disc(8 + dx, 8, 5)
+    lower, upper = contours_of(nested(0)), contours_of(nested(3))
+    (reg_l, _), (reg_u, _) = slice_regions(lower, (N, N)), slice_regions(upper, (N, N))
+    rows, cols, counts = overlaps(reg_l, reg_u)
+    want = [(a, b, len(np.intersect1d(enclosed_nodes(ca, (N, N)), enclosed_nodes(cb, (N, N)))))
+            for a, ca in enumerate(lower) for b, cb in enumerate(upper)]
+    want = [w for w in want if w[2] > 0]
+    assert list(zip(rows.tolist(), cols.tolist(), counts.tolist())) == want
+    assert len(want) >= 6        # nesting: the island lies in the outer disc's region too
+    assert all(len(r) == 0 for r in overlaps(reg_l, slice_regions([], (N, N))[0]))

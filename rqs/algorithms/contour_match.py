@@ -74,38 +74,69 @@ def _nearest_node(curve, shape):
 
 
 def slice_regions(curves, shape):
-    """(incidence, outer) of one slice's curves.
+    """(regions, outer) of one slice's curves.
 
-    incidence: sparse (ny*nx, len(curves)) matrix, 1 where a grid node lies
-    in a curve's enclosed region (a node may lie in several nested curves);
-    outer: bool per curve, True for counter-clockwise (outer) boundaries.
+    regions: (nodes, curve, count, size): the flat node indices of every
+    curve's enclosed region concatenated (a node may lie in several nested
+    curves), the curve each belongs to, the number of curves and of grid
+    nodes; outer: bool per curve, True for counter-clockwise (outer) boundaries.
     """
-    from scipy import sparse
-
-    regions = [enclosed_nodes(c, shape) for c in curves]
-    rows = np.concatenate(regions) if regions else np.zeros(0, dtype=np.int64)
-    cols = np.repeat(np.arange(len(curves)), [len(r) for r in regions])
-    incidence = sparse.csr_matrix((np.ones(len(rows)), (rows, cols)),
-                                  shape=(shape[0] * shape[1], len(curves)))
+    found = [enclosed_nodes(c, shape) for c in curves]
+    nodes = np.concatenate(found) if found else np.zeros(0, dtype=np.int64)
+    curve = np.repeat(np.arange(len(curves)), [len(r) for r in found])
     outer = np.array([signed_area(c) > 0 for c in curves], dtype=bool)
-    return incidence, outer
+    return (nodes, curve, len(curves), shape[0] * shape[1]), outer
+
+
+def overlaps(lower, upper):
+    """(a, b, count) arrays: the nodes common to lower curve a's and upper curve b's regions.
+
+    Only pairs with count > 0, in increasing (a, b).  The upper slice's
+    (node, curve) pairs are split into layers in which each node occurs once
+    (a layer per level of nesting), each layer a label image looked up at the
+    lower slice's nodes; the counts are those of the product of the two
+    slices' node-by-curve incidence matrices.
+    """
+    nodes_l, curve_l, count_l, size = lower
+    nodes_u, curve_u, count_u, _ = upper
+    if not (count_l and count_u and len(nodes_l) and len(nodes_u)):
+        empty = np.zeros(0, dtype=np.int64)
+        return empty, empty, empty
+    order = np.argsort(nodes_u, kind="stable")
+    sorted_nodes = nodes_u[order]
+    first = np.r_[True, sorted_nodes[1:] != sorted_nodes[:-1]]
+    group_start = np.maximum.accumulate(np.where(first, np.arange(len(order)), 0))
+    layer = np.arange(len(order)) - group_start            # rank among equal nodes
+    label = np.empty(size, dtype=np.int64)
+    pair_keys = []
+    for k in range(int(layer.max()) + 1):
+        in_layer = layer == k
+        label.fill(-1)
+        label[sorted_nodes[in_layer]] = curve_u[order[in_layer]]
+        b = label[nodes_l]
+        hit = b >= 0
+        pair_keys.append(curve_l[hit] * count_u + b[hit])
+    pair_keys = np.concatenate(pair_keys)
+    if count_l * count_u <= 4 * len(pair_keys) + 65536:
+        counts = np.bincount(pair_keys, minlength=count_l * count_u)
+        key = np.flatnonzero(counts)
+        counts = counts[key]
+    else:       # many curves: count the keys met, not every pair
+        key, counts = np.unique(pair_keys, return_counts=True)
+    return key // count_u, key % count_u, counts
 
 
 def match_regions(lower, upper):
     """One-to-one pairs (a, b) from two slices' slice_regions, sorted by a.
 
-    The product of the incidence matrices counts the common nodes of every
-    pair at once; same-orientation pairs with overlap > 0 are taken
-    greedily, largest first.
+    overlaps counts the common nodes of every pair at once; same-orientation
+    pairs with overlap > 0 are taken greedily, largest first.
     """
-    (inc_l, outer_l), (inc_u, outer_u) = lower, upper
-    if inc_l.shape[1] == 0 or inc_u.shape[1] == 0:
-        return []
-    overlap = (inc_l.T @ inc_u).tocoo()
-    same = outer_l[overlap.row] == outer_u[overlap.col]
+    (reg_l, outer_l), (reg_u, outer_u) = lower, upper
+    rows, cols, counts = overlaps(reg_l, reg_u)
+    same = outer_l[rows] == outer_u[cols]
     candidates = sorted((-int(n), int(a), int(b))
-                        for n, a, b in zip(overlap.data[same], overlap.row[same], overlap.col[same])
-                        if n > 0)
+                        for n, a, b in zip(counts[same], rows[same], cols[same]))
     used_l, used_u, pairs = set(), set(), []
     for _, a, b in candidates:
         if a not in used_l and b not in used_u:
@@ -163,12 +194,12 @@ def partner_pairs(lower, upper):
     overlap it most) it is in several, and tricon divides it among them.
     Ties go to the smaller index.  Sorted.
     """
-    (inc_l, outer_l), (inc_u, outer_u) = lower, upper
-    if inc_l.shape[1] == 0 or inc_u.shape[1] == 0:
+    (reg_l, outer_l), (reg_u, outer_u) = lower, upper
+    rows, cols, counts = overlaps(reg_l, reg_u)
+    keep = outer_l[rows] == outer_u[cols]
+    rows, cols, counts = rows[keep], cols[keep], counts[keep]
+    if not len(rows):
         return []
-    overlap = (inc_l.T @ inc_u).tocoo()
-    keep = (outer_l[overlap.row] == outer_u[overlap.col]) & (overlap.data > 0)
-    rows, cols, counts = overlap.row[keep], overlap.col[keep], overlap.data[keep]
     pairs = set()
     for ends, other in ((rows, cols), (cols, rows)):
         order = np.lexsort((other, -counts, ends))  # per contour: largest overlap first

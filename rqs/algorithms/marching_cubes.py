@@ -96,7 +96,8 @@ def close_with_box(data, spacing, origin, low, high, *, normals=True, progress=N
     if normals:
         index = index_coordinates(surface.vertices, spacing, origin)
         surface.normals = outward_normals(data, index, spacing, surface.vertex_band,
-                                          area_weighted_normals(surface.vertices, surface.faces))
+                                          lambda: area_weighted_normals(surface.vertices,
+                                                                        surface.faces))
     return surface
 
 

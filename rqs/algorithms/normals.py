@@ -65,12 +65,18 @@ def outward_normals(data, points, spacing, band, fallback):
     """Unit outward normals at points (index coordinates) of a surface of the band.
 
     band: (K,) int8, 1 where the vertex lies at the band's high end; fallback:
-    (K, 3) normals for vertices where the gradient is zero or not finite.
+    (K, 3) normals for vertices where the gradient is zero or not finite, or a
+    callable returning them (called only when some vertex needs them: the
+    mesh's area-weighted normals cost more than the rest).
     """
     g = gradient_at(data, points, spacing)
     g[np.asarray(band) == 0] *= -1.0
     length = np.linalg.norm(g, axis=1)
     bad = ~(np.isfinite(length) & (length > 0))
+    if not bad.any():
+        return g / length[:, None]
+    if callable(fallback):
+        fallback = fallback()
     g[bad] = fallback[bad]
     length[bad] = np.linalg.norm(fallback[bad], axis=1)
     length[length == 0] = 1.0

@@ -281,9 +281,13 @@ def tricon(volume, low=DEFAULT_LOW, high=DEFAULT_HIGH, *, npts=0, spacing=None, 
     elif len(faces):
         faces = faces[~wall[faces].any(axis=1)]
     # Contours in no tile (no partner, or only grid-edge points): drop their points.
-    used, faces = np.unique(faces, return_inverse=True)
-    faces = faces.reshape(-1, 3)
+    # (np.unique's sorted ids and inverse, by counting: the vertex ids are 0..count+caps.)
+    used = np.flatnonzero(np.bincount(faces.reshape(-1), minlength=len(index)))
+    renumber = np.zeros(len(index), dtype=np.int64)
+    renumber[used] = np.arange(len(used))
+    faces = renumber[faces].reshape(-1, 3)
     vertices, index, band = vertices[used], index[used], band[used].astype(np.int8)
-    normals = outward_normals(data, index, spacing, band, area_weighted_normals(vertices, faces))
+    normals = outward_normals(data, index, spacing, band,
+                              lambda: area_weighted_normals(vertices, faces))
     return MeshSurface(vertices, faces, normals=normals, vertex_band=band, low=low, high=high,
                        volume=owner(volume))
