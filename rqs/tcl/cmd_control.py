@@ -8,6 +8,7 @@ rqs.tcl.compile_control; they share catch_result and run_try with these.
 
 from rqs.tcl.cmdargs import get_index, wrong_args
 from rqs.tcl.errors import TclControl, TclError
+import rqs.tcl.errorstack as errorstack
 from rqs.tcl.execute import BREAK, CONTINUE, RETURN, Sig, complete_return, loop_exit
 from rqs.tcl.regex import compile_regex
 from rqs.tcl.strmatch import string_match
@@ -330,6 +331,7 @@ def _options_dict(d):
 
 def error_options(interp, e):
     opts = {"-code": 1, "-level": 0}
+    opts["-errorstack"] = errorstack.final(interp, e)
     opts["-errorcode"] = e.errorcode
     opts["-errorinfo"] = e.errorinfo if e.errorinfo is not None else e.message
     opts["-errorline"] = e.line
@@ -394,6 +396,7 @@ def cmd_error(interp, argv):
     if len(argv) < 2 or len(argv) > 4:
         raise wrong_args("error message ?errorInfo? ?errorCode?")
     e = TclError(to_str(argv[1]), to_str(argv[3]) if len(argv) > 3 else "NONE")
+    e.inner = make_list(["returnImm", argv[1], ""])   # what Tcl's error stack shows
     if len(argv) > 2 and to_str(argv[2]) != "":
         e.errorinfo = to_str(argv[2])
         e.logged = True
@@ -422,6 +425,14 @@ def _code_value(v):
     return i
 
 
+def _list_option(value, name, code):
+    try:
+        to_list(value)
+    except TclError:
+        raise TclError(f'bad {name} value: expected a list but got "{to_str(value)}"',
+                       f"TCL RESULT {code}") from None
+
+
 def parse_return_options(args):
     """(options dict, value) for `return`'s arguments."""
     opts = {}
@@ -436,6 +447,10 @@ def parse_return_options(args):
             opts[k] = args[i + 1]
         i += 2
     value = args[i] if i < n else ""
+    if "-errorcode" in opts:
+        _list_option(opts["-errorcode"], "-errorcode", "NONLIST_ERRORCODE")
+    if "-errorstack" in opts:
+        errorstack.check_option(opts["-errorstack"])
     code = _code_value(opts.get("-code", 0))
     lv = opts.get("-level", 1)
     level = parse_int(to_str(lv))

@@ -4,13 +4,14 @@ import os
 import socket
 import sys
 
+import rqs.tcl.errorstack as errorstack
 from rqs.tcl.cmdargs import make_ensemble, wrong_args
 from rqs.tcl.errors import TclError
 from rqs.tcl.mathfunc import FUNCS
 from rqs.tcl.oo_info import info_class, info_object
 from rqs.tcl.parser import is_complete
 from rqs.tcl.strmatch import string_match
-from rqs.tcl.values import make_list, parse_int, to_str
+from rqs.tcl.values import make_list, parse_int, to_list, to_str
 
 
 def _glob_filter(names, pattern):
@@ -178,6 +179,16 @@ def _simple(value, usage):
     return fn
 
 
+def _info_errorstack(interp, a):
+    if len(a) > 1:
+        raise wrong_args("info errorstack ?interp?")
+    if a and to_list(a[0]):
+        # only this interpreter is reachable from here (its own path is {})
+        name = to_str(a[0])
+        raise TclError(f'could not find interpreter "{name}"', f"TCL LOOKUP INTERP {name}")
+    return errorstack.current(interp)
+
+
 def _info_functions(interp, a):
     names = list(FUNCS) + ["rand", "srand"]
     return make_list(_glob_filter(names, to_str(a[0]) if a else None))
@@ -189,7 +200,7 @@ cmd_info = make_ensemble("info", {
     "procs": lambda interp, a: _info_commands(interp, a, True),
     "complete": _info_complete, "exists": _info_exists, "globals": _info_globals,
     "locals": _info_locals, "vars": _info_vars, "level": _info_level,
-    "script": _info_script, "functions": _info_functions,
+    "script": _info_script, "functions": _info_functions, "errorstack": _info_errorstack,
     "patchlevel": _simple("8.6.13", "info patchlevel"),
     "tclversion": _simple("8.6", "info tclversion"),
     "nameofexecutable": _simple(lambda: os.path.abspath(sys.argv[0])

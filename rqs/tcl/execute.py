@@ -49,6 +49,8 @@ def log_error(e, text, line):
     t = _cmd_text(text)
     if e._info is None:
         e._info = f'{e.message}\n    while executing\n"{t}"'
+        if not hasattr(e, "inner"):
+            e.inner = t         # the INNER entry of its error stack (rqs.tcl.errorstack)
     else:
         e.errorinfo += f'\n    invoked from within\n"{t}"'
     e.logged = True

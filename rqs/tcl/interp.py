@@ -17,6 +17,7 @@ import sys
 import rqs.tcl.builtins as builtins
 from rqs.tcl.cmd_proc import source_file
 from rqs.tcl.compile import Compiler, InlineBody
+import rqs.tcl.errorstack as errorstack
 from rqs.tcl.errors import TCL_ERROR, TclBreak, TclContinue, TclError
 from rqs.tcl.execute import (BREAK, CONTINUE, RETURN, Sig, command_exception, log_error,
                              signal_exception)
@@ -429,6 +430,7 @@ class Interp:
         if e.errorinfo is None:
             e.errorinfo = e.message
         self.set_global("errorInfo", e.errorinfo)
+        errorstack.final(self, e)       # for info errorstack
         self.set_global("errorCode", e.errorcode)
 
     def set_global(self, name, value):
@@ -443,6 +445,8 @@ class Interp:
     def return_error(self, value, opts):
         """The TclError a `return -code error` becomes."""
         e = TclError(to_str(value), to_str(opts.get("-errorcode", "NONE")))
+        if "-errorstack" in opts:
+            errorstack.given(e, to_list(opts["-errorstack"]))
         if "-errorinfo" in opts:
             e.errorinfo = to_str(opts["-errorinfo"])
             e.logged = True

@@ -1,0 +1,94 @@
+"""The error stack: `info errorstack` and the `-errorstack` return option
+(cf. tclBasic.c, TclLogCommandInfo).
+
+As an error unwinds, its TclError collects `INNER cmd` (the innermost
+failing command, as execute.log_error saw it), then `CALL {proc args}` for
+each proc or lambda it leaves and `UP n` for each uplevel it leaves.  Where
+it is caught, the frame it was caught in adds its own entry (CALL for a
+proc, UP n inside an uplevel), as Tcl logs the failing command there too.
+An error made by `return -errorstack L` carries L as it is.
+
+Tcl's INNER entry names the bytecode instruction that failed; here it is
+the command's text.
+"""
+
+from rqs.tcl.errors import TclError
+from rqs.tcl.values import make_list, to_list, to_str
+
+
+def _stack(e):
+    st = getattr(e, "estack", None)
+    if st is None:
+        st = e.estack = ["INNER", getattr(e, "inner", None) or ""]
+    return st
+
+
+def note_call(e, argv):
+    """`e` leaves the proc (or lambda) called with argv."""
+    if getattr(e, "estack_fixed", False):
+        return
+    _stack(e).extend(("CALL", make_list(list(argv))))
+
+
+def _uplevels(interp):
+    return interp.assoc.setdefault("errorstack.uplevels", [])
+
+
+def run_uplevel(interp, script, target):
+    """uplevel's evaluation of `script` in frame `target`: an error leaving
+    it notes `UP n` (n the levels it went up)."""
+    caller = interp.frame
+    ups = _uplevels(interp)
+    ups.append((target, caller.level - target.level))
+    try:
+        return interp.eval_in(script, target, '"uplevel" body')
+    except TclError as e:
+        if not getattr(e, "estack_fixed", False):
+            _stack(e).extend(("UP", str(caller.level - target.level)))
+        raise
+    finally:
+        ups.pop()
+
+
+def given(e, stack):
+    """`e` comes from `return -code error -errorstack stack`."""
+    e.estack = list(stack)
+    e.estack_fixed = True
+
+
+def final(interp, e):
+    """The error stack of `e` where it is caught now (remembered for `info
+    errorstack`)."""
+    done = getattr(e, "estack_final", None)
+    if done is not None:
+        interp.assoc["errorstack"] = done
+        return done
+    st = list(_stack(e))
+    if not getattr(e, "estack_fixed", False):
+        frame = interp.frame
+        ups = _uplevels(interp)
+        if ups and ups[-1][0] is frame:
+            st += ["UP", str(ups[-1][1])]
+        elif frame.is_proc and frame.argv is not None:
+            st += ["CALL", make_list(list(frame.argv))]
+    done = e.estack_final = make_list(st)
+    interp.assoc["errorstack"] = done
+    return done
+
+
+def current(interp):
+    """`info errorstack`: the stack of the last error caught or reported."""
+    return interp.assoc.get("errorstack", "")
+
+
+def check_option(value):
+    """A `-errorstack` value as a list, with tclsh's errors (TclError)."""
+    try:
+        items = to_list(value)
+    except TclError:
+        raise TclError(f'bad -errorstack value: expected a list but got "{to_str(value)}"',
+                       "TCL RESULT NONLIST_ERRORSTACK") from None
+    if len(items) % 2:
+        raise TclError(f'forbidden odd-sized list for -errorstack: "{to_str(value)}"',
+                       "TCL RESULT ODDSIZEDLIST_ERRORSTACK")
+    return items
