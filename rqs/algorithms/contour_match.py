@@ -102,20 +102,14 @@ def overlaps(lower, upper):
     if not (count_l and count_u and len(nodes_l) and len(nodes_u)):
         empty = np.zeros(0, dtype=np.int64)
         return empty, empty, empty
-    order = np.argsort(nodes_u, kind="stable")
-    sorted_nodes = nodes_u[order]
-    first = np.r_[True, sorted_nodes[1:] != sorted_nodes[:-1]]
-    group_start = np.maximum.accumulate(np.where(first, np.arange(len(order)), 0))
-    layer = np.arange(len(order)) - group_start            # rank among equal nodes
-    label = np.empty(size, dtype=np.int64)
-    pair_keys = []
-    for k in range(int(layer.max()) + 1):
-        in_layer = layer == k
-        label.fill(-1)
-        label[sorted_nodes[in_layer]] = curve_u[order[in_layer]]
+    label = np.full(size, -1, dtype=np.int64)
+    label[nodes_u] = curve_u
+    if (label[nodes_u] == curve_u).all():      # no node in two upper curves: one layer
         b = label[nodes_l]
         hit = b >= 0
-        pair_keys.append(curve_l[hit] * count_u + b[hit])
+        pair_keys = [curve_l[hit] * count_u + b[hit]]
+    else:
+        pair_keys = _layered_keys(nodes_l, curve_l, nodes_u, curve_u, count_u, label)
     pair_keys = np.concatenate(pair_keys)
     if count_l * count_u <= 4 * len(pair_keys) + 65536:
         counts = np.bincount(pair_keys, minlength=count_l * count_u)
@@ -124,6 +118,24 @@ def overlaps(lower, upper):
     else:       # many curves: count the keys met, not every pair
         key, counts = np.unique(pair_keys, return_counts=True)
     return key // count_u, key % count_u, counts
+
+
+def _layered_keys(nodes_l, curve_l, nodes_u, curve_u, count_u, label):
+    """Pair keys a * count_u + b of common nodes where upper regions nest (see overlaps)."""
+    order = np.argsort(nodes_u, kind="stable")
+    sorted_nodes = nodes_u[order]
+    first = np.r_[True, sorted_nodes[1:] != sorted_nodes[:-1]]
+    group_start = np.maximum.accumulate(np.where(first, np.arange(len(order)), 0))
+    layer = np.arange(len(order)) - group_start            # rank among equal nodes
+    keys = []
+    for k in range(int(layer.max()) + 1):
+        in_layer = layer == k
+        label.fill(-1)
+        label[sorted_nodes[in_layer]] = curve_u[order[in_layer]]
+        b = label[nodes_l]
+        hit = b >= 0
+        keys.append(curve_l[hit] * count_u + b[hit])
+    return keys
 
 
 def match_regions(lower, upper):
