@@ -130,7 +130,9 @@ class Object:
         self.mixins = []
         self.filters = []
         self.variables = []
-        self.chains = {}
+        self.chains = {}            # (name, public, filters) -> Context
+        self.fast = {}              # name -> (Context, Method) for objcmd's fast path
+        self.fast_my = {}           # the same for `my`
         self.chain_epoch = -1
         self.filtering = False
         self.destroyed = False
@@ -351,11 +353,17 @@ def get_context(obj, name, public):
     filters = not obj.filtering
     if obj.chain_epoch != oo.epoch:
         obj.chains = {}
+        obj.fast = {}
+        obj.fast_my = {}
         obj.chain_epoch = oo.epoch
     key = (name, public, filters)
     ctx = obj.chains.get(key)
     if ctx is None:
         ctx = obj.chains[key] = build_chain(obj, name, PUBLIC if public else 0, filters)
+        if filters and ctx is not None and not ctx.unknown:
+            m, is_filter, _ = ctx.chain[0]
+            if m.kind == "method" and not is_filter:
+                (obj.fast if public else obj.fast_my)[name] = (ctx, m)
     return ctx
 
 
@@ -416,7 +424,12 @@ def run_body_method(interp, ctx, index, m, argv, skip):
     names = proc.simple_names
     n = len(argv) - skip
     if names is not None and n == len(names):
-        vars_ = {nm: Var(v) for nm, v in zip(names, argv[skip:])} if n else {}
+        if n == 0:
+            vars_ = {}
+        elif n == 1:
+            vars_ = {names[0]: Var(argv[skip])}
+        else:
+            vars_ = {nm: Var(v) for nm, v in zip(names, argv[skip:])}
     else:
         vars_ = proc.bind([call_usage(argv, skip)] + list(argv[skip:]))
     obj = ctx.obj
@@ -594,23 +607,31 @@ def _object_command(obj):
         name = argv[1]
         if name.__class__ is not str:
             name = to_str(name)
-        # the common case: a cached chain whose first entry is a body method
-        if obj.chain_epoch == oo.epoch and not obj.filtering:
-            ctx = obj.chains.get((name, True, True))
-            if ctx is not None and not ctx.unknown:
-                m = ctx.chain[0][0]
-                if m.kind == "method" and not ctx.chain[0][1]:
-                    return run_body_method(interp, ctx, 0, m, argv, 2)
+        # the common case: a cached chain that starts with a body method
+        # (no filters: a filter would come first)
+        if obj.chain_epoch == oo.epoch:
+            fast = obj.fast.get(name)
+            if fast is not None:
+                return run_body_method(interp, fast[0], 0, fast[1], argv, 2)
         return call_method(interp, obj, name, argv, 2, True)
     objcmd.oo_object = obj
     return objcmd
 
 
 def _my_command(obj):
+    oo = obj.oo
+
     def my(interp, argv):
         if len(argv) < 2:
             raise wrong_args(f"{to_str(argv[0])} method ?arg ...?")
-        return call_method(interp, obj, to_str(argv[1]), argv, 2, False)
+        name = argv[1]
+        if name.__class__ is not str:
+            name = to_str(name)
+        if obj.chain_epoch == oo.epoch:
+            fast = obj.fast_my.get(name)
+            if fast is not None:
+                return run_body_method(interp, fast[0], 0, fast[1], argv, 2)
+        return call_method(interp, obj, name, argv, 2, False)
     my.oo_object = None
     return my
 
