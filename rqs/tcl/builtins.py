@@ -24,19 +24,21 @@ import rqs.tcl.cmd_prefix as cmd_prefix
 import rqs.tcl.cmd_proc as cmd_proc
 import rqs.tcl.cmd_regexp as cmd_regexp
 import rqs.tcl.cmd_string as cmd_string
+import rqs.tcl.cmd_timerate as cmd_timerate
 import rqs.tcl.cmd_trace as cmd_trace
 import rqs.tcl.cmd_var as cmd_var
 import rqs.tcl.compile_control as compile_control
 import rqs.tcl.compile_ensemble as compile_ensemble
 import rqs.tcl.compile_vars as compile_vars
 import rqs.tcl.ensemble as ensemble
+import rqs.tcl.library as library
 import rqs.tcl.mathfunc as mathfunc
 import rqs.tcl.oo_define as oo_define
 
 FAMILIES = (cmd_var, cmd_control, cmd_proc, cmd_info, cmd_namespace, cmd_string,
             cmd_format, cmd_binary, cmd_regexp, cmd_list, cmd_dict, cmd_io, cmd_file,
-            cmd_exec, cmd_clock, cmd_trace, cmd_interp, cmd_prefix,
-            cmd_package)
+            cmd_exec, cmd_clock, cmd_trace, cmd_timerate, cmd_interp, cmd_prefix,
+            cmd_package, library)
 
 # commands the compiler may compile inline (rqs.tcl.compile)
 INLINE = {name[len("compile_"):]: func
@@ -50,4 +52,5 @@ def install(interp):
             interp.add_command(name if name.startswith("::") else "::" + name, func)
     mathfunc.install(interp)
     ensemble.install(interp)
+    library.install(interp)
     oo_define.install(interp)   # TclOO: ::oo::object, ::oo::class, oo::define
