@@ -7,6 +7,7 @@ import sys
 import rqs.tcl.errorstack as errorstack
 from rqs.tcl.cmdargs import make_ensemble, wrong_args
 from rqs.tcl.errors import TclError
+from rqs.tcl.library import info_library
 from rqs.tcl.mathfunc import FUNCS
 from rqs.tcl.oo_info import info_class, info_object
 from rqs.tcl.parser import is_complete
@@ -208,7 +209,7 @@ cmd_info = make_ensemble("info", {
                                 "info nameofexecutable"),
     "hostname": _simple(lambda: socket.gethostname(), "info hostname"),
     "sharedlibextension": _simple(".so", "info sharedlibextension"),
-    "library": _simple("", "info library"),
+    "library": info_library,
     "cmdcount": _simple(0, "info cmdcount"),
     "class": info_class, "object": info_object,
 }, names=["args", "body", "class", "cmdcount", "commands", "complete", "coroutine", "default",

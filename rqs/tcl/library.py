@@ -1,0 +1,231 @@
+"""The commands tclsh's script library gives every interpreter (init.tcl,
+parray.tcl, word.tcl), written here in Python: parray, auto_execok,
+auto_qualify, auto_load, auto_import and the word-boundary helpers
+tcl_wordBreakAfter, tcl_wordBreakBefore, tcl_endOfWord,
+tcl_startOfNextWord, tcl_startOfPreviousWord.  `install` also sets
+::tcl_library (this package's directory: rqs has no script library of
+its own) and ::auto_path.
+
+The word helpers read the regular expressions ::tcl_wordchars and
+::tcl_nonwordchars (default \\w and \\W), as tclsh's do.
+"""
+
+import os
+import re
+
+from rqs.tcl.cmdargs import wrong_args
+from rqs.tcl.errors import TclError
+from rqs.tcl.state import Var
+from rqs.tcl.strmatch import string_match
+from rqs.tcl.values import make_list, to_index, to_str
+
+LIBRARY_DIR = os.path.dirname(os.path.abspath(__file__))
+
+
+def _global(interp, name):
+    """The string value of global scalar `name`, or None."""
+    c = interp.global_ns.vars.get(name)
+    return None if c is None or c.value is None else to_str(c.value)
+
+
+# ---------------------------------------------------------------- parray
+
+def cmd_parray(interp, argv):
+    if len(argv) not in (2, 3):
+        raise wrong_args("parray a ?pattern?")
+    name = to_str(argv[1])
+    cell = interp.find_var(interp.frame, name, False)
+    if cell is None or cell.arr is None:
+        raise TclError(f'"{name}" isn\'t an array')
+    pattern = to_str(argv[2]) if len(argv) == 3 else "*"
+    keys = sorted(k for k in cell.arr if string_match(pattern, k))
+    width = max((len(k) for k in keys), default=0) + len(name) + 2
+    for k in keys:
+        interp.call_command(["puts", "stdout",
+                             f"{name}({k})".ljust(width) + " = " + to_str(cell.arr[k])])
+    return ""
+
+
+# ---------------------------------------------------------------- auto_*
+
+def _executable(path):
+    return os.path.isfile(path) and os.access(path, os.X_OK)
+
+
+def cmd_auto_execok(interp, argv):
+    """The command line that runs program `name` (its path found on PATH), or ""."""
+    if len(argv) != 2:
+        raise wrong_args("auto_execok name")
+    name = to_str(argv[1])
+    if not name:
+        return ""
+    # found paths are remembered in ::auto_execs, as tclsh does
+    cache = interp.global_ns.vars.get("auto_execs")
+    if cache is None or cache.value is not None:
+        cache = interp.global_ns.vars["auto_execs"] = Var()
+        cache.ns = interp.global_ns
+    if cache.arr is None:
+        cache.arr = {}
+    if name in cache.arr:
+        return cache.arr[name]
+    found = ""
+    if "/" in name:
+        found = make_list([name]) if _executable(name) else ""
+    else:
+        for d in os.environ.get("PATH", "").split(os.pathsep):
+            path = os.path.join(d or ".", name)
+            if _executable(path):
+                found = make_list([path])
+                break
+    cache.arr[name] = found
+    return found
+
+
+def qualify(cmd, ns):
+    """auto_qualify: the names command `cmd` may have when called from
+    namespace `ns`, most specific first."""
+    if cmd.startswith("::"):
+        tail = cmd.lstrip(":")
+        return ["::" + tail] if "::" in tail else [tail]
+    ns = "::" + ns.strip(":") if ns.strip(":") else "::"
+    if "::" in cmd:
+        return ["::" + cmd] if ns == "::" else [f"{ns}::{cmd}", "::" + cmd]
+    return [cmd] if ns == "::" else [f"{ns}::{cmd}", cmd]
+
+
+def cmd_auto_qualify(interp, argv):
+    if len(argv) != 3:
+        raise wrong_args("auto_qualify cmd namespace")
+    return make_list(qualify(to_str(argv[1]), to_str(argv[2])))
+
+
+def _auto_index(interp):
+    c = interp.global_ns.vars.get("auto_index")
+    return {} if c is None or c.arr is None else c.arr
+
+
+def cmd_auto_load(interp, argv):
+    """Define command `cmd` from the script ::auto_index holds for it; 1 if
+    the command exists then, else 0."""
+    if len(argv) not in (2, 3):
+        raise wrong_args("auto_load cmd ?namespace?")
+    cmd = to_str(argv[1])
+    ns = to_str(argv[2]) if len(argv) == 3 else interp.frame.ns.name
+    index = _auto_index(interp)
+    for name in qualify(cmd, ns):
+        script = index.get(name)
+        if script is None:
+            continue
+        interp.eval_in(to_str(script), interp.global_frame)
+        if interp.lookup_command("::" + name.lstrip(":")) is not None:
+            return 1
+    return 0
+
+
+def cmd_auto_import(interp, argv):
+    """Load the ::auto_index commands that `namespace import PATTERN` would see."""
+    if len(argv) != 2:
+        raise wrong_args("auto_import pattern")
+    pattern = to_str(argv[1])
+    pattern = "::" + pattern.lstrip(":")
+    for name, script in list(_auto_index(interp).items()):
+        full = "::" + name.lstrip(":")
+        if string_match(pattern, full) and interp.lookup_command(full) is None:
+            interp.eval_in(to_str(script), interp.global_frame)
+    return ""
+
+
+# ---------------------------------------------------------------- words
+
+def _word_class(interp):
+    """A function telling whether a character is a word character."""
+    word = _global(interp, "tcl_wordchars") or r"\w"
+    try:
+        rx = re.compile(word)
+    except re.error:
+        rx = re.compile(r"\w")
+    return lambda ch: rx.fullmatch(ch) is not None
+
+
+def _word_args(interp, argv, name):
+    if len(argv) != 3:
+        raise wrong_args(f"{name} str start")
+    s = to_str(argv[1])
+    # `end` is the string's length here, as for regexp -start
+    return s, to_index(argv[2], len(s) + 1), _word_class(interp)
+
+
+def _changes(s, is_word, want=None):
+    """Positions p where the class of s[p-1] and s[p] differ; with `want`,
+    only those where s[p] is (True) or is not (False) a word character."""
+    out = []
+    prev = None
+    for p, ch in enumerate(s):
+        w = is_word(ch)
+        if p and w != prev and (want is None or w == want):
+            out.append(p)
+        prev = w
+    return out
+
+
+def _first_after(points, i):
+    return next((p for p in points if p > i), -1)
+
+
+def cmd_tcl_wordBreakAfter(interp, argv):
+    s, i, is_word = _word_args(interp, argv, "tcl_wordBreakAfter")
+    return _first_after(_changes(s, is_word), i)
+
+
+def cmd_tcl_wordBreakBefore(interp, argv):
+    s, i, is_word = _word_args(interp, argv, "tcl_wordBreakBefore")
+    return max((p for p in _changes(s, is_word) if p <= i), default=-1)
+
+
+def cmd_tcl_endOfWord(interp, argv):
+    s, i, is_word = _word_args(interp, argv, "tcl_endOfWord")
+    return _first_after(_changes(s, is_word, False), i)
+
+
+def cmd_tcl_startOfNextWord(interp, argv):
+    s, i, is_word = _word_args(interp, argv, "tcl_startOfNextWord")
+    return _first_after(_changes(s, is_word, True), i)
+
+
+def cmd_tcl_startOfPreviousWord(interp, argv):
+    s, i, is_word = _word_args(interp, argv, "tcl_startOfPreviousWord")
+    starts = _changes(s, is_word, True)
+    if s and is_word(s[0]):
+        starts.insert(0, 0)
+    return max((p for p in starts if p < i), default=-1)
+
+
+COMMANDS = {
+    "parray": cmd_parray, "auto_execok": cmd_auto_execok, "auto_qualify": cmd_auto_qualify,
+    "auto_load": cmd_auto_load, "auto_import": cmd_auto_import,
+    "tcl_wordBreakAfter": cmd_tcl_wordBreakAfter, "tcl_wordBreakBefore": cmd_tcl_wordBreakBefore,
+    "tcl_endOfWord": cmd_tcl_endOfWord, "tcl_startOfNextWord": cmd_tcl_startOfNextWord,
+    "tcl_startOfPreviousWord": cmd_tcl_startOfPreviousWord,
+}
+
+
+def install(interp):
+    """The library's variables: ::tcl_library, ::auto_path and the word
+    character classes (the commands come through COMMANDS)."""
+    g = interp.global_ns.vars
+    for name, value in (("tcl_library", LIBRARY_DIR), ("auto_path", make_list([LIBRARY_DIR])),
+                        ("tcl_wordchars", r"\w"), ("tcl_nonwordchars", r"\W")):
+        if name not in g:
+            cell = g[name] = Var(value)
+            cell.ns = interp.global_ns
+
+
+def info_library(interp, a):
+    """`info library`: the value of ::tcl_library (argv after `info library`)."""
+    if a:
+        raise wrong_args("info library")
+    value = _global(interp, "tcl_library")
+    if value is None:
+        raise TclError("no library has been specified for Tcl",
+                       "TCL LOOKUP VARIABLE tcl_library")
+    return value
