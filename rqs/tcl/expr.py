@@ -11,25 +11,65 @@ import operator
 import rqs.tcl.mathfunc as mathfunc
 from rqs.tcl.arith import BINOPS, UNOPS, _domain, result_value, shimmer, truth
 from rqs.tcl.errors import TclError
-from rqs.tcl.expr_parse import parse_expr
+from rqs.tcl.expr_parse import parse_expr, parsing_context
 from rqs.tcl.parser import Context, Word
 
 
-def _constant(node):
-    """Whether node holds only literals and operators (Tcl folds those)."""
+_DEEP = 64     # trees deeper than this compile to a flat program (_flat)
+
+
+def _kids(node):
     k = node[0]
-    if k in ("num", "str"):
-        return True
-    if k in ("var", "cmd", "quoted", "call"):
-        return False
-    return all(_constant(x) for x in node[1:] if isinstance(x, tuple))
+    if k == "un":
+        return (node[2],)
+    if k == "bin":
+        return (node[2], node[3])
+    if k == "?":
+        return node[1:]
+    if k == "call":
+        return node[2]
+    return ()
 
 
-def _folded(g, node, inline):
+class _Survey:
+    """What the compiler needs to know of a whole tree, found in one pass
+    without recursion: the ids of its constant subtrees (literals and
+    operators only: Tcl folds those), whether it calls a function or holds
+    a NaN literal (the result then needs a NaN check), and its depth."""
+
+    def __init__(self, root):
+        self.const = set()
+        self.nan = False
+        self.depth = 0
+        stack = [(root, 1, False)]
+        while stack:
+            node, d, seen = stack.pop()
+            kids = _kids(node)
+            if not seen:
+                if d > self.depth:
+                    self.depth = d
+                if kids:
+                    stack.append((node, d, True))
+                    stack.extend((c, d + 1, False) for c in kids)
+                    continue
+            k = node[0]
+            if k == "num":
+                self.const.add(id(node))
+                if node[1] != node[1]:
+                    self.nan = True
+            elif k == "str":
+                self.const.add(id(node))
+            elif k == "call":
+                self.nan = True
+            elif k in ("un", "bin", "?") and all(id(c) in self.const for c in kids):
+                self.const.add(id(node))
+
+
+def _folded(g, node, inline, survey):
     """An operator expression on literals evaluated now, as Tcl's compiler
     folds it.  In compiled code an error found so arrives already traced,
     so the command is logged as "invoked from within"."""
-    if node[0] not in ("bin", "un", "?") or not _constant(node):
+    if node[0] not in ("bin", "un", "?") or id(node) not in survey.const:
         return g
     try:
         value = g(None)
@@ -47,6 +87,16 @@ def _folded(g, node, inline):
     return lambda f: value
 
 
+def _nan_checked(g):
+    """g whose NaN result is Tcl's domain error (sqrt(-1), a NaN literal)."""
+    def final_check(f):
+        r = g(f)
+        if r.__class__ is float and r != r:
+            raise _domain()
+        return r
+    return final_check
+
+
 def compile_expr(compiler, src, base, in_proc, inline=False):
     """Closure frame -> value for expression src (cached by the caller);
     inline: compiled into a script (not run by the expr command)."""
@@ -57,22 +107,21 @@ def compile_expr(compiler, src, base, in_proc, inline=False):
 
         def fail(f, msg=msg, code=e.errorcode):
             err = TclError(msg, code)
-            err.errorinfo = f'{msg}\n    (parsing expression "{_trunc(src)}")'
+            err.errorinfo = msg + parsing_context(src)
             err.logged = False
             raise err
         return fail
-    g = _ExprCompiler(compiler, Context(src, base, in_proc), inline).comp(node)
+    survey = _Survey(node)
+    ec = _ExprCompiler(compiler, Context(src, base, in_proc), inline, survey)
+    if survey.depth > _DEEP:
+        g = _folded(_flat(ec, node), node, inline, survey)
+    else:
+        g = ec.comp(node)
     if node[0] in ("num", "str", "var", "cmd", "quoted"):
         # a lone operand: numeric strings are normalized
         return lambda f: result_value(g(f))
-    if "'call'" in repr(node):
-        # sqrt() of a negative number is NaN; only a NaN result is an error
-        def final_check(f):
-            r = g(f)
-            if r.__class__ is float and r != r:
-                raise _domain()
-            return r
-        return final_check
+    if survey.nan or node[0] == "?":
+        return _nan_checked(g)
     return g
 
 
@@ -83,28 +132,108 @@ def compile_cond(compiler, src, base, in_proc, inline=False):
     except TclError:
         g = compile_expr(compiler, src, base, in_proc, inline)
         return lambda f: truth(g(f))
-    ec = _ExprCompiler(compiler, Context(src, base, in_proc), inline)
-    return _folded(ec.cond(node), node, inline)
+    survey = _Survey(node)
+    ec = _ExprCompiler(compiler, Context(src, base, in_proc), inline, survey)
+    if survey.depth > _DEEP:
+        g = _folded(_flat(ec, node), node, inline, survey)
+        return lambda f: truth(g(f))
+    return _folded(ec.cond(node), node, inline, survey)
 
 
-def _trunc(s):
-    return s if len(s) <= 150 else s[:150] + "..."
+def _flat(ec, root):
+    """Closure frame -> value for a deep tree (a chain of thousands of
+    operators, parentheses nested thousands deep): the tree becomes a flat
+    program for a small stack machine, built and run without recursion,
+    with the operators' own functions (arith) and the operands compiled as
+    usual.  Shallow trees keep the specialized closures of _ExprCompiler."""
+    prog = []                   # [opcode, argument]; jump arguments are labels
+    todo = [("node", root)]
+    while todo:
+        what, x = todo.pop()
+        if what == "emit":
+            prog.append(list(x))
+            continue
+        if what == "label":
+            x[0] = len(prog)
+            continue
+        k = x[0]
+        if k == "un":
+            todo += [("emit", ("op1", UNOPS[x[1]])), ("node", x[2])]
+        elif k == "bin" and x[1] in ("&&", "||"):
+            skip, end = [0], [0]
+            jump = "jf" if x[1] == "&&" else "jt"
+            todo += [("label", end), ("emit", ("const", 0 if x[1] == "&&" else 1)),
+                     ("label", skip), ("emit", ("jmp", end)), ("emit", ("bool", None)),
+                     ("node", x[3]), ("emit", (jump, skip)), ("node", x[2])]
+        elif k == "bin":
+            todo += [("emit", ("op2", BINOPS[x[1]])), ("node", x[3]), ("node", x[2])]
+        elif k == "?":
+            other, end = [0], [0]
+            todo += [("label", end), ("node", x[3]), ("label", other),
+                     ("emit", ("jmp", end)), ("node", x[2]), ("emit", ("jf", other)),
+                     ("node", x[1])]
+        elif k == "call":
+            todo.append(("emit", ("call", (ec.invoker(x[1]), len(x[2])))))
+            todo += [("node", a) for a in reversed(x[2])]
+        else:
+            prog.append(["push", ec.comp_op(x)])
+    for ins in prog:
+        if ins[0] in ("jf", "jt", "jmp"):
+            ins[1] = ins[1][0]
+    prog = [tuple(ins) for ins in prog]
+    n = len(prog)
+
+    def run_flat(f):
+        stack = []
+        push = stack.append
+        pop = stack.pop
+        pc = 0
+        while pc < n:
+            op, arg = prog[pc]
+            pc += 1
+            if op == "push":
+                push(arg(f))
+            elif op == "op2":
+                b = pop()
+                stack[-1] = arg(stack[-1], b)
+            elif op == "op1":
+                stack[-1] = arg(stack[-1])
+            elif op == "jf":
+                if not truth(pop()):
+                    pc = arg
+            elif op == "jt":
+                if truth(pop()):
+                    pc = arg
+            elif op == "jmp":
+                pc = arg
+            elif op == "bool":
+                stack[-1] = 1 if truth(stack[-1]) else 0
+            elif op == "const":
+                push(arg)
+            else:
+                invoke, argc = arg
+                args = stack[len(stack) - argc:]
+                del stack[len(stack) - argc:]
+                push(invoke(f, args))
+        return stack[-1]
+    return run_flat
 
 
 class _ExprCompiler:
     """Compiles one expression's tree; operands are compiled by the script
     compiler `c` in the expression's Context `ctx`."""
 
-    def __init__(self, compiler, ctx, inline=False):
+    def __init__(self, compiler, ctx, inline=False, survey=None):
+        self.survey = survey
         self.inline = inline
         self.c = compiler
         self.ctx = ctx
 
     def comp(self, node):
         k = node[0]
-        if k in ("bin", "un", "?") and _constant(node):
+        if k in ("bin", "un", "?") and id(node) in self.survey.const:
             # constant subexpressions are folded, as Tcl's compiler does
-            return _folded(self.comp_op(node), node, self.inline)
+            return _folded(self.comp_op(node), node, self.inline, self.survey)
         return self.comp_op(node)
 
     def comp_op(self, node):
@@ -313,7 +442,6 @@ class _ExprCompiler:
             if op in ("<", ">", "<=", ">=", "==", "!="):
                 return self.compare(node)
         if k == "un" and node[1] == "!":
-            x = self.cond(node[2])
             g = self.comp(node[2])
             return lambda f: not truth(g(f))
         if k == "num":
@@ -440,6 +568,29 @@ class _ExprCompiler:
                 return pyop(x, y)
             return fn(x, y) == 1
         return cmp2
+
+    def invoker(self, name):
+        """Function (frame, argv) -> value calling math function `name`."""
+        interp = self.c.interp
+        site = [-1, None, None]
+        cmd_epoch = self.c.cmd_epoch
+        qname = "tcl::mathfunc::" + name
+
+        def invoke(f, argv):
+            if site[0] != cmd_epoch[0] or site[1] is not f.ns:
+                cmd = interp.lookup_command(qname, f.ns)
+                if cmd is None:
+                    cmd = interp.lookup_command("::" + qname)
+                site[0], site[1], site[2] = cmd_epoch[0], f.ns, cmd
+            cmd = site[2]
+            if cmd is None:
+                raise TclError(f'invalid command name "{qname}"',
+                               f"TCL LOOKUP COMMAND {qname}")
+            direct = mathfunc.DIRECT.get(cmd.func)
+            if direct is not None:
+                return direct(interp, name, argv)
+            return interp.call_command([qname] + argv)
+        return invoke
 
     def call(self, node):
         name, args = node[1], node[2]

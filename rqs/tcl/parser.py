@@ -31,10 +31,21 @@ _WS = " \t\v\f\r\n"
 class ParseError(TclError):
     """A syntax error; `incomplete` is true when more input could fix it."""
 
-    def __init__(self, message, pos, incomplete=False):
+    def __init__(self, message, pos, incomplete=False, term=None):
         super().__init__(message, "TCL PARSE")
         self.pos = pos
         self.incomplete = incomplete
+        self._term = term
+
+    @property
+    def term(self):
+        """Where Tcl points at the error (the unbalanced character): `pos`
+        unless the error says otherwise."""
+        return self.pos if self._term is None else self._term
+
+    @term.setter
+    def term(self, value):
+        self._term = value
 
 
 class VarRef:
@@ -326,7 +337,7 @@ class _Parser:
         if j < n and s[j] == "{":
             k = s.find("}", j + 1)
             if k < 0:
-                raise ParseError("missing close-brace for variable name", i, True)
+                raise ParseError("missing close-brace for variable name", i, True, j)
             return VarRef(s[j + 1:k]), k + 1
         k = j
         while k < n:
@@ -341,7 +352,12 @@ class _Parser:
                 break
         name = s[j:k]
         if k < n and s[k] == "(":
-            index, k2 = self._index(k + 1)
+            try:
+                index, k2 = self._index(k + 1)
+            except ParseError as e:
+                if e.message == "missing )" and e.pos >= n:
+                    e.term = k
+                raise
             return VarRef(name, index), k2
         if not name:
             return None, i + 1
