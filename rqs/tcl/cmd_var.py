@@ -24,16 +24,12 @@ def cmd_set(interp, argv):
 def cmd_unset(interp, argv):
     i = 1
     nocomplain = False
-    while i < len(argv):
-        a = to_str(argv[i])
-        if a == "-nocomplain":
-            nocomplain = True
-            i += 1
-        elif a == "--":
-            i += 1
-            break
-        else:
-            break
+    # as Tcl: -nocomplain only first, then an optional --
+    if i < len(argv) and to_str(argv[i]) == "-nocomplain":
+        nocomplain = True
+        i += 1
+    if i < len(argv) and to_str(argv[i]) == "--":
+        i += 1
     for a in argv[i:]:
         interp.unset_var_in(interp.frame, to_str(a), None, nocomplain)
     return ""
@@ -320,18 +316,21 @@ def _arr_set(interp, argv):
         raise wrong_args("array set arrayName list")
     name = to_str(argv[2])
     v = argv[3]
+    if split_var(name)[1] is not None:
+        raise TclError(f'can\'t set "{name}": variable isn\'t array', "TCL LOOKUP VARNAME")
+    f = interp.frame
+    c = interp.find_var(f, name, True)
+    if c.traced:
+        array_op(interp, c, name)       # before the list is read, as Tcl
     items = to_list(v) if v.__class__ is not TclDict else None
     if items is not None and len(items) % 2:
         raise TclError("list must have an even number of elements",
                        "TCL ARGUMENT FORMAT")
-    f = interp.frame
-    c = interp.find_var(f, name, True)
-    if c.traced:
-        array_op(interp, c, name)
-    if c.value is not None:
-        first = to_str(items[0]) if items else (next(iter(v.d)) if items is None and v.d else "")
-        if items is None and not v.d or items == []:
-            return ""
+    if c.value is not None or type(c) is ElemVar:
+        if items == [] or items is None and not v.d:
+            raise TclError(f'can\'t array set "{name}": variable isn\'t array',
+                           "TCL LOOKUP VARNAME")
+        first = to_str(items[0]) if items else next(iter(v.d))
         raise TclError(f'can\'t set "{name}({first})": variable isn\'t array',
                        "TCL LOOKUP VARNAME")
     if c.arr is None:
@@ -366,7 +365,8 @@ def _arr_unset(interp, argv):
         return ""
     pat = to_str(argv[3])
     for k in [k for k in c.arr if string_match(pat, k)]:
-        del c.arr[k]
+        if c.arr is not None and k in c.arr:     # an unset trace may have removed it
+            del c.arr[k]
     return ""
 
 
@@ -377,11 +377,44 @@ def _arr_stats(interp, argv):
     c = _array_cell(interp, name)
     if c is None or c.arr is None:
         raise _not_array(name)
-    return f"{len(c.arr)} entries in table"
+    return hash_stats(list(c.arr))
 
 
-def _searches(interp):
-    return interp.assoc.setdefault("tcl.array.searches", {})
+def _string_hash(key):
+    """Tcl's string hash (tclHash.c): h = h*9 + byte, in 32 bits."""
+    h = 0
+    for b in key.encode("utf-8"):
+        h = (h * 9 + b) & 0xFFFFFFFF
+    return h
+
+
+def hash_stats(keys):
+    """Tcl_HashStats of a Tcl hash table holding `keys` (4 buckets, four
+    times more each time the entries reach three per bucket)."""
+    n = len(keys)
+    buckets = 4
+    while n >= buckets * 3:
+        buckets *= 4
+    chains = [0] * buckets
+    for k in keys:
+        chains[_string_hash(k) & (buckets - 1)] += 1
+    counts = [0] * 11
+    average = 0.0
+    for j in chains:
+        counts[min(j, 10)] += 1
+        if j:
+            average += (j + 1.0) * (j / n) / 2.0
+    lines = [f"{n} entries in table, {buckets} buckets"]
+    lines += [f"number of buckets with {i} entries: {counts[i]}" for i in range(10)]
+    lines.append(f"number of buckets with 10 or more entries: {counts[10]}")
+    lines.append(f"average search distance for entry: {average:.1f}")
+    return "\n".join(lines)
+
+
+def _searches(interp, cell):
+    """The active searches of array `cell`: {id: [keys, position]}."""
+    table = interp.assoc.setdefault("tcl.array.searches", {})
+    return table.setdefault(id(cell), (cell, {}))[1]
 
 
 def _arr_startsearch(interp, argv):
@@ -391,13 +424,11 @@ def _arr_startsearch(interp, argv):
     c = _array_cell(interp, name)
     if c is None or c.arr is None:
         raise _not_array(name)
-    table = _searches(interp)
-    n = 1 + sum(1 for k in table if k.endswith("-" + name))
+    table = _searches(interp, c)
+    # as Tcl: one more than the newest search still active on this array
+    n = 1 + max((int(k.split("-", 2)[1]) for k in table), default=0)
     sid = f"s-{n}-{name}"
-    while sid in table:
-        n += 1
-        sid = f"s-{n}-{name}"
-    table[sid] = [name, list(c.arr.keys()), 0]
+    table[sid] = [list(c.arr.keys()), 0]
     return sid
 
 
@@ -408,32 +439,39 @@ def _search(interp, argv, what):
     c = _array_cell(interp, name)
     if c is None or c.arr is None:
         raise _not_array(name)
-    st = _searches(interp).get(sid)
-    if st is None or st[0] != name:
-        raise TclError(f'couldn\'t find search "{sid}"', "TCL LOOKUP ARRAYSEARCH " + sid)
+    code = "TCL LOOKUP ARRAYSEARCH " + sid
+    parts = sid.split("-", 2)
+    if len(parts) != 3 or parts[0] != "s" or not parts[1].isdigit():
+        raise TclError(f'illegal search identifier "{sid}"', code)
+    if parts[2] != name:
+        raise TclError(f'search identifier "{sid}" isn\'t for variable "{name}"', code)
+    table = _searches(interp, c)
+    st = table.get(sid)
+    if st is not None and st[0] != list(c.arr.keys()):
+        table.clear()           # an element was added or removed: Tcl ends every search
+        st = None
+    if st is None:
+        raise TclError(f'couldn\'t find search "{sid}"', code)
     return c, sid, st
 
 
 def _arr_nextelement(interp, argv):
     c, sid, st = _search(interp, argv, "nextelement")
-    keys = st[1]
-    while st[2] < len(keys):
-        k = keys[st[2]]
-        st[2] += 1
-        if k in c.arr:
-            return k
+    keys = st[0]
+    if st[1] < len(keys):
+        st[1] += 1
+        return keys[st[1] - 1]
     return ""
 
 
 def _arr_anymore(interp, argv):
     c, sid, st = _search(interp, argv, "anymore")
-    keys = st[1]
-    return 1 if any(k in c.arr for k in keys[st[2]:]) else 0
+    return 1 if st[1] < len(st[0]) else 0
 
 
 def _arr_donesearch(interp, argv):
     c, sid, st = _search(interp, argv, "donesearch")
-    del _searches(interp)[sid]
+    del _searches(interp, c)[sid]
     return ""
 
 

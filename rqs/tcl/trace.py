@@ -244,6 +244,16 @@ def var_unset(interp, cell, name):
         fire_unset(rec, cell, name)
 
 
+def namespace_deleted(interp, ns):
+    """interp.delete_namespace's hook: the unset traces of its variables."""
+    for name, cell in list(ns.vars.items()):
+        rec = RECORDS.get(cell)
+        if rec is not None:
+            _set_value(cell, None)
+            _set_arr(cell, None)
+            fire_unset(rec, cell, ns.qualify(name))
+
+
 def array_op(interp, cell, name):
     """An `array` subcommand is about to work on traced `cell`."""
     rec = RECORDS.get(cell)
