@@ -22,7 +22,7 @@ from rqs.tcl.errors import TCL_ERROR, TclBreak, TclContinue, TclError
 from rqs.tcl.execute import (BREAK, CONTINUE, RETURN, Sig, command_exception, log_error,
                              signal_exception)
 from rqs.tcl.state import EnvArray, Frame, Namespace, Command, Var, split_var
-from rqs.tcl.trace import var_unset
+from rqs.tcl.trace import namespace_deleted, var_unset
 from rqs.tcl.values import (TclDict, TclList, join_list, to_dict, to_list, to_str, make_list)
 
 MAX_NESTING = 1000
@@ -81,6 +81,8 @@ class Interp:
         for part in [p for p in name.split("::") if p != ""]:
             if part.startswith(":"):
                 part = part.lstrip(":")
+                if not part:        # "a:::" and ":::a" name ::a (extra colons are separators)
+                    continue
             child = ns.children.get(part)
             if child is None:
                 if not create:
@@ -113,6 +115,7 @@ class Interp:
             self.delete_namespace(child)
         for cmd in list(ns.commands.values()):
             self.delete_command(cmd)
+        namespace_deleted(self, ns)     # unset traces of its variables (rqs.tcl.trace)
         ns.vars.clear()
         ns.deleted = True
         if ns.parent is not None:
@@ -135,6 +138,12 @@ class Interp:
                 c = target.commands.get(tail)
                 if c is not None:
                     return c
+            for p in ns.path:       # a relative qualified name is looked up along the path too
+                target = None if p.deleted else self.find_namespace(head, p)
+                if target is not None:
+                    c = target.commands.get(tail)
+                    if c is not None:
+                        return c
             if ns is not self.global_ns:
                 target = self.find_namespace(head, self.global_ns)
                 if target is not None:
@@ -461,14 +470,18 @@ class Interp:
             if head is None:
                 head = ""
             ns = self.find_namespace(head, frame.ns, create=False)
+            c = None if ns is None else ns.vars.get(tail)   # ("a::" names the variable "")
+            if c is None and not name.startswith("::") and frame.ns is not self.global_ns:
+                # a relative qualified name is also looked up from the global namespace
+                alt = self.find_namespace(head, self.global_ns, create=False)
+                if alt is not None and (tail in alt.vars or ns is None):
+                    ns = alt
+                    c = alt.vars.get(tail)
             if ns is None:
                 if not create:
                     return None
                 raise TclError(f'can\'t set "{name}": parent namespace doesn\'t exist',
                                "TCL LOOKUP VARNAME")
-            if not tail:
-                return None
-            c = ns.vars.get(tail)
             if c is None and create:
                 c = ns.vars[tail] = Var()
                 c.ns = ns
