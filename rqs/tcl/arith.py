@@ -68,11 +68,19 @@ def _check(r):
     return r
 
 
+def to_float(x):
+    """float(x), an integer too large for a double being +-Inf as in Tcl."""
+    try:
+        return float(x)
+    except OverflowError:
+        return math.inf if x > 0 else -math.inf
+
+
 def _fadd(a, b):
     try:
         return _check(a + b)
     except OverflowError:
-        return _check(float(a) + float(b))
+        return _check(to_float(a) + to_float(b))
 
 
 def op_add(a, b):
@@ -85,7 +93,7 @@ def op_sub(a, b):
     try:
         return _check(a - b)
     except OverflowError:
-        return _check(float(a) - float(b))
+        return _check(to_float(a) - to_float(b))
 
 
 def op_mul(a, b):
@@ -94,7 +102,7 @@ def op_mul(a, b):
     try:
         return _check(a * b)
     except OverflowError:
-        return _check(float(a) * float(b))
+        return _check(to_float(a) * to_float(b))
 
 
 def _divzero():
@@ -108,8 +116,8 @@ def op_div(a, b):
         if b == 0:
             raise _divzero()
         return a // b
-    a = float(a) if a.__class__ is int else a
-    b = float(b) if b.__class__ is int else b
+    a = to_float(a) if a.__class__ is int else a
+    b = to_float(b) if b.__class__ is int else b
     if b == 0.0:
         if a == 0.0 or a != a:
             raise _domain()
@@ -156,7 +164,7 @@ def op_pow(a, b):
         raise TclError("exponentiation of zero by negative power",
                        "ARITH DOMAIN {exponentiation of zero by negative power}")
     try:
-        return _check(math.pow(float(a), float(b)))
+        return _check(math.pow(to_float(a), to_float(b)))
     except OverflowError:
         return math.inf
     except ValueError:

@@ -63,6 +63,9 @@ def _make_runner(cmds, texts, lines, interp, direct=False):
                 if not e.logged:
                     log_error(e, t0, l0)
                 raise
+            except Exception as exc:
+                # raised inside an inline-compiled command
+                return _inline_exception(interp, exc, t0, l0)
         run1.single = (c0, t0, l0)
         return run1
     cmds = tuple(cmds)
@@ -87,7 +90,22 @@ def _make_runner(cmds, texts, lines, interp, direct=False):
                 e.line = lines[i]
                 e.logged = False
             raise
+        except Exception as exc:
+            # raised inside an inline-compiled command
+            return _inline_exception(interp, exc, texts[i], lines[i])
     return run
+
+
+def _inline_exception(interp, exc, text, line):
+    """What a Python exception out of an inline-compiled command means: the
+    same as out of any command (execute.command_exception), so `catch` and
+    `try` see an internal error as a Tcl error; logged as that command."""
+    try:
+        return command_exception(interp, exc, text.split(None, 1)[:1] or ["?"])
+    except TclError as e:
+        if not e.logged:
+            log_error(e, text, line)
+        raise
 
 
 class Compiler:
@@ -275,6 +293,9 @@ class Compiler:
                         interp.sig_cmd = (t0, l0)
                     raise signal_exception(interp, r)
                 return r
+            inline_expr = getattr(c0, "inline_expr", None)
+            if inline_expr is not None:
+                return self._cmdsub_expr(cmdsub1, inline_expr, t0, l0)
             return cmdsub1
         runner = self.compile_script(p.script, line0, ctx.in_proc)
 
@@ -284,6 +305,24 @@ class Compiler:
                 raise signal_exception(self.interp, r)
             return r
         return cmdsub
+
+    def _cmdsub_expr(self, cmdsub1, inline_expr, t0, l0):
+        """[expr {...}] compiled inline: the expression itself, one call less
+        than through the expr command's closure (it returns no signals);
+        cmdsub1 once `expr` is redefined."""
+        e, ep = inline_expr
+        EPOCH = self.epoch
+
+        def cmdsub_expr(f):
+            if EPOCH[0] != ep:
+                return cmdsub1(f)
+            try:
+                return e(f)
+            except TclError as err:
+                if not err.logged:
+                    log_error(err, t0, l0)
+                raise
+        return cmdsub_expr
 
     def var_getter(self, ref, ctx):
         interp = self.interp

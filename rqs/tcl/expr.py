@@ -84,6 +84,8 @@ def _folded(g, node, inline, survey):
             err.logged = False
             raise err
         return folded_error
+    except Exception:
+        return g                # not folded: the error comes when it runs
     return lambda f: value
 
 

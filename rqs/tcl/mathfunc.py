@@ -235,7 +235,7 @@ def _floor(x):
 
 def f_fmod(args):
     x, y = _dbl(args[0]), _dbl(args[1])
-    if y == 0.0:
+    if y == 0.0 or math.isinf(x):
         raise E._domain()
     return E._check(math.fmod(x, y))
 

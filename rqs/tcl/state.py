@@ -35,7 +35,15 @@ class EnvArray(dict):
     environment too (Tcl traces env the same way), so `exec` children see it."""
 
     def __setitem__(self, key, value):
-        os.environ[key] = to_str(value)
+        # the C environment ends a value at a NUL and refuses some names
+        # (empty, with "=" or NUL): Tcl keeps such an element in the array
+        s = to_str(value)
+        if "\0" in s:
+            value = s = s[:s.index("\0")]
+        try:
+            os.environ[key] = s
+        except (OSError, ValueError):
+            pass
         super().__setitem__(key, value)
 
     def __delitem__(self, key):
@@ -158,6 +166,36 @@ class Frame:
                         del ns.vars[k]
                         break
 
+
+# Proc calls make a Frame and a Var per argument on every call: built
+# without the class call (which CPython 3.11 does not specialize), these
+# two cost about half as much.  They set every slot __init__ sets.
+_new = object.__new__
+
+
+def new_var(value):
+    """Var(value), faster."""
+    c = _new(Var)
+    c.value = value
+    c.arr = None
+    c.ns = None
+    c.links = 0
+    return c
+
+
+def new_frame(vars, ns, level, up, is_proc, argv, proc):
+    """Frame(vars, ns, level, up, is_proc, argv, proc), faster."""
+    f = _new(Frame)
+    f.vars = vars
+    f.ns = ns
+    f.level = level
+    f.up = up
+    f.is_proc = is_proc
+    f.argv = argv
+    f.proc = proc
+    f.lam = None
+    f.links = False
+    return f
 
 def split_var(name):
     """'a(b)' -> ('a', 'b'); 'a' -> ('a', None)."""
