@@ -20,7 +20,7 @@ from rqs.tcl.cmdargs import get_index, wrong_args
 from rqs.tcl.compile import Unit
 from rqs.tcl.errors import TclControl, TclError
 from rqs.tcl.execute import RETURN, Sig
-from rqs.tcl.state import Frame, Var
+from rqs.tcl.state import Command, Frame, Namespace, Var
 from rqs.tcl.values import concat, make_list, to_str
 
 # chain-building flags (tclOOCall.c's)
@@ -156,7 +156,7 @@ class Class(Object):
         super().__init__(oo, cls, ns)
         self.supers = []
         self.subs = []
-        self.instances = []
+        self.instances = {}            # an ordered set: obj -> None
         self.c_methods = MethodTable()
         self.c_mixins = []
         self.mixin_users = []           # classes and objects that mix this class in
@@ -164,6 +164,8 @@ class Class(Object):
         self.c_variables = []
         self.ctor = None
         self.dtor = None
+        self.stereo = {}                # chains of plain instances (see get_context)
+        self.stereo_epoch = -1
 
     def is_class(self):
         return True
@@ -359,12 +361,44 @@ def get_context(obj, name, public):
     key = (name, public, filters)
     ctx = obj.chains.get(key)
     if ctx is None:
-        ctx = obj.chains[key] = build_chain(obj, name, PUBLIC if public else 0, filters)
+        cls = obj.cls
+        if obj.methods or obj.mixins or obj.filters or cls is None:
+            ctx = build_chain(obj, name, PUBLIC if public else 0, filters)
+        else:
+            # a plain instance gets its class's chain (Tcl's class cache), so
+            # making many objects does not mean building as many chains
+            if cls.stereo_epoch != oo.epoch:
+                cls.stereo = {}
+                cls.stereo_epoch = oo.epoch
+            proto = cls.stereo.get(key)
+            if proto is None:
+                proto = cls.stereo[key] = build_chain(obj, name, PUBLIC if public else 0,
+                                                      filters)
+            ctx = None if proto is None else \
+                Context(obj, proto.chain, proto.unknown, None, proto.nfilters)
+        obj.chains[key] = ctx
         if filters and ctx is not None and not ctx.unknown:
             m, is_filter, _ = ctx.chain[0]
             if m.kind == "method" and not is_filter:
                 (obj.fast if public else obj.fast_my)[name] = (ctx, m)
     return ctx
+
+
+def special_chain(obj, flags):
+    """The constructor (CTOR) or destructor (DTOR) chain of obj, cached by
+    its class when the object has no mixins of its own."""
+    cls = obj.cls
+    if obj.mixins or cls is None:
+        return build_chain(obj, None, flags)
+    oo = obj.oo
+    if cls.stereo_epoch != oo.epoch:
+        cls.stereo = {}
+        cls.stereo_epoch = oo.epoch
+    key = (None, flags)
+    if key not in cls.stereo:
+        cls.stereo[key] = build_chain(obj, None, flags)
+    proto = cls.stereo[key]
+    return None if proto is None else Context(obj, proto.chain, False, proto.special, 0)
 
 
 # ===================================================================== calls
@@ -660,31 +694,36 @@ def new_object(interp, cls, name=None, nsname=None, args=(), argv=None, skip=0):
         if interp.find_namespace(nsname) is not None:
             raise TclError(f"can't create namespace \"{nsname}\": already exists",
                            "TCL OO OVERWRITE_NAMESPACE")
+        ns = interp.find_namespace(nsname, interp.global_ns, create=True)
     else:
+        # ::oo::ObjN, the first N free (the ::oo namespace directly: this is
+        # the path of every `new`)
+        parent = oo.helpers.parent if oo.helpers is not None else \
+            interp.find_namespace("::oo", interp.global_ns, create=True)
         while True:
             oo.counter += 1
-            nsname = f"::oo::Obj{oo.counter}"
-            if interp.find_namespace(nsname) is None:
+            tail = f"Obj{oo.counter}"
+            if tail not in parent.children:
                 break
-    ns = interp.find_namespace(nsname, interp.global_ns, create=True)
+        nsname = "::oo::" + tail
+        ns = parent.children[tail] = Namespace(nsname, parent)
     is_meta = cls is not None and cls.derives_from(oo.cls)
     obj = (Class if is_meta else Object)(oo, cls, ns)
     if is_meta and oo.object is not None:
         obj.supers = [oo.object]
         oo.object.subs.append(obj)
     ns.path = [oo.helpers] if oo.helpers is not None else []
-    interp.commands_changed()
-    interp.add_command(ns.qualify("my"), _my_command(obj))
+    # the new namespace's `my` (add_command's checks are for replacing commands)
+    ns.commands["my"] = Command("my", _my_command(obj), ns)
     if name is None:
         fullname = nsname
     obj.cmd = interp.add_command(fullname, _object_command(obj))
     obj.cmd.ondelete = lambda: destroy(interp, obj, from_command=True)
     ns.ondelete = lambda: destroy(interp, obj, from_namespace=True)
     if cls is not None:
-        cls.instances.append(obj)
-    oo.changed()
+        cls.instances[obj] = None
     if cls is not None:
-        ctx = build_chain(obj, None, CTOR)
+        ctx = special_chain(obj, CTOR)
         if ctx is not None:
             try:
                 r = invoke(interp, ctx, 0, argv, skip)
@@ -709,7 +748,7 @@ def destroy(interp, obj, from_command=False, from_namespace=False):
     obj.destructing = True
     oo = obj.oo
     err = None
-    ctx = build_chain(obj, None, DTOR)
+    ctx = special_chain(obj, DTOR)
     if ctx is not None:
         try:
             r = invoke(interp, ctx, 0, [obj.name(), "destroy"], 2)
@@ -744,9 +783,10 @@ def destroy(interp, obj, from_command=False, from_namespace=False):
         if obj in mx.mixin_users:
             mx.mixin_users.remove(obj)
     if obj.cls is not None and obj in obj.cls.instances:
-        obj.cls.instances.remove(obj)
+        obj.cls.instances.pop(obj, None)
     obj.destroyed = True
-    oo.changed()
+    if obj.is_class():
+        oo.changed()            # other objects' chains may have gone through it
     if not from_namespace and not obj.ns.deleted:
         obj.ns.ondelete = None
         interp.delete_namespace(obj.ns)
@@ -1019,7 +1059,7 @@ def cmd_copy(interp, argv):
         Class.__init__(dst, oo, src.cls, dst.ns)
         dst.cmd = interp.lookup_command(name or dst.ns.name)
     dst.cls = src.cls
-    src.cls.instances.append(dst)
+    src.cls.instances[dst] = None
     for nm in src.methods.names():
         dst.methods.put(nm, _copy_method(interp, src.methods[nm], dst))
     dst.mixins = list(src.mixins)
@@ -1078,7 +1118,7 @@ def install(interp):
     obj.cmd = interp.lookup_command("::oo::object")
     cobj.supers = [obj]
     obj.subs.append(cobj)
-    cobj.instances = [obj, cobj]
+    cobj.instances = {obj: None, cobj: None}
     for o in (obj, cobj):
         o.ns.commands["my"].func = _my_command(o)
         o.cmd.func = _object_command(o)

@@ -253,9 +253,9 @@ def d_class(interp, argv):
     if cls.derives_from(oo.get_oo(interp).cls):
         oo.make_class(obj)          # Tcl 8.6.13 lets an object become a class
     if obj in obj.cls.instances:
-        obj.cls.instances.remove(obj)
+        obj.cls.instances.pop(obj, None)
     obj.cls = cls
-    cls.instances.append(obj)
+    cls.instances[obj] = None
     return ""
 
 
