@@ -29,7 +29,7 @@ def _ns_eval(interp, a):
     ns = interp.find_namespace(name, None, create=True)
     script = to_str(a[2]) if len(a) == 3 else concat(a[2:])
     cur = interp.frame
-    frame = Frame(ns.vars, ns, cur.level + 1, cur, False, None)
+    frame = Frame(ns.vars, ns, cur.level + 1, cur, False, ["namespace"] + list(a))
     return interp.eval_in(script, frame, f'in namespace eval "{ns.name}" script')
 
 
@@ -41,7 +41,7 @@ def _ns_inscope(interp, a):
     if ns is None:
         raise TclError(f'namespace "{name}" not found in "{interp.frame.ns.name}"')
     cur = interp.frame
-    frame = Frame(ns.vars, ns, cur.level + 1, cur, False, None)
+    frame = Frame(ns.vars, ns, cur.level + 1, cur, False, ["namespace"] + list(a))
     script = to_str(a[2])
     if len(a) > 3:
         # the extra arguments are appended as list elements
@@ -97,7 +97,16 @@ def _ns_parent(interp, a):
 def _ns_children(interp, a):
     if len(a) > 3:
         raise wrong_args("namespace children ?name? ?pattern?")
-    ns = interp.frame.ns if len(a) < 2 else _ns_or_error(interp, to_str(a[1]))
+    if len(a) < 2:
+        ns = interp.frame.ns
+    else:
+        name = to_str(a[1])
+        ns = interp.find_namespace(name)
+        if ns is None:
+            # tclsh names the current namespace only for a relative name
+            where = "" if name.startswith("::") else f' in "{interp.frame.ns.name}"'
+            raise TclError(f'namespace "{name}" not found{where}',
+                           join_list(["TCL", "LOOKUP", "NAMESPACE", name]))
     names = [c.name for c in ns.children.values()]
     if len(a) == 3:
         pat = to_str(a[2])
@@ -168,6 +177,8 @@ def _ns_import(interp, a):
     if not args:
         return make_list([n for n, c in cur.commands.items() if c.origin is not None])
     for pat in args:
+        if not pat:
+            raise TclError("empty import pattern", "TCL IMPORT EMPTY")
         head, tail = interp.split_qualified(pat)
         if head is None:
             raise TclError(f'no namespace specified in import pattern "{pat}"',
@@ -220,8 +231,10 @@ def _ns_forget(interp, a):
         if src is None:
             raise TclError(f'unknown namespace in namespace forget pattern "{pat}"',
                            "TCL LOOKUP NAMESPACE " + pat)
-        for n, c in list(cur.commands.items()):
-            if c.origin is not None and string_match(tail, n) and _origin(c).ns is src:
+        # what was imported (under any name now) from the matching commands of src
+        for c in list(cur.commands.values()):
+            o = c.origin
+            if o is not None and o.ns is src and string_match(tail, o.name):
                 interp.delete_command(c)
     return ""
 
@@ -232,14 +245,15 @@ def _ns_origin(interp, a):
     name = to_str(a[1])
     cmd = interp.lookup_command(name)
     if cmd is None:
-        raise TclError(f'invalid command name "{name}"', "TCL LOOKUP COMMAND " + name)
+        raise TclError(f'invalid command name "{name}"',
+                       join_list(["TCL", "LOOKUP", "COMMAND", name]))
     return _origin(cmd).fullname()
 
 
 def _ns_path(interp, a):
     ns = interp.frame.ns
     if len(a) == 1:
-        return make_list([p.name for p in ns.path])
+        return make_list([p.name for p in ns.path if not p.deleted])
     if len(a) != 2:
         raise wrong_args("namespace path ?pathList?")
     out = []
