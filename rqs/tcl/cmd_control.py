@@ -396,7 +396,6 @@ def cmd_error(interp, argv):
     if len(argv) < 2 or len(argv) > 4:
         raise wrong_args("error message ?errorInfo? ?errorCode?")
     e = TclError(to_str(argv[1]), to_str(argv[3]) if len(argv) > 3 else "NONE")
-    e.inner = make_list(["returnImm", argv[1], ""])   # what Tcl's error stack shows
     if len(argv) > 2 and to_str(argv[2]) != "":
         e.errorinfo = to_str(argv[2])
         e.logged = True

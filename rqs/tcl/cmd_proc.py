@@ -9,34 +9,23 @@ from rqs.tcl.channels import python_codec, system_encoding
 from rqs.tcl.cmdargs import get_index, wrong_args
 from rqs.tcl.compile import Unit
 from rqs.tcl.errors import TclControl, TclError, TclExit
+from rqs.tcl.errorstack import note_call, run_uplevel
+from rqs.tcl.levels import get_frame
 from rqs.tcl.execute import BREAK, CONTINUE, RETURN, Sig, complete_return
 from rqs.tcl.parser import VarRef, _Parser
-from rqs.tcl.state import Frame, Var
+from rqs.tcl.state import Frame, Var, new_frame, new_var
 from rqs.tcl.values import TclList, backslash_seq, concat, to_int, to_list, to_str
-
-
-def _is_level(s):
-    return (s.startswith("#") and s[1:].isdigit()) or s.isdigit() or \
-        (s.startswith("-") and s[1:].isdigit())
 
 
 def cmd_uplevel(interp, argv):
     if len(argv) < 2:
         raise wrong_args("uplevel ?level? command ?arg ...?")
-    args = argv[1:]
-    s = to_str(args[0])
-    if len(args) > 1 and _is_level(s):
-        target = interp.level_frame(s)
-        args = args[1:]
-    elif len(args) > 1 and s.startswith("#"):
-        target = interp.level_frame(s)
-        args = args[1:]
-    else:
-        target = interp.level_frame("1") if interp.frame.level >= 1 else None
-        if target is None:
-            raise TclError('bad level "1"', "TCL LOOKUP LEVEL 1")
+    target, is_level = get_frame(interp, argv[1])
+    args = argv[2:] if is_level else argv[1:]
+    if not args:
+        raise wrong_args("uplevel ?level? command ?arg ...?")
     script = to_str(args[0]) if len(args) == 1 else concat(args)
-    return interp.eval_in(script, target, '"uplevel" body')
+    return run_uplevel(interp, script, target)     # eval_in, noting UP in an error stack
 
 
 def cmd_eval(interp, argv):
@@ -220,14 +209,14 @@ class Proc:
         if names is not None and n == len(names):
             # the common case: no defaults, no args, right count
             if n == 1:
-                vars_ = {names[0]: Var(argv[1])}
+                vars_ = {names[0]: new_var(argv[1])}
             elif n == 2:
-                vars_ = {names[0]: Var(argv[1]), names[1]: Var(argv[2])}
+                vars_ = {names[0]: new_var(argv[1]), names[1]: new_var(argv[2])}
             else:
-                vars_ = {nm: Var(v) for nm, v in zip(names, argv[1:])}
+                vars_ = {nm: new_var(v) for nm, v in zip(names, argv[1:])}
         else:
             vars_ = self.bind(argv)
-        frame = Frame(vars_, self.ns, caller.level + 1, caller, True, argv, self)
+        frame = new_frame(vars_, self.ns, caller.level + 1, caller, True, argv, self)
         code = self.code
         if code is None or code.epoch != self.compiler.epoch[0]:
             ep = self.compiler.epoch[0]
@@ -246,6 +235,7 @@ class Proc:
                 name = name[:60] + "..."
             e.errorinfo += f'\n    (procedure "{name}" line {e.line})'
             e.logged = False
+            note_call(e, argv)              # its error stack (rqs.tcl.errorstack)
             raise
         except TclControl as e:
             r = interp.control_signal(e)
@@ -411,6 +401,7 @@ def _apply_call(interp, proc, argv, lam):
             t = t[:40] + "..."
         e.errorinfo += f'\n    (lambda term "{t}" line {e.line})'
         e.logged = False
+        note_call(e, argv)
         raise
     except TclControl as e:
         r = interp.control_signal(e)

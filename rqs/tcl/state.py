@@ -160,7 +160,7 @@ class Frame:
                     c.frame_ends(self)      # a traced local's unset traces
                 continue
             c.links -= 1
-            if c.links <= 0 and not c.defined():
+            if c.links <= 0 and not c.defined() and not c.traced:     # traces keep it
                 for k, v in list(ns.vars.items()):
                     if v is c:
                         del ns.vars[k]
