@@ -52,11 +52,7 @@ def _info_default(interp, a):
     p = _get_proc(interp, pname)
     for nm, d in p.params:
         if nm == arg:
-            try:
-                interp.write_var(interp.frame, var, "" if d is None else d)
-            except TclError:
-                raise TclError(f'couldn\'t store default value in variable "{var}"',
-                               "TCL OPERATION INFO DEFAULT")
+            interp.write_var(interp.frame, var, "" if d is None else d)
             return 0 if d is None else 1
     raise TclError(f'procedure "{pname}" doesn\'t have an argument "{arg}"',
                    "TCL LOOKUP ARGUMENT " + arg)
@@ -104,7 +100,10 @@ def _info_globals(interp, a):
     if len(a) > 1:
         raise wrong_args("info globals ?pattern?")
     names = _defined_vars(interp.global_ns.vars)
-    return make_list(_glob_filter(names, to_str(a[0]) if a else None))
+    pat = to_str(a[0]) if a else None
+    if pat is not None and pat.startswith("::"):
+        pat = pat.lstrip(":")       # a qualified pattern names the global namespace
+    return make_list(_glob_filter(names, pat))
 
 
 def _info_locals(interp, a):
@@ -176,7 +175,7 @@ def _simple(value, usage):
     def fn(interp, a):
         if a:
             raise wrong_args(usage)
-        return value() if callable(value) else value
+        return value(interp) if callable(value) else value
     return fn
 
 
@@ -191,6 +190,8 @@ def _info_errorstack(interp, a):
 
 
 def _info_functions(interp, a):
+    if len(a) > 1:
+        raise wrong_args("info functions ?pattern?")
     names = list(FUNCS) + ["rand", "srand"]
     return make_list(_glob_filter(names, to_str(a[0]) if a else None))
 
@@ -202,12 +203,14 @@ cmd_info = make_ensemble("info", {
     "complete": _info_complete, "exists": _info_exists, "globals": _info_globals,
     "locals": _info_locals, "vars": _info_vars, "level": _info_level,
     "script": _info_script, "functions": _info_functions, "errorstack": _info_errorstack,
-    "patchlevel": _simple("8.6.13", "info patchlevel"),
-    "tclversion": _simple("8.6", "info tclversion"),
-    "nameofexecutable": _simple(lambda: os.path.abspath(sys.argv[0])
+    "patchlevel": _simple(lambda interp: interp.read_var(interp.global_frame, "tcl_patchLevel"),
+                          "info patchlevel"),
+    "tclversion": _simple(lambda interp: interp.read_var(interp.global_frame, "tcl_version"),
+                          "info tclversion"),
+    "nameofexecutable": _simple(lambda interp: os.path.abspath(sys.argv[0])
                                 if sys.argv and sys.argv[0] else "",
                                 "info nameofexecutable"),
-    "hostname": _simple(lambda: socket.gethostname(), "info hostname"),
+    "hostname": _simple(lambda interp: socket.gethostname(), "info hostname"),
     "sharedlibextension": _simple(".so", "info sharedlibextension"),
     "library": info_library,
     "cmdcount": _simple(0, "info cmdcount"),
