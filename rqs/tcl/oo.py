@@ -199,9 +199,10 @@ class MethodFrame(Frame):
 class Context:
     """One method invocation: the object, its call chain, how it was called."""
 
-    __slots__ = ("obj", "chain", "unknown", "special", "nfilters")
+    __slots__ = ("obj", "chain", "unknown", "special", "nfilters", "public")
 
-    def __init__(self, obj, chain, unknown=False, special=None, nfilters=0):
+    def __init__(self, obj, chain, unknown=False, special=None, nfilters=0, public=False):
+        self.public = public        # a call from outside the object
         self.obj = obj
         self.chain = chain          # list of (Method, is_filter, filter declarer)
         self.unknown = unknown      # dispatched to the `unknown` method
@@ -345,8 +346,8 @@ def build_chain(obj, name, flags, filters=True):
         _simple_chain(b, obj, "unknown", False, 0, None)
         if len(b.chain) == count:
             return None
-        return Context(obj, b.chain, True, None, count)
-    return Context(obj, b.chain, False, special, count)
+        return Context(obj, b.chain, True, None, count, bool(flags & PUBLIC))
+    return Context(obj, b.chain, False, special, count, bool(flags & PUBLIC))
 
 
 def get_context(obj, name, public):
@@ -375,7 +376,7 @@ def get_context(obj, name, public):
                 proto = cls.stereo[key] = build_chain(obj, name, PUBLIC if public else 0,
                                                       filters)
             ctx = None if proto is None else \
-                Context(obj, proto.chain, proto.unknown, None, proto.nfilters)
+                Context(obj, proto.chain, proto.unknown, None, proto.nfilters, public)
         obj.chains[key] = ctx
         if filters and ctx is not None and not ctx.unknown:
             m, is_filter, _ = ctx.chain[0]
@@ -533,8 +534,9 @@ def make_body_method(interp, name, params, body, declarer, public=None, on_class
     return m
 
 
-def unknown_method_error(obj, name):
-    names = method_names(obj, public=True)
+def unknown_method_error(obj, name, public=True):
+    """Tcl's message: the methods a caller from outside (public) or inside could call."""
+    names = method_names(obj, public=public)
     if not names:
         return TclError(f'object "{obj.name()}" has no visible methods',
                         f"TCL LOOKUP METHOD {name}")
@@ -834,7 +836,7 @@ def _m_unknown(interp, ctx, index, argv, skip):
     if len(argv) <= skip:
         raise wrong_args(call_usage(argv, skip) + " method ?arg ...?")
     name = to_str(argv[skip])
-    raise unknown_method_error(ctx.obj, name)
+    raise unknown_method_error(ctx.obj, name, ctx.public)
 
 
 def link_object_var(interp, obj, frame, name):
