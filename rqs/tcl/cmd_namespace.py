@@ -26,6 +26,9 @@ def _ns_eval(interp, a):
     if len(a) < 3:
         raise wrong_args("namespace eval name arg ?arg...?")
     name = to_str(a[1])
+    if not name and interp.frame.ns is not interp.global_ns:
+        raise TclError('can\'t create namespace "": only global namespace can have empty name',
+                       'TCL OPERATION NAMESPACE CREATEGLOBAL')
     ns = interp.find_namespace(name, None, create=True)
     script = to_str(a[2]) if len(a) == 3 else concat(a[2:])
     cur = interp.frame
@@ -141,9 +144,12 @@ def _ns_which(interp, a):
     cell = interp.find_var(f, name, False)
     if cell is None or (not cell.defined() and cell.ns is None):
         return ""
-    if cell.ns is None:
-        return ""
     ns = cell.ns
+    if ns is None:      # (a global made without its namespace recorded, as ::env)
+        ns = interp.global_ns if any(c is cell for c in interp.global_ns.vars.values()) \
+            else None
+        if ns is None:
+            return ""
     for k, c in ns.vars.items():
         if c is cell:
             return ns.qualify(k)
@@ -201,14 +207,28 @@ def _ns_import(interp, a):
                     continue
                 raise TclError(f'can\'t import command "{n}": already exists',
                                "TCL IMPORT OVERWRITE")
-            target = _origin(c)
-
-            def make(target):
-                return lambda interp, argv: interp.invoke(target, argv)
-            imp = interp.add_command(cur.qualify(n), make(target), proc=target.proc)
-            imp.origin = target
-            target.imports.append(imp)
+            link = c
+            while link is not None:
+                if link.ns is cur and link.name == n:
+                    raise TclError(f'import pattern "{pat}" would create a loop containing '
+                                   f'command "{link.fullname()}"', "TCL IMPORT LOOP")
+                link = link.origin
+            # an import calls what it was imported from (origin: that command, which a
+            # redefinition replaces in place)
+            holder = []
+            imp = interp.add_command(cur.qualify(n), _imported(holder), proc=_origin(c).proc)
+            holder.append(imp)
+            imp.origin = c
+            c.imports.append(imp)
     return ""
+
+
+def _imported(holder):
+    """The function of an imported command (holder[0]): it calls the
+    command it was imported from, as that is now."""
+    def imported(interp, argv):
+        return interp.invoke(holder[0].origin, argv)
+    return imported
 
 
 def _origin(c):
@@ -231,11 +251,15 @@ def _ns_forget(interp, a):
         if src is None:
             raise TclError(f'unknown namespace in namespace forget pattern "{pat}"',
                            "TCL LOOKUP NAMESPACE " + pat)
-        # what was imported (under any name now) from the matching commands of src
+        # what was imported (under any name now) from, or originally defined
+        # as, the matching commands of src
         for c in list(cur.commands.values()):
-            o = c.origin
-            if o is not None and o.ns is src and string_match(tail, o.name):
-                interp.delete_command(c)
+            if c.origin is None:
+                continue
+            for o in (c.origin, _origin(c)):
+                if o.ns is src and string_match(tail, o.name):
+                    interp.delete_command(c)
+                    break
     return ""
 
 

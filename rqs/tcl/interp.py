@@ -182,7 +182,10 @@ class Interp:
         else:
             ns = self.find_namespace(head, None, create=True)
         old = ns.commands.get(tail)
+        imports = []
         if old is not None:
+            # a redefined command keeps the imports of the old one (as Tcl)
+            imports, old.imports = old.imports, []
             self.delete_command(old)
         if strargs:
             # the public API's commands take strings; compiled code passes values
@@ -194,6 +197,11 @@ class Interp:
         cmd = Command(tail, func, ns, proc)
         cmd.strargs = strargs
         ns.commands[tail] = cmd
+        for imp in imports:
+            if not imp.deleted:
+                imp.origin = cmd
+                imp.proc = proc
+                cmd.imports.append(imp)
         self._bump(tail)
         return cmd
 
