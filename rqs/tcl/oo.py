@@ -822,12 +822,12 @@ def _m_eval(interp, ctx, index, argv, skip):
         raise wrong_args(call_usage(argv, skip) + " ?arg ...?")
     script = to_str(args[0]) if len(args) == 1 else concat(args)
     caller = interp.frame
-    frame = MethodFrame(obj.ns.vars, obj.ns, caller.level, caller, False, argv)
-    frame.oo = (ctx, index)
+    # a namespace frame, not a method's: `self` and `next` are not there
+    frame = Frame(obj.ns.vars, obj.ns, caller.level, caller, False, argv)
     try:
         return interp.eval_unit(script, frame)
     except TclError as e:
-        e.errorinfo += f'\n    (in "{call_usage(argv, skip)}" script line {e.line})'
+        e.errorinfo += f'\n    (in "{obj.name()} eval" script line {e.line})'
         e.logged = False
         raise
 
