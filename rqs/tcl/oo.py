@@ -960,10 +960,8 @@ def cmd_self(interp, argv):
             raise TclError("method not defined by a class", "TCL OO UNMATCHED_CONTEXT")
         return d.name()
     if sub == "caller":
-        up = f.up
-        while up is not None and up.__class__ is not MethodFrame:
-            up = up.up if not up.is_proc else None
-        if up is None or up.__class__ is not MethodFrame:
+        up = f.up                   # the calling frame must be a method's
+        if up.__class__ is not MethodFrame or not up.is_proc:
             raise TclError("caller is not an object", "TCL OO CONTEXT_REQUIRED")
         uctx, uidx = up.oo
         um = uctx.chain[uidx][0]

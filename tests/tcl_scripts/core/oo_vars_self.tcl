@@ -74,3 +74,16 @@ puts [vv up2]
 # self caller from a plain proc called by a method: not an object
 proc notobj {} { vv callee }
 puts [catch {notobj} r]:$r
+oo::class create A {
+  method callee {} { self caller }
+  method viaNs {} { namespace eval ::elsewhere { a callee } }
+  method viaUplevel {} { uplevel 1 { a callee } }
+  method direct {} { a callee }
+}
+A create a
+puts [a direct]
+puts [catch {a viaNs} r]:$r
+proc p {} { a viaUplevel }
+puts [catch {p} r]:$r
+oo::define A method up2 {} { a viaUplevel }
+puts [catch {a up2} r]:$r
