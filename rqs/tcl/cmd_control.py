@@ -335,6 +335,9 @@ def error_options(interp, e):
     opts["-errorcode"] = e.errorcode
     opts["-errorinfo"] = e.errorinfo if e.errorinfo is not None else e.message
     opts["-errorline"] = e.line
+    during = getattr(e, "during", None)     # set by try (run_try)
+    if during is not None:
+        opts["-during"] = TclDict(dict(during))
     return opts
 
 
@@ -364,16 +367,11 @@ def catch_result(interp, f, r, rvar, ovar):
                 code = rcode
     else:
         code, value, opts = 0, r, {"-code": 0, "-level": 0}
+    # a variable that cannot be set gives set's own error, as in Tcl 8.6
     if rvar is not None:
-        try:
-            interp.write_var(f, rvar, value)
-        except TclError:
-            raise TclError("couldn't save command result in variable", "TCL OPERATION CATCH")
+        interp.write_var(f, rvar, value)
     if ovar is not None:
-        try:
-            interp.write_var(f, ovar, _options_dict(opts))
-        except TclError:
-            raise TclError("couldn't save return options in variable", "TCL OPERATION CATCH")
+        interp.write_var(f, ovar, _options_dict(opts))
     return code
 
 
@@ -418,10 +416,10 @@ def _code_value(v):
     if s in _CODES:
         return _CODES[s]
     i = parse_int(s)
-    if i is None:
+    if i is None or not -0xFFFFFFFF <= i <= 0xFFFFFFFF:
         raise TclError(f'bad completion code "{s}": must be ok, error, return, break, '
                        f'continue, or an integer', "TCL RESULT ILLEGAL_CODE")
-    return i
+    return ((i + 0x80000000) & 0xFFFFFFFF) - 0x80000000      # a C int, as Tcl reads it
 
 
 def _list_option(value, name, code):
@@ -521,15 +519,13 @@ def cmd_try(interp, argv):
 
 def run_try(interp, f, body, handlers, fin):
     """Run try's body, the first matching handler and the finally script;
-    each is a callable frame -> value | signal (a handler None falls through)."""
-    try:
-        r = body(f)
-    except TclError as e:
-        r = e
-    except TclControl as e:
-        r = interp.control_signal(e)
+    each is a callable frame -> value | signal (a handler None falls through).
+    An error in a handler or in the finally script carries the options of
+    the outcome it replaced as -during, as Tcl's does."""
+    r = _attempt(body, f, interp)
     code, value, opts = _outcome(interp, r)
     result = r
+    result_opts = opts
     for idx, (kw, what, vars_, script) in enumerate(handlers):
         if kw == "on":
             match = what == code
@@ -544,31 +540,42 @@ def run_try(interp, f, body, handlers, fin):
         while handlers[j][3] is None:
             j += 1
         script = handlers[j][3]
-        if len(vars_) > 2:
-            raise TclError("bad variable list", "TCL OPERATION TRY BADVARS")
-        if vars_:
-            interp.write_var(f, vars_[0], value)
-        if len(vars_) > 1:
-            interp.write_var(f, vars_[1], TclDict(dict(opts)))
-        try:
-            result = script(f)
-        except TclError as e:
-            result = e
-        except TclControl as e:
-            result = interp.control_signal(e)
+
+        def handler(f, script=script, vars_=vars_):
+            if vars_:
+                interp.write_var(f, vars_[0], value)
+            if len(vars_) > 1:
+                interp.write_var(f, vars_[1], TclDict(dict(opts)))
+            return script(f)
+        result = _attempt(handler, f, interp)
+        if isinstance(result, TclError):
+            result.during = opts
+        result_opts = None
         break
     if fin is not None:
         saved_ret = interp.ret
-        try:
-            fr = fin(f)
-        except TclControl as e:
-            fr = interp.control_signal(e)
+        if result_opts is None:
+            result_opts = _outcome(interp, result)[2]
+        fr = _attempt(fin, f, interp)
+        if isinstance(fr, TclError):
+            fr.during = result_opts
+            raise fr
         if fr.__class__ is Sig:
             return fr
         interp.ret = saved_ret
     if isinstance(result, TclError):
         raise result
     return result
+
+
+def _attempt(run, f, interp):
+    """run(f)'s value or signal, or the TclError it raised."""
+    try:
+        return run(f)
+    except TclError as e:
+        return e
+    except TclControl as e:
+        return interp.control_signal(e)
 
 
 def _outcome(interp, r):
@@ -583,7 +590,7 @@ def _outcome(interp, r):
         value, rcode, level, ropts = interp.ret
         opts = {"-code": rcode, "-level": level}
         opts.update({k: v for k, v in (ropts or {}).items() if k not in ("-code", "-level")})
-        return 2, value, opts
+        return rcode if level == 0 else 2, value, opts
     return 0, r, {"-code": 0, "-level": 0}
 
 
