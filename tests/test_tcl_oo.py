@@ -117,3 +117,55 @@ def test_method_call_costs_about_a_proc_call():
 
     ratio = best("viaMethod 20000") / best("viaProc 20000")
     assert ratio < 2.5, ratio
+
+
+def _random_hierarchy(rng, case):
+    """A script of random classes (superclasses, mixins, filters, unexported
+    methods) and objects, printing call chains and results."""
+    p = f"T{case}_"
+    out = []
+    ncls = rng.randrange(2, 7)
+    for k in range(ncls):
+        name = f"{p}K{k}"
+        body = []
+        supers = rng.sample(range(k), rng.randrange(0, min(k, 2) + 1)) if k else []
+        if supers:
+            body.append("superclass " + " ".join(f"{p}K{s}" for s in supers))
+        if rng.random() < 0.7:
+            body.append(f'method m {{}} {{ if {{[self next] eq ""}} {{ return K{k} }}; '
+                        f'return "K{k}([next])" }}')
+        if rng.random() < 0.2:
+            body.append("unexport m")
+        if rng.random() < 0.3:
+            body.append(f'method F{k} args {{ return "F{k}<[next {{*}}$args]>" }}')
+            body.append(f"filter F{k}")
+        out.append(f"catch {{oo::class create {name} {{{'; '.join(body)}}}}} r; puts $r")
+        if k and rng.random() < 0.3:
+            mx = rng.randrange(k)
+            out.append(f"catch {{oo::define {name} mixin {p}K{mx}}} r; puts $r")
+    for j in range(3):
+        obj = f"{p}o{j}"
+        out.append(f"catch {{{p}K{rng.randrange(ncls)} create {obj}}} r; puts $r")
+        if rng.random() < 0.4:
+            out.append(f"catch {{oo::objdefine {obj} mixin {p}K{rng.randrange(ncls)}}} r; "
+                       f"puts $r")
+        if rng.random() < 0.3:
+            out.append(f'catch {{oo::objdefine {obj} method m {{}} {{ return "obj([next])" }}}}')
+        for cmd in (f"{obj} m", f"info object call {obj} m", f"{obj} nosuch",
+                    f"lsort [info object methods {obj} -all -private]"):
+            out.append(f"puts [list [catch {{{cmd}}} r] $r]")
+    return "\n".join(out)
+
+
+@pytest.mark.skipif(TCLSH is None, reason="tclsh not installed")
+def test_random_hierarchies_call_chains_match_tclsh():
+    rng = random.Random(8)
+    script = "\n".join(_random_hierarchy(rng, case) for case in range(40)) + "\n"
+    interp = Interp()
+    out = []
+    interp.register("puts", lambda i, argv: out.append(argv[1]))
+    interp.eval(script)
+    expected = _tclsh(script).split("\n")[:-1]
+    for got, want, in zip(out, expected):
+        assert got == want
+    assert len(out) == len(expected)
