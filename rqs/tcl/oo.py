@@ -19,6 +19,7 @@ from rqs.tcl.cmd_proc import Proc, _parse_params, proc_signal
 from rqs.tcl.cmdargs import get_index, wrong_args
 from rqs.tcl.compile import Unit
 from rqs.tcl.errors import TclControl, TclError
+from rqs.tcl.errorstack import note_call
 from rqs.tcl.execute import RETURN, Sig
 from rqs.tcl.state import Command, Frame, Namespace, Var
 from rqs.tcl.values import concat, make_list, to_str
@@ -497,6 +498,7 @@ def run_body_method(interp, ctx, index, m, argv, skip):
     except TclError as e:
         e.errorinfo += _trace_line(ctx, m) + f"{e.line})"
         e.logged = False
+        note_call(e, argv)              # its error stack (rqs.tcl.errorstack)
         raise
     except TclControl as e:
         r = interp.control_signal(e)
