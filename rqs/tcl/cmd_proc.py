@@ -418,7 +418,12 @@ def _apply_call(interp, proc, argv, lam):
 def cmd_rename(interp, argv):
     if len(argv) != 3:
         raise wrong_args("rename oldName newName")
-    interp.rename_command(to_str(argv[1]), to_str(argv[2]))
+    new = to_str(argv[2])
+    interp.rename_command(to_str(argv[1]), new)
+    if new:
+        cmd = interp.lookup_command(new)
+        if cmd is not None and cmd.proc is not None and hasattr(cmd.proc, "ns"):
+            cmd.proc.ns = cmd.ns        # a proc runs in the namespace it was renamed into
     return ""
 
 
