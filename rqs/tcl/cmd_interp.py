@@ -618,6 +618,7 @@ class Limits:
         self.time_handlers = {}
         self.count = 0
         self.ticks = 0
+        self.exceeded = False
 
     def active(self):
         return self.cmd_value is not None or self.time_limit is not None
@@ -647,14 +648,18 @@ class Limits:
             return
         self.count += 1
         self.ticks += 1
-        if self.ticks >= 64 or (self.cmd_value is not None and self.count > self.cmd_value):
+        if self.ticks >= 64 or self.exceeded or \
+                (self.cmd_value is not None and self.count > self.cmd_value):
+            # once exceeded, every step fails until the limit is raised
             self.ticks = 0
             try:
                 sys.setprofile(None)
                 self.check()
             except TclError:
+                self.exceeded = True
                 sys.settrace(self.rearm)
                 raise
+            self.exceeded = False
             sys.setprofile(self._hook)
 
     def check(self):

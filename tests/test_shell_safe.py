@@ -1,0 +1,140 @@
+"""rqs --safe: an untrusted script is refused each thing that reaches the
+machine (rqs.sandbox), and can still do its work: read the files named on
+the command line, write under the output directory, use the RQS commands."""
+
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+from rqs.sandbox import SafeShell
+from rqs.tcl.errors import TclError
+
+ROOT = Path(__file__).resolve().parent.parent
+
+
+@pytest.fixture
+def files(tmp_path):
+    named = tmp_path / "named.txt"
+    named.write_text("named line\n")
+    secret = tmp_path / "secret.txt"
+    secret.write_text("secret\n")
+    out = tmp_path / "out"
+    out.mkdir()
+    return named, secret, out
+
+
+def shell(files):
+    named, _, out = files
+    return SafeShell([str(named)], str(out))
+
+
+def refused(sh, script, *words):
+    with pytest.raises(TclError) as info:
+        sh.eval(script)
+    for w in words:
+        assert w in info.value.message
+    return info.value
+
+
+def test_named_file_readable_and_output_writable(files):
+    named, _, out = files
+    sh = shell(files)
+    assert sh.eval(f"set f [open {named}]; set l [gets $f]; close $f; set l") == "named line"
+    sh.eval(f"set f [open {out}/result.txt w]; puts $f 42; close $f")
+    assert (out / "result.txt").read_text() == "42\n"
+    assert sh.eval("interp issafe") == "1"
+    assert sh.eval("set rqs_output") == os.path.realpath(out)
+
+
+def test_exec_socket_cd_exit_are_not_there(files):
+    sh = shell(files)
+    cwd = os.getcwd()
+    for cmd in ("exec ls", "socket localhost 80", "cd /", "exit 3", "glob *", "pwd",
+                "load x", "encoding system"):
+        name = cmd.split()[0]
+        e = refused(sh, cmd, f'invalid command name "{name}"')
+        assert e.errorcode.startswith("TCL LOOKUP COMMAND")
+    assert os.getcwd() == cwd                      # the host still runs, where it was
+    assert sh.eval("expr {6*7}") == "42"
+    refused(sh, "interp invokehidden {} exec ls", "not allowed to invoke hidden")
+    refused(sh, "interp expose {} exec", "permission denied")
+
+
+def test_writing_outside_the_output_dir(files, tmp_path):
+    sh = shell(files)
+    target = tmp_path / "evil.txt"
+    refused(sh, f"open {target} w", "permission denied", "output directory")
+    refused(sh, f"open {target} {{WRONLY CREAT}}", "permission denied")
+    refused(sh, f"open |ls r", "pipes are not allowed")
+    assert not target.exists()
+
+
+def test_reading_an_unnamed_file(files):
+    _, secret, _ = files
+    sh = shell(files)
+    refused(sh, f"open {secret}", "permission denied", "not a file named")
+    refused(sh, f"source {secret}", "permission denied")
+    refused(sh, f"file size {secret}", "permission denied")
+    refused(sh, "set env(HOME)", "no such variable")
+
+
+def test_file_delete_rename_refused(files):
+    named, _, out = files
+    sh = shell(files)
+    kept = out / "kept.txt"
+    kept.write_text("x")
+    refused(sh, f"file delete {kept}", '"file delete" is not allowed')
+    refused(sh, f"file rename {kept} {out}/moved", '"file rename" is not allowed')
+    refused(sh, f"file delete {named}", '"file delete" is not allowed')
+    assert kept.exists() and named.exists()
+    assert sh.eval("file join a b c") == "a/b/c"
+    assert sh.eval(f"file exists {named}") == "1"
+
+
+def test_load_module_only_builtins(files, tmp_path):
+    sh = shell(files)
+    marker = tmp_path / "ran"
+    plugin = tmp_path / "plugin.py"
+    plugin.write_text(f"def install(interp):\n    open({str(marker)!r}, 'w').close()\n")
+    refused(sh, f"load_module {plugin}", "built-in modules only")
+    refused(sh, "load_module plugin.py", "built-in modules only")
+    assert not marker.exists()
+    assert sh.eval("load_module march").startswith("module")
+
+
+def test_rqs_commands_file_access_is_checked(files, tmp_path):
+    """The RQS commands open files in Python: the same paths are refused."""
+    _, _, out = files
+    sh = shell(files)
+    sh.eval("load_module march")
+    sh.eval("set f [fsphere -radius 1.0 -point {0 0 0} -world {-1.5 -1.5 -1.5} {1.5 1.5 1.5}]")
+    sh.eval("set s [march [volume byte 8 8 8 -function $f] -low 0 -high 212]")
+    refused(sh, f"meshwrite $s {tmp_path}/evil.ply", "not allowed")
+    assert not (tmp_path / "evil.ply").exists()
+    sh.eval(f"meshwrite $s {out}/ok.ply")
+    assert (out / "ok.ply").stat().st_size > 0
+    (tmp_path / "secret.ply").write_bytes((out / "ok.ply").read_bytes())
+    refused(sh, f"meshread {tmp_path}/secret.ply", "not allowed")
+    # outside a safe script the host is not restricted
+    assert (tmp_path / "secret.ply").read_bytes()
+
+
+def test_command_line(files, tmp_path):
+    named, secret, out = files
+    script = tmp_path / "study.rqs"
+    script.write_text(
+        "set f [open [lindex $argv 0]]\n"
+        "set line [gets $f]\nclose $f\n"
+        "set o [open $rqs_output/copy.txt w]\nputs $o $line\nclose $o\n"
+        "puts \"copied: $line\"\n"
+        f"open {secret}\n")
+    r = subprocess.run([sys.executable, "-m", "rqs", "--safe", "--output", str(out),
+                        str(script), str(named)], capture_output=True, text=True,
+                       cwd=ROOT, timeout=120)
+    assert r.stdout == "copied: named line\n"
+    assert r.returncode == 1
+    assert "permission denied" in r.stderr and "secret.txt" in r.stderr
+    assert (out / "copy.txt").read_text() == "named line\n"
