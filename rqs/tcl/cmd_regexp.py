@@ -46,11 +46,14 @@ def _compile_from(opts, pattern):
 
 
 def _start_offset(opts, s):
+    """(offset, notbol): the -start offset clamped to the string, and whether
+    the match does not begin at the string's start (a -start past 0, as Tcl
+    decides before clamping: `regexp -start 2 {^$} {}` is 0)."""
     if opts["start"] is None:
-        return 0
+        return 0, False
     # for -start, "end" is the position after the last character
     k = to_index(opts["start"], len(s) + 1)
-    return min(max(k, 0), len(s))
+    return min(max(k, 0), len(s)), k > 0
 
 
 def cmd_regexp(interp, argv):
@@ -71,13 +74,13 @@ def cmd_regexp(interp, argv):
                        "TCL OPERATION REGEXP MIX_VAR_INLINE")
     indices = opts.get("indices", False)
     want_all = opts.get("all", False)
-    offset = _start_offset(opts, s)
+    offset, notbol = _start_offset(opts, s)
     count = 0
     results = []
     last = None
     nvalues = rx.groups + 1 if inline else len(names)
     while True:
-        m = rx.search_at(s, offset)
+        m = rx.search_at(s, offset, notbol)
         if m is None:
             break
         count += 1
@@ -165,7 +168,7 @@ def cmd_regsub(interp, argv):
     s = to_str(argv[i + 1])
     spec = to_str(argv[i + 2])
     want_all = opts.get("all", False)
-    offset = _start_offset(opts, s)
+    offset, notbol = _start_offset(opts, s)
     if pattern == "" and want_all and offset == 0 and "&" not in spec and "\\" not in spec:
         # Tcl's literal fast path: an empty pattern inserts before each character.
         result = "".join(spec + c for c in s)
@@ -176,7 +179,7 @@ def cmd_regsub(interp, argv):
         count = 0
         n = len(s)
         while offset <= n:
-            m = rx.search_at(s, offset)
+            m = rx.search_at(s, offset, notbol)
             if m is None:
                 break
             count += 1

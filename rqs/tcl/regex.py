@@ -23,15 +23,22 @@ equivalent Python pattern:
   `(?bceimnpqstwx)` at the start.
 
 What cannot be translated (docs/tcl-library.md) raises TclError: basic REs
-(`(?b)`), multi-character collating elements.  Matching itself is Python's
-leftmost-first backtracking, so where Tcl's POSIX leftmost-longest rule picks a
-different alternative (`a|ab` on "ab") the result differs.
+(`(?b)`), multi-character collating elements.  The results are those of
+Python's leftmost-first matching (where Tcl's POSIX leftmost-longest rule picks
+a different alternative, `a|ab` on "ab", the overall extent is corrected, the
+submatches may differ), but patterns without back-references, lookahead or word
+constraints are matched by RE2 in linear time first (regex_engine: `(a*)*b` on
+a long run of a's answers at once instead of backtracking for ever); the rest
+run under a time limit that becomes a Tcl error.
 """
 
 import re
 import unicodedata
 
+from rqs.tcl import regex_engine
 from rqs.tcl.errors import TclError
+from rqs.tcl.regex_engine import (ANCHOR_BOTH, GROUPS_LIMIT_S, Expired, backtrack_limit,
+                                   time_limit)
 
 _cache = {}
 
@@ -58,8 +65,11 @@ def _class_predicate(name):
     }[name]
 
 
-def _class_set(name):
-    """The body of a Python character class for a POSIX class (BMP, as Tcl 8.6)."""
+def _class_set(name, re2=False):
+    """The body of a Python character class for a POSIX class (BMP, as Tcl 8.6);
+    `re2`: spelled for RE2, whose \\d and \\s are ASCII only."""
+    if re2 and name in ("digit", "space"):
+        return _shorthand_body(name[0])
     body = _class_sets.get(name)
     if body is not None:
         return body
@@ -95,6 +105,33 @@ def _class_set(name):
     return body
 
 
+_shorthands = {}
+
+
+def _shorthand_body(letter):
+    """Python's Unicode meaning of \\d, \\s or \\w as an explicit class body for RE2
+    (whose shorthands are ASCII), so both engines match the same characters."""
+    body = _shorthands.get(letter)
+    if body is None:
+        import numpy as np
+        codes = np.arange(0x110000, dtype="<u4")
+        every = np.concatenate((codes[:0xD800], codes[0xE000:])).tobytes().decode("utf-32-le")
+        parts = []
+        for run in re.finditer("\\" + letter + "+", every):   # Python's own answer
+            a, b = run.span()
+            for lo, hi in ((a, min(b, 0xD800)), (max(a, 0xD800), b)):   # around surrogates
+                if lo < hi:
+                    lo, hi = ord(every[lo]), ord(every[hi - 1])
+                    parts.append("\\x{%x}" % lo if lo == hi else "\\x{%x}-\\x{%x}" % (lo, hi))
+        body = _shorthands[letter] = "".join(parts)
+    return body
+
+
+class _NotRegular(Exception):
+    """The pattern needs the backtracking engine (back-references, lookahead,
+    word constraints): RE2 cannot take it."""
+
+
 def _class_char(c):
     """A character escaped for use inside a Python character class."""
     if c in "\\]^-[":
@@ -125,13 +162,15 @@ def _bad(what):
 _ESCAPE_CHARS = {"a": "\a", "b": "\b", "B": "\\", "e": "\x1b", "f": "\f", "n": "\n",
                  "r": "\r", "t": "\t", "v": "\v"}
 _HEX = "0123456789abcdefABCDEF"
+_NOTHING = {False: "(?!)", True: r"[^\x00-\x{10ffff}]"}    # a class no character is in
 
 
 class _Translator:
     """One pass over an ARE producing Python syntax and `-about` facts."""
 
-    def __init__(self, pattern, expanded, linestop, lineanchor, notbol=False):
+    def __init__(self, pattern, expanded, linestop, lineanchor, notbol=False, re2=False):
         self.notbol = notbol
+        self.re2 = re2              # RE2 syntax (regex_engine); raises _NotRegular
         self.uses_context = False   # constraints that look at the preceding text
         self.end_sensitive = False  # constraints that look at the following text
         self.alternation = False
@@ -145,6 +184,21 @@ class _Translator:
         self.closed = 0
         self.about = set()
         self.first_quantifier = None
+
+    def _literal(self, ch):
+        if not self.re2:
+            return re.escape(ch)
+        return ch if ch.isascii() and ch.isalnum() else "\\x{%x}" % ord(ch)
+
+    def _shorthand(self, c):
+        """\\d \\s \\w \\D \\S \\W outside brackets."""
+        if not self.re2:
+            return "\\" + c
+        return ("[^" if c.isupper() else "[") + _shorthand_body(c.lower()) + "]"
+
+    def _needs_backtracking(self):
+        if self.re2:
+            raise _NotRegular()
 
     # -- escapes ------------------------------------------------------
     def _char_escape(self, c):
@@ -188,17 +242,19 @@ class _Translator:
         self.i += 1
         ch = self._char_escape(c)
         if ch is not None:
-            return re.escape(ch), True
+            return self._literal(ch), True
         if c in "dswDSW":
             self.about.update(("REG_UNONPOSIX", "REG_ULOCALE"))
-            return "\\" + c, True
+            return self._shorthand(c), True
+        if c in "mMyY":
+            self._needs_backtracking()
         if c in "mMyYAZ":
             self.uses_context = self.uses_context or c in "mMyYA"
             self.end_sensitive = True
             self.about.update(("REG_UNONPOSIX", "REG_ULOCALE") if c in "mMyY"
                               else ("REG_UNONPOSIX",))
             return {"m": r"\b(?=\w)", "M": r"\b(?<=\w)", "y": r"\b", "Y": r"\B",
-                    "A": r"\A", "Z": r"\Z"}[c], False
+                    "A": r"\A", "Z": r"\z" if self.re2 else r"\Z"}[c], False
         if c.isdigit():
             j = self.i
             while j < self.n and p[j].isdigit():
@@ -206,7 +262,7 @@ class _Translator:
             digits = c + p[self.i:j]
             if len(digits) > 1 and int(digits) > self.closed and all(d in "01234567" for d in digits):
                 self.i = j
-                return re.escape(chr(int(digits, 8) & 0xFFFF)), True
+                return self._literal(chr(int(digits, 8) & 0xFFFF)), True
             if len(digits) > 1 and int(digits) > self.closed:
                 digits = c
                 j = self.i
@@ -215,10 +271,11 @@ class _Translator:
             if number == 0 or number > self.closed:
                 raise _bad("invalid backreference number")
             self.about.update(("REG_UBACKREF", "REG_UNONPOSIX"))
+            self._needs_backtracking()
             return "(?:\\%d)" % number, True
         if c.isalnum():
             raise _bad("invalid escape \\ sequence")
-        return re.escape(c), True
+        return self._literal(c), True
 
     # -- brackets -----------------------------------------------------
     def _bracket(self):
@@ -227,6 +284,7 @@ class _Translator:
         if p.startswith("[:<:]]", self.i) or p.startswith("[:>:]]", self.i):
             kind = p[self.i + 2]
             self.i += 6
+            self._needs_backtracking()
             self.uses_context = self.end_sensitive = True
             self.about.update(("REG_UNONPOSIX", "REG_ULOCALE"))
             return (r"\b(?=\w)" if kind == "<" else r"\b(?<=\w)"), False
@@ -257,7 +315,7 @@ class _Translator:
                     if name not in _CLASS_NAMES:
                         raise _bad("invalid character class")
                     self.about.add("REG_ULOCALE")
-                    parts.append(_class_set(name))
+                    parts.append(_class_set(name, self.re2))
                     prev_char = None
                     continue
                 start_char = _collating_element(name)
@@ -269,7 +327,7 @@ class _Translator:
                 self.i += 1
                 if e in "dsw":
                     self.about.update(("REG_UNONPOSIX", "REG_ULOCALE"))
-                    parts.append("\\" + e)
+                    parts.append(_shorthand_body(e) if self.re2 else "\\" + e)
                     prev_char = None
                     continue
                 if e in "DSW":
@@ -321,7 +379,7 @@ class _Translator:
         if negate and self.linestop:
             parts.append("\\n")
         if not parts:
-            return ("(?s:.)" if negate else "(?!)"), True
+            return ("(?s:.)" if negate else _NOTHING[self.re2]), True
         return "[" + ("^" if negate else "") + "".join(parts) + "]", True
 
     # -- the main loop ------------------------------------------------
@@ -370,6 +428,7 @@ class _Translator:
                     out.append("(?:")
                     self.about.add("REG_UNONPOSIX")
                 elif p.startswith("?=", self.i) or p.startswith("?!", self.i):
+                    self._needs_backtracking()
                     self.uses_context = self.end_sensitive = True
                     out.append("(" + p[self.i:self.i + 2])
                     self.i += 2
@@ -420,17 +479,19 @@ class _Translator:
             elif c == "^":
                 if self.notbol:
                     out.append(r"(?<=\n)" if self.lineanchor else "(?!)")
+                elif self.re2:      # RE2 sees the whole text: \A is its start only
+                    out.append("(?m:^)" if self.lineanchor else r"\A")
                 else:
                     out.append("(?m:^)" if self.lineanchor else r"(?<![\s\S])")
                 atom = False
                 branch_empty = False
             elif c == "$":
                 self.end_sensitive = True
-                out.append("(?m:$)" if self.lineanchor else r"\Z")
+                out.append("(?m:$)" if self.lineanchor else (r"\z" if self.re2 else r"\Z"))
                 atom = False
                 branch_empty = False
             else:
-                out.append(re.escape(c))
+                out.append(self._literal(c))
                 atom = True
                 branch_empty = False
         if stack:
@@ -485,11 +546,16 @@ class Match:
 
     __slots__ = ("spans", "text", "ngroups")
 
-    def __init__(self, m, offset, text):
-        self.ngroups = m.re.groups
-        self.spans = [(a + offset, b + offset) if a >= 0 else (-1, -1)
-                      for a, b in (m.span(g) for g in range(self.ngroups + 1))]
+    def __init__(self, spans, text):
+        self.ngroups = len(spans) - 1
+        self.spans = spans
         self.text = text
+
+    @classmethod
+    def of(cls, m, offset, text):
+        """The Match of a Python `re` match found in text[offset:]."""
+        return cls([(a + offset, b + offset) if a >= 0 else (-1, -1)
+                    for a, b in (m.span(g) for g in range(m.re.groups + 1))], text)
 
     def span(self, g=0):
         return self.spans[g]
@@ -507,7 +573,8 @@ class Match:
 
 class CompiledRegex:
     """A translated Tcl regular expression: `rx` (Python pattern), `groups`,
-    `about` (the -about flag names, in Tcl's order).
+    `about` (the -about flag names, in Tcl's order), and `re2`, the same
+    pattern for the linear-time engine where it can take it (regex_engine).
 
     Tcl matches from a start offset on the *substring* there (as if the
     string began at the offset, with ^ not matching unless -lineanchor sees a
@@ -515,25 +582,48 @@ class CompiledRegex:
     looks at the preceding text (\\A, \\m, \\y, lookahead...); such patterns
     are matched on the substring with a variant compiled for that case."""
 
-    __slots__ = ("rx", "groups", "about", "notbol_rx", "prefer")
+    __slots__ = ("rx", "groups", "about", "notbol_rx", "prefer", "re2", "make_notbol")
 
-    def __init__(self, rx, groups, about, notbol_rx, prefer=None):
+    def __init__(self, rx, groups, about, notbol_rx, prefer=None, re2=None, make_notbol=None):
         self.rx = rx
         self.groups = groups
         self.about = about
         self.notbol_rx = notbol_rx
         self.prefer = prefer
+        self.re2 = re2
+        self.make_notbol = make_notbol      # compiles the not-at-beginning variant
 
-    def search_at(self, s, offset=0):
-        """The first match at or after `offset`, as a Match, or None."""
-        if offset == 0 or self.notbol_rx is None:
-            m = self.rx.search(s, offset)
-            if m is not None and self.prefer is not None:
-                m = self._posix_extent(s, m)
-            return Match(m, 0, s) if m else None
-        sub = s[offset:]
-        m = self.notbol_rx.search(sub)
-        return Match(m, offset, s) if m else None
+    def search_at(self, s, offset=0, notbol=None):
+        """The first match at or after `offset`, as a Match, or None.  `notbol`:
+        the text does not begin at its start (Tcl's -start past the end of "")."""
+        if notbol and offset == 0:
+            if self.notbol_rx is None:
+                self.notbol_rx = self.make_notbol()
+            with backtrack_limit():
+                m = self.notbol_rx.search(s)
+            return Match.of(m, 0, s) if m else None
+        if self.re2 is not None and (offset == 0 or self.notbol_rx is None):
+            try:
+                spans = self.re2.spans(s, offset)
+            except UnicodeEncodeError:      # a lone surrogate: only `re` takes it
+                pass
+            else:
+                return self._refine(s, spans) if spans else None
+        with backtrack_limit():
+            if offset == 0 or self.notbol_rx is None:
+                m = self.rx.search(s, offset)
+                if m is not None and self.prefer is not None:
+                    m = self._posix_extent(s, m)
+                return Match.of(m, 0, s) if m else None
+            sub = s[offset:]
+            m = self.notbol_rx.search(sub)
+            return Match.of(m, offset, s) if m else None
+
+    def _ends(self, s, start, end):
+        """The candidate ends of Tcl's extent, best first (see _posix_extent)."""
+        if self.prefer == "longest":
+            return range(min(len(s), end + _LONGEST_WINDOW), end, -1)
+        return range(start, end)
 
     def _posix_extent(self, s, m):
         """Tcl's rule for the match's extent at its start: the longest match
@@ -541,20 +631,53 @@ class CompiledRegex:
         quantifier is non-greedy).  Only used for REs with no constraint on
         the following text, so fullmatch up to a chosen end is exact."""
         start, end = m.span()
-        if self.prefer == "longest":
-            for e in range(min(len(s), end + _LONGEST_WINDOW), end, -1):
-                mm = self.rx.fullmatch(s, start, e)
-                if mm is not None:
-                    return mm
-        else:
-            for e in range(start, end):
-                mm = self.rx.fullmatch(s, start, e)
-                if mm is not None:
-                    return mm
+        for e in self._ends(s, start, end):
+            mm = self.rx.fullmatch(s, start, e)
+            if mm is not None:
+                return mm
         return m
 
+    def _refine(self, s, spans, posix=True):
+        """The Match for the match RE2 found: RE2 says where a match starts (and
+        whether there is one at all, in linear time); Python's re, anchored there,
+        gives the match it would have found itself, which the engines' handling
+        of empty loop iterations can make differ (`(\\W*|\\w)+` on "\\tb").
+        Should that take over GROUPS_LIMIT_S, RE2's own answer stands."""
+        start = spans[0][0]
+        m = _limited(lambda: self.rx.match(s, start))
+        if m is not None:
+            spans = Match.of(m, 0, s).spans
+        if posix and self.prefer is not None:
+            for e in self._ends(s, start, spans[0][1]):
+                better = self.re2.spans(s, start, e, ANCHOR_BOTH)
+                if better is not None:
+                    # no constraint on what follows: fullmatch up to e is exact
+                    m = _limited(lambda: self.rx.fullmatch(s, start, e))
+                    spans = Match.of(m, 0, s).spans if m is not None else better
+                    break
+        return Match(spans, s)
+
     def search(self, s, pos=0):
-        return self.rx.search(s, pos)
+        """The first (leftmost-first) match at or after `pos`, or None."""
+        if self.re2 is not None:
+            try:
+                spans = self.re2.spans(s, pos)
+            except UnicodeEncodeError:
+                pass
+            else:
+                return self._refine(s, spans, posix=False) if spans else None
+        with backtrack_limit():
+            m = self.rx.search(s, pos)
+        return Match.of(m, 0, s) if m else None
+
+
+def _limited(match):
+    """match() under GROUPS_LIMIT_S; None if it ran out."""
+    try:
+        with time_limit(GROUPS_LIMIT_S):
+            return match()
+    except Expired:
+        return None
 
 
 # How far past Python's match a longer POSIX match is looked for.
@@ -632,8 +755,24 @@ def compile_regex(pattern, nocase=False, expanded=False, linestop=False, lineanc
         raise _bad("regular expression too big") from None
     if rx.search("") is not None:
         about.add("REG_UEMPTYMATCH")
+    linear = None
+    if not literal and notbol_source is None and regex_engine.available():
+        try:
+            re2_source = _Translator(body, expanded, linestop, lineanchor, re2=True).translate()
+        except _NotRegular:
+            pass
+        else:
+            linear = regex_engine.compile_re2(re2_source, nocase)
+    elif literal:
+        linear = regex_engine.compile_re2(source, nocase)
+    def make_notbol():
+        if literal:
+            return rx
+        return re.compile(_Translator(body, expanded, linestop, lineanchor,
+                                      notbol=True).translate(), flags)
+
     compiled = CompiledRegex(rx, groups, [a for a in _ABOUT_ORDER if a in about], notbol_rx,
-                             prefer)
+                             prefer, linear, make_notbol)
     if len(_cache) > 500:
         _cache.clear()
     _cache[key] = compiled
