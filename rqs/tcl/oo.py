@@ -116,7 +116,7 @@ class Method:
 
 def is_public_name(name):
     """Methods whose name starts with a lowercase letter are exported."""
-    return bool(name) and name[0].islower()
+    return bool(name) and "a" <= name[0] <= "z"
 
 
 class Object:
