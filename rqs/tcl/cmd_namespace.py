@@ -3,7 +3,7 @@
 from rqs.tcl.cmdargs import make_ensemble, wrong_args
 from rqs.tcl.ensemble import ns_ensemble
 from rqs.tcl.errors import TclError
-from rqs.tcl.state import Frame
+from rqs.tcl.state import Frame, Var
 from rqs.tcl.strmatch import string_match
 from rqs.tcl.values import concat, join_list, make_list, to_list, to_str
 
@@ -300,7 +300,13 @@ def _ns_upvar(interp, a):
     for i in range(2, len(a), 2):
         other = to_str(a[i])
         local = to_str(a[i + 1])
-        cell = interp.find_var(Frame(ns.vars, ns, 0, None, False), other, True)
+        if "::" in other:
+            cell = interp.find_var(Frame(ns.vars, ns, 0, None, False), other, True)
+        else:       # the variable of that namespace, created there (no global fallback)
+            cell = ns.vars.get(other)
+            if cell is None:
+                cell = ns.vars[other] = Var()
+                cell.ns = ns
         f.vars[local] = cell
     return ""
 

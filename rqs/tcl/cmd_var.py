@@ -95,9 +95,15 @@ def _link(interp, frame, local, cell, what):
     old = d.get(local)
     if old is cell:
         return
-    if old is not None and frame.is_proc and old.defined():
+    if old is not None and frame.is_proc and old.defined() and not _is_link(old):
         raise TclError(f'variable "{local}" already exists', "TCL UPVAR EXISTS")
     _bind(frame, local, cell, old)
+
+
+def _is_link(cell):
+    """Whether a proc's variable cell came from upvar/global/variable (a
+    link may be re-pointed, a variable of the proc may not)."""
+    return cell.links > 0 or cell.__class__ is ElemVar
 
 
 def _bind(frame, local, cell, old):
@@ -156,14 +162,15 @@ def cmd_upvar(interp, argv):
     args = argv[1:]
     if len(args) < 2:
         raise wrong_args("upvar ?level? otherVar localVar ?otherVar localVar ...?")
-    s = to_str(args[0])
-    if s.isdigit() or s.startswith("#"):
-        target = interp.level_frame(s)
+    # Tcl's rule: an odd number of words starts with the level
+    if len(args) % 2:
+        spec = to_str(args[0])
+        if not (spec.startswith("#") or spec.lstrip("-").isdigit()) and interp.frame.level == 0:
+            spec = "1"      # (tclsh reports the default level it tried first)
+        target = interp.level_frame(spec)
         args = args[1:]
     else:
         target = interp.level_frame("1")
-    if not args or len(args) % 2:
-        raise wrong_args("upvar ?level? otherVar localVar ?otherVar localVar ...?")
     f = interp.frame
     for i in range(0, len(args), 2):
         other = to_str(args[i])
@@ -175,11 +182,17 @@ def cmd_upvar(interp, argv):
                 raise TclError(f'bad variable name "{other}": upvar won\'t create a scalar '
                                f'variable that looks like an array element',
                                "TCL UPVAR LOCAL_ELEMENT")
+            if base.arr is None:
+                base.arr = {}       # a link to an element makes the array (as Tcl)
             cell = ElemVar(base, idx)
         else:
             cell = interp.find_var(target, other, True)
-        if target is f and local == other and "::" not in other:
+        if (target is f and local == other and "::" not in other) or (
+                f.is_proc and target is f and f.vars.get(local) is cell):
             raise TclError("can't upvar from variable to itself", "TCL UPVAR SELF")
+        if not f.is_proc and target.is_proc and cell.ns is None and "::" not in other:
+            raise TclError(f'bad variable name "{local}": can\'t create namespace variable '
+                           "that refers to procedure variable", "TCL UPVAR INVERTED")
         if "(" in local and local.endswith(")"):
             raise TclError(f"bad variable name \"{local}\": can't create a scalar variable "
                            f"that looks like an array element", "TCL UPVAR LOCAL_ELEMENT")
@@ -194,7 +207,10 @@ def cmd_upvar(interp, argv):
         d = f.vars
         old = d.get(local)
         if old is not None and old is not cell:
-            if f.is_proc and old.defined():
+            if old.traced:
+                raise TclError(f'variable "{local}" has traces: can\'t use for upvar',
+                               "TCL UPVAR TRACED")
+            if f.is_proc and old.defined() and not _is_link(old):
                 raise TclError(f'variable "{local}" already exists', "TCL UPVAR EXISTS")
         _bind(f, local, cell, old)
     return ""

@@ -21,7 +21,7 @@ import rqs.tcl.errorstack as errorstack
 from rqs.tcl.errors import TCL_ERROR, TclBreak, TclContinue, TclError
 from rqs.tcl.execute import (BREAK, CONTINUE, RETURN, Sig, command_exception, log_error,
                              signal_exception)
-from rqs.tcl.state import EnvArray, Frame, Namespace, Command, Var, split_var
+from rqs.tcl.state import ElemVar, EnvArray, Frame, Namespace, Command, Var, split_var
 from rqs.tcl.trace import namespace_deleted, var_unset
 from rqs.tcl.values import (TclDict, TclList, join_list, to_dict, to_list, to_str, make_list)
 
@@ -106,7 +106,11 @@ class Interp:
         return head, name[k + 2:]
 
     def delete_namespace(self, ns):
-        """Delete namespace `ns` with its children, commands and variables."""
+        """Delete namespace `ns` with its children, commands and variables
+        (deleting one already being deleted, from a delete trace, does nothing)."""
+        if ns.deleted:
+            return
+        ns.deleted = True
         hook = ns.ondelete
         if hook is not None:
             ns.ondelete = None
@@ -559,7 +563,7 @@ class Interp:
             c.value = value
             return value
         c = self.find_var(frame, name, True)
-        if c.value is not None:
+        if c.value is not None or c.__class__ is ElemVar:   # (a link to an element)
             raise TclError(f'can\'t set "{name}({index})": variable isn\'t array',
                            "TCL LOOKUP VARNAME")
         if c.arr is None:
@@ -587,8 +591,8 @@ class Interp:
             if frame.is_proc:
                 # a link to a namespace variable stays (Tcl keeps it); the
                 # undefined variable goes when the proc returns (drop_links)
-                if d.get(name) is c and c.ns is None:
-                    del d[name]
+                if d.get(name) is c and c.ns is None and not c.links:
+                    del d[name]     # (an upvar link stays too: setting it sets the target)
             elif c.ns is not None and c.ns.vars.get(name) is c:
                 del c.ns.vars[name]
             if c.traced:
