@@ -10,7 +10,7 @@ Scripts live in tests/tcl_scripts/<area>/*.tcl.  A test module does
 
 rqs runs in-process by default (fast: a fresh Interp per script, with the
 shell's batch semantics: uncaught error -> ::errorInfo on stderr, status 1;
-`exit N` -> status N).  Set RQS_DIFF_SUBPROCESS=1 to run `python3 -m rqs
+`exit N` -> status N).  Set RQS_DIFF_SUBPROCESS=1 to run `python3 -P -m rqs
 SCRIPT` instead.  Both run with the script's directory as working directory
 and the script named by its file name, so traces agree.
 """
@@ -43,7 +43,7 @@ def run_rqs_subprocess(path):
     env = dict(os.environ)
     src = str(Path(__file__).resolve().parent.parent)
     env["PYTHONPATH"] = src + os.pathsep + env.get("PYTHONPATH", "")
-    p = subprocess.run([sys.executable, "-m", "rqs", path.name], cwd=path.parent,
+    p = subprocess.run([sys.executable, "-P", "-m", "rqs", path.name], cwd=path.parent,
                        capture_output=True, timeout=TIMEOUT, env=env)
     return p.stdout.decode("utf-8", "replace"), p.stderr.decode("utf-8", "replace"), p.returncode
 

@@ -154,3 +154,53 @@ def test_a_successful_write_replaces_the_file_and_leaves_no_temporary(tmp_path):
     for name in WRITERS:
         assert (tmp_path / name).read_bytes() != OLD, name
     assert sorted(os.listdir(tmp_path)) == sorted(WRITERS)
+
+
+# Module loading runs only what the user named (issue 18): a bare name is a
+# built-in or a file in an absolute RQS_MODULE_PATH directory, never the cwd.
+EVIL = 'open("EXECUTED", "w").write(__name__)\ndef install(interp):\n    pass\n'
+
+
+def _plant(directory):
+    for name in ("numpy.py", "gsap.py", "plugin.py", "scipy.py"):
+        (directory / name).write_text(EVIL)
+
+
+def test_python_m_rqs_never_imports_from_the_current_directory(tmp_path):
+    _plant(tmp_path)
+    env = dict(os.environ, PYTHONPATH=str(ROOT))
+    env.pop("RQS_MODULE_PATH", None)
+    script = ("load_module march; fsphere -radius 1 -world {-1 -1 -1} {1 1 1}\n"
+              "puts [volume float 6 6 6 -function sph0]\n")
+    p = subprocess.run([sys.executable, "-m", "rqs"], input=script, text=True,
+                       capture_output=True, cwd=tmp_path, env=env, timeout=60)
+    assert (p.returncode, p.stdout) == (0, "vol0\n"), p.stderr
+    assert not (tmp_path / "EXECUTED").exists()
+
+
+@pytest.mark.parametrize("name", ["gsap.py", "plugin", "plugin.py", "numpy.py"])
+def test_a_bare_name_is_not_looked_up_in_the_current_directory(tmp_path, monkeypatch, name):
+    from rqs.shell import make_interp
+    from rqs.tcl.errors import TclError
+    _plant(tmp_path)
+    monkeypatch.chdir(tmp_path)
+    monkeypatch.setenv("RQS_MODULE_PATH", os.pathsep.join([".", "", "relative/dir"]))
+    interp = make_interp("rqs", [])
+    with pytest.raises(TclError, match="not found on RQS_MODULE_PATH.*relative RQS_MODULE_PATH "
+                                       "entries are ignored: ., relative/dir"):
+        interp.eval(f"load_module {name}")
+    assert not (tmp_path / "EXECUTED").exists()
+    assert interp.eval("load_module ./plugin.py") == "module0"      # a path: what was named
+    assert (tmp_path / "EXECUTED").exists()
+
+
+def test_an_absolute_module_path_directory_is_searched(tmp_path, monkeypatch):
+    from rqs.shell import make_interp
+    (tmp_path / "lib").mkdir()
+    _plant(tmp_path / "lib")
+    monkeypatch.chdir(tmp_path)
+    monkeypatch.setenv("RQS_MODULE_PATH", str(tmp_path / "lib"))
+    interp = make_interp("rqs", [])
+    assert interp.eval("load_module plugin") == "module0"
+    assert interp.eval("load_module gsap") == "module1"        # the built-in wins its name
+    assert interp.eval("info commands gsap") == "gsap"

@@ -7,9 +7,14 @@ unload_module removes exactly those.  FILE may be
 
   - a built-in name: `march`, or the dissertation's spelling `march.so`
     (init `InstallMarch`), or `rqs.so` (init `InstallRQS`, all metrics);
-  - a file name found in one of the directories of RQS_MODULE_PATH
-    (colon-separated, the role LD_LIBRARY_PATH plays in Sec. 5.2.2);
-  - a path to a Python file.
+  - a bare file name found in one of the ABSOLUTE directories of
+    RQS_MODULE_PATH (colon-separated, the role LD_LIBRARY_PATH plays in
+    Sec. 5.2.2); relative entries are ignored, so what runs never depends on
+    the current directory;
+  - a path to a Python file (`./plugin.py`, `/opt/rqs/plugin.py`).
+
+Only what the user named runs: a bare name is never looked up in the
+current directory (a stray `gsap.py` there is not a module).
 """
 
 import importlib
@@ -55,7 +60,7 @@ def _builtin_name(filename):
     A path to one of the built-in plugin files counts too, so the same
     plugin is never loaded twice under two handles.
     """
-    if os.sep in filename:
+    if _is_path(filename):
         path = os.path.abspath(filename)
         stem = os.path.splitext(os.path.basename(path))[0]
         if os.path.dirname(path) == _BUILTIN_DIR and BUILTIN.get(stem, ((),))[0] == (stem,):
@@ -65,23 +70,37 @@ def _builtin_name(filename):
     return stem if stem in BUILTIN else None
 
 
+def _is_path(filename):
+    return os.sep in filename or (os.altsep is not None and os.altsep in filename)
+
+
 def _find_file(filename):
-    """The path of a plugin file: as given, or searched on RQS_MODULE_PATH."""
-    if os.sep in filename or os.path.isfile(filename):
+    """The path of a plugin file: a path as given, a bare name on RQS_MODULE_PATH."""
+    if _is_path(filename):
         if os.path.isfile(filename):
             return os.path.abspath(filename)
         raise TclError(f'couldn\'t load module "{filename}": no such file')
     candidates = [filename] if filename.endswith(".py") else [filename, filename + ".py"]
     if filename.endswith(".so"):
         candidates.append(filename[:-3] + ".py")
+    ignored = []
     for directory in os.environ.get("RQS_MODULE_PATH", "").split(os.pathsep):
+        if not directory:
+            continue
+        if not os.path.isabs(directory):
+            ignored.append(directory)
+            continue
         for name in candidates:
-            path = os.path.join(directory or ".", name)
-            if directory and os.path.isfile(path):
-                return os.path.abspath(path)
+            path = os.path.join(directory, name)
+            if os.path.isfile(path):
+                return path
+    note = ""
+    if ignored:
+        note = f"; relative RQS_MODULE_PATH entries are ignored: {', '.join(ignored)}"
+    hint = f"; a file here is loaded by its path: ./{filename}" if os.path.isfile(filename) else ""
     raise TclError(
         f'couldn\'t load module "{filename}": not a built-in module and not found '
-        f"on RQS_MODULE_PATH (built-ins: {', '.join(sorted(BUILTIN))})"
+        f"on RQS_MODULE_PATH (built-ins: {', '.join(sorted(BUILTIN))}){note}{hint}"
     )
 
 
