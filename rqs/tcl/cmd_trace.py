@@ -55,9 +55,9 @@ class CommandTraces:
         self._guarded(interp, [old, new], "rename")
 
     def deleted(self, interp, cmd):
+        cmd.traces = None           # once: a trace that deletes it again finds none
         if any("delete" in t[0] for t in self.traces):
             self._guarded(interp, [cmd.fullname(), ""], "delete")
-        cmd.traces = None
 
     def _guarded(self, interp, words, op):
         if self.active:

@@ -497,6 +497,7 @@ class Interp:
             if c is None and create:
                 c = ns.vars[tail] = Var()
                 c.ns = ns
+            self.qualified_access = (name, c)   # trace hook: the name1 traces report
             return c
         d = frame.vars
         c = d.get(name)

@@ -168,6 +168,9 @@ def access_name(rec, cell):
     for k, c in f.vars.items():
         if c is cell:
             return k
+    hint = getattr(rec.interp, "qualified_access", None)    # set by interp.find_var
+    if hint is not None and hint[1] is cell:
+        return hint[0]
     ns = cell.ns
     if ns is not None:
         for k, c in ns.vars.items():
