@@ -289,7 +289,9 @@ def run_in(parent, child, run):
         if rec.running == 0:
             rec.cancel = None
         if rec.deleted:
-            sys.setprofile(profile)
+            prec = record(parent)
+            # a deleted caller that is still running fails its next command too
+            sys.setprofile(_deleted_guard if prec.deleted and prec.running else profile)
     if child is parent:
         return r
     return _transfer(parent, child, r)
@@ -297,7 +299,14 @@ def run_in(parent, child, run):
 
 def child_eval(parent, child, script):
     """`interp eval`: evaluate script in child at its current level."""
-    return run_in(parent, child, lambda: child.eval_unit(script, child.frame))
+    def run():
+        # Tcl counts the commands' nesting, not the script's: the top unit is level 0
+        child.depth -= 1
+        try:
+            return child.eval_unit(script, child.frame)
+        finally:
+            child.depth += 1
+    return run_in(parent, child, run)
 
 
 def invoke_hidden(parent, child, words):
