@@ -1020,8 +1020,6 @@ def cmd_next(interp, argv):
     f = method_frame(interp, "next")
     ctx, index = f.oo
     if index + 1 >= len(ctx.chain):
-        if ctx.special == "<destructor>":
-            return ""
         raise _next_error(ctx)
     return invoke(interp, ctx, index + 1, argv, 1)
 

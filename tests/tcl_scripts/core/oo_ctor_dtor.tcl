@@ -1,0 +1,11 @@
+oo::class create D { destructor { puts "D dtor: [catch {next} r]:$r" } }
+D create d
+d destroy
+oo::class create E { destructor { puts [self next]; puts [self method]; puts [self call] } }
+E create e
+e destroy
+oo::class create F { constructor {} { puts [self call]; puts [self method]; puts [self next] } }
+F new
+oo::class create G { superclass F; constructor {} { puts [self next]; next } }
+G new
+puts [info class call G <constructor>]
