@@ -744,9 +744,10 @@ def new_object(interp, cls, name=None, nsname=None, args=(), argv=None, skip=0):
     return obj
 
 
-def destroy(interp, obj, from_command=False, from_namespace=False):
+def destroy(interp, obj, from_command=False, from_namespace=False, report=True):
     """Destroy obj: its destructors, then (for a class) its instances and
-    subclasses, then its namespace and command."""
+    subclasses, then its namespace and command.  A destructor's error is
+    raised only for `$obj destroy` itself (report), as in tclsh."""
     if obj.destroyed or obj.destructing:
         return
     obj.destructing = True
@@ -767,11 +768,11 @@ def destroy(interp, obj, from_command=False, from_namespace=False):
         # newest first, then the instances, the newest first
         for user in reversed(list(obj.mixin_users)):
             if user.is_class() and obj in user.c_mixins:
-                destroy(interp, user)
+                destroy(interp, user, report=False)
         for sub in reversed(list(obj.subs)):
-            destroy(interp, sub)
+            destroy(interp, sub, report=False)
         for inst in reversed(list(obj.instances)):
-            destroy(interp, inst)
+            destroy(interp, inst, report=False)
         for user in list(obj.mixin_users):
             if obj in user.mixins:
                 user.mixins.remove(obj)
@@ -797,7 +798,7 @@ def destroy(interp, obj, from_command=False, from_namespace=False):
     if not from_command and not obj.cmd.deleted:
         obj.cmd.ondelete = None
         interp.delete_command(obj.cmd)
-    if err is not None and not from_command and not from_namespace:
+    if err is not None and report and not from_command and not from_namespace:
         raise err
 
 

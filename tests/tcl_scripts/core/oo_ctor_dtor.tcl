@@ -9,3 +9,15 @@ F new
 oo::class create G { superclass F; constructor {} { puts [self next]; next } }
 G new
 puts [info class call G <constructor>]
+oo::class create X { destructor { error boom } }
+X create x
+rename x ""
+puts "after rename"
+X create y
+namespace delete [info object namespace y]
+puts "after ns delete"
+X create z
+puts [catch {z destroy} r]:$r
+X create w
+X destroy
+puts "after class destroy"
