@@ -427,6 +427,11 @@ def create_alias(source, token, target, words):
     name = token if token.startswith("::") else "::" + token
     cmd = source.add_command(name, alias)   # replaces (and so deletes) a same-named alias
     alias.cmd = cmd
+    if record(target).deleted:
+        # the replaced command was the target interpreter's own
+        cmd.ondelete = None
+        source.delete_command(cmd)
+        raise TclError(f'cannot define or rename alias "{given}": interpreter deleted')
     while token in srec.aliases:
         # the token of a renamed alias is taken: Tcl makes this one unique
         token = "::" + token
