@@ -8,7 +8,7 @@ filter, variable) take `-append`, `-clear` and `-set`; a bare list is
 Tcl 8.6.13.
 """
 
-from rqs.tcl import oo
+from rqs.tcl import oo, oo_info
 from rqs.tcl.cmdargs import prefix_matches, wrong_args
 from rqs.tcl.errors import TclError
 from rqs.tcl.state import Frame
@@ -401,6 +401,7 @@ OBJDEFINE = {
 def install(interp):
     """All of TclOO: the object system (rqs.tcl.oo), then the definition commands."""
     oo.install(interp)
+    oo_info.install(interp)
     oo.get_oo(interp).define = define_script
     interp.add_command("::oo::define", cmd_define)
     interp.add_command("::oo::objdefine", cmd_objdefine)

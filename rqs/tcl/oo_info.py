@@ -165,11 +165,12 @@ def io_isa(interp, a):
     return int(o.isa(c))
 
 
-INFO_OBJECT = make_ensemble("info object", {
+_INFO_OBJECT = {
     "call": io_call, "class": io_class, "definition": io_definition, "filters": io_filters,
     "forward": io_forward, "isa": io_isa, "methods": io_methods, "methodtype": io_methodtype,
     "mixins": io_mixins, "namespace": io_namespace, "variables": io_variables,
-    "vars": io_vars}, skip=2)
+    "vars": io_vars}
+INFO_OBJECT = make_ensemble("info object", _INFO_OBJECT, skip=2)
 
 
 # ---------------------------------------------------------------- info class
@@ -243,12 +244,13 @@ def ic_call(interp, a):
     return "" if ctx is None else oo.render_chain(ctx)
 
 
-INFO_CLASS = make_ensemble("info class", {
+_INFO_CLASS = {
     "call": ic_call, "constructor": ic_constructor, "definition": ic_definition,
     "destructor": ic_destructor, "filters": ic_filters, "forward": ic_forward,
     "instances": ic_instances, "methods": ic_methods, "methodtype": ic_methodtype,
     "mixins": ic_mixins, "subclasses": ic_subclasses, "superclasses": ic_superclasses,
-    "variables": ic_variables}, skip=2)
+    "variables": ic_variables}
+INFO_CLASS = make_ensemble("info class", _INFO_CLASS, skip=2)
 
 
 def info_object(interp, a):
@@ -258,3 +260,11 @@ def info_object(interp, a):
 
 def info_class(interp, a):
     return INFO_CLASS(interp, ["info class"] + list(a))
+
+
+def install(interp):
+    """::oo::InfoObject and ::oo::InfoClass, the ensembles `info object`
+    and `info class` are in tclsh."""
+    interp.add_command("::oo::InfoObject",
+                       make_ensemble("::oo::InfoObject", _INFO_OBJECT, skip=2))
+    interp.add_command("::oo::InfoClass", make_ensemble("::oo::InfoClass", _INFO_CLASS, skip=2))
