@@ -272,6 +272,8 @@ class _ExprParser:
                     try:
                         complete, i = self.operand(lex, i)
                     except ParseError as e:
+                        if e.errorcode == "TCL LIMIT STACK":
+                            raise TclError(e.message, e.errorcode)
                         term = e.term
                         raise _Fail(e.message, "UNBALANCED" if e.incomplete else None,
                                     term, 1 if e.incomplete else 0)

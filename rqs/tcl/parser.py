@@ -124,10 +124,17 @@ def _is_name_char(c):
     return (48 <= o <= 57) or (65 <= o <= 90) or (97 <= o <= 122) or o == 95
 
 
+# Tcl refuses command substitutions nested deeper than 5/4 of its nesting
+# limit of 1000 ("too many nested compilations"); so does the parser, which
+# recurses once per level
+MAX_BRACKETS = 1250
+
+
 class _Parser:
     def __init__(self, src):
         self.s = src
         self.n = len(src)
+        self.depth = 0          # command substitutions open at this point
 
     # -- scripts ---------------------------------------------------------
     def script(self, i, nested):
@@ -322,12 +329,19 @@ class _Parser:
 
     def _bracket(self, i):
         """Index of the ']' closing the command substitution at s[i] == '['."""
+        self.depth += 1
         try:
+            if self.depth > MAX_BRACKETS:
+                e = ParseError("too many nested compilations (infinite loop?)", i)
+                e.errorcode = "TCL LIMIT STACK"
+                raise e
             _, j = self.script(i + 1, True)
         except ParseError as e:
             if e.message == "missing close-bracket" and e.pos >= self.n:
                 e.pos = i
             raise
+        finally:
+            self.depth -= 1
         return j
 
     def _var(self, i):
