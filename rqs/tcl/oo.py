@@ -440,7 +440,18 @@ def _run(interp, ctx, index, m, argv, skip):
 
 
 def call_usage(argv, skip):
+    """The words that called a method, as tclsh's wrong # args message shows
+    them (not quoted)."""
     return " ".join(to_str(a) for a in argv[:skip])
+
+
+def method_usage(proc, argv, skip):
+    parts = [call_usage(argv, skip)]
+    for nm, d in proc.fixed:
+        parts.append(nm if d is None else f"?{nm}?")
+    if proc.has_args:
+        parts.append("?arg ...?")
+    return " ".join(parts)
 
 
 def _trace_line(ctx, m):
@@ -467,7 +478,9 @@ def run_body_method(interp, ctx, index, m, argv, skip):
         else:
             vars_ = {nm: Var(v) for nm, v in zip(names, argv[skip:])}
     else:
-        vars_ = proc.bind([call_usage(argv, skip)] + list(argv[skip:]))
+        if n < proc.nreq or (n > len(proc.fixed) and not proc.has_args):
+            raise wrong_args(method_usage(proc, argv, skip))
+        vars_ = proc.bind([None] + list(argv[skip:]))
     obj = ctx.obj
     frame = MethodFrame(vars_, obj.ns, caller.level + 1, caller, True, argv, proc)
     frame.oo = (ctx, index)
@@ -1055,10 +1068,8 @@ def cmd_copy(interp, argv):
     oo = get_oo(interp)
     # a copy runs no constructor: make it bare, then copy the definitions
     dst = new_object(interp, None, name, nsname)
-    if src.is_class() and not dst.is_class():
-        dst.__class__ = Class
-        Class.__init__(dst, oo, src.cls, dst.ns)
-        dst.cmd = interp.lookup_command(name or dst.ns.name)
+    if src.is_class():
+        make_class(dst)
     dst.cls = src.cls
     src.cls.instances[dst] = None
     for nm in src.methods.names():
@@ -1069,6 +1080,8 @@ def cmd_copy(interp, argv):
     dst.filters = list(src.filters)
     dst.variables = list(src.variables)
     if src.is_class():
+        for s in dst.supers:
+            s.subs.remove(dst)
         dst.supers = list(src.supers)
         for s in dst.supers:
             s.subs.append(dst)

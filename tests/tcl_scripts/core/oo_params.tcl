@@ -9,3 +9,4 @@ oo::define C method d {{a 1} b} { list $a $b }
 puts [catch {c d} r]:$r
 puts [catch {c d 5} r]:$r
 puts [c d 5 6]
+oo::class create C { method m {x} {} }; C create "a b"; puts [catch {"a b" m} r]:$r; puts [catch {"a b"} r]:$r; puts [catch {"a b" destroy 1} r]:$r
