@@ -62,3 +62,11 @@ Cl create c1
 c1 fill
 oo::copy c1 c2
 puts [c2 dump]
+oo::class create A { method m {} { return A } }
+oo::class create B { superclass A; method m {} { return B[next] } }
+oo::copy B B2
+puts [[B2 new] m]
+puts [info class subclasses A]:[info class subclasses oo::object]
+puts [info object class B2]:[info class superclasses B2]
+B destroy
+puts [[B2 new] m]
