@@ -4,8 +4,9 @@ source expr exit (cf. tclProc.c, tclBasic.c).
 
 
 import codecs
+import errno
 
-from rqs.tcl.channels import python_codec, system_encoding
+from rqs.tcl.channels import posix_errorcode, posix_message, python_codec, system_encoding
 from rqs.tcl.cmdargs import get_index, wrong_args
 from rqs.tcl.compile import Unit
 from rqs.tcl.errors import TclControl, TclError, TclExit
@@ -14,7 +15,7 @@ from rqs.tcl.levels import get_frame
 from rqs.tcl.execute import BREAK, CONTINUE, RETURN, Sig, complete_return
 from rqs.tcl.parser import VarRef, _Parser
 from rqs.tcl.state import Frame, Var, new_frame, new_var
-from rqs.tcl.values import TclList, backslash_seq, concat, to_int, to_list, to_str
+from rqs.tcl.values import TclList, backslash_seq, concat, join_list, to_int, to_list, to_str
 
 
 def cmd_uplevel(interp, argv):
@@ -126,6 +127,11 @@ def source_file(interp, path, encoding=None):
     except PermissionError:
         raise TclError(f'couldn\'t read file "{path}": permission denied',
                        "POSIX EACCES {permission denied}")
+    except (OSError, ValueError) as e:  # ValueError: a NUL in the name
+        if not isinstance(e, OSError):
+            e = OSError(errno.EINVAL, "invalid argument")
+        raise TclError(f'couldn\'t read file "{path}": {posix_message(e)}',
+                       posix_errorcode(e)) from None
     k = text.find("\x1a")
     if k >= 0:
         text = text[:k]
@@ -193,7 +199,7 @@ class Proc:
         self.simple_names = tuple(nm for nm, _ in params) if simple else None
 
     def usage(self, argv0):
-        parts = [argv0]
+        parts = [join_list([argv0])]        # quoted as a list element, as Tcl does
         for nm, d in self.fixed:
             parts.append(nm if d is None else f"?{nm}?")
         if self.has_args:
@@ -358,13 +364,21 @@ def cmd_apply(interp, argv):
     if len(parts) not in (2, 3):
         raise TclError(f"can't interpret \"{to_str(lam)}\" as a lambda expression",
                        "TCL VALUE LAMBDA")
-    params = _parse_params(parts[0])
+    try:
+        params = _parse_params(parts[0])
+    except TclError as e:
+        e.errorinfo = f'{e.message}\n    (parsing lambda expression "{to_str(lam)}")'
+        e.logged = False
+        raise
     ns = interp.global_ns
     if len(parts) == 3:
         nsname = to_str(parts[2])
         if not nsname.startswith("::"):
             nsname = "::" + nsname
-        ns = interp.find_namespace(nsname, interp.global_ns, create=True)
+        ns = interp.find_namespace(nsname, interp.global_ns)
+        if ns is None:
+            raise TclError(f'namespace "{nsname}" not found',
+                           join_list(["TCL", "LOOKUP", "NAMESPACE", nsname]))
     proc = Proc(interp, "lambda", params, to_str(parts[1]), ns)
     return _apply_call(interp, proc, argv, lam)
 
