@@ -303,24 +303,47 @@ ptrdiff_t face_quads(const void *keys, int wide, ptrdiff_t nkeys, ptrdiff_t pz, 
     return error ? -1 : n;
 }
 
-/* Voxel (x, y, z) and direction d of a face key on a padded grid of rows px, layers py px. */
-static inline void key_voxel(int64_t key, ptrdiff_t py, ptrdiff_t px, ptrdiff_t xyz[3], int *d)
+/* (x, y, z) of ascending flat indices on a grid of rows nx, layers ny nx, without a
+ * division each: the row is advanced as the indices grow (sorted keys, sorted corners). */
+typedef struct {
+    ptrdiff_t nx, ny, row_base, y, z;
+} Walker;
+
+static inline void walk_to(Walker *w, int64_t index, ptrdiff_t xyz[3])
+{
+    if (index < w->row_base || index >= w->row_base + 64 * w->nx) {     /* a jump: divide */
+        ptrdiff_t row = (ptrdiff_t)(index / w->nx);
+        w->row_base = row * w->nx;
+        w->y = row % w->ny;
+        w->z = row / w->ny;
+    }
+    while (index >= w->row_base + w->nx) {
+        w->row_base += w->nx;
+        if (++w->y == w->ny)
+            w->y = 0, w->z++;
+    }
+    xyz[0] = (ptrdiff_t)(index - w->row_base);
+    xyz[1] = w->y;
+    xyz[2] = w->z;
+}
+
+/* Voxel (x, y, z) and direction d of the next face key (keys ascending). */
+static inline void key_voxel(Walker *w, int64_t key, ptrdiff_t xyz[3], int *d)
 {
     int64_t v = key / 6;
     *d = (int)(key - 6 * v);
-    xyz[2] = (ptrdiff_t)(v / (py * px));
-    xyz[1] = (ptrdiff_t)((v / px) % py);
-    xyz[0] = (ptrdiff_t)(v % px);
+    walk_to(w, v, xyz);
 }
 
 void wall_faces(const void *keys, int wide, ptrdiff_t nkeys, ptrdiff_t pz, ptrdiff_t py,
                 ptrdiff_t px, uint8_t *wall)
 {
     const ptrdiff_t top[3] = {px - 1, py - 1, pz - 1};
+    Walker walk = {px, py, 0, 0, 0};
     for (ptrdiff_t f = 0; f < nkeys; f++) {
         ptrdiff_t xyz[3];
         int d, on = 0;
-        key_voxel(key_at(keys, wide, f), py, px, xyz, &d);
+        key_voxel(&walk, key_at(keys, wide, f), xyz, &d);
         for (int a = 0; a < 3; a++) {
             ptrdiff_t o = xyz[a] + STEP[d][a];
             on |= (o == 0) | (o == top[a]);
@@ -432,10 +455,11 @@ int track_vertices(const Volume *v, const void *keys, int wide, ptrdiff_t nkeys,
     int8_t *outward = calloc(nvert > 0 ? 3 * nvert : 1, 1);
     if (!outward)
         return -1;
+    Walker walk = {px, py, 0, 0, 0}, corner = {cx, cy, 0, 0, 0};
     for (ptrdiff_t f = 0; f < nkeys; f++) {
         ptrdiff_t xyz[3];
         int d;
-        key_voxel(key_at(keys, wide, f), py, px, xyz, &d);
+        key_voxel(&walk, key_at(keys, wide, f), xyz, &d);
         int8_t face_band = (int8_t)band_const;
         if (band_const < 0) {
             const ptrdiff_t n[3] = {v->nx, v->ny, v->nz};
@@ -460,9 +484,8 @@ int track_vertices(const Volume *v, const void *keys, int wide, ptrdiff_t nkeys,
         }
     }
     for (ptrdiff_t u = 0; u < nvert; u++) {
-        int64_t l = unique[u];
-        ptrdiff_t c[3] = {(ptrdiff_t)(l % cx), (ptrdiff_t)((l / cx) % cy),
-                          (ptrdiff_t)(l / (cx * cy))};
+        ptrdiff_t c[3];
+        walk_to(&corner, unique[u], c);
         double g[3], o[3];
         for (int a = 0; a < 3; a++) {
             vertices[3 * u + a] = origin[a] + ((double)c[a] - 0.5) * spacing[a];
