@@ -415,6 +415,17 @@ def call_method(interp, obj, name, argv, skip, public):
     return invoke(interp, ctx, 0, argv, skip)
 
 
+def call_unknown(interp, obj, argv, public):
+    """The object command without a method name: the `unknown` chain
+    alone (no filters), as Tcl's FORCE_UNKNOWN."""
+    b = _Builder(obj)
+    _simple_chain(b, obj, "unknown", False, BUILDING_MIXINS, None)
+    _simple_chain(b, obj, "unknown", False, 0, None)
+    if not b.chain:
+        raise wrong_args(f"{to_str(argv[0])} method ?arg ...?")
+    return invoke(interp, Context(obj, b.chain, True, None, 0, public), 0, argv, 1)
+
+
 def invoke(interp, ctx, index, argv, skip):
     """Run entry `index` of the chain (a filter sets the object's filter
     state for its duration, as TclOOInvokeContext does)."""
@@ -654,7 +665,7 @@ def _object_command(obj):
 
     def objcmd(interp, argv):
         if len(argv) < 2:
-            raise wrong_args(f"{to_str(argv[0])} method ?arg ...?")
+            return call_unknown(interp, obj, argv, True)
         name = argv[1]
         if name.__class__ is not str:
             name = to_str(name)
@@ -674,7 +685,7 @@ def _my_command(obj):
 
     def my(interp, argv):
         if len(argv) < 2:
-            raise wrong_args(f"{to_str(argv[0])} method ?arg ...?")
+            return call_unknown(interp, obj, argv, False)
         name = argv[1]
         if name.__class__ is not str:
             name = to_str(name)

@@ -31,3 +31,10 @@ puts [catch {oo::copy b b} r]:$r
 puts [catch {B createWithNamespace x ::oo} r]:$r
 puts [catch {B createWithNamespace "" ::fresh} r]:$r
 puts [catch {B create ::nosuchns::obj} r]:$r
+oo::object create o; oo::objdefine o unexport destroy; puts [catch {o foo} r]:$r:$::errorCode
+oo::class create C { method unknown args { next {*}$args } }
+C create c
+puts [catch {c zz} r]:$r:$::errorCode
+puts [catch {c} r]:$r
+oo::define C method unknown {} {}
+puts [catch {c zz 1} r]:$r
