@@ -21,6 +21,7 @@ import time as _time
 
 from rqs.tcl.errors import TclError, TclBreak, TclContinue
 from rqs.tcl.values import format_double, make_list, to_bool, to_int, to_str
+from rqs.tcl.cmd_interp import background_error
 from rqs.tcl.cmdargs import get_index, make_ensemble, wrong_args
 
 
@@ -611,7 +612,12 @@ def run_after_events(interp, wait=False):
                                            key=lambda kv: int(kv[0][6:])):
         if kind == "idle" or due <= now:
             q.events.pop(name, None)
-            interp.eval(script)
+            try:
+                interp.eval(script)
+            except TclError as e:
+                # a background error goes to the bgerror handler, not to update's caller
+                e.errorinfo += '\n    ("after" script)'
+                background_error(interp, e)
             ran += 1
     return ran
 

@@ -24,7 +24,7 @@ import time
 
 from rqs.tcl.channels import channel_table
 from rqs.tcl.cmdargs import get_index, wrong_args
-from rqs.tcl.errors import TclError
+from rqs.tcl.errors import TclBreak, TclContinue, TclError, TclReturn
 from rqs.tcl.execute import BREAK, CONTINUE, RETURN, Sig, complete_return
 from rqs.tcl.safe import make_safe
 from rqs.tcl.state import Command, Frame
@@ -841,6 +841,41 @@ def _bgerror(interp, child, args, usage):
                            "TCL OPERATION INTERP BGERRORFORMAT")
         rec.bgerror = [to_str(w) for w in words]
     return join_list(rec.bgerror)
+
+
+def background_error(interp, e):
+    """Report TclError `e` of a background script (an `after` event) as Tcl
+    does: to the `interp bgerror` handler (called with the message and the
+    options dict), or with the default handler to a `bgerror` proc if there
+    is one, else its ::errorInfo to stderr."""
+    rec = interp.assoc.get(ASSOC_KEY)
+    prefix = rec.bgerror if rec is not None else ["::tcl::Bgerror"]
+    interp.record_error(e)
+    if prefix == ["::tcl::Bgerror"] and interp.lookup_command("::tcl::Bgerror") is None:
+        if interp.lookup_command("::bgerror") is None:
+            _to_stderr(interp, e.errorinfo + "\n")
+            return
+        words = ["bgerror", e.message]
+    else:
+        opts = make_dict({"-code": 1, "-level": 0, "-errorcode": e.errorcode,
+                          "-errorinfo": e.errorinfo, "-errorline": e.line})
+        words = list(prefix) + [e.message, opts]
+    try:
+        interp.call_command(words)
+    except TclError as failed:
+        _to_stderr(interp, "error in background error handler:\n" + failed.errorinfo + "\n")
+    except (TclBreak, TclContinue, TclReturn):
+        pass                # a handler's other return codes are ignored
+
+
+def _to_stderr(interp, text):
+    chan = channel_table(interp).channels.get("stderr")
+    if chan is not None:
+        try:
+            chan.write(text)
+            chan.flush()
+        except TclError:
+            pass
 
 
 def _debug(interp, child, args, usage):
