@@ -79,3 +79,12 @@ U create u
 puts [u known]
 puts [u whatever 1 2]
 puts [info object call u whatever]
+oo::class create C { method Priv {} {} ; method pub {} {} }; C create c
+puts [info object call c Priv]
+puts [info class call C Priv]
+puts [info object call c pub]
+oo::objdefine c method own {} {}
+puts [info object call c own]
+puts [catch {info object call c} r]:$r
+puts [catch {info class call C} r]:$r
+puts [catch {info class call c pub} r]:$r
