@@ -78,14 +78,19 @@ class HashOrder:
 
 
 class MethodTable(dict):
-    """name -> Method, remembering Tcl's listing order."""
+    """name -> Method, remembering Tcl's listing order (made at the first
+    method: most objects have none of their own)."""
+
+    __slots__ = ("order",)
 
     def __init__(self):
         super().__init__()
-        self.order = HashOrder()
+        self.order = None
 
     def put(self, name, method):
         if name not in self:
+            if self.order is None:
+                self.order = HashOrder()
             self.order.add(name)
         self[name] = method
 
@@ -94,7 +99,7 @@ class MethodTable(dict):
         self.order.remove(name)
 
     def names(self):
-        return self.order.keys()
+        return self.order.keys() if self.order is not None else []
 
 
 class Method:
