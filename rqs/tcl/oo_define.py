@@ -92,16 +92,15 @@ def _find_definer(interp, ns, name):
                                                                  name]))
 
 
-def _definer_unknown(interp, argv):
-    """Unknown commands in a definition script: unique prefixes of the
-    definition commands work (Tcl's ::oo::UnknownDefinition)."""
-    f = interp.frame
-    name = to_str(argv[0])
-    if f.__class__ is DefineFrame:
-        cmd = _find_definer(interp, f.ns, name)
-        return interp.invoke(cmd, [cmd.name] + list(argv[1:]))
-    raise TclError(f'invalid command name "{name}"', make_list(["TCL", "LOOKUP", "COMMAND",
-                                                                 name]))
+def cmd_unknown_definition(interp, argv):
+    """::oo::UnknownDefinition CMD ?arg ...?: the unknown handler of the
+    definition namespaces in tclsh (unique prefixes of the definition
+    commands); here called directly, as rqs has no `namespace unknown`."""
+    if len(argv) < 2:
+        raise TclError("bad call of unknown handler", "TCL OO BAD_UNKNOWN")
+    f = _context(interp)
+    cmd = _find_definer(interp, f.ns, to_str(argv[1]))
+    return interp.invoke(cmd, [cmd.name] + list(argv[2:]))
 
 
 def cmd_define(interp, argv):
@@ -405,6 +404,7 @@ def install(interp):
     oo.get_oo(interp).define = define_script
     interp.add_command("::oo::define", cmd_define)
     interp.add_command("::oo::objdefine", cmd_objdefine)
+    interp.add_command("::oo::UnknownDefinition", cmd_unknown_definition)
     for nsname, table in (("::oo::define", DEFINE), ("::oo::objdefine", OBJDEFINE)):
         for name, func in table.items():
             interp.add_command(f"{nsname}::{name}", func)
