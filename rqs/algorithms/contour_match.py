@@ -27,14 +27,14 @@ among its branches (rqs.algorithms.tiling).
 
 import numpy as np
 
-from rqs.algorithms.contours import signed_area
+from rqs.algorithms.contours import following, signed_area
 
 
 def enclosed_nodes(curve, shape):
     """Sorted flat indices (y*nx + x) of grid nodes inside the closed curve (K, 2) in index units."""
     ny, nx = shape
     x0, y0 = curve[:, 0], curve[:, 1]
-    x1, y1 = np.roll(x0, -1), np.roll(y0, -1)
+    x1, y1 = following(x0), following(y0)
     # Rows r crossed by each edge under the half-open rule ymin <= r < ymax.
     lo = np.ceil(np.minimum(y0, y1)).astype(np.int64)
     hi = np.ceil(np.maximum(y0, y1)).astype(np.int64)
@@ -62,7 +62,7 @@ def enclosed_nodes(curve, shape):
     # Already sorted (spans row by row, left to right); only two spans meeting at a node
     # repeat it.  A linear pass instead of np.unique's hash: the same array, much faster.
     nodes = start + offset
-    return nodes[np.r_[True, nodes[1:] != nodes[:-1]]]
+    return nodes[np.concatenate(([True], nodes[1:] != nodes[:-1]))]
 
 
 def _nearest_node(curve, shape):

@@ -244,21 +244,26 @@ def _slice_contours_numpy(values, low=DEFAULT_LOW, high=DEFAULT_HIGH, bands=Fals
 # ----------------------------------------------------------------------------
 
 
+def following(points):
+    """Each point's successor along a closed curve: np.roll(points, -1, axis=0), cheaper."""
+    return np.concatenate((points[1:], points[:1]))
+
+
 def signed_area(points):
     """Shoelace area of a closed curve in x, y: positive when counter-clockwise."""
     x, y = points[:, 0], points[:, 1]
-    return 0.5 * float(np.dot(x, np.roll(y, -1)) - np.dot(np.roll(x, -1), y))
+    return 0.5 * float(np.dot(x, following(y)) - np.dot(following(x), y))
 
 
 def perimeter(points):
     """Length of the closed polyline (including the closing segment)."""
-    return float(np.linalg.norm(np.roll(points, -1, axis=0) - points, axis=1).sum())
+    return float(np.linalg.norm(following(points) - points, axis=1).sum())
 
 
 def _arc_positions(points, k, start):
     """Segment index i and fraction t of k points uniform in arc length from start*L."""
-    seg = np.linalg.norm(np.roll(points, -1, axis=0) - points, axis=1)
-    cum = np.r_[0.0, np.cumsum(seg)]
+    seg = np.linalg.norm(following(points) - points, axis=1)
+    cum = np.concatenate(([0.0], np.cumsum(seg)))
     total = cum[-1]
     if total == 0.0:
         return np.zeros(k, dtype=np.int64), np.zeros(k)

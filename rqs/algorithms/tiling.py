@@ -40,6 +40,7 @@ from rqs.algorithms.contour_match import partner_pairs, slice_regions
 from rqs.algorithms.contours import (
     best_start,
     check_npts,
+    following,
     resample_band,
     resample_closed,
     volume_contours_index,
@@ -54,7 +55,7 @@ from rqs.algorithms.threshold import (
 
 
 def _normalised_midpoints(curve):
-    seg = np.linalg.norm(np.roll(curve, -1, axis=0) - curve, axis=1)
+    seg = np.linalg.norm(following(curve) - curve, axis=1)
     phi = seg / seg.sum()
     return np.cumsum(phi) - 0.5 * phi
 
@@ -71,7 +72,7 @@ def tile_pair(lower, upper, upper_start=0):
     mid_l = _normalised_midpoints(lower)
     mid_u = _normalised_midpoints(np.roll(upper, -upper_start, axis=0))
     keys = np.concatenate([mid_l, mid_u])
-    is_lower = np.r_[np.ones(n, dtype=bool), np.zeros(m, dtype=bool)]
+    is_lower = np.arange(n + m) < n
     # Strict < chooses the lower tile, so ties go to the upper one first.
     steps = is_lower[np.lexsort((is_lower, keys))]
     i = np.cumsum(steps) - steps  # lower segments used before this step
@@ -88,8 +89,8 @@ def tile_pair(lower, upper, upper_start=0):
 
 def nearest_vertex_at(curve, fraction):
     """Index of the vertex of closed curve nearest (in arc length) to the given fraction of its length."""
-    seg = np.linalg.norm(np.roll(curve, -1, axis=0) - curve, axis=1)
-    at = np.r_[0.0, np.cumsum(seg)[:-1]] / seg.sum()
+    seg = np.linalg.norm(following(curve) - curve, axis=1)
+    at = np.concatenate(([0.0], np.cumsum(seg)[:-1])) / seg.sum()
     gap = np.abs(at - fraction)
     return int(np.argmin(np.minimum(gap, 1.0 - gap)))
 
