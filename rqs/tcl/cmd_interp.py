@@ -384,6 +384,29 @@ class Alias:
                 e.errorinfo = e.message
         return e
 
+    def loops(self):
+        """Whether following the alias (and the aliases it leads to) comes
+        back to its own command: calling it would recurse for ever."""
+        seen = self
+        for _ in range(1000):
+            nxt = seen.target.lookup_command(to_str(seen.words[0]), seen.target.global_ns)
+            if nxt is None:
+                return False
+            if nxt is self.cmd:
+                return True
+            seen = _alias_of(nxt)
+            if seen is None:
+                return False
+        return True
+
+    def renamed(self, interp, cmd, oldfull):
+        """After `rename` (Interp.rename_command's hook): a rename that makes
+        a loop is undone and refused, as Tcl's TclPreventAliasLoop."""
+        if self.loops():
+            name = cmd.name
+            interp.rename_command(cmd.fullname(), oldfull)
+            raise _loop_error(name)
+
     def delete(self):
         """Remove the alias and its command (visible or hidden)."""
         srec = record(self.source)
@@ -397,6 +420,11 @@ class Alias:
         if cmd is not None and not cmd.deleted and cmd not in srec.hidden.values():
             cmd.ondelete = None
             self.source.delete_command(cmd)
+
+
+def _loop_error(name):
+    return TclError(f'cannot define or rename alias "{name}": would create a loop',
+                    "TCL OPERATION INTERP ALIASLOOP")
 
 
 def _deleted_guard(frame, event, arg):
@@ -436,20 +464,10 @@ def create_alias(source, token, target, words):
         # the token of a renamed alias is taken: Tcl makes this one unique
         token = "::" + token
     alias.token = token
-    # an alias that leads back to itself would recurse for ever
-    seen = alias
-    for _ in range(1000):
-        nxt = seen.target.lookup_command(to_str(seen.words[0]), seen.target.global_ns)
-        if nxt is None:
-            break
-        if nxt is cmd:
-            cmd.ondelete = None
-            source.delete_command(cmd)
-            raise TclError(f'cannot define or rename alias "{given}": would create a loop',
-                           "TCL OPERATION INTERP ALIASLOOP")
-        seen = _alias_of(nxt)
-        if seen is None:
-            break
+    if alias.loops():
+        cmd.ondelete = None
+        source.delete_command(cmd)
+        raise _loop_error(given)
     cmd.ondelete = alias.delete
     srec.aliases[token] = alias
     record(target).targets.add(alias)
@@ -822,7 +840,7 @@ def _recursionlimit(interp, child, args, usage):
         raise TclError("integer value too large to represent",
                        "ARITH IOVERFLOW {integer value too large to represent}")
     child.max_nesting = n
-    if child is interp and interp.depth > n:
+    if child is interp and interp.depth >= n:
         raise TclError("falling back due to new recursion limit", "TCL RECURSION")
     return n
 

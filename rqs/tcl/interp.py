@@ -250,6 +250,9 @@ class Interp:
         if cmd.proc is not None:
             cmd.proc.ns_cmd = cmd
         self._bump(tail)
+        renamed = getattr(cmd.func, "renamed", None)
+        if renamed is not None:
+            renamed(self, cmd, oldfull)     # an alias refuses a rename into a loop
         if cmd.traces is not None:
             cmd.traces.renamed(self, oldfull, cmd.fullname())   # rename traces
 
