@@ -10,6 +10,7 @@ import resource
 import shutil
 import signal
 import subprocess
+import time
 import sys
 from pathlib import Path
 
@@ -204,3 +205,89 @@ def test_an_absolute_module_path_directory_is_searched(tmp_path, monkeypatch):
     assert interp.eval("load_module plugin") == "module0"
     assert interp.eval("load_module gsap") == "module1"        # the built-in wins its name
     assert interp.eval("info commands gsap") == "gsap"
+
+
+# Bad inputs to RQS commands that used to end in an internal error or run for
+# ever: each is a clean Tcl error and leaves the objects as they were.
+BAD_INPUTS = [
+    ("track vol0 -seed {nan 0 0} -low -1 -high 0", "expected a voxel"),
+    ("track vol0 -seed {inf 0 0} -low -1 -high 0", "expected a voxel"),
+    ("track vol0 -seed {1e308 0 0} -low -1 -high 0", "expected a voxel"),
+    ("fsphere -radius 1 -point {nan 0 0} -world {-1 -1 -1} {1 1 1}", "finite"),
+    ("gluSphere -slices 100000000 -stacks 100000000", "too fine a grid"),
+    ("gluCylinder -slices 3 -stacks 1000000000", "too fine a grid"),
+    ("gluDisk -slices 1000000000 -loops 1000000000", "too fine a grid"),
+    ("vol1 read -vdf /dev/zero", "not a regular file"),
+    ("volume byte 2 2 2 -vdf /dev/zero", "not a regular file"),
+    ("colormap /dev/zero", "not a regular file"),
+    ("glImage put /dev/zero", "not a regular file"),
+    ('meshwrite $s "a\\0b.ply"', "invalid argument"),
+    ('$s write "a\\0b.obj"', "invalid argument"),
+    ('vol1 write -vdf "x\\0y"', "invalid argument"),
+    ('vol0 write -raw "x\\0y"', "invalid argument"),
+    ('vol0 write -file "x\\0y.nii"', "invalid argument"),
+    ('vol1 read -vdf "x\\0y"', "invalid argument"),
+    ('meshread "a\\0b.ply"', "invalid argument"),
+    ('colormap "a\\0b"', "invalid argument"),
+    ('glImage put "a\\0b"', "invalid argument"),
+    ('glImage get "a\\0b.ppm"', "invalid argument"),
+    ('open "a\\0b" w', "filename is invalid"),
+    ('file delete "a\\0b"', "invalid argument"),
+    ('file mkdir "a\\0b"', "invalid argument"),
+    ('source "a\\0b"', "invalid argument"),
+    ("file tempfile name /nonexistent/dir/x", "can't create temporary file"),
+]
+
+
+@pytest.mark.skipif(not os.path.exists("/dev/zero"), reason="needs /dev/zero")
+def test_bad_inputs_to_rqs_commands_are_clean_errors(tmp_path, monkeypatch):
+    from rqs.shell import make_interp
+    from rqs.modules.registry import registry
+    monkeypatch.chdir(tmp_path)
+    interp = make_interp("rqs", [])
+    interp.eval("load_module march; load_module track; load_module rqs.so InstallRQS")
+    interp.eval("fsphere -radius 1 -world {-1.5 -1.5 -1.5} {1.5 1.5 1.5}")
+    interp.eval("volume float 8 8 8 -function sph0; volume byte 8 8 8 -function sph0")
+    interp.eval("set s [march vol0 -low -10 -high 0]; glRaster .r -width 8 -height 8")
+    objects = registry(interp)
+    before = {name: objects.get(name) for name in ("vol0", "vol1", interp.eval("set s"))}
+    data = {name: np.array(obj.data, copy=True) for name, obj in before.items()
+            if hasattr(obj, "data")}
+    for command, message in BAD_INPUTS:
+        start = time.perf_counter()
+        interp.eval(f"set code [catch {{{command}}} msg]")
+        assert time.perf_counter() - start < 10, command
+        msg = interp.eval("set msg")
+        assert interp.eval("set code") == "1", (command, msg)
+        assert message in msg and "internal error" not in msg, (command, msg)
+    for name, obj in before.items():
+        assert objects.get(name) is obj
+        if name in data:
+            np.testing.assert_array_equal(obj.data, data[name])
+    assert os.listdir(tmp_path) == []           # nothing was created under another name
+
+
+def test_glDeleteLists_of_a_huge_range_returns_at_once():
+    from rqs.shell import make_interp
+    interp = make_interp("rqs", [])
+    interp.eval("glRaster .r -width 8 -height 8; glNewList 5 compile; glEndList")
+    start = time.perf_counter()
+    interp.eval("glDeleteLists 1 100000000000000")
+    assert time.perf_counter() - start < 2
+    assert interp.eval("glIsList 5") == "0"
+
+
+def test_a_volume_larger_than_the_address_space_limit_is_refused(tmp_path):
+    script = ("load_module march; fsphere -radius 1 -world {-1 -1 -1} {1 1 1}\n"
+              "puts [catch {volume float 1000 1000 1000 -function sph0} m]; puts $m\n"
+              "puts [volume float 8 8 8 -function sph0]\n")
+
+    def limit():
+        resource.setrlimit(resource.RLIMIT_AS, (3 << 30, 3 << 30))
+    env = dict(os.environ, PYTHONPATH=str(ROOT))
+    p = subprocess.run(rqs_command(), input=script, text=True, capture_output=True,
+                       cwd=tmp_path, env=env, timeout=60, preexec_fn=limit)
+    assert p.returncode == 0, p.stderr
+    code, message, handle = p.stdout.splitlines()
+    assert code == "1" and "of memory is available" in message, message
+    assert handle == "vol0"

@@ -536,8 +536,9 @@ def gl_delete_lists(interp, argv):
     if count < 0:
         raise TclError("glDeleteLists: range must not be negative")
     lists = session(interp).raster().lists
-    for list_id in range(start, start + count):
-        lists.pop(list_id, None)
+    # the lists that exist, not every id of a range that may be 2**63 long
+    for list_id in [k for k in lists if start <= k < start + count]:
+        del lists[list_id]
 
 
 COMMANDS = {

@@ -225,6 +225,18 @@ def _positive(opts, name, default, minimum):
     return value
 
 
+# A quadric's grid is built in memory at once: bound it before allocating.
+MAX_GRID = 1 << 22
+
+
+def _grid(command, rows, columns):
+    """Refuse a `rows` × `columns` grid of vertices larger than MAX_GRID."""
+    (a, na), (b, nb) = rows, columns
+    if (na + 1) * (nb + 1) > MAX_GRID:
+        raise TclError(f"{command}: {a} {na} × {b} {nb} is too fine a grid "
+                       f"(at most {MAX_GRID} vertices)")
+
+
 def glu_new_quadric(interp, argv):
     A.nargs(argv, (0,), "")
     qid, _q = _new_quadric(session(interp), {})
@@ -246,6 +258,7 @@ def glu_sphere(interp, argv):
     radius = opts.get("-radius", 1.0)
     slices = _positive(opts, "-slices", 20, 2)
     stacks = _positive(opts, "-stacks", 20, 1)
+    _grid("gluSphere", ("-slices", slices), ("-stacks", stacks))
     S = session(interp)
     S.layer()
     qid, q = _new_quadric(S, opts)
@@ -261,6 +274,7 @@ def glu_cylinder(interp, argv):
     height = opts.get("-height", 1.0)
     slices = _positive(opts, "-slices", 5, 2)
     stacks = _positive(opts, "-stacks", 5, 1)
+    _grid("gluCylinder", ("-slices", slices), ("-stacks", stacks))
     S = session(interp)
     S.layer()
     qid, q = _new_quadric(S, opts)
@@ -276,6 +290,7 @@ def glu_disk(interp, argv):
         raise TclError("gluDisk: need 0 <= -innerRadius <= -outerRadius")
     slices = _positive(opts, "-slices", 5, 2)
     loops = _positive(opts, "-loops", 5, 1)
+    _grid("gluDisk", ("-slices", slices), ("-loops", loops))
     S = session(interp)
     S.layer()
     qid, q = _new_quadric(S, opts)

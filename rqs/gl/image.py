@@ -22,6 +22,8 @@ import os
 import numpy as np
 
 from rqs.gl.session import pipeline, session
+from rqs.errors import FileFormatError
+from rqs.objects.fileio import read_bounded
 from rqs.objects.formats.atomic import atomic_path
 from rqs.tcl.errors import TclError
 from rqs.tcl.options import FLAG, INT, parse_options
@@ -88,9 +90,13 @@ def load_image(path):
     """('rgb', (h, w, 3) floats 0..1) or ('index', (h, w) ints), top row first."""
     try:
         with open(path, "rb") as f:
-            blob = f.read()
+            blob = read_bounded(f, path, "image")
     except OSError as err:
         raise TclError(f'couldn\'t read image "{path}": {err.strerror or err}') from None
+    except FileFormatError as err:
+        raise TclError(f'couldn\'t read image "{path}": {err.problem}') from None
+    except ValueError:          # a NUL in the name
+        raise TclError(f'couldn\'t read image "{path}": invalid argument') from None
     if blob[:8] == b"\x89PNG\r\n\x1a\n":
         from PIL import Image
         import io

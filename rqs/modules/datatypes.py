@@ -13,6 +13,8 @@ holds the formatters that turn numbers and points back into Tcl values
 the lead's shared parser (rqs.tcl.options.Kind).  It imports no numpy.
 """
 
+from rqs.errors import FileFormatError
+from rqs.objects.fileio import read_bounded
 from rqs.tcl.channels import posix_message
 from rqs.tcl.errors import TclError
 from rqs.tcl.options import Kind
@@ -69,7 +71,8 @@ def parse_voxel(word):
     """A grid node {i j k} of a volume, by its integer indices (track's -seed)."""
     form = "a voxel {x y z} of integers"
     coords = _coordinates(word, form, (3,))
-    if any(c != int(c) for c in coords):
+    # NaN and Inf are not integers; nor is anything past 2**53 a float can hold exactly
+    if any(not abs(c) < 2 ** 53 or c != int(c) for c in coords):
         raise TclError(f'expected {form} but got "{word}"')
     return [int(c) for c in coords]
 
@@ -158,9 +161,13 @@ def read_ppm_colormap(path):
     """
     try:
         with open(path, "rb") as f:
-            blob = f.read()
+            blob = read_bounded(f, path, "colormap")
     except OSError as err:
         raise TclError(f'couldn\'t read colormap "{path}": {posix_message(err)}') from None
+    except FileFormatError as err:
+        raise TclError(f'couldn\'t read colormap "{path}": {err.problem}') from None
+    except ValueError:          # a NUL in the name
+        raise TclError(f'couldn\'t read colormap "{path}": invalid argument') from None
     magic = blob[:2]
     if magic not in (b"P3", b"P6"):
         raise TclError(f'colormap file "{path}" is not a PPM image (expected P3 or P6)')

@@ -5,9 +5,13 @@ done (`action`, e.g. "read VDF file"), chained to the system's error so the
 shell can word it as Tcl does.
 """
 
+import errno
+import os
+import stat
 from contextlib import contextmanager
 
-from rqs.errors import FileAccessError
+from rqs.errors import FileAccessError, FileFormatError
+from rqs.objects.memory import available_memory
 
 
 def access_error(action, path, err):
@@ -26,10 +30,44 @@ def system_errors(action, path):
         raise
     except OSError as err:
         raise access_error(action, path, err) from err
+    except ValueError as err:
+        if "null" not in str(err):
+            raise
+        # Python's "embedded null byte": no file has such a name
+        raise access_error(action, path, OSError(errno.EINVAL, "Invalid argument")) from None
 
 
 def read_bytes(path, what):
     """The contents of a file; `what` ("VDF file") words the error."""
     with system_errors(f"read {what}", path), open(path, "rb") as f:
+        return read_bounded(f, path, what)
+
+
+# A device or pipe has no size to check beforehand (/dev/zero never ends).
+STREAM_LIMIT = 64 << 20
+
+
+def read_bounded(f, path, what):
+    """All of the open binary file `f`, refused with a FileFormatError when it
+    cannot fit: a regular file's size is checked against the memory left
+    (memory.available_memory) before reading; anything else is read up to
+    STREAM_LIMIT bytes."""
+    info = os.fstat(f.fileno())
+    if stat.S_ISREG(info.st_mode):
+        avail = available_memory()
+        if avail is not None and info.st_size > 0.8 * avail:
+            raise FileFormatError(path, f"is too large to read: {info.st_size} bytes, with "
+                                        f"{avail} bytes of memory left", what)
         return f.read()
+    chunks, size = [], 0
+    while True:
+        chunk = f.read(min(1 << 20, STREAM_LIMIT + 1 - size))
+        if not chunk:
+            return b"".join(chunks)
+        chunks.append(chunk)
+        size += len(chunk)
+        if size > STREAM_LIMIT:
+            raise FileFormatError(path, f"is not a regular file and holds more than "
+                                        f"{STREAM_LIMIT >> 20} MiB: copy what you need to "
+                                        f"a file", what)
 

@@ -27,6 +27,7 @@ import numpy as np
 
 from rqs.errors import InputError, ParameterError
 from rqs.objects.base import RQSObject, number_text, points_text
+from rqs.objects.memory import available_memory  # noqa: F401  (also imported from here)
 from rqs.progress import report
 
 DTYPES = {"byte": np.uint8, "float": np.float32}
@@ -35,21 +36,6 @@ LEVELS = 255  # N of Sec. 2.2: byte values 0..255
 # Points per block when sampling a function or resampling a volume, so the
 # (N, 3) float64 coordinate arrays stay around 50 MB whatever the grid size.
 BLOCK_POINTS = 1 << 21
-
-
-def available_memory():
-    """Bytes of memory available to allocate (MemAvailable), or None if unknown."""
-    try:
-        with open("/proc/meminfo") as f:
-            for line in f:
-                if line.startswith("MemAvailable:"):
-                    return int(line.split()[1]) * 1024
-    except OSError:
-        pass
-    try:
-        return os.sysconf("SC_AVPHYS_PAGES") * os.sysconf("SC_PAGE_SIZE")
-    except (ValueError, OSError, AttributeError):
-        return None
 
 
 def check_dimensions(dtype, width, height, depth, extra_bytes_per_voxel=0):

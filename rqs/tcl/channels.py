@@ -626,7 +626,7 @@ def open_pipeline(interp, words, access, to_list):
         last = k == len(commands) - 1
         out = subprocess.PIPE if (readable or not last) else None
         try:
-            p = subprocess.Popen(cmd, stdin=prev, stdout=out)
+            p = subprocess.Popen([w.split("\0", 1)[0] for w in cmd], stdin=prev, stdout=out)
         except OSError as e:
             for q in procs:
                 q.kill()

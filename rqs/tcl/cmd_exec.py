@@ -138,6 +138,8 @@ def _run_pipeline(interp, commands, pipe_stderr, stdin_data, stdin_file, stdout_
         if background and last and stdout_file is None:
             out = None
         try:
+            # arguments are C strings: a NUL ends one, as in tclsh
+            words = [w.split("\0", 1)[0] for w in words]
             p = subprocess.Popen(words, stdin=prev, stdout=out, stderr=err)
         except OSError as e:
             for q in procs:

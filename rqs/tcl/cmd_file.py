@@ -17,6 +17,14 @@ from rqs.tcl.strmatch import string_match
 from rqs.tcl.values import make_list, str_list, to_int, to_str
 
 
+def _native(path, doing):
+    """native_path, its OSError (a NUL in the name) worded as `doing` ("error deleting")."""
+    try:
+        return native_path(path)
+    except OSError as e:
+        raise TclError(f'{doing} "{path}": {posix_message(e)}', posix_errorcode(e)) from None
+
+
 def _stat(path, name, follow=True):
     try:
         return os.stat(native_path(path)) if follow else os.lstat(native_path(path))
@@ -37,7 +45,7 @@ def _file_type(mode):
 
 
 def _delete(path, force):
-    native = native_path(path)
+    native = _native(path, "error deleting")
     try:
         st = os.lstat(native)
     except FileNotFoundError:
@@ -77,12 +85,12 @@ def _copy_or_rename(argv, name):
         raise wrong_args(f"file {name} ?-option value ...? source ?source ...? target")
     *sources, target = args
     verb = "copying" if name == "copy" else "renaming"
-    target_native = native_path(target)
+    target_native = _native(target, f"error {verb}")
     into_dir = os.path.isdir(target_native)
     if len(sources) > 1 and not into_dir:
         raise TclError(f'error {verb}: target "{target}" is not a directory')
     for src in sources:
-        src_native = native_path(src)
+        src_native = _native(src, f"error {verb}")
         dest = os.path.join(target_native, os.path.basename(src_native.rstrip("/"))) \
             if into_dir else target_native
         shown = path_join([target, path_tail(src)]) if into_dir else target
@@ -116,14 +124,23 @@ def _file_one(usage, fn):
     return sub
 
 
-def _exists(p):
-    return 1 if os.path.exists(native_path(p)) else 0
+def _predicate(test):
+    """A yes/no file test: a name the OS cannot take (a NUL in it) is just no."""
+    def check(p):
+        try:
+            return 1 if test(native_path(p)) else 0
+        except OSError:
+            return 0
+    return check
+
+
+_exists = _predicate(os.path.exists)
 
 
 def _file_mkdir(interp, argv):
     for a in argv[2:]:
         p = to_str(a)
-        native = native_path(p)
+        native = _native(p, "can't create directory")
         if os.path.exists(native) and not os.path.isdir(native):
             raise TclError(f'can\'t create directory "{p}": file already exists',
                            "POSIX EEXIST {file already exists}")
@@ -269,7 +286,16 @@ def _file_tempfile(interp, argv):
     if len(argv) > 4:
         raise wrong_args("file tempfile ?varName? ?template?")
     import tempfile
-    fd, path = tempfile.mkstemp(prefix="tcl_")
+    directory, prefix = None, "tcl_"
+    try:
+        if len(argv) == 4:      # the template: a directory and/or a name prefix
+            template = native_path(to_str(argv[3]))
+            directory = os.path.dirname(template) or None
+            prefix = os.path.basename(template) or prefix
+        fd, path = tempfile.mkstemp(prefix=prefix, dir=directory)
+    except OSError as e:        # no writable temporary directory, a bad template
+        raise TclError(f"can't create temporary file: {posix_message(e)}",
+                       posix_errorcode(e)) from None
     os.close(fd)
     name = open_file(interp, path, "w+", 0o600, str_list)
     if len(argv) >= 3:
@@ -278,7 +304,7 @@ def _file_tempfile(interp, argv):
 
 
 def _file_access(mode):
-    return lambda p: 1 if os.access(native_path(p), mode) else 0
+    return _predicate(lambda native: os.access(native, mode))
 
 
 def _file_owned(p):
@@ -298,9 +324,8 @@ _FILE_SUBCOMMANDS = {
     "executable": _file_one("file executable name", _file_access(os.X_OK)),
     "exists": _file_one("file exists name", _exists),
     "extension": _file_one("file extension name", path_extension),
-    "isdirectory": _file_one("file isdirectory name",
-                             lambda p: 1 if os.path.isdir(native_path(p)) else 0),
-    "isfile": _file_one("file isfile name", lambda p: 1 if os.path.isfile(native_path(p)) else 0),
+    "isdirectory": _file_one("file isdirectory name", _predicate(os.path.isdir)),
+    "isfile": _file_one("file isfile name", _predicate(os.path.isfile)),
     "join": _file_join,
     "link": _file_link,
     "lstat": _file_stat(False),
@@ -504,6 +529,8 @@ def cmd_glob(interp, argv):
     results = []
     for pattern in patterns:
         for expanded in _expand_braces(pattern):
+            if "\0" in expanded + (path_prefix or "") + (directory or ""):
+                continue        # no file has such a name (tclsh: no match)
             if path_prefix is not None:
                 head = path_dirname(path_prefix)
                 base_dir = "" if head == "." and not path_prefix.startswith(".") else head

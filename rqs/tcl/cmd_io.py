@@ -97,6 +97,9 @@ def cmd_open(interp, argv):
     perms = to_int(argv[3]) if len(argv) > 3 else 0o666
     if path.startswith("|"):
         return open_pipeline(interp, str_list(path[1:]), access, str_list)
+    if "\0" in path:
+        raise TclError(f'couldn\'t open "{path}": filename is invalid on this platform',
+                       "POSIX EINVAL {invalid argument}")
     return open_file(interp, native_path(path), access, perms, str_list)
 
 

@@ -1,6 +1,7 @@
 """File names as Tcl sees them (cf. tclFileName.c): splitting, joining,
 `~` expansion and normalization, for `file`, `glob`, `open`, `exec`."""
 
+import errno
 import os
 
 from rqs.tcl.errors import TclError
@@ -96,10 +97,11 @@ def native_name(path):
 
 
 def native_path(path):
-    """The path the OS sees: a leading ~ expanded; like a C string, it ends
-    at a NUL character."""
+    """The path the OS sees: a leading ~ expanded.  A NUL character is an
+    OSError (EINVAL) for the caller to word, as tclsh refuses such a name
+    (cutting it there, as a C string would, could open another file)."""
     if "\0" in path:
-        path = path[:path.index("\0")]
+        raise OSError(errno.EINVAL, "invalid argument", path)
     if path.startswith("~"):
         first, sep, rest = path.partition("/")
         return _home_of(first) + sep + rest
@@ -107,6 +109,8 @@ def native_path(path):
 
 
 def normalize_path(path):
+    if "\0" in path:           # no such file: made absolute, nothing to resolve
+        return os.path.abspath(path)
     p = os.path.abspath(native_path(path))
     head, tail = os.path.split(p)
     head = os.path.realpath(head)

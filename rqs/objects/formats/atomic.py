@@ -20,6 +20,7 @@ that choose a format or compression by extension (`.nii.gz`) choose the same.
 """
 
 import contextlib
+import errno
 import os
 import tempfile
 
@@ -32,6 +33,8 @@ def atomic_path(path, action='write file'):
     """Yield a temporary path beside `path`; on success rename it over `path`.
     `action` words the FileAccessError of a failure ("write mesh file")."""
     path = os.fspath(path)
+    if '\0' in path:
+        raise access_error(action, path, OSError(errno.EINVAL, 'Invalid argument'))
     directory, name = os.path.split(os.path.abspath(path))
     try:
         fd, tmp = tempfile.mkstemp(prefix='.', suffix='-' + name, dir=directory)
