@@ -21,11 +21,13 @@ def to_dict(value):
         return _values_to_dict(value)
     except TclError as e:
         msg = e.message
+        # the list error's kind (JUNK, BRACE, QUOTE) stays the last word of the code
+        kind = e.errorcode.rsplit(" ", 1)[-1] if e.errorcode.startswith("TCL VALUE LIST ") else ""
+        code = "TCL VALUE DICTIONARY" + (" " + kind if kind else "")
         if msg.startswith("unmatched open") and msg.endswith(" in list"):
-            raise TclError(msg[:-len("list")] + "dict", "TCL VALUE DICTIONARY") from None
+            raise TclError(msg[:-len("list")] + "dict", code) from None
         if msg.startswith("list element in"):
-            raise TclError("dict element in" + msg[len("list element in"):],
-                           "TCL VALUE DICTIONARY") from None
+            raise TclError("dict element in" + msg[len("list element in"):], code) from None
         raise
 
 
@@ -42,6 +44,15 @@ def _get_path(value, keys):
             raise _not_known(k)
         value = d[k]
     return value
+
+
+def _has_path(value, keys):
+    """Whether the nested key path still exists (dict with writes back only then)."""
+    try:
+        _get_path(value, keys)
+    except TclError:
+        return False
+    return True
 
 
 def _set_path(d, keys, value):
@@ -421,10 +432,13 @@ def _dict_update(interp, argv):
         result = _eval_body(interp, argv[-1], '(body of "dict update")')
     finally:
         if interp.var_exists(name):
+            # read first: a variable may be the dictionary variable itself
+            values = [(key, interp.get_value(var) if interp.var_exists(var) else None)
+                      for key, var in pairs]
             td = interp.update_dict(name)
-            for key, var in pairs:
-                if interp.var_exists(var):
-                    td.d[key] = interp.get_value(var)
+            for key, v in values:
+                if v is not None:
+                    td.d[key] = v
                 else:
                     td.d.pop(key, None)
             td.invalidate()
@@ -443,7 +457,10 @@ def _dict_with(interp, argv):
     try:
         result = _eval_body(interp, argv[-1], '(body of "dict with")')
     finally:
-        if interp.var_exists(name):
+        if interp.var_exists(name) and _has_path(interp.get_value(name), keys):
+            # read first: a key's variable may be the dictionary variable itself
+            values = [(key, interp.get_value(key) if interp.var_exists(key) else None)
+                      for key in original_keys]
             td = interp.update_dict(name)
             target = td.d
             holder = None
@@ -453,9 +470,9 @@ def _dict_with(interp, argv):
                 target[k] = sub
                 holder = sub
                 target = sub.d
-            for key in original_keys:
-                if interp.var_exists(key):
-                    target[key] = interp.get_value(key)
+            for key, v in values:
+                if v is not None:
+                    target[key] = v
                 else:
                     target.pop(key, None)
             if holder is not None:

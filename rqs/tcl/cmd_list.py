@@ -339,7 +339,7 @@ def _sublist_element(value, indices):
         items = to_list(value)
         i = to_index(idx, len(items))
         if i < 0 or i >= len(items):
-            raise TclError(f'element {to_str(idx)} missing from sublist "{to_str(value)}"',
+            raise TclError(f'element {i} missing from sublist "{to_str(value)}"',
                            "TCL OPERATION LSORT INDEXFAILED")
         value = items[i]
     return value
@@ -458,7 +458,10 @@ def cmd_lsort(interp, argv):
         groups = None
         elements = items
     if index:
-        keys_src = [_sublist_element(e, index) for e in elements]
+        # element by element with the key conversion below: the first error met is Tcl's
+        keys_src = (_sublist_element(e, index) for e in elements)
+        if kind == "command":
+            keys_src = list(keys_src)
     else:
         keys_src = elements
     order = list(range(len(elements)))
@@ -508,7 +511,11 @@ def _index_option(argv, i, last):
         raise TclError('"-index" option must be followed by list index')
     index = list(to_list(argv[i + 1]))
     for idx in index:
-        to_index(idx, 0)
+        # a negative index, or one past the end, selects from no list (Tcl checks first)
+        at0, at_far = to_index(idx, 0), to_index(idx, 1000)
+        if (at0 == at_far and at0 < 0) or (at0 != at_far and at_far > 999):
+            raise TclError(f'index "{to_str(idx)}" cannot select an element from any list',
+                           "TCL VALUE INDEXOUTOFRANGE")
     return index
 
 
