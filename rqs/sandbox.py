@@ -16,12 +16,17 @@ as Tcl's safe base gives a safe interpreter:
 
 `load_module` loads built-in modules only (rqs.modules.loader asks
 `is_safe`).  The RQS commands themselves open files in Python; a Python audit
-hook (active only while a safe script runs) refuses their opens, renames and
-deletions outside those paths, and every subprocess, socket and chdir.
+hook (active only while a safe script runs, in its thread) refuses their
+opens, renames and deletions outside those paths (Python's and the installed
+packages' files stay readable; the libraries' temporary files go to a private
+directory), and every subprocess (but ldconfig, which ctypes asks for the GL
+drivers), socket, chdir and signal.
 """
 
 import os
+import shutil
 import sys
+import tempfile
 import threading
 
 from rqs.tcl.cmd_interp import child_eval, create_alias, create_child, invoke_hidden
@@ -53,6 +58,7 @@ class Policy:
         self.readable = {_real(p) for p in readable}
         self.output = _real(output) if output else None
         self.system = _system_dirs()
+        self.scratch = None         # the libraries' private temporary directory
 
     def may_read(self, path):
         real = _real(path)
@@ -60,6 +66,9 @@ class Policy:
 
     def may_write(self, path):
         return self.output is not None and _inside(_real(path), self.output)
+
+    def may_write_scratch(self, path):
+        return self.scratch is not None and _inside(_real(path), self.scratch)
 
     def may_read_library(self, path):
         """Python's own files, the installed packages' data, devices libraries read."""
@@ -107,6 +116,7 @@ _ALWAYS_DENIED = ("subprocess.Popen", "os.system", "os.exec", "os.posix_spawn", 
                   "os.fork", "os.forkpty", "pty.spawn", "os.kill", "os.killpg",
                   "socket.connect", "socket.bind", "socket.sendto", "socket.getaddrinfo",
                   "os.chdir", "os.chroot", "webbrowser.open")
+_LIBRARY_TOOLS = ("ldconfig", "ldconfig.real", "ld", "gcc", "cc", "objdump")
 _WRITES = ("os.remove", "os.rmdir", "os.mkdir", "os.symlink", "os.link", "os.chmod",
            "os.chown", "os.truncate", "os.utime", "shutil.rmtree", "shutil.copyfile",
            "shutil.move", "os.rename")
@@ -124,18 +134,23 @@ def _audit(event, args):
         path = os.fsdecode(path)
         writing = (mode is not None and any(c in str(mode) for c in "wax+")) or \
             (mode is None and flags is not None and flags & _WRITE_FLAGS)
+        if policy.may_write_scratch(path):
+            return
         if writing:
             if not policy.may_write(path):
                 raise PermissionError(f"rqs --safe: writing {path!r} is not allowed")
         elif not (policy.may_read(path) or policy.may_read_library(path)):
             raise PermissionError(f"rqs --safe: reading {path!r} is not allowed")
         return
+    if event == "subprocess.Popen" and os.path.basename(os.fsdecode(args[0])) in _LIBRARY_TOOLS:
+        return                  # ctypes.util.find_library (the GL drivers) asks ldconfig
     if event in _ALWAYS_DENIED or event.startswith("os.exec") or event.startswith("os.spawn"):
         raise PermissionError(f"rqs --safe: {event} is not allowed")
     if event in _WRITES:
         for path in args[:2]:
             if isinstance(path, (str, bytes, os.PathLike)) and \
-                    not policy.may_write(os.fsdecode(path)):
+                    not policy.may_write(os.fsdecode(path)) and \
+                    not policy.may_write_scratch(os.fsdecode(path)):
                 raise PermissionError(f"rqs --safe: {event} of {os.fsdecode(path)!r} "
                                       "is not allowed")
 
@@ -181,6 +196,10 @@ class SafeShell:
         set_var("::argc", str(len(args)))
         set_var("::tcl_interactive", "0")
         set_var("::rqs_output", self.policy.output or "")
+        # the libraries' own temporary files (the GL drivers make some) go to a
+        # private directory the script cannot name
+        self.tempdir = tempfile.mkdtemp(prefix="rqs-safe-")
+        self.policy.scratch = _real(self.tempdir)
         _install_hook()
 
     # -- evaluation (the Python API) --
@@ -199,11 +218,18 @@ class SafeShell:
 
     def _run(self, run):
         old = getattr(_active, "policy", None)
+        old_tempdir = tempfile.tempdir
+        tempfile.tempdir = self.tempdir
         _active.policy = self.policy
         try:
             return run()
         finally:
             _active.policy = old
+            tempfile.tempdir = old_tempdir
+
+    def close(self):
+        """Remove the private temporary directory."""
+        shutil.rmtree(self.tempdir, ignore_errors=True)
 
     def flush_channels(self):
         flush = getattr(self.parent, "flush_channels", None)

@@ -109,7 +109,10 @@ def run_safe_file(path, args, output=None):
 
     readable = [path] + [a for a in args if os.path.isfile(a)]
     shell = SafeShell(readable, output, argv0=path, args=args)
-    return _run(shell, lambda: shell.eval_file(path))
+    try:
+        return _run(shell, lambda: shell.eval_file(path))
+    finally:
+        shell.close()
 
 
 def _safe_main(argv):
