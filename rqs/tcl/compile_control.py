@@ -7,11 +7,14 @@ unit, so errors in them are reported against the unit's lines as tclsh
 does for compiled code.
 """
 
+import re
+
 import rqs.tcl.expr as E
 from rqs.tcl.arith import truth
 from rqs.tcl.cmd_control import catch_result, parse_try, run_try
 from rqs.tcl.errors import TclControl, TclError
 from rqs.tcl.execute import BREAK, CONTINUE, RETURN, Sig, log_error, loop_exit
+from rqs.tcl.state import Var
 from rqs.tcl.strmatch import string_match
 from rqs.tcl.values import TclList, parse_list, to_list, to_str
 
@@ -95,6 +98,7 @@ def compile_expr(compiler, words, ctx, generic):
         if EPOCH[0] != ep:
             return generic(f)
         return e(f)
+    ex.inline_expr = (e, ep)        # for a command substitution [expr {...}] (compile.py)
     return ex
 
 
@@ -248,6 +252,9 @@ def compile_for(compiler, words, ctx, generic):
     if bsingle is not None and ssingle is not None:     # fast path: see compile_if
         bc, bt, bl = bsingle
         sc, st_, sl = ssingle
+        counted = _counted_loop(words[2].literal, sc)
+        if counted is not None:
+            return _for_counted(compiler, generic, start, cond, bsingle, ssingle, counted)
 
         def for_single(f):
             if EPOCH[0] != ep:
@@ -299,6 +306,76 @@ def compile_for(compiler, words, ctx, generic):
             r = None
         return ""
     return for_
+
+
+_LESS_CONST = re.compile(r"\s*\$([A-Za-z_][A-Za-z0-9_]*)\s*<\s*(0|-?[1-9][0-9]*)\s*")
+
+
+def _counted_loop(cond_text, step):
+    """(var, limit, step var, amount) for the counted loop
+    `for {...} {$v < LIMIT} {incr w ?K?} body`, else None."""
+    m = _LESS_CONST.fullmatch(cond_text)
+    inc = getattr(step, "incr_const", None)
+    if m is None or inc is None:
+        return None
+    return m.group(1), int(m.group(2)), inc[0], inc[1]
+
+
+def _for_counted(compiler, generic, start, cond, bsingle, ssingle, counted):
+    """A counted `for` loop (most loops are) with its condition and step
+    done here on plain integer variables, saving two calls per round; any
+    other case (a string, an unset or traced variable, a redefined
+    command) goes through the compiled condition and step as usual."""
+    cname, limit, sname, amount = counted
+    bc, bt, bl = bsingle
+    sc, st_, sl = ssingle
+    interp = compiler.interp
+    EPOCH = compiler.epoch
+    ep = EPOCH[0]
+
+    def for_counted(f):
+        if EPOCH[0] != ep:
+            return generic(f)
+        r = start(f)
+        if r.__class__ is Sig:
+            return r
+        d = f.vars
+        while True:
+            c = d.get(cname)
+            v = c.value if c is not None and c.__class__ is Var else None
+            if v.__class__ is int:
+                if not v < limit:
+                    break
+            elif not cond(f):
+                break
+            try:
+                r = bc(f)
+            except TclError as e:
+                if not e.logged:
+                    log_error(e, bt, bl)
+                raise
+            except TclControl as e:
+                r = interp.control_signal(e)
+            if r.__class__ is Sig and r is not CONTINUE:
+                return loop_exit(r)
+            r = None
+            c = d.get(sname)
+            if c is not None and c.__class__ is Var and EPOCH[0] == ep:
+                v = c.value
+                if v.__class__ is int:
+                    c.value = v + amount
+                    continue
+            try:
+                r = sc(f)
+            except TclError as e:
+                if not e.logged:
+                    log_error(e, st_, sl)
+                raise
+            if r.__class__ is Sig and r is not CONTINUE:
+                return loop_exit(r)
+            r = None
+        return ""
+    return for_counted
 
 
 def compile_lmap(compiler, words, ctx, generic):

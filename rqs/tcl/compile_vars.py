@@ -137,6 +137,7 @@ def compile_incr(compiler, words, ctx, generic):
                         c.value = v
                         return v
                 return incr_value(interp, f, name, None, k)
+            incr.incr_const = (name, k)     # a `for` step the loop may do itself
             return incr
 
         def incr_dyn(f):
