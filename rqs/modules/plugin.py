@@ -19,6 +19,7 @@ import sys
 
 from rqs.algorithms.threshold import DEFAULT_HIGH, DEFAULT_LOW
 from rqs.errors import ParameterError, RQSError
+from rqs.modules.registration import tcl_error
 from rqs.modules.registry import get_reference, get_surface, get_volume, registry
 from rqs.tcl.errors import TclError
 from rqs.tcl.options import DOUBLE, FLAG, INT, STR, parse_options
@@ -45,7 +46,7 @@ def library_errors(prefix="", reference=None, surface=None):
     try:
         yield
     except RQSError as exc:
-        message = str(exc)
+        message = str(tcl_error(exc))   # the one base wording (files named as Tcl names them)
         if isinstance(exc, ParameterError):
             for name in exc.parameters:
                 message = re.sub(rf"(?<![-\w]){re.escape(name)}\b", f"-{name}", message)
