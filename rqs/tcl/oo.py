@@ -932,17 +932,26 @@ def _m_cloned(interp, ctx, index, argv, skip):
     return ""
 
 
+def _instantiating(ctx):
+    """The class a create/new method makes an instance of."""
+    cls = ctx.obj
+    if not cls.is_class():
+        raise TclError(f'object "{cls.name()}" is not a class', "TCL OO INSTANTIATE_NONCLASS")
+    return cls
+
+
 def _m_create(interp, ctx, index, argv, skip):
+    cls = _instantiating(ctx)
     if len(argv) < skip + 1:
         raise wrong_args(call_usage(argv, skip) + " objectName ?arg ...?")
     name = to_str(argv[skip])
     if name == "":
         raise TclError("object name must not be empty", "TCL OO EMPTY_NAME")
-    return new_object(interp, ctx.obj, name, None, argv[skip + 1:], argv, skip + 1).name()
+    return new_object(interp, cls, name, None, argv[skip + 1:], argv, skip + 1).name()
 
 
 def _m_new(interp, ctx, index, argv, skip):
-    return new_object(interp, ctx.obj, None, None, argv[skip:], argv, skip).name()
+    return new_object(interp, _instantiating(ctx), None, None, argv[skip:], argv, skip).name()
 
 
 def _m_create_ns(interp, ctx, index, argv, skip):
@@ -950,7 +959,8 @@ def _m_create_ns(interp, ctx, index, argv, skip):
         raise wrong_args(call_usage(argv, skip) + " objectName namespaceName ?arg ...?")
     name = to_str(argv[skip])
     nsname = to_str(argv[skip + 1])
-    return new_object(interp, ctx.obj, name or None, nsname or None, argv[skip + 2:], argv,
+    return new_object(interp, _instantiating(ctx), name or None, nsname or None,
+                      argv[skip + 2:], argv,
                       skip + 2).name()
 
 
