@@ -433,16 +433,9 @@ def _list_option(value, name, code):
 def parse_return_options(args):
     """(options dict, value) for `return`'s arguments."""
     opts = {}
-    i = 0
     n = len(args)
-    while i + 1 < n:
-        k = to_str(args[i])
-        if k == "-options":
-            d = to_dict(args[i + 1])
-            opts.update(d)
-        else:
-            opts[k] = args[i + 1]
-        i += 2
+    i = n - 1 if n % 2 else n
+    _merge_return_options(opts, [(to_str(args[k]), args[k + 1]) for k in range(0, i, 2)])
     value = args[i] if i < n else ""
     if "-errorcode" in opts:
         _list_option(opts["-errorcode"], "-errorcode", "NONLIST_ERRORCODE")
@@ -454,7 +447,24 @@ def parse_return_options(args):
     if level is None or level < 0:
         raise TclError(f'bad -level value: expected non-negative integer but got "{to_str(lv)}"',
                        "TCL RESULT ILLEGAL_LEVEL")
+    if code == 2:           # -code return is one more level of plain return (Tcl's rule)
+        code, level = 0, level + 1
     return opts, code, level, value
+
+
+def _merge_return_options(opts, items):
+    """Add return's option words to `opts`; an -options dictionary's
+    entries count as options given there (its own -options too)."""
+    for k, v in items:
+        if k != "-options":
+            opts[k] = v
+            continue
+        try:
+            d = to_dict(v)
+        except TclError:
+            raise TclError(f'bad -options value: expected dictionary but got "{to_str(v)}"',
+                           "TCL RESULT ILLEGAL_OPTIONS") from None
+        _merge_return_options(opts, list(d.items()))
 
 
 def cmd_return(interp, argv):
