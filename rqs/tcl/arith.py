@@ -9,7 +9,8 @@ them as ::tcl::mathop commands.
 import math
 
 from rqs.tcl.errors import TclError
-from rqs.tcl.values import _bool_word, format_double, parse_number, to_bool, to_list, to_str
+from rqs.tcl.values import (_bool_word, format_double, looks_octal, parse_number, to_bool,
+                             to_list, to_str)
 
 
 def _nonnum(v, op):
@@ -17,6 +18,9 @@ def _nonnum(v, op):
     if s == "":
         return TclError(f'can\'t use empty string as operand of "{op}"',
                         "ARITH DOMAIN {empty string}")
+    if looks_octal(s):
+        return TclError(f'can\'t use invalid octal number as operand of "{op}"',
+                        "ARITH DOMAIN {invalid octal number}")
     return TclError(f'can\'t use non-numeric string as operand of "{op}"',
                     "ARITH DOMAIN {non-numeric string}")
 

@@ -12,7 +12,7 @@ import time
 import rqs.tcl.arith as E
 from rqs.tcl.cmdargs import wrong_args
 from rqs.tcl.errors import TclError
-from rqs.tcl.values import parse_number, to_bool, to_str
+from rqs.tcl.values import octal_hint, parse_number, to_bool, to_str
 
 def _wrong(name, few):
     return TclError(f'{"not enough" if few else "too many"} arguments for math function '
@@ -32,8 +32,8 @@ def _dbl(v):
             return math.inf if v > 0 else -math.inf
     r = parse_number(to_str(v))
     if r is None:
-        raise TclError(f'expected floating-point number but got "{to_str(v)}"',
-                       "TCL VALUE NUMBER")
+        raise TclError(f'expected floating-point number but got "{to_str(v)}"'
+                       + octal_hint(to_str(v)), "TCL VALUE NUMBER")
     return _dbl(r)
 
 
@@ -52,7 +52,8 @@ def _numv(v, what="number"):
         return v
     r = parse_number(to_str(v))
     if r is None:
-        raise TclError(f'expected {what} but got "{to_str(v)}"', "TCL VALUE NUMBER")
+        raise TclError(f'expected {what} but got "{to_str(v)}"' + octal_hint(to_str(v)),
+                       "TCL VALUE NUMBER")
     if r != r:
         raise E.not_a_number()
     return r

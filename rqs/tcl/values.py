@@ -527,12 +527,25 @@ def parse_int(s):
     return -r if sign == "-" else r
 
 
+def looks_octal(s):
+    """Whether s is an integer with a leading 0 and a digit 8 or 9: an
+    invalid octal number to Tcl (whose messages say so)."""
+    return _BAD_OCTAL.match(s) is not None
+
+
+def octal_hint(s):
+    """The hint Tcl adds to 'expected ... but got "s"' for such a string."""
+    return " (looks like invalid octal number)" if looks_octal(s) else ""
+
+
 def parse_number(s):
     """int or float a Tcl number string denotes, or None."""
     r = parse_int(s)
     if r is not None:
         return r
     if _DBL_RE.match(s):
+        if looks_octal(s):
+            return None         # 08 is an invalid octal number, not a double
         try:
             return float(s)
         except ValueError:
@@ -577,7 +590,8 @@ def to_double(v):
     s = v if t is str else to_str(v)
     r = parse_number(s)
     if r is None:
-        raise TclError(f'expected floating-point number but got "{s}"', "TCL VALUE NUMBER")
+        raise TclError(f'expected floating-point number but got "{s}"{octal_hint(s)}',
+                       "TCL VALUE NUMBER")
     try:
         return float(r)
     except OverflowError:
