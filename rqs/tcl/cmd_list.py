@@ -59,7 +59,11 @@ def cmd_lindex(interp, argv):
         idx = argv[2]
         if type(idx) is int:
             return index_path(argv[1], [idx])
-        return index_path(argv[1], to_list(idx))
+        try:
+            path = to_list(idx)
+        except TclError:
+            path = [idx]        # not a list of indices: the error is the bad index
+        return index_path(argv[1], path)
     return index_path(argv[1], argv[2:])
 
 
