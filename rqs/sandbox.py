@@ -32,6 +32,7 @@ import threading
 from rqs.tcl.cmd_interp import child_eval, create_alias, create_child, invoke_hidden
 from rqs.tcl.channels import channel_table
 from rqs.tcl.errors import TclError
+from rqs.tcl.safe import HIDDEN_SUBCOMMANDS
 from rqs.tcl.values import join_list, to_str
 
 SAFE_KEY = "rqs.safe"
@@ -274,6 +275,9 @@ class SafeShell:
         else:
             raise TclError(f'permission denied: "file {sub}" is not allowed (rqs --safe)',
                            DENIED)
+        if sub in HIDDEN_SUBCOMMANDS["file"]:
+            # the safe interpreter's own `file` refuses these: call the hidden one
+            return invoke_hidden(interp, self.child, [f"tcl:file:{sub}"] + list(argv[2:]))
         return invoke_hidden(interp, self.child, ["file"] + list(argv[1:]))
 
 

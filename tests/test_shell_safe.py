@@ -91,7 +91,12 @@ def test_file_delete_rename_refused(files):
     refused(sh, f"file delete {named}", '"file delete" is not allowed')
     assert kept.exists() and named.exists()
     assert sh.eval("file join a b c") == "a/b/c"
+    assert sh.eval("file dirname /a/b") == "/a"
     assert sh.eval(f"file exists {named}") == "1"
+    # the ensemble's implementation commands refuse too (as in tclsh)
+    refused(sh, f"::tcl::file::delete {kept}", "not allowed to invoke subcommand delete")
+    refused(sh, f"::tcl::file::rename {kept} {out}/x", "not allowed to invoke subcommand")
+    assert kept.exists()
 
 
 def test_load_module_only_builtins(files, tmp_path):

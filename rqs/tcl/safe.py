@@ -7,8 +7,13 @@ the commands below become hidden (a trusted parent may still call them with
 `tcl:file:NAME` / `tcl:encoding:NAME`, the process environment, the host's
 identity in ::tcl_platform and the standard channels are gone.  The lists are
 those of tclsh 8.6 (`interp hidden` of a safe interpreter); a command this
-interpreter does not have is simply not there to hide.
+interpreter does not have is simply not there to hide.  The names of the
+hidden subcommands (`file delete`, `::tcl::file::delete`) stay and refuse, as
+in tclsh ("not allowed to invoke subcommand delete of file").
 """
+
+from rqs.tcl.errors import TclError
+from rqs.tcl.values import to_str
 
 HIDDEN = ("cd", "encoding", "exec", "exit", "fconfigure", "file", "glob", "load", "open",
           "pwd", "socket", "source", "unload")
@@ -38,14 +43,49 @@ def subcommand(func, ensemble, sub):
     return run
 
 
+def refusal(ensemble, sub):
+    """What a hidden subcommand's visible name does in a safe interpreter."""
+
+    def run(interp, argv):
+        raise TclError(f"not allowed to invoke subcommand {sub} of {ensemble}",
+                       "TCL SAFE SUBCOMMAND")
+    return run
+
+
+def guarded(func, ensemble, hidden, visible):
+    """The ensemble command itself: its hidden subcommands (by name or unique
+    prefix) are refused, the rest dispatched as before."""
+
+    def run(interp, argv):
+        if len(argv) > 1:
+            word = to_str(argv[1])
+            if word in hidden:
+                raise refusal(ensemble, word)(interp, argv)
+            hits = [n for n in list(hidden) + list(visible) if n.startswith(word)] \
+                if word and word not in visible else []
+            if len(hits) == 1 and hits[0] in hidden:
+                raise refusal(ensemble, hits[0])(interp, argv)
+        return func(interp, argv)
+    return run
+
+
 def make_safe(interp, hide, add_hidden):
     """Make `interp` safe.  hide(name) moves a global command into the hidden
     table; add_hidden(token, func) adds a hidden command."""
-    for name in HIDDEN_SUBCOMMANDS:
+    for name, subs in HIDDEN_SUBCOMMANDS.items():
         cmd = interp.global_ns.commands.get(name)
-        if cmd is not None:
-            for sub in HIDDEN_SUBCOMMANDS[name]:
+        ns = interp.find_namespace(f"::tcl::{name}", interp.global_ns)
+        for sub in subs:
+            impl = ns.commands.get(sub) if ns is not None else None
+            if impl is not None:
+                # the ensemble's implementation command: hidden, its name refuses
+                add_hidden(f"tcl:{name}:{sub}", impl.func)
+                interp.add_command(f"::tcl::{name}::{sub}", refusal(name, sub))
+            elif cmd is not None:
                 add_hidden(f"tcl:{name}:{sub}", subcommand(cmd.func, name, sub))
+        if cmd is not None:
+            visible = [n for n in (ns.commands if ns is not None else ()) if n not in subs]
+            interp.add_command(f"::{name}", guarded(cmd.func, name, subs, visible))
     for name in HIDDEN:
         if name in interp.global_ns.commands:
             hide(name)

@@ -40,3 +40,14 @@ interp create -safe t
 try {interp share {} stdout t}
 try {t eval {puts stdout "t may now write"}}
 try {interp transfer {} nochan t}
+# the hidden subcommands' visible names refuse, even once `file` is exposed
+try {s eval {::tcl::file::delete /nonexistent/x}}
+try {s eval {::tcl::file::size /etc/passwd}}
+try {s eval {::tcl::file::join a b}}
+try {s eval {::tcl::encoding::dirs}}
+interp create -safe u
+u expose file
+try {u eval {file delete /nonexistent/x}}
+try {u eval {file join a b}}
+try {u eval {file split /a/b}}
+try {u invokehidden tcl:file:dirname /a/b}
