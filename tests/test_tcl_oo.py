@@ -169,3 +169,57 @@ def test_random_hierarchies_call_chains_match_tclsh():
     for got, want, in zip(out, expected):
         assert got == want
     assert len(out) == len(expected)
+
+
+_BODIES = ["{return [self]}", "{next}", "{my m}", "{self class}", "{self next}", "{nextto C}",
+           "{my destroy}", "{return [self call]}", "{self caller}", "{oo::define C superclass D}",
+           "{oo::objdefine [self] mixin E}", "{my variable v; incr v}", "{error boom}",
+           "{self filter}", "{self target}", "{next {*}$args}", "{uplevel 1 {self}}",
+           "{[self] destroy; return x}", "{D destroy}", "{return -code break}",
+           "{tailcall my n}", "{oo::copy [self]}", "{info object call [self] m}"]
+_NAMES = ["m", "n", "Priv", "f", "unknown", "destroy", "<cloned>", "eval", "create", "new"]
+_CLASSES = ["C", "D", "E", "M", "oo::object", "oo::class"]
+_OBJECTS = ["o", "p", "q", "C", "D", "M"]
+
+
+def _random_command(rng):
+    c, o, n, b = (rng.choice(_CLASSES), rng.choice(_OBJECTS), rng.choice(_NAMES),
+                  rng.choice(_BODIES))
+    some = " ".join(rng.sample(_CLASSES + _NAMES, rng.randrange(0, 3)))
+    return rng.choice([
+        f"oo::define {c} method {n} {rng.choice(['{}', '{args}', '{x}'])} {b}",
+        f"oo::objdefine {o} method {n} {{args}} {b}",
+        f"oo::define {c} {rng.choice(['superclass', 'mixin', 'filter', 'variable'])} "
+        f"{rng.choice(['-append', '-set', '-clear', ''])} {some}",
+        f"oo::objdefine {o} {rng.choice(['mixin', 'filter', 'variable', 'class'])} {some}",
+        f"{o} {n} {rng.choice(['', '1', '1 2'])}",
+        f"{c} {rng.choice(['create', 'new'])} {rng.choice(['o', 'p', 'q', 'r'])}",
+        f"info object {rng.choice(['call', 'class', 'methods', 'mixins', 'vars', 'definition'])}"
+        f" {o} {rng.choice(_NAMES + ['-all', ''])}",
+        f"info class {rng.choice(['call', 'superclasses', 'instances', 'methods', 'mixins'])}"
+        f" {c} {rng.choice(_NAMES + ['-all', ''])}",
+        f"oo::define {c} {rng.choice(['constructor {} ', 'destructor '])}{b}",
+        f"{o} destroy", f"oo::copy {o}", f"rename {o} {{}}",
+        f"oo::define {c} {rng.choice(['export', 'unexport', 'deletemethod'])} {n}",
+        f"oo::define {c} renamemethod {n} {rng.choice(_NAMES)}",
+        f"namespace delete [info object namespace {o}]",
+    ])
+
+
+def test_random_definitions_never_fail_inside_python():
+    # any sequence of definitions, calls and destructions gives Tcl results
+    # or Tcl errors, never a Python exception (an "internal error")
+    rng = random.Random(16)
+    for _ in range(25):
+        interp = Interp()
+        interp.eval("oo::class create C { method m {} { return m } }; "
+                    "oo::class create D { superclass C }; oo::class create E; "
+                    "oo::class create M { superclass oo::class }; C create o; D create p; "
+                    "E create q")
+        for _ in range(40):
+            cmd = _random_command(rng)
+            try:
+                interp.eval(cmd)
+            except TclError as e:
+                assert "RQS INTERNAL" not in str(e.errorcode), (cmd, e.errorinfo)
+        assert interp.eval("expr {1 + 2}") == "3"
