@@ -37,7 +37,8 @@ _LIMIT = 150
 
 
 def _cmd_text(text):
-    b = text.encode("utf-8")
+    # surrogatepass: a script's invalid bytes are lone surrogates, not an error here
+    b = text.encode("utf-8", "surrogatepass")
     if len(b) <= _LIMIT:
         return text
     cut = b[:_LIMIT].decode("utf-8", "ignore")
