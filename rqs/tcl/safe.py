@@ -27,6 +27,12 @@ HIDDEN_SUBCOMMANDS = {
     "encoding": ("dirs",),
 }
 
+# the procs tclsh defines from its library (init.tcl, parray.tcl, word.tcl), which a
+# safe interpreter does not load; auto_execok would probe the file system
+LIBRARY_PROCS = ("auto_execok", "auto_import", "auto_load", "auto_qualify", "parray",
+                 "tcl_endOfWord", "tcl_startOfNextWord", "tcl_startOfPreviousWord",
+                 "tcl_wordBreakAfter", "tcl_wordBreakBefore")
+
 # ::tcl_platform keeps these; the rest names the host
 PLATFORM_KEPT = ("byteOrder", "engine", "pathSeparator", "platform", "pointerSize",
                  "threaded", "wordSize")
@@ -89,6 +95,10 @@ def make_safe(interp, hide, add_hidden):
     for name in HIDDEN:
         if name in interp.global_ns.commands:
             hide(name)
+    for name in LIBRARY_PROCS:
+        cmd = interp.global_ns.commands.get(name)
+        if cmd is not None:
+            interp.delete_command(cmd)
     g = interp.global_ns.vars
     for name in UNSET_VARS:
         g.pop(name, None)

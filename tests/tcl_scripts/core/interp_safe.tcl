@@ -51,3 +51,7 @@ try {u eval {file delete /nonexistent/x}}
 try {u eval {file join a b}}
 try {u eval {file split /a/b}}
 try {u invokehidden tcl:file:dirname /a/b}
+# tclsh's library procs are not loaded into a safe interpreter
+foreach cmd {auto_execok auto_load parray tcl_wordBreakAfter} {
+    puts "$cmd in safe: [s eval [list info commands $cmd]]"
+}
