@@ -210,14 +210,17 @@ COMMANDS = {
 
 
 def install(interp):
-    """The library's variables: ::tcl_library, ::auto_path and the word
-    character classes (the commands come through COMMANDS)."""
+    """The library's variables as tclsh has them at start: ::tcl_library,
+    ::auto_path, ::tcl_pkgPath, ::auto_index (the commands come through
+    COMMANDS)."""
     g = interp.global_ns.vars
     for name, value in (("tcl_library", LIBRARY_DIR), ("auto_path", make_list([LIBRARY_DIR])),
-                        ("tcl_wordchars", r"\w"), ("tcl_nonwordchars", r"\W")):
+                        ("tcl_pkgPath", ""), ("auto_index", None)):
         if name not in g:
             cell = g[name] = Var(value)
             cell.ns = interp.global_ns
+            if value is None:
+                cell.arr = {}       # auto_index is an (empty) array
 
 
 def info_library(interp, a):
