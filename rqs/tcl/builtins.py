@@ -30,6 +30,7 @@ import rqs.tcl.cmd_var as cmd_var
 import rqs.tcl.compile_control as compile_control
 import rqs.tcl.compile_ensemble as compile_ensemble
 import rqs.tcl.compile_vars as compile_vars
+import rqs.tcl.coroutine as coroutine
 import rqs.tcl.ensemble as ensemble
 import rqs.tcl.library as library
 import rqs.tcl.mathfunc as mathfunc
@@ -37,7 +38,7 @@ import rqs.tcl.oo_define as oo_define
 
 FAMILIES = (cmd_var, cmd_control, cmd_proc, cmd_info, cmd_namespace, cmd_string,
             cmd_format, cmd_binary, cmd_regexp, cmd_list, cmd_dict, cmd_io, cmd_file,
-            cmd_exec, cmd_clock, cmd_trace, cmd_timerate, cmd_interp, cmd_prefix,
+            cmd_exec, cmd_clock, coroutine, cmd_trace, cmd_timerate, cmd_interp, cmd_prefix,
             cmd_package, library)
 
 # commands the compiler may compile inline (rqs.tcl.compile)

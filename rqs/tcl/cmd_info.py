@@ -9,6 +9,7 @@ from rqs.tcl.cmdargs import make_ensemble, wrong_args
 from rqs.tcl.errors import TclError
 from rqs.tcl.library import info_library
 from rqs.tcl.mathfunc import FUNCS
+from rqs.tcl.coroutine import info_coroutine
 from rqs.tcl.oo_info import info_class, info_object
 from rqs.tcl.parser import is_complete
 from rqs.tcl.strmatch import string_match
@@ -215,6 +216,7 @@ cmd_info = make_ensemble("info", {
     "library": info_library,
     "cmdcount": _simple(0, "info cmdcount"),
     "class": info_class, "object": info_object,
+    "coroutine": info_coroutine,
 }, names=["args", "body", "class", "cmdcount", "commands", "complete", "coroutine", "default",
           "errorstack", "exists", "frame", "functions", "globals", "hostname", "level",
           "library", "loaded", "locals", "nameofexecutable", "object", "patchlevel", "procs",

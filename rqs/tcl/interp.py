@@ -40,6 +40,7 @@ class Interp:
         self.global_frame = Frame(self.global_ns.vars, self.global_ns, 0, None, False)
         self.frame = self.global_frame
         self.depth = 0
+        self.coroutine = None           # the running rqs.tcl.coroutine.Coroutine
         self.max_nesting = MAX_NESTING
         self.stdout = sys.stdout
         self.stderr = sys.stderr

@@ -1,0 +1,235 @@
+"""Coroutines: coroutine, yield, yieldto, info coroutine (cf. tclBasic.c's NRE
+coroutines).
+
+The interpreter is recursive Python, so a suspended coroutine needs a Python
+stack of its own: each coroutine runs its command on a thread of its own.
+Control passes between that thread and whoever resumed it through two
+locks, one each way, so exactly one of them runs at any time and the
+interpreter needs no locking.  (A generator design would have to turn every
+command that can reach `yield` into a generator: all of them.)
+
+The interpreter's execution context (`interp.frame`, `interp.depth`,
+`interp.coroutine`) is swapped at each switch, by the thread that is about
+to wait, so that a coroutine's frames run from level #0 up as in tclsh
+(`info level`, `uplevel` see the coroutine's own stack, not its caller's).
+
+Ctrl-C: only the main thread gets SIGINT; while it waits for a coroutine it
+passes the KeyboardInterrupt on to the thread that runs, whose stack
+unwinds as any interrupted script does, and the interrupt then goes on in
+the resumer.  Deleting a suspended coroutine (`rename c {}`) resumes it with
+an exception that unwinds its stack without running any Tcl script (as
+tclsh, which runs no catch or finally clause of a deleted coroutine).
+"""
+
+import ctypes
+import threading
+import _thread
+
+from rqs.tcl.cmdargs import wrong_args
+from rqs.tcl.errors import TclError, TclReturn
+from rqs.tcl.execute import log_error
+from rqs.tcl.values import join_list, make_list, to_str
+
+# the Python stack of a coroutine's thread: deep Tcl recursion inside a
+# coroutine must fit as it does on the main thread
+_STACK_SIZE = 256 * 1024 * 1024
+
+
+class _Killed(BaseException):
+    """Unwinds a deleted coroutine's stack (no Tcl code catches it)."""
+
+
+class Coroutine:
+    """One coroutine: its thread, the two locks and what passes through them."""
+
+    def __init__(self, interp, cmd, argv):
+        self.interp = interp
+        self.cmd = cmd              # its Command
+        self.argv = argv            # the command it runs
+        self.to_coro = _thread.allocate_lock()      # released: the coroutine may run
+        self.to_caller = _thread.allocate_lock()    # released: the coroutine yielded or ended
+        self.to_coro.acquire()
+        self.to_caller.acquire()
+        self.inbox = None           # ("value", v) or ("kill",): what resumes it
+        self.outbox = None          # ("yield", v), ("yieldto", argv), ("done", v), ("raise", exc)
+        self.running = False
+        self.finished = False
+        self.deleted = False
+        self.by_yieldto = False     # suspended by yieldto: takes any number of arguments
+        self.thread = None
+        self.tid = None
+        self.frame = interp.global_frame
+        self.depth = interp.depth
+
+    def fullname(self):
+        return self.cmd.fullname()
+
+    # -- the resumer's side --------------------------------------------------
+    def resume(self, message):
+        """Run the coroutine until it yields or ends; returns what it gives."""
+        interp = self.interp
+        saved = (interp.frame, interp.depth, interp.coroutine)
+        interp.frame, interp.depth, interp.coroutine = self.frame, self.depth, self
+        self.inbox = message
+        self.running = True
+        if self.thread is None:
+            self._start()
+        else:
+            self.to_coro.release()
+        self._wait()
+        self.running = False
+        self.frame, self.depth = interp.frame, interp.depth
+        interp.frame, interp.depth, interp.coroutine = saved
+        kind, payload = self.outbox
+        self.outbox = None
+        if kind == "yield" or kind == "yieldto":
+            if self.deleted:
+                # it deleted its own command while it ran: it ends at this yield
+                self.resume(("kill",))
+            if kind == "yield":
+                return payload
+            return interp.call_command(payload)
+        self._end()
+        if kind == "done":
+            return payload
+        raise payload
+
+    def _start(self):
+        old = threading.stack_size()
+        threading.stack_size(_STACK_SIZE)
+        try:
+            self.thread = threading.Thread(target=self._main, daemon=True,
+                                           name="rqs coroutine " + self.fullname())
+            self.thread.start()
+        finally:
+            threading.stack_size(old)
+
+    def _wait(self):
+        """Wait for the coroutine to give control back; a Ctrl-C meanwhile
+        (it reaches the main thread only) is passed to the running one."""
+        while True:
+            try:
+                self.to_caller.acquire()
+                return
+            except KeyboardInterrupt:
+                target = self.interp.coroutine or self
+                if target.tid is not None:
+                    ctypes.pythonapi.PyThreadState_SetAsyncExc(
+                        ctypes.c_ulong(target.tid), ctypes.py_object(KeyboardInterrupt))
+
+    def _end(self):
+        """The coroutine has ended: its command goes (unless that is what
+        ended it)."""
+        self.finished = True
+        if not self.deleted:
+            self.deleted = True
+            self.cmd.ondelete = None
+            self.interp.delete_command(self.cmd)
+
+    # -- the coroutine's side ------------------------------------------------
+    def _main(self):
+        self.tid = threading.get_ident()
+        interp = self.interp
+        try:
+            r = interp.call_command(self.argv)
+            self.outbox = ("done", r)
+        except TclError as e:
+            if not e.logged:
+                log_error(e, join_list([to_str(a) for a in self.argv]), 1)
+            e.logged = False        # the resumer's command adds its own line
+            self.outbox = ("raise", e)
+        except _Killed:
+            self.outbox = ("done", "")
+        except TclReturn as e:
+            if e.return_code == 0 and e.level <= 1:
+                self.outbox = ("done", e.value)     # a `return` ends it normally
+            else:
+                self.outbox = ("raise", e)
+        except BaseException as e:  # break/continue/return codes, exit, Ctrl-C
+            self.outbox = ("raise", e)
+        self.to_caller.release()
+
+    def suspend(self, kind, payload):
+        """yield / yieldto: give control back, wait to be resumed; returns
+        the resume value."""
+        self.by_yieldto = kind == "yieldto"
+        self.outbox = (kind, payload)
+        self.to_caller.release()
+        self.to_coro.acquire()
+        message = self.inbox
+        self.inbox = None
+        if message[0] == "kill":
+            raise _Killed()
+        return message[1]
+
+    # -- deletion ------------------------------------------------------------
+    def on_delete(self):
+        """Its command is being deleted: a suspended coroutine is unwound now,
+        a running one when it next yields."""
+        self.deleted = True
+        if not self.running and not self.finished:
+            self.resume(("kill",))
+
+
+def cmd_coroutine(interp, argv):
+    if len(argv) < 3:
+        raise wrong_args("coroutine name cmd ?arg ...?")
+    name = to_str(argv[1])
+    cmd = interp.add_command(name, None)
+    coro = Coroutine(interp, cmd, list(argv[2:]))
+
+    def resume_command(interp, argv):
+        if coro.running:
+            raise TclError(f'coroutine "{to_str(argv[0])}" is already running',
+                           "TCL COROUTINE BUSY")
+        if coro.by_yieldto:
+            value = make_list(list(argv[1:]))
+        elif len(argv) > 2:
+            raise wrong_args(f"{to_str(argv[0])} ?arg?")
+        else:
+            value = argv[1] if len(argv) == 2 else ""
+        return coro.resume(("value", value))
+
+    cmd.func = resume_command
+    cmd.ondelete = coro.on_delete
+    return coro.resume(("value", ""))
+
+
+def _current(interp, what):
+    coro = interp.coroutine
+    if coro is None:
+        raise TclError(f"{what} can only be called in a coroutine",
+                       "TCL COROUTINE ILLEGAL_YIELD")
+    return coro
+
+
+def cmd_yield(interp, argv):
+    if len(argv) > 2:
+        raise wrong_args("yield ?returnValue?")
+    coro = _current(interp, "yield")
+    return coro.suspend("yield", argv[1] if len(argv) == 2 else "")
+
+
+def cmd_yieldto(interp, argv):
+    if len(argv) < 2:
+        raise wrong_args("yieldto command ?arg ...?")
+    coro = _current(interp, "yieldto")
+    # the command is resolved here, in the coroutine's namespace
+    target = list(argv[1:])
+    found = interp.lookup_command(to_str(target[0]))
+    if found is None:
+        raise TclError(f'invalid command name "{to_str(target[0])}"',
+                       join_list(["TCL", "LOOKUP", "COMMAND", to_str(target[0])]))
+    target[0] = found.fullname()
+    return coro.suspend("yieldto", target)
+
+
+def info_coroutine(interp, args):
+    """`info coroutine` (args: the words after it)."""
+    if args:
+        raise wrong_args("info coroutine")
+    coro = interp.coroutine
+    return "" if coro is None else coro.fullname()
+
+
+COMMANDS = {"coroutine": cmd_coroutine, "yield": cmd_yield, "yieldto": cmd_yieldto}
