@@ -292,6 +292,22 @@ def _ns_path(interp, a):
     return ""
 
 
+def _ns_unknown(interp, a):
+    """namespace unknown ?script?: the handler of commands not found from
+    the current namespace (unset: the global one's, by default ::unknown)."""
+    if len(a) > 2:
+        raise wrong_args("namespace unknown ?script?")
+    ns = interp.frame.ns
+    if len(a) == 1:
+        handler = getattr(ns, "unknown", None)
+        if handler:
+            return make_list(list(handler))
+        return "::unknown" if ns is interp.global_ns else ""
+    words = list(to_list(a[1]))
+    ns.unknown = words or None
+    return make_list(words)
+
+
 def _ns_upvar(interp, a):
     if len(a) < 2 or len(a) % 2 != 0:
         raise wrong_args("namespace upvar ns ?otherVar myVar ...?")
@@ -316,7 +332,8 @@ cmd_namespace = make_ensemble("namespace", {
     "delete": _ns_delete, "ensemble": ns_ensemble, "eval": _ns_eval, "exists": _ns_exists, "export": _ns_export,
     "forget": _ns_forget, "import": _ns_import, "inscope": _ns_inscope,
     "origin": _ns_origin, "parent": _ns_parent, "path": _ns_path,
-    "qualifiers": _ns_qualifiers, "tail": _ns_tail, "upvar": _ns_upvar, "which": _ns_which,
+    "qualifiers": _ns_qualifiers, "tail": _ns_tail, "unknown": _ns_unknown, "upvar": _ns_upvar,
+    "which": _ns_which,
 }, names=["children", "code", "current", "delete", "ensemble", "eval", "exists", "export",
           "forget", "import", "inscope", "origin", "parent", "path", "qualifiers", "tail",
           "unknown", "upvar", "which"], skip=1)

@@ -328,9 +328,18 @@ class Interp:
         return "" if r is None else r
 
     def unknown(self, argv):
-        """No command argv[0]: call `unknown` if the user defined one."""
-        cmd = self.lookup_command("::unknown")
+        """No command argv[0]: call the namespace's `namespace unknown`
+        handler, else `::unknown` if the user defined one."""
+        handler = getattr(self.frame.ns, "unknown", None) or \
+            getattr(self.global_ns, "unknown", None)
         name = to_str(argv[0])
+        if handler:         # (a list of words; rqs.tcl.cmd_namespace)
+            cmd = self.lookup_command(to_str(handler[0]), self.global_ns)
+            if cmd is not None:
+                return self.invoke(cmd, list(handler) + list(argv))
+            raise TclError(f'invalid command name "{name}"',     # (a missing handler)
+                           join_list(["TCL", "LOOKUP", "COMMAND", name]))
+        cmd = self.lookup_command("::unknown")
         if cmd is not None:
             return self.invoke(cmd, ["unknown"] + list(argv))
         raise TclError(f'invalid command name "{name}"',
