@@ -22,6 +22,7 @@ tclsh, which runs no catch or finally clause of a deleted coroutine).
 """
 
 import ctypes
+import signal
 import threading
 import _thread
 
@@ -129,6 +130,8 @@ class Coroutine:
     # -- the coroutine's side ------------------------------------------------
     def _main(self):
         self.tid = threading.get_ident()
+        # SIGINT must reach the main thread (only it runs Python's handlers)
+        signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGINT})
         interp = self.interp
         try:
             r = interp.call_command(self.argv)

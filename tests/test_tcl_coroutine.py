@@ -1,0 +1,100 @@
+"""Coroutines beyond what a differential script shows (tests/tcl_scripts/core/coro_*.tcl
+compare the language with tclsh): Ctrl-C inside a coroutine, no thread left
+behind, the interpreter's frame stack restored after errors."""
+
+import os
+import signal
+import subprocess
+import sys
+import threading
+import time
+from pathlib import Path
+
+import pytest
+
+from rqs.tcl import Interp, TclError
+
+ROOT = Path(__file__).resolve().parent.parent
+
+
+def _interrupted(script, tmp_path):
+    """Run script under rqs, Ctrl-C it once it printed 'ready'; (rc, stderr)."""
+    path = tmp_path / "s.tcl"
+    path.write_text(script)
+    env = dict(os.environ, PYTHONPATH=str(ROOT))
+    p = subprocess.Popen([sys.executable, "-m", "rqs", str(path)], stdout=subprocess.PIPE,
+                         stderr=subprocess.PIPE, text=True, env=env,
+                         preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
+    assert p.stdout.readline().strip() == "ready"
+    time.sleep(0.2)
+    p.send_signal(signal.SIGINT)
+    try:
+        out, err = p.communicate(timeout=60)
+    except subprocess.TimeoutExpired:
+        p.kill()
+        pytest.fail("Ctrl-C did not stop the coroutine")
+    return p.returncode, err
+
+
+def test_ctrl_c_in_a_coroutine_stops_it_as_in_plain_code(tmp_path):
+    plain = _interrupted("puts ready; flush stdout; while 1 {}\n", tmp_path)
+    coro = _interrupted("coroutine c apply {{} {puts ready; flush stdout; while 1 {}}}\n",
+                        tmp_path)
+    nested = _interrupted("coroutine a apply {{} {coroutine b apply {{} "
+                          "{puts ready; flush stdout; while 1 {}}}}}\n", tmp_path)
+    assert plain[0] == 130
+    assert coro == plain and nested == plain
+
+
+def test_interrupt_leaves_the_interpreter_usable():
+    interp = Interp()
+    interp.eval("proc spin {} { yield; while 1 {} }; coroutine c spin")
+
+    def interrupt():
+        time.sleep(0.3)
+        target = interp.coroutine
+        assert target is not None
+        # what the main thread's SIGINT handler leads to (Coroutine._wait)
+        import ctypes
+        ctypes.pythonapi.PyThreadState_SetAsyncExc(ctypes.c_ulong(target.tid),
+                                                   ctypes.py_object(KeyboardInterrupt))
+    t = threading.Thread(target=interrupt)
+    t.start()
+    with pytest.raises(KeyboardInterrupt):
+        interp.eval("c")
+    t.join()
+    assert interp.frame is interp.global_frame and interp.coroutine is None
+    assert interp.eval("info commands c") == ""
+    assert interp.eval("coroutine d apply {{} {yield [info level]}}") == "1"
+
+
+def test_no_thread_is_left_behind():
+    before = threading.active_count()
+    interp = Interp()
+    interp.eval("""
+        proc gen {} { yield 1; yield 2; return 3 }
+        for {set i 0} {$i < 20} {incr i} {
+            coroutine done$i gen; done$i; done$i
+            coroutine held$i gen
+        }
+        for {set i 0} {$i < 20} {incr i} { rename held$i {} }
+        coroutine last gen
+        namespace eval ns { coroutine inns ::gen }
+        namespace delete ns
+        rename last {}
+    """)
+    deadline = time.time() + 10
+    while threading.active_count() > before and time.time() < deadline:
+        time.sleep(0.05)
+    assert threading.active_count() == before
+
+
+def test_errors_restore_the_frame_stack():
+    interp = Interp()
+    interp.eval("proc p {} { yield [info level]; error bad }; "
+                "proc q {} { coroutine c p; return [list [info level] [c]] }")
+    with pytest.raises(TclError) as e:
+        interp.eval("q")
+    assert e.value.message == "bad"
+    assert interp.frame is interp.global_frame and interp.depth == 0
+    assert interp.eval("info level") == "0"
