@@ -6,8 +6,9 @@ Each benchmark is one Tcl script, run under `python3 -m rqs SCRIPT` and
 under /usr/bin/tclsh; the script times its own work with `clock
 microseconds` so interpreter start-up is excluded, and prints the elapsed
 microseconds.  The best of --repeat runs counts.  Prints each time, the
-ratio rqs/tclsh, and the geometric mean of the ratios (target: <= 15, none
-above 40).  --inprocess runs rqs inside this Python process instead.
+ratio rqs/tclsh, and the geometric mean of the ratios (target: <= 5, none
+above 10, issue 16).  A benchmark that needs a command the interpreter
+lacks (oo::class, coroutine) is skipped with a note.  --inprocess runs rqs inside this Python process instead.
 """
 
 import argparse
@@ -93,18 +94,58 @@ proc run {} {
 }
 run
 """,
+    "TclOO method call (100k)": """
+oo::class create Acc {
+    variable n
+    constructor {} { set n 0 }
+    method add {k} { incr n $k }
 }
+proc run {} {
+    set a [Acc new]
+    for {set i 0} {$i < 100000} {incr i} { $a add $i }
+    return [$a add 0]
+}
+run
+""",
+    "coroutine switch (20k)": """
+proc gen {} { set i 0; while 1 { yield [incr i] } }
+proc run {} {
+    coroutine g gen
+    set s 0
+    for {set i 0} {$i < 20000} {incr i} { incr s [g] }
+    return $s
+}
+run
+""",
+}
+
+# a benchmark whose commands an interpreter lacks is skipped, not failed
+REQUIRES = {"TclOO method call (100k)": "oo::class", "coroutine switch (20k)": "coroutine"}
+SKIP = "skipped"
+GUARD = 'if {[info commands %s] eq ""} { puts %s; exit }\n'
+
+
+def script_text(name, text):
+    """The benchmark script for `name`, guarded by the command it needs."""
+    need = REQUIRES.get(name)
+    return (GUARD % (need, SKIP) if need else "") + TIMER % text
+
+
+def elapsed(output):
+    """Seconds from a benchmark's output, None if it was skipped."""
+    last = output.split()[-1]
+    return None if last == SKIP else int(last) / 1e6
 
 
 def run_script(cmd, text):
     with tempfile.NamedTemporaryFile("w", suffix=".tcl", delete=False) as fh:
-        fh.write(TIMER % text)
+        fh.write(text)
         path = fh.name
     try:
         out = subprocess.run(cmd + [path], capture_output=True, text=True, timeout=900)
         if out.returncode != 0:
             raise RuntimeError(f"{cmd[0]} failed: {out.stderr}")
-        return int(out.stdout.split()[-1]) / 1e6
+        return elapsed(out.stdout)
     finally:
         os.unlink(path)
 
@@ -112,11 +153,19 @@ def run_script(cmd, text):
 def run_inprocess(text):
     import io
     sys.path.insert(0, os.path.join(os.path.dirname(__file__), ".."))
-    from rqs.tcl import Interp
+    from rqs.tcl import Interp, TclExit
     interp = Interp()
     interp.stdout = io.StringIO()
-    interp.eval(TIMER % text)
-    return int(interp.stdout.getvalue().split()[-1]) / 1e6
+    try:
+        interp.eval(text)
+    except TclExit:
+        pass
+    return elapsed(interp.stdout.getvalue())
+
+
+def best(times):
+    """The best of repeated times (None: skipped)."""
+    return None if None in times else min(times)
 
 
 def main():
@@ -134,11 +183,15 @@ def main():
     for name, text in BENCHMARKS.items():
         if args.only and args.only not in name:
             continue
-        t_tcl = min(run_script([tclsh], text) for _ in range(args.repeat))
+        text = script_text(name, text)
+        t_tcl = best([run_script([tclsh], text) for _ in range(args.repeat)])
         if args.inprocess:
-            t_rqs = min(run_inprocess(text) for _ in range(args.repeat))
+            t_rqs = best([run_inprocess(text) for _ in range(args.repeat)])
         else:
-            t_rqs = min(run_script(env_cmd, text) for _ in range(args.repeat))
+            t_rqs = best([run_script(env_cmd, text) for _ in range(args.repeat)])
+        if t_rqs is None or t_tcl is None:
+            print(f"{name:36s} skipped: {REQUIRES[name]} is missing", flush=True)
+            continue
         r = t_rqs / t_tcl
         ratios.append(r)
         print(f"{name:36s} {t_tcl:9.3f} {t_rqs:9.3f} {r:7.1f}", flush=True)
