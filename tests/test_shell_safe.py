@@ -68,7 +68,7 @@ def test_writing_outside_the_output_dir(files, tmp_path):
     target = tmp_path / "evil.txt"
     refused(sh, f"open {target} w", "permission denied", "output directory")
     refused(sh, f"open {target} {{WRONLY CREAT}}", "permission denied")
-    refused(sh, f"open |ls r", "pipes are not allowed")
+    refused(sh, "open |ls r", "pipes are not allowed")
     assert not target.exists()
 
 

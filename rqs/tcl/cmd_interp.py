@@ -664,7 +664,6 @@ class Limits:
         def rearm(frame, event, arg):
             sys.settrace(old_trace)
             sys.setprofile(hook)
-            return None
         self.rearm = rearm
         sys.setprofile(hook)
         try:
@@ -812,16 +811,13 @@ def _limit(interp, child, args, usage_head):
         elif name == "-value":
             lim.cmd_value = value
     if kind == "time" and ("-seconds" in pending or "-milliseconds" in pending):
-        secs = pending.get("-seconds", value_of("-seconds") if "-seconds" not in pending
-                           else None)
-        millis = pending.get("-milliseconds", value_of("-milliseconds")
-                             if "-milliseconds" not in pending else None)
-        if "-seconds" in pending and secs is None:
-            lim.time_limit = None
-        elif secs in (None, "") and millis in (None, ""):
-            lim.time_limit = None
+        secs = pending["-seconds"] if "-seconds" in pending else value_of("-seconds")
+        millis = pending["-milliseconds"] if "-milliseconds" in pending \
+            else value_of("-milliseconds")
+        if secs is None or (secs == "" and millis in (None, "")):
+            lim.time_limit = None       # `-seconds {}` lifts the time limit
         else:
-            lim.time_limit = int(secs or 0) + int(millis or 0) / 1000.0
+            lim.time_limit = (secs or 0) + (millis or 0) / 1000.0
     return ""
 
 
