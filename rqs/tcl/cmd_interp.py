@@ -215,9 +215,7 @@ def _create(interp, argv):
             path = argv[i]
         i += 1
     if path is not None:
-        words = [to_str(w) for w in to_list(path)]
-        if not words:
-            raise TclError("cannot create the current interpreter")    # never reached in Tcl
+        words = [to_str(w) for w in to_list(path)] or [""]    # Tcl makes {} a child ""
         parent = get_interp(interp, join_list(words[:-1])) if len(words) > 1 else interp
         name = words[-1]
         result = to_str(path)
