@@ -94,8 +94,15 @@ class Ensemble:
                 return sub           # the handler's command ran
         params = list(argv[1:1 + np_])
         source = [argv[0]] + params + [sub]
-        return call_rewritten(interp, list(target) + params + list(argv[2 + np_:]),
-                              source, len(target) + np_)
+        stack = interp.assoc.setdefault("ensemble sources", [])
+        if sub != word:
+            _spell_fix(stack, argv[1 + np_], sub)
+        stack.append(source)
+        try:
+            return call_rewritten(interp, list(target) + params + list(argv[2 + np_:]),
+                                  source, len(target) + np_)
+        finally:
+            stack.pop()
 
     def ask_unknown(self, interp, argv, word, names):
         """No subcommand `word`: run the -unknown handler (once).  Returns
@@ -171,6 +178,17 @@ class Ensemble:
             self.unknown = list(to_list(value))
         else:
             raise TclError("option -namespace is read-only", "TCL ENSEMBLE READ_ONLY")
+
+
+def _spell_fix(stack, typed, full):
+    """A subcommand abbreviated in a word an enclosing ensemble passed on
+    (one of its -parameters) is shown in full in that ensemble's usage
+    errors too (Tcl's TclSpellFix): the word is found by identity."""
+    for source in reversed(stack):
+        for j, w in enumerate(source):
+            if w is typed:
+                source[j] = full
+                return
 
 
 def _dict_value(m):

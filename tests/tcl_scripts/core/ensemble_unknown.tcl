@@ -39,3 +39,11 @@ show {sis b boolean yes}
 namespace ensemble create -command pe -map {s target} -parameters {{p q}}
 show {pe}
 show {pe 1 s}
+# an abbreviated subcommand passed on as a parameter is shown in full
+proc target2 {x y} {}
+namespace ensemble create -command f2 -map {s2 target2}
+namespace ensemble create -command f1 -map {s1 f2} -parameters foo
+set s s
+show {f1 $s s1 a}
+show {f1 $s $s a}
+show {f1 s2 s a}
