@@ -15,7 +15,8 @@ as Tcl's safe base gives a safe interpreter:
   puts     to stdout and stderr (shared into the child)
 
 `load_module` loads built-in modules only (rqs.modules.loader asks
-`is_safe`).  The RQS commands themselves open files in Python; a Python audit
+`is_safe`).  `--time-limit SECONDS` (time_limit=) stops a runaway script with
+Tcl's `time limit exceeded` (an `interp limit time` on the child).  The RQS commands themselves open files in Python; a Python audit
 hook (active only while a safe script runs, in its thread) refuses their
 opens, renames and deletions outside those paths (Python's and the installed
 packages' files stay readable; the libraries' temporary files go to a private
@@ -28,8 +29,10 @@ import shutil
 import sys
 import tempfile
 import threading
+import time
 
-from rqs.tcl.cmd_interp import child_eval, create_alias, create_child, invoke_hidden
+from rqs.tcl.cmd_interp import (Limits, child_eval, create_alias, create_child,
+                                invoke_hidden, record)
 from rqs.tcl.channels import channel_table
 from rqs.tcl.errors import TclError
 from rqs.tcl.safe import HIDDEN_SUBCOMMANDS
@@ -175,10 +178,11 @@ class SafeShell:
     readable: the files the script may read (the command line's); output: the
     directory it may write under (None: it writes nothing)."""
 
-    def __init__(self, readable=(), output=None, argv0="rqs", args=()):
+    def __init__(self, readable=(), output=None, argv0="rqs", args=(), time_limit=None):
         from rqs.tcl.interp import Interp
 
         self.policy = Policy(readable, output)
+        self.time_limit = time_limit    # seconds each eval may run (interp limit time)
         self.parent = Interp()
         self.child = create_child(self.parent, "script", safe=True)
         self.child.assoc[SAFE_KEY] = self.policy
@@ -222,6 +226,10 @@ class SafeShell:
         old_tempdir = tempfile.tempdir
         tempfile.tempdir = self.tempdir
         _active.policy = self.policy
+        if self.time_limit is not None:
+            limits = record(self.child).limits or Limits(self.child)
+            record(self.child).limits = limits
+            limits.time_limit = time.time() + self.time_limit
         try:
             return run()
         finally:

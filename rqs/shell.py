@@ -4,7 +4,7 @@
                              a script piped on stdin runs in batch
     rqs FILE ?arg ...?       run FILE with argv0, argv, argc set as tclsh sets them
     rqs -c SCRIPT ?arg ...?  run one script
-    rqs --safe ?--output DIR? FILE ?arg ...?
+    rqs --safe ?--output DIR? ?--time-limit S? FILE ?arg ...?
                              run an untrusted FILE in a safe interpreter
                              (rqs.sandbox): it reads only FILE and the files
                              named by its args, and writes only under DIR
@@ -24,7 +24,7 @@ CONTINUATION_PROMPT = "> "
 USAGE = """\
 usage: rqs [FILE [arg ...]]
        rqs -c SCRIPT [arg ...]
-       rqs --safe [--output DIR] FILE [arg ...]
+       rqs --safe [--output DIR] [--time-limit S] FILE [arg ...]
        rqs --version | --help
 
 Without FILE, rqs reads commands from a terminal with the prompt `rqs> `
@@ -102,13 +102,13 @@ def run_file(path, args):
     return _run(interp, lambda: interp.eval_file(path))
 
 
-def run_safe_file(path, args, output=None):
+def run_safe_file(path, args, output=None, time_limit=None):
     """`rqs --safe`: FILE in a safe interpreter that reads only FILE and the
     files its arguments name, and writes only under `output`."""
     from rqs.sandbox import SafeShell
 
     readable = [path] + [a for a in args if os.path.isfile(a)]
-    shell = SafeShell(readable, output, argv0=path, args=args)
+    shell = SafeShell(readable, output, argv0=path, args=args, time_limit=time_limit)
     try:
         return _run(shell, lambda: shell.eval_file(path))
     finally:
@@ -116,16 +116,24 @@ def run_safe_file(path, args, output=None):
 
 
 def _safe_main(argv):
-    output = None
-    if argv and argv[0] in ("--output", "-output"):
+    output = limit = None
+    while argv and argv[0] in ("--output", "-output", "--time-limit", "-time-limit"):
         if len(argv) < 2:
-            sys.stderr.write("rqs: --output needs a directory\n" + USAGE)
+            sys.stderr.write(f"rqs: {argv[0]} needs a value\n" + USAGE)
             return 2
-        output, argv = argv[1], argv[2:]
+        if argv[0].endswith("output"):
+            output = argv[1]
+        else:
+            try:
+                limit = float(argv[1])
+            except ValueError:
+                sys.stderr.write(f"rqs: --time-limit needs seconds, not \"{argv[1]}\"\n")
+                return 2
+        argv = argv[2:]
     if not argv:
         sys.stderr.write("rqs: --safe needs a script file\n" + USAGE)
         return 2
-    return run_safe_file(argv[0], argv[1:], output)
+    return run_safe_file(argv[0], argv[1:], output, limit)
 
 
 def run_script(script, args, argv0="rqs"):

@@ -143,3 +143,11 @@ def test_command_line(files, tmp_path):
     assert r.returncode == 1
     assert "permission denied" in r.stderr and "secret.txt" in r.stderr
     assert (out / "copy.txt").read_text() == "named line\n"
+
+
+def test_time_limit_stops_a_runaway_script(files):
+    named, _, out = files
+    sh = SafeShell([str(named)], str(out), time_limit=0.5)
+    e = refused(sh, "proc spin {} {while 1 {catch {while 1 {}}}}; spin", "time limit exceeded")
+    assert e.errorcode == "TCL LIMIT TIME"
+    assert sh.eval("expr {2 + 2}") == "4"      # each eval gets its own time
