@@ -7,6 +7,7 @@ import sys
 import rqs.tcl.errorstack as errorstack
 from rqs.tcl.cmdargs import make_ensemble, wrong_args
 from rqs.tcl.errors import TclError
+from rqs.tcl.info_frame import info_frame
 from rqs.tcl.library import info_library
 from rqs.tcl.mathfunc import FUNCS
 from rqs.tcl.coroutine import info_coroutine
@@ -204,6 +205,7 @@ cmd_info = make_ensemble("info", {
     "complete": _info_complete, "exists": _info_exists, "globals": _info_globals,
     "locals": _info_locals, "vars": _info_vars, "level": _info_level,
     "script": _info_script, "functions": _info_functions, "errorstack": _info_errorstack,
+    "frame": info_frame,
     "patchlevel": _simple(lambda interp: interp.read_var(interp.global_frame, "tcl_patchLevel"),
                           "info patchlevel"),
     "tclversion": _simple(lambda interp: interp.read_var(interp.global_frame, "tcl_version"),
