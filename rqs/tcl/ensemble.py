@@ -21,6 +21,7 @@ import re
 from rqs.tcl.cmdargs import ensemble_choices, get_index, wrong_args
 from rqs.tcl.errors import TclError
 from rqs.tcl.execute import BREAK, CONTINUE, Sig, log_error
+from rqs.tcl.state import Command
 from rqs.tcl.strmatch import string_match
 from rqs.tcl.values import join_list, make_list, to_bool, to_dict, to_list, to_str
 
@@ -392,7 +393,25 @@ def install(interp):
         table = getattr(cmd.func, "ensemble_table", None)
         if table is None:
             continue
-        name = cmd.func.ensemble_name
-        ns = _builtin_namespace(name)
-        for sub, func in table.items():
-            interp.add_command(f"{ns}::{sub}", _direct(name, sub, func, cmd.func.ensemble_skip))
+        ns = interp.find_namespace(_builtin_namespace(cmd.func.ensemble_name),
+                                   interp.global_ns, create=True)
+        # straight into the new namespace: a fresh interpreter has nothing there to
+        # replace, and this runs for every interpreter (add_command costs 40x more)
+        for sub, func in _directs(cmd.func).items():
+            if sub not in ns.commands:
+                ns.commands[sub] = Command(sub, func, ns)
+    interp.commands_changed()
+
+
+_DIRECTS = {}
+
+
+def _directs(ensemble_func):
+    """{subcommand: its ::tcl::NAME::SUB function} of a built-in ensemble,
+    made once (they do not depend on the interpreter)."""
+    d = _DIRECTS.get(ensemble_func)
+    if d is None:
+        name, skip = ensemble_func.ensemble_name, ensemble_func.ensemble_skip
+        d = _DIRECTS[ensemble_func] = {sub: _direct(name, sub, func, skip)
+                                       for sub, func in ensemble_func.ensemble_table.items()}
+    return d
