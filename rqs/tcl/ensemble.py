@@ -103,7 +103,11 @@ class Ensemble:
             return call_rewritten(interp, list(target) + params + list(argv[2 + np_:]),
                                   source, len(target) + np_)
         finally:
-            stack.pop()
+            # by identity: a coroutine switch may interleave ensemble calls
+            for k in range(len(stack) - 1, -1, -1):
+                if stack[k] is source:
+                    del stack[k]
+                    break
 
     def ask_unknown(self, interp, argv, word, names):
         """No subcommand `word`: run the -unknown handler (once).  Returns
