@@ -776,18 +776,21 @@ def new_object(interp, cls, name=None, nsname=None, args=(), argv=None, skip=0):
 def destroy(interp, obj, from_command=False, from_namespace=False, report=True):
     """Destroy obj: its destructors, then (for a class) its instances and
     subclasses, then its namespace and command.  A destructor's error is
-    raised only for `$obj destroy` itself (report), as in tclsh."""
+    raised only for `$obj destroy` itself (report), as in tclsh, whose
+    result is the destructor's."""
     if obj.destroyed or obj.destructing:
-        return
+        return ""
     obj.destructing = True
     oo = obj.oo
     err = None
+    result = ""
     ctx = special_chain(obj, DTOR)
     if ctx is not None:
         try:
             r = invoke(interp, ctx, 0, [obj.name(), "destroy"], 2)
             if r.__class__ is Sig:
                 interp.signal_to_exception(r)
+            result = r
         except TclError as e:
             err = e
         except TclControl:
@@ -829,6 +832,7 @@ def destroy(interp, obj, from_command=False, from_namespace=False, report=True):
         interp.delete_command(obj.cmd)
     if err is not None and report and not from_command and not from_namespace:
         raise err
+    return result
 
 
 # ============================================================ core methods
@@ -843,8 +847,7 @@ def core_method(declarer, name, func, public=None):
 def _m_destroy(interp, ctx, index, argv, skip):
     if len(argv) != skip:
         raise wrong_args(call_usage(argv, skip))
-    destroy(interp, ctx.obj)
-    return ""
+    return destroy(interp, ctx.obj)
 
 
 def _m_eval(interp, ctx, index, argv, skip):

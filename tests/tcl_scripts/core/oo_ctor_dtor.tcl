@@ -21,3 +21,6 @@ puts [catch {z destroy} r]:$r
 X create w
 X destroy
 puts "after class destroy"
+oo::class create C { destructor { set x 5 } }; puts [[C new] destroy]
+oo::class create D { superclass C; destructor { next; return 7 } }; puts [[D new] destroy]
+set o [C new]; puts [rename $o ""]
