@@ -16,8 +16,20 @@ trace is running, and inlining is off).
 from rqs.tcl.cmdargs import choice_list, get_index, wrong_args
 from rqs.tcl.errors import TclBreak, TclContinue, TclError, TclReturn
 from rqs.tcl.execute import BREAK, CONTINUE, RETURN, Sig
+import rqs.tcl.compile_vars as compile_vars
 import rqs.tcl.trace as vtrace
 from rqs.tcl.values import make_list, to_list, to_str
+
+def _closures(func, *names):
+    """The code objects of the closures `names` made inside `func`."""
+    return {c for c in func.__code__.co_consts if getattr(c, "co_name", None) in names}
+
+
+# the compiled append/lappend read a traced variable's value without a read
+# trace of their own; the compiled incr fires it before it calls incr_value
+vtrace.QUIET |= _closures(compile_vars.compile_append, "append")
+vtrace.QUIET |= _closures(compile_vars.compile_lappend, "lappend")
+vtrace.PRE_READ |= _closures(compile_vars.compile_incr, "incr", "incr_dyn", "incr_elem")
 
 EXEC_OPS = ("enter", "leave", "enterstep", "leavestep")
 _VAR_OPS = ("array", "read", "unset", "write")     # in the order errors list them

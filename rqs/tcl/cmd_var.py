@@ -4,13 +4,15 @@ Each command is `func(interp, argv)` with argv a list of values; results,
 option handling and error messages follow tclsh 8.6 (cf. tclVar.c).
 """
 
+import sys
+
 from rqs.tcl.cmdargs import get_index, make_ensemble, wrong_args
 from rqs.tcl.errors import TclError
 from rqs.tcl.regex import compile_regex
 from rqs.tcl.state import ElemVar, Var, split_var
 from rqs.tcl.strmatch import string_match
-from rqs.tcl.trace import array_op
-from rqs.tcl.values import TclDict, make_list, to_list, to_number, to_int, to_str
+from rqs.tcl.trace import PRE_READ, array_op, raw_value, read_traces
+from rqs.tcl.values import TclDict, TclList, make_list, to_list, to_number, to_int, to_str
 
 
 def cmd_set(interp, argv):
@@ -54,6 +56,13 @@ def cmd_append(interp, argv):
     c = interp.find_var(f, n2, False)
     if idx is None and c is not None and c.arr is not None:
         raise TclError(f'can\'t set "{name}": variable is array', "TCL WRITE VARNAME")
+    if idx is not None and c is not None and c.arr is None and c.defined():
+        raise TclError(f'can\'t set "{name}": variable isn\'t array', "TCL LOOKUP VARNAME")
+    if c is not None and c.traced:
+        # append runs no read traces, only write traces
+        old = raw_value(c, idx)
+        old = "" if old is None else to_str(old)
+        return interp.write_var(f, name, old + "".join(to_str(a) for a in argv[2:]))
     try:
         old = to_str(interp.read_var(f, name))
     except TclError as e:
@@ -75,10 +84,26 @@ def cmd_lappend(interp, argv):
             to_list(v)
             return v
         return interp.write_var(f, name, "")
+    n2, idx = split_var(name)
+    c = interp.find_var(interp.frame, n2, False)
+    if c is not None and c.traced:
+        return _lappend_traced(interp, c, name, n2, idx, argv[2:])
     lst = interp.update_list(name)
     lst.items.extend(argv[2:])
     lst.invalidate()
     return lst
+
+
+def _lappend_traced(interp, c, name, n2, idx, items):
+    """lappend on a traced variable: its read traces (errors ignored; none
+    for a proc's local, which Tcl's compiled lappend reads untraced), then
+    the new list stored, so the write traces see it."""
+    if not (interp.frame.is_proc and c.ns is None):
+        read_traces(interp, c, n2, idx, ignore_errors=True)
+    old = raw_value(c, idx)
+    new = TclList(list(to_list(old)) if old is not None else [])
+    new.items.extend(items)
+    return interp.write_var(interp.frame, name, new)
 
 
 def _link(interp, frame, local, cell, what):
@@ -239,7 +264,12 @@ def incr_value(interp, f, name, index, amount):
     # Tcl's order: the value must be a number, then the increment; then
     # both must be integers
     try:
-        old = interp.read_var(f, name, index)
+        if c is not None and c.traced and sys._getframe(1).f_code in PRE_READ:
+            old = raw_value(c, index)       # the compiled incr ran the read traces
+            if old is None:
+                raise TclError("no such variable")
+        else:
+            old = interp.read_var(f, name, index)
     except TclError as e:
         if not (e.message.endswith("no such variable") or
                 e.message.endswith("no such element in array")):

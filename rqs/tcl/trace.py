@@ -16,6 +16,8 @@ becomes `can't read "x": ...` / `can't set "x": ...`; unset traces run after
 the variable is gone (their errors are ignored) and the traces go with it.
 """
 
+import sys
+
 from rqs.tcl.errors import TclError
 from rqs.tcl.state import ElemVar, Var, split_var
 from rqs.tcl.values import make_list, to_str
@@ -30,6 +32,13 @@ LEGACY_LETTERS = {"r": "read", "w": "write", "u": "unset", "a": "array"}
 _VERB = {"read": "read", "write": "set", "array": "trace array"}
 
 RECORDS = {}
+
+# Code objects whose read of Var.value is not a Tcl read of its own: the
+# compiled append/lappend (append fires no read trace; lappend's command
+# fires it), registered by rqs.tcl.cmd_trace.
+QUIET = set()
+# Code objects that fired the read already when they call incr_value.
+PRE_READ = set()
 
 
 class VarTrace:
@@ -74,7 +83,8 @@ class TracedVar(Var):
     @property
     def value(self):
         rec = RECORDS.get(self)
-        if rec is not None and not rec.active and _get_arr(self) is None:
+        if rec is not None and not rec.active and _get_arr(self) is None and \
+                sys._getframe(1).f_code not in QUIET:
             fire(rec, self, None, "read")
         v = _get_value(self)
         if rec is not None:
@@ -257,6 +267,27 @@ def namespace_deleted(interp, ns):
             fire_unset(rec, cell, ns.qualify(name))
 
 
+def raw_value(cell, index=None):
+    """A traced cell's value (element `index`) without running its traces."""
+    if index is None:
+        return _get_value(cell)
+    a = _get_arr(cell)
+    return None if a is None else dict.get(a, index)
+
+
+def read_traces(interp, cell, name, index, ignore_errors=False):
+    """Run the read traces of `cell` (element `index`) for a command that
+    reads it itself (lappend: its errors are ignored, as Tcl's)."""
+    rec = RECORDS.get(cell)
+    if rec is None or rec.active:
+        return
+    try:
+        fire(rec, cell, index, "read", name)
+    except TclError:
+        if not ignore_errors:
+            raise
+
+
 def array_op(interp, cell, name):
     """An `array` subcommand is about to work on traced `cell`."""
     rec = RECORDS.get(cell)
@@ -300,6 +331,7 @@ def _owner(interp, cell):
 
 def add_trace(interp, name, ops, command, legacy=False):
     cell, index = _locate(interp, name, True)
+    QUIET.add(type(interp).write_var.__code__)    # it reads values only to check them
     rec = RECORDS.get(cell)
     if rec is None:
         rec = Traces(interp, split_var(name)[0], _owner(interp, cell))
