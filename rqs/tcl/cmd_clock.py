@@ -20,7 +20,8 @@ import re
 import time as _time
 
 from rqs.tcl.errors import TclError, TclBreak, TclContinue
-from rqs.tcl.values import format_double, make_list, to_bool, to_int, to_str
+from rqs.tcl.values import (format_double, make_list, parse_int, to_bool, to_c_int, to_int,
+                             to_str)
 from rqs.tcl.cmd_interp import background_error
 from rqs.tcl.cmdargs import get_index, make_ensemble, wrong_args
 
@@ -464,6 +465,41 @@ _UNITS = {"second": "seconds", "seconds": "seconds", "minute": "minutes",
           "weekday": "weekdays", "weekdays": "weekdays"}
 
 
+def _is_count(word):
+    """`string is integer -strict`, as clock.tcl tests a count."""
+    n = parse_int(word)
+    return n is not None and -0xFFFFFFFF <= n <= 0xFFFFFFFF
+
+
+def _add_weekdays(naive, count):
+    """naive plus count weekdays: single days up to the first weekday, then
+    whole weeks (5 weekdays on from a weekday are 7 days), then single days."""
+    step = 1 if count >= 0 else -1
+    left = abs(count)
+    while left:
+        naive += datetime.timedelta(days=step)
+        if naive.weekday() < 5:
+            left -= 1
+            break
+    weeks = left // 5
+    naive += datetime.timedelta(days=7 * weeks * step)
+    left -= 5 * weeks
+    while left:
+        naive += datetime.timedelta(days=step)
+        if naive.weekday() < 5:
+            left -= 1
+    return naive
+
+
+def _add_option(word):
+    """An option of clock add, abbreviated as clock.tcl allows."""
+    for opt in ("-gmt", "-locale", "-timezone"):
+        if len(word) >= 2 and opt.startswith(word):
+            return opt
+    raise TclError(f'bad option "{word}", must be -gmt, -locale or -timezone',
+                   f"CLOCK badOption {word}")
+
+
 def _clock_add(interp, argv):
     usage = ("clock add clockval ?number units?... ?-gmt boolean? ?-locale LOCALE? "
              "?-timezone ZONE?")
@@ -475,11 +511,11 @@ def _clock_add(interp, argv):
     opts = {}
     while rest:
         word = to_str(rest[0])
-        if word.startswith("-") and not re.fullmatch(r"-\d+", word):
+        if not _is_count(word):
+            # as clock.tcl: a word that is no 32-bit integer is an option
             if len(rest) < 2:
                 raise wrong_args(usage, "CLOCK wrongNumArgs")
-            get_index(word, ["-gmt", "-locale", "-timezone"], exact=True,
-                      code=f"CLOCK badOption {word}")
+            word = _add_option(word)
             opts[word] = rest[1]
             rest = rest[2:]
             continue
@@ -503,14 +539,7 @@ def _clock_add(interp, argv):
             dt = dt.replace(tzinfo=None) + datetime.timedelta(
                 days=count * (7 if unit == "weeks" else 1))
         elif unit == "weekdays":
-            step = 1 if count >= 0 else -1
-            naive = dt.replace(tzinfo=None)
-            left = abs(count)
-            while left:
-                naive += datetime.timedelta(days=step)
-                if naive.weekday() < 5:
-                    left -= 1
-            dt = naive
+            dt = _add_weekdays(dt.replace(tzinfo=None), count)
         else:
             months = count * (12 if unit == "years" else 1)
             total = dt.year * 12 + dt.month - 1 + months
@@ -559,7 +588,7 @@ def cmd_time(interp, argv):
     """time script ?count?: 'N microseconds per iteration'."""
     if len(argv) not in (2, 3):
         raise wrong_args("time command ?count?")
-    count = to_int(argv[2]) if len(argv) == 3 else 1
+    count = to_c_int(argv[2]) if len(argv) == 3 else 1
     if count <= 0:
         return "0 microseconds per iteration"
     script = argv[1]
@@ -664,20 +693,30 @@ def cmd_vwait(interp, argv):
             return None
 
 
+def _sleep_ms(ms):
+    """Sleep ms milliseconds, in steps a platform's sleep() can take."""
+    end = _time.monotonic() + max(ms, 0) / 1000.0
+    while True:
+        left = end - _time.monotonic()
+        if left <= 0:
+            return
+        _time.sleep(min(left, 86400.0))
+
+
 def cmd_after(interp, argv):
     """after ms ?script ...? | after cancel id|script | after idle script | after info ?id?"""
     if len(argv) < 2:
         raise wrong_args("after option ?arg ...?")
     word = to_str(argv[1])
     q = _after_queue(interp)
-    try:
-        ms = to_int(word)
-    except TclError:
-        ms = None
+    ms = parse_int(word)
+    if ms is not None and not -0xFFFFFFFFFFFFFFFF <= ms <= 0xFFFFFFFFFFFFFFFF:
+        ms = None               # not a Tcl wide integer: a bad option
     if ms is not None:
+        # a wide integer as Tcl 8.6 reads it (64 bits of magnitude, wrapped)
+        ms = ((ms + (1 << 63)) & ((1 << 64) - 1)) - (1 << 63)
         if len(argv) == 2:
-            if ms > 0:
-                _time.sleep(ms / 1000.0)
+            _sleep_ms(ms)
             return None
         script = " ".join(to_str(a) for a in argv[2:]) if len(argv) > 3 else to_str(argv[2])
         return q.add("timer", _time.monotonic() + max(ms, 0) / 1000.0, script)

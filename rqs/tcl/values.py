@@ -581,6 +581,23 @@ def to_int(v):
     return r
 
 
+def too_large():
+    """Tcl's error for an integer out of the range a command takes."""
+    return TclError("integer value too large to represent",
+                    "ARITH IOVERFLOW {integer value too large to represent}")
+
+
+def to_c_int(v):
+    """An integer as Tcl_GetIntFromObj reads it (counts, widths): up to 32
+    bits of magnitude, wrapped to a signed 32-bit int; larger is an error."""
+    n = v if type(v) is int else parse_int(v if type(v) is str else to_str(v))
+    if n is None:
+        raise TclError(f'expected integer but got "{to_str(v)}"', "TCL VALUE INTEGER")
+    if not -0xFFFFFFFF <= n <= 0xFFFFFFFF:
+        raise too_large()
+    return ((n + 0x80000000) & 0xFFFFFFFF) - 0x80000000
+
+
 def to_double(v):
     t = type(v)
     if t is float:
