@@ -1,6 +1,6 @@
 """The commands tclsh's script library gives every interpreter (init.tcl,
 parray.tcl, word.tcl), written here in Python: parray, auto_execok,
-auto_qualify, auto_load, auto_import and the word-boundary helpers
+auto_qualify, auto_load, auto_import, auto_reset, tclLog and the word-boundary helpers
 tcl_wordBreakAfter, tcl_wordBreakBefore, tcl_endOfWord,
 tcl_startOfNextWord, tcl_startOfPreviousWord.  `install` also sets
 ::tcl_library (this package's directory: rqs has no script library of
@@ -135,6 +135,32 @@ def cmd_auto_import(interp, argv):
     return ""
 
 
+def cmd_auto_reset(interp, argv):
+    """Forget what the auto_* commands learnt: the ::auto_index commands
+    defined so far, ::auto_execs and ::auto_index."""
+    if len(argv) != 1:
+        raise wrong_args("auto_reset")
+    g = interp.global_ns.vars
+    for name in list(_auto_index(interp)):
+        cmd = interp.lookup_command("::" + name.lstrip(":"))
+        if cmd is not None:
+            interp.delete_command(cmd)
+    g.pop("auto_execs", None)
+    g.pop("auto_index", None)
+    return ""
+
+
+def cmd_tclLog(interp, argv):
+    """tclLog string: a message on stderr (errors writing it are ignored)."""
+    if len(argv) != 2:
+        raise wrong_args("tclLog string")
+    try:
+        interp.call_command(["puts", "stderr", argv[1]])
+    except TclError:
+        pass
+    return ""
+
+
 # ---------------------------------------------------------------- words
 
 def _word_class(interp):
@@ -202,7 +228,8 @@ def cmd_tcl_startOfPreviousWord(interp, argv):
 
 COMMANDS = {
     "parray": cmd_parray, "auto_execok": cmd_auto_execok, "auto_qualify": cmd_auto_qualify,
-    "auto_load": cmd_auto_load, "auto_import": cmd_auto_import,
+    "auto_load": cmd_auto_load, "auto_import": cmd_auto_import, "auto_reset": cmd_auto_reset,
+    "tclLog": cmd_tclLog,
     "tcl_wordBreakAfter": cmd_tcl_wordBreakAfter, "tcl_wordBreakBefore": cmd_tcl_wordBreakBefore,
     "tcl_endOfWord": cmd_tcl_endOfWord, "tcl_startOfNextWord": cmd_tcl_startOfNextWord,
     "tcl_startOfPreviousWord": cmd_tcl_startOfPreviousWord,

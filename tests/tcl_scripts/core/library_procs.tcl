@@ -45,3 +45,11 @@ show {tcl_endOfWord a}
 show {tcl_endOfWord a x}
 show {tcl_wordBreakBefore "ab cd" end}
 show {tcl_wordBreakAfter "ab cd" end-3}
+set auto_index(foo) {proc foo {} {return 1}}
+proc foo {} {return 2}
+auto_execok sh
+show {auto_reset}
+show {list [info commands foo] [info exists auto_index] [array size auto_index] [info exists auto_execs]}
+show {auto_reset x}
+show {tclLog}
+tclLog "to stderr"
