@@ -214,6 +214,22 @@ class Compiler:
         EPOCH = self.epoch
         ep = EPOCH[0]
 
+        parts = getattr(g, "expr_parts", None)
+        if parts is not None:
+            # `return [expr {...}]`: the expression itself (two calls less)
+            e, t0, l0 = parts
+
+            def tail_expr(f):
+                if EPOCH[0] != ep:
+                    return generic(f)
+                try:
+                    return e(f)
+                except TclError as err:
+                    if not err.logged:
+                        log_error(err, t0, l0)
+                    raise
+            return tail_expr
+
         def tail_return(f):
             if EPOCH[0] != ep:
                 return generic(f)
@@ -322,6 +338,7 @@ class Compiler:
                 if not err.logged:
                     log_error(err, t0, l0)
                 raise
+        cmdsub_expr.expr_parts = (e, t0, l0)
         return cmdsub_expr
 
     def var_getter(self, ref, ctx):
