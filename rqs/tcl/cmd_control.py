@@ -345,6 +345,7 @@ def catch_result(interp, f, r, rvar, ovar):
     """Store catch's result/options for r (value, signal or TclError); return the code."""
     if isinstance(r, TclError):
         interp.record_error(r)
+        interp.assoc["errorline"] = r.line
         code = 1
         value = r.message
         opts = error_options(interp, r)
@@ -397,6 +398,8 @@ def cmd_error(interp, argv):
     if len(argv) > 2 and to_str(argv[2]) != "":
         e.errorinfo = to_str(argv[2])
         e.logged = True
+        # already logged: its line is the interpreter's last error line, as Tcl's
+        e.line = interp.assoc.get("errorline", 1)
     raise e
 
 
