@@ -35,6 +35,9 @@ _MIXED = 'cannot mix "%" and "%n$" conversion specifiers'
 _ENDED = "format string ended in middle of field specifier"
 
 
+_OVERFLOW = ("max size for a Tcl value exceeded", "TCL FORMAT OVERFLOW")
+
+
 def _index_error(got_xpg):
     return TclError(_BAD_INDEX[got_xpg], _BAD_INDEX_CODE[got_xpg])
 
@@ -170,7 +173,8 @@ def _count(fmt, i, n):
         j = i
         while j < n and fmt[j].isdigit():
             j += 1
-        return int(fmt[i:j]), j
+        # strtoul() into a C int, as Tcl reads it: past 2**31 it goes negative
+        return _wrap(min(int(fmt[i:j]), (1 << 64) - 1), 32), j
     if i < n and fmt[i] == "*":
         return "*", i + 1
     return None, i
@@ -219,6 +223,9 @@ def _parse_format(fmt):
             spec.flags += fmt[i]
             i += 1
         spec.width, i = _count(fmt, i, n)
+        if spec.width.__class__ is int and spec.width < 0:
+            spec.error = _OVERFLOW
+            break
         if spec.width == "*":
             # tclsh skips digits written after "*" (as in "%1$*2$d")
             while i < n and fmt[i].isdigit():
@@ -227,6 +234,9 @@ def _parse_format(fmt):
             spec.precision, i = _count(fmt, i + 1, n)
             if spec.precision is None:
                 spec.precision = 0
+            elif spec.precision.__class__ is int and spec.precision < 0:
+                spec.error = _OVERFLOW
+                break
         if i < n and fmt[i] == "h":
             spec.size = "h"
             i += 1
@@ -337,7 +347,10 @@ def tcl_format(fmt, args):
                 spec += str(width)
             if precision is not None:
                 spec += "." + str(precision)
-            text = (spec + conv) % number
+            try:
+                text = (spec + conv) % number
+            except (ValueError, OverflowError, MemoryError):
+                raise TclError(*_OVERFLOW)      # "precision too big" for Python
             zero = False
         if len(text) < width:
             pad = ("0" if zero else " ") * (width - len(text))
