@@ -27,6 +27,9 @@ def _from_bytes(b):
     return b.decode("latin-1")
 
 
+_MAX_COUNT = 0x7FFFFFFF
+
+
 def _binary_fields(fmt, scanning):
     """Yield (type, count, unsigned) for each field: count is None, '*' or int."""
     i = 0
@@ -51,6 +54,9 @@ def _binary_fields(fmt, scanning):
                 j += 1
             count = int(fmt[i:j])
             i = j
+            if count > _MAX_COUNT and not scanning:
+                # Tcl reads the count into a C int; no value is that long
+                raise TclError("max size for a Tcl value exceeded", "TCL MEMORY")
         yield c, count, unsigned
 
 
