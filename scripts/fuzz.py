@@ -273,18 +273,26 @@ def worker_main():
     sys.stdout = io.StringIO()          # what scripts print to the real stdout is not ours
     for line in sys.stdin:
         job = json.loads(line)
-        path = os.path.join(job["dir"], "script.tcl")
+        name = job.get("name", "script.tcl")
+        path = os.path.join(job["dir"], name)
         with open(path, "wb") as f:
             f.write(job["script"].encode("latin-1"))
         # the shell's interpreter where RQS commands are fuzzed; plain Tcl is quicker to make
-        interp = make_interp("script.tcl", []) if job["rqs"] else Interp()
+        # (and is what tests/tcl_diff.py compares with tclsh)
+        if job["rqs"]:
+            interp = make_interp(name, [])
+        else:
+            interp = Interp()
+            for var, value in (("argv0", name), ("argv", ""), ("argc", "0"),
+                               ("tcl_interactive", "0")):
+                interp.set_var(var, value)
         stdout, stderr = io.StringIO(), io.StringIO()
         interp.stdout, interp.stderr = stdout, stderr
         interp.stdin = io.StringIO("")      # the worker's stdin carries the jobs
         code, escaped = 0, ""
         os.chdir(job["dir"])
         try:
-            interp.eval_file(path)
+            interp.eval_file(name)
         except TclExit as done:
             code = done.code
         except TclError as err:
@@ -336,14 +344,14 @@ class Worker:
                                      stderr=subprocess.DEVNULL, cwd=self.workdir, env=env,
                                      preexec_fn=_limits)
 
-    def run(self, job_id, script, limit, rqs=True):
+    def run(self, job_id, script, limit, rqs=True, directory=None, name="script.tcl"):
         """('ok', result) | ('crash', signal or code) | ('hang', None)."""
         if self.served >= self.SCRIPTS_PER_PROCESS:
             self.close()
             self.start()
         self.served += 1
-        job = {"id": job_id, "script": script.decode("latin-1"), "dir": self.workdir,
-               "rqs": rqs}
+        job = {"id": job_id, "script": script.decode("latin-1"),
+               "dir": directory or self.workdir, "rqs": rqs, "name": name}
         try:
             self.proc.stdin.write((json.dumps(job) + "\n").encode())
             self.proc.stdin.flush()
@@ -402,8 +410,9 @@ def tclsh_finishes(script, limit):
     return True
 
 
-def fuzz(count, seed, limit=TIME_LIMIT, classes=CLASSES, log=None):
-    """Run `count` generated scripts; a dict of counts and findings."""
+def fuzz(count, seed, limit=TIME_LIMIT, classes=CLASSES, log=None, checkpoint=None):
+    """Run `count` generated scripts; a dict of counts and findings.
+    `checkpoint(partial)` is called every 500 scripts (a long run's report so far)."""
     counts = {"scripts": 0, "distinct": 0, "crashes": 0, "internal": 0, "hangs": 0,
               "hangs_tclsh_too": 0, "slow": 0}
     seen = {}                   # script -> its problem: a repeated script is not run again
@@ -440,6 +449,8 @@ def fuzz(count, seed, limit=TIME_LIMIT, classes=CLASSES, log=None):
                 seen[script] = counter
                 if counter:
                     counts[counter] += 1
+                if checkpoint and counts["scripts"] % 500 == 0:
+                    checkpoint({"counts": counts, "per_class": per_class, "findings": findings})
                 if problem:
                     findings.append({"index": i, "class": kind, "problem": problem,
                                      "script": script.decode("latin-1")[:3000]})
@@ -466,43 +477,54 @@ def _clean(workdir):
 # ---------------------------------------------------------------- against tclsh
 
 def compare(count, seed, limit=TIME_LIMIT, log=None):
-    """Mutated scripts under tclsh and rqs: how many differ in stdout or exit status."""
-    sys.path.insert(0, str(ROOT / "tests"))
+    """Mutated scripts under tclsh and rqs (in a worker, as tests/tcl_diff.py runs
+    them in process), each in a fresh copy of its script's directory: how many
+    differ in stdout or exit status."""
     rng = random.Random(seed)
     pool = sources()
-    differ, findings = 0, []
+    differ, timeouts, findings = 0, 0, []
     with tempfile.TemporaryDirectory() as top:
-        for i in range(count):
-            path = rng.choice(pool)
-            script = mutate(path.read_bytes(), rng)
-            results = []
-            for runner in ("tclsh", "rqs"):
-                d = os.path.join(top, runner)
-                shutil.rmtree(d, ignore_errors=True)
-                shutil.copytree(path.parent, d)       # the script's own fixtures
-                target = os.path.join(d, path.name)
-                with open(target, "wb") as f:
-                    f.write(script)
-                argv = (["tclsh", path.name] if runner == "tclsh"
-                        else [sys.executable, "-P", "-m", "rqs", path.name])
-                env = dict(os.environ, PYTHONPATH=str(ROOT), HOME=d)
-                try:
-                    p = subprocess.run(argv, cwd=d, capture_output=True, timeout=limit, env=env,
-                                       preexec_fn=_limits)
-                    results.append((p.stdout, p.returncode))
-                except subprocess.TimeoutExpired:
-                    results.append((b"", "timeout"))
-            if results[0] != results[1]:
-                differ += 1
-                findings.append({"index": i, "source": path.name,
-                                 "tclsh": [results[0][0].decode("utf-8", "replace")[-500:],
-                                           results[0][1]],
-                                 "rqs": [results[1][0].decode("utf-8", "replace")[-500:],
-                                         results[1][1]],
-                                 "script": script.decode("latin-1")[:3000]})
-                if log:
-                    log(f"[compare {i} {path.name}] differs")
-    return {"compared": count, "differ": differ, "findings": findings}
+        worker = Worker(top)
+        try:
+            for i in range(count):
+                path = rng.choice(pool)
+                script = mutate(path.read_bytes(), rng)
+                results = []
+                for runner in ("tclsh", "rqs"):
+                    d = os.path.join(top, runner)
+                    shutil.rmtree(d, ignore_errors=True)
+                    shutil.copytree(path.parent, d)       # the script's own fixtures
+                    with open(os.path.join(d, path.name), "wb") as f:
+                        f.write(script)
+                    if runner == "tclsh":
+                        try:
+                            p = subprocess.run(["tclsh", path.name], cwd=d, capture_output=True,
+                                               timeout=limit, preexec_fn=_limits)
+                            results.append((p.stdout.decode("utf-8", "replace"), p.returncode))
+                        except subprocess.TimeoutExpired:
+                            results.append(("", "timeout"))
+                        continue
+                    status, result = worker.run(i, script, limit, rqs=False, directory=d,
+                                                name=path.name)
+                    if status == "ok":
+                        results.append((result["stdout"], result["code"]))
+                    else:
+                        results.append(("", status))
+                if "timeout" in (results[0][1], results[1][1]) or results[1][1] == "hang":
+                    timeouts += 1
+                # the worker keeps the last 4000 characters of stdout: compare those
+                same = results[0][0][-4000:] == results[1][0] and results[0][1] == results[1][1]
+                if not same:
+                    differ += 1
+                    findings.append({"index": i, "source": path.name,
+                                     "tclsh": [results[0][0][-500:], results[0][1]],
+                                     "rqs": [results[1][0][-500:], results[1][1]],
+                                     "script": script.decode("latin-1")[:3000]})
+                    if log:
+                        log(f"[compare {i} {path.name}] differs")
+        finally:
+            worker.close()
+    return {"compared": count, "differ": differ, "timeouts": timeouts, "findings": findings}
 
 
 def main(argv=None):
@@ -522,21 +544,36 @@ def main(argv=None):
     def log(text):
         print(f"{time.time() - start:8.1f}s {text}", flush=True)
 
-    report = {"command": " ".join(sys.argv), "seed": args.seed}
+    report = {"command": " ".join(sys.argv), "seed": args.seed, "commit": _commit()}
+
+    def save(partial=None):
+        if partial is not None:
+            report["fuzz"] = dict(partial, partial=True)
+        report["seconds"] = round(time.time() - start, 1)
+        if args.report:
+            with open(args.report + ".tmp", "w") as f:
+                json.dump(report, f, indent=1)
+            os.replace(args.report + ".tmp", args.report)
+
     if args.scripts:
         report["fuzz"] = fuzz(args.scripts, args.seed, args.limit,
-                              tuple(args.classes.split(",")), log)
+                              tuple(args.classes.split(",")), log, save)
         log(f"fuzz: {json.dumps(report['fuzz']['counts'])}")
     if args.compare:
         report["compare"] = compare(args.compare, args.seed, args.limit, log)
         c = report["compare"]
         log(f"compare: {c['differ']} of {c['compared']} differ "
             f"({100.0 * c['differ'] / max(1, c['compared']):.2f}%)")
-    report["seconds"] = round(time.time() - start, 1)
-    if args.report:
-        with open(args.report, "w") as f:
-            json.dump(report, f, indent=1)
+    save()
     return 0
+
+
+def _commit():
+    try:
+        return subprocess.run(["git", "-C", str(ROOT), "rev-parse", "--short", "HEAD"],
+                              capture_output=True, text=True).stdout.strip()
+    except OSError:
+        return ""
 
 
 if __name__ == "__main__":
