@@ -55,7 +55,9 @@ def get_index(word, names, what="option", exact=False, code=None):
     hits = [word] if word in names else [] if exact else prefix_matches(word, names)
     if len(hits) == 1:
         return hits[0]
-    raise index_error(word, names, what, "ambiguous" if hits else "bad", code)
+    # (the empty word abbreviates every name: ambiguous when there are several)
+    ambiguous = hits or (not word and not exact and len(names) > 1)
+    raise index_error(word, names, what, "ambiguous" if ambiguous else "bad", code)
 
 
 def get_switch(word, names):

@@ -49,3 +49,8 @@ show {tcl::prefix l {abc abd} a}
 show {tcl::prefix bogus}
 show {tcl::prefix}
 show {lsort [info commands ::tcl::prefix::*]}
+# the empty word abbreviates every choice of a command's options too
+show {string is {} x}
+show {lsort {} {a b}}
+show {namespace ensemble {}}
+show {string {}}
