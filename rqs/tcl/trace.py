@@ -258,13 +258,58 @@ def var_unset(interp, cell, name):
 
 
 def namespace_deleted(interp, ns):
-    """interp.delete_namespace's hook: the unset traces of its variables."""
+    """interp.delete_namespace's hook: the unset traces of its variables;
+    a variable something still links to becomes a DeadVar."""
     for name, cell in list(ns.vars.items()):
         rec = RECORDS.get(cell)
         if rec is not None:
             _set_value(cell, None)
             _set_arr(cell, None)
             fire_unset(rec, cell, ns.qualify(name))
+        if type(cell) is Var:
+            cell.__class__ = DeadVar
+            DEAD[cell] = interp
+
+
+DEAD = {}       # DeadVar -> its interpreter (to name it in errors)
+
+
+class DeadVar(Var):
+    """A variable of a deleted namespace that an upvar/variable link still
+    refers to: it can still be read, and setting it is Tcl's error."""
+
+    __slots__ = ()
+
+    @property
+    def value(self):
+        return _get_value(self)
+
+    @value.setter
+    def value(self, v):
+        if v is not None:
+            raise self._dead(None)
+
+    @property
+    def arr(self):
+        return _get_arr(self)
+
+    @arr.setter
+    def arr(self, a):
+        if a is not None and _get_arr(self) is None:
+            # (the element being set is the caller's `index`: interp.write_var)
+            raise self._dead(sys._getframe(1).f_locals.get("index"))
+
+    def defined(self):
+        return _get_value(self) is not None or _get_arr(self) is not None
+
+    def _dead(self, index):
+        interp = DEAD.get(self)
+        name = "?"
+        if interp is not None:
+            name = next((k for k, c in interp.frame.vars.items() if c is self), name)
+        full = name if index is None else f"{name}({index})"
+        return TclError(f'can\'t set "{full}": upvar refers to variable in deleted namespace',
+                        "TCL WRITE VARNAME")
 
 
 def raw_value(cell, index=None):
