@@ -11,9 +11,16 @@ from rqs.tcl.values import concat, join_list, make_list, to_list, to_str
 def _ns_or_error(interp, name):
     ns = interp.find_namespace(name)
     if ns is None:
-        raise TclError(f'namespace "{name}" not found in "{interp.frame.ns.name}"',
-                       "TCL LOOKUP NAMESPACE " + name)
+        raise _not_found(interp, name)
     return ns
+
+
+def _not_found(interp, name):
+    """tclsh's error for a namespace that does not exist: the current
+    namespace is named for a relative name only."""
+    where = "" if name.startswith("::") else f' in "{interp.frame.ns.name}"'
+    return TclError(f'namespace "{name}" not found{where}',
+                    join_list(["TCL", "LOOKUP", "NAMESPACE", name]))
 
 
 def _ns_current(interp, a):
@@ -40,9 +47,7 @@ def _ns_inscope(interp, a):
     if len(a) < 3:
         raise wrong_args("namespace inscope name arg ?arg...?")
     name = to_str(a[1])
-    ns = interp.find_namespace(name)
-    if ns is None:
-        raise TclError(f'namespace "{name}" not found in "{interp.frame.ns.name}"')
+    ns = _ns_or_error(interp, name)
     cur = interp.frame
     frame = Frame(ns.vars, ns, cur.level + 1, cur, False, ["namespace"] + list(a))
     script = to_str(a[2])
@@ -103,13 +108,7 @@ def _ns_children(interp, a):
     if len(a) < 2:
         ns = interp.frame.ns
     else:
-        name = to_str(a[1])
-        ns = interp.find_namespace(name)
-        if ns is None:
-            # tclsh names the current namespace only for a relative name
-            where = "" if name.startswith("::") else f' in "{interp.frame.ns.name}"'
-            raise TclError(f'namespace "{name}" not found{where}',
-                           join_list(["TCL", "LOOKUP", "NAMESPACE", name]))
+        ns = _ns_or_error(interp, to_str(a[1]))
     names = [c.name for c in ns.children.values()]
     if len(a) == 3:
         pat = to_str(a[2])
@@ -282,11 +281,7 @@ def _ns_path(interp, a):
         raise wrong_args("namespace path ?pathList?")
     out = []
     for x in to_list(a[1]):
-        p = interp.find_namespace(to_str(x))
-        if p is None:
-            raise TclError(f'namespace "{to_str(x)}" not found in "{ns.name}"',
-                           "TCL LOOKUP NAMESPACE " + to_str(x))
-        out.append(p)
+        out.append(_ns_or_error(interp, to_str(x)))
     ns.path = out
     interp.commands_changed()
     return ""
