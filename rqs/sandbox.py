@@ -98,9 +98,10 @@ def _system_dirs():
 
     dirs = {sys.prefix, sys.base_prefix, sys.exec_prefix,
             os.path.dirname(os.path.abspath(__file__)),
-            "/usr/lib", "/usr/lib64", "/usr/share", "/usr/local/lib", "/usr/local/share",
-            "/lib", "/lib64", "/proc/self", "/sys/devices/system/cpu", "/dev/null",
-            "/dev/urandom", "/dev/dri", "/etc/ld.so.cache", "/etc/localtime"}
+            # the shared libraries ctypes inspects (the GL drivers)
+            "/usr/lib", "/usr/lib64", "/usr/local/lib", "/lib", "/lib64",
+            "/proc/self", "/sys/devices/system/cpu", "/dev/null", "/dev/urandom", "/dev/dri",
+            "/etc/localtime"}
     for key in ("stdlib", "platstdlib", "purelib", "platlib"):
         path = sysconfig.get_paths().get(key)
         if path:
