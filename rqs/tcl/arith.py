@@ -183,6 +183,11 @@ def _too_large():
                     "ARITH IOVERFLOW {integer value too large to represent}")
 
 
+def _shift_too_large():
+    # tclsh leaves ::errorCode NONE for this one
+    return TclError("integer value too large to represent", "NONE")
+
+
 def op_shl(a, b):
     a = intarg(a, "<<")
     b = intarg(b, "<<")
@@ -191,11 +196,11 @@ def op_shl(a, b):
     if a == 0:
         return 0
     if b > _INT_MAX:
-        raise _too_large()
+        raise _shift_too_large()
     try:
         return a << b
     except MemoryError:
-        raise _too_large()
+        raise _shift_too_large()
 
 
 def op_shr(a, b):

@@ -13,7 +13,7 @@ from rqs.tcl.cmdargs import get_index, make_ensemble, prefix_matches, wrong_args
 from rqs.tcl.errors import TclError
 from rqs.tcl.paths import native_path
 from rqs.tcl.strmatch import string_match
-from rqs.tcl.values import join_list, make_list, str_list, to_bool, to_int, to_str
+from rqs.tcl.values import join_list, make_list, str_list, to_bool, to_int, to_str, too_large
 
 
 def cmd_puts(interp, argv):
@@ -166,6 +166,10 @@ def cmd_seek(interp, argv):
         raise wrong_args("seek channelId offset ?origin?")
     chan = get_channel(interp, to_str(argv[1]))
     offset = to_int(argv[2])
+    # a Tcl wide integer: 64 bits of magnitude, wrapped to signed
+    if not -0xFFFFFFFFFFFFFFFF <= offset <= 0xFFFFFFFFFFFFFFFF:
+        raise too_large()
+    offset = ((offset + (1 << 63)) & ((1 << 64) - 1)) - (1 << 63)
     origin = "start"
     if len(argv) == 4:
         origin = get_index(to_str(argv[3]), ["start", "current", "end"], "origin")

@@ -11,7 +11,7 @@ import math
 from rqs.tcl.cmdargs import get_index, wrong_args
 from rqs.tcl.errors import TclError
 from rqs.tcl.values import (concat, TclList, to_str, to_list, make_list, to_int, to_double,
-                     to_index, join_list)
+                     to_index, join_list, to_c_int)
 from rqs.tcl.regex import compile_regex
 from rqs.tcl.strmatch import string_match
 
@@ -154,9 +154,9 @@ def cmd_lrepeat(interp, argv):
     """lrepeat count ?value ...?"""
     if len(argv) < 2:
         raise wrong_args("lrepeat count ?value ...?")
-    count = to_int(argv[1])
+    count = to_c_int(argv[1])
     if count < 0:
-        raise TclError(f'bad count "{to_str(argv[1])}": must be integer >= 0',
+        raise TclError(f'bad count "{count}": must be integer >= 0',
                        "TCL OPERATION LREPEAT NEGARG")
     if count * len(argv[2:]) > _LIST_MAX:
         raise TclError(f"max length of a Tcl list ({_LIST_MAX} elements) exceeded",

@@ -15,7 +15,7 @@ from rqs.tcl.cmdargs import get_index, get_switch, make_ensemble, wrong_args
 from rqs.tcl.errors import TclError
 from rqs.tcl.strmatch import string_match
 from rqs.tcl.values import (to_bool, to_str, to_int, to_index, to_list, parse_int, parse_number,
-                     is_true_string, join_list)
+                     is_true_string, join_list, to_c_int)
 
 
 # ---------------------------------------------------------------- glob matching
@@ -391,7 +391,7 @@ def string_map(mapping, s, nocase=False):
 def _cmd_repeat(interp, argv):
     if len(argv) != 4:
         raise wrong_args("string repeat string count")
-    count = to_int(argv[3])
+    count = to_c_int(argv[3])
     s = to_str(argv[2])
     if count > 0 and len(s.encode("utf-8", "surrogatepass")) * count > 2147483647:
         raise TclError("result exceeds max size for a Tcl value (2147483647 bytes)",

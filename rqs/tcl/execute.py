@@ -92,6 +92,9 @@ def command_exception(interp, exc, argv):
         raise exc
     if isinstance(exc, RecursionError):
         raise TclError("too many nested evaluations (infinite loop?)", "TCL LIMIT STACK")
+    if isinstance(exc, MemoryError):
+        # a value too big for the memory there is (Tcl would panic)
+        raise TclError("not enough memory", "TCL MEMORY")
     raise internal_error(exc, argv)
 
 
