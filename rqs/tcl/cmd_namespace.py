@@ -64,12 +64,15 @@ def _ns_exists(interp, a):
 
 
 def _ns_delete(interp, a):
-    for x in a[1:]:
+    found = []
+    for x in a[1:]:         # every name is checked before any is deleted
         name = to_str(x)
         ns = interp.find_namespace(name)
         if ns is None:
             raise TclError(f'unknown namespace "{name}" in namespace delete command',
-                           "TCL LOOKUP NAMESPACE " + name)
+                           join_list(["TCL", "LOOKUP", "NAMESPACE", name]))
+        found.append(ns)
+    for ns in found:
         interp.delete_namespace(ns)
     return ""
 
