@@ -116,7 +116,7 @@ def source_file(interp, path, encoding=None):
     except LookupError:
         raise TclError(f'unknown encoding "{encoding}"', f"TCL LOOKUP ENCODING {encoding}")
     try:
-        with open(path, encoding=codec, errors="surrogateescape", newline="") as fh:
+        with open(path, encoding=codec, errors="rqs-tcl", newline="") as fh:
             text = fh.read()
     except FileNotFoundError:
         raise TclError(f'couldn\'t read file "{path}": no such file or directory',
