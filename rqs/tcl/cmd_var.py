@@ -147,8 +147,8 @@ def cmd_global(interp, argv):
         return ""
     for a in argv[1:]:
         name = to_str(a)
-        target = name if name.startswith("::") else "::" + name
-        cell = interp.find_var(interp.global_frame, target, True)
+        # looked up from the global frame (a name such as ":v" is not qualified)
+        cell = interp.find_var(interp.global_frame, name, True)
         _link(interp, f, name.rsplit("::", 1)[-1], cell, "global")
     return ""
 
