@@ -67,6 +67,33 @@ def record(interp):
     return rec
 
 
+def tcl_hash_order(keys):
+    """The order Tcl's string-keyed hash table iterates `keys` in (inserted in
+    this order): tclHash.c's string hash, 4 buckets growing 4x at 3 per bucket."""
+    nbuckets, rebuild, mask = 4, 12, 3
+    buckets = [[] for _ in range(nbuckets)]
+
+    def index(key):
+        h = 0
+        for i, b in enumerate(key.encode("utf-8")):
+            h = b if i == 0 else (h + (h << 3) + b) & 0xFFFFFFFF
+        return h & mask
+    count = 0
+    for key in keys:
+        buckets[index(key)].insert(0, key)
+        count += 1
+        if count >= rebuild:
+            old = buckets
+            nbuckets *= 4
+            rebuild *= 4
+            mask = (mask << 2) + 3
+            buckets = [[] for _ in range(nbuckets)]
+            for chain in old:
+                for key2 in chain:
+                    buckets[index(key2)].insert(0, key2)
+    return [k for chain in buckets for k in chain]
+
+
 def _path_error(path):
     return TclError(f'could not find interpreter "{path}"',
                     join_list(["TCL", "LOOKUP", "INTERP", path]))
@@ -501,7 +528,7 @@ def _alias(interp, argv):
 
 
 def _aliases(child):
-    return join_list(list(record(child).aliases))
+    return join_list(tcl_hash_order(record(child).aliases))
 
 
 def _target(interp, argv):
@@ -994,7 +1021,7 @@ def _exists(interp, argv):
 
 def _children(interp, argv, usage):
     child = _path_arg(interp, argv, usage)
-    return join_list(list(record(child).children))
+    return join_list(tcl_hash_order(record(child).children))
 
 
 # the subcommands shared by `interp NAME path ...` and the child command
