@@ -57,8 +57,8 @@ class Interp:
 
     def _init_vars(self):
         g = self.global_ns.vars
-        for name, value in (("tcl_version", "8.6"), ("tcl_patchLevel", "8.6.13"),
-                            ("errorInfo", ""), ("errorCode", "NONE")):
+        # ::errorInfo and ::errorCode appear with the first error, as in tclsh
+        for name, value in (("tcl_version", "8.6"), ("tcl_patchLevel", "8.6.13")):
             g.setdefault(name, Var(value)).ns = self.global_ns
         plat = Var()
         plat.arr = {"platform": "unix", "os": "Linux", "byteOrder": "littleEndian",
@@ -506,7 +506,7 @@ class Interp:
                 if not create:
                     return None
                 raise TclError(f'can\'t set "{name}": parent namespace doesn\'t exist',
-                               "TCL LOOKUP VARNAME")
+                               to_str(make_list(["TCL", "LOOKUP", "VARNAME", name])))
             if c is None and create:
                 c = ns.vars[tail] = Var()
                 c.ns = ns

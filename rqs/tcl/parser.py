@@ -130,6 +130,21 @@ def _is_name_char(c):
 MAX_BRACKETS = 1250
 
 
+def _comment_hint(s, i):
+    """Tcl's hint for a brace left open from s[i]: a '#' after blank space
+    on a line where a '{' opened suggests a comment holding a brace."""
+    open_brace = False
+    for k in range(i, len(s)):
+        c = s[k]
+        if c == "{":
+            open_brace = True
+        elif c == "\n":
+            open_brace = False
+        elif c == "#" and open_brace and k > 0 and s[k - 1] in " \t\n\v\f\r":
+            return ": possible unbalanced brace in comment"
+    return ""
+
+
 class _Parser:
     def __init__(self, src):
         self.s = src
@@ -269,7 +284,7 @@ class _Parser:
                 j = _BRACE_RUN.match(s, j).end()
                 continue
             j += 1
-        raise ParseError("missing close-brace", i, True)
+        raise ParseError("missing close-brace" + _comment_hint(s, i), i, True)
 
     def _parts(self, i, nested, quoted):
         """Parts of a bare word (ends at blank/terminator) or a quoted word
