@@ -17,7 +17,7 @@ as Tcl's safe base gives a safe interpreter:
 `load_module` loads built-in modules only (rqs.modules.loader asks
 `is_safe`).  `--time-limit SECONDS` (time_limit=) stops a runaway script with
 Tcl's `time limit exceeded` (an `interp limit time` on the child).  The RQS commands themselves open files in Python; a Python audit
-hook (active only while a safe script runs, in its thread) refuses their
+hook (active only while a safe script runs) refuses their
 opens, renames and deletions outside those paths (Python's and the installed
 packages' files stay readable; the libraries' temporary files go to a private
 directory), and every subprocess (but ldconfig, which ctypes asks for the GL
@@ -28,7 +28,6 @@ import os
 import shutil
 import sys
 import tempfile
-import threading
 import time
 
 from rqs.tcl.cmd_interp import (Limits, child_eval, create_alias, create_child,
@@ -114,7 +113,13 @@ def _system_dirs():
 
 
 # ================================================================ Python-level guard
-_active = threading.local()
+class _Active:
+    """The policy of the safe script running now (process-wide: a coroutine of
+    the script runs on a thread of its own)."""
+    policy = None
+
+
+_active = _Active()
 _hook_installed = False
 
 _ALWAYS_DENIED = ("subprocess.Popen", "os.system", "os.exec", "os.posix_spawn", "os.spawn",

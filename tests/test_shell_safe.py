@@ -118,6 +118,9 @@ def test_rqs_commands_file_access_is_checked(files, tmp_path):
     sh.eval("set f [fsphere -radius 1.0 -point {0 0 0} -world {-1.5 -1.5 -1.5} {1.5 1.5 1.5}]")
     sh.eval("set s [march [volume byte 8 8 8 -function $f] -low 0 -high 212]")
     refused(sh, f"meshwrite $s {tmp_path}/evil.ply", "not allowed")
+    # a coroutine runs on a thread of its own: the same rules there
+    refused(sh, "coroutine co apply {{} {meshwrite $::s %s/evil.ply}}" % tmp_path,
+            "not allowed")
     assert not (tmp_path / "evil.ply").exists()
     sh.eval(f"meshwrite $s {out}/ok.ply")
     assert (out / "ok.ply").stat().st_size > 0

@@ -30,7 +30,8 @@ def test_no_children_no_cost():
 
 
 @pytest.mark.parametrize("body", ["while 1 {}", "while 1 {catch {while 1 {}}}",
-                                  "proc p {} {p}; while 1 {catch p}"])
+                                  "proc p {} {p}; while 1 {catch p}",
+                                  "coroutine co apply {{} {yield; while 1 {}}}; co"])
 def test_time_limit_stops_a_runaway_child(body):
     interp = Interp()
     interp.eval("interp create c")

@@ -20,6 +20,7 @@ Tcl would.
 """
 
 import sys
+import threading
 import time
 
 from rqs.tcl.channels import channel_table
@@ -690,12 +691,17 @@ class Limits:
             sys.settrace(old_trace)
             sys.setprofile(hook)
         self.rearm = rearm
+        # a coroutine started meanwhile (its own thread, rqs.tcl.coroutine) is
+        # this interpreter's code too: its thread starts with the hook
+        old_thread_profile = threading.getprofile()
+        threading.setprofile(hook)
         sys.setprofile(hook)
         try:
             return func()
         finally:
             sys.setprofile(old_profile)
             sys.settrace(old_trace)
+            threading.setprofile(old_thread_profile)
 
     def _hook(self, frame, event, arg):
         if event != "call":
