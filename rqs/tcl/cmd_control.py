@@ -9,7 +9,7 @@ rqs.tcl.compile_control; they share catch_result and run_try with these.
 from rqs.tcl.cmdargs import get_index, wrong_args
 from rqs.tcl.errors import TclControl, TclError
 import rqs.tcl.errorstack as errorstack
-from rqs.tcl.execute import BREAK, CONTINUE, RETURN, Sig, complete_return, loop_exit
+from rqs.tcl.execute import BREAK, CONTINUE, RETURN, Sig, complete_return, loop_exit, step_exit
 from rqs.tcl.regex import compile_regex
 from rqs.tcl.strmatch import string_match
 from rqs.tcl.values import TclDict, make_list, parse_int, to_dict, to_list, to_str
@@ -70,12 +70,13 @@ class _Script:
     """A script a runtime loop runs many times: compiled once, recompiled
     only when the interpreter's epoch changes (a command was redefined)."""
 
-    __slots__ = ("interp", "src", "context", "run", "epoch")
+    __slots__ = ("interp", "src", "context", "run", "epoch", "lines")
 
-    def __init__(self, interp, src, context):
+    def __init__(self, interp, src, context, lines=True):
         self.interp = interp
         self.src = src
         self.context = context
+        self.lines = lines          # the context line names the line ("for" body line 2)
         self.epoch = -1
         self.run = None
 
@@ -88,7 +89,8 @@ class _Script:
             return self.run(f)
         except TclError as e:
             if self.context is not None:
-                e.errorinfo += f"\n    ({self.context} line {e.line})"
+                at = f" line {e.line}" if self.lines else ""
+                e.errorinfo += f"\n    ({self.context}{at})"
             e.logged = False
             raise
         except TclControl as e:
@@ -137,20 +139,24 @@ def cmd_for(interp, argv):
         raise wrong_args("for start test next command")
     start, cond, nxt, body = (to_str(a) for a in argv[1:])
     f = interp.frame
-    r = interp.eval_in(start, f, '"for" initial command')
+    try:
+        r = interp.eval_in(start, f)
+    except TclError as e:
+        e.errorinfo += '\n    ("for" initial command)'
+        raise
     if r.__class__ is Sig:
         return r
     cond = _Cond(interp, cond)
     body = _Script(interp, body, '"for" body')
-    nxt = _Script(interp, nxt, '"for" loop-end command')
+    nxt = _Script(interp, nxt, '"for" loop-end command', lines=False)
     while cond(f):
         r = body(f)
         if r.__class__ is Sig and r is not CONTINUE:
             return loop_exit(r)
         r = None
         r = nxt(f)
-        if r.__class__ is Sig and r is not CONTINUE:
-            return loop_exit(r)
+        if r.__class__ is Sig:
+            return step_exit(r)
         r = None
     return ""
 
@@ -172,15 +178,22 @@ def _foreach_setup(interp, argv, usage):
     return varlists, lists, rounds
 
 
-def _assign_round(interp, varlists, lists, r_i):
+def loop_var_error(e, kind, name):
+    """A foreach/lmap loop variable that cannot be set: tclsh's context line."""
+    e.errorinfo = f'{e.message}\n    (setting {kind} loop variable "{name}")'
+    e.logged = False
+    return e
+
+
+def _assign_round(interp, varlists, lists, r_i, kind):
     f = interp.frame
     for names, items in zip(varlists, lists):
         for j, nm in enumerate(names):
             idx = r_i * len(names) + j
             try:
                 interp.write_var(f, nm, items[idx] if idx < len(items) else "")
-            except TclError:
-                raise TclError(f'couldn\'t set loop variable: "{nm}"', "TCL WRITE VARNAME")
+            except TclError as e:
+                raise loop_var_error(e, kind, nm)
 
 
 def cmd_foreach(interp, argv):
@@ -189,7 +202,7 @@ def cmd_foreach(interp, argv):
     body = _Script(interp, to_str(argv[-1]), '"foreach" body')
     f = interp.frame
     for r_i in range(rounds):
-        _assign_round(interp, varlists, lists, r_i)
+        _assign_round(interp, varlists, lists, r_i, "foreach")
         r = body(f)
         if r.__class__ is Sig and r is not CONTINUE:
             return loop_exit(r)
@@ -203,7 +216,7 @@ def cmd_lmap(interp, argv):
     f = interp.frame
     out = []
     for r_i in range(rounds):
-        _assign_round(interp, varlists, lists, r_i)
+        _assign_round(interp, varlists, lists, r_i, "lmap")
         r = body(f)
         if r.__class__ is not Sig:
             out.append(r)

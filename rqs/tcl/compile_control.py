@@ -11,9 +11,9 @@ import re
 
 import rqs.tcl.expr as E
 from rqs.tcl.arith import truth
-from rqs.tcl.cmd_control import catch_result, parse_try, run_try
+from rqs.tcl.cmd_control import catch_result, loop_var_error, parse_try, run_try
 from rqs.tcl.errors import TclControl, TclError
-from rqs.tcl.execute import BREAK, CONTINUE, RETURN, Sig, log_error, loop_exit
+from rqs.tcl.execute import BREAK, CONTINUE, RETURN, Sig, log_error, loop_exit, step_exit
 from rqs.tcl.state import Var
 from rqs.tcl.strmatch import string_match
 from rqs.tcl.values import TclList, parse_list, to_list, to_str
@@ -134,6 +134,11 @@ def compile_if(compiler, words, ctx, generic):
             els = words[i]
             break
         return None
+    # a substituted condition or body is substituted before `if` runs (a
+    # normal call), not when its clause is reached
+    if any(c.literal is None or b.literal is None for c, b in clauses) or \
+            (els is not None and els.literal is None):
+        return None
     conds = [_cond(compiler, c, ctx) for c, _ in clauses]
     bodies = [_body(compiler, b, ctx) for _, b in clauses]
     ebody = _body(compiler, els, ctx) if els is not None else None
@@ -190,8 +195,8 @@ def compile_if(compiler, words, ctx, generic):
 
 
 def compile_while(compiler, words, ctx, generic):
-    if len(words) != 3 or words[2].literal is None:
-        return None
+    if len(words) != 3 or words[1].literal is None or words[2].literal is None:
+        return None     # a substituted condition is substituted once, by a normal call
     cond = _cond(compiler, words[1], ctx)
     body = _body(compiler, words[2], ctx)
     interp = compiler.interp
@@ -236,8 +241,7 @@ def compile_while(compiler, words, ctx, generic):
 
 
 def compile_for(compiler, words, ctx, generic):
-    if len(words) != 5 or words[1].literal is None or words[3].literal is None \
-            or words[4].literal is None:
+    if len(words) != 5 or any(w.literal is None for w in words[1:]):
         return None
     start = _body(compiler, words[1], ctx)
     cond = _cond(compiler, words[2], ctx)
@@ -280,8 +284,8 @@ def compile_for(compiler, words, ctx, generic):
                     if not e.logged:
                         log_error(e, st_, sl)
                     raise
-                if r.__class__ is Sig and r is not CONTINUE:
-                    return loop_exit(r)
+                if r.__class__ is Sig:
+                    return step_exit(r)
                 r = None
             return ""
         return for_single
@@ -301,8 +305,8 @@ def compile_for(compiler, words, ctx, generic):
                 return loop_exit(r)
             r = None
             r = step(f)
-            if r.__class__ is Sig and r is not CONTINUE:
-                return loop_exit(r)
+            if r.__class__ is Sig:
+                return step_exit(r)
             r = None
         return ""
     return for_
@@ -371,8 +375,8 @@ def _for_counted(compiler, generic, start, cond, bsingle, ssingle, counted):
                 if not e.logged:
                     log_error(e, st_, sl)
                 raise
-            if r.__class__ is Sig and r is not CONTINUE:
-                return loop_exit(r)
+            if r.__class__ is Sig:
+                return step_exit(r)
             r = None
         return ""
     return for_counted
@@ -416,6 +420,12 @@ def compile_foreach(compiler, words, ctx, generic, kind="foreach"):
         unit = True
     EPOCH = compiler.epoch
     ep = EPOCH[0]
+    in_proc = ctx.in_proc
+
+    def var_error(e, nm):
+        # tclsh names the loop variable only outside procs (its bytecode does not)
+        return e if in_proc else loop_var_error(e, kind, nm)
+
     # fast path: one loop variable is set in its cell directly
     single = len(varlists) == 1 and len(varlists[0]) == 1
 
@@ -444,7 +454,10 @@ def compile_foreach(compiler, words, ctx, generic, kind="foreach"):
                 if c is not None and c.arr is None:
                     c.value = x
                 else:
-                    write_var(f, name, x)
+                    try:
+                        write_var(f, name, x)
+                    except TclError as e:
+                        raise var_error(e, name)
                 r = run_body(f)
                 if r.__class__ is not Sig:
                     if collect:
@@ -468,7 +481,10 @@ def compile_foreach(compiler, words, ctx, generic, kind="foreach"):
             for names, items in zip(varlists, vals):
                 for j, nm in enumerate(names):
                     idx = r_i * len(names) + j
-                    write_var(f, nm, items[idx] if idx < len(items) else "")
+                    try:
+                        write_var(f, nm, items[idx] if idx < len(items) else "")
+                    except TclError as e:
+                        raise var_error(e, nm)
             r = run_body(f)
             if r.__class__ is not Sig:
                 if collect:

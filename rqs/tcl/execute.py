@@ -111,6 +111,13 @@ def loop_exit(sig, result=""):
     return result if sig is BREAK else sig
 
 
+def step_exit(sig):
+    """What a `for` loop returns when its step ended with `sig`: `break`
+    ends the loop normally, `continue` and `return` leave it as they are
+    (tclsh: `for {} {1} {continue} {}` is a continue, code 4)."""
+    return "" if sig is BREAK else sig
+
+
 def complete_return(interp, value, code, opts):
     """What a `return` gives once its -level has run out (cf. Tcl's
     TclUpdateReturnInfo): its value for -code ok, the error for -code
