@@ -207,7 +207,7 @@ def d_deletemethod(interp, argv):
     owner, table = _table(interp)
     for a in argv[1:]:
         name = to_str(a)
-        if table.get(name) is None or table[name].kind is None:
+        if name not in table:      # an export-only record counts, as in tclsh
             raise TclError(f"method {name} does not exist", "TCL LOOKUP METHOD " + name)
         table.drop(name)
     return ""
@@ -219,8 +219,10 @@ def d_renamemethod(interp, argv):
     owner, table = _table(interp)
     old, new = to_str(argv[1]), to_str(argv[2])
     m = table.get(old)
-    if m is None or m.kind is None:
+    if m is None:
         raise TclError(f"method {old} does not exist", "TCL LOOKUP METHOD " + old)
+    if new == old:
+        raise TclError("cannot rename method to itself", "TCL OO RENAME_TO_SELF")
     if new in table:
         raise TclError(f"method called {new} already exists", "TCL OO DUPLICATE_METHOD")
     table.drop(old)

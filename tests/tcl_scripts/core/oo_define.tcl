@@ -89,3 +89,9 @@ puts [catch {oo::define C superclass} r]:$r
 puts [info class superclasses C]
 puts [catch {oo::define oo::object superclass C} r]:$r
 puts [namespace eval ::oo::define {namespace current}]
+oo::class create E { unexport Priv; export pub }; set ::errorCode NONE
+puts [catch {oo::define E renamemethod Priv m} r]:$r:$::errorCode
+puts [catch {oo::define E deletemethod pub} r]:$r
+puts [catch {oo::define E renamemethod m m} r]:$r:$::errorCode
+puts [catch {oo::define E renamemethod nosuch m} r]:$r:$::errorCode
+puts [catch {oo::define E deletemethod nosuch} r]:$r:$::errorCode
