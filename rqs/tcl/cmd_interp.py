@@ -610,7 +610,8 @@ def expose_command(child, token, name, interp=None):
 def _invokehidden(interp, child, args, usage):
     if record(interp).safe:
         raise _unsafe("not allowed to invoke hidden commands from safe interpreter")
-    frame = None
+    namespace = None
+    from_global = False
     i = 0
     while i < len(args):
         word = to_str(args[i])
@@ -621,15 +622,12 @@ def _invokehidden(interp, child, args, usage):
         if opt == "--":
             break
         if opt == "-global":
-            frame = child.global_frame
+            from_global = True
         else:
             if i >= len(args):
                 raise wrong_args(usage)
-            ns = child.find_namespace(to_str(args[i]), child.global_ns)
-            if ns is None:
-                raise _child_error(interp, child, f'namespace "{to_str(args[i])}" not found',
-                                   join_list(["TCL", "LOOKUP", "NAMESPACE", to_str(args[i])]))
-            frame = ns
+            # Tcl makes the namespace if it is not there
+            namespace = child.find_namespace(to_str(args[i]), child.global_ns, create=True)
             i += 1
     if i >= len(args):
         raise wrong_args(usage)
@@ -641,13 +639,14 @@ def _invokehidden(interp, child, args, usage):
                            join_list(["TCL", "LOOKUP", "HIDDENTOKEN", token]))
 
     def run():
-        old = child.frame
-        if frame is None:
+        if namespace is None and not from_global:
             return child.invoke(cmd, words)
-        if frame.__class__ is Frame:
-            child.frame = frame
-        else:   # a namespace: its frame, as `namespace eval` makes one
-            child.frame = Frame(frame.vars, frame, old.level + 1, old, False, None)
+        # -namespace / -global: a call frame of that namespace, one level above
+        # the current one (or the global one), as Tcl pushes for it
+        old = child.frame
+        ns = namespace or child.global_ns
+        base = child.global_frame if from_global else old
+        child.frame = Frame(ns.vars, ns, base.level + 1, base, False, None)
         try:
             return child.invoke(cmd, words)
         finally:
