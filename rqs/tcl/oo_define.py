@@ -93,9 +93,9 @@ def _find_definer(interp, ns, name):
 
 
 def cmd_unknown_definition(interp, argv):
-    """::oo::UnknownDefinition CMD ?arg ...?: the unknown handler of the
-    definition namespaces in tclsh (unique prefixes of the definition
-    commands); here called directly, as rqs has no `namespace unknown`."""
+    """::oo::UnknownDefinition CMD ?arg ...?: the `namespace unknown`
+    handler of the definition namespaces (unique prefixes of the
+    definition commands)."""
     if len(argv) < 2:
         raise TclError("bad call of unknown handler", "TCL OO BAD_UNKNOWN")
     f = _context(interp)
@@ -410,3 +410,5 @@ def install(interp):
     for nsname, table in (("::oo::define", DEFINE), ("::oo::objdefine", OBJDEFINE)):
         for name, func in table.items():
             interp.add_command(f"{nsname}::{name}", func)
+        # prefixes of the definition commands (`meth` for `method`), as tclsh
+        interp.find_namespace(nsname).unknown = ["::oo::UnknownDefinition"]
