@@ -369,7 +369,7 @@ class Alias:
         try:
             r = self._invoke(interp, words)
         except TclError as e:
-            raise self._rewrite(e, argv)
+            raise self._rewrite(e, argv) from None
         srec = record(interp)
         if srec.deleted and srec.running:
             # the interpreter deleted itself: its next command fails (Tcl checks
