@@ -21,6 +21,8 @@ counting
              output, in ::errorInfo (a catch that caught one), or a non-Tcl
              exception escaping the interpreter
   hangs      past the time limit where tclsh, given the same script, finishes
+             (a nesting form deeper than one that hung is counted without a run:
+             hangs_inferred)
 
 `--compare N` also runs N mutated scripts under tclsh and under `python3 -P
 -m rqs`, each in a copy of its script's directory, and counts those whose
@@ -154,8 +156,12 @@ def gen_numbers(rng, _sources):
 NESTING_SIZES = [10, 50, 100, 200, 500, 900, 1000, 1100, 2000, 5000, 20000]
 
 
+# nesting script -> (form, depth): a form that hung at one depth hangs deeper too
+NESTING_FORMS = {}
+
+
 def gen_nesting(rng, _sources):
-    n = rng.choice(NESTING_SIZES) + rng.randint(0, 9)
+    n = rng.choice(NESTING_SIZES)
     kind = rng.randrange(10)
     if kind == 0:
         body = "[" * n + "list 1" + "]" * n
@@ -177,7 +183,9 @@ def gen_nesting(rng, _sources):
         body = "proc u {n} {if {$n > 0} {uplevel 1 [list u [expr {$n-1}]]}}; u " + str(n)
     else:
         body = "expr {" + "!" * n + "1}"
-    return _catch(body, rng).encode() + b"\nputs done"
+    script = _catch(body, rng).encode() + b"\nputs done"
+    NESTING_FORMS[script] = (kind, script.startswith(b"catch"), n)
+    return script
 
 
 def gen_bytes(rng, _sources):
@@ -272,53 +280,62 @@ def worker_main():
     out = sys.stdout
     sys.stdout = io.StringIO()          # what scripts print to the real stdout is not ours
     for line in sys.stdin:
-        job = json.loads(line)
-        name = job.get("name", "script.tcl")
-        path = os.path.join(job["dir"], name)
-        with open(path, "wb") as f:
-            f.write(job["script"].encode("latin-1"))
-        # the shell's interpreter where RQS commands are fuzzed; plain Tcl is quicker to make
-        # (and is what tests/tcl_diff.py compares with tclsh)
-        if job["rqs"]:
-            interp = make_interp(name, [])
-        else:
-            interp = Interp()
-            for var, value in (("argv0", name), ("argv", ""), ("argc", "0"),
-                               ("tcl_interactive", "0")):
-                interp.set_var(var, value)
-        stdout, stderr = io.StringIO(), io.StringIO()
-        interp.stdout, interp.stderr = stdout, stderr
-        interp.stdin = io.StringIO("")      # the worker's stdin carries the jobs
-        code, escaped = 0, ""
-        os.chdir(job["dir"])
         try:
-            interp.eval_file(name)
-        except TclExit as done:
-            code = done.code
-        except TclError as err:
-            stderr.write((err.errorinfo or err.message) + "\n")
-            code = 1
-        except RecursionError as err:
-            escaped = f"RecursionError: {err}"
-        except MemoryError:
-            escaped = "MemoryError"
-        except Exception as err:        # noqa: BLE001 -- exactly what is counted
-            escaped = f"{type(err).__name__}: {err}"
-        try:
-            flush = getattr(interp, "flush_channels", None)
-            if flush:
-                flush()
-        except Exception:               # noqa: BLE001
-            pass
-        try:
-            info = interp.get_var("::errorInfo") if interp.var_exists("::errorInfo") else ""
-        except Exception:               # noqa: BLE001
-            info = ""
-        out.write(json.dumps({"id": job["id"], "stdout": stdout.getvalue()[-4000:],
-                              "stderr": stderr.getvalue()[-4000:], "code": code,
-                              "escaped": escaped, "errorinfo": str(info)[-2000:]}) + "\n")
+            result = _run_job(json.loads(line), make_interp, Interp, TclError, TclExit)
+        except BaseException as err:    # noqa: BLE001 -- the worker itself must go on
+            result = {"stdout": "", "stderr": "", "code": 0, "errorinfo": "",
+                      "escaped": f"worker: {type(err).__name__}: {err}"}
+        result["id"] = json.loads(line).get("id")
+        out.write(json.dumps(result) + "\n")
         out.flush()
-        del interp
+
+
+def _run_job(job, make_interp, Interp, TclError, TclExit):
+    """One script in a fresh interpreter: its output, exit status and errors."""
+    import io
+    name = job.get("name", "script.tcl")
+    path = os.path.join(job["dir"], name)
+    with open(path, "wb") as f:
+        f.write(job["script"].encode("latin-1"))
+    # the shell's interpreter where RQS commands are fuzzed; plain Tcl is quicker to make
+    # (and is what tests/tcl_diff.py compares with tclsh)
+    if job["rqs"]:
+        interp = make_interp(name, [])
+    else:
+        interp = Interp()
+        for var, value in (("argv0", name), ("argv", ""), ("argc", "0"),
+                           ("tcl_interactive", "0")):
+            interp.set_var(var, value)
+    stdout, stderr = io.StringIO(), io.StringIO()
+    interp.stdout, interp.stderr = stdout, stderr
+    interp.stdin = io.StringIO("")      # the worker's stdin carries the jobs
+    code, escaped = 0, ""
+    os.chdir(job["dir"])
+    try:
+        interp.eval_file(name)
+    except TclExit as done:
+        code = done.code
+    except TclError as err:
+        stderr.write((err.errorinfo or err.message) + "\n")
+        code = 1
+    except RecursionError as err:
+        escaped = f"RecursionError: {err}"
+    except MemoryError:
+        escaped = "MemoryError"
+    except Exception as err:        # noqa: BLE001 -- exactly what is counted
+        escaped = f"{type(err).__name__}: {err}"
+    try:
+        flush = getattr(interp, "flush_channels", None)
+        if flush:
+            flush()
+    except Exception:               # noqa: BLE001
+        pass
+    try:
+        info = interp.get_var("::errorInfo") if interp.var_exists("::errorInfo") else ""
+    except Exception:               # noqa: BLE001
+        info = ""
+    return {"stdout": stdout.getvalue()[-4000:], "stderr": stderr.getvalue()[-4000:],
+            "code": code, "escaped": escaped, "errorinfo": str(info)[-2000:]}
 
 
 def _limits():
@@ -339,9 +356,10 @@ class Worker:
     def start(self):
         self.served = 0
         env = dict(os.environ, PYTHONPATH=str(ROOT), HOME=self.workdir, TMPDIR=self.workdir)
+        self.errors = tempfile.TemporaryFile()      # the worker's stderr, for a crash's report
         self.proc = subprocess.Popen([sys.executable, "-P", __file__, "--worker"],
                                      stdin=subprocess.PIPE, stdout=subprocess.PIPE,
-                                     stderr=subprocess.DEVNULL, cwd=self.workdir, env=env,
+                                     stderr=self.errors, cwd=self.workdir, env=env,
                                      preexec_fn=_limits)
 
     def run(self, job_id, script, limit, rqs=True, directory=None, name="script.tcl"):
@@ -369,8 +387,10 @@ class Worker:
 
     def _died(self):
         code = self.proc.wait()
+        self.errors.seek(0)
+        tail = self.errors.read()[-1500:].decode("utf-8", "replace")
         self.start()
-        return "crash", code
+        return "crash", f"{code}: {tail}"
 
     def kill(self):
         try:
@@ -414,8 +434,10 @@ def fuzz(count, seed, limit=TIME_LIMIT, classes=CLASSES, log=None, checkpoint=No
     """Run `count` generated scripts; a dict of counts and findings.
     `checkpoint(partial)` is called every 500 scripts (a long run's report so far)."""
     counts = {"scripts": 0, "distinct": 0, "crashes": 0, "internal": 0, "hangs": 0,
-              "hangs_tclsh_too": 0, "slow": 0}
+              "hangs_tclsh_too": 0, "slow": 0, "hangs_inferred": 0}
+    hung = {}                   # nesting (form, caught) -> the least depth that hung
     seen = {}                   # script -> its problem: a repeated script is not run again
+    previous = b""
     per_class = {k: 0 for k in classes}
     findings = []
     with tempfile.TemporaryDirectory() as workdir:
@@ -429,6 +451,13 @@ def fuzz(count, seed, limit=TIME_LIMIT, classes=CLASSES, log=None, checkpoint=No
                     if counter:
                         counts[counter] += 1
                     continue
+                form = NESTING_FORMS.get(script)
+                if form and form[2] >= hung.get(form[:2], float("inf")):
+                    # deeper than a depth of the same form that hung: counted, not run again
+                    counts["hangs"] += 1
+                    counts["hangs_inferred"] += 1
+                    seen[script] = "hangs"
+                    continue
                 counts["distinct"] += 1
                 began = time.monotonic()
                 status, result = worker.run(i, script, limit, rqs=kind == "rqs")
@@ -440,6 +469,8 @@ def fuzz(count, seed, limit=TIME_LIMIT, classes=CLASSES, log=None, checkpoint=No
                 elif status == "hang":
                     if tclsh_finishes(script, limit):
                         counter, problem = "hangs", "hang"
+                        if form:
+                            hung[form[:2]] = min(form[2], hung.get(form[:2], form[2]))
                     else:
                         counter = "hangs_tclsh_too"
                 else:
@@ -454,8 +485,11 @@ def fuzz(count, seed, limit=TIME_LIMIT, classes=CLASSES, log=None, checkpoint=No
                 if problem:
                     findings.append({"index": i, "class": kind, "problem": problem,
                                      "script": script.decode("latin-1")[:3000]})
+                    if status == "crash":   # what ran before may have left the worker broken
+                        findings[-1]["previous"] = previous.decode("latin-1")[:3000]
                     if log:
                         log(f"[{i} {kind}] {problem[:300]}")
+                previous = script
                 _clean(workdir)
         finally:
             worker.close()
