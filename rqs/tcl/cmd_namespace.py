@@ -172,6 +172,7 @@ def _ns_export(interp, a):
                            "TCL EXPORT INVALID")
         if p not in ns.exports:
             ns.exports.append(p)
+    interp.commands_changed()       # (ensembles list the exported commands)
     return ""
 
 

@@ -41,20 +41,40 @@ class Ensemble:
         self.unknown = []
         self.prefixes = True
         self.parameters = []
+        self.cache = None           # (command epoch, table, sorted names, resolved targets)
 
     # -- the subcommand table --
     def _target_name(self, name):
         return name if self.ns.parent is None else self.ns.qualify(name)
 
-    def table(self):
-        """Subcommand -> target prefix, as the ensemble sees it now."""
+    def table(self, interp):
+        """(subcommand -> target prefix, sorted subcommands) as the ensemble
+        sees them now; kept until a command or export list changes (the
+        interpreter's command epoch) or the ensemble is configured."""
+        epoch = interp.compiler.cmd_epoch[0]
+        cache = self.cache
+        if cache is not None and cache[0] == epoch:
+            return cache[1], cache[2]
         if self.subcommands:
-            return {n: self.map.get(n) or [self._target_name(n)] for n in self.subcommands}
-        if self.map:
-            return self.map
-        ns = self.ns
-        return {n: [self._target_name(n)] for n in ns.commands
-                if any(string_match(p, n) for p in ns.exports)}
+            table = {n: self.map.get(n) or [self._target_name(n)] for n in self.subcommands}
+        elif self.map:
+            table = self.map
+        else:
+            ns = self.ns
+            table = {n: [self._target_name(n)] for n in ns.commands
+                     if any(string_match(p, n) for p in ns.exports)}
+        names = sorted(table)
+        self.cache = (epoch, table, names, {})
+        return table, names
+
+    def target_command(self, interp, name):
+        """The Command a target's first word names (from the global
+        namespace), remembered with the table."""
+        resolved = self.cache[3]
+        cmd = resolved.get(name)
+        if cmd is None:
+            cmd = resolved[name] = interp.lookup_command(name, interp.global_ns)
+        return cmd
 
     def no_match(self, word, names):
         if not names:
@@ -65,13 +85,12 @@ class Ensemble:
         return TclError(f'{kind} subcommand "{word}": must be {ensemble_choices(names)}',
                         join_list(["TCL", "LOOKUP", "SUBCOMMAND", word]))
 
-    def find(self, word):
+    def find(self, interp, word):
         """(full subcommand name, target prefix) for `word`, else (names, None)."""
-        table = self.table()
+        table, names = self.table(interp)
         target = table.get(word)
         if target is not None:
             return word, target
-        names = sorted(table)
         if self.prefixes and word:
             hits = [n for n in names if n.startswith(word)]
             if len(hits) == 1:
@@ -88,7 +107,7 @@ class Ensemble:
             raise TclError("ensemble activated for deleted namespace",
                            "TCL ENSEMBLE DELETED")   # (cannot normally happen)
         word = to_str(argv[1 + np_])
-        sub, target = self.find(word)
+        sub, target = self.find(interp, word)
         if target is None:
             sub, target = self.ask_unknown(interp, argv, word, sub)
             if target is None:
@@ -101,7 +120,8 @@ class Ensemble:
         stack.append(source)
         try:
             return call_rewritten(interp, list(target) + params + list(argv[2 + np_:]),
-                                  source, len(target) + np_)
+                                  source, len(target) + np_,
+                                  self.target_command(interp, to_str(target[0])))
         finally:
             # by identity: a coroutine switch may interleave ensemble calls
             for k in range(len(stack) - 1, -1, -1):
@@ -135,7 +155,7 @@ class Ensemble:
             raise
         np_ = len(self.parameters)
         if not prefix:
-            sub, target = self.find(word)
+            sub, target = self.find(interp, word)
             if target is None:
                 raise self.no_match(word, sub)
             return sub, target
@@ -161,6 +181,7 @@ class Ensemble:
     def configure(self, name, value, ns):
         """Set option `name` (checked: a bad value changes nothing); the
         command names of a -map are qualified relative to namespace `ns`."""
+        self.cache = None
         if name == "-map":
             m = {}
             for k, v in to_dict(value).items():
@@ -238,11 +259,12 @@ def rewrite_usage(e, n_inserted, source):
         e.errorinfo = e.message
 
 
-def call_rewritten(interp, argv, source, n_inserted):
-    """Call the command argv[0] (resolved from the global namespace) with
-    argv; a wrong # args error names the `source` words instead of the first
-    n_inserted words of argv."""
-    cmd = interp.lookup_command(to_str(argv[0]), interp.global_ns)
+def call_rewritten(interp, argv, source, n_inserted, cmd=None):
+    """Call the command argv[0] (resolved from the global namespace unless
+    given as `cmd`) with argv; a wrong # args error names the `source` words
+    instead of the first n_inserted words of argv."""
+    if cmd is None:
+        cmd = interp.lookup_command(to_str(argv[0]), interp.global_ns)
     try:
         r = interp.unknown(argv) if cmd is None else interp.invoke(cmd, argv)
     except TclError as e:
