@@ -76,3 +76,20 @@ namespace eval imp {namespace import ::q::*}
 show {namespace ensemble exists imp::one}
 namespace delete q
 show {info commands qq}
+# the subcommands follow the namespace's commands and exports as they change
+namespace eval cc {namespace export a*; proc a1 {} {return 1}; namespace ensemble create}
+show {cc a}
+proc cc::a2 {} {return 2}
+show {cc a}
+show {cc a2}
+namespace eval cc {namespace export -clear b*}
+show {cc a1}
+proc cc::b {} {return b}
+show {cc b}
+rename cc::b {}
+show {cc b}
+namespace eval cc {namespace export a1}
+show {cc a}
+namespace ensemble configure cc -map {z ::cc::a2}
+show {cc a1}
+show {cc z}
