@@ -245,6 +245,7 @@ def cmd_switch(interp, argv):
     mode = "-exact"
     nocase = False
     matchvar = indexvar = None
+    mode_given = False
     n = len(argv)
     # the last two words are never options (switch -- x is string "--", patterns "x")
     while i < n - 2:
@@ -256,7 +257,11 @@ def cmd_switch(interp, argv):
             i += 1
             break
         if a in ("-exact", "-glob", "-regexp"):
+            if mode_given:
+                raise TclError(f'bad option "{a}": {mode} option already found',
+                               "TCL OPERATION SWITCH DOUBLEOPT")
             mode = a
+            mode_given = True
         elif a == "-nocase":
             nocase = True
         elif a == "-matchvar":
@@ -279,14 +284,20 @@ def cmd_switch(interp, argv):
         raise wrong_args("switch ?-option ...? string ?pattern body ...? ?default body?")
     string = to_str(argv[i])
     i += 1
-    if n - i == 1:
+    split = n - i == 1
+    if split:
         pairs = list(to_list(argv[i]))
         if len(pairs) == 0:
             raise wrong_args("switch ?-option ...? string {?pattern body ...? ?default body?}")
     else:
         pairs = list(argv[i:])
     if len(pairs) % 2:
-        raise TclError("extra switch pattern with no body", "TCL OPERATION SWITCH BADARM")
+        msg = "extra switch pattern with no body"
+        if split and any(to_str(p).startswith("#") for p in pairs[::2]):
+            # tclsh's guess at the usual cause
+            msg += (", this may be due to a comment incorrectly placed outside of a"
+                    ' switch body - see the "switch" documentation')
+        raise TclError(msg, "TCL OPERATION SWITCH BADARM")
     if to_str(pairs[-1]) == "-":
         raise TclError(f'no body specified for pattern "{to_str(pairs[-2])}"',
                        "TCL OPERATION SWITCH FALLTHROUGH")
@@ -296,6 +307,11 @@ def cmd_switch(interp, argv):
         hit = False
         if k == len(pairs) - 2 and pat == "default":
             hit = True
+            # the default arm empties the match variables (no match: untouched)
+            if indexvar:
+                interp.write_var(interp.frame, indexvar, "")
+            if matchvar:
+                interp.write_var(interp.frame, matchvar, "")
         elif mode == "-exact":
             hit = (pat.lower() if nocase else pat) == cmp_s
         elif mode == "-glob":
@@ -307,13 +323,13 @@ def cmd_switch(interp, argv):
                 ng = getattr(m, "ngroups", None)
                 if ng is None:
                     ng = m.re.groups
-                if matchvar:
-                    interp.write_var(interp.frame, matchvar,
-                                     make_list([m.group(g) or "" for g in range(ng + 1)]))
-                if indexvar:
+                if indexvar:        # (set before matchvar, as tclsh)
                     spans = [m.span(g) for g in range(ng + 1)]
                     interp.write_var(interp.frame, indexvar, make_list(
                         [make_list([a, b - 1 if a >= 0 else -1]) for a, b in spans]))
+                if matchvar:
+                    interp.write_var(interp.frame, matchvar,
+                                     make_list([m.group(g) or "" for g in range(ng + 1)]))
         if hit:
             j = k + 1
             while j < len(pairs) and to_str(pairs[j]) == "-":
@@ -323,10 +339,6 @@ def cmd_switch(interp, argv):
                                "TCL OPERATION SWITCH FALLTHROUGH")
             return interp.eval_in(to_str(pairs[j]), interp.frame,
                                   f'"{_trunc(to_str(pairs[k]), 50)}" arm')
-    if matchvar:
-        interp.write_var(interp.frame, matchvar, "")
-    if indexvar:
-        interp.write_var(interp.frame, indexvar, "")
     return ""
 
 

@@ -546,11 +546,13 @@ def compile_switch(compiler, words, ctx, generic):
     n = len(words)
     mode = "-exact"
     nocase = False
+    dashdash = False
     while i < n:
         w = words[i].literal
         if w is None or not w.startswith("-"):
             break
         if w == "--":
+            dashdash = True
             i += 1
             break
         if w in ("-exact", "-glob"):
@@ -579,8 +581,10 @@ def compile_switch(compiler, words, ctx, generic):
         if len(items) % 2 or not items:
             return None
     else:
+        # tclsh compiles arms given as separate words only after "--"
+        # (otherwise an arm's error names it: ("a" arm line 1))
         rest = words[i:]
-        if len(rest) % 2:
+        if len(rest) % 2 or not dashdash:
             return None
         for k in range(0, len(rest), 2):
             if rest[k].literal is None or rest[k + 1].literal is None:
