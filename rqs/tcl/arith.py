@@ -364,7 +364,11 @@ def shimmer(cell, s):
 def result_value(v):
     """expr's result: numeric strings become numbers (expr {"0x10"} is 16)."""
     c = v.__class__
-    if c is int or c is float:
+    if c is int:
+        return v
+    if c is float:
+        if v != v:
+            raise _domain()
         return v
     s = to_str(v)
     r = parse_number(s)

@@ -1,0 +1,193 @@
+"""Reliability of the Tcl language core (issue 18): inputs that used to crash
+the process, hang it for minutes or escape `catch` as internal errors.
+
+Each script runs in a subprocess (`python3 -P -m rqs FILE`) with a time
+limit, so a crash (a signal), a hang (the limit) or a Python traceback shows
+as a failure; its stdout and exit status must equal tclsh's, the truth.
+The differential scripts tests/tcl_scripts/core/{expr,limits}_*.tcl cover
+the same classes in more cases.
+"""
+
+import os
+import resource
+import shutil
+import subprocess
+import sys
+import textwrap
+from pathlib import Path
+
+import pytest
+
+TCLSH = shutil.which("tclsh")
+ROOT = Path(__file__).resolve().parent.parent
+needs_tclsh = pytest.mark.skipif(TCLSH is None, reason="tclsh not installed")
+
+
+def _stack_limit(nbytes):
+    def set_limit():
+        soft, hard = resource.getrlimit(resource.RLIMIT_STACK)
+        if hard != resource.RLIM_INFINITY:
+            nbytes_ = min(nbytes, hard)
+        else:
+            nbytes_ = nbytes
+        resource.setrlimit(resource.RLIMIT_STACK, (nbytes_, hard))
+    return set_limit
+
+
+def run(cmd, script, tmp_path, timeout, stack=None):
+    path = tmp_path / "script.tcl"
+    path.write_bytes(script if isinstance(script, bytes) else script.encode())
+    env = dict(os.environ, PYTHONPATH=str(ROOT) + os.pathsep + os.environ.get("PYTHONPATH", ""))
+    p = subprocess.run(cmd + [path.name], cwd=tmp_path, capture_output=True, timeout=timeout,
+                       env=env, preexec_fn=_stack_limit(stack) if stack else None)
+    return p.stdout, p.stderr, p.returncode
+
+
+def rqs(script, tmp_path, timeout=120, stack=None):
+    return run([sys.executable, "-P", "-m", "rqs"], script, tmp_path, timeout, stack)
+
+
+def tclsh(script, tmp_path):
+    return run([TCLSH], script, tmp_path, 60)
+
+
+def same_as_tclsh(script, tmp_path, timeout=120, stack=None):
+    """rqs gives tclsh's stdout and exit status, without a crash or a trace."""
+    out, err, rc = rqs(script, tmp_path, timeout, stack)
+    assert rc >= 0, f"rqs killed by signal {-rc}"
+    assert b"Traceback" not in err and b"internal error" not in err + out, err.decode()
+    t_out, _, t_rc = tclsh(script, tmp_path)
+    assert (out.decode(), rc) == (t_out.decode(), t_rc)
+
+
+@needs_tclsh
+def test_operator_chain_of_30000_terms(tmp_path):
+    # was SIGSEGV: the expression compiler recursed under a raised recursion limit
+    same_as_tclsh("puts [expr [join [lrepeat 30000 1] +]]\n"
+                  "puts [expr [join [lrepeat 3000 2] *] / [join [lrepeat 2999 2] *]]\n"
+                  "puts [catch {expr [join [lrepeat 3000 2] **]} m]; puts $m\n",
+                  tmp_path, timeout=60)
+
+
+@needs_tclsh
+def test_deep_parentheses_unary_and_ternary(tmp_path):
+    same_as_tclsh(textwrap.dedent("""\
+        puts [expr [string repeat ( 3000]1[string repeat ) 3000]]
+        puts [expr [string repeat - 3001]1]
+        puts [expr [string repeat ! 3001]1]
+        puts [expr [string repeat {1?} 3000]1[string repeat {:1} 3000]]
+        puts [expr [string repeat {abs(} 2000]-1[string repeat ) 2000]]
+        """), tmp_path, timeout=60)
+
+
+@needs_tclsh
+def test_expression_compile_is_linear(tmp_path):
+    # 2,000 terms compiled in 10.7 s (quadratic); 10,000 must take seconds
+    same_as_tclsh("set e [join [lrepeat 10000 {$x*2}] +]\nset x 3\n"
+                  "puts [expr $e]\nputs [expr {1 + [expr $e]}]\n", tmp_path, timeout=60)
+
+
+@needs_tclsh
+def test_nested_brackets_refused_quickly(tmp_path):
+    # 2,000 nested brackets parsed for 16 s; Tcl refuses past 1250 levels
+    same_as_tclsh(textwrap.dedent("""\
+        foreach n {1300 2000} {
+            set s "set x [string repeat {[list } $n]1[string repeat {]} $n]"
+            puts [list [catch $s m] $m $::errorCode]
+        }
+        puts [list [catch {expr [string repeat {[} 3000]expr 1[string repeat {]} 3000]} m] $m]
+        """), tmp_path, timeout=60)
+
+
+# recursion through the constructs that cross Python's C stack; at Tcl's
+# nesting limit (1000) each must give Tcl's error even on a 1 MB C stack
+# (an 8th of the default): the recursion limit rqs raises is then safe
+_RECURSIONS = [
+    "proc f n {f [expr {$n+1}]}",
+    "proc f n {uplevel 1 [list f [expr {$n+1}]]}",
+    "proc f n {catch {f [expr {$n+1}]} m; error $m}",
+    "proc f n {lsort -command [list c $n] {1 2}}; proc c {n a b} {f [expr {$n+1}]}",
+    "proc f n {subst {[f [expr {$n+1}]]}}",
+    "proc f n {expr {[f [expr {$n+1}]]}}",
+    "proc f n {dict for {k v} {a 1} {f [expr {$n+1}]}}",
+    "proc f n {try {f [expr {$n+1}]} finally {}}",
+]
+
+
+@needs_tclsh
+@pytest.mark.parametrize("proc", _RECURSIONS, ids=range(len(_RECURSIONS)))
+def test_nesting_limit_on_small_c_stack(tmp_path, proc):
+    same_as_tclsh(proc + "\nputs [list [catch {f 0} m] $m $::errorCode]\n", tmp_path,
+                  timeout=120, stack=1 << 20)
+
+
+def test_raised_tcl_limit_still_no_crash(tmp_path):
+    # with the Tcl limit out of the way Python's own limit stops the
+    # recursion: a Tcl error, never a signal
+    out, err, rc = rqs("interp recursionlimit {} 1000000\n"
+                       "proc f n {lsort -command [list c $n] {1 2}}\n"
+                       "proc c {n a b} {f [expr {$n+1}]}\n"
+                       "puts [list [catch {f 0} m] $m]\n", tmp_path, timeout=300)
+    assert rc == 0, err.decode()
+    assert out.decode() == "1 {too many nested evaluations (infinite loop?)}\n"
+
+
+@needs_tclsh
+def test_catch_sees_errors_of_inline_compiled_commands(tmp_path):
+    # internal errors used to end the script through `catch`
+    same_as_tclsh(textwrap.dedent("""\
+        set a [expr {2**2000}]
+        puts [list [catch {expr {$a*1.5}} m] $m]
+        puts [list [catch {expr {fmod(inf,1)}} m] $m]
+        puts [list [catch {set env() 1} m] $m]
+        proc p {} {
+            set a [expr {2**2000}]
+            list [catch {expr {$a*1.5}} m] $m [catch {expr {fmod(inf,1)}} m] $m \\
+                [catch {expr {(2**100000)/3.0}} m] $m
+        }
+        puts [p]
+        puts [list [catch {try {expr {fmod(inf,1)}} on error {m} {set m}} m] $m]
+        """), tmp_path)
+
+
+@needs_tclsh
+def test_huge_counts(tmp_path):
+    same_as_tclsh(textwrap.dedent("""\
+        foreach s {
+            {time {set x 1} 18446744073709551616}
+            {lrepeat 99999999999 x} {lrepeat 2147483648 x}
+            {string repeat x 99999999999} {string repeat x 2147483648}
+            {format %999999999999d 1} {format %.2147483648f 1}
+            {after 99999999999999999999} {after 9223372036854775808}
+            {clock add 0 99999999999999999999 seconds}
+        } {
+            puts [list $s [catch $s m] $m $::errorCode]
+        }
+        """), tmp_path, timeout=60)
+
+
+def test_binary_format_huge_count_is_refused(tmp_path):
+    # tclsh reads the count into a C int and allocates or misbehaves; rqs
+    # refuses before allocating, with Tcl's message for an oversized value
+    out, err, rc = rqs("foreach f {a99999999999 x99999999999 @99999999999} {\n"
+                       "  puts [list [catch {binary format $f x} m] $m $::errorCode]\n}\n",
+                       tmp_path, timeout=60)
+    assert rc == 0, err.decode()
+    assert out.decode().splitlines() == [
+        "1 {max size for a Tcl value exceeded} {TCL MEMORY}"] * 3
+
+
+@needs_tclsh
+def test_invalid_utf8_in_script(tmp_path):
+    # was a UnicodeEncodeError hiding the real error
+    script = b"puts [string length \"\xff\xfe\"]\nputs \"\xe2\x82\"\nnosuch \xff\n"
+    out, err, rc = rqs(script, tmp_path)
+    t_out, t_err, t_rc = tclsh(script, tmp_path)
+    assert (out, err, rc) == (t_out, t_err, t_rc)
+
+
+@needs_tclsh
+def test_error_variables_appear_with_the_first_error(tmp_path):
+    same_as_tclsh("puts [info exists ::errorInfo][info exists ::errorCode]\n"
+                  "catch {error x}\nputs [info exists ::errorInfo][info exists ::errorCode]\n",
+                  tmp_path)
