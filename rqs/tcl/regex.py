@@ -582,7 +582,7 @@ class CompiledRegex:
     looks at the preceding text (\\A, \\m, \\y, lookahead...); such patterns
     are matched on the substring with a variant compiled for that case."""
 
-    __slots__ = ("rx", "groups", "about", "notbol_rx", "prefer", "re2", "make_notbol")
+    __slots__ = ("rx", "groups", "about", "notbol_rx", "prefer", "re2", "make_notbol", "risky")
 
     def __init__(self, rx, groups, about, notbol_rx, prefer=None, re2=None, make_notbol=None):
         self.rx = rx
@@ -592,6 +592,9 @@ class CompiledRegex:
         self.prefer = prefer
         self.re2 = re2
         self.make_notbol = make_notbol      # compiles the not-at-beginning variant
+        # a quantified group can make Python's re backtrack exponentially even where
+        # RE2 found the match; without one its anchored match is polynomial: no timer
+        self.risky = re.search(r"\)[*+?{]", rx.pattern) is not None
 
     def search_at(self, s, offset=0, notbol=None):
         """The first match at or after `offset`, as a Match, or None.  `notbol`:
@@ -644,7 +647,7 @@ class CompiledRegex:
         of empty loop iterations can make differ (`(\\W*|\\w)+` on "\\tb").
         Should that take over GROUPS_LIMIT_S, RE2's own answer stands."""
         start = spans[0][0]
-        m = _limited(lambda: self.rx.match(s, start))
+        m = self._python(lambda: self.rx.match(s, start))
         if m is not None:
             spans = Match.of(m, 0, s).spans
         if posix and self.prefer is not None:
@@ -652,10 +655,13 @@ class CompiledRegex:
                 better = self.re2.spans(s, start, e, ANCHOR_BOTH)
                 if better is not None:
                     # no constraint on what follows: fullmatch up to e is exact
-                    m = _limited(lambda: self.rx.fullmatch(s, start, e))
+                    m = self._python(lambda: self.rx.fullmatch(s, start, e))
                     spans = Match.of(m, 0, s).spans if m is not None else better
                     break
         return Match(spans, s)
+
+    def _python(self, match):
+        return _limited(match) if self.risky else match()
 
     def search(self, s, pos=0):
         """The first (leftmost-first) match at or after `pos`, or None."""
