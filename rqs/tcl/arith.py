@@ -356,7 +356,8 @@ def shimmer(cell, s):
             return s
     elif format_double(r) != s:
         return s
-    if cell is not None and cell.value is s:
+    # (not for a traced variable: keeping the number is no Tcl read or write)
+    if cell is not None and not cell.traced and cell.value is s:
         cell.value = r
     return r
 

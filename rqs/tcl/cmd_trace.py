@@ -113,6 +113,10 @@ class CommandTraces:
         steps = [t for t in self.traces if {"enterstep", "leavestep"} & t[0]]
         for t in enter:
             self._exec_trace(interp, t, [text, "enter"], text, "enter")
+        if self.cmd.deleted:
+            # an enter trace deleted it: Tcl looks the command up again
+            name = to_str(argv[0])
+            raise TclError(f'invalid command name "{name}"', f"TCL LOOKUP COMMAND {name}")
         if steps:
             r, code, result, exc = _stepping(interp, steps, lambda: _call(orig, interp, argv))
         else:
