@@ -678,7 +678,7 @@ def to_index(v, length):
     The result may lie outside 0..length-1; callers decide what that means.
     """
     t = type(v)
-    if t is int and -0x80000000 <= v <= 0x7FFFFFFF:
+    if t is int:        # (a computed integer is taken as it is: the hot path)
         return v
     s = v if t is str else to_str(v)
     m = _INDEX_RE.match(s)
@@ -687,11 +687,15 @@ def to_index(v, length):
         if end:
             b = length - 1
         else:
-            b = _index_int(base)
+            b = parse_int(base)
+            if b is not None and not -0x80000000 <= b <= 0x7FFFFFFF:
+                b = _int32(b)
         if b is not None:
             if op is None:
                 return b
-            o = _index_int(off)
+            o = parse_int(off)
+            if o is not None and not -0x80000000 <= o <= 0x7FFFFFFF:
+                o = _int32(o)
             if o is not None:
                 return b + o if op == "+" else b - o
     hint = s[4:] if s.startswith("end") and len(s) > 4 else s.split("+")[0]
@@ -704,11 +708,11 @@ def to_index(v, length):
 _BAD_OCTAL = re.compile(r"[ \t\n\v\f\r]*[+-]?0[oO]?[0-7]*[89][0-9]*[ \t\n\v\f\r]*\Z")
 
 
-def _index_int(word):
-    """An integer of an index as Tcl 8.6 reads it (Tcl_GetIntFromObj): up
-    to 32 bits of magnitude, wrapped to a signed 32-bit int; else None."""
-    n = parse_int(word)
-    if n is None or not -0xFFFFFFFF <= n <= 0xFFFFFFFF:
+def _int32(n):
+    """An index's integer beyond 32 bits as Tcl 8.6 reads it
+    (Tcl_GetIntFromObj): up to 32 bits of magnitude, wrapped to a signed
+    32-bit int; else None (a bad index)."""
+    if not -0xFFFFFFFF <= n <= 0xFFFFFFFF:
         return None
     return (n + 0x80000000) % 0x100000000 - 0x80000000
 
