@@ -383,6 +383,8 @@ def catch_result(interp, f, r, rvar, ovar):
             value, rcode, level, ropts = interp.ret
             code = 2
             opts = {"-code": rcode, "-level": level}
+            if ropts and "-errorstack" in ropts:
+                interp.assoc["errorstack"] = ropts["-errorstack"]   # as Tcl's return does
             if ropts:
                 for k, v in ropts.items():
                     if k not in ("-code", "-level"):
