@@ -195,6 +195,12 @@ def _info_functions(interp, a):
     if len(a) > 1:
         raise wrong_args("info functions ?pattern?")
     names = list(FUNCS) + ["rand", "srand"]
+    # and the functions procs define: commands of ::tcl::mathfunc and of the
+    # current namespace's tcl::mathfunc
+    for ns in (interp.find_namespace("::tcl::mathfunc"),
+               interp.find_namespace("tcl::mathfunc", interp.frame.ns)):
+        if ns is not None:
+            names += [n for n in ns.commands if n not in names]
     return make_list(_glob_filter(names, to_str(a[0]) if a else None))
 
 
