@@ -49,3 +49,12 @@ def test_step_traces_leave_every_command_as_before():
     interp.eval("trace add execution p enterstep tr; p")
     assert interp.lookup_command("set").func is funcs["set"]
     assert interp.lookup_command("incr").func is funcs["incr"]
+
+
+def test_an_inlined_command_is_inlined_again_when_its_trace_goes():
+    interp = Interp()
+    interp.eval("proc tr args {}; trace add execution incr enter tr")
+    assert "incr" in interp.compiler.shadowed
+    interp.eval("trace remove execution incr enter tr")
+    assert "incr" not in interp.compiler.shadowed
+    assert interp.eval("set i 1; incr i") == "2"

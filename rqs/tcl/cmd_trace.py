@@ -55,6 +55,7 @@ class CommandTraces:
         self.traces = []            # [ops set, command prefix], most recent first
         self.orig = None            # the command's own function while wrapped
         self.active = False
+        self.shadowed = None        # the compiler whose inlining of it was stopped
 
     def _run(self, interp, words, op):
         for t in [t for t in self.traces if op in t[0]]:
@@ -94,14 +95,22 @@ class CommandTraces:
             return me.call(interp, argv)
         cmd.func = traced
         comp = interp.compiler
-        if cmd.ns is interp.global_ns and cmd.name in comp.inline:
+        if cmd.ns is interp.global_ns and cmd.name in comp.inline and \
+                cmd.name not in comp.shadowed:
             comp.shadowed.add(cmd.name)
             comp.epoch[0] += 1
+            self.shadowed = comp
 
     def unwrap(self):
         if self.orig is not None and not any(set(t[0]) & set(EXEC_OPS) for t in self.traces):
             self.cmd.func = self.orig
             self.orig = None
+            comp = self.shadowed
+            if comp is not None:
+                # compiled inline again, as before the trace
+                comp.shadowed.discard(self.cmd.name)
+                comp.epoch[0] += 1
+                self.shadowed = None
 
     def call(self, interp, argv):
         orig = self.orig
