@@ -764,7 +764,7 @@ def new_object(interp, cls, name=None, nsname=None, args=(), argv=None, skip=0):
                     interp.signal_to_exception(r)
             except TclError:
                 if not obj.destroyed:
-                    destroy(interp, obj)
+                    destroy(interp, obj, report=False)
                 raise
             except TclControl:
                 pass
@@ -787,14 +787,11 @@ def destroy(interp, obj, from_command=False, from_namespace=False, report=True):
     ctx = special_chain(obj, DTOR)
     if ctx is not None:
         try:
-            r = invoke(interp, ctx, 0, [obj.name(), "destroy"], 2)
-            if r.__class__ is Sig:
-                interp.signal_to_exception(r)
-            result = r
+            result = invoke(interp, ctx, 0, [obj.name(), "destroy"], 2)
         except TclError as e:
             err = e
-        except TclControl:
-            pass
+        except TclControl as e:
+            result = interp.control_signal(e)
     if obj.is_class():
         # as Tcl: classes mixing this one in and subclasses go first, the
         # newest first, then the instances, the newest first
@@ -830,9 +827,11 @@ def destroy(interp, obj, from_command=False, from_namespace=False, report=True):
     if not from_command and not obj.cmd.deleted:
         obj.cmd.ondelete = None
         interp.delete_command(obj.cmd)
-    if err is not None and report and not from_command and not from_namespace:
+    if not report or from_command or from_namespace:
+        return ""
+    if err is not None:
         raise err
-    return result
+    return result           # the destructor's result, a break or return signal too
 
 
 # ============================================================ core methods
