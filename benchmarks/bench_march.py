@@ -12,7 +12,7 @@ F <= 0).  Peers, in the same run:
   vtkFE     vtkFlyingEdges3D on one thread (sequential SMP backend; normals on)
   march     rqs.algorithms.march_array (normals on, as the Tcl command), one thread
   march-nn  the same without normals
-  track     rqs.algorithms.track_array (quads, no normals)
+  track     rqs.algorithms.track_array (quads with gradient normals, the largest piece)
 
 Times are CPU seconds of one call, the best of --repeat rounds in which the
 methods take turns, in one process per size: on a shared machine this is
