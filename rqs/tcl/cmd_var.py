@@ -12,7 +12,8 @@ from rqs.tcl.regex import compile_regex
 from rqs.tcl.state import ElemVar, Var, split_var
 from rqs.tcl.strmatch import string_match
 from rqs.tcl.trace import PRE_READ, array_op, raw_value, read_traces
-from rqs.tcl.values import TclDict, TclList, make_list, to_list, to_number, to_int, to_str
+from rqs.tcl.values import (TclDict, TclList, join_list, make_list, parse_int, to_list, to_number,
+                            to_int, to_str)
 
 
 def cmd_set(interp, argv):
@@ -189,10 +190,7 @@ def cmd_upvar(interp, argv):
         raise wrong_args("upvar ?level? otherVar localVar ?otherVar localVar ...?")
     # Tcl's rule: an odd number of words starts with the level
     if len(args) % 2:
-        spec = to_str(args[0])
-        if not (spec.startswith("#") or spec.lstrip("-").isdigit()) and interp.frame.level == 0:
-            spec = "1"      # (tclsh reports the default level it tried first)
-        target = interp.level_frame(spec)
+        target = _upvar_level(interp, to_str(args[0]))
         args = args[1:]
     else:
         target = interp.level_frame("1")
@@ -239,6 +237,26 @@ def cmd_upvar(interp, argv):
                 raise TclError(f'variable "{local}" already exists', "TCL UPVAR EXISTS")
         _bind(f, local, cell, old)
     return ""
+
+
+def _upvar_level(interp, spec):
+    """The frame upvar's level word names, read as tclsh 8.6 does: an
+    integer counts up (a negative one means the default, 1), #N is
+    absolute; anything else is a bad level (at the global level, a word
+    not starting with a digit is reported as the default level "1")."""
+    cur = interp.frame.level
+    if spec.startswith("#"):
+        return interp.level_frame(spec)
+    n = parse_int(spec)
+    if n is not None and n >= 0:
+        if n > cur:
+            raise TclError(f'bad level "{spec}"', join_list(["TCL", "LOOKUP", "LEVEL", spec]))
+        return interp.level_frame(str(n))
+    if n is None and (cur or spec[:1].isdigit()):
+        raise TclError(f'bad level "{spec}"', join_list(["TCL", "LOOKUP", "LEVEL", spec]))
+    if cur == 0:
+        raise TclError('bad level "1"', "TCL LOOKUP LEVEL 1")
+    return interp.level_frame("1")
 
 
 def _incr_int(v):
