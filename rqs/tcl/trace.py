@@ -39,6 +39,8 @@ RECORDS = {}
 QUIET = set()
 # Code objects that fired the read already when they call incr_value.
 PRE_READ = set()
+# interp.read_var, which compiled code calls when its own read found nothing
+READERS = set()
 
 
 class VarTrace:
@@ -59,7 +61,7 @@ class VarTrace:
 class Traces:
     """The traces of one cell: on the whole variable and per element."""
 
-    __slots__ = ("interp", "name", "whole", "elems", "active", "owner", "hold")
+    __slots__ = ("interp", "name", "whole", "elems", "active", "owner", "hold", "pending")
 
     def __init__(self, interp, name, owner):
         self.interp = interp
@@ -69,6 +71,7 @@ class Traces:
         self.active = False
         self.owner = owner          # the proc frame whose local it is, else None
         self.hold = None            # a reference to the last value read (see TracedVar.value)
+        self.pending = None         # the Python frame whose read ran the traces, found nothing
 
     def empty(self):
         return not self.whole and not any(self.elems.values())
@@ -83,9 +86,8 @@ class TracedVar(Var):
     @property
     def value(self):
         rec = RECORDS.get(self)
-        if rec is not None and not rec.active and _get_arr(self) is None and \
-                sys._getframe(1).f_code not in QUIET:
-            fire(rec, self, None, "read")
+        if rec is not None and not rec.active and _get_arr(self) is None:
+            _read(rec, self, None, sys._getframe(1), _get_value)
         v = _get_value(self)
         if rec is not None:
             # a second reference: compiled lappend/dict updates then copy the
@@ -139,7 +141,9 @@ class TracedArray(dict):
             fire(rec, self.cell, key, op)
 
     def get(self, key, default=None):
-        self._fire(key, "read")
+        rec = RECORDS.get(self.cell)
+        if rec is not None and not rec.active:
+            _read(rec, self.cell, key, sys._getframe(1), lambda c: dict.get(self, key))
         return dict.get(self, key, default)
 
     def __getitem__(self, key):
@@ -172,6 +176,20 @@ class TracedArray(dict):
 
 
 # ---------------------------------------------------------------- firing
+def _read(rec, cell, index, caller, current):
+    """The read traces for a read made by Python frame `caller`, unless that
+    read is no Tcl read (QUIET) or is interp.read_var repeating, for the
+    same compiled code, a read that already ran them and found nothing."""
+    code = caller.f_code
+    if code in QUIET:
+        return
+    if code in READERS and rec.pending is caller.f_back:
+        rec.pending = None
+        return
+    fire(rec, cell, index, "read")
+    rec.pending = caller if current(cell) is None else None
+
+
 def access_name(rec, cell):
     """name1 for a trace: the name the current frame knows the cell by."""
     f = rec.interp.frame
@@ -377,6 +395,7 @@ def _owner(interp, cell):
 def add_trace(interp, name, ops, command, legacy=False):
     cell, index = _locate(interp, name, True)
     QUIET.add(type(interp).write_var.__code__)    # it reads values only to check them
+    READERS.add(type(interp).read_var.__code__)
     rec = RECORDS.get(cell)
     if rec is None:
         rec = Traces(interp, split_var(name)[0], _owner(interp, cell))
