@@ -1,11 +1,12 @@
-"""Compiled kernels of march and track (optional), with numpy as the fallback.
+"""Compiled kernels of march, track and the slice contours (optional), numpy the fallback.
 
-The C extension ``_native`` (sources here: march.c, track.c, common.c,
-module.c) is built when rqs is installed (setup.py marks it optional, so a
-machine without a compiler still installs).  If it is absent or fails to
-load, march and track run the numpy kernels (rqs.algorithms._mc_kernel and
-_track_kernel) instead, which give the same output bit for bit: they are the
-reference the tests hold the C kernels to.
+The C extension ``_native`` (sources here: march.c, track.c, contours.c,
+common.c, module.c) is built when rqs is installed (setup.py marks it
+optional, so a machine without a compiler still installs).  If it is absent
+or fails to load, the numpy kernels run instead (rqs.algorithms._mc_kernel,
+_track_kernel, contours._slice_contours_numpy, normals._gradient_at_numpy),
+which give the same output bit for bit: they are the reference the tests
+hold the C kernels to.  Wrappers: march.py, track.py, contours.py, normals.py.
 
     available()       True when the compiled kernels are in use
     implementation()  "C" or "numpy"
