@@ -97,9 +97,9 @@ def cmd_lappend(interp, argv):
 
 def _lappend_traced(interp, c, name, n2, idx, items):
     """lappend on a traced variable: its read traces (errors ignored; none
-    for a proc's local, which Tcl's compiled lappend reads untraced), then
-    the new list stored, so the write traces see it."""
-    if not (interp.frame.is_proc and c.ns is None):
+    for a proc's local scalar, which Tcl's compiled lappend reads untraced),
+    then the new list stored, so the write traces see it."""
+    if not (interp.frame.is_proc and c.ns is None and idx is None):
         read_traces(interp, c, n2, idx, ignore_errors=True)
     old = raw_value(c, idx)
     new = TclList(list(to_list(old)) if old is not None else [])
