@@ -24,6 +24,7 @@ import threading
 import time
 
 from rqs.tcl.channels import channel_table
+from rqs.tcl.ensemble import rewrite_usage
 from rqs.tcl.cmdargs import get_index, wrong_args
 from rqs.tcl.errors import TclBreak, TclContinue, TclError, TclReturn
 from rqs.tcl.execute import BREAK, CONTINUE, RETURN, Sig, complete_return
@@ -400,14 +401,9 @@ class Alias:
 
     def _rewrite(self, e, argv):
         """A wrong # args of the target names the alias, as Tcl rewrites it."""
-        if e.errorcode != "TCL WRONGARGS" or e.errorinfo != e.message:
-            return e
-        head = 'wrong # args: should be "' + join_list([to_str(w) for w in self.words])
-        if e.message.startswith(head):
-            e.message = 'wrong # args: should be "' + to_str(argv[0]) + e.message[len(head):]
-            e.args = (e.message,)
-            if e._info is not None:
-                e.errorinfo = e.message
+        if e.errorcode == "TCL WRONGARGS":
+            # its first words (the alias's target words) become the alias's name
+            rewrite_usage(e, len(self.words), [argv[0]])
         return e
 
     def loops(self):
