@@ -13,6 +13,7 @@ from rqs.tcl.mathfunc import FUNCS
 from rqs.tcl.coroutine import info_coroutine
 from rqs.tcl.oo_info import info_class, info_object
 from rqs.tcl.parser import is_complete
+from rqs.tcl.state import ElemVar
 from rqs.tcl.strmatch import string_match
 from rqs.tcl.values import make_list, parse_int, to_list, to_str
 
@@ -118,6 +119,19 @@ def _info_locals(interp, a):
     return make_list(_glob_filter(names, to_str(a[0]) if a else None))
 
 
+def _linked_from(frame, cell):
+    """Whether `cell` of a proc frame is an upvar link (an element, or a
+    variable some calling frame holds)."""
+    if type(cell) is ElemVar:
+        return True
+    f = frame.up
+    while f is not None:
+        if any(c is cell for c in f.vars.values()):
+            return True
+        f = f.up
+    return False
+
+
 def _info_vars(interp, a):
     if len(a) > 1:
         raise wrong_args("info vars ?pattern?")
@@ -131,7 +145,10 @@ def _info_vars(interp, a):
         return make_list([tns.qualify(k) for k, c in tns.vars.items()
                           if string_match(tail, k)])
     if f.is_proc:
-        names = [k for k, c in f.vars.items() if c.defined() or c.ns is not None]
+        # as Tcl: a link (global, variable, upvar) is listed even when what it
+        # refers to is unset; an unset local is not
+        names = [k for k, c in f.vars.items()
+                 if c.defined() or c.ns is not None or _linked_from(f, c)]
     else:
         names = [k for k, c in f.vars.items() if c.defined() or f.ns is not interp.global_ns]
         if f.ns is not interp.global_ns:
