@@ -468,7 +468,7 @@ def parse_return_options(args):
     _merge_return_options(opts, [(to_str(args[k]), args[k + 1]) for k in range(0, i, 2)])
     value = args[i] if i < n else ""
     if "-errorcode" in opts:
-        _list_option(opts["-errorcode"], "-errorcode", "NONLIST_ERRORCODE")
+        _list_option(opts["-errorcode"], "-errorcode", "ILLEGAL_ERRORCODE")
     if "-errorstack" in opts:
         errorstack.check_option(opts["-errorstack"])
     code = _code_value(opts.get("-code", 0))
