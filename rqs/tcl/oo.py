@@ -413,8 +413,9 @@ def special_chain(obj, flags):
 def call_method(interp, obj, name, argv, skip, public):
     """Call method `name` of obj; its arguments are argv[skip:]."""
     ctx = get_context(obj, name, public)
-    if ctx is None:
-        raise unknown_method_error(obj, name)
+    if ctx is None:         # not even an `unknown` method (deleted by the user)
+        raise TclError(f'impossible to invoke method "{name}": no defined method or unknown '
+                       f'method', make_list(["TCL", "LOOKUP", "METHOD", name]))
     if ctx.unknown:
         skip -= 1
     return invoke(interp, ctx, 0, argv, skip)
@@ -1077,11 +1078,13 @@ def cmd_nextto(interp, argv):
         m = ctx.chain[i][0]
         if m.declarer is cls:
             return invoke(interp, ctx, i, argv, 2)
+    what = "constructor" if ctx.special == "<constructor>" else \
+        "destructor" if ctx.special == "<destructor>" else "method"
     for i in range(0, index + 1):
         if ctx.chain[i][0].declarer is cls:
-            raise TclError(f'method implementation by "{cname}" not reachable from here',
+            raise TclError(f'{what} implementation by "{cname}" not reachable from here',
                            "TCL OO CLASS_NOT_REACHABLE")
-    raise TclError(f'method has no non-filter implementation by "{cname}"',
+    raise TclError(f'{what} has no non-filter implementation by "{cname}"',
                    "TCL OO CLASS_NOT_THERE")
 
 

@@ -251,6 +251,9 @@ def d_class(interp, argv):
     cls = oo.get_class(interp, to_str(argv[1]))
     if cls is obj.cls:
         return ""
+    if cls is obj:
+        raise TclError("may not change classes into an instance of themselves",
+                       "TCL OO MONKEY_BUSINESS")
     if cls.derives_from(oo.get_oo(interp).cls):
         oo.make_class(obj)          # Tcl 8.6.13 lets an object become a class
     if obj in obj.cls.instances:
