@@ -802,6 +802,10 @@ def destroy(interp, obj, from_command=False, from_namespace=False, report=True):
         for sub in reversed(list(obj.subs)):
             destroy(interp, sub, report=False)
         for inst in reversed(list(obj.instances)):
+            if inst.cls is not obj and obj in inst.mixins:
+                # an object that mixes the class in loses it first, as in tclsh
+                inst.mixins.remove(obj)
+                oo.changed()
             destroy(interp, inst, report=False)
         for user in list(obj.mixin_users):
             if obj in user.mixins:
@@ -817,6 +821,7 @@ def destroy(interp, obj, from_command=False, from_namespace=False, report=True):
     for mx in obj.mixins:
         if obj in mx.mixin_users:
             mx.mixin_users.remove(obj)
+        mx.instances.pop(obj, None)
     if obj.cls is not None and obj in obj.cls.instances:
         obj.cls.instances.pop(obj, None)
     obj.destroyed = True
@@ -1108,6 +1113,7 @@ def cmd_copy(interp, argv):
     dst.mixins = list(src.mixins)
     for mx in dst.mixins:
         mx.mixin_users.append(dst)
+        mx.instances[dst] = None
     dst.filters = list(src.filters)
     dst.variables = list(src.variables)
     if src.is_class():

@@ -336,12 +336,16 @@ def _mixin_setter(interp, owner, on_class):
         for c in old:
             if owner in c.mixin_users:
                 c.mixin_users.remove(owner)
+            if not on_class and owner.cls is not c:
+                c.instances.pop(owner, None)
         if on_class:
             owner.c_mixins = classes
         else:
             owner.mixins = classes
         for c in classes:
             c.mixin_users.append(owner)
+            if not on_class and owner not in c.instances:
+                c.instances[owner] = None   # an object mixing a class in is its instance
         ooi.changed()
     return setter
 
