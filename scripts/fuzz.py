@@ -518,6 +518,13 @@ def compare(count, seed, limit=TIME_LIMIT, log=None):
     pool = sources()
     differ, timeouts, findings = 0, 0, []
     with tempfile.TemporaryDirectory() as top:
+        # a snapshot of the scripts' directories: tests running meanwhile make and
+        # remove files there
+        snapshot = os.path.join(top, "scripts")
+        try:
+            shutil.copytree(SCRIPTS, snapshot)
+        except shutil.Error:
+            pass                                    # a file gone while copying
         worker = Worker(top)
         try:
             for i in range(count):
@@ -527,7 +534,8 @@ def compare(count, seed, limit=TIME_LIMIT, log=None):
                 for runner in ("tclsh", "rqs"):
                     d = os.path.join(top, runner)
                     shutil.rmtree(d, ignore_errors=True)
-                    shutil.copytree(path.parent, d)       # the script's own fixtures
+                    # the script's own fixtures
+                    shutil.copytree(os.path.join(snapshot, path.parent.name), d)
                     with open(os.path.join(d, path.name), "wb") as f:
                         f.write(script)
                     if runner == "tclsh":
