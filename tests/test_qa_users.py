@@ -7,7 +7,7 @@
   measures and writes its meshes into DIR, and every escape it tries is refused;
 - a clinician's NIfTI volume marched and written for ParaView, read back by pyvista;
 - the known differences from tclsh and the Python API's non-RQS exceptions
-  (docs/qa.md B16..B19) as strict xfails.
+  (docs/qa.md B16..B20) as strict xfails; B19 (a refusal's file name) fixed.
 """
 
 import math
@@ -401,15 +401,22 @@ def test_an_untrusted_study_script_writes_only_its_results(tmp_path):
     assert not (tmp_path / "escaped").exists()
 
 
-@pytest.mark.xfail(strict=True, reason="B19: a refused write names the temporary file")
-def test_a_refused_write_names_the_users_file(tmp_path):
-    (tmp_path / "w.rqs").write_text("load_module march\nfsphere\nvolume float 6 6 6 -function sph0\n"
-                                    "meshwrite [march vol0 -low -1 -high 0] /tmp/rqs_qa_y.ply\n")
+def test_a_refusal_names_the_users_file_as_written(tmp_path):
+    # B19: a refused write named atomic_path's temporary file, and every refusal's
+    # path came lower-cased ('/tmp/.k2x9-my_x.ply' for /tmp/My_X.ply)
+    (tmp_path / "w.rqs").write_text(
+        "load_module march\nfsphere\nvolume float 6 6 6 -function sph0\nmarch vol0 -low -1 -high 0\n"
+        "catch {meshwrite surf0 /tmp/rqs_QA_y.ply} m; puts $m\n"
+        "catch {volume float 1 1 1 -vdf /tmp/QA_In.vdf} m; puts $m\n")
     (tmp_path / "results").mkdir()
-    _, stderr, code = rqs(["--safe", "--output", "results", "w.rqs"], tmp_path)
-    assert code == 1
-    assert stderr.splitlines()[0] == ('couldn\'t write mesh file "/tmp/rqs_qa_y.ply": '
-                                      "rqs --safe: writing '/tmp/rqs_qa_y.ply' is not allowed")
+    stdout, stderr, code = rqs(["--safe", "--output", "results", "w.rqs"], tmp_path)
+    assert code == 0, stderr
+    assert not Path("/tmp/rqs_QA_y.ply").exists()
+    assert stdout.splitlines() == [
+        'couldn\'t write mesh file "/tmp/rqs_QA_y.ply": '
+        "rqs --safe: writing '/tmp/rqs_QA_y.ply' is not allowed",
+        'couldn\'t read VDF file "/tmp/QA_In.vdf": '
+        "rqs --safe: reading '/tmp/QA_In.vdf' is not allowed"]
 
 
 def test_a_nifti_ball_reaches_paraview(tmp_path):

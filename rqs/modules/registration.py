@@ -21,7 +21,12 @@ def tcl_error(exc):
     """The TclError for a library exception: its message, files named as Tcl names them."""
     if isinstance(exc, FileAccessError) and exc.action:
         cause = exc.__cause__
-        reason = posix_message(cause) if isinstance(cause, OSError) else exc.problem
+        if isinstance(cause, OSError) and cause.errno is None:
+            reason = str(cause)     # a message, not a system error (rqs --safe's refusal): keep its case
+        elif isinstance(cause, OSError):
+            reason = posix_message(cause)
+        else:
+            reason = exc.problem
         return TclError(f'couldn\'t {exc.action} "{exc.path}": {reason}')
     if isinstance(exc, FileFormatError) and exc.what:
         return TclError(f'{exc.what} "{exc.path}" {exc.problem}')

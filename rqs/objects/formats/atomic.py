@@ -22,7 +22,7 @@ that choose a format or compression by extension (`.nii.gz`) choose the same.
 import contextlib
 import errno
 import os
-import tempfile
+import secrets
 
 from rqs.errors import FileAccessError
 from rqs.objects.fileio import access_error, system_errors
@@ -36,11 +36,7 @@ def atomic_path(path, action='write file'):
     if '\0' in path:
         raise access_error(action, path, OSError(errno.EINVAL, 'Invalid argument'))
     directory, name = os.path.split(os.path.abspath(path))
-    try:
-        fd, tmp = tempfile.mkstemp(prefix='.', suffix='-' + name, dir=directory)
-    except OSError as err:
-        raise access_error(action, path, err) from err
-    os.close(fd)
+    tmp = _create_beside(directory, name, path, action)
     try:
         yield tmp
         with open(tmp, 'rb+') as f:   # the library closed it; make it durable before the rename
@@ -68,6 +64,25 @@ def write_bytes(path, blob, what):
     """Replace `path` with `blob`; `what` ("VDF file") words the error."""
     with system_errors(f"write {what}", path), atomic_write(path, f"write {what}") as f:
         f.write(blob)
+
+
+def _create_beside(directory, name, path, action):
+    """Create an empty private file ".XXXXXXXX-name" in `directory`; its path.
+    Not tempfile.mkstemp: a refusal by rqs --safe's audit hook names the file it
+    was asked to open, so the error must know that name to put the user's in its place."""
+    for _ in range(100):
+        tmp = os.path.join(directory, '.' + secrets.token_hex(4) + '-' + name)
+        try:
+            os.close(os.open(tmp, os.O_RDWR | os.O_CREAT | os.O_EXCL, 0o600))
+            return tmp
+        except FileExistsError:
+            continue
+        except OSError as err:
+            if err.strerror is None:     # the audit hook's PermissionError: its text, the user's name
+                refusal = PermissionError(str(err).replace(tmp, path))
+                raise FileAccessError(path, f"cannot {action}: {refusal}", action) from refusal
+            raise access_error(action, path, err) from err
+    raise access_error(action, path, OSError(errno.EEXIST, 'File exists'))
 
 
 def _keep_mode(path, tmp):
