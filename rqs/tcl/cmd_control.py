@@ -228,12 +228,14 @@ def cmd_lmap(interp, argv):
 def cmd_break(interp, argv):
     if len(argv) != 1:
         raise wrong_args("break")
+    interp.sig_value = ""
     return BREAK
 
 
 def cmd_continue(interp, argv):
     if len(argv) != 1:
         raise wrong_args("continue")
+    interp.sig_value = ""
     return CONTINUE
 
 
@@ -376,9 +378,9 @@ def catch_result(interp, f, r, rvar, ovar):
         opts = error_options(interp, r)
     elif r.__class__ is Sig:
         if r is BREAK:
-            code, value, opts = 3, "", {"-code": 3, "-level": 0}
+            code, value, opts = 3, interp.sig_value, {"-code": 3, "-level": 0}
         elif r is CONTINUE:
-            code, value, opts = 4, "", {"-code": 4, "-level": 0}
+            code, value, opts = 4, interp.sig_value, {"-code": 4, "-level": 0}
         else:
             value, rcode, level, ropts = interp.ret
             code = 2
@@ -624,9 +626,9 @@ def _outcome(interp, r):
         return 1, r.message, error_options(interp, r)
     if r.__class__ is Sig:
         if r is BREAK:
-            return 3, "", {"-code": 3, "-level": 0}
+            return 3, interp.sig_value, {"-code": 3, "-level": 0}
         if r is CONTINUE:
-            return 4, "", {"-code": 4, "-level": 0}
+            return 4, interp.sig_value, {"-code": 4, "-level": 0}
         value, rcode, level, ropts = interp.ret
         opts = {"-code": rcode, "-level": level}
         opts.update({k: v for k, v in (ropts or {}).items() if k not in ("-code", "-level")})

@@ -52,10 +52,12 @@ def _signal_command(sig):
             return None
         EPOCH = compiler.epoch
         ep = EPOCH[0]
+        interp = compiler.interp
 
         def signal(f):
             if EPOCH[0] != ep:
                 return generic(f)
+            interp.sig_value = ""       # (a `return -code break V` sets V)
             return sig
         return signal
     return compile_signal

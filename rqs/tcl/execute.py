@@ -61,9 +61,9 @@ def log_error(e, text, line):
 def signal_exception(interp, sig):
     """The exception that carries signal `sig` through Python code."""
     if sig is BREAK:
-        return TclBreak()
+        return TclBreak(interp.sig_value)
     if sig is CONTINUE:
-        return TclContinue()
+        return TclContinue(interp.sig_value)
     value, code, level, opts = interp.ret
     return TclReturn(value, code, level, opts)
 
@@ -127,9 +127,8 @@ def complete_return(interp, value, code, opts):
         return value
     if code == 1:
         raise interp.return_error(value, opts or {})
-    if code == 3:
-        return BREAK
-    if code == 4:
-        return CONTINUE
+    if code == 3 or code == 4:
+        interp.sig_value = value        # `return -code break V`: catch sees V
+        return BREAK if code == 3 else CONTINUE
     interp.ret = (value, 0, 1, opts) if code == 2 else (value, code, 0, opts)
     return RETURN

@@ -41,6 +41,7 @@ class Interp:
         self.frame = self.global_frame
         self.depth = 0
         self.coroutine = None           # the running rqs.tcl.coroutine.Coroutine
+        self.sig_value = ""             # the result of the last break/continue
         self.max_nesting = MAX_NESTING
         self.stdout = sys.stdout
         self.stderr = sys.stderr
@@ -306,10 +307,9 @@ class Interp:
     def control_signal(self, e):
         """The signal for a TclBreak/TclContinue/TclReturn exception (a
         return's value and options are kept in self.ret)."""
-        if isinstance(e, TclBreak):
-            return BREAK
-        if isinstance(e, TclContinue):
-            return CONTINUE
+        if isinstance(e, TclBreak) or isinstance(e, TclContinue):
+            self.sig_value = e.args[0] if e.args else ""
+            return BREAK if isinstance(e, TclBreak) else CONTINUE
         opts = dict(e.options) if e.options else {}
         self.ret = (e.value, e.return_code, e.level, opts)
         return RETURN
