@@ -74,7 +74,13 @@ class Coroutine:
         self.inbox = message
         self.running = True
         if self.thread is None:
-            self._start()
+            try:
+                self._start()
+            except RuntimeError as e:   # no memory for its stack (a memory limit)
+                interp.frame, interp.depth, interp.coroutine = saved
+                self.running = False
+                self._end()
+                raise TclError(f"couldn't start coroutine: {e}") from None
         else:
             self.to_coro.release()
         self._wait()
