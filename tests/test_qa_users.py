@@ -463,3 +463,13 @@ def test_the_python_api_raises_only_rqs_errors(case):
             "gsap_no_surface": lambda: api.gsap(sphere, None)}[case]
     with pytest.raises(api.RQSError):
         call()
+
+
+def test_load_module_of_a_directory_says_so(tmp_path):
+    # B21: it said "no such file" for a directory that exists
+    from rqs.shell import make_interp
+    from rqs.tcl.errors import TclError
+
+    with pytest.raises(TclError) as err:
+        make_interp("rqs", []).eval(f"load_module {{{tmp_path}}}")
+    assert str(err.value) == f'couldn\'t load module "{tmp_path}": illegal operation on a directory'

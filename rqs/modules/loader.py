@@ -79,6 +79,8 @@ def _find_file(filename):
     if _is_path(filename):
         if os.path.isfile(filename):
             return os.path.abspath(filename)
+        if os.path.isdir(filename):
+            raise TclError(f'couldn\'t load module "{filename}": illegal operation on a directory')
         raise TclError(f'couldn\'t load module "{filename}": no such file')
     candidates = [filename] if filename.endswith(".py") else [filename, filename + ".py"]
     if filename.endswith(".so"):
