@@ -1132,8 +1132,12 @@ def cmd_copy(interp, argv):
         dst.ctor = _copy_method(interp, src.ctor, dst) if src.ctor else None
         dst.dtor = _copy_method(interp, src.dtor, dst) if src.dtor else None
     oo.changed()
-    call_method(interp, dst, "<cloned>", [dst.name(), "<cloned>", src.name()], 2, False)
-    return dst.name()
+    try:
+        call_method(interp, dst, "<cloned>", [dst.name(), "<cloned>", src.name()], 2, False)
+    except TclError:
+        destroy(interp, dst, report=False)
+        raise
+    return "" if dst.destroyed else dst.name()
 
 
 def _copy_method(interp, m, owner):

@@ -70,3 +70,9 @@ puts [info class subclasses A]:[info class subclasses oo::object]
 puts [info object class B2]:[info class superclasses B2]
 B destroy
 puts [[B2 new] m]
+oo::class create A { method <cloned> {x} { my destroy } }
+A create a
+puts [list [catch {oo::copy a} r] $r]
+oo::define A method <cloned> {x} { error "no copies" }
+puts [list [catch {oo::copy a b} r] $r]
+puts [info commands b]:[info class instances A]
