@@ -129,7 +129,9 @@ def io_methodtype(interp, a):
 def io_call(interp, a):
     o = _obj(interp, a, "info object call objName methodName", 2, 2)
     ctx = oo.build_chain(o, to_str(a[1]), oo.PUBLIC)
-    return "" if ctx is None else oo.render_chain(ctx)
+    if ctx is None:         # not even an `unknown` method
+        raise TclError("cannot construct any call chain", "TCL OO NO_CHAIN")
+    return oo.render_chain(ctx)
 
 
 _ISA = ["class", "metaclass", "mixin", "object", "typeof"]
@@ -241,7 +243,9 @@ def ic_call(interp, a):
     c = _cls(interp, a, "info class call className methodName", 2, 2)
     probe = oo.Object(c.oo, c, c.ns)        # a stereotypical instance
     ctx = oo.build_chain(probe, to_str(a[1]), oo.PUBLIC)
-    return "" if ctx is None else oo.render_chain(ctx)
+    if ctx is None:         # not even an `unknown` method
+        raise TclError("cannot construct any call chain", "TCL OO NO_CHAIN")
+    return oo.render_chain(ctx)
 
 
 _INFO_CLASS = {

@@ -14,3 +14,8 @@ set o [oo::object new]
 puts [catch {$o zz} r]:$r:$::errorCode
 oo::define oo::object renamemethod unk unknown
 puts [catch {$o zz} r]:$r
+oo::define oo::object renamemethod unknown unk
+puts [catch {info class call oo::class n} r]:$r
+puts [catch {info object call oo::class n} r]:$r
+oo::define oo::object renamemethod unk unknown
+puts [catch {info class call oo::class n} r]:$r
