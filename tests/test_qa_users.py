@@ -473,3 +473,22 @@ def test_load_module_of_a_directory_says_so(tmp_path):
     with pytest.raises(TclError) as err:
         make_interp("rqs", []).eval(f"load_module {{{tmp_path}}}")
     assert str(err.value) == f'couldn\'t load module "{tmp_path}": illegal operation on a directory'
+
+
+@pytest.mark.parametrize("command, message", [
+    ("sweep plot {DIR}/nosuch.csv {DIR}/p -x grid -y vp",
+     'couldn\'t read table "{DIR}/nosuch.csv": no such file or directory'),
+    ("sweep run {DIR}/nosuch/deeper/x -grid 8",
+     'couldn\'t create study "{DIR}/nosuch/deeper": not a directory'),
+])
+def test_sweep_file_errors_are_worded_as_tcls(tmp_path, command, message):
+    # B22: they were Python's strerror ("nosuch.csv: No such file or directory")
+    from rqs.shell import make_interp
+    from rqs.tcl.errors import TclError
+
+    (tmp_path / "nosuch").write_text("a file where a directory is wanted")
+    interp = make_interp("rqs", [])
+    interp.eval("load_module sweep")
+    with pytest.raises(TclError) as err:
+        interp.eval(command.replace("{DIR}", str(tmp_path)))
+    assert str(err.value) == message.replace("{DIR}", str(tmp_path))

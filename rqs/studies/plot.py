@@ -14,6 +14,7 @@ import math
 import os
 
 from rqs.errors import FileAccessError, InputError, MissingExtraError
+from rqs.objects.fileio import access_error
 from rqs.objects.formats.atomic import atomic_path
 from rqs.studies.design import RESERVED
 
@@ -35,7 +36,7 @@ def read_table(path):
             return [{k: _number(v) if v != "" else None for k, v in row.items()}
                     for row in csv.DictReader(f)]
     except OSError as exc:
-        raise FileAccessError(path, exc.strerror or str(exc)) from None
+        raise access_error("read table", path, exc) from exc
 
 
 def _matches(row, where):
@@ -142,4 +143,4 @@ def save_figure(figure, path, dpi=120):
     except FileAccessError:
         raise
     except OSError as exc:
-        raise FileAccessError(path, exc.strerror or str(exc)) from None
+        raise access_error("write figure", path, exc) from exc

@@ -13,7 +13,8 @@ import io
 import json
 import os
 
-from rqs.errors import FileAccessError, FileFormatError, InputError
+from rqs.errors import FileFormatError, InputError
+from rqs.objects.fileio import access_error
 from rqs.objects.formats.atomic import atomic_write
 from rqs.studies.design import ID
 
@@ -46,7 +47,7 @@ def read_rows(path):
     except FileNotFoundError:
         return rows
     except OSError as exc:
-        raise FileAccessError(path, exc.strerror or str(exc)) from None
+        raise access_error("read study rows", path, exc) from exc
     for number, line in enumerate(lines, 1):
         if not line.strip():
             continue
@@ -76,7 +77,7 @@ class RowStore:
                 os.makedirs(directory, exist_ok=True)
             self._check_description(description)
         except OSError as exc:
-            raise FileAccessError(exc.filename or base, exc.strerror or str(exc)) from None
+            raise access_error("create study", exc.filename or base, exc) from exc
         self.rows = {row[ID]: row for row in read_rows(self.jsonl_path)}
         self.columns = []
         self._rewrite(list(self.rows.values()))
