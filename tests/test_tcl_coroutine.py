@@ -1,6 +1,8 @@
 """Coroutines beyond what a differential script shows (tests/tcl_scripts/core/coro_*.tcl
 compare the language with tclsh): Ctrl-C inside a coroutine, no thread left
-behind, the interpreter's frame stack restored after errors."""
+behind, the interpreter's frame stack restored after errors.  Each runs with
+both designs of rqs.tcl.coroutine: greenlets, and the thread fallback used
+where greenlet is not installed."""
 
 import os
 import signal
@@ -12,17 +14,37 @@ from pathlib import Path
 
 import pytest
 
+import rqs.tcl.coroutine as coroutine
 from rqs.tcl import Interp, TclError
 
 ROOT = Path(__file__).resolve().parent.parent
+sys.path.insert(0, str(ROOT / "tests"))
+from tcl_diff import check_script, scripts  # noqa: E402
+
+DESIGNS = ["greenlet", "thread"]
 
 
-def _interrupted(script, tmp_path):
+@pytest.fixture(params=DESIGNS)
+def design(request, monkeypatch):
+    """Which design coroutines use: greenlet (when installed) or threads."""
+    if request.param == "greenlet" and coroutine.greenlet is None:
+        pytest.skip("greenlet not installed")
+    monkeypatch.setattr(coroutine, "USE_GREENLET", request.param == "greenlet")
+    return request.param
+
+
+# `python3 -m rqs SCRIPT` with the design chosen
+_RUN_RQS = ("import runpy, sys, rqs.tcl.coroutine as c; c.USE_GREENLET = sys.argv[1] == 'greenlet'; "
+            "del sys.argv[1]; runpy.run_module('rqs', run_name='__main__', alter_sys=True)")
+
+
+def _interrupted(script, tmp_path, design):
     """Run script under rqs, Ctrl-C it once it printed 'ready'; (rc, stderr)."""
     path = tmp_path / "s.tcl"
     path.write_text(script)
     env = dict(os.environ, PYTHONPATH=str(ROOT))
-    p = subprocess.Popen([sys.executable, "-m", "rqs", str(path)], stdout=subprocess.PIPE,
+    p = subprocess.Popen([sys.executable, "-c", _RUN_RQS, design, str(path)],
+                         stdout=subprocess.PIPE,
                          stderr=subprocess.PIPE, text=True, env=env,
                          preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
     assert p.stdout.readline().strip() == "ready"
@@ -36,17 +58,17 @@ def _interrupted(script, tmp_path):
     return p.returncode, err
 
 
-def test_ctrl_c_in_a_coroutine_stops_it_as_in_plain_code(tmp_path):
-    plain = _interrupted("puts ready; flush stdout; while 1 {}\n", tmp_path)
+def test_ctrl_c_in_a_coroutine_stops_it_as_in_plain_code(tmp_path, design):
+    plain = _interrupted("puts ready; flush stdout; while 1 {}\n", tmp_path, design)
     coro = _interrupted("coroutine c apply {{} {puts ready; flush stdout; while 1 {}}}\n",
-                        tmp_path)
+                        tmp_path, design)
     nested = _interrupted("coroutine a apply {{} {coroutine b apply {{} "
-                          "{puts ready; flush stdout; while 1 {}}}}}\n", tmp_path)
+                          "{puts ready; flush stdout; while 1 {}}}}}\n", tmp_path, design)
     assert plain[0] == 130
     assert coro == plain and nested == plain
 
 
-def test_interrupt_leaves_the_interpreter_usable():
+def test_interrupt_leaves_the_interpreter_usable(design):
     interp = Interp()
     interp.eval("proc spin {} { yield; while 1 {} }; coroutine c spin")
 
@@ -68,7 +90,7 @@ def test_interrupt_leaves_the_interpreter_usable():
     assert interp.eval("coroutine d apply {{} {yield [info level]}}") == "1"
 
 
-def test_no_thread_is_left_behind():
+def test_no_thread_is_left_behind(design):
     before = threading.active_count()
     interp = Interp()
     interp.eval("""
@@ -89,7 +111,7 @@ def test_no_thread_is_left_behind():
     assert threading.active_count() == before
 
 
-def test_errors_restore_the_frame_stack():
+def test_errors_restore_the_frame_stack(design):
     interp = Interp()
     interp.eval("proc p {} { yield [info level]; error bad }; "
                 "proc q {} { coroutine c p; return [list [info level] [c]] }")
@@ -98,3 +120,20 @@ def test_errors_restore_the_frame_stack():
     assert e.value.message == "bad"
     assert interp.frame is interp.global_frame and interp.depth == 0
     assert interp.eval("info level") == "0"
+
+
+@pytest.mark.parametrize("path", [p for p in scripts("core") if p.name.startswith("coro_")],
+                         ids=lambda p: p.name)
+def test_differential_scripts_with_each_design(path, design):
+    check_script(path)
+
+
+def test_greenlets_start_no_thread():
+    if coroutine.greenlet is None:
+        pytest.skip("greenlet not installed")
+    assert coroutine.USE_GREENLET
+    before = threading.active_count()
+    interp = Interp()
+    interp.eval("proc gen {} { yield 1; yield 2 }; coroutine g gen")
+    assert threading.active_count() == before
+    assert interp.eval("list [g] [g]") == "2 {}"

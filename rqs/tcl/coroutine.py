@@ -19,6 +19,12 @@ unwinds as any interrupted script does, and the interrupt then goes on in
 the resumer.  Deleting a suspended coroutine (`rename c {}`) resumes it with
 an exception that unwinds its stack without running any Tcl script (as
 tclsh, which runs no catch or finally clause of a deleted coroutine).
+
+With `greenlet` importable (and USE_GREENLET true) a coroutine runs on a
+greenlet instead: a stack of its own on the same thread, switched to and
+from in a fraction of a thread hand-off's time.  A Ctrl-C then simply
+interrupts whatever runs, as in plain code.  The thread design is kept for
+where greenlet is missing.
 """
 
 import ctypes
@@ -31,6 +37,14 @@ from rqs.tcl.errors import TclError, TclReturn
 from rqs.tcl.execute import log_error
 from rqs.tcl.values import join_list, make_list, to_str
 
+try:
+    import greenlet
+except ImportError:     # the thread hand-off below stands in
+    greenlet = None
+
+# greenlets when there are (tests set it False to check the thread fallback)
+USE_GREENLET = greenlet is not None
+
 # the Python stack of a coroutine's thread: deep Tcl recursion inside a
 # coroutine must fit as it does on the main thread
 _STACK_SIZE = 256 * 1024 * 1024
@@ -38,6 +52,10 @@ _STACK_SIZE = 256 * 1024 * 1024
 
 class _Killed(BaseException):
     """Unwinds a deleted coroutine's stack (no Tcl code catches it)."""
+
+
+class _CannotStart(Exception):
+    """No memory for the coroutine's stack."""
 
 
 class Coroutine:
@@ -57,8 +75,13 @@ class Coroutine:
         self.finished = False
         self.deleted = False
         self.by_yieldto = False     # suspended by yieldto: takes any number of arguments
-        self.thread = None
+        self.thread = None          # the thread design's
+        self.glet = None            # the greenlet design's, until it ends
+        self.resumer = None         # the greenlet that resumed it
         self.tid = None
+        if USE_GREENLET:
+            self.glet = greenlet.greenlet(self._glet_main)
+            self.tid = threading.get_ident()
         self.frame = interp.global_frame
         self.depth = interp.depth
 
@@ -73,17 +96,13 @@ class Coroutine:
         interp.frame, interp.depth, interp.coroutine = self.frame, self.depth, self
         self.inbox = message
         self.running = True
-        if self.thread is None:
-            try:
-                self._start()
-            except RuntimeError as e:   # no memory for its stack (a memory limit)
-                interp.frame, interp.depth, interp.coroutine = saved
-                self.running = False
-                self._end()
-                raise TclError(f"couldn't start coroutine: {e}") from None
-        else:
-            self.to_coro.release()
-        self._wait()
+        try:
+            self._run()
+        except _CannotStart as e:
+            interp.frame, interp.depth, interp.coroutine = saved
+            self.running = False
+            self._end()
+            raise TclError(f"couldn't start coroutine: {e}") from None
         self.running = False
         self.frame, self.depth = interp.frame, interp.depth
         interp.frame, interp.depth, interp.coroutine = saved
@@ -100,6 +119,27 @@ class Coroutine:
         if kind == "done":
             return payload
         raise payload
+
+    def _run(self):
+        """Start or continue the coroutine; return once it gives control back."""
+        if self.glet is not None:
+            self.resumer = greenlet.getcurrent()
+            if self.glet:       # started
+                self.glet.switch()
+                return
+            try:
+                self.glet.switch()
+            except MemoryError as e:    # _glet_main lets nothing out: it did not start
+                raise _CannotStart(e) from None
+            return
+        if self.thread is None:
+            try:
+                self._start()
+            except RuntimeError as e:   # no memory for its stack (a memory limit)
+                raise _CannotStart(e) from None
+        else:
+            self.to_coro.release()
+        self._wait()
 
     def _start(self):
         old = threading.stack_size()
@@ -138,6 +178,18 @@ class Coroutine:
         self.tid = threading.get_ident()
         # SIGINT must reach the main thread (only it runs Python's handlers)
         signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGINT})
+        self._body()
+        self.to_caller.release()
+
+    def _glet_main(self):
+        self._body()
+        # back to the resumer for good; the greenlet is dropped there (a
+        # GreenletExit that then ends this call goes to whoever drops it)
+        self.glet = None
+        self.resumer.switch()
+
+    def _body(self):
+        """Run the command; its outcome goes to the outbox."""
         interp = self.interp
         try:
             r = interp.call_command(self.argv)
@@ -155,16 +207,20 @@ class Coroutine:
             else:
                 self.outbox = ("raise", e)
         except BaseException as e:  # break/continue/return codes, exit, Ctrl-C
+            if greenlet is not None and isinstance(e, greenlet.GreenletExit):
+                raise   # collected while suspended: it just ends, nobody resumed it
             self.outbox = ("raise", e)
-        self.to_caller.release()
 
     def suspend(self, kind, payload):
         """yield / yieldto: give control back, wait to be resumed; returns
         the resume value."""
         self.by_yieldto = kind == "yieldto"
         self.outbox = (kind, payload)
-        self.to_caller.release()
-        self.to_coro.acquire()
+        if self.glet is not None:
+            self.resumer.switch()
+        else:
+            self.to_caller.release()
+            self.to_coro.acquire()
         message = self.inbox
         self.inbox = None
         if message[0] == "kill":
