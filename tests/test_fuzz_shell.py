@@ -26,12 +26,8 @@ pytestmark = pytest.mark.skipif(shutil.which("tclsh") is None, reason="tclsh jud
 
 # (text in the finding, where it is open) -- the remaining sites of issue 18.
 KNOWN_OPEN = [
-    ('internal error in "format": ValueError', "cmd_format: huge widths (format %.99999999999999999999999f 1)"),
-    ('internal error in "format": MemoryError', "cmd_format: format %2147483647d 1"),
-    ('internal error in "binary": MemoryError', "cmd_binary: binary format a2147483648 x"),
-    ('internal error in "binary": OverflowError', "cmd_binary: binary format x99999999999999999999999"),
-    ('internal error in "string": MemoryError', "cmd_string: string repeat 2 0x7fffffff"),
-    ('internal error in "lrepeat": MemoryError', "cmd_list: lrepeat 100000000 x"),
+    # e.g. ('internal error in "format": ValueError', "cmd_format: format %.99999999999999999999999f 1"),
+    # (the format, binary, string repeat and lrepeat sizes listed here were fixed, issue 18)
 ]
 
 PER_CLASS = {"nesting": 40}      # nesting scripts are the slow ones
