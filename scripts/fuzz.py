@@ -510,7 +510,7 @@ def _clean(workdir):
 
 # ---------------------------------------------------------------- against tclsh
 
-def compare(count, seed, limit=TIME_LIMIT, log=None):
+def compare(count, seed, limit=TIME_LIMIT, log=None, checkpoint=None):
     """Mutated scripts under tclsh and rqs (in a worker, as tests/tcl_diff.py runs
     them in process), each in a fresh copy of its script's directory: how many
     differ in stdout or exit status."""
@@ -564,6 +564,9 @@ def compare(count, seed, limit=TIME_LIMIT, log=None):
                                      "script": script.decode("latin-1")[:3000]})
                     if log:
                         log(f"[compare {i} {path.name}] differs")
+                if checkpoint and (i + 1) % 50 == 0:
+                    checkpoint({"compared": i + 1, "differ": differ, "timeouts": timeouts,
+                                "findings": findings, "partial": True})
         finally:
             worker.close()
     return {"compared": count, "differ": differ, "timeouts": timeouts, "findings": findings}
@@ -588,9 +591,9 @@ def main(argv=None):
 
     report = {"command": " ".join(sys.argv), "seed": args.seed, "commit": _commit()}
 
-    def save(partial=None):
+    def save(partial=None, key="fuzz"):
         if partial is not None:
-            report["fuzz"] = dict(partial, partial=True)
+            report[key] = dict(partial, partial=True)
         report["seconds"] = round(time.time() - start, 1)
         if args.report:
             with open(args.report + ".tmp", "w") as f:
@@ -602,7 +605,8 @@ def main(argv=None):
                               tuple(args.classes.split(",")), log, save)
         log(f"fuzz: {json.dumps(report['fuzz']['counts'])}")
     if args.compare:
-        report["compare"] = compare(args.compare, args.seed, args.limit, log)
+        report["compare"] = compare(args.compare, args.seed, args.limit, log,
+                                    lambda partial: save(partial, "compare"))
         c = report["compare"]
         log(f"compare: {c['differ']} of {c['compared']} differ "
             f"({100.0 * c['differ'] / max(1, c['compared']):.2f}%)")
