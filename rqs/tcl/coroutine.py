@@ -103,6 +103,14 @@ class Coroutine:
             self.running = False
             self._end()
             raise TclError(f"couldn't start coroutine: {e}") from None
+        except BaseException:
+            # a Ctrl-C (or no memory) in the hand-off itself, in the resumer:
+            # the context is the resumer's again, an ended coroutine goes
+            interp.frame, interp.depth, interp.coroutine = saved
+            self.running = False
+            if self.outbox is not None and self.outbox[0] in ("done", "raise"):
+                self._end()
+            raise
         self.running = False
         self.frame, self.depth = interp.frame, interp.depth
         interp.frame, interp.depth, interp.coroutine = saved
