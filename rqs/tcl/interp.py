@@ -62,9 +62,12 @@ class Interp:
         for name, value in (("tcl_version", "8.6"), ("tcl_patchLevel", "8.6.13")):
             g.setdefault(name, Var(value)).ns = self.global_ns
         plat = Var()
-        plat.arr = {"platform": "unix", "os": "Linux", "byteOrder": "littleEndian",
+        host = os.uname()
+        plat.arr = {"platform": "unix", "os": host.sysname, "osVersion": host.release,
+                    "machine": host.machine, "user": _user_name(),
+                    "byteOrder": "littleEndian" if sys.byteorder == "little" else "bigEndian",
                     "wordSize": "8", "pointerSize": "8", "engine": "Tcl",
-                    "machine": "x86_64", "pathSeparator": ":", "threaded": "1"}
+                    "pathSeparator": ":", "threaded": "1"}
         g["tcl_platform"] = plat
         env = Var()
         env.arr = EnvArray(os.environ)
@@ -733,6 +736,15 @@ class Interp:
         while f.level > target:
             f = f.up
         return f
+
+
+def _user_name():
+    """The effective user's login name, as tclsh reads it (getpwuid), or ""."""
+    try:
+        import pwd
+        return pwd.getpwuid(os.geteuid()).pw_name
+    except (ImportError, KeyError):
+        return ""
 
 
 def _call_strargs(interp, func, argv):
