@@ -7,7 +7,8 @@
   measures and writes its meshes into DIR, and every escape it tries is refused;
 - a clinician's NIfTI volume marched and written for ParaView, read back by pyvista;
 - the known differences from tclsh and the Python API's non-RQS exceptions
-  (docs/qa.md B16..B20) as strict xfails; B19 (a refusal's file name) fixed.
+  (docs/qa.md B16..B18) as strict xfails; B19 (a refusal's file name) and B20 (the
+  Python API's exceptions) fixed.
 """
 
 import math
@@ -449,10 +450,10 @@ def test_a_nifti_ball_reaches_paraview(tmp_path):
         assert mesh.volume == pytest.approx(4 / 3 * math.pi * 6 ** 3, rel=0.05)
 
 
-@pytest.mark.xfail(strict=True, reason="B20: the Python API lets non-RQS exceptions out")
 @pytest.mark.parametrize("case", ["sphere_radius_text", "pdp_nsamples_text", "gsap_swapped",
                                   "gsap_no_surface"])
 def test_the_python_api_raises_only_rqs_errors(case):
+    # B20: these raised ValueError, TypeError and AttributeError before
     import rqs as api
 
     sphere = api.sphere(radius=0.8)

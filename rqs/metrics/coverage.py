@@ -12,8 +12,21 @@ from rqs.metrics.sampling import is_parametric, patch_grid
 EXTENT_GRID = 9  # points per patch and direction for a parametric surface's extent
 
 
+def _kind_text(value):
+    return "None" if value is None else f"a {type(value).__name__}"
+
+
+def check_reference(reference):
+    """InputError unless `reference` is a Function or a Volume (not a surface, not None)."""
+    if getattr(reference, "kind", None) not in ("function", "volume"):
+        raise InputError(f"the reference must be a function or a volume, not {_kind_text(reference)}")
+
+
 def check_not_empty(surface):
-    """InputError for a surface with no patches, no polygons, or only contour loops."""
+    """InputError for what is not a surface, a surface with no patches, no polygons, or only
+    contour loops."""
+    if getattr(surface, "kind", None) != "surface":
+        raise InputError(f"the surface must be a mesh or spline surface, not {_kind_text(surface)}")
     if is_parametric(surface):
         if int(surface.npatches) == 0:
             raise InputError("the surface is empty: it has no patches")
@@ -96,6 +109,7 @@ def surface_extent(surface):
 
 def check_surface(reference, surface):
     """The checks every metric makes before it measures anything; returns the surface's extent."""
+    check_reference(reference)
     check_not_empty(surface)
     lo, hi = surface_extent(surface)
     check_covers(reference, surface, lo, hi)

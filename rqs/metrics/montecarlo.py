@@ -31,6 +31,8 @@ the estimate with its 95% half-width; `estimate` wraps that up as the
 metric's MonteCarloResult.
 """
 
+import numbers
+
 import numpy as np
 
 from rqs.errors import InputError, ParameterError
@@ -114,8 +116,17 @@ DEFAULT_SAMPLES = 125_000
 MAX_SAMPLES = 1_000_000_000  # about ten minutes of sampling: refuse absurd counts up front
 
 
+def _is_integer(value):
+    return isinstance(value, numbers.Integral) and not isinstance(value, bool)
+
+
 def check_sampling(nsamples, seed):
-    """ParameterError unless 2 <= nsamples <= MAX_SAMPLES and seed is None or >= 0."""
+    """ParameterError unless 2 <= nsamples <= MAX_SAMPLES and seed is None or >= 0 (integers)."""
+    if not _is_integer(nsamples):
+        raise ParameterError(f'nsamples must be a positive integer but got "{nsamples}"',
+                             "nsamples")
+    if seed is not None and not _is_integer(seed):
+        raise ParameterError(f'seed must be a non-negative integer but got "{seed}"', "seed")
     if nsamples <= 0:
         raise ParameterError(f'nsamples must be a positive integer but got "{nsamples}"',
                              "nsamples")

@@ -23,7 +23,7 @@ is relative too, so absolute with or without relative is Eq. 4.3/4.5).
 from rqs.errors import InputError
 from rqs.metrics import ideal
 from rqs.metrics.band import measured_band, resolve_band, world_box
-from rqs.metrics.coverage import check_mesh, check_not_empty, check_surface
+from rqs.metrics.coverage import check_mesh, check_not_empty, check_reference, check_surface
 from rqs.metrics.results import GsapResult, VpResult
 from rqs.metrics.sampling import cross_norm, is_parametric, patch_grid
 
@@ -95,6 +95,7 @@ def _global(name, result_type, estimate_fn, exact_fn, what, reference, surface, 
     """The shared body of gsap and vp: measure, compare, check the value is finite."""
     import math
 
+    check_reference(reference)
     check_not_empty(surface)
     estimate = estimate_fn(surface)
     check_surface(reference, surface)

@@ -112,13 +112,16 @@ class Function(RQSObject):
         out = dict(params)
         for name in ("radius", "height", "tube"):
             if name in out:
-                out[name] = float(out[name])
+                out[name] = _number(out[name], f"{self.name} {name}")
                 if not math.isfinite(out[name]) or out[name] < 0:
                     raise InputError(f"{self.name} {name} must be a finite number >= 0, "
                                      f"not {number_text(out[name])}")
         if "point" in out:
             out["point"] = _triple(out["point"], f"{self.name} point")
-        world = np.asarray(out["world"], dtype=np.float64)
+        try:
+            world = np.asarray(out["world"], dtype=np.float64)
+        except (TypeError, ValueError):
+            world = np.empty(0)
         if world.shape != (2, 3):
             raise InputError(f"{self.name} world must be two points (min, max) of x, y, z, "
                              f"not an array of shape {world.shape}")
@@ -177,9 +180,20 @@ class Function(RQSObject):
         return f"{type(self).__name__}({args})"
 
 
+def _number(value, what):
+    """`value` as a float, or an InputError naming `what` (a text, None, a list...)."""
+    try:
+        return float(value)
+    except (TypeError, ValueError):
+        raise InputError(f"{what} must be a number, not {value!r}") from None
+
+
 def _triple(value, what):
     """Three finite coordinates (x, y, z) as floats."""
-    p = np.asarray(value, dtype=np.float64).reshape(-1)
+    try:
+        p = np.asarray(value, dtype=np.float64).reshape(-1)
+    except (TypeError, ValueError):
+        p = np.empty(0)
     if p.shape != (3,) or not np.all(np.isfinite(p)):
         raise InputError(f"{what} must be three finite numbers x, y, z, not {value!r}")
     return tuple(float(c) for c in p)
@@ -279,7 +293,7 @@ class Hyperboloid(Function):
 
     def validated(self, params):
         for name in ("radius", "height"):  # F divides by h, and r = 0 has no cone
-            value = float(params[name])
+            value = _number(params[name], f"hyperboloid {name}")
             if not (math.isfinite(value) and value > 0):
                 raise InputError(f"hyperboloid radius and height must both be finite numbers "
                                  f"> 0, not {name} {number_text(value)}")
@@ -453,7 +467,8 @@ class MarschnerLobb(Function):
 
     def validated(self, params):
         out = super().validated(params)
-        out["alpha"], out["fm"] = float(out["alpha"]), float(out["fm"])
+        out["alpha"] = _number(out["alpha"], "marschner-lobb alpha")
+        out["fm"] = _number(out["fm"], "marschner-lobb fm")
         if not (math.isfinite(out["alpha"]) and out["alpha"] > -1):
             raise InputError(f"marschner-lobb alpha must be a finite number > -1, "
                              f"not {number_text(out['alpha'])}")
