@@ -34,7 +34,7 @@ import _thread
 
 from rqs.tcl.cmdargs import wrong_args
 from rqs.tcl.errors import TclError, TclReturn
-from rqs.tcl.execute import log_error
+from rqs.tcl.execute import Sig, log_error
 from rqs.tcl.values import join_list, make_list, to_str
 
 try:
@@ -65,6 +65,7 @@ class Coroutine:
         self.interp = interp
         self.cmd = cmd              # its Command
         self.argv = argv            # the command it runs
+        self.target = None          # that command, if resolved in the creator's namespace
         self.to_coro = _thread.allocate_lock()      # released: the coroutine may run
         self.to_caller = _thread.allocate_lock()    # released: the coroutine yielded or ended
         self.to_coro.acquire()
@@ -200,8 +201,13 @@ class Coroutine:
         """Run the command; its outcome goes to the outbox."""
         interp = self.interp
         try:
-            r = interp.call_command(self.argv)
-            self.outbox = ("done", r)
+            if self.target is None:
+                r = interp.call_command(self.argv)
+            else:
+                r = interp.invoke(self.target, self.argv)
+                if r.__class__ is Sig:
+                    interp.signal_to_exception(r)
+            self.outbox = ("done", "" if r is None else r)
         except TclError as e:
             if not e.logged:
                 log_error(e, join_list([to_str(a) for a in self.argv]), 1)
@@ -248,8 +254,12 @@ def cmd_coroutine(interp, argv):
     if len(argv) < 3:
         raise wrong_args("coroutine name cmd ?arg ...?")
     name = to_str(argv[1])
+    # the coroutine runs at level #0 in the global namespace, but its command is
+    # resolved here, in the caller's (namespace eval ns {coroutine c gen}, `my` in a method)
+    target = interp.lookup_command(to_str(argv[2]))
     cmd = interp.add_command(name, None)
     coro = Coroutine(interp, cmd, list(argv[2:]))
+    coro.target = target
 
     def resume_command(interp, argv):
         if coro.running:
