@@ -25,7 +25,8 @@ def check_reference(reference):
 def check_not_empty(surface):
     """InputError for what is not a surface, a surface with no patches, no polygons, or only
     contour loops."""
-    if getattr(surface, "kind", None) != "surface":
+    # a surface is a mesh (vertices, faces) or anything with the parametric protocol
+    if not (is_parametric(surface) or (hasattr(surface, "faces") and hasattr(surface, "vertices"))):
         raise InputError(f"the surface must be a mesh or spline surface, not {_kind_text(surface)}")
     if is_parametric(surface):
         if int(surface.npatches) == 0:
