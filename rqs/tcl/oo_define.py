@@ -8,7 +8,8 @@ filter, variable) take `-append`, `-clear` and `-set`; a bare list is
 Tcl 8.6.13.
 """
 
-from rqs.tcl import oo, oo_info
+import rqs.tcl.oo as oo
+import rqs.tcl.oo_info as oo_info
 from rqs.tcl.cmdargs import prefix_matches, wrong_args
 from rqs.tcl.errors import TclError
 from rqs.tcl.state import Frame

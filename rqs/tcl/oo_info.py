@@ -1,6 +1,6 @@
 """`info object` and `info class` (cf. tclOOInfo.c of Tcl 8.6)."""
 
-from rqs.tcl import oo
+import rqs.tcl.oo as oo
 from rqs.tcl.cmdargs import get_index, make_ensemble, wrong_args
 from rqs.tcl.errors import TclError
 from rqs.tcl.strmatch import string_match

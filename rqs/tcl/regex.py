@@ -35,7 +35,7 @@ run under a time limit that becomes a Tcl error.
 import re
 import unicodedata
 
-from rqs.tcl import regex_engine
+import rqs.tcl.regex_engine as regex_engine
 from rqs.tcl.errors import TclError
 from rqs.tcl.regex_engine import (ANCHOR_BOTH, GROUPS_LIMIT_S, Expired, backtrack_limit,
                                    time_limit)
