@@ -11,6 +11,7 @@ import rqs.tcl.cmd_binary as cmd_binary
 import rqs.tcl.cmd_clock as cmd_clock
 import rqs.tcl.cmd_control as cmd_control
 import rqs.tcl.cmd_dict as cmd_dict
+import rqs.tcl.cmd_eval as cmd_eval
 import rqs.tcl.cmd_exec as cmd_exec
 import rqs.tcl.cmd_file as cmd_file
 import rqs.tcl.cmd_format as cmd_format
@@ -36,8 +37,8 @@ import rqs.tcl.library as library
 import rqs.tcl.mathfunc as mathfunc
 import rqs.tcl.oo_define as oo_define
 
-FAMILIES = (cmd_var, cmd_control, cmd_proc, cmd_info, cmd_namespace, cmd_string,
-            cmd_format, cmd_binary, cmd_regexp, cmd_list, cmd_dict, cmd_io, cmd_file,
+FAMILIES = (cmd_var, cmd_control, cmd_proc, cmd_eval, cmd_info, cmd_namespace,
+            cmd_string, cmd_format, cmd_binary, cmd_regexp, cmd_list, cmd_dict, cmd_io, cmd_file,
             cmd_exec, cmd_clock, coroutine, cmd_trace, cmd_timerate, cmd_interp, cmd_prefix,
             cmd_package, library)
 
