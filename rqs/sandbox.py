@@ -30,8 +30,11 @@ import sys
 import tempfile
 import time
 
-from rqs.tcl.cmd_interp import (Limits, child_eval, create_alias, create_child,
-                                invoke_hidden, record)
+from rqs.tcl.cmd_interp import create_child
+from rqs.tcl.interp_alias import create_alias
+from rqs.tcl.interp_eval import child_eval, invoke_hidden
+from rqs.tcl.interp_limits import Limits
+from rqs.tcl.interp_record import record
 from rqs.tcl.channels import channel_table
 from rqs.tcl.errors import TclError
 from rqs.tcl.safe import HIDDEN_SUBCOMMANDS

@@ -8,7 +8,7 @@ import time
 
 import pytest
 
-from rqs.tcl.cmd_interp import ASSOC_KEY
+from rqs.tcl.interp_record import ASSOC_KEY
 from rqs.tcl.errors import TclError
 from rqs.tcl.interp import Interp
 
