@@ -1,5 +1,6 @@
 """Headerless raw volumes: every sample type in both byte orders (written by numpy),
-header offsets, memory mapping, and the errors for sizes and options."""
+header offsets, memory mapping, a Volume's own byte/float samples written and read
+(the shell's -raw files), and the errors for sizes and options."""
 
 import numpy as np
 import pytest
@@ -7,6 +8,7 @@ import pytest
 from rqs.errors import FileAccessError, FileFormatError, InputError
 from rqs.objects.formats import RAW_TYPES, read_raw, read_volume
 from rqs.objects.formats import raw as raw_module
+from rqs.objects.volume import Volume
 
 RNG = np.random.default_rng(18)
 
@@ -57,11 +59,33 @@ def test_read_volume_needs_the_raw_format_named(tmp_path):
 
 def test_header_and_data_sizes_disagree(tmp_path):
     (tmp_path / 'v.raw').write_bytes(bytes(100))
-    with pytest.raises(FileFormatError, match=r'v.raw: has 100 bytes, but 4 of header and 4x3x2 '
-                                              r'uint16 samples need 52'):
+    with pytest.raises(FileFormatError, match=r'v.raw: is too long: 4 bytes of header and 4x3x2 '
+                                              r'uint16 samples need 52 bytes, found 100'):
         read_raw(tmp_path / 'v.raw', (2, 3, 4), 'uint16', offset=4)
-    with pytest.raises(FileFormatError, match=r'need 160'):
+    with pytest.raises(FileFormatError, match=r'v.raw: is short: 5x4x2 float32 samples need 160 '
+                                              r'bytes, found 100'):
         read_raw(tmp_path / 'v.raw', (2, 4, 5), 'float32')
+    (tmp_path / 'v.raw').write_bytes(bytes(26))
+    with pytest.raises(FileFormatError, match=r'is short: 3x3x3 uint8 samples need 27 bytes, found 26'):
+        read_raw(tmp_path / 'v.raw', (3, 3, 3), 'byte')
+
+
+@pytest.mark.parametrize("order", ["big", "little"])
+def test_volume_samples_round_trip(tmp_path, order):
+    # the bytes are numpy's own encoding of the samples: x fastest, float32 or uint8
+    data = RNG.standard_normal((3, 4, 5)).astype(np.float32)
+    path = tmp_path / "f.raw"
+    raw_module.write_raw(Volume.from_array(data), str(path), order)
+    assert path.read_bytes() == data.astype((">" if order == "big" else "<") + "f4").tobytes()
+    np.testing.assert_array_equal(read_raw(path, (3, 4, 5), "float", order).data, data)
+    bytes_vol = Volume.from_array(RNG.integers(0, 256, (2, 3, 4), dtype=np.uint8))
+    raw_module.write_raw(bytes_vol, str(tmp_path / "b.raw"))
+    assert (tmp_path / "b.raw").read_bytes() == bytes_vol.data.tobytes()
+    back = read_raw(tmp_path / "b.raw", (2, 3, 4), "byte")
+    assert back.data.dtype == np.uint8 and back.meta['datatype'] == 'uint8'
+    np.testing.assert_array_equal(back.data, bytes_vol.data)
+    with pytest.raises(InputError, match='bad byte order "native"'):
+        raw_module.write_raw(bytes_vol, str(tmp_path / "b.raw"), "native")
 
 
 @pytest.mark.parametrize('options, message', [
@@ -79,7 +103,7 @@ def test_bad_options(tmp_path, options, message):
 
 
 def test_unreadable_paths(tmp_path):
-    with pytest.raises(FileAccessError, match=r'no.raw: no such file or directory'):
+    with pytest.raises(FileAccessError, match=r'no.raw: cannot read raw file: no such file or directory'):
         read_raw(tmp_path / 'no.raw', (1, 1, 1))
-    with pytest.raises(FileAccessError, match=r'is a directory'):
+    with pytest.raises(FileAccessError, match=r'cannot read raw file: is a directory'):
         read_raw(tmp_path, (1, 1, 1))

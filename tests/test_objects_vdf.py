@@ -1,4 +1,4 @@
-"""VDF (App. A.3, design note 8) and raw volume files: round trips and every malformed case."""
+"""VDF (App. A.3, design note 8): round trips and every malformed case (raw files: test_formats_raw)."""
 
 import struct
 
@@ -87,35 +87,8 @@ def test_unreadable_paths(tmp_path):
         vdf.read_vdf(str(tmp_path / "no-such.vdf"))
     with pytest.raises(FileAccessError, match="cannot read VDF file"):
         vdf.read_vdf(str(tmp_path))  # a directory
-    with pytest.raises(FileAccessError, match="cannot read raw file"):
-        vdf.read_raw(str(tmp_path / "none.raw"), "byte", 2, 2, 2)
     with pytest.raises(FileAccessError, match="cannot write VDF file"):
         vdf.write_vdf(Volume("byte", 2, 2, 2), str(tmp_path / "missing-dir" / "x.vdf"))
-
-
-@pytest.mark.parametrize("order", ["big", "little"])
-def test_raw_round_trips(tmp_path, order):
-    data = RNG.standard_normal((3, 4, 5)).astype(np.float32)
-    vol = Volume.from_array(data)
-    path = tmp_path / "f.raw"
-    vdf.write_raw(vol, str(path), order)
-    blob = path.read_bytes()
-    assert blob == data.astype((">" if order == "big" else "<") + "f4").tobytes()
-    np.testing.assert_array_equal(vdf.read_raw(str(path), "float", 5, 4, 3, order), data)
-    bytes_vol = Volume.from_array(RNG.integers(0, 256, (2, 3, 4), dtype=np.uint8))
-    vdf.write_raw(bytes_vol, str(tmp_path / "b.raw"))
-    assert (tmp_path / "b.raw").read_bytes() == bytes_vol.data.tobytes()
-    np.testing.assert_array_equal(vdf.read_raw(str(tmp_path / "b.raw"), "byte", 4, 3, 2),
-                                  bytes_vol.data)
-
-
-def test_raw_size_mismatch(tmp_path):
-    path = tmp_path / "r.raw"
-    path.write_bytes(bytes(26))
-    with pytest.raises(FileFormatError, match="short.*27 bytes, found 26"):
-        vdf.read_raw(str(path), "byte", 3, 3, 3)
-    with pytest.raises(FileFormatError, match="too long.*4 float32 values = 16 bytes, found 26"):
-        vdf.read_raw(str(path), "float", 2, 2, 1)
 
 
 def test_float_volume_cannot_be_vdf(tmp_path):

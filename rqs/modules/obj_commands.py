@@ -10,7 +10,8 @@ from rqs.modules import volume_files, widgets_function
 from rqs.modules.datatypes import WORLD, format_colormap, format_number, read_ppm_colormap
 from rqs.modules.registry import get_reference, get_surface, registry
 from rqs.modules.widgets_surface import mesh_format, mesh_stats, threshold
-from rqs.objects import meshio, vdf
+from rqs.objects import meshio
+from rqs.objects.formats.raw import read_raw
 from rqs.objects.functions import Cylinder, Hyperboloid, MarschnerLobb, Sphere, Torus
 from rqs.objects.surface import MeshSurface, SplineSurface
 from rqs.objects.volume import DTYPES, Volume, check_dimensions
@@ -125,7 +126,7 @@ def cmd_volume(interp, argv):
         check_dimensions(dtype, *dims)
         data = None
         if source == "-raw":
-            data = vdf.read_raw(opts["-raw"], dtype, *dims, opts.get("-byteorder", "little"))
+            data = read_raw(opts["-raw"], dims[::-1], dtype, opts.get("-byteorder", "little")).data
         vol = Volume(dtype, *dims, bad=bad, data=data)
     if world is not None:
         vol.set_world(world)

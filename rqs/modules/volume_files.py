@@ -27,7 +27,6 @@ RAW_OPTIONS = {"-type": choice(*RAW_TYPES), "-offset": INT, "-spacing": POINT3,
                "-origin": POINT3}
 _READER_OPTIONS = {"nifti": ("-frame", "-resample"), "nrrd": ("-frame", "-resample"),
                    "dicom": ("-series", "-resample"), "tiff": ("-frame",)}
-_OWN_TYPE = {"byte": "uint8", "float": "float32"}
 
 
 def is_file_form(argv):
@@ -73,7 +72,7 @@ def raw_volume(opts, dtype, dims, bad):
     if "-world" in opts and ("-spacing" in opts or "-origin" in opts):
         raise TclError("give either -world or -spacing/-origin, not both")
     width, height, depth = dims
-    data = read_raw(opts["-raw"], (depth, height, width), opts.get("-type", _OWN_TYPE[dtype]),
+    data = read_raw(opts["-raw"], (depth, height, width), opts.get("-type", dtype),
                     opts.get("-byteorder", "little"), opts.get("-offset", 0),
                     tuple(opts.get("-spacing", (1.0, 1.0, 1.0)))[::-1],    # x y z -> z y x
                     tuple(opts.get("-origin", (0.0, 0.0, 0.0)))[::-1])

@@ -5,6 +5,7 @@ import numpy as np
 from rqs.modules import volume_files
 from rqs.modules.datatypes import format_number, format_points, no_args, parse_point3
 from rqs.objects import vdf
+from rqs.objects.formats.raw import read_raw, write_raw
 from rqs.objects.volume import Volume
 from rqs.tcl.errors import TclError
 from rqs.tcl.options import STR, choice, parse_options
@@ -86,7 +87,7 @@ def _write(vol, handle, args):
     if "-vdf" in opts:
         vdf.write_vdf(vol, opts["-vdf"], opts.get("-byteorder", "big"))
     else:
-        vdf.write_raw(vol, opts["-raw"], opts.get("-byteorder", "little"))
+        write_raw(vol, opts["-raw"], opts.get("-byteorder", "little"))
     return ""
 
 
@@ -103,8 +104,8 @@ def _read(vol, handle, args):
         fresh = Volume.read_vdf(opts["-vdf"], vol.dtype, vol.bad)
     else:
         width, height, depth = vol.shape
-        data = vdf.read_raw(opts["-raw"], vol.dtype, width, height, depth,
-                            opts.get("-byteorder", "little"))
+        data = read_raw(opts["-raw"], (depth, height, width), vol.dtype,
+                        opts.get("-byteorder", "little")).data
         fresh = Volume(vol.dtype, width, height, depth, world=vol.world, bad=vol.bad, data=data)
         fresh.world_is_default = vol.world_is_default
     vol.replace(fresh)

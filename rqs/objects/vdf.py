@@ -1,4 +1,4 @@
-"""Volume files: VDF (Appendix A.3, design note 8) and raw samples.
+"""Volume files: VDF (Appendix A.3, design note 8).  Raw samples: rqs.objects.formats.raw.
 
 VDF: a 128-byte header, then dimX·dimY·dimZ one-byte samples, x fastest,
 then y, then z (the order of Volume.data[z, y, x]).
@@ -16,10 +16,6 @@ written big-endian unless asked otherwise.  When a byte volume carries a
 quantization scale (design note 6), the description holds it as
 `rqs scale=V0,V255` (the values of byte levels 0 and 255, Python repr, exact)
 and reading restores it.
-
-Raw: width·height·depth samples and nothing else, x fastest; bytes for a
-byte volume, IEEE float32 for a float volume, little-endian unless
-`byteorder="big"` is given.
 
 A malformed file raises FileFormatError, an unreadable one FileAccessError
 (rqs.errors), naming the file and the problem; the reader builds a fresh
@@ -49,12 +45,6 @@ def _prefix(byteorder):
     if byteorder not in ORDERS:
         raise InputError(f'bad byte order "{byteorder}": must be big or little')
     return ORDERS[byteorder]
-
-
-def _item(dtype, byteorder):
-    """A raw sample: a byte, or a float32 in the given byte order."""
-    prefix = _prefix(byteorder)  # checked for byte volumes too
-    return np.dtype(np.uint8) if dtype == "byte" else np.dtype(prefix + "f4")
 
 
 def _malformed(path, problem, what="VDF file"):
@@ -128,23 +118,3 @@ def write_vdf(volume, path, byteorder="big"):
         description = f"rqs scale={volume.scale[0]!r},{volume.scale[1]!r}"
     write_bytes(path, vdf_bytes(data, volume.world, description, byteorder), "VDF file")
 
-
-def read_raw(path, dtype, width, height, depth, byteorder="little"):
-    """width·height·depth samples (uint8 or float32 in `byteorder`) as a [z, y, x] array."""
-    item = _item(dtype, byteorder)
-    blob = read_bytes(path, "raw file")
-    count = width * height * depth
-    expected = count * item.itemsize
-    if len(blob) != expected:
-        problem = "short" if len(blob) < expected else "too long"
-        need = f"{count} bytes" if dtype == "byte" else f"{count} float32 values = {expected} bytes"
-        raise _malformed(path, f"is {problem}: a {dtype} volume of "
-                               f"{width}x{height}x{depth} needs {need}, found {len(blob)}", "raw file")
-    data = np.frombuffer(blob, dtype=item).reshape(depth, height, width)
-    return data.astype(np.uint8 if dtype == "byte" else np.float32)
-
-
-def write_raw(volume, path, byteorder="little"):
-    data = volume.require_data()
-    item = _item(volume.dtype, byteorder)
-    write_bytes(path, np.ascontiguousarray(data).astype(item).tobytes(), "raw file")
