@@ -112,6 +112,30 @@ def test_meshlab_reads_quality_and_colours(tmp_path, sphere):
     np.testing.assert_allclose(mesh.vertex_color_matrix()[:, :3] * 255, colors, atol=1e-3)
 
 
+def test_ply_loops_comments_and_meshwrite_types(tmp_path):
+    # plyfile reads what rqs's one PLY writer gives the shell's meshwrite: each array with its
+    # own type (the error as a double `quality`), band as char, loops, the band ends as comments
+    from plyfile import PlyData
+
+    from rqs.objects import meshio
+    from rqs.objects.surface import MeshSurface
+
+    vertices, faces = RNG.random((5, 3)), np.array([[0, 1, 2], [1, 2, 3]])
+    error, band = RNG.random(5), np.array([0, 1, 2, 1, 0], np.int8)
+    mesh = MeshSurface(vertices, faces, loops=[np.array([0, 1, 4])], vertex_data={'error': error},
+                       vertex_band=band, low=-1.0, high=0.5)
+    meshio.write_mesh(mesh, str(tmp_path / 'm.ply'))
+    ply = PlyData.read(str(tmp_path / 'm.ply'))
+    vertex = ply['vertex'].data
+    assert vertex.dtype['quality'] == np.dtype('<f8') and vertex.dtype['band'] == np.dtype('i1')
+    np.testing.assert_array_equal(vertex['quality'], error)
+    np.testing.assert_array_equal(vertex['band'], band)
+    np.testing.assert_array_equal(np.stack(list(ply['face'].data['vertex_indices'])), faces)
+    assert [list(loop) for loop in ply['loop'].data['vertex_indices']] == [[0, 1, 4]]
+    assert ply.comments == ['written by rqs', 'rqs low -1.0', 'rqs high 0.5']
+    assert ply.byte_order == '<'
+
+
 def test_ply_quality_may_be_an_array_and_a_bad_one_is_refused(tmp_path):
     vertices, faces = RNG.random((4, 3)), [[0, 1, 2], [0, 2, 3]]
     write_ply(tmp_path / 'q.ply', vertices, faces, quality=np.arange(4.0))

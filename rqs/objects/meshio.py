@@ -94,59 +94,15 @@ def _malformed(path, problem, what):
 
 # ---------------------------------------------------------------- PLY
 
-def _ply_type(array):
-    kind = np.asarray(array).dtype
-    for dt, name in ((np.float64, "f8"), (np.float32, "f4"), (np.uint8, "u1"), (np.int8, "i1"),
-                     (np.int16, "i2"), (np.uint16, "u2"), (np.int32, "i4"), (np.uint32, "u4")):
-        if kind == dt:
-            return name
-    if kind == np.bool_:
-        return "u1"
-    return "f8" if kind.kind == "f" else "i4"
-
-
 def write_ply(mesh, path, colors=None):
-    from plyfile import PlyData, PlyElement
+    """Through formats.write_ply: the error image keeps its own type as `quality`."""
+    from rqs.objects.formats.ply import write_ply as write
 
-    n = len(mesh.vertices)
-    columns = [("x", "f8", mesh.vertices[:, 0]), ("y", "f8", mesh.vertices[:, 1]),
-               ("z", "f8", mesh.vertices[:, 2])]
-    if mesh.normals is not None:
-        columns += [(c, "f8", mesh.normals[:, i]) for i, c in enumerate(("nx", "ny", "nz"))]
-    if mesh.vertex_band is not None:
-        columns.append(("band", "i1", mesh.vertex_band))
-    for name, values in mesh.vertex_data.items():
-        values = np.asarray(values)
-        if values.shape[:1] != (n,):
-            continue  # not per-vertex
-        cols = values.reshape(n, -1)
-        name = _PLY_NAMES.get(name, name)
-        names = [name] if values.ndim == 1 else [f"{name}_{i}" for i in range(cols.shape[1])]
-        columns += [(nm, _ply_type(values), cols[:, i]) for i, nm in enumerate(names)]
-    if colors is not None:
-        colors = np.asarray(colors)
-        if colors.shape != (n, 3) or colors.dtype != np.uint8:
-            raise InputError(f"colors must be ({n}, 3) uint8, not {colors.shape} {colors.dtype}")
-        columns += [(c, "u1", colors[:, i]) for i, c in enumerate(("red", "green", "blue"))]
-    vertex = np.empty(n, dtype=[(c, t) for c, t, _ in columns])
-    for c, _, values in columns:
-        vertex[c] = values
-    elements = [PlyElement.describe(vertex, "vertex")]
-    faces = np.empty(len(mesh.faces), dtype=[("vertex_indices", "i4", (mesh.faces.shape[1],))])
-    faces["vertex_indices"] = mesh.faces
-    elements.append(PlyElement.describe(faces, "face", len_types={"vertex_indices": "u1"},
-                                        val_types={"vertex_indices": "i4"}))
-    if mesh.loops:
-        loops = np.empty(len(mesh.loops), dtype=[("vertex_indices", object)])
-        loops["vertex_indices"] = [np.asarray(l, dtype=np.int32) for l in mesh.loops]
-        elements.append(PlyElement.describe(loops, "loop", len_types={"vertex_indices": "u4"},
-                                            val_types={"vertex_indices": "i4"}))
-    comments = ["written by rqs"]
-    for field in ("low", "high"):
-        value = getattr(mesh, field)
-        if value is not None:
-            comments.append(f"rqs {field} {float(value)!r}")
-    PlyData(elements, text=False, byte_order="<", comments=comments).write(path)
+    data = {_PLY_NAMES.get(name, name): values for name, values in _point_data(mesh).items()}
+    comments = [f"rqs {field} {float(getattr(mesh, field))!r}" for field in ("low", "high")
+                if getattr(mesh, field) is not None]
+    write(path, mesh.vertices, mesh.faces, mesh.normals, data, colors=colors, lines=mesh.loops,
+          comments=comments)
 
 
 def _faces_from_lists(lists, nverts, path):

@@ -1,7 +1,8 @@
 """PLY export for viewers: MeshLab's per-vertex `quality` and colours (plyfile).
+rqs's one PLY writer: meshwrite (rqs.objects.meshio) writes through it too.
 
     write_ply(path, vertices, faces, normals=None, point_data=None,
-              quality=None, colors=None, binary=True)
+              quality=None, colors=None, binary=True, lines=None, comments=())
 
 vertex: x y z (double); nx ny nz when there are normals; `quality` (float) — the
 per-vertex scalar MeshLab shows and colours by (Render > Color > Per Vertex,
@@ -10,6 +11,9 @@ red green blue (alpha) (uchar) when `colors` (n, 3|4 uint8, e.g. an error image
 through the current colormap) are given; then every other point-data array as a
 property of its own type (2-D arrays as NAME_0, NAME_1, ...; blanks in names
 become '_', as PLY names are single ASCII words). face: vertex_indices.
+`lines` (polylines, e.g. rawcon's loops) go into a `loop` element of
+vertex_indices, which rqs reads back; `comments` follow "written by rqs".
+Binary files are little-endian.
 """
 
 import numpy as np
@@ -24,11 +28,11 @@ _PLY_TYPES = {'float64': 'f8', 'float32': 'f4', 'uint8': 'u1', 'int8': 'i1', 'in
 
 
 def write_ply(path, vertices, faces=None, normals=None, point_data=None, quality=None,
-              colors=None, binary=True):
+              colors=None, binary=True, lines=None, comments=()):
     """Write a mesh with its per-vertex data as a PLY file MeshLab and VTK read."""
     from plyfile import PlyData, PlyElement
 
-    mesh = mesh_data(vertices, faces, normals, point_data)
+    mesh = mesh_data(vertices, faces, normals, point_data, lines)
     n = len(mesh.vertices)
     columns = [(axis, mesh.vertices[:, i], 'f8') for i, axis in enumerate('xyz')]
     if mesh.normals is not None:
@@ -70,8 +74,14 @@ def write_ply(path, vertices, faces=None, normals=None, point_data=None, quality
     face = PlyElement.describe(_faces(mesh, sizes), 'face',
                                len_types={'vertex_indices': length_type},
                                val_types={'vertex_indices': 'i4'})
-    ply = PlyData([PlyElement.describe(vertex, 'vertex'), face], text=not binary,
-                  comments=['written by rqs'])
+    elements = [PlyElement.describe(vertex, 'vertex'), face]
+    if len(mesh.line_offsets):
+        loops = np.empty(len(mesh.line_offsets), dtype=[('vertex_indices', object)])
+        loops['vertex_indices'] = [line.astype(np.int32) for line in mesh.lines]
+        elements.append(PlyElement.describe(loops, 'loop', len_types={'vertex_indices': 'u4'},
+                                            val_types={'vertex_indices': 'i4'}))
+    ply = PlyData(elements, text=not binary, byte_order='<',
+                  comments=['written by rqs', *comments])
     with atomic_write(path) as f:
         ply.write(f)
 
