@@ -549,7 +549,10 @@ def compare(count, seed, limit=TIME_LIMIT, log=None, checkpoint=None):
                     status, result = worker.run(i, script, limit, rqs=False, directory=d,
                                                 name=path.name)
                     if status == "ok":
-                        results.append((result["stdout"], result["code"]))
+                        # the bytes a process would write (a lone surrogate from invalid
+                        # UTF-8 goes out as its 3 bytes), read as tclsh's output is
+                        out = result["stdout"].encode("utf-8", "surrogatepass")
+                        results.append((out.decode("utf-8", "replace"), result["code"]))
                     else:
                         results.append(("", status))
                 if "timeout" in (results[0][1], results[1][1]) or results[1][1] == "hang":

@@ -77,7 +77,9 @@ def run_rqs_inprocess(path):
                 flush()
             except Exception:
                 pass
-    return out.getvalue(), err.getvalue(), code
+    # as bytes written by a process (lone surrogates as their 3 UTF-8 bytes), read as tclsh's
+    return tuple(s.encode("utf-8", "surrogatepass").decode("utf-8", "replace")
+                 for s in (out.getvalue(), err.getvalue())) + (code,)
 
 
 def run_rqs(path):

@@ -70,9 +70,21 @@ _ENCODINGS = {
 
 
 def _tcl_lenient(err):
-    """Decode errors: each bad byte stands for itself (as Tcl's UTF-8 decoder)."""
+    """Errors as Tcl 8.6's UTF-8 codec has them. Decoding: C0 80 is NUL (Tcl's
+    own form of it), ED A0-BF xx a lone surrogate, any other bad byte stands
+    for itself (Latin-1). Encoding: a lone surrogate goes out as its three
+    UTF-8 bytes, a character the encoding lacks as '?'."""
+    data, k = err.object, err.start
     if isinstance(err, UnicodeDecodeError):
-        return err.object[err.start:err.end].decode("latin-1"), err.end
+        if "utf" in err.encoding and "8" in err.encoding:
+            if data[k:k + 2] == b"\xc0\x80":
+                return "\0", k + 2
+            if (data[k] == 0xED and k + 2 < len(data) and 0xA0 <= data[k + 1] <= 0xBF
+                    and 0x80 <= data[k + 2] <= 0xBF):
+                return data[k:k + 3].decode("utf-8", "surrogatepass"), k + 3
+        return chr(data[k]), k + 1
+    if "utf" in err.encoding and "8" in err.encoding:
+        return data[k:err.end].encode("utf-8", "surrogatepass"), err.end
     return "?" * (err.end - err.start), err.end
 
 
@@ -459,7 +471,14 @@ class StdChannel(Channel):
             if self.buffering != "full":
                 raw.flush()
             return
-        stream.write(s)
+        try:
+            stream.write(s)
+        except UnicodeEncodeError:
+            if raw is None:
+                raise
+            # a lone surrogate (from invalid UTF-8 in a script): the bytes Tcl writes
+            stream.flush()
+            raw.write(s.encode(codec, "rqs-tcl"))
         if self.buffering == "none" or (self.buffering == "line" and "\n" in s):
             stream.flush()
 

@@ -45,7 +45,8 @@ def source_file(interp, path, encoding=None):
     k = text.find("\x1a")
     if k >= 0:
         text = text[:k]
-    text = text.replace("\r\n", "\n")
+    # read with -translation auto, as Tcl's source: CRLF and a lone CR end lines
+    text = text.replace("\r\n", "\n").replace("\r", "\n")
     old = interp.script_file
     interp.script_file = path
     try:
@@ -208,6 +209,45 @@ def proc_signal(interp, r, argv):
     e.errorinfo = f'{e.message}\n    (procedure "{name}" line 1)'
     e.logged = False
     raise e
+
+
+def run_body(interp, proc, frame, argv, where):
+    """Run proc's body in `frame`, a new call frame its caller has made and
+    bound (a TclOO method's, rqs.tcl.oo_call): the protocol Proc.call follows
+    after binding, which Proc.call keeps inline (the hottest path there is).
+    `where(frame)` names the body in an error trace, e.g. '(class "C" method
+    "m"'; the line number is added to it."""
+    code = proc.code
+    compiler = proc.compiler
+    if code is None or code.epoch != compiler.epoch[0]:
+        ep = compiler.epoch[0]
+        code = proc.code = Unit(compiler.compile_script(proc.body, 0, True, tail=True), ep)
+    depth = interp.depth = interp.depth + 1
+    if depth > interp.max_nesting:
+        interp.depth -= 1
+        raise TclError("too many nested evaluations (infinite loop?)", "TCL LIMIT STACK")
+    interp.frame = frame
+    try:
+        r = code.run(frame)
+    except TclError as e:
+        e.errorinfo += f"\n    {where(frame)} line {e.line})"
+        e.logged = False
+        note_call(e, argv)              # its error stack (rqs.tcl.errorstack)
+        raise
+    except TclControl as e:
+        r = interp.control_signal(e)
+    finally:
+        interp.frame = frame.up
+        interp.depth -= 1
+        if frame.links:
+            frame.drop_links()
+    if r.__class__ is Sig:
+        if r is RETURN:
+            ret = interp.ret
+            if ret[1] == 0 and ret[2] == 1:
+                return ret[0]
+        return proc_signal(interp, r, argv)
+    return r
 
 
 def _parse_params(spec):
