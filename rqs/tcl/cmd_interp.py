@@ -25,6 +25,7 @@ OPTIONS = ["alias", "aliases", "bgerror", "cancel", "children", "create", "debug
            "marktrusted", "recursionlimit", "slaves", "share", "target", "transfer"]
 CHILD_OPTIONS = ["alias", "aliases", "bgerror", "debug", "eval", "expose", "hide", "hidden",
                  "issafe", "invokehidden", "limit", "marktrusted", "recursionlimit"]
+SAFE_ALIASES = ("::tcl::mathfunc::min", "::tcl::mathfunc::max", "clock")
 
 
 # ================================================================ creating
@@ -57,6 +58,12 @@ def create_child(parent, name, safe=False):
     cmd = parent.add_command("::" + name, _child_command(child))
     cmd.ondelete = lambda: delete_interp(child)
     rec.cmd = cmd
+    if rec.safe:
+        # as tclsh: min and max (Tcl_MakeSafe), then clock (a safe API on unsafe
+        # features) are aliases to the trusted parent's commands
+        for alias in SAFE_ALIASES:
+            if parent.lookup_command(alias, parent.global_ns) is not None:
+                create_alias(child, alias, parent, [alias])
     return child
 
 
