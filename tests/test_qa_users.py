@@ -314,20 +314,34 @@ puts [where]
 """)
 
 
-@pytest.mark.xfail(strict=True, reason="B17: a top-level try body's error lacks its context line")
 def test_try_body_context_line_at_top_level(tmp_path):
+    # B17: at top level a try with handler variables runs as a command (Tcl compiles
+    # it only in a proc), each script its own unit with its context line
     same_as_tclsh(tmp_path, "try.tcl", """\
 try { error boom } on error {m o} { puts [dict get $o -errorinfo] }
 try { set x [expr {1/0}] } on error {m o} { puts [dict get $o -errorinfo] }
+catch {try {set a 1} on ok {m} {
+ error inh}} m o; puts [dict get $o -errorinfo]
+catch {try {error boom} on error {m} {} finally {error inf}} m o; puts [dict get $o -errorinfo]
+catch {try {set a 1} finally {error inf}} m o; puts [dict get $o -errorinfo]
 """)
 
 
-@pytest.mark.xfail(strict=True, reason="B18: a safe child's aliases (clock, min, max) and hidden list")
-def test_a_safe_childs_aliases_and_hidden_commands(tmp_path):
+def test_a_safe_childs_aliases(tmp_path):
+    # B18: clock, min and max are aliases to the parent, listed in Tcl's hash order
     same_as_tclsh(tmp_path, "safe.tcl", """\
 set i [interp create -safe]
 interp alias $i log {} puts
 puts [interp aliases $i]
+puts [interp eval $i {list [clock format 0 -gmt 1] [expr {min(3,2)+max(1,5)}]}]
+puts [interp target $i clock]
+""")
+
+
+@pytest.mark.xfail(strict=True, reason="B18: rqs has no load, unload or socket to hide")
+def test_a_safe_childs_hidden_commands(tmp_path):
+    same_as_tclsh(tmp_path, "safe.tcl", """\
+set i [interp create -safe]
 puts [lsort [$i hidden]]
 """)
 

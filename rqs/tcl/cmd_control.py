@@ -549,14 +549,26 @@ def parse_try(argv):
 
 def cmd_try(interp, argv):
     body, handlers, fin = parse_try(argv)
+    name = to_str(argv[0])
 
-    def runner(k):
+    def runner(k, context):
         src = to_str(argv[k])
-        return lambda f: interp.eval_unit(src, f)
-    hs = [(kw, what, vars_, None if to_str(argv[k]) == "-" else runner(k))
+
+        def run(f):
+            try:
+                return interp.eval_unit(src, f)
+            except TclError as e:
+                # each script is its own unit: Tcl's TryPostBody/Handler/Final line;
+                # try returns the error with its options (logged, its line kept)
+                e.errorinfo += f"\n    ({context} line {e.line})"
+                e.logged = True
+                raise
+        return run
+    hs = [(kw, what, vars_, None if to_str(argv[k]) == "-" else
+           runner(k, f'"{name} ... {kw}" handler'))
           for kw, what, vars_, k in handlers]
-    return run_try(interp, interp.frame, runner(body), hs,
-                   None if fin is None else runner(fin))
+    return run_try(interp, interp.frame, runner(body, f'"{name}" body'), hs,
+                   None if fin is None else runner(fin, f'"{name} ... finally" body'))
 
 
 def run_try(interp, f, body, handlers, fin):

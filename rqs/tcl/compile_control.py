@@ -654,6 +654,8 @@ def compile_try(compiler, words, ctx, generic):
         body, handlers, fin = parse_try([w.literal for w in words])
     except TclError:
         return None         # the normal call reports the error when run
+    if not ctx.in_proc and any(vars_ for _, _, vars_, _ in handlers):
+        return None         # as Tcl's: handler variables need a proc's local slots
     interp = compiler.interp
     run_body = _body(compiler, words[body], ctx)
     hs = [(kw, what, vars_, None if words[k].literal == "-" else
