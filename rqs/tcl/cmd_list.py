@@ -123,8 +123,8 @@ def cmd_linsert(interp, argv):
         raise wrong_args("linsert list index ?element ...?")
     items = to_list(argv[1])
     n = len(items)
-    # "end" means after the last element for linsert
-    i = to_index(argv[2], n + 1) if "end" in to_str(argv[2]) else to_index(argv[2], n)
+    # end (also written e or en) means after the last element for linsert
+    i = to_index(argv[2], n + 1)
     i = min(max(i, 0), n)
     return make_list(items[:i] + list(argv[3:]) + items[i:])
 

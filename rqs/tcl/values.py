@@ -667,8 +667,9 @@ get_bool = to_bool
 
 # ---------------------------------------------------------------- indices
 
+# ("e" and "en" alone are end too: Tcl 8.6 compares "end" to the prefix given)
 _INDEX_RE = re.compile(
-    r"[ \t\n\v\f\r]*(?:(end)|([+-]?[0-9a-fA-FxXoObB]+))"
+    r"[ \t\n\v\f\r]*(?:(end|en?(?=[ \t\n\v\f\r]*\Z))|([+-]?[0-9a-fA-FxXoObB]+))"
     r"(?:([+-])([+-]?[0-9a-fA-FxXoObB]+))?[ \t\n\v\f\r]*\Z")
 
 
