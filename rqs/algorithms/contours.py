@@ -40,7 +40,14 @@ labelled by pointer doubling and ranked by list ranking, then sorted.
 
 import numpy as np
 
-from rqs.algorithms.threshold import DEFAULT_HIGH, DEFAULT_LOW, volume_arrays
+from rqs.algorithms.threshold import (
+    DEFAULT_HIGH,
+    DEFAULT_LOW,
+    band_ends,
+    check_progress,
+    integer,
+    volume_arrays,
+)
 from rqs.errors import ParameterError
 from rqs.progress import report
 
@@ -358,6 +365,9 @@ def slice_contours(volume, z_index, low=DEFAULT_LOW, high=DEFAULT_HIGH, npts=0,
         Each closed (the last point joins the first) and counter-clockwise
         around the inside, in world units.
     """
+    z_index = integer("slice", z_index)
+    low, high = band_ends(low, high)
+    npts = integer("npts", npts)
     data, spacing, origin = volume_arrays(volume, spacing, origin)
     if not 0 <= z_index < data.shape[0]:
         raise ParameterError(f"slice {z_index} is out of range 0..{data.shape[0] - 1}", "slice")
@@ -396,6 +406,8 @@ def volume_contours(volume, low=DEFAULT_LOW, high=DEFAULT_HIGH, npts=0,
     slice.  With bands=True returns (contours, bands), each contour's (K,)
     int8 band ends (0 low, 1 high) in the same nesting.
     """
+    low, high = band_ends(low, high)
+    check_progress(progress)
     data, spacing, origin = volume_arrays(volume, spacing, origin)
     check_npts(npts)
     slices, slice_bands = volume_contours_index(data, low, high, progress, bands=True)

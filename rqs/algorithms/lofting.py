@@ -35,6 +35,7 @@ from rqs.algorithms.threshold import (
     DEFAULT_HIGH,
     DEFAULT_LOW,
     check_band,
+    check_progress,
     owner,
     volume_arrays,
 )
@@ -114,7 +115,8 @@ def splcon(volume, low=DEFAULT_LOW, high=DEFAULT_HIGH, *, npts=DEFAULT_NPTS, spa
     """
     from rqs.objects.surface import SplineSurface
 
-    check_band(low, high)
+    low, high = check_band(low, high)
+    check_progress(progress)
     check_npts(npts)
     data, spacing, origin = volume_arrays(volume, spacing, origin)
     slices = volume_contours_index(data, low, high, progress)

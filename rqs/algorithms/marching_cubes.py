@@ -22,7 +22,10 @@ numpy.
 from rqs.algorithms.threshold import (
     DEFAULT_HIGH,
     DEFAULT_LOW,
+    band_ends,
     check_band,
+    check_progress,
+    grid_arrays,
     owner,
     volume_arrays,
 )
@@ -61,8 +64,11 @@ def march_array(data, spacing=(1.0, 1.0, 1.0), origin=(0.0, 0.0, 0.0), low=DEFAU
     from rqs.algorithms.native.march import marching_cubes  # C where built, else numpy
     from rqs.objects.surface import MeshSurface
 
+    low, high = band_ends(low, high)
+    check_progress(progress)
+    data, spacing, origin = grid_arrays(data, spacing, origin)
     vertices, faces, nrm, band = marching_cubes(
-        np.asarray(data), low, high, spacing, origin, normals=normals, progress=progress)
+        data, low, high, spacing, origin, normals=normals, progress=progress)
     return MeshSurface(vertices, faces, normals=nrm, vertex_band=band,
                        low=low, high=high, volume=volume)
 
@@ -133,9 +139,12 @@ def march(volume, low=DEFAULT_LOW, high=DEFAULT_HIGH, *, normals=True, close=Fal
     Raises
     ------
     ParameterError
-        A NaN band end or low > high.
+        A band end that is not a number, NaN, or low > high; progress not callable.
+    InputError
+        Not a Volume or a numeric 3-d array.
     """
-    check_band(low, high)
+    low, high = check_band(low, high)
+    check_progress(progress)
     data, spacing, origin = volume_arrays(volume)
     build = close_with_box if close else march_array
     return build(data, spacing, origin, low, high, normals=normals, progress=progress,

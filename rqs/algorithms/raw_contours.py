@@ -14,6 +14,7 @@ from rqs.algorithms.threshold import (
     DEFAULT_HIGH,
     DEFAULT_LOW,
     check_band,
+    check_progress,
     owner,
     volume_arrays,
 )
@@ -43,7 +44,8 @@ def rawcon(volume, low=DEFAULT_LOW, high=DEFAULT_HIGH, *, npts=0, spacing=None, 
         around the inside; `vertex_band` the band end (0 low, 1 high) each
         point was interpolated to.  Empty when no slice has a contour.
     """
-    check_band(low, high)
+    low, high = check_band(low, high)
+    check_progress(progress)
     per_slice, per_slice_bands = volume_contours(volume, low, high, npts, spacing, origin,
                                                  progress, bands=True)
     from rqs.objects.surface import MeshSurface

@@ -49,6 +49,7 @@ from rqs.algorithms.threshold import (
     DEFAULT_HIGH,
     DEFAULT_LOW,
     check_band,
+    check_progress,
     owner,
     volume_arrays,
 )
@@ -216,7 +217,8 @@ def tricon(volume, low=DEFAULT_LOW, high=DEFAULT_HIGH, *, npts=0, spacing=None, 
     from rqs.algorithms.normals import outward_normals
     from rqs.objects.surface import MeshSurface, area_weighted_normals
 
-    check_band(low, high)
+    low, high = check_band(low, high)
+    check_progress(progress)
     check_npts(npts)
     data, spacing, origin = volume_arrays(volume, spacing, origin)
     slices, slice_bands = volume_contours_index(data, low, high, progress, bands=True)

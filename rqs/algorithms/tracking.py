@@ -31,11 +31,15 @@ import numpy as np
 from rqs.algorithms.threshold import (
     DEFAULT_HIGH,
     DEFAULT_LOW,
+    band_ends,
     check_band,
+    check_progress,
+    grid_arrays,
+    integer,
     owner,
     volume_arrays,
 )
-from rqs.errors import InputError
+from rqs.errors import InputError, ParameterError
 from rqs.progress import report
 
 STAGES = 3  # progress(done, STAGES): boundary faces found, faces connected, quads built
@@ -54,11 +58,11 @@ def track_array(data, spacing=(1.0, 1.0, 1.0), origin=(0.0, 0.0, 0.0), low=DEFAU
     from rqs.algorithms.native import track as kernel        # C where built, else numpy
     from rqs.objects.surface import MeshSurface
 
+    low, high = band_ends(low, high)
+    check_progress(progress)
+    seed = check_seed(seed)
+    data, spacing, origin = grid_arrays(data, spacing, origin)
     data = np.ascontiguousarray(data)
-    if data.ndim != 3:
-        raise InputError(f"expected a 3-D array [z, y, x], got shape {data.shape}")
-    spacing = np.asarray(spacing, dtype=np.float64)
-    origin = np.asarray(origin, dtype=np.float64)
     padded = kernel.inside_padded(data, low, high)
     keys = kernel.boundary_faces(padded) if padded is not None else np.zeros(0, np.int64)
     report(progress, 1, STAGES)
@@ -126,16 +130,29 @@ def track(volume, low=DEFAULT_LOW, high=DEFAULT_HIGH, *, seed=None, every=False,
     Raises
     ------
     ParameterError
-        A NaN band end or low > high.
+        A band end that is not a number, NaN, or low > high; a seed that is not
+        three integers; progress not callable.
     InputError
         A seed outside the grid or not inside the band; seed with every.
     """
-    check_band(low, high)
+    low, high = check_band(low, high)
+    check_progress(progress)
+    seed = check_seed(seed)
     if seed is not None and every:
         raise InputError("a seed and every piece cannot be asked for together")
     data, spacing, origin = volume_arrays(volume)
     return track_array(data, spacing, origin, low, high, seed=seed, every=every, close=close,
                        progress=progress, volume=owner(volume))
+
+
+def check_seed(seed):
+    """None, or the seed voxel as three ints (x, y, z); ParameterError for anything else."""
+    if seed is None:
+        return None
+    if isinstance(seed, (str, bytes)) or not hasattr(seed, "__len__") or len(seed) != 3:
+        raise ParameterError(f"seed must be a voxel (x, y, z) of three integers, not {seed!r}",
+                             "seed")
+    return tuple(integer("seed", getattr(c, "item", lambda: c)()) for c in seed)
 
 
 def _empty(low, high, volume):
