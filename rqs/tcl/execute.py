@@ -37,12 +37,15 @@ _LIMIT = 150
 
 
 def _cmd_text(text):
-    # surrogatepass: a script's invalid bytes are lone surrogates, not an error here
-    b = text.encode("utf-8", "surrogatepass")
+    # Tcl cuts at 150 bytes of its own UTF-8 (NUL is C0 80 there), backing up to a
+    # character's first byte; surrogatepass: lone surrogates come from invalid bytes
+    b = text.encode("utf-8", "surrogatepass").replace(b"\0", b"\xc0\x80")
     if len(b) <= _LIMIT:
         return text
-    cut = b[:_LIMIT].decode("utf-8", "ignore")
-    return cut + "..."
+    k = _LIMIT
+    while k > 0 and b[k] & 0xC0 == 0x80:
+        k -= 1
+    return b[:k].replace(b"\xc0\x80", b"\0").decode("utf-8", "surrogatepass") + "..."
 
 
 def log_error(e, text, line):
