@@ -1,4 +1,5 @@
-set path [file join [pwd] tmp_enc.txt]
+# in the temporary directory, not the script's (tcl_diff runs scripts with the source tree as cwd)
+close [file tempfile path rqs_io_encoding]
 set s "caf\u00e9 \u4e2d"
 foreach enc {utf-8 iso8859-1 ascii binary} {
     set f [open $path w]
