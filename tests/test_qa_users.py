@@ -302,8 +302,8 @@ def test_a_tcl_programmers_own_script_runs_as_under_tclsh(tmp_path, name):
     same_as_tclsh(tmp_path, name.lower() + ".tcl", globals()[name])
 
 
-@pytest.mark.xfail(strict=True, reason="B16: info frame of a call in a proc body from a file")
 def test_info_frame_in_a_proc_defined_in_a_file(tmp_path):
+    # B16: a proc defined in a file reports the file and its lines
     same_as_tclsh(tmp_path, "frame.tcl", """\
 proc where {} { set f [info frame -1]; dict unset f cmd; return $f }
 proc caller {} {
