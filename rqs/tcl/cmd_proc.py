@@ -284,6 +284,10 @@ def cmd_proc(interp, argv):
             raise TclError(f"can't create procedure \"{name}\": unknown namespace",
                            "TCL LOOKUP NAMESPACE " + head)
     proc = Proc(interp, tail, params, to_str(argv[3]), ns)
+    if interp.script_file:
+        import rqs.tcl.info_frame as info_frame     # (it imports this module)
+        # where the body is in its file, for info frame (B16)
+        proc.site = info_frame.definition_site(interp, proc.body)
     target = ns.qualify(tail)
     interp.add_command(target, proc.call, proc=proc)
     return ""
