@@ -189,3 +189,23 @@ def test_unreadable_paths(tmp_path):
         read_nifti(tmp_path / 'missing.nii')
     with pytest.raises(FileAccessError, match=r'is a directory'):
         read_nifti(tmp_path)
+
+
+@pytest.mark.parametrize('nans, message', [(None, 'every sample is NaN or infinite'),
+                                           (5, '5 of 60 samples are NaN or infinite')])
+def test_nan_samples_refused_as_bytes_and_kept_as_floats(tmp_path, nans, message):
+    # A byte has no NaN: the scan was quietly made all zeros (QA note); now an error, while a
+    # float volume keeps exactly the NaN samples nibabel reads (design note 7: outside)
+    from rqs.objects.volume import Volume
+
+    data = np.full((3, 4, 5), np.nan, np.float32)
+    if nans is not None:
+        data = RNG.random((3, 4, 5)).astype(np.float32)
+        data.flat[RNG.choice(data.size, nans, replace=False)] = np.nan
+    path = _save(tmp_path / 'nan.nii', data, np.eye(4))
+    with pytest.raises(FileFormatError, match=f'nan.nii: {message}: a byte volume cannot hold'):
+        Volume.read(path, 'byte')
+    floats = Volume.read(path, 'float')
+    expected = np.asarray(nib.load(path).dataobj).transpose(2, 1, 0)
+    np.testing.assert_array_equal(np.isnan(floats.data), np.isnan(expected))
+    np.testing.assert_array_equal(floats.data[~np.isnan(expected)], expected[~np.isnan(expected)])

@@ -25,7 +25,7 @@ import os
 
 import numpy as np
 
-from rqs.errors import InputError, ParameterError
+from rqs.errors import FileFormatError, InputError, ParameterError
 from rqs.objects.base import RQSObject, number_text, points_text
 from rqs.objects.memory import available_memory  # noqa: F401  (also imported from here)
 from rqs.progress import report
@@ -67,8 +67,14 @@ def quantize(values, vmin=None, vmax=None, downward=False):
     Clamped to 0..255, as uint8; min and max default to those of `values`; a
     constant field maps to 0 (255 downward).  Returns (bytes, scale), scale
     the values of bytes 0 and 255: (min, max), or (max, min) downward.
+    A byte has no NaN or infinity: such values are an InputError (they made
+    min and max NaN, and every byte 0).
     """
     values = np.asarray(values, dtype=np.float64)
+    bad = non_finite(values)
+    if bad:
+        raise InputError(f"{bad} of {values.size} values are NaN or infinite: a byte volume "
+                         f"cannot hold them (make a float volume, which keeps NaN as outside)")
     if vmin is None:
         vmin = float(values.min()) if values.size else 0.0
     if vmax is None:
@@ -86,6 +92,12 @@ def quantize(values, vmin=None, vmax=None, downward=False):
     np.clip(q, 0, LEVELS, out=q)
     scale = (float(vmax), float(vmin)) if downward else (float(vmin), float(vmax))
     return q.astype(np.uint8), scale
+
+
+def non_finite(values):
+    """How many of `values` are NaN or infinite (0 for integers, without a pass)."""
+    values = np.asarray(values)
+    return 0 if values.dtype.kind in "biu" else int(values.size - np.count_nonzero(np.isfinite(values)))
 
 
 QUANTIZE = ("down", "up")  # design note 6's default, and Sec. 2.2 as printed
@@ -242,6 +254,12 @@ class Volume(RQSObject):
         """A volume from a reader's VolumeData (see `read`)."""
         data, scale = volume_data.data, None
         if dtype == "byte" and data.dtype != np.uint8:
+            bad = non_finite(data)
+            if bad:     # a byte has no NaN: refused, not quietly made bytes (design note 6)
+                what = "every sample is" if bad == data.size else f"{bad} of {data.size} samples are"
+                raise FileFormatError(volume_data.path, f"{what} NaN or infinite: a byte volume "
+                                      f"cannot hold them; read it as a float volume, which "
+                                      f"keeps NaN (outside every band)")
             data, scale = quantize(data)
         vol = cls.from_array(data, volume_data.spacing, volume_data.origin, dtype=dtype, bad=bad,
                              scale=scale)
