@@ -27,7 +27,7 @@ import rqs.tcl.expr as E
 from rqs.tcl.errors import TclError
 from rqs.tcl.execute import BREAK, CONTINUE, RETURN, Sig, command_exception, log_error, \
     signal_exception
-from rqs.tcl.parser import Context, VarRef, Word, parse_script
+from rqs.tcl.parser import Context, Script, VarRef, Word, parse_script
 from rqs.tcl.values import to_list, to_str
 
 DIRECT = 2      # `in_proc` value for direct evaluation (a file's top level)
@@ -167,25 +167,27 @@ class Compiler:
         return r[0]
 
     # -- scripts --------------------------------------------------------
-    def compile_script(self, src, base, in_proc, tail=False):
+    def compile_script(self, src, base, in_proc, tail=False, script=None, ctx=None):
         """Runner for src whose first line is line base+1 of its unit.
 
         With tail (a proc body), a final plain `return VALUE` just yields
-        VALUE: the same result without a return signal."""
+        VALUE: the same result without a return signal.  `script` and `ctx`
+        are src already parsed (a command substitution's) and its context."""
         # compiling makes many long-lived objects and no garbage: keep the
         # cyclic collector from rescanning them all again and again
         if not gc.isenabled():
-            return self._compile_script(src, base, in_proc, tail)
+            return self._compile_script(src, base, in_proc, tail, script, ctx)
         gc.disable()
         try:
-            return self._compile_script(src, base, in_proc, tail)
+            return self._compile_script(src, base, in_proc, tail, script, ctx)
         finally:
             gc.enable()
 
-    def _compile_script(self, src, base, in_proc, tail):
-        script = parse_script(src)
+    def _compile_script(self, src, base, in_proc, tail, script, ctx):
+        if script is None:
+            script = parse_script(src, in_proc == DIRECT)
+            ctx = Context(src, base, in_proc)
         cmds, texts, lines = [], [], []
-        ctx = Context(src, base, in_proc)
         last = len(script.commands) - 1 if tail and script.error is None else -1
         for k, cmd in enumerate(script.commands):
             line = base + cmd.line
@@ -289,11 +291,16 @@ class Compiler:
         if type(p) is VarRef:
             return self.var_getter(p, ctx)
         # command substitution, part of the same unit
-        line0 = ctx.line_of(p.pos) - 1
-        script = parse_script(p.script)
+        if p.commands is not None:
+            # parsed with the enclosing source: its positions and lines are ctx's
+            script, sub_ctx, line0 = Script(p.commands), ctx, ctx.base
+        else:
+            line0 = ctx.line_of(p.pos) - 1
+            script = parse_script(p.script)
+            sub_ctx = Context(p.script, line0, ctx.in_proc)
         if len(script.commands) == 1 and script.error is None and ctx.in_proc != DIRECT:
             cmd = script.commands[0]
-            c0 = self.compile_command(cmd, Context(p.script, line0, ctx.in_proc))
+            c0 = self.compile_command(cmd, sub_ctx)
             t0, l0 = cmd.text, line0 + cmd.line
             interp = self.interp
 
@@ -313,12 +320,29 @@ class Compiler:
             if inline_expr is not None:
                 return self._cmdsub_expr(cmdsub1, inline_expr, t0, l0)
             return cmdsub1
-        runner = self.compile_script(p.script, line0, ctx.in_proc)
+        runner = self.compile_script(p.script, line0, ctx.in_proc, script=script, ctx=sub_ctx)
+        interp = self.interp
+        if ctx.in_proc == DIRECT:
+            # evaluated directly, [script] is a nested evaluation, as in
+            # tclsh (Tcl_EvalEx), and counts toward the nesting limit
+            def cmdsub_direct(f):
+                interp.depth += 1
+                try:
+                    if interp.depth > interp.max_nesting:
+                        raise TclError("too many nested evaluations (infinite loop?)",
+                                       "TCL LIMIT STACK")
+                    r = runner(f)
+                finally:
+                    interp.depth -= 1
+                if r.__class__ is Sig:
+                    raise signal_exception(interp, r)
+                return r
+            return cmdsub_direct
 
         def cmdsub(f):
             r = runner(f)
             if r.__class__ is Sig:
-                raise signal_exception(self.interp, r)
+                raise signal_exception(interp, r)
             return r
         return cmdsub
 

@@ -62,13 +62,19 @@ class VarRef:
 
 
 class CmdSub:
-    """[script]: the script's source text and its offset in the parsed source."""
+    """[script]: the script's source text and its offset in the parsed source.
 
-    __slots__ = ("script", "pos")
+    `commands` are its commands as the parser found them (positions and
+    lines those of the enclosing source), or None where the text was not
+    parsed (expressions): the compiler parses `script` then.  Keeping them
+    is what makes deep brackets parse in linear time."""
 
-    def __init__(self, script, pos):
+    __slots__ = ("script", "pos", "commands")
+
+    def __init__(self, script, pos, commands=None):
         self.script = script
         self.pos = pos
+        self.commands = commands
 
     def __repr__(self):
         return f"CmdSub({self.script!r})"
@@ -146,10 +152,11 @@ def _comment_hint(s, i):
 
 
 class _Parser:
-    def __init__(self, src):
+    def __init__(self, src, direct=False):
         self.s = src
         self.n = len(src)
         self.depth = 0          # command substitutions open at this point
+        self.direct = direct    # evaluated directly: deep brackets are nested evaluations
 
     # -- scripts ---------------------------------------------------------
     def script(self, i, nested):
@@ -166,8 +173,9 @@ class _Parser:
             if nested and s[i] == "]":
                 return cmds, i
             start = i
+            line = self.line_at(start)     # before the words: positions only grow
             words, i = self._command_words(i, nested)
-            cmds.append(Command(words, s[start:i], 0))
+            cmds.append(Command(words, s[start:i], line, start))
 
     def _skip_to_command(self, i):
         """Index after the blanks, separators and comments before a command."""
@@ -333,8 +341,8 @@ class _Parser:
                 buf.append("$")
                 return j
         else:
-            j = self._bracket(i)
-            part = CmdSub(s[i + 1:j], i + 1)
+            cmds, j = self._bracket_commands(i)
+            part = CmdSub(s[i + 1:j], i + 1, cmds)
             j += 1
         if buf:
             parts.append("".join(buf))
@@ -344,20 +352,26 @@ class _Parser:
 
     def _bracket(self, i):
         """Index of the ']' closing the command substitution at s[i] == '['."""
+        return self._bracket_commands(i)[1]
+
+    def _bracket_commands(self, i):
+        """The commands of the command substitution at s[i] == '[' and the
+        index of its closing ']'."""
         self.depth += 1
         try:
             if self.depth > MAX_BRACKETS:
-                e = ParseError("too many nested compilations (infinite loop?)", i)
+                what = "evaluations" if self.direct else "compilations"
+                e = ParseError(f"too many nested {what} (infinite loop?)", i)
                 e.errorcode = "TCL LIMIT STACK"
                 raise e
-            _, j = self.script(i + 1, True)
+            cmds, j = self.script(i + 1, True)
         except ParseError as e:
             if e.message == "missing close-bracket" and e.pos >= self.n:
                 e.pos = i
             raise
         finally:
             self.depth -= 1
-        return j
+        return cmds, j
 
     def _var(self, i):
         """$... at s[i].  Returns (VarRef, index after) or (None, i+1) for a lone $."""
@@ -417,10 +431,11 @@ class _Parser:
         return parts, i
 
 
-def parse_script(src):
+def parse_script(src, direct=False):
     """Parse a whole script.  Never raises: a syntax error is kept in
-    Script.error with the commands before it."""
-    p = _Parser(src)
+    Script.error with the commands before it.  (direct: to be evaluated
+    directly, as a file's top level.)"""
+    p = _Parser(src, direct)
     cmds = []
     i = 0
     s, n = src, len(src)
@@ -446,8 +461,9 @@ def _script_one(self, i):
     i = self._skip_to_command(i)
     if i >= self.n:
         return None, i
+    line = self.line_at(i)      # before the words, whose brackets count lines too
     words, j = self._command_words(i, False)
-    return Command(words, self.s[i:j], self.line_at(i), i), j
+    return Command(words, self.s[i:j], line, i), j
 
 
 def _line_at(self, pos):
