@@ -470,7 +470,8 @@ def _parse_scan_format(fmt, num_vars):
                 if position == 0 or (num_vars and position > num_vars):
                     raise _scan_index_error(True)
                 index = position - 1
-                xpg_size = max(xpg_size, position)
+                if not num_vars:
+                    xpg_size = max(xpg_size, position)   # %9999$ is legal without vars
             else:
                 if got_xpg:
                     raise _mixed_error()
@@ -533,7 +534,8 @@ def _parse_scan_format(fmt, num_vars):
 
 
 _PARTIAL_INT = _re.compile(r"[+-]?(?:0[xXbBoO]?)?")
-_PARTIAL_FLOAT = (_re.compile(r"[+-]?[0-9]*\.?[0-9]*(?:[eE][+-]?[0-9]*)?"),
+# (a number that failed has no digits: an exponent cannot follow)
+_PARTIAL_FLOAT = (_re.compile(r"[+-]?\.?"),
                   _re.compile(r"[+-]?(?i:i(?:n(?:f(?:i(?:n(?:i(?:t(?:y)?)?)?)?)?)?)?)"))
 
 
@@ -602,11 +604,12 @@ def _scan_format_cached(fmt, num_vars):
 
 
 def tcl_scan(string, fmt, num_vars):
-    """Scan `string` under `fmt`; return (values by index, conversions done).
+    """Scan `string` under `fmt`; return (values by index, count).
 
     `values` has one slot per result variable (None where nothing was
-    assigned); the conversion count is -1 when the input ran out before the
-    first conversion, as tclsh reports.
+    assigned); the count is that of the values assigned, or -1 when the
+    input ran out before the first conversion (suppressed ones included),
+    as tclsh reports.
     """
     specs, total = _scan_format_cached(fmt, num_vars)
     results = [None] * total
@@ -682,8 +685,8 @@ def tcl_scan(string, fmt, num_vars):
             results[index] = value
         conversions += 1
     if underflow and conversions == 0:
-        conversions = -1
-    return results, conversions
+        return results, -1
+    return results, sum(v is not None for v in results)
 
 
 def cmd_scan(interp, argv):
@@ -696,9 +699,15 @@ def cmd_scan(interp, argv):
     # Scanned numbers stay Python int/float values: their string forms are
     # what tclsh shows (format_double for doubles).
     if names:
+        failed = None
         for name, value in zip(names, results):
             if value is not None:
-                interp.set_value(values.to_str(name), value)
+                try:
+                    interp.set_value(values.to_str(name), value)
+                except TclError as e:
+                    failed = failed or e        # every variable is set; the first error
+        if failed is not None:
+            raise failed
         return conversions
     if conversions == -1:
         return ""
