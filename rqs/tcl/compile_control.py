@@ -163,6 +163,7 @@ def compile_if(compiler, words, ctx, generic):
                         log_error(e, bt, bl)
                     raise
             return ""
+        if1_single.if_parts = (c0, bc, bt, bl)      # for a loop to call (_for_counted)
         return if1_single
     if len(conds) == 1:
         c0, b0 = conds[0], bodies[0]
@@ -255,12 +256,13 @@ def compile_for(compiler, words, ctx, generic):
 
     bsingle = getattr(body, "single", None)
     ssingle = getattr(step, "single", None)
+    if ssingle is not None:
+        counted = _counted_loop(words[2].literal, ssingle[0])
+        if counted is not None:
+            return _for_counted(compiler, generic, start, cond, body, ssingle, counted)
     if bsingle is not None and ssingle is not None:     # fast path: see compile_if
         bc, bt, bl = bsingle
         sc, st_, sl = ssingle
-        counted = _counted_loop(words[2].literal, sc)
-        if counted is not None:
-            return _for_counted(compiler, generic, start, cond, bsingle, ssingle, counted)
 
         def for_single(f):
             if EPOCH[0] != ep:
@@ -327,14 +329,19 @@ def _counted_loop(cond_text, step):
     return m.group(1), int(m.group(2)), inc[0], inc[1]
 
 
-def _for_counted(compiler, generic, start, cond, bsingle, ssingle, counted):
+def _for_counted(compiler, generic, start, cond, body, ssingle, counted):
     """A counted `for` loop (most loops are) with its condition and step
     done here on plain integer variables, saving two calls per round; any
     other case (a string, an unset or traced variable, a redefined
-    command) goes through the compiled condition and step as usual."""
+    command) goes through the compiled condition and step as usual.  A body
+    of one command is called directly (see compile_if), and a body that is
+    one `if COND CMD` has its condition and command called from here."""
     cname, limit, sname, amount = counted
-    bc, bt, bl = bsingle
+    bsingle = getattr(body, "single", None)
+    bc, bt, bl = bsingle if bsingle is not None else (body, None, None)
     sc, st_, sl = ssingle
+    if_parts = getattr(bc, "if_parts", None)
+    ic, ib, ibt, ibl = if_parts if if_parts is not None else (None,) * 4
     interp = compiler.interp
     EPOCH = compiler.epoch
     ep = EPOCH[0]
@@ -355,9 +362,19 @@ def _for_counted(compiler, generic, start, cond, bsingle, ssingle, counted):
             elif not cond(f):
                 break
             try:
-                r = bc(f)
+                if ic is None or EPOCH[0] != ep:
+                    r = bc(f)
+                elif ic(f):         # the body's `if`, inline (as if1_single)
+                    try:
+                        r = ib(f)
+                    except TclError as e:
+                        if not e.logged:
+                            log_error(e, ibt, ibl)
+                        raise
+                else:
+                    r = ""
             except TclError as e:
-                if not e.logged:
+                if bt is not None and not e.logged:
                     log_error(e, bt, bl)
                 raise
             except TclControl as e:

@@ -11,7 +11,8 @@ was compiled against: `namespace ensemble configure` swaps it
 
 import sys
 
-from rqs.tcl.cmd_string import string_map
+from rqs.tcl.cmd_string import apply_map_plan, map_plan
+from rqs.tcl.compile_vars import str_getter
 from rqs.tcl.values import TclDict, parse_int, to_str
 
 _getrefcount = sys.getrefcount
@@ -42,7 +43,9 @@ def compile_dict(compiler, words, ctx, generic):
     if cmd is None:
         return None
     func = cmd.func
-    kg = compiler.word_getter(words[3], ctx)
+    kw = words[3]
+    kg = compiler.word_getter(kw, ctx) if kw.literal is not None else \
+        str_getter(compiler, kw.parts, ctx)
     interp = compiler.interp
     EPOCH = compiler.epoch
     ep = EPOCH[0]
@@ -51,8 +54,6 @@ def compile_dict(compiler, words, ctx, generic):
         if EPOCH[0] != ep or cmd.func is not func:
             return generic(f)
         key = kg(f)
-        if key.__class__ is not str:
-            key = to_str(key)
         c = f.vars.get(name)
         if c is not None:
             v = c.value
@@ -96,7 +97,7 @@ def compile_string(compiler, words, ctx, generic):
         mapping = words[2].literal
         g = compiler.word_getter(words[3], ctx)
         try:
-            string_map(mapping, "")     # a bad map is the normal call's error
+            plan = map_plan(mapping, False)     # a bad map is the normal call's error
         except Exception:
             return None
 
@@ -104,6 +105,6 @@ def compile_string(compiler, words, ctx, generic):
             if EPOCH[0] != ep or cmd.func is not func:
                 return generic(f)
             s = g(f)
-            return string_map(mapping, s if s.__class__ is str else to_str(s))
+            return apply_map_plan(plan, s if s.__class__ is str else to_str(s))
         return string_map_literal
     return None

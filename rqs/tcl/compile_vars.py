@@ -11,10 +11,42 @@ back to.
 import sys
 
 from rqs.tcl.cmd_var import cmd_append, cmd_lappend, incr_value
+from rqs.tcl.errors import TclError
+from rqs.tcl.execute import log_error
 from rqs.tcl.values import TclList, parse_int, to_str
 
 
 _getrefcount = sys.getrefcount
+
+
+def str_getter(compiler, parts, ctx):
+    """Closure frame -> str for the parts of an array index or a dict key;
+    a lone [expr {...}] calls its compiled expression directly (two calls
+    less than through the command substitution and to_str)."""
+    if len(parts) == 1 and type(parts[0]) is not str:
+        g = compiler.part_getter(parts[0], ctx)
+        expr_parts = getattr(g, "expr_parts", None)
+        if expr_parts is not None:
+            e, t0, l0 = expr_parts
+            EPOCH = compiler.epoch
+            ep = EPOCH[0]
+
+            def str_expr(f):
+                if EPOCH[0] != ep:
+                    v = g(f)        # `expr` redefined: the substitution as compiled
+                else:
+                    try:
+                        v = e(f)
+                    except TclError as err:
+                        if not err.logged:
+                            log_error(err, t0, l0)
+                        raise
+                if v.__class__ is int:
+                    return str(v)
+                return v if v.__class__ is str else to_str(v)
+            return str_expr
+        return lambda f: to_str(g(f))
+    return compiler.index_getter(parts, ctx)
 
 
 def _var_target(compiler, w, ctx):
@@ -38,7 +70,7 @@ def _var_target(compiler, w, ctx):
             and "::" not in parts[0] and len(parts[0]) > 1:
         mid = parts[1:-1]
         if all(type(p) is not str or ("(" not in p and ")" not in p) for p in mid):
-            ig = compiler.index_getter(mid, ctx)
+            ig = str_getter(compiler, mid, ctx)
             return ("elem", parts[0][:-1], ig)
     return None
 

@@ -11,6 +11,7 @@ import operator
 import rqs.tcl.mathfunc as mathfunc
 from rqs.tcl.arith import BINOPS, UNOPS, _domain, result_value, shimmer, truth
 from rqs.tcl.errors import TclError
+from rqs.tcl.expr_gen import fusable, generate
 from rqs.tcl.expr_parse import parse_expr, parsing_context
 from rqs.tcl.parser import Context, Word
 
@@ -236,6 +237,8 @@ class _ExprCompiler:
         if k in ("bin", "un", "?") and id(node) in self.survey.const:
             # constant subexpressions are folded, as Tcl's compiler does
             return _folded(self.comp_op(node), node, self.inline, self.survey)
+        if k in ("bin", "un") and fusable(node, self.survey) >= 2:
+            return generate(self, node, False)      # one function for the tree
         return self.comp_op(node)
 
     def comp_op(self, node):
@@ -431,6 +434,8 @@ class _ExprCompiler:
     def cond(self, node):
         """Closure frame -> bool."""
         k = node[0]
+        if k in ("bin", "un") and fusable(node, self.survey) >= 2:
+            return generate(self, node, True)
         if k == "bin":
             op = node[1]
             if op == "&&":
