@@ -334,7 +334,7 @@ def _cmd_map(interp, argv):
 _map_plans = {}
 
 
-def _map_plan(mapping, nocase):
+def map_plan(mapping, nocase):
     """(kind, data) for a mapping list: 'none', ('replace', key, value) or a
     compiled alternation with its replacement function.  Cached by the
     mapping's string, since scripts reuse one literal map many times."""
@@ -351,6 +351,13 @@ def _map_plan(mapping, nocase):
         plan = ("none",)
     elif len(pairs) == 1 and not nocase:
         plan = ("replace", pairs[0][0], pairs[0][1])
+    elif not nocase and all(len(k) == 1 for k, _ in pairs):
+        # one-character keys: each character is replaced on its own, the
+        # first pair for a key winning, which is what str.translate does
+        table = {}
+        for k, v in pairs:
+            table.setdefault(ord(k), v)
+        plan = ("translate", table)
     else:
         # A regex alternation tries keys left to right, which is Tcl's order.
         alternation = "|".join(re.escape(k) for k, _ in pairs)
@@ -379,10 +386,17 @@ def _map_plan(mapping, nocase):
 def string_map(mapping, s, nocase=False):
     """`string map`: at each position the first key (in list order) that
     matches is replaced; empty keys are ignored.  `mapping` is a list value."""
-    plan = _map_plan(mapping, nocase)
+    return apply_map_plan(map_plan(mapping, nocase), s)
+
+
+def apply_map_plan(plan, s):
+    """`string map` of s by a plan of map_plan (the inline `string map`
+    of a literal map keeps its plan: rqs.tcl.compile_ensemble)."""
     kind = plan[0]
     if kind == "none" or not s:
         return s
+    if kind == "translate":
+        return s.translate(plan[1])
     if kind == "replace":
         return s.replace(plan[1], plan[2])
     return plan[1].sub(plan[2], s)
