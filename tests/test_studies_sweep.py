@@ -89,3 +89,18 @@ def test_plot_writes_the_figure_files(interp):
 def test_errors_say_what_is_wrong(interp, script, message):
     with pytest.raises(TclError, match=message):
         interp.eval(script)
+
+
+@pytest.mark.parametrize("reference, command", [
+    ("sphere -radius -1", "fsphere -radius -1"),
+    ("torus -tube -1", "ftorus -tube -1"),
+    ("marschner-lobb -alpha -2", "fmarschnerlobb -alpha -2"),
+    ("cylinder -world {1 1 1} {0 0 0}", "fcylinder -world {1 1 1} {0 0 0}")])
+def test_a_bad_reference_is_refused_before_any_work(interp, tmp_path, reference, command):
+    # QA 2026-12-17: it ran and reported "failed 1"; now the function command's own words
+    with pytest.raises(TclError) as own:
+        interp.eval(command)
+    with pytest.raises(TclError) as err:
+        interp.eval(f"sweep run {{{tmp_path / 'x'}}} -grid 8 -reference {{{{{reference}}}}}")
+    assert str(err.value) == str(own.value)
+    assert list(tmp_path.iterdir()) == []

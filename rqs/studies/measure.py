@@ -74,6 +74,15 @@ def _function_class(name):
     return getattr(functions, FUNCTIONS[name])
 
 
+def _function(params):
+    """The point's reference function (Sec. 6.2's box unless it names a world); its
+    parameters are checked as the function commands check them."""
+    cls = _function_class(params["reference"])
+    options = {key: params[key] for key in cls.defaults if key in params}
+    options.setdefault("world", CHAPTER6_WORLD)
+    return cls(**options)
+
+
 def _positive_int(value, what):
     if isinstance(value, bool) or not isinstance(value, (int, float)) or value != int(value) \
             or value < 2:
@@ -119,6 +128,8 @@ def check_point(params):
     if unknown:
         raise InputError(f"unknown parameter {', '.join(sorted(unknown))} (reference {name} "
                          f"takes {', '.join(sorted(options)) or 'no options'})")
+    if name != "file":
+        _function(params)   # its values, with the function command's words (radius -1, ...)
     if ("grid" in params) == ("resample" in params):
         raise InputError("a point needs grid (nodes per axis) or resample, one of them")
     if "grid" in params:
@@ -168,10 +179,7 @@ def make_reference(params):
         data = np.pad(data, pad, constant_values=data.min())
         origin = np.asarray(read.origin) - pad * np.asarray(read.spacing)
         return Volume.from_array(data, spacing=read.spacing, origin=origin)
-    cls = _function_class(params["reference"])
-    options = {key: params[key] for key in cls.defaults if key in params}
-    options.setdefault("world", CHAPTER6_WORLD)
-    function = cls(**options)
+    function = _function(params)
     if "dense" in params:
         n = params["dense"]
         return Volume.from_function(function, (n, n, n), "float")
