@@ -30,6 +30,17 @@ submatches may differ), but patterns without back-references, lookahead or word
 constraints are matched by RE2 in linear time first (regex_engine: `(a*)*b` on
 a long run of a's answers at once instead of backtracking for ever); the rest
 run under a time limit that becomes a Tcl error.
+
+That limit is a SIGALRM timer, so it holds in the main thread only, and no
+deadline check in the matcher loop can replace it: the loop is Python's `re`,
+in C, which looks only for signals (CPython runs their handlers in the main
+thread alone) and holds the GIL throughout, so no other thread can stop it
+either.  In another thread (the coroutine design without greenlets, a program
+embedding the interpreter) RE2's patterns are unaffected, but a back-reference
+or lookahead pattern that backtracks exponentially runs to its end.  Doing
+better takes a matcher of our own or a second engine with a timeout (the
+`regex` package's timeout=), whose syntax differs from re's in corners this
+translator relies on.
 """
 
 import re
