@@ -15,13 +15,13 @@ The definition commands are in rqs.tcl.oo_define, introspection in
 rqs.tcl.oo_info; this module installs the `::oo` namespace.
 """
 
-from rqs.tcl.cmd_proc import Proc, _parse_params, proc_signal
+from rqs.tcl.cmd_proc import Proc, _parse_params, run_body
 from rqs.tcl.cmdargs import get_index, wrong_args
 from rqs.tcl.compile import Unit
 from rqs.tcl.errors import TclControl, TclError
 from rqs.tcl.errorstack import note_call
 from rqs.tcl.execute import RETURN, Sig
-from rqs.tcl.state import Command, Frame, Namespace, Var
+from rqs.tcl.state import Command, Frame, Namespace, Var, new_var
 from rqs.tcl.values import concat, make_list, to_str
 
 # chain-building flags (tclOOCall.c's)
@@ -387,7 +387,8 @@ def get_context(obj, name, public):
         if filters and ctx is not None and not ctx.unknown:
             m, is_filter, _ = ctx.chain[0]
             if m.kind == "method" and not is_filter:
-                (obj.fast if public else obj.fast_my)[name] = (ctx, m)
+                declared = m.declarer.c_variables if m.on_class else m.declarer.variables
+                (obj.fast if public else obj.fast_my)[name] = (ctx, m, declared)
     return ctx
 
 
@@ -471,79 +472,81 @@ def method_usage(proc, argv, skip):
     return " ".join(parts)
 
 
-def _trace_line(ctx, m):
-    d = m.declarer
-    kind = "class" if m.on_class else "object"
+def _method_where(frame):
+    """An error trace's line for a method body: `(class "C" method "m"`."""
+    ctx, index = frame.oo
+    m = ctx.chain[index][0]
+    d = m.declarer.name()
     if ctx.special == "<constructor>":
-        return f'\n    (class "{d.name()}" constructor line '
+        return f'(class "{d}" constructor'
     if ctx.special == "<destructor>":
-        return f'\n    (class "{d.name()}" destructor line '
-    return f'\n    ({kind} "{d.name()}" method "{m.name}" line '
+        return f'(class "{d}" destructor'
+    return f'({"class" if m.on_class else "object"} "{d}" method "{m.name}"'
 
 
-def run_body_method(interp, ctx, index, m, argv, skip):
-    """A method with a Tcl body: Proc.call's protocol in a MethodFrame."""
+_new = object.__new__
+
+
+def run_body_method(interp, ctx, index, m, argv, skip, declared=None):
+    """A method with a Tcl body: its arguments bound in a MethodFrame, the
+    variables its declarer declares (`declared`, looked up when None)
+    linked there, then run as a proc body (rqs.tcl.cmd_proc.run_body)."""
     proc = m.proc
     caller = interp.frame
     names = proc.simple_names
     n = len(argv) - skip
     if names is not None and n == len(names):
-        if n == 0:
+        if n == 1:
+            vars_ = {names[0]: new_var(argv[skip])}
+        elif n == 0:
             vars_ = {}
-        elif n == 1:
-            vars_ = {names[0]: Var(argv[skip])}
         else:
-            vars_ = {nm: Var(v) for nm, v in zip(names, argv[skip:])}
+            vars_ = {nm: new_var(v) for nm, v in zip(names, argv[skip:])}
     else:
         if n < proc.nreq or (n > len(proc.fixed) and not proc.has_args):
             raise wrong_args(method_usage(proc, argv, skip))
         vars_ = proc.bind([None] + list(argv[skip:]))
-    obj = ctx.obj
-    frame = MethodFrame(vars_, obj.ns, caller.level + 1, caller, True, argv, proc)
+    ns = ctx.obj.ns
+    # built as state.new_frame builds a Frame (no class call), with the context
+    frame = _new(MethodFrame)
+    frame.vars = vars_
+    frame.ns = ns
+    frame.level = caller.level + 1
+    frame.up = caller
+    frame.is_proc = True
+    frame.argv = argv
+    frame.proc = proc
+    frame.lam = None
+    frame.links = False
     frame.oo = (ctx, index)
-    declared = m.declarer.c_variables if m.on_class else m.declarer.variables
-    if declared:
-        nsvars = obj.ns.vars
-        for name in declared:
-            if name not in vars_:
-                cell = nsvars.get(name)
-                if cell is None:
-                    cell = nsvars[name] = Var()
-                    cell.ns = obj.ns
-                vars_[name] = cell
-                cell.links += 1
-                frame.links = True
-    code = proc.code
-    compiler = interp.compiler
-    if code is None or code.epoch != compiler.epoch[0]:
-        code = proc.code = Unit(compiler.compile_script(proc.body, 0, True, tail=True),
-                                compiler.epoch[0])
-    depth = interp.depth = interp.depth + 1
-    if depth > interp.max_nesting:
-        interp.depth -= 1
-        raise TclError("too many nested evaluations (infinite loop?)", "TCL LIMIT STACK")
-    interp.frame = frame
+    if declared is None:
+        declared = m.declarer.c_variables if m.on_class else m.declarer.variables
+    if not declared:
+        return run_body(interp, proc, frame, argv, _method_where)
+    # the declared variables are linked as `variable` links a name, and
+    # unlinked here rather than by Frame.drop_links (which would cost a
+    # third of the call), unless the body linked more names itself
+    nsvars = ns.vars
+    for name in declared:
+        if name not in vars_:
+            cell = nsvars.get(name)
+            if cell is None:
+                cell = nsvars[name] = Var()
+                cell.ns = ns
+            vars_[name] = cell
+            cell.links += 1
     try:
-        r = code.run(frame)
-    except TclError as e:
-        e.errorinfo += _trace_line(ctx, m) + f"{e.line})"
-        e.logged = False
-        note_call(e, argv)              # its error stack (rqs.tcl.errorstack)
-        raise
-    except TclControl as e:
-        r = interp.control_signal(e)
+        return run_body(interp, proc, frame, argv, _method_where)
     finally:
-        interp.frame = caller
-        interp.depth -= 1
-        if frame.links:
-            frame.drop_links()
-    if r.__class__ is Sig:
-        if r is RETURN:
-            ret = interp.ret
-            if ret[1] == 0 and ret[2] == 1:
-                return ret[0]
-        return proc_signal(interp, r, argv)
-    return r
+        if not frame.links:
+            for name in declared:
+                cell = vars_.get(name)
+                # (a parameter of that name is a local: ns None, not linked)
+                if cell is not None and cell.ns is not None:
+                    cell.links -= 1
+                    if cell.links <= 0 and cell.value is None and cell.arr is None \
+                            and not cell.traced and nsvars.get(name) is cell:
+                        del nsvars[name]        # undefined and unlinked: gone, as in Tcl
 
 
 def run_forward(interp, ctx, m, argv, skip):
@@ -680,7 +683,7 @@ def _object_command(obj):
         if obj.chain_epoch == oo.epoch:
             fast = obj.fast.get(name)
             if fast is not None:
-                return run_body_method(interp, fast[0], 0, fast[1], argv, 2)
+                return run_body_method(interp, fast[0], 0, fast[1], argv, 2, fast[2])
         return call_method(interp, obj, name, argv, 2, True)
     objcmd.oo_object = obj
     return objcmd
@@ -698,7 +701,7 @@ def _my_command(obj):
         if obj.chain_epoch == oo.epoch:
             fast = obj.fast_my.get(name)
             if fast is not None:
-                return run_body_method(interp, fast[0], 0, fast[1], argv, 2)
+                return run_body_method(interp, fast[0], 0, fast[1], argv, 2, fast[2])
         return call_method(interp, obj, name, argv, 2, False)
     my.oo_object = None
     return my
