@@ -357,7 +357,12 @@ def map_plan(mapping, nocase):
         table = {}
         for k, v in pairs:
             table.setdefault(ord(k), v)
-        plan = ("translate", table)
+        if len(table) <= 8 and not any(chr(k) in v for k in table for v in table.values()):
+            # no replacement holds a key: replacing key by key is the same,
+            # and str.replace is several times faster than translate
+            plan = ("replaces", tuple((chr(k), v) for k, v in table.items()))
+        else:
+            plan = ("translate", table)
     else:
         # A regex alternation tries keys left to right, which is Tcl's order.
         alternation = "|".join(re.escape(k) for k, _ in pairs)
@@ -394,6 +399,10 @@ def apply_map_plan(plan, s):
     of a literal map keeps its plan: rqs.tcl.compile_ensemble)."""
     kind = plan[0]
     if kind == "none" or not s:
+        return s
+    if kind == "replaces":
+        for k, v in plan[1]:
+            s = s.replace(k, v)
         return s
     if kind == "translate":
         return s.translate(plan[1])

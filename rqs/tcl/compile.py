@@ -280,6 +280,14 @@ class Compiler:
         if len(parts) == 1:
             return self.part_getter(parts[0], ctx)
         getters = [self.part_getter(p, ctx) for p in parts]
+        if len(parts) == 2 and type(parts[0]) is str:
+            # "text$var", the commonest concatenation, without the list
+            text, g1 = parts[0], getters[1]
+
+            def concat_text(f):
+                v = g1(f)
+                return text + (v if v.__class__ is str else to_str(v))
+            return concat_text
 
         def concat(f):
             return "".join([to_str(g(f)) for g in getters])
