@@ -332,7 +332,17 @@ class Interp:
 
     def unknown(self, argv):
         """No command argv[0]: call the namespace's `namespace unknown`
-        handler, else `::unknown` if the user defined one."""
+        handler, else `::unknown` if the user defined one.  As in tclsh the
+        command not found is a nesting level of its own, below the handler's."""
+        self.depth += 1
+        try:
+            if self.depth > self.max_nesting:
+                raise TclError("too many nested evaluations (infinite loop?)", "TCL LIMIT STACK")
+            return self._unknown(argv)
+        finally:
+            self.depth -= 1
+
+    def _unknown(self, argv):
         handler = getattr(self.frame.ns, "unknown", None) or \
             getattr(self.global_ns, "unknown", None)
         name = to_str(argv[0])
@@ -344,7 +354,7 @@ class Interp:
                            join_list(["TCL", "LOOKUP", "COMMAND", name]))
         cmd = self.lookup_command("::unknown")
         if cmd is not None:
-            return self.invoke(cmd, ["unknown"] + list(argv))
+            return self.invoke(cmd, ["::unknown"] + list(argv))    # as tclsh names it
         raise TclError(f'invalid command name "{name}"',
                        join_list(["TCL", "LOOKUP", "COMMAND", name]))
 
@@ -410,7 +420,9 @@ class Interp:
         if self.depth > self.max_nesting:
             self.depth -= 1
             self.frame = old
-            raise TclError("too many nested evaluations (infinite loop?)", "TCL LIMIT STACK")
+            e = TclError("too many nested evaluations (infinite loop?)", "TCL LIMIT STACK")
+            e.at_entry = True       # raised before the script ran: no line of it
+            raise e
         try:
             return unit(frame)
         finally:
@@ -423,7 +435,9 @@ class Interp:
         try:
             return self.eval_unit(script, frame, direct)
         except TclError as e:
-            if context is not None:
+            if getattr(e, "at_entry", False):
+                e.at_entry = False  # the command that called eval_in is where it failed
+            elif context is not None:
                 e.errorinfo += f"\n    ({context} line {e.line})"
             e.logged = False
             raise
