@@ -22,6 +22,7 @@ import sys
 import weakref
 
 from rqs.tcl.errors import TclError
+from rqs.tcl.values import join_list
 
 _ASSOC_KEY = "rqs.tcl.channels"
 
@@ -95,7 +96,8 @@ def python_encoding(name):
     """The Python codec for a Tcl encoding name; raises 'unknown encoding'."""
     codec = _ENCODINGS.get(name)
     if codec is None:
-        raise TclError(f'unknown encoding "{name}"', f"TCL LOOKUP ENCODING {name}")
+        raise TclError(f'unknown encoding "{name}"',
+                       join_list(["TCL", "LOOKUP", "ENCODING", name]))
     return codec
 
 
@@ -529,7 +531,7 @@ class ChannelTable:
         chan = self.channels.get(name)
         if chan is None:
             raise TclError(f'can not find channel named "{name}"',
-                           f"TCL LOOKUP CHANNEL {name}")
+                           join_list(["TCL", "LOOKUP", "CHANNEL", name]))
         return chan
 
     def new_name(self):

@@ -20,8 +20,8 @@ import re
 import time as _time
 
 from rqs.tcl.errors import TclError, TclBreak, TclContinue
-from rqs.tcl.values import (format_double, make_list, parse_int, to_bool, to_c_int, to_int,
-                             to_str)
+from rqs.tcl.values import (format_double, join_list, make_list, parse_int, to_bool, to_c_int,
+                             to_int, to_str)
 from rqs.tcl.cmd_interp import background_error
 from rqs.tcl.cmdargs import get_index, make_ensemble, wrong_args
 
@@ -664,7 +664,7 @@ def cmd_update(interp, argv):
         word = to_str(argv[1])
         if not word or not "idletasks".startswith(word):
             raise TclError(f'bad option "{word}": must be idletasks',
-                           f"TCL LOOKUP INDEX option {word}")
+                           join_list(["TCL", "LOOKUP", "INDEX", "option", word]))
     run_after_events(interp)
     return None
 
@@ -724,7 +724,7 @@ def cmd_after(interp, argv):
     hits = [o for o in options if o.startswith(word)] if word else []
     if word not in options and len(hits) != 1:
         raise TclError(f'bad argument "{word}": must be cancel, idle, info, or an integer',
-                       f"TCL LOOKUP INDEX argument {word}")
+                       join_list(["TCL", "LOOKUP", "INDEX", "argument", word]))
     word = word if word in options else hits[0]
     if word == "cancel":
         if len(argv) < 3:
@@ -748,7 +748,8 @@ def cmd_after(interp, argv):
         raise wrong_args("after info ?id?")
     name = to_str(argv[2])
     if name not in q.events:
-        raise TclError(f'event "{name}" doesn\'t exist', f"TCL LOOKUP EVENT {name}")
+        raise TclError(f'event "{name}" doesn\'t exist',
+                       join_list(["TCL", "LOOKUP", "EVENT", name]))
     kind, _, script = q.events[name]
     return make_list([script, kind])
 

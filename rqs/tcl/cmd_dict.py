@@ -11,7 +11,8 @@ from rqs.tcl.cmdargs import get_index, make_ensemble, wrong_args
 from rqs.tcl.errors import TclError
 from rqs.tcl.execute import CONTINUE, Sig, loop_exit
 from rqs.tcl.strmatch import string_match
-from rqs.tcl.values import (TclDict, to_str, to_list, make_dict, make_list, to_int, to_bool)
+from rqs.tcl.values import (TclDict, to_str, to_list, make_dict, make_list, join_list, to_int,
+                            to_bool)
 from rqs.tcl.values import to_dict as _values_to_dict
 
 
@@ -32,7 +33,8 @@ def to_dict(value):
 
 
 def _not_known(key):
-    return TclError(f'key "{key}" not known in dictionary', f"TCL LOOKUP DICT {key}")
+    return TclError(f'key "{key}" not known in dictionary',
+                    join_list(["TCL", "LOOKUP", "DICT", key]))
 
 
 def _get_path(value, keys):
@@ -109,7 +111,8 @@ def _eval_body(interp, body, tail):
 def _two_vars(value, what):
     names = [to_str(x) for x in to_list(value)]
     if len(names) != 2:
-        raise TclError("must have exactly two variable names", f"TCL SYNTAX dict {what}")
+        raise TclError("must have exactly two variable names",
+                       join_list(["TCL", "SYNTAX", "dict", what]))
     return names
 
 

@@ -15,7 +15,7 @@ from rqs.tcl.oo_info import info_class, info_object
 from rqs.tcl.parser import is_complete
 from rqs.tcl.state import ElemVar
 from rqs.tcl.strmatch import string_match
-from rqs.tcl.values import make_list, parse_int, to_list, to_str
+from rqs.tcl.values import join_list, make_list, parse_int, to_list, to_str
 
 
 def _glob_filter(names, pattern):
@@ -31,7 +31,8 @@ def _defined_vars(d):
 def _get_proc(interp, name):
     cmd = interp.lookup_command(name)
     if cmd is None or cmd.proc is None:
-        raise TclError(f'"{name}" isn\'t a procedure', "TCL LOOKUP PROCEDURE " + name)
+        raise TclError(f'"{name}" isn\'t a procedure',
+                       join_list(["TCL", "LOOKUP", "PROCEDURE", name]))
     return cmd.proc
 
 
@@ -58,7 +59,7 @@ def _info_default(interp, a):
             interp.write_var(interp.frame, var, "" if d is None else d)
             return 0 if d is None else 1
     raise TclError(f'procedure "{pname}" doesn\'t have an argument "{arg}"',
-                   "TCL LOOKUP ARGUMENT " + arg)
+                   join_list(["TCL", "LOOKUP", "ARGUMENT", arg]))
 
 
 def _info_commands(interp, a, procs_only=False):
@@ -167,11 +168,11 @@ def _info_level(interp, a):
         raise wrong_args("info level ?number?")
     s = to_str(a[0])
     n = parse_int(s)
-    if n is None:
-        raise TclError(f'expected integer but got "{s}"', "TCL VALUE NUMBER")
+    if n is None:       # (TclGetIntFromObj's other code, as tclsh's info level)
+        raise TclError(f'expected integer but got "{s}"', "TCL VALUE INTEGER")
     target = n if n > 0 else f.level + n
     if target <= 0 or target > f.level:
-        raise TclError(f'bad level "{s}"', "TCL LOOKUP LEVEL " + s)
+        raise TclError(f'bad level "{s}"', join_list(["TCL", "LOOKUP", "LEVEL", s]))
     fr = f
     while fr.level > target:
         fr = fr.up
@@ -204,7 +205,8 @@ def _info_errorstack(interp, a):
     if a and to_list(a[0]):
         # only this interpreter is reachable from here (its own path is {})
         name = to_str(a[0])
-        raise TclError(f'could not find interpreter "{name}"', f"TCL LOOKUP INTERP {name}")
+        raise TclError(f'could not find interpreter "{name}"',
+                       join_list(["TCL", "LOOKUP", "INTERP", name]))
     return errorstack.current(interp)
 
 

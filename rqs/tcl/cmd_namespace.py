@@ -195,7 +195,7 @@ def _ns_import(interp, a):
         src = interp.find_namespace(head, cur)
         if src is None:
             raise TclError(f'unknown namespace in import pattern "{pat}"',
-                           "TCL LOOKUP NAMESPACE " + pat)
+                           join_list(["TCL", "LOOKUP", "NAMESPACE", pat]))
         if src is cur:
             raise TclError('import pattern "%s" tries to import from namespace "%s" into itself'
                            % (pat, src.tail()), "TCL IMPORT SELF")
@@ -253,7 +253,7 @@ def _ns_forget(interp, a):
         src = interp.find_namespace(head, cur)
         if src is None:
             raise TclError(f'unknown namespace in namespace forget pattern "{pat}"',
-                           "TCL LOOKUP NAMESPACE " + pat)
+                           join_list(["TCL", "LOOKUP", "NAMESPACE", pat]))
         # what was imported (under any name now) from, or originally defined
         # as, the matching commands of src
         for c in list(cur.commands.values()):

@@ -18,7 +18,7 @@ from rqs.tcl.errors import TclBreak, TclContinue, TclError, TclReturn
 from rqs.tcl.execute import BREAK, CONTINUE, RETURN, Sig
 import rqs.tcl.compile_vars as compile_vars
 import rqs.tcl.trace as vtrace
-from rqs.tcl.values import make_list, to_list, to_str
+from rqs.tcl.values import join_list, make_list, to_list, to_str
 
 def _closures(func, *names):
     """The code objects of the closures `names` made inside `func`."""
@@ -125,7 +125,8 @@ class CommandTraces:
         if self.cmd.deleted:
             # an enter trace deleted it: Tcl looks the command up again
             name = to_str(argv[0])
-            raise TclError(f'invalid command name "{name}"', f"TCL LOOKUP COMMAND {name}")
+            raise TclError(f'invalid command name "{name}"',
+                           join_list(["TCL", "LOOKUP", "COMMAND", name]))
         if steps:
             r, code, result, exc = _stepping(interp, steps, lambda: _call(orig, interp, argv))
         else:
@@ -241,7 +242,7 @@ def _step_traces(interp, st, traces, words):
 def _command(interp, name):
     cmd = interp.lookup_command(name)
     if cmd is None:
-        raise TclError(f'unknown command "{name}"', f"TCL LOOKUP COMMAND {name}")
+        raise TclError(f'unknown command "{name}"', join_list(["TCL", "LOOKUP", "COMMAND", name]))
     return cmd
 
 

@@ -503,7 +503,7 @@ def _search(interp, argv, what):
     c = _array_cell(interp, name)
     if c is None or c.arr is None:
         raise _not_array(name)
-    code = "TCL LOOKUP ARRAYSEARCH " + sid
+    code = join_list(["TCL", "LOOKUP", "ARRAYSEARCH", sid])
     parts = sid.split("-", 2)
     if len(parts) != 3 or parts[0] != "s" or not parts[1].isdigit():
         raise TclError(f'illegal search identifier "{sid}"', code)

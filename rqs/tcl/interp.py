@@ -235,7 +235,7 @@ class Interp:
         if cmd is None:
             what = "delete" if new == "" else "rename"
             raise TclError(f"can't {what} \"{old}\": command doesn't exist",
-                           f"TCL LOOKUP COMMAND {old}")
+                           join_list(["TCL", "LOOKUP", "COMMAND", old]))
         if new == "":
             self.delete_command(cmd)
             return
@@ -558,7 +558,7 @@ class Interp:
                 if i2 is not None:
                     return self.read_var(frame, n2, i2)
                 raise TclError(f'can\'t read "{name}": no such variable',
-                               f"TCL LOOKUP VARNAME {name}")
+                               join_list(["TCL", "LOOKUP", "VARNAME", name]))
             if c.arr is not None:
                 raise TclError(f'can\'t read "{name}": variable is array',
                                "TCL READ VARNAME")
@@ -566,11 +566,11 @@ class Interp:
         c = self.find_var(frame, name, False)
         if c is None or not c.defined():
             raise TclError(f'can\'t read "{name}({index})": no such variable',
-                           f"TCL LOOKUP VARNAME {name}")
+                           join_list(["TCL", "LOOKUP", "VARNAME", name]))
         arr = c.arr
         if arr is None:
             raise TclError(f'can\'t read "{name}({index})": variable isn\'t array',
-                           f"TCL LOOKUP VARNAME {name}")
+                           join_list(["TCL", "LOOKUP", "VARNAME", name]))
         v = arr.get(index)
         if v is None:
             raise TclError(f'can\'t read "{name}({index})": no such element in array',
@@ -614,7 +614,7 @@ class Interp:
                 return
             full = name if index is None else f"{name}({index})"
             raise TclError(f'can\'t unset "{full}": no such variable',
-                           f"TCL LOOKUP VARNAME {name}")
+                           join_list(["TCL", "LOOKUP", "VARNAME", name]))
         if index is None:
             c.value = None
             c.arr = None
@@ -633,12 +633,12 @@ class Interp:
             if nocomplain:
                 return
             raise TclError(f'can\'t unset "{name}({index})": variable isn\'t array',
-                           f"TCL LOOKUP VARNAME {name}")
+                           join_list(["TCL", "LOOKUP", "VARNAME", name]))
         if index not in c.arr:
             if nocomplain:
                 return
             raise TclError(f'can\'t unset "{name}({index})": no such element in array',
-                           f"TCL LOOKUP ELEMENT {name} {index}")
+                           join_list(["TCL", "LOOKUP", "ELEMENT", index]))
         del c.arr[index]
 
     def var_exists_in(self, frame, name):
@@ -743,9 +743,9 @@ class Interp:
                     raise ValueError
                 target = cur.level - n
         except ValueError:
-            raise TclError(f'bad level "{s}"', "TCL LOOKUP LEVEL " + s)
+            raise TclError(f'bad level "{s}"', join_list(["TCL", "LOOKUP", "LEVEL", s]))
         if target < 0 or target > cur.level:
-            raise TclError(f'bad level "{s}"', "TCL LOOKUP LEVEL " + s)
+            raise TclError(f'bad level "{s}"', join_list(["TCL", "LOOKUP", "LEVEL", s]))
         f = cur
         while f.level > target:
             f = f.up

@@ -155,7 +155,7 @@ def _alias_describe(source, token):
 def _alias_delete(source, token):
     alias = record(source).aliases.get(token)
     if alias is None:
-        raise TclError(f'alias "{token}" not found', f"TCL LOOKUP ALIAS {token}")
+        raise TclError(f'alias "{token}" not found', join_list(["TCL", "LOOKUP", "ALIAS", token]))
     alias.delete()
     return ""
 
@@ -188,7 +188,7 @@ def _target(interp, argv):
     alias = record(source).aliases.get(token)
     if alias is None:
         raise TclError(f'alias "{token}" in path "{path}" not found',
-                       f"TCL LOOKUP ALIAS {token}")
+                       join_list(["TCL", "LOOKUP", "ALIAS", token]))
     names = path_of(alias.target, interp)
     if names is None:
         raise TclError(f'target interpreter for alias "{token}" in path "{path}" is '

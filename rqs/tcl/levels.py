@@ -8,7 +8,7 @@ argument), and the level is then 1.
 """
 
 from rqs.tcl.errors import TclError
-from rqs.tcl.values import parse_int, to_str
+from rqs.tcl.values import join_list, parse_int, to_str
 
 
 def _int32(s):
@@ -48,4 +48,4 @@ def _walk(f, level):
 
 
 def _bad(s):
-    return TclError(f'bad level "{s}"', "TCL LOOKUP LEVEL " + s)
+    return TclError(f'bad level "{s}"', join_list(["TCL", "LOOKUP", "LEVEL", s]))
