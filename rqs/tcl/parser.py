@@ -22,6 +22,7 @@ from rqs.tcl.values import backslash_seq
 _SPACE = " \t\v\f\r"        # word separators (newline ends a command)
 # runs of characters with no special meaning inside a quoted / bare word
 _BRACE_RUN = re.compile(r'[^{}\\]+')
+_CLOSE_RUN = re.compile(r'\}+')
 _QUOTED_RUN = re.compile(r'[^$\[\\"]+')
 _BARE_RUN = re.compile(r'[^$\[\\ \t\v\f\r\n;]+')
 _BARE_RUN_NESTED = re.compile(r'[^$\[\\ \t\v\f\r\n;\]]+')
@@ -260,11 +261,31 @@ class _Parser:
 
     def _braced(self, i):
         """A {braced} word starting at s[i] == '{'.  Returns (text, index after)."""
-        s, n = self.s, self.n
+        s = self.s
         depth = 1
         j = i + 1
+        # fast path, a few string searches per run of close braces (a script
+        # nested 1,000 deep in braces, as `eval` builds them, is read in
+        # linear time); the loop below from the first backslash on
+        while True:
+            k = s.find("}", j)
+            if k < 0:
+                break
+            if s.find("\\", j, k) >= 0:
+                break
+            depth += s.count("{", j, k)
+            m = _CLOSE_RUN.match(s, k).end()
+            if m - k >= depth:
+                return s[i + 1:k + depth - 1], k + depth
+            depth -= m - k
+            j = m
+        return self._braced_slow(i, j, depth)
+
+    def _braced_slow(self, i, j, depth):
+        """_braced from j, with `depth` braces open."""
+        s, n = self.s, self.n
         out = None
-        seg = j
+        seg = i + 1
         while j < n:
             c = s[j]
             if c == "\\":

@@ -392,7 +392,35 @@ def quote_element(s, first=False):
     return _quote_complex(s, first)
 
 
+_CLOSE_RUN = re.compile(r"\}+")
+_BRACE_CALLERS = re.compile(r"[\[$; \f\n\r\t\v]")
+
+
+def _braces_balanced(s):
+    """Whether the braces of s (which has no backslash) nest: never more
+    closed than opened, all closed at the end.  String searches per run
+    of close braces, so that a script nested 1,000 deep in braces (as
+    `list eval $script` builds it) is quoted in linear time."""
+    depth = 0
+    j = 0
+    while True:
+        k = s.find("}", j)
+        if k < 0:
+            return depth + s.count("{", j) == 0
+        depth += s.count("{", j, k)
+        m = _CLOSE_RUN.match(s, k).end()
+        depth -= m - k
+        if depth < 0:
+            return False
+        j = m
+
+
 def _quote_complex(s, first):
+    if "\\" not in s:
+        prefer_escape = "]" in s or '"' in s
+        prefer_brace = _BRACE_CALLERS.search(s) is not None
+        return _quote_choice(s, first, not _braces_balanced(s), prefer_escape, prefer_brace,
+                             prefer_escape or prefer_brace)
     require_escape = False
     prefer_escape = False
     prefer_brace = False
@@ -428,6 +456,11 @@ def _quote_complex(s, first):
         i += 1
     if nesting != 0:
         require_escape = True
+    return _quote_choice(s, first, require_escape, prefer_escape, prefer_brace, forbid_none)
+
+
+def _quote_choice(s, first, require_escape, prefer_escape, prefer_brace, forbid_none):
+    """How TclConvertElement quotes s, from what TclScanElement found."""
     if require_escape:
         return _escape_element(s, first)
     if s[0] == "{" or s[0] == '"' or (s[0] == "#" and first):
