@@ -9,7 +9,9 @@ Tcl 8.6.13.
 """
 
 import rqs.tcl.oo as oo
+import rqs.tcl.oo_call as oo_call
 import rqs.tcl.oo_info as oo_info
+import rqs.tcl.oo_model as oo_model
 from rqs.tcl.cmdargs import prefix_matches, wrong_args
 from rqs.tcl.errors import TclError
 from rqs.tcl.state import Frame
@@ -53,7 +55,7 @@ def _table(interp):
 def define_script(interp, target, script, on_object, single_argv=None, head=None):
     """Run a definition script (or, with single_argv, one definition
     command, `head` the words that named it) for target."""
-    ooi = oo.get_oo(interp)
+    ooi = oo_model.get_oo(interp)
     nsname = "::oo::objdefine" if on_object else "::oo::define"
     ns = interp.find_namespace(nsname)
     caller = interp.frame
@@ -107,7 +109,7 @@ def cmd_unknown_definition(interp, argv):
 def cmd_define(interp, argv):
     if len(argv) < 3:
         raise wrong_args("oo::define className arg ?arg ...?")
-    cls = oo.get_class(interp, to_str(argv[1]))
+    cls = oo_model.get_class(interp, to_str(argv[1]))
     if len(argv) == 3:
         return define_script(interp, cls, to_str(argv[2]), False)
     return define_script(interp, cls, None, False, argv[2:], _head(argv))
@@ -116,7 +118,7 @@ def cmd_define(interp, argv):
 def cmd_objdefine(interp, argv):
     if len(argv) < 3:
         raise wrong_args("oo::objdefine objectName arg ?arg ...?")
-    obj = oo.get_object(interp, to_str(argv[1]))
+    obj = oo_model.get_object(interp, to_str(argv[1]))
     if len(argv) == 3:
         return define_script(interp, obj, to_str(argv[2]), True)
     return define_script(interp, obj, None, True, argv[2:], _head(argv))
@@ -141,7 +143,7 @@ def d_method(interp, argv):
         raise _wrong(interp, "method name args body")
     owner, table = _table(interp)
     name = to_str(argv[1])
-    table.put(name, oo.make_body_method(interp, name, argv[2], argv[3], owner, None,
+    table.put(name, oo_call.make_body_method(interp, name, argv[2], argv[3], owner, None,
                                         table is not owner.methods))
     return ""
 
@@ -151,7 +153,7 @@ def d_forward(interp, argv):
         raise _wrong(interp, "forward name cmdName ?arg ...?")
     owner, table = _table(interp)
     name = to_str(argv[1])
-    m = oo.Method(name, oo.is_public_name(name), "forward", owner, table is not owner.methods)
+    m = oo_model.Method(name, oo_model.is_public_name(name), "forward", owner, table is not owner.methods)
     m.prefix = list(argv[2:])
     table.put(name, m)
     return ""
@@ -164,7 +166,7 @@ def d_constructor(interp, argv):
     if to_str(argv[2]) == "":
         cls.ctor = None
     else:
-        cls.ctor = oo.make_body_method(interp, "<constructor>", argv[1], argv[2], cls, False)
+        cls.ctor = oo_call.make_body_method(interp, "<constructor>", argv[1], argv[2], cls, False)
     return ""
 
 
@@ -175,7 +177,7 @@ def d_destructor(interp, argv):
     if to_str(argv[1]) == "":
         cls.dtor = None
     else:
-        cls.dtor = oo.make_body_method(interp, "<destructor>", "", argv[1], cls, False)
+        cls.dtor = oo_call.make_body_method(interp, "<destructor>", "", argv[1], cls, False)
     return ""
 
 
@@ -188,7 +190,7 @@ def _set_export(interp, argv, public):
         name = to_str(a)
         m = table.get(name)
         if m is None:
-            table.put(name, oo.Method(name, public, None, owner, table is not owner.methods))
+            table.put(name, oo_model.Method(name, public, None, owner, table is not owner.methods))
         else:
             m.public = public
     return ""
@@ -250,14 +252,14 @@ def d_class(interp, argv):
     if len(argv) != 2:
         raise _wrong(interp, "class className")
     obj = f.target
-    cls = oo.get_class(interp, to_str(argv[1]))
+    cls = oo_model.get_class(interp, to_str(argv[1]))
     if cls is obj.cls:
         return ""
     if cls is obj:
         raise TclError("may not change classes into an instance of themselves",
                        "TCL OO MONKEY_BUSINESS")
-    if cls.derives_from(oo.get_oo(interp).cls):
-        oo.make_class(obj)          # Tcl 8.6.13 lets an object become a class
+    if cls.derives_from(oo_model.get_oo(interp).cls):
+        oo_model.make_class(obj)          # Tcl 8.6.13 lets an object become a class
     if obj in obj.cls.instances:
         obj.cls.instances.pop(obj, None)
     obj.cls = cls
@@ -294,7 +296,7 @@ def _slot(interp, argv, default, getter, setter):
 
 def d_superclass(interp, argv):
     cls = _target_class(interp, "superclass")
-    ooi = oo.get_oo(interp)
+    ooi = oo_model.get_oo(interp)
 
     def setter(names):
         if cls is ooi.object:
@@ -302,7 +304,7 @@ def d_superclass(interp, argv):
                            "TCL OO MONKEY_BUSINESS")
         supers = []
         for n in names:
-            s = oo.get_class(interp, n)
+            s = oo_model.get_class(interp, n)
             if s in supers:
                 raise TclError("class should only be a direct superclass once",
                                "TCL OO REPETITIOUS")
@@ -324,12 +326,12 @@ def d_superclass(interp, argv):
 
 
 def _mixin_setter(interp, owner, on_class):
-    ooi = oo.get_oo(interp)
+    ooi = oo_model.get_oo(interp)
 
     def setter(names):
         classes = []
         for n in names:
-            c = oo.get_class(interp, n)
+            c = oo_model.get_class(interp, n)
             if on_class and c.derives_from(owner):
                 raise TclError("may not mix a class into itself", "TCL OO SELF_MIXIN")
             if c not in classes:
@@ -370,7 +372,7 @@ def d_filter(interp, argv):
 
     def setter(names):
         setattr(t, attr, list(names))       # duplicates stay, as in tclsh
-        oo.get_oo(interp).changed()
+        oo_model.get_oo(interp).changed()
     return _slot(interp, argv, "-append", lambda: list(getattr(t, attr)), setter)
 
 
@@ -391,7 +393,7 @@ def d_variable(interp, argv):
             if n not in out:
                 out.append(n)
         setattr(t, attr, out)
-        oo.get_oo(interp).changed()
+        oo_model.get_oo(interp).changed()
     return _slot(interp, argv, "-append", lambda: list(getattr(t, attr)), setter)
 
 
@@ -412,7 +414,7 @@ def install(interp):
     """All of TclOO: the object system (rqs.tcl.oo), then the definition commands."""
     oo.install(interp)
     oo_info.install(interp)
-    oo.get_oo(interp).define = define_script
+    oo_model.get_oo(interp).define = define_script
     interp.add_command("::oo::define", cmd_define)
     interp.add_command("::oo::objdefine", cmd_objdefine)
     interp.add_command("::oo::UnknownDefinition", cmd_unknown_definition)

@@ -1,6 +1,7 @@
 """`info object` and `info class` (cf. tclOOInfo.c of Tcl 8.6)."""
 
-import rqs.tcl.oo as oo
+import rqs.tcl.oo_chain as oo_chain
+import rqs.tcl.oo_model as oo_model
 from rqs.tcl.cmdargs import get_index, make_ensemble, wrong_args
 from rqs.tcl.errors import TclError
 from rqs.tcl.strmatch import string_match
@@ -10,13 +11,13 @@ from rqs.tcl.values import make_list, to_str
 def _obj(interp, a, usage, n_min, n_max):
     if not (n_min <= len(a) <= n_max):
         raise wrong_args(usage)
-    return oo.get_object(interp, to_str(a[0]))
+    return oo_model.get_object(interp, to_str(a[0]))
 
 
 def _cls(interp, a, usage, n_min, n_max):
     if not (n_min <= len(a) <= n_max):
         raise wrong_args(usage)
-    return oo.get_class(interp, to_str(a[0]))
+    return oo_model.get_class(interp, to_str(a[0]))
 
 
 def _names(objs):
@@ -52,7 +53,7 @@ def _forward(m):
 
 
 def _methodtype(m):
-    return oo.method_type(m)
+    return oo_chain.method_type(m)
 
 
 def _list_methods(interp, a, usage, listing, all_names):
@@ -77,16 +78,16 @@ def _list_methods(interp, a, usage, listing, all_names):
 def io_class(interp, a):
     o = _obj(interp, a, "info object class objName ?className?", 1, 2)
     if len(a) == 2:
-        c = oo.get_class(interp, to_str(a[1]))
+        c = oo_model.get_class(interp, to_str(a[1]))
         return int(o.cls.derives_from(c))
     return o.cls.name()
 
 
 def io_methods(interp, a):
-    o = oo.get_object(interp, to_str(a[0])) if a else None
+    o = oo_model.get_object(interp, to_str(a[0])) if a else None
     return _list_methods(interp, a, "info object methods objName ?-option value ...?",
                          o.methods if o else None,
-                         lambda public: oo.method_names(o, public))
+                         lambda public: oo_chain.method_names(o, public))
 
 
 def io_mixins(interp, a):
@@ -128,10 +129,10 @@ def io_methodtype(interp, a):
 
 def io_call(interp, a):
     o = _obj(interp, a, "info object call objName methodName", 2, 2)
-    ctx = oo.build_chain(o, to_str(a[1]), oo.PUBLIC)
+    ctx = oo_chain.build_chain(o, to_str(a[1]), oo_chain.PUBLIC)
     if ctx is None:         # not even an `unknown` method
         raise TclError("cannot construct any call chain", "TCL OO NO_CHAIN")
-    return oo.render_chain(ctx)
+    return oo_chain.render_chain(ctx)
 
 
 _ISA = ["class", "metaclass", "mixin", "object", "typeof"]
@@ -141,7 +142,7 @@ def io_isa(interp, a):
     if len(a) < 2:
         raise wrong_args("info object isa category objName ?arg ...?")
     cat = get_index(to_str(a[0]), _ISA, "category")
-    o = oo.lookup_object(interp, to_str(a[1]))
+    o = oo_model.lookup_object(interp, to_str(a[1]))
     if cat == "object":
         if len(a) != 2:
             raise wrong_args("info object isa object objName")
@@ -154,12 +155,12 @@ def io_isa(interp, a):
         raise wrong_args(usage)
     if o is None:
         return 0
-    ooi = oo.get_oo(interp)
+    ooi = oo_model.get_oo(interp)
     if cat == "class":
         return int(o.is_class())
     if cat == "metaclass":
         return int(o.is_class() and o.derives_from(ooi.cls))
-    c = oo.lookup_object(interp, to_str(a[2]))
+    c = oo_model.lookup_object(interp, to_str(a[2]))
     if c is None or not c.is_class():
         return 0
     if cat == "mixin":
@@ -204,10 +205,10 @@ def ic_variables(interp, a):
 
 
 def ic_methods(interp, a):
-    c = oo.get_class(interp, to_str(a[0])) if a else None
+    c = oo_model.get_class(interp, to_str(a[0])) if a else None
     return _list_methods(interp, a, "info class methods className ?-option value ...?",
                          c.c_methods if c else None,
-                         lambda public: oo.class_method_names(c, public))
+                         lambda public: oo_chain.class_method_names(c, public))
 
 
 def ic_definition(interp, a):
@@ -241,11 +242,11 @@ def ic_destructor(interp, a):
 
 def ic_call(interp, a):
     c = _cls(interp, a, "info class call className methodName", 2, 2)
-    probe = oo.Object(c.oo, c, c.ns)        # a stereotypical instance
-    ctx = oo.build_chain(probe, to_str(a[1]), oo.PUBLIC)
+    probe = oo_model.Object(c.oo, c, c.ns)        # a stereotypical instance
+    ctx = oo_chain.build_chain(probe, to_str(a[1]), oo_chain.PUBLIC)
     if ctx is None:         # not even an `unknown` method
         raise TclError("cannot construct any call chain", "TCL OO NO_CHAIN")
-    return oo.render_chain(ctx)
+    return oo_chain.render_chain(ctx)
 
 
 _INFO_CLASS = {

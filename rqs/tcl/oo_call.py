@@ -1,0 +1,226 @@
+"""TclOO method invocation (cf. tclOOMethod.c of Tcl 8.6): an object's
+command and its `my`, running one entry of a call chain -- a Tcl body, a
+forward or a core method.
+
+A method body runs as a proc body (rqs.tcl.cmd_proc.run_body compiles and
+runs it; Proc binds its arguments) in a MethodFrame: a proc frame in the
+object's namespace that knows its call context, for `self`, `next` and
+`my` (rqs.tcl.oo_context).
+"""
+
+from rqs.tcl.cmd_proc import Proc, _parse_params, run_body
+from rqs.tcl.cmdargs import wrong_args
+from rqs.tcl.errors import TclError
+from rqs.tcl.oo_chain import get_context, method_names, unknown_chain
+from rqs.tcl.oo_model import Method, MethodFrame, is_public_name
+from rqs.tcl.state import Var, new_var
+from rqs.tcl.values import make_list, to_str
+
+
+def call_method(interp, obj, name, argv, skip, public):
+    """Call method `name` of obj; its arguments are argv[skip:]."""
+    ctx = get_context(obj, name, public)
+    if ctx is None:         # not even an `unknown` method (deleted by the user)
+        raise TclError(f'impossible to invoke method "{name}": no defined method or unknown '
+                       f'method', make_list(["TCL", "LOOKUP", "METHOD", name]))
+    if ctx.unknown:
+        skip -= 1
+    return invoke(interp, ctx, 0, argv, skip)
+
+
+def call_unknown(interp, obj, argv, public):
+    """The object command (or `my`) without a method name."""
+    ctx = unknown_chain(obj, public)
+    if ctx is None:
+        raise wrong_args(f"{to_str(argv[0])} method ?arg ...?")
+    return invoke(interp, ctx, 0, argv, 1)
+
+
+def invoke(interp, ctx, index, argv, skip):
+    """Run entry `index` of the chain (a filter sets the object's filter
+    state for its duration, as TclOOInvokeContext does)."""
+    m, is_filter, _ = ctx.chain[index]
+    obj = ctx.obj
+    was = obj.filtering
+    if was is is_filter:
+        return _run(interp, ctx, index, m, argv, skip)
+    obj.filtering = is_filter
+    try:
+        return _run(interp, ctx, index, m, argv, skip)
+    finally:
+        obj.filtering = was
+
+
+def _run(interp, ctx, index, m, argv, skip):
+    kind = m.kind
+    if kind == "method":
+        return run_body_method(interp, ctx, index, m, argv, skip)
+    if kind == "forward":
+        return run_forward(interp, ctx, m, argv, skip)
+    return m.func(interp, ctx, index, argv, skip)
+
+
+def call_usage(argv, skip):
+    """The words that called a method, as tclsh's wrong # args message shows
+    them (not quoted)."""
+    return " ".join(to_str(a) for a in argv[:skip])
+
+
+def method_usage(proc, argv, skip):
+    parts = [call_usage(argv, skip)]
+    for nm, d in proc.fixed:
+        parts.append(nm if d is None else f"?{nm}?")
+    if proc.has_args:
+        parts.append("?arg ...?")
+    return " ".join(parts)
+
+
+def _method_where(frame):
+    """An error trace's line for a method body: `(class "C" method "m"`."""
+    ctx, index = frame.oo
+    m = ctx.chain[index][0]
+    d = m.declarer.name()
+    if ctx.special == "<constructor>":
+        return f'(class "{d}" constructor'
+    if ctx.special == "<destructor>":
+        return f'(class "{d}" destructor'
+    return f'({"class" if m.on_class else "object"} "{d}" method "{m.name}"'
+
+
+_new = object.__new__
+
+
+def run_body_method(interp, ctx, index, m, argv, skip, declared=None):
+    """A method with a Tcl body: its arguments bound in a MethodFrame, the
+    variables its declarer declares (`declared`, looked up when None)
+    linked there, then run as a proc body (rqs.tcl.cmd_proc.run_body)."""
+    proc = m.proc
+    caller = interp.frame
+    names = proc.simple_names
+    n = len(argv) - skip
+    if names is not None and n == len(names):
+        if n == 1:
+            vars_ = {names[0]: new_var(argv[skip])}
+        elif n == 0:
+            vars_ = {}
+        else:
+            vars_ = {nm: new_var(v) for nm, v in zip(names, argv[skip:])}
+    else:
+        if n < proc.nreq or (n > len(proc.fixed) and not proc.has_args):
+            raise wrong_args(method_usage(proc, argv, skip))
+        vars_ = proc.bind([None] + list(argv[skip:]))
+    ns = ctx.obj.ns
+    # built as state.new_frame builds a Frame (no class call), with the context
+    frame = _new(MethodFrame)
+    frame.vars = vars_
+    frame.ns = ns
+    frame.level = caller.level + 1
+    frame.up = caller
+    frame.is_proc = True
+    frame.argv = argv
+    frame.proc = proc
+    frame.lam = None
+    frame.links = False
+    frame.oo = (ctx, index)
+    if declared is None:
+        declared = m.declarer.c_variables if m.on_class else m.declarer.variables
+    if not declared:
+        return run_body(interp, proc, frame, argv, _method_where)
+    # the declared variables are linked as `variable` links a name, and
+    # unlinked here rather than by Frame.drop_links (which would cost a
+    # third of the call), unless the body linked more names itself
+    nsvars = ns.vars
+    for name in declared:
+        if name not in vars_:
+            cell = nsvars.get(name)
+            if cell is None:
+                cell = nsvars[name] = Var()
+                cell.ns = ns
+            vars_[name] = cell
+            cell.links += 1
+    try:
+        return run_body(interp, proc, frame, argv, _method_where)
+    finally:
+        if not frame.links:
+            for name in declared:
+                cell = vars_.get(name)
+                # (a parameter of that name is a local: ns None, not linked)
+                if cell is not None and cell.ns is not None:
+                    cell.links -= 1
+                    if cell.links <= 0 and cell.value is None and cell.arr is None \
+                            and not cell.traced and nsvars.get(name) is cell:
+                        del nsvars[name]        # undefined and unlinked: gone, as in Tcl
+
+
+def run_forward(interp, ctx, m, argv, skip):
+    """A forwarded method: its prefix, resolved in the object's namespace."""
+    prefix = list(m.prefix)
+    cmdname = to_str(prefix[0])
+    cmd = interp.lookup_command(cmdname, ctx.obj.ns)
+    full = prefix + list(argv[skip:])
+    if cmd is None:
+        return interp.unknown(full)
+    return interp.invoke(cmd, full)
+
+
+def make_body_method(interp, name, params, body, declarer, public=None, on_class=True):
+    m = Method(name, is_public_name(name) if public is None else public, "method", declarer,
+               on_class)
+    m.params = to_str(params)
+    m.body = to_str(body)
+    m.proc = Proc(interp, name, _parse_params(params), m.body, declarer.ns)
+    return m
+
+
+def unknown_method_error(obj, name, public=True):
+    """Tcl's message: the methods a caller from outside (public) or inside could call."""
+    names = method_names(obj, public=public)
+    if not names:
+        return TclError(f'object "{obj.name()}" has no visible methods',
+                        f"TCL LOOKUP METHOD {name}")
+    return TclError(f'unknown method "{name}": must be {_or_list(names)}',
+                    make_list(["TCL", "LOOKUP", "METHOD", name]))
+
+
+def _or_list(names):
+    if len(names) == 1:
+        return names[0]
+    return ", ".join(names[:-1]) + " or " + names[-1]
+
+
+def object_command(obj):
+    oo = obj.oo
+
+    def objcmd(interp, argv):
+        if len(argv) < 2:
+            return call_unknown(interp, obj, argv, True)
+        name = argv[1]
+        if name.__class__ is not str:
+            name = to_str(name)
+        # the common case: a cached chain that starts with a body method
+        # (no filters: a filter would come first)
+        if obj.chain_epoch == oo.epoch:
+            fast = obj.fast.get(name)
+            if fast is not None:
+                return run_body_method(interp, fast[0], 0, fast[1], argv, 2, fast[2])
+        return call_method(interp, obj, name, argv, 2, True)
+    objcmd.oo_object = obj
+    return objcmd
+
+
+def my_command(obj):
+    oo = obj.oo
+
+    def my(interp, argv):
+        if len(argv) < 2:
+            return call_unknown(interp, obj, argv, False)
+        name = argv[1]
+        if name.__class__ is not str:
+            name = to_str(name)
+        if obj.chain_epoch == oo.epoch:
+            fast = obj.fast_my.get(name)
+            if fast is not None:
+                return run_body_method(interp, fast[0], 0, fast[1], argv, 2, fast[2])
+        return call_method(interp, obj, name, argv, 2, False)
+    my.oo_object = None
+    return my
