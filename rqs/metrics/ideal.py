@@ -124,27 +124,45 @@ def _identity(t):
     return t
 
 
+def _level(function, tau):
+    """(s², s) for the level set F = τ of a sphere, cylinder or torus, whose F is d² − r²
+    (d the distance to the centre, axis or tube's core circle; r the radius or tube):
+    s = √(r² + τ) is the level set's radius.  None where it is empty; InputError for
+    a torus whose tube then reaches its axis (a horn or spindle torus)."""
+    key = "tube" if function.name == "torus" else "radius"
+    s2 = function.params[key] ** 2 + tau
+    if s2 <= 0:
+        return None
+    s = math.sqrt(s2)
+    if function.name == "torus" and s >= function.params["radius"]:
+        raise InputError("the ideal isosurface of a torus whose tube radius reaches its axis "
+                         "(a horn or spindle torus) is not supported")
+    return s2, s
+
+
+def _half_chord(s2, c):
+    """z -> √(s² − (z − c)²): a circle's half-width at z (0 beyond it)."""
+    return lambda z: np.sqrt(np.maximum(s2 - (z - c) ** 2, 0.0))
+
+
+def _constant(s):
+    return lambda z: np.full_like(z, s)
+
+
 def _level_sheets(function, tau, box):
     """The profile sheets of F = τ for a function of revolution, or InputError."""
     name = function.name
     p = function.params
     c = function.center[2]
     z0, z1 = box[0, 2], box[1, 2]
+    if name in ("sphere", "cylinder", "torus") and _level(function, tau) is None:
+        return []
     if name == "sphere":
-        s2 = p["radius"] ** 2 + tau
-        if s2 <= 0:
-            return []
-        s = math.sqrt(s2)
-        return [Sheet(c - s, c + s,
-                      lambda z: np.sqrt(np.maximum(s2 - (z - c) ** 2, 0.0)),
-                      lambda z: np.full_like(z, s), _identity, turning=(c,))]
+        s2, s = _level(function, tau)
+        return [Sheet(c - s, c + s, _half_chord(s2, c), _constant(s), _identity, turning=(c,))]
     if name == "cylinder":
-        s2 = p["radius"] ** 2 + tau
-        if s2 <= 0:
-            return []
-        s = math.sqrt(s2)
-        return [Sheet(z0, z1, lambda z: np.full_like(z, s),
-                      lambda z: np.full_like(z, s), _identity)]
+        s = _level(function, tau)[1]
+        return [Sheet(z0, z1, _constant(s), _constant(s), _identity)]
     if name == "hyperboloid":
         k2 = (p["radius"] / p["height"]) ** 2
 
@@ -162,13 +180,7 @@ def _level_sheets(function, tau, box):
                 Sheet(c + w0, z1, rho, weight, _identity)]
     if name == "torus":
         big = p["radius"]
-        s2 = p["tube"] ** 2 + tau
-        if s2 <= 0:
-            return []
-        s = math.sqrt(s2)
-        if s >= big:
-            raise InputError("ideal surface of a torus whose tube radius reaches its axis "
-                             "(a horn or spindle torus) is not supported")
+        s = _level(function, tau)[1]
 
         def t_of_z(z):
             return np.arcsin(np.clip((z - c) / s, -1.0, 1.0))
@@ -195,34 +207,20 @@ def _level_sections(function, tau, box):
     p = function.params
     c = function.center[2]
     z0, z1 = box[0, 2], box[1, 2]
+    if name in ("sphere", "cylinder", "torus") and _level(function, tau) is None:
+        return None
     if name == "sphere":
-        s2 = p["radius"] ** 2 + tau
-        if s2 <= 0:
-            return None
-        s = math.sqrt(s2)
-        return (c - s, c + s), [(1.0, lambda z: np.sqrt(np.maximum(s2 - (z - c) ** 2, 0.0)))], (c,)
+        s2, s = _level(function, tau)
+        return (c - s, c + s), [(1.0, _half_chord(s2, c))], (c,)
     if name == "cylinder":
-        s2 = p["radius"] ** 2 + tau
-        if s2 <= 0:
-            return None
-        s = math.sqrt(s2)
-        return (z0, z1), [(1.0, lambda z: np.full_like(z, s))], ()
+        return (z0, z1), [(1.0, _constant(_level(function, tau)[1]))], ()
     if name == "hyperboloid":
         k2 = (p["radius"] / p["height"]) ** 2
         return (z0, z1), [(1.0, lambda z: np.sqrt(np.maximum(tau + k2 * (z - c) ** 2, 0.0)))], (c,)
     if name == "torus":
         big = p["radius"]
-        s2 = p["tube"] ** 2 + tau
-        if s2 <= 0:
-            return None
-        s = math.sqrt(s2)
-        if s >= big:
-            raise InputError("ideal volume of a torus whose tube radius reaches its axis "
-                             "(a horn or spindle torus) is not supported")
-
-        def half(z):
-            return np.sqrt(np.maximum(s2 - (z - c) ** 2, 0.0))
-
+        s2, s = _level(function, tau)
+        half = _half_chord(s2, c)
         return ((c - s, c + s),
                 [(1.0, lambda z: big + half(z)), (-1.0, lambda z: big - half(z))], (c,))
     _level_sheets(function, tau, box)  # raises the "not supported" error
@@ -297,31 +295,25 @@ def _rect(function, box):
 
 def _closed_form(function, tau, box):
     """(area, volume of {F ≤ τ}) when F = τ lies wholly inside the box, else None."""
-    p = function.params
     lo, hi = box
     centre = function.center
     name = function.name
+    level = _level(function, tau) if name in ("sphere", "cylinder", "torus") else None
+    if level is None:
+        return None
+    s2, s = level
     if name == "sphere":
-        s2 = p["radius"] ** 2 + tau
-        if s2 > 0:
-            s = math.sqrt(s2)
-            if np.all(centre - s >= lo) and np.all(centre + s <= hi):
-                return 4.0 * math.pi * s2, 4.0 / 3.0 * math.pi * s2 * s
+        if np.all(centre - s >= lo) and np.all(centre + s <= hi):
+            return 4.0 * math.pi * s2, 4.0 / 3.0 * math.pi * s2 * s
     elif name == "cylinder":
-        s2 = p["radius"] ** 2 + tau
-        if s2 > 0:
-            s = math.sqrt(s2)
-            if np.all(centre[:2] - s >= lo[:2]) and np.all(centre[:2] + s <= hi[:2]):
-                h = hi[2] - lo[2]
-                return 2.0 * math.pi * s * h, math.pi * s2 * h
-    elif name == "torus":
-        s2 = p["tube"] ** 2 + tau
-        big = p["radius"]
-        if 0 < s2 and math.sqrt(s2) < big:
-            s = math.sqrt(s2)
-            reach = np.array([big + s, big + s, s])
-            if np.all(centre - reach >= lo) and np.all(centre + reach <= hi):
-                return 4.0 * math.pi ** 2 * big * s, 2.0 * math.pi ** 2 * big * s2
+        if np.all(centre[:2] - s >= lo[:2]) and np.all(centre[:2] + s <= hi[:2]):
+            h = hi[2] - lo[2]
+            return 2.0 * math.pi * s * h, math.pi * s2 * h
+    else:
+        big = function.params["radius"]
+        reach = np.array([big + s, big + s, s])
+        if np.all(centre - reach >= lo) and np.all(centre + reach <= hi):
+            return 4.0 * math.pi ** 2 * big * s, 2.0 * math.pi ** 2 * big * s2
     return None
 
 
