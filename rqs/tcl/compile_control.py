@@ -346,6 +346,8 @@ def _for_counted(compiler, generic, start, cond, body, ssingle, counted):
     EPOCH = compiler.epoch
     ep = EPOCH[0]
 
+    same = cname == sname      # `for {...} {$i < N} {incr i}`: the step's value is tested
+
     def for_counted(f):
         if EPOCH[0] != ep:
             return generic(f)
@@ -353,14 +355,14 @@ def _for_counted(compiler, generic, start, cond, body, ssingle, counted):
         if r.__class__ is Sig:
             return r
         d = f.vars
+        c = d.get(cname)
+        v = c.value if c is not None and c.__class__ is Var else None
+        if v.__class__ is int:
+            if not v < limit:
+                return ""
+        elif not cond(f):
+            return ""
         while True:
-            c = d.get(cname)
-            v = c.value if c is not None and c.__class__ is Var else None
-            if v.__class__ is int:
-                if not v < limit:
-                    break
-            elif not cond(f):
-                break
             try:
                 if ic is None or EPOCH[0] != ep:
                     r = bc(f)
@@ -383,21 +385,36 @@ def _for_counted(compiler, generic, start, cond, body, ssingle, counted):
                 return loop_exit(r)
             r = None
             c = d.get(sname)
+            v = None
             if c is not None and c.__class__ is Var and EPOCH[0] == ep:
                 v = c.value
                 if v.__class__ is int:
-                    c.value = v + amount
-                    continue
-            try:
-                r = sc(f)
-            except TclError as e:
-                if not e.logged:
-                    log_error(e, st_, sl)
-                raise
-            if r.__class__ is Sig:
-                return step_exit(r)
-            r = None
-        return ""
+                    v += amount
+                    c.value = v
+                    if same:
+                        # the condition reads the cell just written
+                        if v < limit:
+                            continue
+                        return ""
+                else:
+                    v = None
+            if v is None:
+                try:
+                    r = sc(f)
+                except TclError as e:
+                    if not e.logged:
+                        log_error(e, st_, sl)
+                    raise
+                if r.__class__ is Sig:
+                    return step_exit(r)
+                r = None
+            c = d.get(cname)
+            v = c.value if c is not None and c.__class__ is Var else None
+            if v.__class__ is int:
+                if not v < limit:
+                    return ""
+            elif not cond(f):
+                return ""
     return for_counted
 
 
