@@ -84,6 +84,8 @@ def grid_arrays(data, spacing, origin, slices=False):
     (dx, dy, dz) three positive numbers, origin (x0, y0, z0) three finite ones."""
     import numpy as np
 
+    from rqs.objects.arguments import triple
+
     data = np.asarray(data)
     if data.ndim == 2 and slices:
         data = data[np.newaxis]
@@ -91,23 +93,11 @@ def grid_arrays(data, spacing, origin, slices=False):
         raise InputError(f"expected a 3-d array data[z, y, x], got shape {data.shape}")
     if data.dtype.kind not in "biuf":
         raise InputError(f"the samples must be numbers, not {data.dtype} values")
-    spacing = _triple("spacing", spacing)
+    spacing = triple(spacing, "the spacing")
     if ((spacing < 0) | ((spacing == 0) & (np.array(data.shape[::-1]) > 1))).any():
         raise InputError(f"the spacing must be positive (x, y, z) on every axis with more "
                          f"than one node, not {tuple(spacing.tolist())}")
-    return data, spacing, _triple("origin", origin)
-
-
-def _triple(name, values):
-    import numpy as np
-
-    try:
-        triple = np.asarray(values, dtype=np.float64)
-    except (TypeError, ValueError):
-        triple = None
-    if triple is None or triple.shape != (3,) or not np.isfinite(triple).all():
-        raise InputError(f"the {name} must be three finite numbers (x, y, z), not {values!r}")
-    return triple
+    return data, spacing, triple(origin, "the origin")
 
 
 def is_array(volume):

@@ -31,6 +31,7 @@ import math
 import numpy as np
 
 from rqs.errors import InputError
+from rqs.objects.arguments import triple
 from rqs.objects.base import RQSObject, number_text, points_text
 
 DEFAULT_WORLD = ((-1.0, -1.0, -1.0), (1.0, 1.0, 1.0))
@@ -190,13 +191,7 @@ def _number(value, what):
 
 def _triple(value, what):
     """Three finite coordinates (x, y, z) as floats."""
-    try:
-        p = np.asarray(value, dtype=np.float64).reshape(-1)
-    except (TypeError, ValueError):
-        p = np.empty(0)
-    if p.shape != (3,) or not np.all(np.isfinite(p)):
-        raise InputError(f"{what} must be three finite numbers x, y, z, not {value!r}")
-    return tuple(float(c) for c in p)
+    return tuple(float(c) for c in triple(value, what))
 
 
 class Sphere(Function):

@@ -26,6 +26,7 @@ import os
 import numpy as np
 
 from rqs.errors import FileFormatError, InputError, ParameterError
+from rqs.objects.arguments import triple
 from rqs.objects.base import RQSObject, number_text, points_text
 from rqs.objects.memory import available_memory  # noqa: F401  (also imported from here)
 from rqs.progress import report
@@ -559,14 +560,9 @@ def _shape3(shape):
 
 def _world_of(shape, spacing, origin, axes):
     """The x, y, z world box (2, 3) of nodes with this spacing and origin (array-axis order)."""
-    def triple(value, default, what):
-        v = np.full(3, default) if value is None else np.asarray(value, dtype=np.float64).reshape(-1)
-        if v.shape != (3,) or not np.all(np.isfinite(v)):
-            raise InputError(f"{what} must be three finite numbers in array-axis order "
-                             f"({', '.join(axes)}), not {value!r}")
-        return v
-    step = triple(spacing, 1.0, "spacing")
-    start = triple(origin, 0.0, "origin")
+    order = f"array-axis order {', '.join(axes)}"
+    step = np.ones(3) if spacing is None else triple(spacing, "spacing", order)
+    start = np.zeros(3) if origin is None else triple(origin, "origin", order)
     if np.any(step <= 0):
         raise InputError(f"spacing must be positive on every axis, not {tuple(step.tolist())}")
     counts = np.array(shape, dtype=np.float64)

@@ -20,6 +20,7 @@ import os
 import numpy as np
 
 from rqs.errors import FileFormatError, InputError
+from rqs.objects.arguments import triple
 from rqs.objects.fileio import system_errors
 from rqs.objects.formats.atomic import write_bytes
 from rqs.objects.formats.fileerrors import reading
@@ -80,11 +81,7 @@ def write_raw(volume, path, byteorder='little'):
 
 
 def _triple(name, values, positive=False):
-    values = tuple(float(v) for v in values)
-    if len(values) != 3 or not all(np.isfinite(values)) or (positive and min(values) <= 0):
-        need = 'three positive numbers' if positive else 'three finite numbers'
-        raise InputError(f'the {name} must be {need} (dz, dy, dx), not {values}')
-    return values
+    return tuple(triple(values, f'the {name}', 'dz, dy, dx', positive).tolist())
 
 
 def _memory():
