@@ -67,8 +67,9 @@ def volume_arrays(volume, spacing=None, origin=None):
     array is one slice.  Anything but 2 or 3 axes, samples that are not
     numbers, or a bad spacing or origin is an InputError (grid_arrays).
     """
-    if volume is None:
-        raise InputError("expected a Volume or an array data[z, y, x], not None")
+    if volume is None or getattr(volume, "kind", None) in ("function", "surface"):
+        what = "None" if volume is None else f"a {type(volume).__name__} ({volume.kind})"
+        raise InputError(f"expected a Volume or an array data[z, y, x], not {what}")
     data = volume if is_array(volume) else volume.data
     if data is None:
         raise InputError("the volume has no data (it was destroyed)")

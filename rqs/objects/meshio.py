@@ -42,7 +42,7 @@ def mesh_format(path, fmt=None):
         fmt = os.path.splitext(path)[1].lstrip(".").lower()
     if fmt not in FORMATS:
         raise InputError(f'cannot tell the mesh format of "{path}": use a .ply, .obj, .stl, '
-                         f'.vtp or .vtk name or -format ply|obj|stl|vtp|vtk')
+                         f'.vtp or .vtk name, or give the format (ply, obj, stl, vtp or vtk)')
     return fmt
 
 
