@@ -13,6 +13,8 @@ import sys
 
 from rqs.tcl.cmd_string import apply_map_plan, map_plan
 from rqs.tcl.compile_vars import str_getter
+from rqs.tcl.errors import TclError
+from rqs.tcl.execute import log_error
 from rqs.tcl.values import TclDict, parse_int, to_str
 
 _getrefcount = sys.getrefcount
@@ -50,6 +52,10 @@ def compile_dict(compiler, words, ctx, generic):
     EPOCH = compiler.epoch
     ep = EPOCH[0]
 
+    ek = getattr(kg, "expr_key", None)
+    if ek is not None:
+        return _dict_incr_expr(interp, cmd, func, EPOCH, generic, name, ek, amount, extra)
+
     def dict_incr(f):
         if EPOCH[0] != ep or cmd.func is not func:
             return generic(f)
@@ -73,6 +79,44 @@ def compile_dict(compiler, words, ctx, generic):
         # traced cell): the command itself, with the words evaluated once
         return interp.call_command(["dict", "incr", name, key] + extra)
     return dict_incr
+
+
+def _dict_incr_expr(interp, cmd, func, EPOCH, generic, name, expr_key, amount, extra):
+    """dict_incr for `dict incr d [expr {...}] ?K?`, calling the expression
+    itself (as compile_vars.str_expr does, errors logged the same way)."""
+    e, t0, l0 = expr_key
+    ep = EPOCH[0]
+
+    def dict_incr_expr(f):
+        if EPOCH[0] != ep or cmd.func is not func:
+            return generic(f)
+        try:
+            key = e(f)
+        except TclError as err:
+            if not err.logged:
+                log_error(err, t0, l0)
+            raise
+        if key.__class__ is int:
+            key = str(key)
+        elif key.__class__ is not str:
+            key = to_str(key)
+        c = f.vars.get(name)
+        if c is not None:
+            v = c.value
+            # held by the cell, v and getrefcount's argument only: change in place
+            if v.__class__ is TclDict and _getrefcount(v) <= 3:
+                d = v.d
+                old = d.get(key)
+                if old is None:
+                    d[key] = amount
+                    v._s = None
+                    return v
+                if old.__class__ is int:
+                    d[key] = old + amount
+                    v._s = None
+                    return v
+        return interp.call_command(["dict", "incr", name, key] + extra)
+    return dict_incr_expr
 
 
 def compile_string(compiler, words, ctx, generic):

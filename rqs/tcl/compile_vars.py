@@ -44,6 +44,7 @@ def str_getter(compiler, parts, ctx):
                 if v.__class__ is int:
                     return str(v)
                 return v if v.__class__ is str else to_str(v)
+            str_expr.expr_key = expr_parts     # for a command to call itself
             return str_expr
         return lambda f: to_str(g(f))
     return compiler.index_getter(parts, ctx)
@@ -186,6 +187,9 @@ def compile_incr(compiler, words, ctx, generic):
             return incr_value(interp, f, name, None, k)
         return incr_dyn
     name, ig = t[1], t[2]
+    ek = getattr(ig, "expr_key", None)
+    if ek is not None and ag is None:
+        return _incr_elem_expr(interp, EPOCH, generic, name, ek, amount)
 
     def incr_elem(f):
         if EPOCH[0] != ep:
@@ -203,6 +207,38 @@ def compile_incr(compiler, words, ctx, generic):
                     return v
         return incr_value(interp, f, name, i, k)
     return incr_elem
+
+
+def _incr_elem_expr(interp, EPOCH, generic, name, expr_key, k):
+    """incr_elem for `incr a([expr {...}]) ?K?`, calling the expression
+    itself (as str_expr does: its errors logged as the substitution)."""
+    e, t0, l0 = expr_key
+    ep = EPOCH[0]
+
+    def incr_elem_expr(f):
+        if EPOCH[0] != ep:
+            return generic(f)
+        try:
+            i = e(f)
+        except TclError as err:
+            if not err.logged:
+                log_error(err, t0, l0)
+            raise
+        if i.__class__ is int:
+            i = str(i)
+        elif i.__class__ is not str:
+            i = to_str(i)
+        c = f.vars.get(name)
+        if c is not None:
+            a = c.arr
+            if a is not None:
+                v = a.get(i)
+                if v.__class__ is int:
+                    v += k
+                    a[i] = v
+                    return v
+        return incr_value(interp, f, name, i, k)
+    return incr_elem_expr
 
 
 def _scalar_and_one_value(compiler, words, ctx):
