@@ -6,8 +6,8 @@
   N p P Q r R s S t T u U V w W x X y Y z Z %, the E and O modifiers, %+);
   zones: local, -gmt, `:UTC`/`UTC`/`GMT`, `+hhmm`/`-hhmm`, `:Area/City`.
 - `clock add clockval ?count unit ...? ?-gmt bool? ?-timezone zone?`
-- `clock scan` for ISO 8601 dates and times, `MM/DD/YYYY`, `Mon D, YYYY`,
-  `HH:MM(:SS)` and `-format` with the numeric codes (see docs/tcl-library.md).
+- `clock scan`: free-form strings by Tcl's own date grammar (rqs.tcl.clock_freescan),
+  `-format` with the numeric codes (see docs/tcl-library.md).
 - `time script ?count?` gives "N microseconds per iteration" as tclsh.
 - `after ms` sleeps; `after ms script` and `after idle script` queue events
   (returned as after#N, visible to `after info`, removed by `after cancel`);
@@ -23,6 +23,7 @@ from rqs.tcl.errors import TclError, TclBreak, TclContinue
 from rqs.tcl.values import (format_double, join_list, make_list, parse_int, to_bool, to_c_int,
                              to_int, to_str)
 from rqs.tcl.cmd_interp import background_error
+from rqs.tcl.clock_freescan import free_scan
 from rqs.tcl.cmdargs import get_index, make_ensemble, wrong_args
 
 
@@ -191,174 +192,6 @@ def _clock_format(interp, argv):
 
 _MONTH_ABBR = {m[:3].lower(): k + 1 for k, m in enumerate(_MONTHS)}
 
-_WEEKDAYS = {d[:3].lower(): k for k, d in enumerate(_DAYS)}
-_REL_UNITS = {"year": ("months", 12), "month": ("months", 1), "fortnight": ("days", 14),
-              "week": ("days", 7), "day": ("days", 1), "hour": ("seconds", 3600),
-              "minute": ("seconds", 60), "min": ("seconds", 60), "second": ("seconds", 1),
-              "sec": ("seconds", 1)}
-_UNIT_RX = r"(years?|months?|fortnights?|weeks?|days?|hours?|minutes?|mins?|seconds?|secs?)"
-
-# The items of a free-form date: each regex is tried at the current position.
-_FREE_ITEMS = [
-    ("iso", re.compile(r"(\d{4})-(\d\d)-(\d\d)(?:(?:T(\d\d?):(\d\d):(\d\d))|"
-                       r"(?: (\d\d?):(\d\d)(?::(\d\d))?))?(?![\d:])")),
-    ("compact", re.compile(r"(\d{4})(\d\d)(\d\d)(?:T(\d\d):?(\d\d):?(\d\d)?)?(?!\d)")),
-    ("mdy", re.compile(r"(\d\d?)/(\d\d?)(?:/(\d{4}|\d\d))?(?![\d/])")),
-    ("time", re.compile(r"(\d\d?):(\d\d)(?::(\d\d))?(?:\s*([AaPp][Mm])\b)?")),
-    ("rel", re.compile(r"([+-]?\s*\d+)\s*" + _UNIT_RX + r"\b(\s+ago\b)?", re.I)),
-    ("dby", re.compile(r"(\d\d?)\s+([A-Za-z]{3,})\.?(?:\s+(\d{4}))?\b")),
-    ("bdy", re.compile(r"([A-Za-z]{3,})\.?\s+(\d\d?)(?:,?\s+(\d{4}))?\b(?!:)")),
-    ("nextlast", re.compile(r"(next|last)\s+([A-Za-z]+)\b", re.I)),
-    ("word", re.compile(r"([A-Za-z]+)\b")),
-]
-
-
-def _month_number(word):
-    month = _MONTH_ABBR.get(word[:3].lower())
-    if month is None or not _MONTHS[month - 1].lower().startswith(word.lower()):
-        return None
-    return month
-
-
-def _weekday_number(word):
-    day = _WEEKDAYS.get(word[:3].lower())
-    if day is None or not _DAYS[day].lower().startswith(word.lower()):
-        return None
-    return day
-
-
-def _scan_free(text, base, tz):
-    """tclsh's free-form `clock scan` for the common forms: dates (ISO,
-    YYYYMMDD, M/D/Y, M/D, Month D ?Y?, D Month ?Y?), times (H:M(:S) ?am|pm?),
-    relative items (N units, N units ago, next/last unit or weekday, now,
-    today, tomorrow, yesterday) and weekday names.  As in tclsh a date or a
-    relative day without a time means midnight; otherwise the base's time."""
-    def syntax_error(at):
-        # the span of the word where the scan stopped, as tclsh reports it
-        end = at
-        while end < len(text) and not text[end].isspace():
-            end += 1
-        return TclError(f'unable to convert date-time string "{text}": syntax error '
-                        f"(characters {at}-{max(end - 1, at)})", "CLOCK syntax")
-    date = clock = weekday = None
-    months = days = seconds = 0
-    pos = 0
-    s = text
-    while True:
-        while pos < len(s) and (s[pos].isspace() or s[pos] == ","):
-            pos += 1
-        if pos >= len(s):
-            break
-        for kind, rx in _FREE_ITEMS:
-            m = rx.match(s, pos)
-            if not m:
-                continue
-            g = m.groups()
-            if kind == "iso":
-                date = (int(g[0]), int(g[1]), int(g[2]))
-                t = g[3:6] if g[3] is not None else g[6:9]
-                if t[0] is not None:
-                    clock = (int(t[0]), int(t[1]), int(t[2] or 0))
-            elif kind == "compact":
-                date = (int(g[0]), int(g[1]), int(g[2]))
-                if g[3] is not None:
-                    clock = (int(g[3]), int(g[4]), int(g[5] or 0))
-            elif kind == "mdy":
-                year = int(g[2]) if g[2] else None
-                if year is not None and year < 100:
-                    year += 2000 if year < 38 else 1900
-                date = (year, int(g[0]), int(g[1]))
-            elif kind == "time":
-                hour = int(g[0])
-                if g[3]:
-                    hour = hour % 12 + (12 if g[3].lower() == "pm" else 0)
-                clock = (hour, int(g[1]), int(g[2] or 0))
-            elif kind == "rel":
-                count = int(g[0].replace(" ", ""))
-                if g[2]:
-                    count = -count
-                unit, scale = _REL_UNITS[g[1].lower().rstrip("s") or "s"]
-                if unit == "months":
-                    months += count * scale
-                elif unit == "days":
-                    days += count * scale
-                else:
-                    seconds += count * scale
-            elif kind in ("dby", "bdy"):
-                day_text, month_text = (g[0], g[1]) if kind == "dby" else (g[1], g[0])
-                month = _month_number(month_text)
-                if month is None:
-                    continue
-                date = (int(g[2]) if g[2] else None, month, int(day_text))
-                if g[2] and _FREE_ITEMS[3][1].match(s, m.end() + len(s[m.end():]) -
-                                                    len(s[m.end():].lstrip())):
-                    # tclsh reads the year as a time of day here
-                    raise TclError(f'unable to convert date-time string "{text}": more than '
-                                   "one time of day in string", "CLOCK syntax")
-            elif kind == "nextlast":
-                word = g[1].lower()
-                step = {"next": 1, "last": -1}[g[0].lower()]
-                unit = _REL_UNITS.get(word.rstrip("s"))
-                if unit is not None:
-                    if unit[0] == "months":
-                        months += step * unit[1]
-                    elif unit[0] == "days":
-                        days += step * unit[1]
-                    else:
-                        seconds += step * unit[1]
-                else:
-                    wd = _weekday_number(word)
-                    if wd is None:
-                        continue
-                    weekday = (wd, step)
-            else:
-                word = g[0].lower()
-                if word == "now" or word == "today":
-                    pass
-                elif word == "tomorrow":
-                    days += 1
-                elif word == "yesterday":
-                    days -= 1
-                elif _weekday_number(word) is not None:
-                    weekday = (_weekday_number(word), 0)
-                else:
-                    raise syntax_error(pos)
-            pos = m.end()
-            break
-        else:
-            raise syntax_error(pos)
-    base_dt = _datetime(base, tz)
-    if date is None:
-        year, month, day = base_dt.year, base_dt.month, base_dt.day
-    else:
-        year = date[0] if date[0] is not None else base_dt.year
-        month, day = date[1], date[2]
-    if clock is not None:
-        hour, minute, second = clock
-    elif date is not None or days or months or weekday is not None:
-        hour = minute = second = 0
-    else:
-        hour, minute, second = base_dt.hour, base_dt.minute, base_dt.second
-    if months:
-        total = year * 12 + month - 1 + months
-        year, month = divmod(total, 12)
-        month += 1
-        day = min(day, calendar.monthrange(year, month)[1])
-    try:
-        when = datetime.date(year, (month - 1) % 12 + 1, 1) + datetime.timedelta(
-            days=day - 1 + days) if 1 <= month <= 12 else None
-    except (ValueError, OverflowError):
-        when = None
-    if when is None:
-        return _to_seconds(year, month, day + days, hour, minute, second, tz, text) + seconds
-    if weekday is not None:
-        # a weekday is the next such day counting this one; "next"/"last"
-        # move it a week forward/back
-        target, step = weekday
-        when += datetime.timedelta(days=(target - when.weekday()) % 7 + 7 * step)
-    return _to_seconds(when.year, when.month, when.day, hour, minute, second, tz, text) + seconds
-
-
 def _to_seconds(year, month, day, hour, minute, second, tz, text):
     # Tcl normalizes an out-of-range month (13 -> January of the next year)
     year += (month - 1) // 12
@@ -453,7 +286,7 @@ def _clock_scan(interp, argv):
     text = to_str(argv[2])
     if "-format" in opts:
         return _scan_format(text, to_str(opts["-format"]), base, tz)
-    return _scan_free(text, base, tz)
+    return free_scan(text, base, tz)
 
 
 # ---------------------------------------------------------------- add
