@@ -489,6 +489,12 @@ def cmd_lsort(interp, argv):
         unique = False      # done by the merge, as in tclsh
     else:
         keyf = _sort_key(kind, nocase)
+        if groups is None and not index and not unique and not want_indices:
+            # the elements themselves sorted by their keys: the same stable
+            # order as the index sort below, without the index lists
+            if kind == "integer" and all(x.__class__ is int for x in elements):
+                return make_list(sorted(elements, reverse=decreasing))
+            return make_list(sorted(elements, key=keyf, reverse=decreasing))
         keys = [keyf(k) for k in keys_src]
         order.sort(key=keys.__getitem__, reverse=decreasing)
         cmp_equal = lambda a, b: keys[a] == keys[b]
