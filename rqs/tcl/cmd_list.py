@@ -427,7 +427,8 @@ def cmd_lsort(interp, argv):
             want_indices = True
         elif opt == "-command":
             if i + 1 >= last:
-                raise TclError('"-command" option must be followed by comparison command')
+                raise TclError('"-command" option must be followed by comparison command',
+                               "TCL ARGUMENT MISSING")
             i += 1
             command = argv[i]
             kind = "command"
@@ -436,7 +437,8 @@ def cmd_lsort(interp, argv):
             i += 1
         elif opt == "-stride":
             if i + 1 >= last:
-                raise TclError('"-stride" option must be followed by stride length')
+                raise TclError('"-stride" option must be followed by stride length',
+                               "TCL ARGUMENT MISSING")
             i += 1
             stride = to_int(argv[i])
             if stride < 2:
@@ -518,7 +520,7 @@ def cmd_lsort(interp, argv):
 def _index_option(argv, i, last):
     """The checked list of indices given to the -index option at argv[i] (lsort, lsearch)."""
     if i + 1 >= last:
-        raise TclError('"-index" option must be followed by list index')
+        raise TclError('"-index" option must be followed by list index', "TCL ARGUMENT MISSING")
     index = list(to_list(argv[i + 1]))
     for idx in index:
         # a negative index, or one past the end, selects from no list (Tcl checks first)
@@ -573,7 +575,7 @@ def cmd_lsearch(interp, argv):
             mode = "sorted"
         elif opt == "-start":
             if i + 1 >= last:
-                raise TclError("missing starting index")
+                raise TclError("missing starting index", "TCL ARGUMENT MISSING")
             i += 1
             start = argv[i]
         elif opt == "-index":
