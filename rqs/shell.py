@@ -99,7 +99,7 @@ def _finish(interp, code):
 
 def run_file(path, args):
     interp = make_interp(path, args)
-    return _run(interp, lambda: interp.eval_file(path))
+    return _run(interp, lambda: interp.eval_value_file(path))    # (its result is not printed: never build its string)
 
 
 def run_safe_file(path, args, output=None, time_limit=None):

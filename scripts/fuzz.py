@@ -312,7 +312,7 @@ def _run_job(job, make_interp, Interp, TclError, TclExit):
     code, escaped = 0, ""
     os.chdir(job["dir"])
     try:
-        interp.eval_file(name)
+        interp.eval_value_file(name)    # as the shell: the result is not printed
     except TclExit as done:
         code = done.code
     except TclError as err:

@@ -497,6 +497,12 @@ def join_list(items):
     """The string form of a list of values, quoted as Tcl does."""
     if not items:
         return ""
+    n = len(items)
+    if n > 1000:
+        x = items[0]
+        if type(x) is str and items.count(x) == n:
+            # one string repeated (lrepeat): quoted once, joined at C speed
+            return quote_element(x, True) + (" " + quote_element(x)) * (n - 1)
     parts = []
     first = True
     for x in items:
