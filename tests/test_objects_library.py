@@ -164,3 +164,19 @@ def test_messages_name_the_shells_handle_only_when_there_is_one():
     vol.handle = "vol3"
     with pytest.raises(InputError, match='volume "vol3" has no data'):
         vol.min()
+
+
+def test_subpackages_load_on_first_use_after_a_plain_import():
+    # the README's `rqs.objects.formats.read_volume(path)` after `import rqs`, as a notebook
+    # types it (was AttributeError: no attribute 'objects'); numpy still loads only then
+    import subprocess
+    import sys
+
+    code = ("import sys, rqs\n"
+            "assert 'numpy' not in sys.modules\n"
+            "from rqs.objects.formats import read_volume\n"
+            "assert rqs.objects.formats.read_volume is read_volume\n"
+            "assert rqs.studies.run_study and rqs.errors.InputError is rqs.InputError\n"
+            "for name in ('nosuch', '_private'):\n"
+            "    assert not hasattr(rqs, name) and not hasattr(rqs.objects, name)\n")
+    subprocess.run([sys.executable, "-P", "-c", code], check=True)
