@@ -201,8 +201,7 @@ def install(interp):
     ctor.func = _class_ctor
     cobj.ctor = ctor
     oo.counter = 2
-    slot = new_object(interp, cobj, "::oo::Slot")
-    slot.ctor = None
-    oo.counter = 10
+    # ::oo::Slot (Obj3); rqs.tcl.oo_slot makes its seven instances (Obj4-10)
+    new_object(interp, cobj, "::oo::Slot")
     interp.add_command("::oo::copy", cmd_copy)
     oo.changed()

@@ -3,15 +3,15 @@
 A definition script runs in the namespace ::oo::define (::oo::objdefine)
 in a DefineFrame that names the object being defined; the definition
 commands there read it from the frame.  The slots (superclass, mixin,
-filter, variable) take `-append`, `-clear` and `-set`; a bare list is
-`-set` for superclass and mixin, `-append` for filter and variable, as in
-Tcl 8.6.13.
+filter, variable) are oo::Slot objects (rqs.tcl.oo_slot) whose Get and Set
+methods are the functions of SLOTS here.
 """
 
 import rqs.tcl.oo as oo
 import rqs.tcl.oo_call as oo_call
 import rqs.tcl.oo_info as oo_info
 import rqs.tcl.oo_model as oo_model
+import rqs.tcl.oo_slot as oo_slot
 from rqs.tcl.cmdargs import prefix_matches, wrong_args
 from rqs.tcl.errors import TclError
 from rqs.tcl.state import Frame
@@ -69,7 +69,12 @@ def define_script(interp, target, script, on_object, single_argv=None, head=None
             try:
                 name = to_str(single_argv[0])
                 cmd = _find_definer(interp, ns, name)
-                return interp.invoke(cmd, [cmd.name] + list(single_argv[1:]))
+                word = cmd.name
+                if head is not None and getattr(cmd.func, "oo_object", None) is not None:
+                    # a slot's wrong # args names the whole command, as tclsh's
+                    # ensemble-like rewriting of the one-command form does
+                    word = f"{head} {word}"
+                return interp.invoke(cmd, [word] + list(single_argv[1:]))
             finally:
                 interp.frame = caller
         try:
@@ -244,7 +249,8 @@ def d_self(interp, argv):
     target = f.target
     if len(argv) == 2:
         return define_script(interp, target, to_str(argv[1]), True)
-    return define_script(interp, target, None, True, argv[1:])
+    head = f"{f.single} {to_str(argv[0])}" if f.single else None
+    return define_script(interp, target, None, True, argv[1:], head)
 
 
 def d_class(interp, argv):
@@ -268,145 +274,164 @@ def d_class(interp, argv):
 
 
 # ---------------------------------------------------------------- slots
+# The Get and Set methods of the slot objects (rqs.tcl.oo_slot): getter(f)
+# lists what the definition frame f's target holds, setter(interp, f, names)
+# replaces it.
 
-_SLOT_OPS = ["-append", "-clear", "-set"]
-
-
-def _slot(interp, argv, default, getter, setter):
-    """A slot command: OP ?item ...? with OP one of -append -clear -set
-    (a bare list takes `default`)."""
-    args = [to_str(a) for a in argv[1:]]
-    op = default
-    if args and args[0].startswith("-"):
-        op = args[0]
-        args = args[1:]
-        if op not in _SLOT_OPS:
-            raise TclError(f'unknown method "{op}": must be -append, -clear or -set',
-                           join_list(["TCL", "LOOKUP", "METHOD", op]))
-    if op == "-clear":
-        if args:
-            raise _wrong(interp, f"{to_str(argv[0]).rsplit('::', 1)[-1]} -clear")
-        setter([])
-    elif op == "-append":
-        setter(getter() + args)
-    else:
-        setter(args)
-    return ""
-
-
-def d_superclass(interp, argv):
-    cls = _target_class(interp, "superclass")
-    ooi = oo_model.get_oo(interp)
-
-    def setter(names):
-        if cls is ooi.object:
-            raise TclError("may not modify the superclass of the root object",
-                           "TCL OO MONKEY_BUSINESS")
-        supers = []
-        for n in names:
-            s = oo_model.get_class(interp, n)
-            if s in supers:
-                raise TclError("class should only be a direct superclass once",
-                               "TCL OO REPETITIOUS")
-            if s.derives_from(cls):
-                raise TclError("attempt to form circular dependency graph", "TCL OO LOOP")
-            supers.append(s)
-        if not supers:
-            supers = [ooi.cls] if cls.derives_from(ooi.cls) and cls is not ooi.cls \
-                and ooi.cls in cls.supers else [ooi.object]
-        for s in cls.supers:
-            if cls in s.subs:
-                s.subs.remove(cls)
-        cls.supers = supers
-        for s in supers:
-            s.subs.append(cls)
-        ooi.changed()
-
-    return _slot(interp, argv, "-set", lambda: [s.name() for s in cls.supers], setter)
-
-
-def _mixin_setter(interp, owner, on_class):
-    ooi = oo_model.get_oo(interp)
-
-    def setter(names):
-        classes = []
-        for n in names:
-            c = oo_model.get_class(interp, n)
-            if on_class and c.derives_from(owner):
-                raise TclError("may not mix a class into itself", "TCL OO SELF_MIXIN")
-            if c not in classes:
-                classes.append(c)
-        old = owner.c_mixins if on_class else owner.mixins
-        for c in old:
-            if owner in c.mixin_users:
-                c.mixin_users.remove(owner)
-            if not on_class and owner.cls is not c:
-                c.instances.pop(owner, None)
-        if on_class:
-            owner.c_mixins = classes
-        else:
-            owner.mixins = classes
-        for c in classes:
-            c.mixin_users.append(owner)
-            if not on_class and owner not in c.instances:
-                c.instances[owner] = None   # an object mixing a class in is its instance
-        ooi.changed()
-    return setter
-
-
-def d_mixin(interp, argv):
-    f = _context(interp)
-    t = f.target
+def _class_target(f, what):
+    """The class a class slot works on (Tcl's ClassXxxGet/Set checks)."""
     if f.on_object:
-        return _slot(interp, argv, "-set", lambda: [c.name() for c in t.mixins],
-                     _mixin_setter(interp, t, False))
-    cls = _target_class(interp, "mixin")
-    return _slot(interp, argv, "-set", lambda: [c.name() for c in cls.c_mixins],
-                 _mixin_setter(interp, cls, True))
-
-
-def d_filter(interp, argv):
-    f = _context(interp)
+        raise TclError("attempt to misuse API", "TCL OO MONKEY_BUSINESS")
     t = f.target
-    attr = "filters" if f.on_object else "c_filters"
-
-    def setter(names):
-        setattr(t, attr, list(names))       # duplicates stay, as in tclsh
-        oo_model.get_oo(interp).changed()
-    return _slot(interp, argv, "-append", lambda: list(getattr(t, attr)), setter)
+    if not t.is_class():
+        raise TclError(f"{what} only makes sense on classes", "TCL OO MONKEY_BUSINESS")
+    return t
 
 
-def d_variable(interp, argv):
-    f = _context(interp)
-    t = f.target
-    attr = "variables" if f.on_object else "c_variables"
+def _super_get(f):
+    return [s.name() for s in _class_target(f, "superclass").supers]
 
-    def setter(names):
-        out = []
-        for n in names:
-            if "::" in n:
-                raise TclError(f'invalid declared variable name "{n}": must not contain '
-                               f'namespace separators', "TCL OO BAD_DECLVAR")
-            if "(" in n and n.endswith(")"):
-                raise TclError(f'invalid declared variable name "{n}": must not refer to '
-                               f'an array element', "TCL OO BAD_DECLVAR")
-            if n not in out:
-                out.append(n)
-        setattr(t, attr, out)
-        oo_model.get_oo(interp).changed()
-    return _slot(interp, argv, "-append", lambda: list(getattr(t, attr)), setter)
+
+def _super_set(interp, f, names):
+    cls = _class_target(f, "superclass")
+    ooi = oo_model.get_oo(interp)
+    if cls is ooi.object:
+        raise TclError("may not modify the superclass of the root object",
+                       "TCL OO MONKEY_BUSINESS")
+    supers = []
+    for n in names:
+        s = oo_model.get_class(interp, n)
+        if s in supers:
+            raise TclError("class should only be a direct superclass once",
+                           "TCL OO REPETITIOUS")
+        if s.derives_from(cls):
+            raise TclError("attempt to form circular dependency graph", "TCL OO LOOP")
+        supers.append(s)
+    if not supers:
+        supers = [ooi.cls] if cls.derives_from(ooi.cls) and cls is not ooi.cls \
+            and ooi.cls in cls.supers else [ooi.object]
+    for s in cls.supers:
+        if cls in s.subs:
+            s.subs.remove(cls)
+    cls.supers = supers
+    for s in supers:
+        s.subs.append(cls)
+    ooi.changed()
+
+
+def _set_mixins(interp, owner, on_class, names):
+    ooi = oo_model.get_oo(interp)
+    classes = []
+    for n in names:
+        c = oo_model.get_class(interp, n)
+        if on_class and c.derives_from(owner):
+            raise TclError("may not mix a class into itself", "TCL OO SELF_MIXIN")
+        if c not in classes:
+            classes.append(c)
+    old = owner.c_mixins if on_class else owner.mixins
+    for c in old:
+        if owner in c.mixin_users:
+            c.mixin_users.remove(owner)
+        if not on_class and owner.cls is not c:
+            c.instances.pop(owner, None)
+    if on_class:
+        owner.c_mixins = classes
+    else:
+        owner.mixins = classes
+    for c in classes:
+        c.mixin_users.append(owner)
+        if not on_class and owner not in c.instances:
+            c.instances[owner] = None   # an object mixing a class in is its instance
+    ooi.changed()
+
+
+def _class_mixin_get(f):
+    return [c.name() for c in _class_target(f, "mixin").c_mixins]
+
+
+def _class_mixin_set(interp, f, names):
+    _set_mixins(interp, _class_target(f, "mixin"), True, names)
+
+
+def _obj_mixin_get(f):
+    return [c.name() for c in f.target.mixins]
+
+
+def _obj_mixin_set(interp, f, names):
+    _set_mixins(interp, f.target, False, names)
+
+
+def _class_filter_get(f):
+    return list(_class_target(f, "filter").c_filters)
+
+
+def _class_filter_set(interp, f, names):
+    _class_target(f, "filter").c_filters = list(names)     # duplicates stay, as in tclsh
+    oo_model.get_oo(interp).changed()
+
+
+def _obj_filter_get(f):
+    return list(f.target.filters)
+
+
+def _obj_filter_set(interp, f, names):
+    f.target.filters = list(names)
+    oo_model.get_oo(interp).changed()
+
+
+def _declared(names):
+    out = []
+    for n in names:
+        if "::" in n:
+            raise TclError(f'invalid declared variable name "{n}": must not contain '
+                           f'namespace separators', "TCL OO BAD_DECLVAR")
+        if "(" in n and n.endswith(")"):
+            raise TclError(f'invalid declared variable name "{n}": must not refer to '
+                           f'an array element', "TCL OO BAD_DECLVAR")
+        if n not in out:
+            out.append(n)
+    return out
+
+
+def _class_vars_get(f):
+    return list(_class_target(f, "variable").c_variables)
+
+
+def _class_vars_set(interp, f, names):
+    _class_target(f, "variable").c_variables = _declared(names)
+    oo_model.get_oo(interp).changed()
+
+
+def _obj_vars_get(f):
+    return list(f.target.variables)
+
+
+def _obj_vars_set(interp, f, names):
+    f.target.variables = _declared(names)
+    oo_model.get_oo(interp).changed()
+
+
+# Tcl's table of slots, in its order (which [info class instances oo::Slot] shows)
+SLOTS = [
+    ("::oo::define::filter", _class_filter_get, _class_filter_set),
+    ("::oo::define::mixin", _class_mixin_get, _class_mixin_set),
+    ("::oo::define::superclass", _super_get, _super_set),
+    ("::oo::define::variable", _class_vars_get, _class_vars_set),
+    ("::oo::objdefine::filter", _obj_filter_get, _obj_filter_set),
+    ("::oo::objdefine::mixin", _obj_mixin_get, _obj_mixin_set),
+    ("::oo::objdefine::variable", _obj_vars_get, _obj_vars_set),
+]
 
 
 DEFINE = {
     "constructor": d_constructor, "deletemethod": d_deletemethod, "destructor": d_destructor,
-    "export": d_export, "filter": d_filter, "forward": d_forward, "method": d_method,
-    "mixin": d_mixin, "renamemethod": d_renamemethod, "self": d_self,
-    "superclass": d_superclass, "unexport": d_unexport, "variable": d_variable,
+    "export": d_export, "forward": d_forward, "method": d_method,
+    "renamemethod": d_renamemethod, "self": d_self, "unexport": d_unexport,
 }
 OBJDEFINE = {
     "class": d_class, "deletemethod": d_deletemethod, "export": d_export,
-    "filter": d_filter, "forward": d_forward, "method": d_method, "mixin": d_mixin,
-    "renamemethod": d_renamemethod, "unexport": d_unexport, "variable": d_variable,
+    "forward": d_forward, "method": d_method, "renamemethod": d_renamemethod,
+    "unexport": d_unexport,
 }
 
 
@@ -423,3 +448,5 @@ def install(interp):
             interp.add_command(f"{nsname}::{name}", func)
         # prefixes of the definition commands (`meth` for `method`), as tclsh
         interp.find_namespace(nsname).unknown = ["::oo::UnknownDefinition"]
+    # superclass, mixin, filter, variable: oo::Slot objects
+    oo_slot.install(interp, SLOTS, _context, define_script)
