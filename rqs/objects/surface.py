@@ -166,7 +166,8 @@ class MeshSurface(Surface):
         return self.vertices.min(axis=0), self.vertices.max(axis=0)
 
     def __repr__(self):
-        return f"<MeshSurface {len(self.vertices)} vertices, {self.polygon_count} polygons>"
+        loops = f", {len(self.loops)} loops" if self.loops else ""   # rawcon's contours
+        return f"<MeshSurface {len(self.vertices)} vertices, {len(self.faces)} polygons{loops}>"
 
 
 class SplineSurface(Surface):
