@@ -6,7 +6,7 @@ from rqs.tcl.errors import TclControl
 from rqs.tcl.errorstack import run_uplevel
 from rqs.tcl.execute import BREAK, CONTINUE, Sig
 from rqs.tcl.levels import get_frame
-from rqs.tcl.parser import VarRef, _Parser
+from rqs.tcl.parser import ParseError, VarRef, _Parser
 from rqs.tcl.values import backslash_seq, concat, to_str
 
 
@@ -29,7 +29,9 @@ def cmd_eval(interp, argv):
 
 
 def subst(interp, s, backslashes=True, commands=True, variables=True):
-    """Tcl's subst on string s."""
+    """Tcl's subst on string s.  A command substitution that returns (any
+    code but break, continue or error) gives its value; break ends the
+    result before it; continue gives "" (Tcl's subst(n))."""
     p = _Parser(s)
     out = []
     i = 0
@@ -46,25 +48,32 @@ def subst(interp, s, backslashes=True, commands=True, variables=True):
                 out.append("$")
                 i += 1
                 continue
+            i = j
             if ref.index is None:
                 out.append(to_str(interp.read_var(f, ref.name)))
+                continue
+            idx = []
+            for part in ref.index:
+                r = _subst_part(interp, part)
+                if r.__class__ is Sig:
+                    break
+                idx.append(to_str(r))
             else:
-                idx = "".join(_subst_part(interp, x) for x in ref.index)
-                out.append(to_str(interp.read_var(f, ref.name, idx)))
-            i = j
+                out.append(to_str(interp.read_var(f, ref.name, "".join(idx))))
+                continue
+            # a signal in the index stands for the whole variable
+            if r is BREAK:
+                break
+            if r is not CONTINUE:
+                out.append(to_str(interp.ret[0]))
         elif c == "[" and commands:
-            _, j = p.script(i + 1, True)
-            try:
-                r = interp.eval_unit(s[i + 1:j], f)
-            except TclControl as e:
-                r = interp.control_signal(e)
-            i = j + 1
+            r, i = _command(interp, p, s, i)
             if r.__class__ is Sig:
                 if r is BREAK:
                     break
                 if r is CONTINUE:
                     continue
-                return r
+                r = interp.ret[0]       # the value returned
             out.append(to_str(r))
         else:
             k = i + 1
@@ -75,16 +84,58 @@ def subst(interp, s, backslashes=True, commands=True, variables=True):
     return "".join(out)
 
 
+def _command(interp, p, s, i):
+    """Evaluate the command substitution at s[i] == '['; (its value or
+    signal, the index after it).  As in tclsh, when its text has a syntax
+    error the complete commands before the error run first."""
+    try:
+        _, j = p.script(i + 1, True)
+    except ParseError:
+        k = _complete_prefix(p, i + 1)
+        if k > i + 1 and _eval(interp, s[i + 1:k]) is BREAK:
+            return BREAK, k
+        raise
+    return _eval(interp, s[i + 1:j]), j + 1
+
+
+def _complete_prefix(p, i):
+    """End of the commands from i that parse and end in a separator."""
+    good = i
+    while True:
+        k = p._skip_to_command(good)
+        if k >= p.n:
+            return good
+        try:
+            _, k2 = p._command_words(k, True)
+        except ParseError:
+            return good
+        if k2 >= p.n or p.s[k2] == "]":
+            return good
+        good = k2 + 1
+
+
+def _eval(interp, script):
+    try:
+        return interp.eval_unit(script, interp.frame)
+    except TclControl as e:
+        return interp.control_signal(e)
+
+
 def _subst_part(interp, part):
+    """A part of a variable's index: its value, or a command's signal."""
     if type(part) is str:
         return part
     if type(part) is VarRef:
         if part.index is None:
             return to_str(interp.read_var(interp.frame, part.name))
-        idx = "".join(_subst_part(interp, x) for x in part.index)
-        return to_str(interp.read_var(interp.frame, part.name, idx))
-    r = interp.eval_unit(part.script, interp.frame)
-    return "" if r.__class__ is Sig else to_str(r)
+        idx = []
+        for x in part.index:
+            r = _subst_part(interp, x)
+            if r.__class__ is Sig:
+                return r
+            idx.append(to_str(r))
+        return to_str(interp.read_var(interp.frame, part.name, "".join(idx)))
+    return _eval(interp, part.script)
 
 
 _SUBST_OPTIONS = ["-nobackslashes", "-nocommands", "-novariables"]
