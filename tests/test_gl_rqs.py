@@ -165,3 +165,25 @@ def test_mesh_in_a_display_list_and_bad_surfaces(interp, tmp_path):
         interp.eval(f"glMesh {spline}")
     with pytest.raises(TclError, match="surface"):
         interp.eval("glMesh nothing")
+
+
+def test_the_readme_picture_script_draws_the_sphere(tmp_path):
+    # scripts/render_sphere.rqs marched bytes 0..37, which since the downward quantization
+    # (design note 6) are the box's corners: four corner triangles and a pdp of 1.4.  The
+    # truth: the unit sphere's disk fills pi * (120 / 1.15)^2 pixels of each 240-pixel view,
+    # and a 32^3 march lies within half a voxel (3/31 / 2) of the sphere
+    import subprocess
+    import sys
+    from pathlib import Path
+
+    script = Path(__file__).resolve().parent.parent / "scripts" / "render_sphere.rqs"
+    out = tmp_path / "sphere.ppm"
+    run = subprocess.run([sys.executable, "-P", "-m", "rqs", str(script), str(out)],
+                         capture_output=True, text=True, timeout=300, check=True)
+    low, high = (float(x) for x in run.stdout.split("pdp range ")[1].rstrip(")\n").split())
+    assert 0 <= low < high < 0.5 * 3 / 31
+    px = read_pnm(out)[2]
+    background = np.array([0.08, 0.08, 0.1]) * 255
+    for half in (px[:, :240], px[:, 240:]):
+        covered = (np.abs(half - background).max(axis=2) > 2).sum()   # dark lit rims too
+        assert covered == pytest.approx(np.pi * (120 / 1.15) ** 2, rel=0.03)
