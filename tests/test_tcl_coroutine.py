@@ -64,8 +64,11 @@ def test_ctrl_c_in_a_coroutine_stops_it_as_in_plain_code(tmp_path, design):
                         tmp_path, design)
     nested = _interrupted("coroutine a apply {{} {coroutine b apply {{} "
                           "{puts ready; flush stdout; while 1 {}}}}}\n", tmp_path, design)
+    # a generator proc's coroutine runs on its resumer's stack (coroutine_gen)
+    gen = _interrupted("proc spin {} { yield; while 1 {} }\n"
+                       "coroutine c spin; puts ready; flush stdout; c\n", tmp_path, design)
     assert plain[0] == 130
-    assert coro == plain and nested == plain
+    assert coro == plain and nested == plain and gen == plain
 
 
 def test_interrupt_leaves_the_interpreter_usable(design):
@@ -137,3 +140,24 @@ def test_greenlets_start_no_thread():
     interp.eval("proc gen {} { yield 1; yield 2 }; coroutine g gen")
     assert threading.active_count() == before
     assert interp.eval("list [g] [g]") == "2 {}"
+
+
+def test_generator_procs_run_as_python_generators():
+    """Which bodies coroutine_gen takes (the others run on a stack of their
+    own); what they do, and what a redefinition while one is suspended does,
+    is compared with tclsh by tcl_scripts/core/coro_generator.tcl."""
+    import rqs.tcl.coroutine_gen as coroutine_gen
+    interp = Interp()
+    interp.eval("""
+        proc gen {} { set i 0; while 1 { yield [incr i] } }
+        proc acc {n} { for {set i 0} {$i < $n} {incr i} { set x [yield $i]; lappend l $x } }
+        proc calls {} { while 1 { yield [list a b] } }
+        proc funcs {} { while 1 { yield [expr {abs(-1)}] } }
+        proc glob {} { while 1 { yield [incr ::n] } }
+    """)
+    argv = {"gen": ["gen"], "acc": ["acc", "2"], "calls": ["calls"], "funcs": ["funcs"],
+            "glob": ["glob"]}
+    taken = {name: coroutine_gen.start(interp, interp.lookup_command(name), args,
+                                       coroutine.cmd_yield) is not None
+             for name, args in argv.items()}
+    assert taken == {"gen": True, "acc": True, "calls": False, "funcs": False, "glob": False}

@@ -25,6 +25,11 @@ greenlet instead: a stack of its own on the same thread, switched to and
 from in a fraction of a thread hand-off's time.  A Ctrl-C then simply
 interrupts whatever runs, as in plain code.  The thread design is kept for
 where greenlet is missing.
+
+Faster still, a coroutine of a simple generator proc runs as a Python
+generator on its resumer's stack (rqs.tcl.coroutine_gen; `gen` below):
+no switch at all.  Should its body need a stack of its own later on, the
+generator goes on on a greenlet or thread as above (`body_gen`).
 """
 
 import ctypes
@@ -32,6 +37,8 @@ import signal
 import threading
 import _thread
 
+import rqs.tcl.coroutine_gen as coroutine_gen
+from rqs.tcl.coroutine_gen import MIGRATE
 from rqs.tcl.cmdargs import wrong_args
 from rqs.tcl.errors import TclError, TclReturn
 from rqs.tcl.execute import Sig, log_error
@@ -85,6 +92,8 @@ class Coroutine:
             self.tid = threading.get_ident()
         self.frame = interp.global_frame
         self.depth = interp.depth
+        self.gen = None             # the generator while it runs on its resumer's stack
+        self.body_gen = None        # the generator once it runs on a stack of its own
 
     def fullname(self):
         return self.cmd.fullname()
@@ -92,6 +101,10 @@ class Coroutine:
     # -- the resumer's side --------------------------------------------------
     def resume(self, message):
         """Run the coroutine until it yields or ends; returns what it gives."""
+        if self.gen is not None:
+            if message[0] == "kill":
+                return self.resume_gen(None, True)
+            return self.resume_gen(message[1])
         interp = self.interp
         saved = (interp.frame, interp.depth, interp.coroutine)
         interp.frame, interp.depth, interp.coroutine = self.frame, self.depth, self
@@ -128,6 +141,55 @@ class Coroutine:
         if kind == "done":
             return payload
         raise payload
+
+    def resume_gen(self, value, kill=False):
+        """resume() of a coroutine that runs as a generator here (value None
+        to start it); resume_command inlines the common case."""
+        interp = self.interp
+        saved = interp.frame, interp.depth, interp.coroutine
+        interp.frame = self.frame
+        interp.depth = self.depth
+        interp.coroutine = self
+        try:
+            if kill:
+                self.gen.close()
+            else:
+                r = self.gen.send(value)
+        except BaseException as e:
+            return self.gen_stopped(saved, e)
+        if kill:
+            return self.gen_stopped(saved, None)
+        interp.frame, interp.depth, interp.coroutine = saved
+        if r is MIGRATE:
+            return self.migrate()
+        return r
+
+    def migrate(self):
+        """The generator asked for a stack of its own: from now on it runs
+        on one, driven by _drive."""
+        self.body_gen, self.gen = self.gen, None
+        return self.resume(("value", None))
+
+    def gen_stopped(self, saved, exc):
+        """The generator ended with exc (StopIteration: its result) or was
+        closed (None): the coroutine ends as when _body ends."""
+        interp = self.interp
+        r = ""
+        if exc.__class__ is StopIteration:
+            try:
+                r = coroutine_gen.result(interp, exc.value, self.argv)
+                exc = None
+            except BaseException as e:
+                exc = e
+        interp.frame, interp.depth, interp.coroutine = saved
+        if exc is not None and isinstance(exc, TclError):
+            if not exc.logged:
+                log_error(exc, join_list([to_str(a) for a in self.argv]), 1)
+            exc.logged = False        # the resumer's command adds its own line
+        self._end()
+        if exc is not None:
+            raise exc
+        return r
 
     def _run(self):
         """Start or continue the coroutine; return once it gives control back."""
@@ -201,7 +263,9 @@ class Coroutine:
         """Run the command; its outcome goes to the outbox."""
         interp = self.interp
         try:
-            if self.target is None:
+            if self.body_gen is not None:
+                r = self._drive()
+            elif self.target is None:
                 r = interp.call_command(self.argv)
             else:
                 r = interp.invoke(self.target, self.argv)
@@ -224,6 +288,26 @@ class Coroutine:
             if greenlet is not None and isinstance(e, greenlet.GreenletExit):
                 raise   # collected while suspended: it just ends, nobody resumed it
             self.outbox = ("raise", e)
+
+    def _drive(self):
+        """Run the rest of the generator (which asked for a stack of its
+        own, MIGRATE); a `yield` it still makes itself
+        suspends as the yield command does."""
+        gen = self.body_gen
+        value = None
+        while True:
+            try:
+                request = gen.send(value)
+            except StopIteration as s:
+                return coroutine_gen.result(self.interp, s.value, self.argv)
+            if request is MIGRATE:
+                value = None
+                continue
+            try:
+                value = self.suspend("yield", request)
+            except BaseException:
+                gen.close()     # a deletion: its stack unwinds
+                raise
 
     def suspend(self, kind, payload):
         """yield / yieldto: give control back, wait to be resumed; returns
@@ -262,6 +346,22 @@ def cmd_coroutine(interp, argv):
     coro.target = target
 
     def resume_command(interp, argv):
+        gen = coro.gen
+        if gen is not None and len(argv) < 3:
+            # coro.resume_gen: a generator's body runs no command that could
+            # resume it again (it is never running here)
+            saved = interp.frame, interp.depth, interp.coroutine
+            interp.frame = coro.frame
+            interp.depth = coro.depth
+            interp.coroutine = coro
+            try:
+                r = gen.send(argv[1] if len(argv) == 2 else "")
+            except BaseException as e:
+                return coro.gen_stopped(saved, e)
+            interp.frame, interp.depth, interp.coroutine = saved
+            if r is MIGRATE:
+                return coro.migrate()
+            return r
         if coro.running:
             raise TclError(f'coroutine "{to_str(argv[0])}" is already running',
                            "TCL COROUTINE BUSY")
@@ -275,6 +375,13 @@ def cmd_coroutine(interp, argv):
 
     cmd.func = resume_command
     cmd.ondelete = coro.on_delete
+    if target is not None and coro.depth < interp.max_nesting:
+        started = coroutine_gen.start(interp, target, coro.argv, cmd_yield)
+        if started is not None:
+            coro.gen, coro.frame = started
+            coro.depth += 1         # its proc's level, as Proc.call counts it
+            coro.tid = threading.get_ident()    # it runs on its resumer's thread
+            return coro.resume_gen(None)
     return coro.resume(("value", ""))
 
 

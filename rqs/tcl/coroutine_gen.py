@@ -1,0 +1,447 @@
+"""A coroutine's proc body as one Python generator: the fast path of
+rqs.tcl.coroutine for simple generator procs.
+
+A greenlet switch costs more than a whole resume does in tclsh, so a
+coroutine whose command is a proc with a body made only of commands that
+cannot reach any other Tcl code runs as a Python generator instead: `yield`
+in that body is a Python `yield`, and resuming it is `gen.send(value)` on
+the resumer's own stack.  Such a body ("safe") has, at any depth of while,
+for and if with literal bodies and conditions:
+  - `yield ?word?` and `set name [yield ?word?]`;
+  - set, incr, append, lappend of local scalars, expr, break, continue, and
+    while/for/if without yield made of those (compiled as usual);
+  - words that are literals, local scalars, or the substitution of one of
+    set/incr/append/lappend/expr; conditions and expressions that call no
+    function and substitute no command.
+No trace can be set on its variables (nothing else can reach its frame),
+and no Tcl code runs in it but these, as long as no command of those names
+is redefined (compiler.epoch) and `yield` is still the built-in.  If that
+changes while the coroutine lives, the generator asks (MIGRATE) to be run
+on a stack of its own from then on, and calls its commands normally there
+(rqs.tcl.coroutine then drives it on the greenlet or thread of the general
+design).
+
+The body becomes the source of one generator function (a Tcl loop a Python
+loop), so a resume runs one Python frame, not a chain of `yield from`.
+Each command is the compiler's own closure, its error logged with its text
+and line as the runners of rqs.tcl.compile do; the proc's own line is
+added as by Proc.call.
+"""
+
+import re
+import weakref
+
+import rqs.tcl.expr as E
+from rqs.tcl.cmd_proc import proc_signal
+from rqs.tcl.errors import TclError
+from rqs.tcl.errorstack import note_call
+from rqs.tcl.execute import BREAK, CONTINUE, RETURN, Sig, command_exception, log_error
+from rqs.tcl.parser import CmdSub, Context, VarRef, parse_script
+from rqs.tcl.state import new_frame
+from rqs.tcl.values import to_str
+
+# what the generator yields when it must go on on a stack of its own
+MIGRATE = object()
+
+_VAR_CMDS = {"set", "incr", "append", "lappend"}
+_FUNC_CALL = re.compile(r"[A-Za-z0-9_]\s*\(")
+_TRUE = {"1", "true", "yes", "on"}
+_MAX_NESTING = 8        # Tcl loops/ifs nested in each other (Python allows 20 blocks)
+# compiled bodies by proc: (body, epoch, generator function or None)
+_cache = weakref.WeakKeyDictionary()
+
+
+def start(interp, target, argv, yield_func):
+    """(generator, frame) that runs proc command `target` with argv; None
+    where the body is not safe (or the proc is traced, or argv is wrong)."""
+    proc = target.proc
+    if proc is None or target.traces is not None or \
+            getattr(target.func, "__self__", None) is not proc:
+        return None
+    comp = interp.compiler
+    hit = _cache.get(proc)
+    if hit is None or hit[0] != proc.body or hit[1] != comp.epoch[0]:
+        hit = _cache[proc] = (proc.body, comp.epoch[0],
+                              _Generator(comp, proc.ns, yield_func).build(proc.body))
+    make = hit[2]
+    if make is None:
+        return None
+    try:
+        vars_ = proc.bind(argv)
+    except TclError:            # the normal call reports it, as tclsh does
+        return None
+    caller = interp.global_frame    # a coroutine's frames start at level #0
+    frame = new_frame(vars_, proc.ns, caller.level + 1, caller, True, argv, proc)
+    return make(frame, argv), frame
+
+
+def result(interp, r, argv):
+    """The coroutine's result when its generator returned r (Proc.call's end)."""
+    if r.__class__ is Sig:
+        if r is RETURN:
+            ret = interp.ret
+            if ret[1] == 0 and ret[2] == 1:
+                return ret[0]
+        return proc_signal(interp, r, argv)
+    return "" if r is None else r
+
+
+def proc_error(e, argv):
+    """A proc body's error, as Proc.call reports it."""
+    name = to_str(argv[0])
+    if len(name) > 60:
+        name = name[:60] + "..."
+    e.errorinfo += f'\n    (procedure "{name}" line {e.line})'
+    e.logged = False
+    note_call(e, argv)
+
+
+def _exception(interp, exc, text, line):
+    """A Python exception out of a compiled command, as compile's runners
+    treat it (execute.command_exception), logged as that command."""
+    try:
+        return command_exception(interp, exc, text.split(None, 1)[:1] or ["?"])
+    except TclError as e:
+        if not e.logged:
+            log_error(e, text, line)
+        raise
+
+
+class _Unsafe(Exception):
+    """The body is not one this module runs."""
+
+
+class _Generator:
+    """Writes the generator function of one proc body."""
+
+    def __init__(self, compiler, ns, yield_func):
+        self.c = compiler
+        self.interp = compiler.interp
+        self.ns = ns
+        self.lines = []
+        self.env = {"TclError": TclError, "Sig": Sig, "BREAK": BREAK, "CONTINUE": CONTINUE,
+                    "MIGRATE": MIGRATE, "log_error": log_error, "_exception": _exception,
+                    "proc_error": proc_error, "interp": self.interp,
+                    "EPOCH": compiler.epoch, "ep": compiler.epoch[0],
+                    "CMD_EPOCH": compiler.cmd_epoch, "YF": yield_func}
+        # the `yield` command seen from ns: [cmd_epoch, its func]
+        self.env["YS"] = ysite = [-1, None]
+
+        def yield_ok():
+            cmd = self.interp.lookup_command("yield", ns)
+            ysite[0] = compiler.cmd_epoch[0]
+            ysite[1] = None if cmd is None else cmd.func
+            return ysite[1] is yield_func
+        self.env["yield_ok"] = yield_ok
+
+    def build(self, src):
+        """The function (frame, argv) -> generator, or None if unsafe."""
+        try:
+            self.emit_script(src, 0, 2, None)
+        except (_Unsafe, TclError):
+            return None
+        code = ["def make(f, argv):",
+                "    r = ''",
+                "    try:",
+                *self.lines,
+                "    except TclError as e:",
+                "        proc_error(e, argv)",
+                "        raise",
+                "    finally:",
+                "        if f.links:",
+                "            f.drop_links()",
+                "    return r",
+                "    yield"]
+        try:
+            exec("\n".join(code), self.env)
+        except (SyntaxError, RecursionError, MemoryError):
+            return None
+        return self.env["make"]
+
+    def add(self, obj):
+        name = f"k{len(self.env)}"
+        self.env[name] = obj
+        return name
+
+    def emit(self, ind, line):
+        self.lines.append("    " * ind + line)
+
+    # -- safety ---------------------------------------------------------
+    def safe_word(self, w):
+        if w.expand:
+            return False
+        if w.literal is not None:
+            return True
+        for p in w.parts:
+            if type(p) is VarRef:
+                if p.index is not None or "::" in p.name:
+                    return False
+            elif type(p) is CmdSub:
+                s = parse_script(p.script)
+                if s.error is not None or len(s.commands) != 1 or \
+                        not self.safe_simple(s.commands[0].words):
+                    return False
+        return True
+
+    def safe_expr(self, w):
+        src = w.literal
+        return src is not None and "[" not in src and "::" not in src and \
+            not _FUNC_CALL.search(src)
+
+    def safe_simple(self, words):
+        """set/incr/append/lappend of a local scalar, or expr {...}."""
+        name = words[0].literal
+        if name is None or name in self.c.shadowed or any(w.expand for w in words):
+            return False
+        if name == "expr":
+            return len(words) == 2 and self.safe_expr(words[1])
+        if name not in _VAR_CMDS or len(words) < 2 or not _local(words[1].literal):
+            return False
+        if name in ("set", "incr") and len(words) > 3:
+            return False
+        return all(self.safe_word(w) for w in words[2:])
+
+    def safe_plain(self, words):
+        """A command compiled as usual that calls no other Tcl code: a
+        simple one, or a while/for/if of safe parts without yield."""
+        if self.safe_simple(words):
+            return True
+        name = words[0].literal
+        if name is None or name in self.c.shadowed or any(w.expand for w in words):
+            return False
+        if name in ("break", "continue"):
+            return len(words) == 1
+        if name == "while" and len(words) == 3:
+            return self.safe_expr(words[1]) and self.safe_script(words[2])
+        if name == "for" and len(words) == 5:
+            return self.safe_script(words[1]) and self.safe_expr(words[2]) and \
+                self.safe_script(words[3]) and self.safe_script(words[4])
+        if name == "if":
+            clauses = _if_clauses(words)
+            return clauses is not None and all(
+                (c is None or self.safe_expr(c)) and self.safe_script(b) for c, b in clauses)
+        return False
+
+    def safe_script(self, w):
+        if w.literal is None:
+            return False
+        s = parse_script(w.literal)
+        return s.error is None and all(self.safe_plain(c.words) for c in s.commands)
+
+    # -- code -----------------------------------------------------------
+    def emit_script(self, src, base, ind, loop, depth=0):
+        """The statements of script src (its first line is line base+1 of
+        the body) at indentation ind; loop: None outside a loop, else the
+        code of its step (a list of (closure, text, line))."""
+        if depth > _MAX_NESTING:
+            raise _Unsafe()
+        parsed = parse_script(src)
+        if parsed.error is not None:
+            raise _Unsafe()
+        ctx = Context(src, base, True)
+        if not parsed.commands:
+            self.emit(ind, "r = ''")
+        for cmd in parsed.commands:
+            self.statement(cmd, ctx, ind, loop, depth)
+
+    def statement(self, cmd, ctx, ind, loop, depth):
+        words = cmd.words
+        name = words[0].literal
+        if name is None or name in self.c.shadowed or any(w.expand for w in words):
+            raise _Unsafe()
+        n = len(words)
+        text, line = cmd.text, ctx.base + cmd.line
+        if name == "yield":
+            if n > 2 or (n == 2 and not self.safe_word(words[1])):
+                raise _Unsafe()
+            return self.gen_yield(words, ctx, None, words, text, line, ind, loop)
+        if name == "set" and n == 3 and len(words[2].parts) == 1 and \
+                type(words[2].parts[0]) is CmdSub and _local(words[1].literal):
+            sub = words[2].parts[0]
+            inner = parse_script(sub.script)
+            if inner.error is None and len(inner.commands) == 1 and \
+                    inner.commands[0].words[0].literal == "yield":
+                yw = inner.commands[0].words
+                if len(yw) > 2 or any(w.expand for w in yw) or \
+                        (len(yw) == 2 and not self.safe_word(yw[1])):
+                    raise _Unsafe()
+                yctx = Context(sub.script, ctx.line_of(sub.pos) - 1, True)
+                return self.gen_yield(yw, yctx, words[1].literal, words, text, line, ind,
+                                      loop, ctx)
+        if name in ("break", "continue") and n == 1:
+            if loop is None:
+                raise _Unsafe()
+            if name == "continue":
+                self.emit_step(loop, ind)
+            self.emit(ind, name)
+            return
+        if self.safe_plain(words):
+            return self.plain(self.c.compile_command(cmd, ctx), text, line, ind, loop)
+        if name == "while" and n == 3:
+            return self.gen_loop(None, words[1], None, words[2], ctx, text, line, ind, depth)
+        if name == "for" and n == 5:
+            return self.gen_loop(words[1], words[2], words[3], words[4], ctx, text, line,
+                                 ind, depth)
+        if name == "if":
+            return self.gen_if(words, ctx, text, line, ind, loop, depth)
+        raise _Unsafe()
+
+    def emit_try(self, ind, text, line):
+        self.emit(ind, "except TclError as e:")
+        self.emit(ind + 1, f"if not e.logged: log_error(e, {text!r}, {line})")
+        self.emit(ind + 1, "raise")
+        self.emit(ind, "except Exception as exc:")
+        self.emit(ind + 1, f"r = _exception(interp, exc, {text!r}, {line})")
+
+    def emit_sig(self, ind, loop, text, line):
+        """What a command's break/continue signal does here."""
+        self.emit(ind, "if r.__class__ is Sig:")
+        if loop is None:
+            self.emit(ind + 1, f"interp.sig_cmd = ({text!r}, {line})")
+            self.emit(ind + 1, "return r")
+            return
+        self.emit(ind + 1, "if r is BREAK: break")
+        self.emit(ind + 1, "if r is not CONTINUE: return r")
+        self.emit_step(loop, ind + 1)
+        self.emit(ind + 1, "continue")
+
+    def emit_step(self, loop, ind):
+        for c, text, line in loop:
+            self.emit(ind, "try:")
+            self.emit(ind + 1, "if EPOCH[0] != ep: yield MIGRATE")
+            self.emit(ind + 1, f"{c}(f)")
+            self.emit_try(ind, text, line)
+
+    def plain(self, closure, text, line, ind, loop):
+        c = self.add(closure)
+        self.emit(ind, "try:")
+        self.emit(ind + 1, "if EPOCH[0] != ep: yield MIGRATE")
+        self.emit(ind + 1, f"r = {c}(f)")
+        self.emit_try(ind, text, line)
+        self.emit_sig(ind, loop, text, line)
+
+    def gen_yield(self, yw, yctx, var, words, text, line, ind, loop, ctx=None):
+        """`yield ?word?`, or `set var [yield ?word?]` (words: the whole command)."""
+        generic = self.add(self.c.generic_command(words, ctx or yctx))
+        self.emit(ind, "try:")
+        self.emit(ind + 1, "if EPOCH[0] != ep or not (YS[0] == CMD_EPOCH[0] and "
+                           "YS[1] is YF or yield_ok()):")
+        self.emit(ind + 2, "yield MIGRATE")
+        self.emit(ind + 2, f"r = {generic}(f)")
+        self.emit(ind + 1, "else:")
+        self.emit(ind + 2, f"r = yield {self.value(yw, yctx, ind + 2)}")
+        if var is not None:
+            self.emit(ind + 2, f"c = f.vars.get({var!r})")
+            self.emit(ind + 2, "if c is not None and c.arr is None: c.value = r")
+            self.emit(ind + 2, f"else: r = interp.write_var(f, {var!r}, r)")
+        self.emit_try(ind, text, line)
+        self.emit_sig(ind, loop, text, line)
+
+    def value(self, yw, ctx, ind):
+        """The code of yield's value: its word's getter, or a `[cmd]` word's
+        command called here (as compile's cmdsub1, one call less)."""
+        if len(yw) == 1:
+            return "''"
+        w = yw[1]
+        if len(w.parts) == 1 and type(w.parts[0]) is CmdSub:
+            p = w.parts[0]
+            base = ctx.line_of(p.pos) - 1
+            cmd = parse_script(p.script).commands[0]
+            c = self.add(self.c.compile_command(cmd, Context(p.script, base, True)))
+            self.emit(ind, "try:")
+            self.emit(ind + 1, f"v = {c}(f)")
+            self.emit(ind, "except TclError as e:")
+            self.emit(ind + 1, f"if not e.logged: log_error(e, {cmd.text!r}, {base + cmd.line})")
+            self.emit(ind + 1, "raise")
+            return "v"
+        return f"{self.add(self.c.word_getter(w, ctx))}(f)"
+
+    def simple_list(self, w, ctx):
+        """A for loop's start or step: [(closure, text, line)] of simple commands."""
+        if w.literal is None:
+            raise _Unsafe()
+        base = ctx.line_of(w.pos) - 1
+        s = parse_script(w.literal)
+        sub = Context(w.literal, base, True)
+        if s.error is not None or not all(self.safe_simple(c.words) for c in s.commands):
+            raise _Unsafe()
+        return [(self.add(self.c.compile_command(c, sub)), c.text, base + c.line)
+                for c in s.commands]
+
+    def cond(self, w, ctx):
+        if not self.safe_expr(w):
+            raise _Unsafe()
+        if w.literal.strip() in _TRUE:
+            return "True"
+        c = E.compile_cond(self.c, w.literal, ctx.line_of(w.pos) - 1, True, inline=True)
+        return f"{self.add(c)}(f)"
+
+    def gen_loop(self, init_w, cond_w, step_w, body_w, ctx, text, line, ind, depth):
+        if body_w.literal is None:
+            raise _Unsafe()
+        cond = self.cond(cond_w, ctx)
+        step = self.simple_list(step_w, ctx) if step_w is not None else []
+        self.emit(ind, "try:")
+        if init_w is not None:
+            self.emit_step(self.simple_list(init_w, ctx), ind + 1)
+        self.emit(ind + 1, f"while {cond}:")
+        self.emit_script(body_w.literal, ctx.line_of(body_w.pos) - 1, ind + 2, step, depth + 1)
+        self.emit_step(step, ind + 2)
+        self.emit(ind + 1, "r = ''")
+        self.emit(ind, "except TclError as e:")
+        self.emit(ind + 1, f"if not e.logged: log_error(e, {text!r}, {line})")
+        self.emit(ind + 1, "raise")
+
+    def gen_if(self, words, ctx, text, line, ind, loop, depth):
+        clauses = _if_clauses(words)
+        if clauses is None or any(b.literal is None for _, b in clauses):
+            raise _Unsafe()
+        self.emit(ind, "try:")
+        kw = "if"
+        for c, b in clauses:
+            if c is None:
+                self.emit(ind + 1, "else:")
+            else:
+                self.emit(ind + 1, f"{kw} {self.cond(c, ctx)}:")
+            kw = "elif"
+            self.emit_script(b.literal, ctx.line_of(b.pos) - 1, ind + 2, loop, depth + 1)
+        if clauses[-1][0] is not None:
+            self.emit(ind + 1, "else:")
+            self.emit(ind + 2, "r = ''")
+        self.emit(ind, "except TclError as e:")
+        self.emit(ind + 1, f"if not e.logged: log_error(e, {text!r}, {line})")
+        self.emit(ind + 1, "raise")
+
+
+def _local(name):
+    return name is not None and "::" not in name and "(" not in name
+
+
+def _if_clauses(words):
+    """[(condition word or None for else, body word)] of an if command, or None."""
+    n = len(words)
+    i = 1
+    clauses = []
+    while True:
+        if i >= n:
+            return None
+        c = words[i]
+        i += 1
+        if i < n and words[i].literal == "then":
+            i += 1
+        if i >= n:
+            return None
+        clauses.append((c, words[i]))
+        i += 1
+        if i >= n:
+            return clauses
+        kw = words[i].literal
+        if kw == "elseif":
+            i += 1
+            continue
+        if kw == "else":
+            i += 1
+        if i != n - 1:
+            return None
+        clauses.append((None, words[i]))
+        return clauses
