@@ -234,3 +234,23 @@ def test_progress_counts_points_and_the_status_line_shows_them(capsys):
 def test_batch_runs_are_silent_unless_asked(capsys):
     run_study(study(), "out/quiet", jobs=1)
     assert capsys.readouterr().err == ""
+
+
+def test_an_unguarded_script_with_workers_is_told_to_guard_itself(tmp_path):
+    # spawned workers import the main script: one that runs its study at the top level ran
+    # it again in each worker, and the user read "killed, or out of memory" (QA)
+    body = ("from rqs.studies import Study, run_study\n"
+            "from rqs.studies.toy import disk_area\n"
+            "study = Study(disk_area, {'radius': [0.5, 1.0]}, seed=1)\n"
+            "{indent}print(len(run_study(study, 'out/d', jobs=2).rows))\n")
+    for guarded in (False, True):
+        text = body.replace("{indent}", "if __name__ == '__main__':\n    " if guarded else "")
+        (tmp_path / "s.py").write_text(text)
+        run = subprocess.run([sys.executable, "-P", "s.py"], cwd=tmp_path, capture_output=True,
+                             text=True, timeout=300)
+        if guarded:
+            assert run.returncode == 0 and run.stdout == "2\n", run.stderr
+        else:
+            assert run.returncode == 1
+            assert 'must do it under  if __name__ == "__main__":' in run.stderr
+            assert "WorkerLost" in run.stderr and "could not start" in run.stderr

@@ -67,6 +67,18 @@ def _start_worker():
     signal.signal(signal.SIGINT, signal.SIG_IGN)
 
 
+def _exit_if_a_starting_worker():
+    """A script that runs a study at its top level, with no `if __name__ == "__main__":`,
+    runs it again in every worker, which imports the script as it starts (spawn): stop
+    that worker with the reason (multiprocessing's own check says only "bootstrapping")."""
+    from multiprocessing import process
+
+    if getattr(process.current_process(), "_inheriting", False):
+        sys.exit('rqs: a worker process started to run the study again: a script that '
+                 'runs a study with jobs > 1 must do it under  if __name__ == "__main__":  '
+                 '(each worker imports the script)')
+
+
 def _serial(point, todo):
     for pid, params, seed in todo:
         yield pid, evaluate(point, params, seed)
@@ -108,9 +120,9 @@ def _pool(point, todo, executor, owned):
             try:
                 outcome = future.result()
             except BrokenProcessPool:
-                raise WorkerLost("a worker process died (killed, or out of memory); the "
-                                 "finished points are saved: run the study again to "
-                                 "compute the rest") from None
+                raise WorkerLost("a worker process died (killed, out of memory, or it could "
+                                 "not start: see its message above); the finished points "
+                                 "are saved: run the study again to compute the rest") from None
             yield futures[future], outcome
     except BaseException:
         if owned:  # Ctrl-C or an error here: stop the points running now, not after them
@@ -182,6 +194,7 @@ def run_study(study, output, *, jobs=None, pool=None, scheduler=None, progress=N
     forces local work).  ``progress(done, total)`` counts points;
     ``status`` shows a line on stderr (default: when stderr is a terminal).
     """
+    _exit_if_a_starting_worker()
     start = time.perf_counter()
     points = study.points()
     ids = [point_id(p) for p in points]

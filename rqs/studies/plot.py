@@ -47,9 +47,9 @@ def _series(rows, x, y, series, where):
     """{series value: [(x, y, error)]}, sorted by x, in order of first appearance."""
     if not rows:
         raise InputError("the table has no rows")
-    for name in (x, y, series):
+    for name, role in ((x, "x"), (y, "y"), (series, "series")):
         if name not in rows[0]:
-            raise InputError(f'the table has no column "{name}" '
+            raise InputError(f'the table has no column "{name}" for the {role} '
                              f'(columns: {", ".join(rows[0])})')
     error = y + "_error"
     groups, seen = {}, {}
