@@ -137,6 +137,30 @@ def _is_name_char(c):
 MAX_BRACKETS = 1250
 
 
+def _close_brace(s, j, depth):
+    """(index of the brace closing `depth` open ones from s[j], j, depth), in
+    blocks of growing size, so in time linear in the distance (each block a
+    few array operations); (-1, j, depth) from the first block holding a
+    backslash, or at the end."""
+    import numpy as np
+    n = len(s)
+    size = 4096
+    while j < n:
+        end = min(n, j + size)
+        block = s[j:end]
+        if "\\" in block:
+            break
+        a = np.frombuffer(block.encode("utf-32-le"), dtype=np.uint32)
+        level = np.cumsum((a == 123).astype(np.int64) - (a == 125)) + depth
+        hits = np.flatnonzero(level == 0)
+        if hits.size:
+            return j + int(hits[0]), j, depth
+        depth = int(level[-1])
+        j = end
+        size *= 4
+    return -1, j, depth
+
+
 def _comment_hint(s, i):
     """Tcl's hint for a brace left open from s[i]: a '#' after blank space
     on a line where a '{' opened suggests a comment holding a brace."""
@@ -264,21 +288,25 @@ class _Parser:
         s = self.s
         depth = 1
         j = i + 1
-        # fast path, a few string searches per run of close braces (a script
+        # fast paths: a few string searches per run of close braces (a script
         # nested 1,000 deep in braces, as `eval` builds them, is read in
-        # linear time); the loop below from the first backslash on
-        while True:
+        # linear time), then whole blocks at once; the loop below from the
+        # first backslash on
+        for _ in range(32):
             k = s.find("}", j)
             if k < 0:
-                break
+                return self._braced_slow(i, j, depth)
             if s.find("\\", j, k) >= 0:
-                break
+                return self._braced_slow(i, j, depth)
             depth += s.count("{", j, k)
             m = _CLOSE_RUN.match(s, k).end()
             if m - k >= depth:
                 return s[i + 1:k + depth - 1], k + depth
             depth -= m - k
             j = m
+        k, j, depth = _close_brace(s, j, depth)
+        if k >= 0:
+            return s[i + 1:k], k + 1
         return self._braced_slow(i, j, depth)
 
     def _braced_slow(self, i, j, depth):

@@ -403,7 +403,7 @@ def _braces_balanced(s):
     `list eval $script` builds it) is quoted in linear time."""
     depth = 0
     j = 0
-    while True:
+    for _ in range(32):
         k = s.find("}", j)
         if k < 0:
             return depth + s.count("{", j) == 0
@@ -413,6 +413,13 @@ def _braces_balanced(s):
         if depth < 0:
             return False
         j = m
+    # many runs: the rest at once, as an array
+    import numpy as np
+    a = np.frombuffer(s[j:].encode("utf-32-le"), dtype=np.uint32)
+    if a.size == 0:
+        return depth == 0
+    level = np.cumsum((a == 123).astype(np.int64) - (a == 125)) + depth
+    return bool(level.min() >= 0 and level[-1] == 0)
 
 
 def _quote_complex(s, first):
