@@ -159,11 +159,11 @@ def op_pow(a, b):
             return -1 if b % 2 else 1
         # a result of over a billion bits: Tcl refuses it the same way
         if b * (abs(a).bit_length() - 1) > 2 ** 30:
-            raise TclError("exponent too large", "ARITH DOMAIN {exponent too large}")
+            raise TclError("exponent too large")     # no error code, as tclsh
         try:
             return a ** b
         except MemoryError:
-            raise TclError("exponent too large", "ARITH DOMAIN {exponent too large}")
+            raise TclError("exponent too large")     # no error code, as tclsh
     if a == 0 and b < 0:
         raise TclError("exponentiation of zero by negative power",
                        "ARITH DOMAIN {exponentiation of zero by negative power}")
@@ -314,6 +314,8 @@ def un_not(a):
     s = to_str(a)
     r = parse_number(s)
     if r is not None:
+        if r != r:
+            raise _nan_operand("!")     # the string NaN as well as a NaN value
         return 0 if r else 1
     b = _bool_word(s)
     if b is None:

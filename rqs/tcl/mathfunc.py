@@ -367,10 +367,10 @@ def _make_func_cmd(name):
 def _opcmd(op):
     """::tcl::mathop::OP as a command (n-ary where Tcl's is)."""
     fn = E.BINOPS.get(op)
-    name = f"::tcl::mathop::{op}"
 
-    def wrong(usage):
-        return wrong_args(f"{name} {usage}")
+    def wrong(argv, usage):
+        # Tcl_WrongNumArgs: the command as invoked (`!` through a namespace path)
+        return wrong_args(f"{to_str(argv[0])} {usage}")
 
     if op in ("+", "*", "&", "|", "^"):
         ident = {"+": 0, "*": 1, "&": -1, "|": 0, "^": 0}[op]
@@ -395,7 +395,7 @@ def _opcmd(op):
         def minus_or_div(interp, argv):
             args = argv[1:]
             if not args:
-                raise wrong("value ?value ...?")
+                raise wrong(argv, "value ?value ...?")
             if len(args) == 1:
                 return unary(args[0])
             acc = args[0]
@@ -425,7 +425,9 @@ def _opcmd(op):
 
         def binary(interp, argv):
             if len(argv) != 3:
-                raise wrong("value list" if op in ("in", "ni") else "value value")
+                raise wrong(argv, "value list" if op in ("in", "ni") else
+                            "integer integer" if op == "%" else
+                            "integer shift" if op in ("<<", ">>") else "value value")
             return fn(argv[1], argv[2])
         return binary
     if op in ("!", "~"):
@@ -433,7 +435,7 @@ def _opcmd(op):
 
         def unary(interp, argv):
             if len(argv) != 2:
-                raise wrong("boolean" if op == "!" else "integer")
+                raise wrong(argv, "boolean" if op == "!" else "integer")
             return un(argv[1])
         return unary
     raise AssertionError(op)
