@@ -123,3 +123,19 @@ def test_a_file_reference_is_padded_with_its_minimum(tmp_path):
 def test_bad_points_are_refused_before_any_work(params, message):
     with pytest.raises(InputError, match=message):
         check_point(params)
+
+
+def test_run_study_checks_every_point_before_any_work(tmp_path):
+    # the library refuses what the shell's sweep refuses, with the function's own words
+    from rqs.objects.functions import Sphere
+    from rqs.studies import Study, run_study
+
+    with pytest.raises(InputError) as own:
+        Sphere(radius=-1)
+    study = Study(reconstruct_and_measure, {"reference": [{"reference": "sphere"},
+                                                          {"reference": "sphere", "radius": -1}],
+                                            "grid": [8], "algorithm": ["march"]})
+    with pytest.raises(InputError) as err:
+        run_study(study, tmp_path / "s", jobs=1)
+    assert str(err.value) == str(own.value)
+    assert list(tmp_path.iterdir()) == []

@@ -186,6 +186,9 @@ def run_study(study, output, *, jobs=None, pool=None, scheduler=None, progress=N
               status=None):
     """Run every point of ``study`` not already in ``output``; return a `StudyResult`.
 
+    A point function with a ``check(params)`` attribute has every point checked
+    first: its error stops the study before anything is computed or written.
+
     ``output`` names the tables (``NAME.csv``, ``NAME.jsonl``; an extension
     given is dropped).  ``jobs`` worker processes (default: every core; 1
     runs the points in this process), or ``pool``, a `local_pool` to share with
@@ -197,6 +200,9 @@ def run_study(study, output, *, jobs=None, pool=None, scheduler=None, progress=N
     _exit_if_a_starting_worker()
     start = time.perf_counter()
     points = study.points()
+    check = getattr(study.point, "check", None)     # e.g. measure.check_point
+    for params in points if check else ():
+        check(params)
     ids = [point_id(p) for p in points]
     store = RowStore(output, study.describe())
     todo = [(pid, p, point_seed(study.seed, p))

@@ -316,3 +316,8 @@ def reconstruct_and_measure(params, seed):
     row["notes"] = "; ".join(notes) or None
     row.update(stages.seconds)
     return row
+
+
+# run_study checks every point with this before any work (a bad name or value is an
+# error up front, as the shell's sweep gives it, not a table of failed rows)
+reconstruct_and_measure.check = check_point
