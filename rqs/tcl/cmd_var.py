@@ -170,7 +170,7 @@ def cmd_variable(interp, argv):
             tns, tail = ns, name
         if "(" in tail and tail.endswith(")"):
             raise TclError(f"can't define \"{name}\": name refers to an element in an array",
-                           "TCL UPVAR ARRAY_ELEMENT")
+                           "TCL UPVAR LOCAL_ELEMENT")
         cell = tns.vars.get(tail)
         if cell is None:
             cell = tns.vars[tail] = Var()
@@ -381,7 +381,8 @@ def _arr_set(interp, argv):
     name = to_str(argv[2])
     v = argv[3]
     if split_var(name)[1] is not None:
-        raise TclError(f'can\'t set "{name}": variable isn\'t array', "TCL LOOKUP VARNAME")
+        raise TclError(f'can\'t set "{name}": variable isn\'t array',
+                       join_list(["TCL", "LOOKUP", "VARNAME", name]))
     f = interp.frame
     c = interp.find_var(f, name, True)
     if c.traced:
@@ -391,12 +392,15 @@ def _arr_set(interp, argv):
         raise TclError("list must have an even number of elements",
                        "TCL ARGUMENT FORMAT")
     if c.value is not None or type(c) is ElemVar:
-        if items == [] or items is None and not v.d:
+        # (Tcl checks the whole array first where nothing is to be set, or where
+        # a proc's local links to an element)
+        if (items == [] or items is None and not v.d
+                or type(c) is ElemVar and f.is_proc and f.vars.get(name) is c):
             raise TclError(f'can\'t array set "{name}": variable isn\'t array',
-                           "TCL LOOKUP VARNAME")
+                           "TCL WRITE ARRAY")
         first = to_str(items[0]) if items else next(iter(v.d))
         raise TclError(f'can\'t set "{name}({first})": variable isn\'t array',
-                       "TCL LOOKUP VARNAME")
+                       join_list(["TCL", "LOOKUP", "VARNAME", name]))
     if c.arr is None:
         c.arr = {}
     if items is None:

@@ -27,6 +27,24 @@ from rqs.tcl.values import (TclDict, TclList, join_list, to_dict, to_list, to_st
 
 MAX_NESTING = 1000
 
+
+def _missing(c, op, name):
+    """The errorCode of reading (op READ) or unsetting (UNSET) an undefined
+    variable: Tcl's TCL op VARNAME where the variable exists undefined (a
+    link's target, a declared namespace variable), TCL LOOKUP VARNAME name
+    where no variable has that name."""
+    if c is not None:
+        return f"TCL {op} VARNAME"
+    return join_list(["TCL", "LOOKUP", "VARNAME", name])
+
+
+def _missing_array(frame, c, name):
+    """...and of an element of an undefined array: without the name where the
+    array is a proc's local (Tcl's compiled local), with it otherwise."""
+    if c is not None and frame.is_proc and frame.vars.get(name) is c:
+        return "TCL LOOKUP VARNAME"
+    return join_list(["TCL", "LOOKUP", "VARNAME", name])
+
 # Each Tcl nesting level costs several Python frames; 1000 Tcl levels must fit.
 if sys.getrecursionlimit() < 60000:
     sys.setrecursionlimit(60000)
@@ -558,7 +576,7 @@ class Interp:
                 if i2 is not None:
                     return self.read_var(frame, n2, i2)
                 raise TclError(f'can\'t read "{name}": no such variable',
-                               join_list(["TCL", "LOOKUP", "VARNAME", name]))
+                               _missing(c, "READ", name))
             if c.arr is not None:
                 raise TclError(f'can\'t read "{name}": variable is array',
                                "TCL READ VARNAME")
@@ -566,7 +584,7 @@ class Interp:
         c = self.find_var(frame, name, False)
         if c is None or not c.defined():
             raise TclError(f'can\'t read "{name}({index})": no such variable',
-                           join_list(["TCL", "LOOKUP", "VARNAME", name]))
+                           _missing_array(frame, c, name))
         arr = c.arr
         if arr is None:
             raise TclError(f'can\'t read "{name}({index})": variable isn\'t array',
@@ -614,7 +632,8 @@ class Interp:
                 return
             full = name if index is None else f"{name}({index})"
             raise TclError(f'can\'t unset "{full}": no such variable',
-                           join_list(["TCL", "LOOKUP", "VARNAME", name]))
+                           _missing(c, "UNSET", name) if index is None
+                           else _missing_array(frame, c, name))
         if index is None:
             c.value = None
             c.arr = None
