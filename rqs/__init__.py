@@ -3,8 +3,8 @@
 A notebook session needs only ``import rqs``::
 
     s = rqs.sphere(radius=0.8)                          # F = |x|² − 0.8²
-    vol = rqs.Volume.from_function(s, (32, 32, 32), "byte")
-    surf = rqs.march(vol, 0, 128)                        # a MeshSurface
+    vol = rqs.Volume.from_function(s, (32, 32, 32), "float")
+    surf = rqs.march(vol, -1.0, 0.0)                     # a MeshSurface of F <= 0
     rqs.gsap(s, surf).value, rqs.pdp(s, surf, seed=1).value
 
 Functions: sphere, cylinder, hyperboloid, torus, marschner_lobb.
