@@ -151,13 +151,15 @@ def test_generator_procs_run_as_python_generators():
     interp.eval("""
         proc gen {} { set i 0; while 1 { yield [incr i] } }
         proc acc {n} { for {set i 0} {$i < $n} {incr i} { set x [yield $i]; lappend l $x } }
-        proc calls {} { while 1 { yield [list a b] } }
+        proc calls {} { while 1 { yield [list a [llength {b c}]] } }
+        proc prints {} { while 1 { puts x; yield } }
         proc funcs {} { while 1 { yield [expr {abs(-1)}] } }
         proc glob {} { while 1 { yield [incr ::n] } }
     """)
-    argv = {"gen": ["gen"], "acc": ["acc", "2"], "calls": ["calls"], "funcs": ["funcs"],
-            "glob": ["glob"]}
+    argv = {"gen": ["gen"], "acc": ["acc", "2"], "calls": ["calls"], "prints": ["prints"],
+            "funcs": ["funcs"], "glob": ["glob"]}
     taken = {name: coroutine_gen.start(interp, interp.lookup_command(name), args,
                                        coroutine.cmd_yield) is not None
              for name, args in argv.items()}
-    assert taken == {"gen": True, "acc": True, "calls": False, "funcs": False, "glob": False}
+    assert taken == {"gen": True, "acc": True, "calls": True, "prints": False, "funcs": False,
+                     "glob": False}

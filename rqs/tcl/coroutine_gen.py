@@ -31,6 +31,8 @@ added as by Proc.call.
 import re
 import weakref
 
+import rqs.tcl.cmd_format as cmd_format
+import rqs.tcl.cmd_list as cmd_list
 import rqs.tcl.expr as E
 from rqs.tcl.cmd_proc import proc_signal
 from rqs.tcl.errors import TclError
@@ -44,6 +46,12 @@ from rqs.tcl.values import to_str
 MIGRATE = object()
 
 _VAR_CMDS = {"set", "incr", "append", "lappend"}
+# commands that only compute a value from their arguments (no variable, no
+# script): called as usual while they still are these built-ins
+_PURE = {name: cmd_list.COMMANDS[name] for name in (
+    "list", "llength", "lindex", "lrange", "concat", "join", "split", "lrepeat", "lreverse",
+    "linsert", "lreplace")}
+_PURE["format"] = cmd_format.COMMANDS["format"]
 _FUNC_CALL = re.compile(r"[A-Za-z0-9_]\s*\(")
 _TRUE = {"1", "true", "yes", "on"}
 _MAX_NESTING = 8        # Tcl loops/ifs nested in each other (Python allows 20 blocks)
@@ -123,16 +131,40 @@ class _Generator:
                     "MIGRATE": MIGRATE, "log_error": log_error, "_exception": _exception,
                     "proc_error": proc_error, "interp": self.interp,
                     "EPOCH": compiler.epoch, "ep": compiler.epoch[0],
-                    "CMD_EPOCH": compiler.cmd_epoch, "YF": yield_func}
-        # the `yield` command seen from ns: [cmd_epoch, its func]
-        self.env["YS"] = ysite = [-1, None]
+                    "CMD_EPOCH": compiler.cmd_epoch}
+        self.builtins = dict(_PURE, **{"yield": yield_func})
+        self.sites = {}
+        self.needs = set()          # the built-ins the command being checked calls
 
-        def yield_ok():
-            cmd = self.interp.lookup_command("yield", ns)
-            ysite[0] = compiler.cmd_epoch[0]
-            ysite[1] = None if cmd is None else cmd.func
-            return ysite[1] is yield_func
-        self.env["yield_ok"] = yield_ok
+    def site(self, name):
+        """The code that tells whether `name` seen from the body's namespace
+        still is the built-in (a cache by cmd_epoch, and its function)."""
+        code = self.sites.get(name)
+        if code is None:
+            builtin = self.builtins[name]
+            site = [-1, None]       # cmd_epoch, its function
+            interp, ns, cmd_epoch = self.interp, self.ns, self.c.cmd_epoch
+
+            def ok():
+                cmd = interp.lookup_command(name, ns)
+                site[0] = cmd_epoch[0]
+                site[1] = None if cmd is None else cmd.func
+                return site[1] is builtin
+            s, f, k = self.add(site), self.add(ok), self.add(builtin)
+            code = self.sites[name] = f"({s}[0] == CMD_EPOCH[0] and {s}[1] is {k} or {f}())"
+        return code
+
+    def guard(self, needs):
+        """The condition on which a command must go on a stack of its own."""
+        return " or ".join(["EPOCH[0] != ep"] + [f"not {self.site(n)}" for n in sorted(needs)])
+
+    def checked(self, check, *args):
+        """check(*args), and the built-ins it found called."""
+        outer, self.needs = self.needs, set()
+        try:
+            return check(*args), self.needs
+        finally:
+            self.needs = outer | self.needs
 
     def build(self, src):
         """The function (frame, argv) -> generator, or None if unsafe."""
@@ -189,10 +221,14 @@ class _Generator:
             not _FUNC_CALL.search(src)
 
     def safe_simple(self, words):
-        """set/incr/append/lappend of a local scalar, or expr {...}."""
+        """set/incr/append/lappend of a local scalar, expr {...}, or a _PURE
+        command."""
         name = words[0].literal
         if name is None or name in self.c.shadowed or any(w.expand for w in words):
             return False
+        if name in _PURE:
+            self.needs.add(name)
+            return all(self.safe_word(w) for w in words[1:])
         if name == "expr":
             return len(words) == 2 and self.safe_expr(words[1])
         if name not in _VAR_CMDS or len(words) < 2 or not _local(words[1].literal):
@@ -232,7 +268,7 @@ class _Generator:
     def emit_script(self, src, base, ind, loop, depth=0):
         """The statements of script src (its first line is line base+1 of
         the body) at indentation ind; loop: None outside a loop, else the
-        code of its step (a list of (closure, text, line))."""
+        code of its step (a list of (closure, text, line, needs))."""
         if depth > _MAX_NESTING:
             raise _Unsafe()
         parsed = parse_script(src)
@@ -252,9 +288,10 @@ class _Generator:
         n = len(words)
         text, line = cmd.text, ctx.base + cmd.line
         if name == "yield":
-            if n > 2 or (n == 2 and not self.safe_word(words[1])):
+            ok, needs = self.checked(lambda: n == 1 or n == 2 and self.safe_word(words[1]))
+            if not ok:
                 raise _Unsafe()
-            return self.gen_yield(words, ctx, None, words, text, line, ind, loop)
+            return self.gen_yield(words, ctx, None, words, text, line, ind, loop, needs)
         if name == "set" and n == 3 and len(words[2].parts) == 1 and \
                 type(words[2].parts[0]) is CmdSub and _local(words[1].literal):
             sub = words[2].parts[0]
@@ -262,12 +299,13 @@ class _Generator:
             if inner.error is None and len(inner.commands) == 1 and \
                     inner.commands[0].words[0].literal == "yield":
                 yw = inner.commands[0].words
-                if len(yw) > 2 or any(w.expand for w in yw) or \
-                        (len(yw) == 2 and not self.safe_word(yw[1])):
+                ok, needs = self.checked(lambda: len(yw) == 1 or len(yw) == 2 and
+                                         self.safe_word(yw[1]))
+                if not ok:
                     raise _Unsafe()
                 yctx = Context(sub.script, ctx.line_of(sub.pos) - 1, True)
                 return self.gen_yield(yw, yctx, words[1].literal, words, text, line, ind,
-                                      loop, ctx)
+                                      loop, needs, ctx)
         if name in ("break", "continue") and n == 1:
             if loop is None:
                 raise _Unsafe()
@@ -275,8 +313,9 @@ class _Generator:
                 self.emit_step(loop, ind)
             self.emit(ind, name)
             return
-        if self.safe_plain(words):
-            return self.plain(self.c.compile_command(cmd, ctx), text, line, ind, loop)
+        ok, needs = self.checked(self.safe_plain, words)
+        if ok:
+            return self.plain(self.c.compile_command(cmd, ctx), text, line, ind, loop, needs)
         if name == "while" and n == 3:
             return self.gen_loop(None, words[1], None, words[2], ctx, text, line, ind, depth)
         if name == "for" and n == 5:
@@ -306,26 +345,25 @@ class _Generator:
         self.emit(ind + 1, "continue")
 
     def emit_step(self, loop, ind):
-        for c, text, line in loop:
+        for c, text, line, needs in loop:
             self.emit(ind, "try:")
-            self.emit(ind + 1, "if EPOCH[0] != ep: yield MIGRATE")
+            self.emit(ind + 1, f"if {self.guard(needs)}: yield MIGRATE")
             self.emit(ind + 1, f"{c}(f)")
             self.emit_try(ind, text, line)
 
-    def plain(self, closure, text, line, ind, loop):
+    def plain(self, closure, text, line, ind, loop, needs):
         c = self.add(closure)
         self.emit(ind, "try:")
-        self.emit(ind + 1, "if EPOCH[0] != ep: yield MIGRATE")
+        self.emit(ind + 1, f"if {self.guard(needs)}: yield MIGRATE")
         self.emit(ind + 1, f"r = {c}(f)")
         self.emit_try(ind, text, line)
         self.emit_sig(ind, loop, text, line)
 
-    def gen_yield(self, yw, yctx, var, words, text, line, ind, loop, ctx=None):
+    def gen_yield(self, yw, yctx, var, words, text, line, ind, loop, needs, ctx=None):
         """`yield ?word?`, or `set var [yield ?word?]` (words: the whole command)."""
         generic = self.add(self.c.generic_command(words, ctx or yctx))
         self.emit(ind, "try:")
-        self.emit(ind + 1, "if EPOCH[0] != ep or not (YS[0] == CMD_EPOCH[0] and "
-                           "YS[1] is YF or yield_ok()):")
+        self.emit(ind + 1, f"if {self.guard(needs | {'yield'})}:")
         self.emit(ind + 2, "yield MIGRATE")
         self.emit(ind + 2, f"r = {generic}(f)")
         self.emit(ind + 1, "else:")
@@ -357,16 +395,21 @@ class _Generator:
         return f"{self.add(self.c.word_getter(w, ctx))}(f)"
 
     def simple_list(self, w, ctx):
-        """A for loop's start or step: [(closure, text, line)] of simple commands."""
+        """A for loop's start or step: [(closure, text, line, needs)] of simple commands."""
         if w.literal is None:
             raise _Unsafe()
         base = ctx.line_of(w.pos) - 1
         s = parse_script(w.literal)
         sub = Context(w.literal, base, True)
-        if s.error is not None or not all(self.safe_simple(c.words) for c in s.commands):
+        if s.error is not None:
             raise _Unsafe()
-        return [(self.add(self.c.compile_command(c, sub)), c.text, base + c.line)
-                for c in s.commands]
+        out = []
+        for c in s.commands:
+            ok, needs = self.checked(self.safe_simple, c.words)
+            if not ok:
+                raise _Unsafe()
+            out.append((self.add(self.c.compile_command(c, sub)), c.text, base + c.line, needs))
+        return out
 
     def cond(self, w, ctx):
         if not self.safe_expr(w):

@@ -141,3 +141,30 @@ puts "c19: [c19]"
 namespace eval ns2 { proc gen {} { while 1 { yield x } }; coroutine c20 gen }
 namespace delete ns2
 puts "ns2: [info commands ns2::*] [namespace exists ns2]"
+
+# list and format built-ins in the body; `list` redefined while suspended,
+# and a namespace's own `list`
+proc pairs {n} {
+    for {set i 0} {$i < $n} {incr i} {
+        set got [yield [list $i [expr {$i * $i}]]]
+        lappend all [format %03d $got]
+    }
+    join $all ,
+}
+coroutine p1 pairs 4
+puts [list [p1 5] [p1 7] [p1 8] [p1 9] [info commands p1]]
+coroutine p2 pairs 3
+puts [p2 1]
+rename list _list
+proc list {args} { puts "my list $args"; _list {*}$args }
+puts [p2 2]
+rename list {}
+rename _list list
+puts [list [p2 3] [info commands p2]]
+proc lidx {l} { while 1 { set l [lrange $l 1 end]; yield [lindex $l 0] } }
+coroutine p4 lidx {a b c d}
+puts [list [p4] [p4] [p4] [llength [info commands p4]]]
+proc badidx {} { yield [lindex {a b} x] }
+catch {coroutine p5 badidx} m o; puts $m; puts [dict get $o -errorinfo]
+namespace eval ns3 { proc list {args} { return "ns list" }; proc g {} { yield [list a] }; coroutine c g }
+puts [list [ns3::c] [info commands ns3::c]]
