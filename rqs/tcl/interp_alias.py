@@ -53,7 +53,7 @@ class Alias:
         if profile is not None:
             sys.setprofile(None)
         try:
-            return run_in(interp, target, lambda: _invoke_words(target, words))
+            return run_in(interp, target, lambda: _invoke_words(target, words), False)
         finally:
             if profile is not None:
                 sys.setprofile(profile)

@@ -13,12 +13,18 @@ from rqs.tcl.interp_limits import _counts
 from rqs.tcl.interp_record import _from_child, record
 from rqs.tcl.values import concat, join_list, to_str
 
-def _transfer(parent, child, r):
-    """What `interp eval` gives its caller for the child's outcome `r`
-    (Tcl_EvalObjEx at a top level, then TclTransferResult)."""
+
+def _transfer(parent, child, r, top=True):
+    """What `interp eval` (top: Tcl_EvalObjEx at a top level, which completes
+    a return) or an alias (the code as it is) gives its caller for the
+    child's outcome `r`, then TclTransferResult."""
     if r.__class__ is not Sig:
         return r
     if r is BREAK or r is CONTINUE:
+        parent.sig_value = child.sig_value      # `return -code break V`'s V
+        return r
+    if not top:
+        parent.ret = child.ret
         return r
     value, code, level, opts = child.ret
     level -= 1
@@ -32,9 +38,10 @@ def _transfer(parent, child, r):
     return complete_return(parent, value, code, opts)
 
 
-def run_in(parent, child, run):
+def run_in(parent, child, run, top=True):
     """Run run() (which evaluates in `child`) on behalf of `parent`: the
-    child's limits apply, its errors are recorded there and transferred."""
+    child's limits apply, its errors are recorded there and transferred
+    (`top`: as from a top-level evaluation, see _transfer)."""
     rec = record(child)
     if rec.deleted:
         raise TclError("attempt to call eval in deleted interpreter",
@@ -62,7 +69,7 @@ def run_in(parent, child, run):
             sys.setprofile(_deleted_guard if prec.deleted and prec.running else profile)
     if child is parent:
         return r
-    return _transfer(parent, child, r)
+    return _transfer(parent, child, r, top)
 
 
 def child_eval(parent, child, script):
@@ -85,7 +92,7 @@ def invoke_hidden(parent, child, words):
     if cmd is None:
         raise TclError(f'invalid hidden command name "{token}"',
                        join_list(["TCL", "LOOKUP", "HIDDENTOKEN", token]))
-    return run_in(parent, child, lambda: child.invoke(cmd, list(words)))
+    return run_in(parent, child, lambda: child.invoke(cmd, list(words)), False)
 
 
 def _eval(interp, child, args, usage):

@@ -111,7 +111,7 @@ def _invokehidden(interp, child, args, usage):
             return child.invoke(cmd, words)
         finally:
             child.frame = old
-    return run_in(interp, child, run)
+    return run_in(interp, child, run, False)     # the code as it is, as Tcl's
 
 
 def _hide(interp, child, args, usage):
