@@ -17,7 +17,7 @@ import bisect
 import re
 
 from rqs.tcl.errors import TclError
-from rqs.tcl.values import backslash_seq
+from rqs.tcl.values import backslash_seq, brace_levels
 
 _SPACE = " \t\v\f\r"        # word separators (newline ends a command)
 # runs of characters with no special meaning inside a quoted / bare word
@@ -150,8 +150,7 @@ def _close_brace(s, j, depth):
         block = s[j:end]
         if "\\" in block:
             break
-        a = np.frombuffer(block.encode("utf-32-le"), dtype=np.uint32)
-        level = np.cumsum((a == 123).astype(np.int64) - (a == 125)) + depth
+        level = brace_levels(block, depth)
         hits = np.flatnonzero(level == 0)
         if hits.size:
             return j + int(hits[0]), j, depth

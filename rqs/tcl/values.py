@@ -414,12 +414,24 @@ def _braces_balanced(s):
             return False
         j = m
     # many runs: the rest at once, as an array
-    import numpy as np
-    a = np.frombuffer(s[j:].encode("utf-32-le"), dtype=np.uint32)
-    if a.size == 0:
+    if j >= len(s):
         return depth == 0
-    level = np.cumsum((a == 123).astype(np.int64) - (a == 125)) + depth
+    level = brace_levels(s[j:], depth)
     return bool(level.min() >= 0 and level[-1] == 0)
+
+
+def brace_levels(text, depth):
+    """The brace nesting after each character of text (no backslashes),
+    starting at `depth`: a numpy array, in a few passes at C speed."""
+    import numpy as np
+    try:
+        a = np.frombuffer(text.encode("latin-1"), dtype=np.uint8)
+    except UnicodeEncodeError:
+        a = np.frombuffer(text.encode("utf-32-le"), dtype=np.uint32)
+    step = (a == 123).view(np.int8) - (a == 125).view(np.int8)
+    level = np.cumsum(step, dtype=np.int64)
+    level += depth
+    return level
 
 
 def _quote_complex(s, first):
