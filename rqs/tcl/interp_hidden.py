@@ -4,6 +4,8 @@ namespace, until it is exposed again.
 """
 
 from rqs.tcl.cmdargs import get_index, wrong_args
+from rqs.tcl.errors import TclError
+from rqs.tcl.execute import log_error
 from rqs.tcl.interp_alias import _alias_of
 from rqs.tcl.interp_eval import run_in
 from rqs.tcl.interp_record import _child_error, _unsafe, record
@@ -98,9 +100,18 @@ def _invokehidden(interp, child, args, usage):
         raise _child_error(interp, child, f'invalid hidden command name "{token}"',
                            join_list(["TCL", "LOOKUP", "HIDDENTOKEN", token]))
 
+    def invoke():
+        try:
+            return child.invoke(cmd, words)
+        except TclError as e:
+            if not e.logged:
+                # the hidden command is the child's command (Tcl_LogCommandInfo)
+                log_error(e, join_list([to_str(w) for w in words]), 1)
+            raise
+
     def run():
         if namespace is None and not from_global:
-            return child.invoke(cmd, words)
+            return invoke()
         # -namespace / -global: a call frame of that namespace, one level above
         # the current one (or the global one), as Tcl pushes for it
         old = child.frame
@@ -108,7 +119,7 @@ def _invokehidden(interp, child, args, usage):
         base = child.global_frame if from_global else old
         child.frame = Frame(ns.vars, ns, base.level + 1, base, False, None)
         try:
-            return child.invoke(cmd, words)
+            return invoke()
         finally:
             child.frame = old
     return run_in(interp, child, run, False)     # the code as it is, as Tcl's
