@@ -81,10 +81,15 @@ def _info_commands(interp, a, procs_only=False):
         if not procs_only or c.proc is not None:
             names.append(n)
             seen.add(n)
-    if ns is not interp.global_ns and not procs_only:
-        for n, c in interp.global_ns.commands.items():
-            if n not in seen:
-                names.append(n)
+    if not procs_only:
+        # then what resolves through the namespace path and the global namespace
+        for other in [p for p in ns.path if not p.deleted] + [interp.global_ns]:
+            if other is ns:
+                continue
+            for n in other.commands:
+                if n not in seen:
+                    names.append(n)
+                    seen.add(n)
     return make_list(_glob_filter(names, pat))
 
 
