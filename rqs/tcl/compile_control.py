@@ -14,6 +14,7 @@ from rqs.tcl.arith import truth
 from rqs.tcl.cmd_control import catch_result, loop_var_error, parse_try, run_try
 from rqs.tcl.errors import TclControl, TclError
 from rqs.tcl.execute import BREAK, CONTINUE, RETURN, Sig, log_error, loop_exit, step_exit
+from rqs.tcl.loop_gen import counted_if_loop
 from rqs.tcl.state import Var
 from rqs.tcl.strmatch import string_match
 from rqs.tcl.values import TclList, parse_list, to_list, to_str
@@ -345,6 +346,11 @@ def _for_counted(compiler, generic, start, cond, body, ssingle, counted):
     interp = compiler.interp
     EPOCH = compiler.epoch
     ep = EPOCH[0]
+    if if_parts is not None and bsingle is not None:
+        loop = counted_if_loop(interp, EPOCH, generic, start, cond, bsingle, ssingle,
+                               counted, if_parts)
+        if loop is not None:
+            return loop         # the same loop as below, its condition inline
 
     same = cname == sname      # `for {...} {$i < N} {incr i}`: the step's value is tested
 

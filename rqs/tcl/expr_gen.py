@@ -220,4 +220,6 @@ def generate(ec, node, as_cond):
         if len(_FACTORIES) > 2000:
             _FACTORIES.clear()
         _FACTORIES[src] = fac
-    return fac(ec.c.interp.read_var, *g.values)
+    fn = fac(ec.c.interp.read_var, *g.values)
+    fn.gen_parts = (g.lines[:-1], atom, g.values)   # for a loop to hold the lines (loop_gen)
+    return fn
