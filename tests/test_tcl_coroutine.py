@@ -71,17 +71,21 @@ def test_ctrl_c_in_a_coroutine_stops_it_as_in_plain_code(tmp_path, design):
     assert coro == plain and nested == plain and gen == plain
 
 
-def test_interrupt_leaves_the_interpreter_usable(design):
+# a generator proc (its coroutine runs on the resumer's stack, coroutine_gen)
+# and one that is not
+@pytest.mark.parametrize("body", ["yield; while 1 {}", "yield; while 1 { list [info level] }"])
+def test_interrupt_leaves_the_interpreter_usable(design, body):
     interp = Interp()
-    interp.eval("proc spin {} { yield; while 1 {} }; coroutine c spin")
+    interp.eval(f"proc spin {{}} {{ {body} }}; coroutine c spin")
 
     def interrupt():
         time.sleep(0.3)
+        # what SIGINT leads to: the main thread's handler passes it on to the
+        # running coroutine's thread (Coroutine._wait), or it stays there
         target = interp.coroutine
-        assert target is not None
-        # what the main thread's SIGINT handler leads to (Coroutine._wait)
+        tid = threading.main_thread().ident if target is None else target.tid
         import ctypes
-        ctypes.pythonapi.PyThreadState_SetAsyncExc(ctypes.c_ulong(target.tid),
+        ctypes.pythonapi.PyThreadState_SetAsyncExc(ctypes.c_ulong(tid),
                                                    ctypes.py_object(KeyboardInterrupt))
     t = threading.Thread(target=interrupt)
     t.start()

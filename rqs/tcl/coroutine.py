@@ -144,12 +144,14 @@ class Coroutine:
 
     def resume_gen(self, value, kill=False):
         """resume() of a coroutine that runs as a generator here (value None
-        to start it); resume_command inlines the common case."""
+        to start it); resume_command inlines the common case.  Only the
+        frame is switched: interp.depth and interp.coroutine are read by
+        commands its body does not call (Proc.call, yield, info coroutine),
+        and a Ctrl-C meanwhile goes to the thread that runs it, its
+        resumer's (Coroutine._wait).  A migration switches them all."""
         interp = self.interp
-        saved = interp.frame, interp.depth, interp.coroutine
+        saved = interp.frame
         interp.frame = self.frame
-        interp.depth = self.depth
-        interp.coroutine = self
         try:
             if kill:
                 self.gen.close()
@@ -159,7 +161,7 @@ class Coroutine:
             return self.gen_stopped(saved, e)
         if kill:
             return self.gen_stopped(saved, None)
-        interp.frame, interp.depth, interp.coroutine = saved
+        interp.frame = saved
         if r is MIGRATE:
             return self.migrate()
         return r
@@ -181,7 +183,7 @@ class Coroutine:
                 exc = None
             except BaseException as e:
                 exc = e
-        interp.frame, interp.depth, interp.coroutine = saved
+        interp.frame = saved
         if exc is not None and isinstance(exc, TclError):
             if not exc.logged:
                 log_error(exc, join_list([to_str(a) for a in self.argv]), 1)
@@ -347,18 +349,17 @@ def cmd_coroutine(interp, argv):
 
     def resume_command(interp, argv):
         gen = coro.gen
-        if gen is not None and len(argv) < 3:
+        n = len(argv)
+        if gen is not None and n < 3:
             # coro.resume_gen: a generator's body runs no command that could
             # resume it again (it is never running here)
-            saved = interp.frame, interp.depth, interp.coroutine
+            saved = interp.frame
             interp.frame = coro.frame
-            interp.depth = coro.depth
-            interp.coroutine = coro
             try:
-                r = gen.send(argv[1] if len(argv) == 2 else "")
+                r = gen.send(argv[1] if n == 2 else "")
             except BaseException as e:
                 return coro.gen_stopped(saved, e)
-            interp.frame, interp.depth, interp.coroutine = saved
+            interp.frame = saved
             if r is MIGRATE:
                 return coro.migrate()
             return r
@@ -380,7 +381,6 @@ def cmd_coroutine(interp, argv):
         if started is not None:
             coro.gen, coro.frame = started
             coro.depth += 1         # its proc's level, as Proc.call counts it
-            coro.tid = threading.get_ident()    # it runs on its resumer's thread
             return coro.resume_gen(None)
     return coro.resume(("value", ""))
 
