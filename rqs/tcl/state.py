@@ -198,9 +198,9 @@ def new_frame(vars, ns, level, up, is_proc, argv, proc):
     return f
 
 def split_var(name):
-    """'a(b)' -> ('a', 'b'); 'a' -> ('a', None)."""
+    """'a(b)' -> ('a', 'b'); 'a' -> ('a', None); '(b)' -> ('', 'b'), as Tcl's."""
     if name.endswith(")"):
         k = name.find("(")
-        if k > 0:
+        if k >= 0:
             return name[:k], name[k + 1:-1]
     return name, None
