@@ -19,6 +19,9 @@ class TclError(Exception):
     (the "while executing ..." trace); commands leave it None.
     """
 
+    # a script's syntax error not yet logged (rqs.tcl.compile logs it twice)
+    syntax = False
+
     def __init__(self, message, errorcode="NONE", errorinfo=None):
         super().__init__(message)
         self.message = message

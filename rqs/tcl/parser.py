@@ -33,7 +33,7 @@ class ParseError(TclError):
     """A syntax error; `incomplete` is true when more input could fix it."""
 
     def __init__(self, message, pos, incomplete=False, term=None):
-        super().__init__(message, "TCL PARSE")
+        super().__init__(message)       # errorCode NONE, as Tcl (its parser sets none)
         self.pos = pos
         self.incomplete = incomplete
         self._term = term
