@@ -46,7 +46,7 @@ def _make_runner(cmds, texts, lines, interp, direct=False):
     n = len(cmds)
     if n == 0:
         return _empty_runner
-    if n == 1 and not direct:
+    if n == 1 and not direct and not hasattr(cmds[0], "syntax"):
         # the body of most loops and ifs: a loop may call the one command
         # directly (run1.single) and save a Python call per iteration
         c0 = cmds[0]
@@ -86,6 +86,11 @@ def _make_runner(cmds, texts, lines, interp, direct=False):
         except TclError as e:
             if not e.logged:
                 log_error(e, texts[i], lines[i])
+                if e.syntax:
+                    # Tcl compiles a syntax error into the bytecode of the command
+                    # around it, which logs it again as the command it is in
+                    e.syntax = False
+                    e.logged = False
             if direct:
                 e.line = lines[i]
                 e.logged = False
@@ -204,7 +209,9 @@ class Compiler:
 
             def parse_fail(f, err=err):
                 e = TclError(err.message, err.errorcode)
+                e.syntax = True
                 raise e
+            parse_fail.syntax = True        # (a runner of its own: no `single` fast path)
             cmds.append(parse_fail)
             texts.append(script.error_text)
             lines.append(base + script.error_line)
