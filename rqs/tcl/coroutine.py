@@ -94,6 +94,7 @@ class Coroutine:
         self.depth = interp.depth
         self.gen = None             # the generator while it runs on its resumer's stack
         self.body_gen = None        # the generator once it runs on a stack of its own
+        self.sig_argv = None        # how the generator's signals are reported (proc_signal)
 
     def fullname(self):
         return self.cmd.fullname()
@@ -179,7 +180,7 @@ class Coroutine:
         r = ""
         if exc.__class__ is StopIteration:
             try:
-                r = coroutine_gen.result(interp, exc.value, self.argv)
+                r = coroutine_gen.result(interp, exc.value, self.sig_argv)
                 exc = None
             except BaseException as e:
                 exc = e
@@ -301,7 +302,7 @@ class Coroutine:
             try:
                 request = gen.send(value)
             except StopIteration as s:
-                return coroutine_gen.result(self.interp, s.value, self.argv)
+                return coroutine_gen.result(self.interp, s.value, self.sig_argv)
             if request is MIGRATE:
                 value = None
                 continue
@@ -379,7 +380,7 @@ def cmd_coroutine(interp, argv):
     if target is not None and coro.depth < interp.max_nesting:
         started = coroutine_gen.start(interp, target, coro.argv, cmd_yield)
         if started is not None:
-            coro.gen, coro.frame = started
+            coro.gen, coro.frame, coro.sig_argv = started
             coro.depth += 1         # its proc's level, as Proc.call counts it
             return coro.resume_gen(None)
     return coro.resume(("value", ""))

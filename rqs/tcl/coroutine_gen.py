@@ -34,13 +34,13 @@ import weakref
 import rqs.tcl.cmd_format as cmd_format
 import rqs.tcl.cmd_list as cmd_list
 import rqs.tcl.expr as E
-from rqs.tcl.cmd_proc import proc_signal
+from rqs.tcl.cmd_proc import Proc, cmd_apply, proc_signal
 from rqs.tcl.errors import TclError
 from rqs.tcl.errorstack import note_call
 from rqs.tcl.execute import BREAK, CONTINUE, RETURN, Sig, command_exception, log_error
 from rqs.tcl.parser import CmdSub, Context, VarRef, parse_script
-from rqs.tcl.state import new_frame
-from rqs.tcl.values import to_str
+from rqs.tcl.state import Var, new_frame
+from rqs.tcl.values import to_list, to_str
 
 # what the generator yields when it must go on on a stack of its own
 MIGRATE = object()
@@ -57,14 +57,21 @@ _TRUE = {"1", "true", "yes", "on"}
 _MAX_NESTING = 8        # Tcl loops/ifs nested in each other (Python allows 20 blocks)
 # compiled bodies by proc: (body, epoch, generator function or None)
 _cache = weakref.WeakKeyDictionary()
+# and of lambdas, by (body, namespace): (epoch, generator function or None)
+_lambdas = {}
 
 
 def start(interp, target, argv, yield_func):
-    """(generator, frame) that runs proc command `target` with argv; None
-    where the body is not safe (or the proc is traced, or argv is wrong)."""
+    """(generator, frame, argv for proc_signal) that runs command `target`
+    with argv, a proc or `apply` of a lambda; None where the body is not
+    safe (or the command is traced, or argv is wrong: the normal call
+    reports it)."""
+    if target.traces is not None:
+        return None
+    if target.func is cmd_apply:
+        return _start_lambda(interp, argv, yield_func)
     proc = target.proc
-    if proc is None or target.traces is not None or \
-            getattr(target.func, "__self__", None) is not proc:
+    if proc is None or getattr(target.func, "__self__", None) is not proc:
         return None
     comp = interp.compiler
     hit = _cache.get(proc)
@@ -76,11 +83,59 @@ def start(interp, target, argv, yield_func):
         return None
     try:
         vars_ = proc.bind(argv)
-    except TclError:            # the normal call reports it, as tclsh does
+    except TclError:
         return None
     caller = interp.global_frame    # a coroutine's frames start at level #0
     frame = new_frame(vars_, proc.ns, caller.level + 1, caller, True, argv, proc)
-    return make(frame, argv), frame
+    return make(frame, argv, proc_error), frame, argv
+
+
+def _start_lambda(interp, argv, yield_func):
+    """start() for `apply {params body ?ns?} arg...` with plain parameters
+    (no defaults, no args): cmd_proc's cmd_apply and _apply_call."""
+    if len(argv) < 2:
+        return None
+    lam = argv[1]
+    parts = to_list(lam)
+    if len(parts) not in (2, 3):
+        return None
+    names = [to_list(p) for p in to_list(parts[0])]
+    if any(len(p) != 1 or not _local(to_str(p[0])) or to_str(p[0]) == "args" for p in names) \
+            or len(names) != len(argv) - 2:
+        return None
+    ns = interp.global_ns
+    if len(parts) == 3:
+        nsname = to_str(parts[2])
+        ns = interp.find_namespace(nsname if nsname.startswith("::") else "::" + nsname,
+                                   interp.global_ns)
+        if ns is None:
+            return None
+    body = to_str(parts[1])
+    comp = interp.compiler
+    key = (body, ns)
+    hit = _lambdas.get(key)
+    if hit is None or hit[0] != comp.epoch[0]:
+        if len(_lambdas) > 500:
+            _lambdas.clear()
+        hit = _lambdas[key] = (comp.epoch[0],
+                               _Generator(comp, ns, yield_func).build(body))
+    make = hit[1]
+    if make is None:
+        return None
+    proc = Proc(interp, "lambda", [(to_str(p[0]), None) for p in names], body, ns)
+    vars_ = {to_str(p[0]): Var(v) for p, v in zip(names, argv[2:])}
+    caller = interp.global_frame
+    frame = new_frame(vars_, ns, caller.level + 1, caller, True, argv, proc)
+    frame.lam = lam
+
+    def lambda_error(e, argv):
+        t = to_str(lam)
+        if len(t) > 60:         # tclsh's limit (_apply_call cuts at 40)
+            t = t[:60] + "..."
+        e.errorinfo += f'\n    (lambda term "{t}" line {e.line})'
+        e.logged = False
+        note_call(e, argv)
+    return make(frame, argv, lambda_error), frame, ["apply"]
 
 
 def result(interp, r, argv):
@@ -129,7 +184,7 @@ class _Generator:
         self.lines = []
         self.env = {"TclError": TclError, "Sig": Sig, "BREAK": BREAK, "CONTINUE": CONTINUE,
                     "MIGRATE": MIGRATE, "log_error": log_error, "_exception": _exception,
-                    "proc_error": proc_error, "interp": self.interp,
+                    "interp": self.interp,
                     "EPOCH": compiler.epoch, "ep": compiler.epoch[0],
                     "CMD_EPOCH": compiler.cmd_epoch}
         self.builtins = dict(_PURE, **{"yield": yield_func})
@@ -167,17 +222,18 @@ class _Generator:
             self.needs = outer | self.needs
 
     def build(self, src):
-        """The function (frame, argv) -> generator, or None if unsafe."""
+        """The function (frame, argv, where) -> generator, or None if
+        unsafe; where(error, argv) adds the proc's line to an error."""
         try:
             self.emit_script(src, 0, 2, None)
         except (_Unsafe, TclError):
             return None
-        code = ["def make(f, argv):",
+        code = ["def make(f, argv, where):",
                 "    r = ''",
                 "    try:",
                 *self.lines,
                 "    except TclError as e:",
-                "        proc_error(e, argv)",
+                "        where(e, argv)",
                 "        raise",
                 "    finally:",
                 "        if f.links:",

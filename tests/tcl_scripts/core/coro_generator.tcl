@@ -168,3 +168,17 @@ proc badidx {} { yield [lindex {a b} x] }
 catch {coroutine p5 badidx} m o; puts $m; puts [dict get $o -errorinfo]
 namespace eval ns3 { proc list {args} { return "ns list" }; proc g {} { yield [list a] }; coroutine c g }
 puts [list [ns3::c] [info commands ns3::c]]
+
+# lambdas: apply {params body ?namespace?}
+coroutine l1 apply {{} { set i 0; while 1 { yield [incr i] } }}
+puts [list [l1] [l1] [info commands l1]]
+coroutine l2 apply {{a b} { while {$a < $b} { set x [yield $a]; incr a $x }; list done $a }} 1 10
+puts [list [l2 3] [l2 4] [l2 5] [info commands l2]]
+namespace eval lns { proc helper {} {} }
+coroutine l3 apply {{} { yield [list ns]; yield [expr {1 / 0}] } lns}
+catch {l3} m o; puts $m; puts [dict get $o -errorinfo]
+catch {coroutine l4 apply {{x} { incr x; yield $x }}} m o; puts $m; puts [dict get $o -errorinfo]
+catch {coroutine l5 apply {{x} { incr x; yield $x }} oops} m o; puts $m; puts [dict get $o -errorinfo]
+catch {coroutine l7 apply {{} { yield 1 } nosuchns}} m o; puts $m
+coroutine l9 apply {{x y} { yield [list $x $y] }} p q
+puts [list [l9] [lsort [info commands l?]]]
