@@ -6,6 +6,7 @@ tclBasic.c).  eval, uplevel and subst are in rqs.tcl.cmd_eval.
 import codecs
 import errno
 
+import rqs.tcl.frame_site as frame_site
 from rqs.tcl.channels import posix_errorcode, posix_message, python_codec, system_encoding
 from rqs.tcl.cmdargs import wrong_args
 from rqs.tcl.compile import Unit
@@ -285,9 +286,8 @@ def cmd_proc(interp, argv):
                            "TCL LOOKUP NAMESPACE " + head)
     proc = Proc(interp, tail, params, to_str(argv[3]), ns)
     if interp.script_file:
-        import rqs.tcl.info_frame as info_frame     # (it imports this module)
         # where the body is in its file, for info frame (B16)
-        proc.site = info_frame.definition_site(interp, proc.body)
+        proc.site = frame_site.definition_site(interp, proc.body)
     target = ns.qualify(tail)
     interp.add_command(target, proc.call, proc=proc)
     return ""
@@ -399,3 +399,7 @@ COMMANDS = {
     "source": cmd_source, "exit": cmd_exit, "expr": cmd_expr, "proc": cmd_proc, "tailcall": cmd_tailcall,
     "apply": cmd_apply, "rename": cmd_rename,
 }
+
+
+# info frame finds proc bodies and sourced files on the Python stack by these
+frame_site.mark_units((Proc.call, _apply_call), source_file)
