@@ -496,7 +496,10 @@ def parse_script(src, direct=False):
             start = i
             while start < n and (s[start] in _WS or s[start] == ";"):
                 start += 1
-            text = s[start:min(e.pos + 1, n)]
+            end = min(e.pos + 1, n)
+            if end > e.pos and (s[e.pos] >= "\x80" or s[e.pos] == "\0"):
+                end = e.pos     # (Tcl shows a byte past it: half a character, dropped)
+            text = s[start:end]
             return Script(cmds, e, text, s.count("\n", 0, start) + 1)
         if got is None:
             return Script(cmds)

@@ -53,3 +53,7 @@ catch {expr {1 +}}; puts $::errorCode
 catch {list {a}b}; puts $::errorCode
 catch {llength {{a}b}}; puts $::errorCode
 catch {llength "a \"b"}; puts $::errorCode
+catch {set a {b}þÿ}; puts $errorInfo
+catch {set a {b}Ã©}; puts $errorInfo
+catch {set a {b}x}; puts $errorInfo
+catch {set a "b"Ã©}; puts $errorInfo
