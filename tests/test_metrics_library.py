@@ -152,3 +152,19 @@ def test_the_shell_names_options_and_handles_in_library_errors():
         assert info.value.message == message
     with pytest.raises(TclError, match='^reference "sph1" does not cover surface "surf0": '):
         interp.eval("gsap sph1 surf0")
+
+
+@pytest.mark.parametrize("call, kind, message", [
+    (lambda s, m: metrics.gsap(s, m, tau=[1]), ParameterError, r'bad tau "\[1\]": must be band'),
+    (lambda s, m: metrics.vp(s, m, tau=math.nan), ParameterError, "tau must be a number, not NaN"),
+    (lambda s, m: metrics.ivp(s, m, low="a"), ParameterError, "low must be a number, not 'a'"),
+    (lambda s, m: metrics.ivp(s, m, high=math.nan), ParameterError, "high must be a number, not NaN"),
+    (lambda s, m: metrics.pdp_image(None, m), InputError, "reference must be a function or a volume, not None"),
+    (lambda s, m: metrics.ivp_image(m, m), InputError, "not a MeshSurface"),
+])
+def test_bad_metric_arguments_are_rqs_errors(case, call, kind, message):
+    # QA 2026-12-17 evening: TypeError, an integral "not converging" on NaN, ValueError, AttributeError
+    sphere, _, mesh = case
+    with pytest.raises(kind, match=message):
+        call(sphere, mesh)
+    assert metrics.gsap(sphere, mesh, tau=np.float32(0.0)) == metrics.gsap(sphere, mesh)

@@ -180,3 +180,19 @@ def test_subpackages_load_on_first_use_after_a_plain_import():
             "for name in ('nosuch', '_private'):\n"
             "    assert not hasattr(rqs, name) and not hasattr(rqs.objects, name)\n")
     subprocess.run([sys.executable, "-P", "-c", code], check=True)
+
+
+def test_file_names_and_what_is_written_are_checked(tmp_path):
+    # QA 2026-12-17 evening: TypeError from os.path, AttributeError 'Volume' ... 'vertices'
+    from rqs.objects import meshio
+
+    vol = Volume.from_array(np.zeros((2, 2, 2), np.float32))
+    for call, message in [
+            (lambda: meshio.read_mesh(None), "a mesh file name must be a string or a path, not None"),
+            (lambda: Volume.read(3), "a volume file name must be a string or a path, not 3"),
+            (lambda: vol.write_file(None), "a volume file name must be a string or a path"),
+            (lambda: meshio.write_mesh(vol, str(tmp_path / "v.ply")),
+             r"only a mesh surface can be written to a mesh file, not a Volume \(volume\)")]:
+        with pytest.raises(InputError, match=message):
+            call()
+    assert list(tmp_path.iterdir()) == []

@@ -24,7 +24,7 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 
-from rqs.algorithms.threshold import check_band
+from rqs.algorithms.threshold import band_ends, check_band, real
 from rqs.errors import InputError, ParameterError
 
 
@@ -144,8 +144,7 @@ def resolve_band(reference, surface, low=None, high=None):
     """
     low = surface.low if low is None else low
     high = surface.high if high is None else high
-    low = 0.0 if low is None else float(low)
-    high = 0.0 if high is None else float(high)
+    low, high = band_ends(0.0 if low is None else low, 0.0 if high is None else high)
     check_band(low, high)  # ±Inf is a band open at that end, as march accepts
     # The source volume as it was when the surface was made (QA B10): a later
     # clear, create or destroy of that volume does not change the metrics.
@@ -181,9 +180,15 @@ def measured_band(reference, surface, tau=None):
     band = resolve_band(reference, surface)
     if reference.kind == "volume" or (isinstance(tau, str) and tau == "band"):
         return band
-    if isinstance(tau, str):
-        raise ParameterError(f'bad tau "{tau}": must be band or a number', "tau")
-    return band.at(0.0 if tau is None else float(tau))
+    if tau is None:
+        return band.at(0.0)
+    try:
+        tau = real("tau", tau)
+    except ParameterError:
+        raise ParameterError(f'bad tau "{tau}": must be band or a number', "tau") from None
+    if tau != tau:
+        raise ParameterError("tau must be a number, not NaN", "tau")
+    return band.at(tau)
 
 
 def _source_range(source):

@@ -26,6 +26,7 @@ from rqs.metrics.coverage import (
     check_covers,
     check_mesh,
     check_not_empty,
+    check_reference,
     check_surface,
     clamp_to_world,
 )
@@ -116,6 +117,7 @@ def error_index(values):
 
 def image_vertices(reference, surface):
     """The vertices of a mesh an error image is made on, checked to lie in the reference's world."""
+    check_reference(reference)
     check_not_empty(surface)
     check_mesh(surface, "an error image")
     verts = surface.vertices

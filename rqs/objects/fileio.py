@@ -10,7 +10,7 @@ import os
 import stat
 from contextlib import contextmanager
 
-from rqs.errors import FileAccessError, FileFormatError
+from rqs.errors import FileAccessError, FileFormatError, InputError
 from rqs.objects.memory import available_memory
 
 
@@ -35,6 +35,13 @@ def system_errors(action, path):
             raise
         # Python's "embedded null byte": no file has such a name
         raise access_error(action, path, OSError(errno.EINVAL, "Invalid argument")) from None
+
+
+def file_name(path, what):
+    """`path` (a str or os.PathLike) as a str; InputError for None, a number, ..."""
+    if not isinstance(path, (str, os.PathLike)):
+        raise InputError(f"a {what} name must be a string or a path, not {path!r}")
+    return os.fspath(path)
 
 
 def read_bytes(path, what):

@@ -29,7 +29,7 @@ import struct
 import numpy as np
 
 from rqs.errors import FileFormatError, InputError
-from rqs.objects.fileio import system_errors
+from rqs.objects.fileio import file_name, system_errors
 from rqs.objects.surface import MeshSurface
 
 FORMATS = ("ply", "obj", "stl", "vtp", "vtk")
@@ -38,6 +38,7 @@ _PLY_NAMES = {"error": "quality"}     # MeshLab's name for a per-vertex scalar
 
 def mesh_format(path, fmt=None):
     """The format named by `fmt`, or by the file's extension."""
+    path = file_name(path, "mesh file")
     if fmt is None:
         fmt = os.path.splitext(path)[1].lstrip(".").lower()
     if fmt not in FORMATS:
@@ -49,6 +50,10 @@ def mesh_format(path, fmt=None):
 def write_mesh(mesh, path, fmt=None, colors=None):
     """Write `mesh`; `colors` ((n, 3) uint8 per vertex) go into a PLY as red/green/blue."""
     fmt = mesh_format(path, fmt)
+    if not (hasattr(mesh, "vertices") and hasattr(mesh, "faces")):
+        kind = getattr(mesh, "kind", None) or type(mesh).__name__
+        raise InputError(f"only a mesh surface can be written to a mesh file, not a "
+                         f"{type(mesh).__name__} ({kind})")
     writer = {"ply": write_ply, "obj": write_obj, "stl": write_stl, "vtp": write_vtp,
               "vtk": write_vtk}[fmt]
     from rqs.objects.formats.atomic import atomic_path

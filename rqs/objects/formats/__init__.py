@@ -22,6 +22,7 @@ are imported on first use; a missing one is a MissingExtraError naming the extra
 import os
 
 from rqs.errors import FileFormatError, InputError
+from rqs.objects.fileio import file_name
 from rqs.objects.formats.atomic import atomic_path, atomic_write
 from rqs.objects.formats.dicom import read_dicom
 from rqs.objects.formats.meshdata import MeshData, mesh_data
@@ -45,6 +46,7 @@ _EXTENSIONS = (('.nii.gz', 'nifti'), ('.nii', 'nifti'), ('.hdr', 'nifti'), ('.im
 def volume_format(path, fmt=None, writing=False):
     """The format `fmt` names, or the one `path`'s extension (or a directory) implies."""
     known = VOLUME_WRITERS if writing else VOLUME_READERS
+    path = file_name(path, "volume file")
     if fmt is not None:
         if fmt not in known:
             raise InputError(f'unknown volume format "{fmt}": must be {", ".join(known)}')
