@@ -563,13 +563,12 @@ def cmd_after(interp, argv):
         if len(argv) < 3:
             raise wrong_args("after cancel id|command")
         target = " ".join(to_str(a) for a in argv[2:])
-        if target in q.events:
-            del q.events[target]
-        else:
-            for name, event in list(q.events.items()):
-                if event[2] == target:
-                    del q.events[name]
-                    break
+        # as Tcl: a script first, the newest event with it, then an id
+        for name in reversed(list(q.events)):
+            if q.events[name][2] == target:
+                del q.events[name]
+                return None
+        q.events.pop(target, None)
         return None
     if word == "idle":
         if len(argv) < 3:
