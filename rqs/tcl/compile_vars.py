@@ -101,6 +101,9 @@ def compile_set(compiler, words, ctx, generic):
                 return read_var(f, name)
             return get
         g = compiler.word_getter(words[2], ctx)
+        ex = getattr(g, "expr_parts", None)
+        if ex is not None:
+            return _set_expr(EPOCH, generic, write_var, name, ex)
 
         def set_(f):
             if EPOCH[0] != ep:
@@ -290,6 +293,10 @@ def compile_lappend(compiler, words, ctx, generic):
     EPOCH = compiler.epoch
     ep = EPOCH[0]
 
+    ex = getattr(g, "expr_parts", None)
+    if ex is not None:
+        return _lappend_expr(interp, EPOCH, generic, name, ex)
+
     def lappend(f):
         if EPOCH[0] != ep:
             return generic(f)
@@ -303,3 +310,53 @@ def compile_lappend(compiler, words, ctx, generic):
                 return v
         return cmd_lappend(interp, ["lappend", name, x])
     return lappend
+
+
+# `set v [expr {...}]` and `lappend v [expr {...}]`: the command calls the
+# compiled expression itself, its errors logged as the substitution
+# (compile.Compiler._cmdsub_expr); `expr` redefined changes the epoch, so
+# the command's own check covers it
+
+def _set_expr(EPOCH, generic, write_var, name, expr_parts):
+    e, t0, l0 = expr_parts
+    ep = EPOCH[0]
+
+    def set_expr(f):
+        if EPOCH[0] != ep:
+            return generic(f)
+        try:
+            v = e(f)
+        except TclError as err:
+            if not err.logged:
+                log_error(err, t0, l0)
+            raise
+        c = f.vars.get(name)
+        if c is not None and c.arr is None:
+            c.value = v
+            return v
+        return write_var(f, name, v)
+    return set_expr
+
+
+def _lappend_expr(interp, EPOCH, generic, name, expr_parts):
+    e, t0, l0 = expr_parts
+    ep = EPOCH[0]
+
+    def lappend_expr(f):
+        if EPOCH[0] != ep:
+            return generic(f)
+        try:
+            x = e(f)
+        except TclError as err:
+            if not err.logged:
+                log_error(err, t0, l0)
+            raise
+        c = f.vars.get(name)
+        if c is not None:
+            v = c.value
+            if v.__class__ is TclList and _getrefcount(v) <= 3:
+                v.items.append(x)
+                v._s = None
+                return v
+        return cmd_lappend(interp, ["lappend", name, x])
+    return lappend_expr
