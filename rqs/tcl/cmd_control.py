@@ -494,7 +494,7 @@ def _merge_return_options(opts, items):
         try:
             d = to_dict(v)
         except TclError:
-            raise TclError(f'bad -options value: expected dictionary but got "{to_str(v)}"',
+            raise TclError(f'expected dict but got "{to_str(v)}"',
                            "TCL RESULT ILLEGAL_OPTIONS") from None
         _merge_return_options(opts, list(d.items()))
 

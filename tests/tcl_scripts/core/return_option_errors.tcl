@@ -1,0 +1,6 @@
+# return option errors: messages and codes as tclsh (issue 18)
+foreach s {
+ {return -code rror -errorstack {}a x} {return -errorstack {}a -code rror x} {return -level x -code rror x} {return -code rror -level x x}
+ {return -options {-code error -e} x} {return -options x y} {return -options {a} y} {return -errorcode {}a x} {return -errorinfo x -code bad y}
+ {return -level -1 x} {return -code error -errorstack {a} x} {return -errorstack {}a -level -1 x}
+} { set o {}; catch $s m o; puts "$s -> $m | [expr {[dict exists $o -errorcode] ? [dict get $o -errorcode] : {-}}]" }
