@@ -13,8 +13,11 @@ from rqs.tcl.compile import Unit
 from rqs.tcl.errors import TclControl, TclError, TclExit
 from rqs.tcl.errorstack import note_call
 from rqs.tcl.execute import BREAK, RETURN, Sig, complete_return
-from rqs.tcl.state import Frame, Var, new_frame, new_var
+from rqs.tcl.proc_leaf import leaf_frame
+from rqs.tcl.state import Frame, Var, new_var
 from rqs.tcl.values import TclList, join_list, to_int, to_list, to_str
+
+_new = object.__new__
 
 
 def source_file(interp, path, encoding=None):
@@ -107,8 +110,12 @@ class Proc:
                 self.nreq = i + 1
         self.code = None
         self.compiler = interp.compiler
+        self.epoch = interp.compiler.epoch
         simple = not self.has_args and all(d is None for _, d in params)
         self.simple_names = tuple(nm for nm, _ in params) if simple else None
+        # len(argv) of a call that binds by position alone (-1: never)
+        self.argc = len(params) + 1 if simple else -1
+        self.leaf = None            # the reused frame of a leaf body (rqs.tcl.proc_leaf)
 
     def usage(self, argv0):
         parts = [join_list([argv0])]        # quoted as a list element, as Tcl does
@@ -118,28 +125,90 @@ class Proc:
             parts.append("?arg ...?")
         return " ".join(parts)
 
+    def compile(self):
+        """The body's Unit for the current epoch (and whether it is a leaf)."""
+        comp = self.compiler
+        ep = comp.epoch[0]
+        code = self.code = Unit(comp.compile_script(self.body, 0, True, tail=True), ep)
+        self.leaf = leaf_frame(self, code)
+        return code
+
     def call(self, interp, argv):
         """Invoke the procedure (the command function; a bound method is the
-        quickest callable CPython has for this)."""
+        quickest callable CPython has for this).  Frame and Var objects are
+        built inline (no class call: CPython 3.11 does not specialize one)."""
         caller = interp.frame
-        n = len(argv) - 1
-        names = self.simple_names
-        if names is not None and n == len(names):
+        n = len(argv)
+        code = self.code
+        if code is None or code.epoch != self.epoch[0]:
+            code = self.compile()
+        if n == self.argc:
             # the common case: no defaults, no args, right count
-            if n == 1:
-                vars_ = {names[0]: new_var(argv[1])}
-            elif n == 2:
-                vars_ = {names[0]: new_var(argv[1]), names[1]: new_var(argv[2])}
+            frame = self.leaf
+            if frame is not None and frame.up is None and frame.code is code:
+                if n > 3 or interp.depth >= interp.max_nesting:
+                    return self.call_leaf(interp, argv, frame, caller)
+                # call_leaf, inline for up to two arguments
+                if n == 3:
+                    a, b = frame.cells
+                    a.value = argv[1]
+                    b.value = argv[2]
+                elif n == 2:
+                    a = b = frame.cells[0]
+                    a.value = argv[1]
+                else:
+                    a = b = None
+                frame.ns = self.ns
+                frame.level = caller.level + 1
+                frame.up = caller
+                frame.argv = argv
+                interp.frame = frame
+                try:
+                    r = code.run(frame)
+                except TclError as e:
+                    self.error_trace(e, argv)
+                    raise
+                finally:
+                    interp.frame = caller
+                    frame.up = frame.argv = None
+                    if a is not None:
+                        a.value = b.value = None    # (the arguments are not kept alive)
+                if r.__class__ is Sig:
+                    return proc_signal(interp, r, argv)
+                return r
+            names = self.simple_names
+            if n == 2:
+                a = _new(Var)
+                a.value = argv[1]
+                a.arr = a.ns = None
+                a.links = 0
+                vars_ = {names[0]: a}
+            elif n == 3:
+                a = _new(Var)
+                a.value = argv[1]
+                a.arr = a.ns = None
+                a.links = 0
+                b = _new(Var)
+                b.value = argv[2]
+                b.arr = b.ns = None
+                b.links = 0
+                vars_ = {names[0]: a, names[1]: b}
+            elif n == 1:
+                vars_ = {}
             else:
                 vars_ = {nm: new_var(v) for nm, v in zip(names, argv[1:])}
         else:
             vars_ = self.bind(argv)
-        frame = new_frame(vars_, self.ns, caller.level + 1, caller, True, argv, self)
-        code = self.code
-        if code is None or code.epoch != self.compiler.epoch[0]:
-            ep = self.compiler.epoch[0]
-            code = self.code = Unit(
-                self.compiler.compile_script(self.body, 0, True, tail=True), ep)
+        frame = _new(Frame)
+        frame.vars = vars_
+        frame.ns = self.ns
+        frame.level = caller.level + 1
+        frame.up = caller
+        frame.is_proc = True
+        frame.argv = argv
+        frame.proc = self
+        frame.lam = None
+        frame.links = False
         depth = interp.depth = interp.depth + 1
         if depth > interp.max_nesting:
             interp.depth -= 1
@@ -148,12 +217,7 @@ class Proc:
         try:
             r = code.run(frame)
         except TclError as e:
-            name = to_str(argv[0])
-            if len(name) > 60:
-                name = name[:60] + "..."
-            e.errorinfo += f'\n    (procedure "{name}" line {e.line})'
-            e.logged = False
-            note_call(e, argv)              # its error stack (rqs.tcl.errorstack)
+            self.error_trace(e, argv)
             raise
         except TclControl as e:
             r = interp.control_signal(e)
@@ -171,6 +235,43 @@ class Proc:
         return r
 
     __call__ = call
+
+    def call_leaf(self, interp, argv, frame, caller):
+        """A call of a leaf body (rqs.tcl.proc_leaf): it runs no command, so
+        nothing can see or keep its frame, and one frame and its variables
+        serve every call; `frame.up` is None while it is free."""
+        if interp.depth >= interp.max_nesting:
+            raise TclError("too many nested evaluations (infinite loop?)", "TCL LIMIT STACK")
+        cells = frame.cells
+        for i, c in enumerate(cells, 1):
+            c.value = argv[i]
+        frame.ns = self.ns
+        frame.level = caller.level + 1
+        frame.up = caller
+        frame.argv = argv
+        interp.frame = frame
+        try:
+            r = self.code.run(frame)
+        except TclError as e:
+            self.error_trace(e, argv)
+            raise
+        finally:
+            interp.frame = caller
+            frame.up = frame.argv = None
+            for c in cells:
+                c.value = None          # (the arguments are not kept alive)
+        if r.__class__ is Sig:
+            return proc_signal(interp, r, argv)
+        return r
+
+    def error_trace(self, e, argv):
+        """Error `e` leaves a call: the trace line naming the procedure."""
+        name = to_str(argv[0])
+        if len(name) > 60:
+            name = name[:60] + "..."
+        e.errorinfo += f'\n    (procedure "{name}" line {e.line})'
+        e.logged = False
+        note_call(e, argv)              # its error stack (rqs.tcl.errorstack)
 
     def bind(self, argv):
         """Local variables for a call with argv (defaults, args, arity errors)."""
