@@ -469,16 +469,17 @@ def parse_return_options(args):
     i = n - 1 if n % 2 else n
     _merge_return_options(opts, [(to_str(args[k]), args[k + 1]) for k in range(0, i, 2)])
     value = args[i] if i < n else ""
-    if "-errorcode" in opts:
-        _list_option(opts["-errorcode"], "-errorcode", "ILLEGAL_ERRORCODE")
-    if "-errorstack" in opts:
-        errorstack.check_option(opts["-errorstack"])
+    # checked in TclMergeReturnOptions' order: -code, -level, -errorcode, -errorstack
     code = _code_value(opts.get("-code", 0))
     lv = opts.get("-level", 1)
     level = parse_int(to_str(lv))
     if level is None or level < 0:
         raise TclError(f'bad -level value: expected non-negative integer but got "{to_str(lv)}"',
                        "TCL RESULT ILLEGAL_LEVEL")
+    if "-errorcode" in opts:
+        _list_option(opts["-errorcode"], "-errorcode", "ILLEGAL_ERRORCODE")
+    if "-errorstack" in opts:
+        errorstack.check_option(opts["-errorstack"])
     if code == 2:           # -code return is one more level of plain return (Tcl's rule)
         code, level = 0, level + 1
     return opts, code, level, value
