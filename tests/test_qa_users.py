@@ -507,3 +507,35 @@ def test_sweep_file_errors_are_worded_as_tcls(tmp_path, command, message):
     with pytest.raises(TclError) as err:
         interp.eval(command.replace("{DIR}", str(tmp_path)))
     assert str(err.value) == message.replace("{DIR}", str(tmp_path))
+
+
+# QA 2026-12-17 evening (engineer D1): docs/qa.md B26, B29 open for their owners.
+
+@pytest.mark.xfail(strict=True, reason="B26: help's example bands assume upward bytes")
+def test_help_examples_reconstruct_the_sphere():
+    # the truth: the sphere of radius 1 lies within |x| <= 1 (plus a voxel), the box's
+    # corner piece that bytes 0..37 give reaches -1.5
+    import re
+
+    from rqs.shell import make_interp
+
+    interp = make_interp("rqs", [])
+    interp.eval("load_module track; fsphere -radius 1.0 -world {-1.5 -1.5 -1.5} {1.5 1.5 1.5}; "
+                "volume byte 64 64 64 -function sph0")
+    example = re.search(r"Example: (track vol0 [^\n]*)", interp.eval("help track")).group(1)
+    extents = interp.eval(f"concat {{*}}[lindex [mstats [{example}]] 2 1]")
+    assert max(abs(float(c)) for c in extents.split()) < 1.1
+
+
+@pytest.mark.xfail(strict=True, reason="B29: package require does not read auto_path's pkgIndex.tcl")
+def test_package_require_finds_a_package_on_auto_path(tmp_path):
+    (tmp_path / "lib" / "mypkg").mkdir(parents=True)
+    (tmp_path / "lib" / "mypkg" / "mypkg.tcl").write_text(
+        "package provide mypkg 1.2\nnamespace eval mypkg { proc hello {} { return hi } }\n")
+    (tmp_path / "lib" / "mypkg" / "pkgIndex.tcl").write_text(
+        "package ifneeded mypkg 1.2 [list source [file join $dir mypkg.tcl]]\n")
+    same_as_tclsh(tmp_path, "pkg.tcl", """\
+lappend auto_path [file join [file dirname [info script]] lib]
+puts [package require mypkg]
+puts [mypkg::hello]
+""")
