@@ -12,7 +12,7 @@ was compiled against: `namespace ensemble configure` swaps it
 import sys
 
 from rqs.tcl.cmd_string import apply_map_plan, map_plan
-from rqs.tcl.compile_vars import str_getter
+from rqs.tcl.compile_vars import SMALL_INT_STR, str_getter
 from rqs.tcl.errors import TclError
 from rqs.tcl.execute import log_error
 from rqs.tcl.values import TclDict, parse_int, to_str
@@ -97,7 +97,7 @@ def _dict_incr_expr(interp, cmd, func, EPOCH, generic, name, expr_key, amount, e
                 log_error(err, t0, l0)
             raise
         if key.__class__ is int:
-            key = str(key)
+            key = SMALL_INT_STR[key] if 0 <= key < 1024 else str(key)
         elif key.__class__ is not str:
             key = to_str(key)
         c = f.vars.get(name)

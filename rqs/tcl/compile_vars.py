@@ -17,6 +17,9 @@ from rqs.tcl.values import TclList, parse_int, to_str
 
 
 _getrefcount = sys.getrefcount
+# the strings of small integers, the commonest array indices and dict keys
+# made by [expr]: looked up instead of formatted each time
+SMALL_INT_STR = tuple(str(i) for i in range(1024))
 
 
 def str_getter(compiler, parts, ctx):
@@ -42,7 +45,7 @@ def str_getter(compiler, parts, ctx):
                             log_error(err, t0, l0)
                         raise
                 if v.__class__ is int:
-                    return str(v)
+                    return SMALL_INT_STR[v] if 0 <= v < 1024 else str(v)
                 return v if v.__class__ is str else to_str(v)
             str_expr.expr_key = expr_parts     # for a command to call itself
             return str_expr
@@ -228,7 +231,7 @@ def _incr_elem_expr(interp, EPOCH, generic, name, expr_key, k):
                 log_error(err, t0, l0)
             raise
         if i.__class__ is int:
-            i = str(i)
+            i = SMALL_INT_STR[i] if 0 <= i < 1024 else str(i)
         elif i.__class__ is not str:
             i = to_str(i)
         c = f.vars.get(name)
