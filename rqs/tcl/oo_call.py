@@ -11,6 +11,7 @@ object's namespace that knows its call context, for `self`, `next` and
 from rqs.tcl.cmd_proc import Proc, _parse_params, run_body
 from rqs.tcl.cmdargs import wrong_args
 from rqs.tcl.errors import TclError
+from rqs.tcl.errorstack import note_call
 from rqs.tcl.oo_chain import get_context, method_names, unknown_chain
 from rqs.tcl.oo_model import Method, MethodFrame, is_public_name
 from rqs.tcl.state import Var, new_var
@@ -152,6 +153,67 @@ def run_body_method(interp, ctx, index, m, argv, skip, declared=None):
                         del nsvars[name]        # undefined and unlinked: gone, as in Tcl
 
 
+def call_leaf(interp, fast, argv):
+    """A call of a leaf method (rqs.tcl.oo_leaf) from the object command's
+    cache entry `fast`: its frame and argument variables reused, each object
+    variable it uses checked to be the namespace's and untraced; any doubt
+    (the frame in use, a recompiled body, a changed variable) takes the
+    ordinary call.  The body runs no command, so there is no nesting to
+    count and no signal to expect: only errors to trace, as run_body does."""
+    f = fast[3]
+    code = f.proc.code
+    if f.up is not None or code is None or code.epoch != f.epoch or \
+            f.epoch != f.compiled[0] or len(argv) != f.argc:
+        return run_body_method(interp, fast[0], 0, fast[1], argv, 2, fast[2])
+    nsvars = f.nsvars
+    for name, cell in f.shared:
+        c = nsvars.get(name)
+        if c is not cell or c.traced:
+            _leaf_rebind(f)
+            return run_body_method(interp, fast[0], 0, fast[1], argv, 2, fast[2])
+    cells = f.cells
+    i = 2
+    for c in cells:
+        c.value = argv[i]
+        i += 1
+    caller = interp.frame
+    f.level = caller.level + 1
+    f.up = caller
+    f.argv = argv
+    interp.frame = f
+    try:
+        return code.run(f)
+    except TclError as e:
+        e.errorinfo += f"\n    {_method_where(f)} line {e.line})"
+        e.logged = False
+        note_call(e, argv)
+        raise
+    finally:
+        interp.frame = caller
+        f.up = f.argv = None
+        for c in cells:
+            c.value = None              # (the arguments are not kept alive)
+        for name, c in f.shared:
+            if c.value is None and c.arr is None and c.links <= 0 and nsvars.get(name) is c:
+                del nsvars[name]        # undefined and unlinked: gone, as in Tcl
+
+
+def _leaf_rebind(f):
+    """A leaf frame takes the namespace's present cells of the variables its
+    body uses (after an unset or a trace); the call that noticed goes the
+    ordinary way, which makes a missing one."""
+    nsvars = f.nsvars
+    shared = []
+    for name, _ in f.shared:
+        c = nsvars.get(name)
+        shared.append((name, c))
+        if c is None:
+            f.vars.pop(name, None)
+        else:
+            f.vars[name] = c
+    f.shared = shared
+
+
 def run_forward(interp, ctx, m, argv, skip):
     """A forwarded method: its prefix, resolved in the object's namespace."""
     prefix = list(m.prefix)
@@ -202,6 +264,8 @@ def object_command(obj):
         if obj.chain_epoch == oo.epoch:
             fast = obj.fast.get(name)
             if fast is not None:
+                if fast[3] is not None:
+                    return call_leaf(interp, fast, argv)
                 return run_body_method(interp, fast[0], 0, fast[1], argv, 2, fast[2])
         return call_method(interp, obj, name, argv, 2, True)
     objcmd.oo_object = obj
@@ -220,6 +284,8 @@ def my_command(obj):
         if obj.chain_epoch == oo.epoch:
             fast = obj.fast_my.get(name)
             if fast is not None:
+                if fast[3] is not None:
+                    return call_leaf(interp, fast, argv)
                 return run_body_method(interp, fast[0], 0, fast[1], argv, 2, fast[2])
         return call_method(interp, obj, name, argv, 2, False)
     my.oo_object = None

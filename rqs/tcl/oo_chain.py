@@ -7,6 +7,7 @@ the method listings (`info object methods`, the unknown-method message)
 and a chain's description (`info object call`, `self call`).
 """
 
+from rqs.tcl.oo_leaf import leaf_frame
 from rqs.tcl.oo_model import Context
 from rqs.tcl.values import make_list
 
@@ -174,7 +175,8 @@ def get_context(obj, name, public):
             m, is_filter, _ = ctx.chain[0]
             if m.kind == "method" and not is_filter:
                 declared = m.declarer.c_variables if m.on_class else m.declarer.variables
-                (obj.fast if public else obj.fast_my)[name] = (ctx, m, declared)
+                (obj.fast if public else obj.fast_my)[name] = \
+                    (ctx, m, declared, leaf_frame(ctx, m, declared))
     return ctx
 
 

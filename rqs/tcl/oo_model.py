@@ -84,7 +84,7 @@ class Method:
     record that only says whether the name is exported."""
 
     __slots__ = ("name", "public", "kind", "proc", "body", "params", "prefix", "func",
-                 "declarer", "on_class")
+                 "declarer", "on_class", "leaf")
 
     def __init__(self, name, public, kind, declarer, on_class=True):
         self.name = name
@@ -93,6 +93,7 @@ class Method:
         self.declarer = declarer        # the Class or Object defining it
         self.on_class = on_class        # a class's method (not one of an object's own)
         self.proc = self.body = self.params = self.prefix = self.func = None
+        self.leaf = None                # (epoch, declared, variables used): rqs.tcl.oo_leaf
 
 
 def is_public_name(name):
@@ -113,7 +114,7 @@ class Object:
         self.filters = []
         self.variables = []
         self.chains = {}            # (name, public, filters) -> Context
-        self.fast = {}              # name -> (Context, Method) for objcmd's fast path
+        self.fast = {}              # name -> (Context, Method, declared, LeafFrame or None)
         self.fast_my = {}           # the same for `my`
         self.chain_epoch = -1
         self.filtering = False
