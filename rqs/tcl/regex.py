@@ -395,10 +395,22 @@ class _Translator:
 
     # -- the main loop ------------------------------------------------
     def _bound(self):
-        """Parse {m}, {m,}, {m,n} at self.i (on '{'); None if not a bound."""
-        m = re.compile(r"\{(\d+)(,(\d*))?\}").match(self.p, self.i)
-        if not m:
+        """Parse {m}, {m,}, {m,n} at self.i (on '{'); None if not a bound:
+        as Spencer's lexer, a '{' not followed by a digit is a plain character
+        (noted REG_UBRACES, REG_UUNSPEC); after a digit it must be a bound."""
+        p, k = self.p, self.i + 1
+        ws = r"[ \t\n\r\f\v]*" if self.expanded else ""     # (?x): blanks skipped
+        if self.expanded:
+            while k < self.n and p[k] in " \t\n\r\f\v":
+                k += 1
+        if k >= self.n or not "0" <= p[k] <= "9":
+            self.about.update(("REG_UBRACES", "REG_UUNSPEC"))
             return None
+        m = re.compile(rf"\{{{ws}(\d+){ws}(,{ws}(\d*){ws})?\}}").match(p, self.i)
+        if not m:
+            end = re.compile(rf"\{{{ws}\d+{ws}(,{ws}\d*{ws})?").match(p, self.i).end()
+            raise _bad("braces {} not balanced" if end >= self.n
+                       else "invalid repetition count(s)")
         low = int(m.group(1))
         high = m.group(3)
         if (high is not None and high != "" and int(high) < low) or low > 255 or \
