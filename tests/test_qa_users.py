@@ -509,22 +509,57 @@ def test_sweep_file_errors_are_worded_as_tcls(tmp_path, command, message):
     assert str(err.value) == message.replace("{DIR}", str(tmp_path))
 
 
-# QA 2026-12-17 evening (engineer D1): docs/qa.md B26, B29 open for their owners.
+# QA 2026-12-17 evening (engineer D1): docs/qa.md B26 (fixed), B29 open for its owner.
 
-@pytest.mark.xfail(strict=True, reason="B26: help's example bands assume upward bytes")
-def test_help_examples_reconstruct_the_sphere():
-    # the truth: the sphere of radius 1 lies within |x| <= 1 (plus a voxel), the box's
-    # corner piece that bytes 0..37 give reaches -1.5
+def _help_example(interp, command):
     import re
 
+    return re.search(rf"Example: ({command} vol0 [^\n]*)", interp.eval(f"help {command}")).group(1)
+
+
+@pytest.mark.parametrize("command", ["track", "rawcon", "tricon", "splcon"])
+def test_help_examples_reconstruct_the_sphere(command):
+    # B26. The truth: the unit sphere lies within |x| <= 1 (plus a voxel, 3/63) and has
+    # area 4 pi; bytes 0..37 (the examples before) gave a piece of the box's corner
+    # reaching -1.5, and splcon's surface was 94 % short of the sphere's area.
     from rqs.shell import make_interp
 
     interp = make_interp("rqs", [])
-    interp.eval("load_module track; fsphere -radius 1.0 -world {-1.5 -1.5 -1.5} {1.5 1.5 1.5}; "
+    interp.eval(f"load_module {command}; load_module rqs; "
+                "fsphere -radius 1.0 -world {-1.5 -1.5 -1.5} {1.5 1.5 1.5}; "
                 "volume byte 64 64 64 -function sph0")
-    example = re.search(r"Example: (track vol0 [^\n]*)", interp.eval("help track")).group(1)
-    extents = interp.eval(f"concat {{*}}[lindex [mstats [{example}]] 2 1]")
-    assert max(abs(float(c)) for c in extents.split()) < 1.1
+    surface = interp.eval(_help_example(interp, command))
+    if command == "splcon":  # a spline: no mstats; its area against the sphere's
+        relative = float(interp.eval(f"lindex [gsap sph0 {surface} -relative] 1"))
+        assert abs(relative) < 0.05
+        return
+    extents = [float(c) for c in interp.eval(f"concat {{*}}[lindex [mstats {surface}] 2 1]").split()]
+    assert 0.9 < max(abs(c) for c in extents) < 1.05
+    if command in ("track", "tricon"):  # track's voxel faces overstate the area by ~3/2
+        ratio = float(interp.eval(f"lindex [gsap sph0 {surface}] 1")) / (4 * math.pi) + 1
+        assert (1.3 < ratio < 1.7) if command == "track" else (0.95 < ratio < 1.05)
+
+
+def test_help_example_of_glcontour_draws_the_spheres_section():
+    # B26: the slice the example draws is the unit circle (slice 32 lies at z = 0.024)
+    import shlex
+
+    import numpy as np
+
+    from rqs.algorithms.contours import slice_contours
+    from rqs.modules.registry import get_volume
+    from rqs.shell import make_interp
+
+    interp = make_interp("rqs", [])
+    interp.eval("fsphere -radius 1.0 -world {-1.5 -1.5 -1.5} {1.5 1.5 1.5}; "
+                "volume byte 64 64 64 -function sph0")
+    words = shlex.split(_help_example(interp, "glContour"))
+    opts = dict(zip(words[2::2], words[3::2]))
+    curves = slice_contours(get_volume(interp, "vol0"), int(opts["-slice"]),
+                            float(opts["-low"]), float(opts["-high"]))
+    assert len(curves) == 1
+    radii = np.hypot(curves[0][:, 0], curves[0][:, 1])
+    assert abs(radii - 1).max() < 3 / 63
 
 
 @pytest.mark.xfail(strict=True, reason="B29: package require does not read auto_path's pkgIndex.tcl")

@@ -336,7 +336,7 @@ track volumeName ?-low value? ?-high value? ?-status? ?-normals? ?-seed value? ?
     -all  keep every piece
     -close  keep the faces on the voxel box, closing each piece (default: dropped)
     Result: a mesh handle
-    Example: track vol0 -low 0 -high 37 -normals
+    Example: track vol0 -low 218 -high 255 -normals
 rawcon volumeName ?-low value? ?-high value? ?-npts value? ?-status?
     The contours of every slice as closed line loops (Sec. 3.3).
     -low value  low end of the band (default 0)
@@ -344,7 +344,7 @@ rawcon volumeName ?-low value? ?-high value? ?-npts value? ?-status?
     -npts value  resample each contour to value points (default 0: as found)
     -status  report progress on stderr
     Result: a mesh handle of line loops
-    Example: rawcon vol0 -low 0 -high 37
+    Example: rawcon vol0 -low 218 -high 255
 tricon volumeName ?-low value? ?-high value? ?-npts value? ?-status? ?-close?
     Contour triangulation (Sec. 3.3): the slices' contours tiled into triangles.
     -low value  low end of the band (default 0)
@@ -353,7 +353,7 @@ tricon volumeName ?-low value? ?-high value? ?-npts value? ?-status? ?-close?
     -status  report progress on stderr
     -close  close with the box's sides and end caps (default: open)
     Result: a mesh handle
-    Example: tricon vol0 -low 0 -high 37
+    Example: tricon vol0 -low 218 -high 255
 splcon volumeName ?-low value? ?-high value? ?-npts value? ?-status? ?-close?
     Contour lofting (Sec. 3.4): B-spline contours lofted into a bicubic spline surface.
     -low value  low end of the band (default 0)
@@ -362,7 +362,7 @@ splcon volumeName ?-low value? ?-high value? ?-npts value? ?-status? ?-close?
     -status  report progress on stderr
     -close  close with the box's sides and end caps (default: open)
     Result: a spline handle
-    Example: splcon vol0 -low 0 -high 37
+    Example: splcon vol0 -low 218 -high 255
 
 == C.4 Metrics
 gsap functionName surfaceName ?-relative? ?-abs? ?-tau band|value? ?-status?
@@ -741,7 +741,7 @@ glContour volumeName ?options?
     -npts value  resample each contour to value points (default 0: as found)
     -display polygon|spline|control  the contour, its fitted B-spline or its control polygon (default polygon)
     Result: empty (the options with -help)
-    Example: glContour vol0 -slice 32 -low 0 -high 37 -display spline
+    Example: glContour vol0 -slice 32 -low 218 -high 255 -display spline
 glVolumeSlice volumeName slice ?-low value? ?-high value?
     Draw one slice of a volume as an image at the raster position (bytes as grey).
     -low value  low end of a band shown white on black (default: no band)
