@@ -26,7 +26,9 @@ counting
 
 `--compare N` also runs N mutated scripts under tclsh and under `python3 -P
 -m rqs`, each in a copy of its script's directory, and counts those whose
-stdout or exit status differ. Findings go to the report with their scripts.
+stdout or exit status differ. tclsh runs each twice: a script whose output
+differs between the two (times, after ids, ...) is counted as unstable and
+not compared. Findings go to the report with their scripts.
 """
 
 import argparse
@@ -516,7 +518,7 @@ def compare(count, seed, limit=TIME_LIMIT, log=None, checkpoint=None):
     differ in stdout or exit status."""
     rng = random.Random(seed)
     pool = sources()
-    differ, timeouts, findings = 0, 0, []
+    differ, timeouts, findings, unstable = 0, 0, [], []
     with tempfile.TemporaryDirectory() as top:
         # a snapshot of the scripts' directories: tests running meanwhile make and
         # remove files there
@@ -531,20 +533,24 @@ def compare(count, seed, limit=TIME_LIMIT, log=None, checkpoint=None):
                 path = rng.choice(pool)
                 script = mutate(path.read_bytes(), rng)
                 results = []
-                for runner in ("tclsh", "rqs"):
-                    d = os.path.join(top, runner)
+                for runner in ("tclsh", "tclsh again", "rqs"):
+                    if runner == "tclsh again" and results[0][1] == "timeout":
+                        continue
+                    d = os.path.join(top, runner.split()[0])
                     shutil.rmtree(d, ignore_errors=True)
                     # the script's own fixtures
                     shutil.copytree(os.path.join(snapshot, path.parent.name), d)
                     with open(os.path.join(d, path.name), "wb") as f:
                         f.write(script)
-                    if runner == "tclsh":
+                    if runner != "rqs":
                         try:
                             p = subprocess.run(["tclsh", path.name], cwd=d, capture_output=True,
                                                timeout=limit, preexec_fn=_limits)
                             results.append((p.stdout.decode("utf-8", "replace"), p.returncode))
                         except subprocess.TimeoutExpired:
                             results.append(("", "timeout"))
+                        if len(results) == 2 and results[0] != results[1]:
+                            break       # tclsh differs from itself: times, ids, addresses
                         continue
                     status, result = worker.run(i, script, limit, rqs=False, directory=d,
                                                 name=path.name)
@@ -555,6 +561,13 @@ def compare(count, seed, limit=TIME_LIMIT, log=None, checkpoint=None):
                         results.append((out.decode("utf-8", "replace"), result["code"]))
                     else:
                         results.append(("", status))
+                if len(results) == 2 and results[0][1] != "timeout":
+                    # what tclsh itself prints differently run to run is no difference of
+                    # rqs's: counted apart, not compared
+                    unstable.append({"index": i, "source": path.name})
+                    continue
+                if len(results) == 3:
+                    del results[1]
                 if "timeout" in (results[0][1], results[1][1]) or results[1][1] == "hang":
                     timeouts += 1
                 # the worker keeps the last 4000 characters of stdout: compare those
@@ -569,10 +582,11 @@ def compare(count, seed, limit=TIME_LIMIT, log=None, checkpoint=None):
                         log(f"[compare {i} {path.name}] differs")
                 if checkpoint and (i + 1) % 50 == 0:
                     checkpoint({"compared": i + 1, "differ": differ, "timeouts": timeouts,
-                                "findings": findings, "partial": True})
+                                "unstable": unstable, "findings": findings, "partial": True})
         finally:
             worker.close()
-    return {"compared": count, "differ": differ, "timeouts": timeouts, "findings": findings}
+    return {"compared": count, "differ": differ, "timeouts": timeouts, "unstable": unstable,
+            "findings": findings}
 
 
 def main(argv=None):
@@ -611,8 +625,10 @@ def main(argv=None):
         report["compare"] = compare(args.compare, args.seed, args.limit, log,
                                     lambda partial: save(partial, "compare"))
         c = report["compare"]
-        log(f"compare: {c['differ']} of {c['compared']} differ "
-            f"({100.0 * c['differ'] / max(1, c['compared']):.2f}%)")
+        stable = c["compared"] - len(c["unstable"])
+        log(f"compare: {c['differ']} of {stable} differ "
+            f"({100.0 * c['differ'] / max(1, stable):.2f}%); {len(c['unstable'])} of "
+            f"{c['compared']} not compared: tclsh's own output differs run to run")
     save()
     return 0
 
