@@ -250,43 +250,30 @@ def _or_list(names):
     return ", ".join(names[:-1]) + " or " + names[-1]
 
 
-def object_command(obj):
+def object_command(obj, public=True):
+    """The command of obj, or (public False) its `my`: a method call from
+    inside, where unexported methods are visible too."""
     oo = obj.oo
+    cache = obj.fast if public else obj.fast_my     # (cleared, never replaced)
 
     def objcmd(interp, argv):
         if len(argv) < 2:
-            return call_unknown(interp, obj, argv, True)
+            return call_unknown(interp, obj, argv, public)
         name = argv[1]
         if name.__class__ is not str:
             name = to_str(name)
         # the common case: a cached chain that starts with a body method
         # (no filters: a filter would come first)
         if obj.chain_epoch == oo.epoch:
-            fast = obj.fast.get(name)
+            fast = cache.get(name)
             if fast is not None:
                 if fast[3] is not None:
                     return call_leaf(interp, fast, argv)
                 return run_body_method(interp, fast[0], 0, fast[1], argv, 2, fast[2])
-        return call_method(interp, obj, name, argv, 2, True)
-    objcmd.oo_object = obj
+        return call_method(interp, obj, name, argv, 2, public)
+    objcmd.oo_object = obj if public else None
     return objcmd
 
 
 def my_command(obj):
-    oo = obj.oo
-
-    def my(interp, argv):
-        if len(argv) < 2:
-            return call_unknown(interp, obj, argv, False)
-        name = argv[1]
-        if name.__class__ is not str:
-            name = to_str(name)
-        if obj.chain_epoch == oo.epoch:
-            fast = obj.fast_my.get(name)
-            if fast is not None:
-                if fast[3] is not None:
-                    return call_leaf(interp, fast, argv)
-                return run_body_method(interp, fast[0], 0, fast[1], argv, 2, fast[2])
-        return call_method(interp, obj, name, argv, 2, False)
-    my.oo_object = None
-    return my
+    return object_command(obj, False)

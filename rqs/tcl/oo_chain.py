@@ -149,8 +149,8 @@ def get_context(obj, name, public):
     filters = not obj.filtering
     if obj.chain_epoch != oo.epoch:
         obj.chains = {}
-        obj.fast = {}
-        obj.fast_my = {}
+        obj.fast.clear()            # (the object's commands hold these two)
+        obj.fast_my.clear()
         obj.chain_epoch = oo.epoch
     key = (name, public, filters)
     ctx = obj.chains.get(key)

@@ -361,24 +361,6 @@ def _obj_mixin_set(interp, f, names):
     _set_mixins(interp, f.target, False, names)
 
 
-def _class_filter_get(f):
-    return list(_class_target(f, "filter").c_filters)
-
-
-def _class_filter_set(interp, f, names):
-    _class_target(f, "filter").c_filters = list(names)     # duplicates stay, as in tclsh
-    oo_model.get_oo(interp).changed()
-
-
-def _obj_filter_get(f):
-    return list(f.target.filters)
-
-
-def _obj_filter_set(interp, f, names):
-    f.target.filters = list(names)
-    oo_model.get_oo(interp).changed()
-
-
 def _declared(names):
     out = []
     for n in names:
@@ -393,33 +375,30 @@ def _declared(names):
     return out
 
 
-def _class_vars_get(f):
-    return list(_class_target(f, "variable").c_variables)
+def _list_slot(attr, what=None, convert=list):
+    """The getter and setter of a slot that is a list attribute of the
+    target: of the class (a class slot, `what` naming it) or the object."""
+    def target(f):
+        return _class_target(f, what) if what else f.target
 
+    def get(f):
+        return list(getattr(target(f), attr))
 
-def _class_vars_set(interp, f, names):
-    _class_target(f, "variable").c_variables = _declared(names)
-    oo_model.get_oo(interp).changed()
-
-
-def _obj_vars_get(f):
-    return list(f.target.variables)
-
-
-def _obj_vars_set(interp, f, names):
-    f.target.variables = _declared(names)
-    oo_model.get_oo(interp).changed()
+    def set_(interp, f, names):
+        setattr(target(f), attr, convert(names))    # filters: duplicates stay, as in tclsh
+        oo_model.get_oo(interp).changed()
+    return get, set_
 
 
 # Tcl's table of slots, in its order (which [info class instances oo::Slot] shows)
 SLOTS = [
-    ("::oo::define::filter", _class_filter_get, _class_filter_set),
+    ("::oo::define::filter", *_list_slot("c_filters", "filter")),
     ("::oo::define::mixin", _class_mixin_get, _class_mixin_set),
     ("::oo::define::superclass", _super_get, _super_set),
-    ("::oo::define::variable", _class_vars_get, _class_vars_set),
-    ("::oo::objdefine::filter", _obj_filter_get, _obj_filter_set),
+    ("::oo::define::variable", *_list_slot("c_variables", "variable", _declared)),
+    ("::oo::objdefine::filter", *_list_slot("filters")),
     ("::oo::objdefine::mixin", _obj_mixin_get, _obj_mixin_set),
-    ("::oo::objdefine::variable", _obj_vars_get, _obj_vars_set),
+    ("::oo::objdefine::variable", *_list_slot("variables", None, _declared)),
 ]
 
 
