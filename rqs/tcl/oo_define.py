@@ -34,13 +34,7 @@ def _context(interp):
 
 
 def _target_class(interp, what):
-    f = _context(interp)
-    if f.on_object:
-        raise TclError("attempt to misuse API", "TCL OO MONKEY_BUSINESS")
-    t = f.target
-    if not t.is_class():
-        raise TclError(f"{what} only makes sense on classes", "TCL OO MONKEY_BUSINESS")
-    return t
+    return _class_target(_context(interp), what)
 
 
 def _table(interp):
@@ -279,7 +273,8 @@ def d_class(interp, argv):
 # replaces it.
 
 def _class_target(f, what):
-    """The class a class slot works on (Tcl's ClassXxxGet/Set checks)."""
+    """The class a class definition (constructor, a class slot) works on in
+    definition frame f (Tcl's checks)."""
     if f.on_object:
         raise TclError("attempt to misuse API", "TCL OO MONKEY_BUSINESS")
     t = f.target
