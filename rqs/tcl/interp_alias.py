@@ -10,6 +10,7 @@ import sys
 from rqs.tcl.cmdargs import wrong_args
 from rqs.tcl.ensemble import rewrite_usage
 from rqs.tcl.errors import TclError
+from rqs.tcl.execute import BREAK, CONTINUE
 from rqs.tcl.interp_eval import _deleted_guard, run_in
 from rqs.tcl.interp_record import get_interp, path_of, record, tcl_hash_order
 from rqs.tcl.values import join_list, to_str
@@ -46,14 +47,26 @@ class Alias:
         if target is self.source:
             cmd = target.lookup_command(to_str(words[0]), target.global_ns)
             return target.invoke(cmd, words) if cmd is not None else target.unknown(words)
-        if record(target).deleted:
+        trec = record(target)
+        if trec.deleted:
             raise TclError("attempt to call eval in deleted interpreter", "TCL IDELETE")
+        # a target at its top level (a child evaluating nothing) completes a
+        # return there, as Tcl_EvalObjv at level 0; a busy one passes the code on
+        top = trec.parent is not None and trec.running == 0
         # the target's commands do not count against the source's limits
         profile = sys.getprofile()
         if profile is not None:
             sys.setprofile(None)
         try:
-            return run_in(interp, target, lambda: _invoke_words(target, words), False)
+            r = run_in(interp, target, lambda: _invoke_words(target, words), top)
+            if top and (r is BREAK or r is CONTINUE):
+                # Tcl's ProcessUnexpectedResult, in the target at level 0
+                word = "break" if r is BREAK else "continue"
+                e = TclError(f'invoked "{word}" outside of a loop',
+                             f"TCL UNEXPECTED_RESULT_CODE {3 if r is BREAK else 4}")
+                e.errorinfo = e.message
+                raise e
+            return r
         finally:
             if profile is not None:
                 sys.setprofile(profile)

@@ -44,3 +44,15 @@ for {set code -1} {$code<=5} {incr code} {
     lappend res [catch {interp invokehidden a retcode $code} msg] $msg
 }
 puts $res
+# an alias into an idle child completes a return there
+interp create idle
+interp alias {} foo idle return
+interp alias {} foo2 idle return -code break x
+puts [list [catch foo m] $m [catch foo2 m] $m]
+interp eval idle {proc rc {c} {return -code $c r$c}}
+interp alias {} rc idle rc
+puts [list [catch {rc 2} m] $m [catch {rc 3} m] $m]
+interp alias {} foo2 idle return -code break x
+catch foo2 m o; puts [dict get $o -errorcode]; puts [dict get $o -errorinfo]
+interp alias {} foo3 idle continue
+catch foo3 m o; puts [dict get $o -errorcode]; puts [dict get $o -errorinfo]
