@@ -562,6 +562,27 @@ def test_help_example_of_glcontour_draws_the_spheres_section():
     assert abs(radii - 1).max() < 3 / 63
 
 
+@pytest.mark.parametrize("words, forms", [
+    ("-file scan.nii.gz", ["file"]), ("-file", ["file"]), ("-file scan.nii.gz -frame 2", ["file"]),
+    ("byte 64 64", ["grid"]), ("", ["grid", "file"])])
+def test_volume_usage_names_the_form_begun(words, forms):
+    # B31: the type forgotten before -file gave the grid form's usage; the truth is the
+    # two synopses `help volume` prints (its first line and its text's file form)
+    import re
+
+    from rqs.shell import make_interp
+    from rqs.tcl.errors import TclError
+
+    interp = make_interp("rqs", [])
+    text = " ".join(interp.eval("help volume").split())
+    synopsis = {"grid": re.match(r"volume type width height depth \?options\?", text).group(0),
+                "file": re.search(r"volume type -file fileName \?options\?", text).group(0)}
+    with pytest.raises(TclError) as err:
+        interp.eval(f"volume {words}")
+    assert str(err.value) == "wrong # args: should be " + " or ".join(f'"{synopsis[f]}"' for f in forms)
+    assert interp.eval("volume byte 2 2 2") == "vol0"  # nothing made by the failure
+
+
 @pytest.mark.xfail(strict=True, reason="B29: package require does not read auto_path's pkgIndex.tcl")
 def test_package_require_finds_a_package_on_auto_path(tmp_path):
     (tmp_path / "lib" / "mypkg").mkdir(parents=True)

@@ -82,6 +82,17 @@ VOLUME_OPTIONS = {"-bad": DOUBLE, "-world": WORLD, "-raw": STR, "-vdf": STR,
                   "-quantize": STR, **volume_files.RAW_OPTIONS}
 
 
+def _volume_usage(argv):
+    """The usage of the form begun: -file among the words is the file form (the type
+    forgotten, QA B31), dimensions the grid form, no words at all both."""
+    grid, file = "type width height depth ?options?", "type -file fileName ?options?"
+    if "-file" in argv[1:]:
+        return _usage(argv, file)
+    if len(argv) == 1:
+        return TclError(f'wrong # args: should be "{argv[0]} {grid}" or "{argv[0]} {file}"')
+    return _usage(argv, grid)
+
+
 def cmd_volume(interp, argv):
     """volume type width height depth ?-bad v? ?-world p p? ?-raw f | -vdf f | -function F?
 
@@ -94,8 +105,8 @@ def cmd_volume(interp, argv):
         dtype = match_choice(argv[1], list(DTYPES), "volume type")
         return registry(interp).add(volume_files.volume_from_file([argv[0], dtype, *argv[2:]]),
                                     "vol")
-    if len(argv) < 5:
-        raise _usage(argv, "type width height depth ?options?")
+    if len(argv) < 5 or argv[1].startswith("-"):   # too few words, or the type forgotten
+        raise _volume_usage(argv)
     dtype = match_choice(argv[1], list(DTYPES), "volume type")
     dims = [get_int(a) for a in argv[2:5]]
     opts = parse_options(argv, VOLUME_OPTIONS, 5)
