@@ -39,6 +39,11 @@ def _empty_runner(f):
     return ""
 
 
+def _too_deep(f):
+    # a script nested too deep compiles to this error, raised when it runs
+    raise TclError("too many nested compilations (infinite loop?)", "TCL LIMIT STACK")
+
+
 def _make_runner(cmds, texts, lines, interp, direct=False):
     """The runner for a list of command closures.  With `direct` (Tcl_EvalEx,
     used for a file's top level) each command is a unit of its own, so every
@@ -128,6 +133,8 @@ class Compiler:
         self.epoch = [0]            # bumped when an inlined command is redefined
         self.cmd_epoch = [0]        # bumped on every change to a command table
         self.shadowed = set()       # inlined names that no longer mean the builtin
+        self.nesting = 0            # scripts and [..] being compiled, one in another
+        self.too_deep = False       # set when one was too deep: its unit is not cached
 
     # -- entry points ---------------------------------------------------
     def unit(self, src, direct=False):
@@ -136,11 +143,14 @@ class Compiler:
         key = (src, direct)
         r = self.units.get(key)
         if r is None or r.epoch != self.epoch[0]:
+            outer, self.too_deep = self.too_deep, False
             r = self.compile_script(src, 0, DIRECT if direct else False)
             r = Unit(r, self.epoch[0])
             if len(self.units) > 5000:
                 self.units.clear()
-            self.units[key] = r
+            if not self.too_deep:       # (compiled deeper down, it could be fine)
+                self.units[key] = r
+            self.too_deep = outer or self.too_deep
         return r.run
 
     def proc_body(self, src):
@@ -178,15 +188,31 @@ class Compiler:
         With tail (a proc body), a final plain `return VALUE` just yields
         VALUE: the same result without a return signal.  `script` and `ctx`
         are src already parsed (a command substitution's) and its context."""
+        if self._nest():
+            return _too_deep
         # compiling makes many long-lived objects and no garbage: keep the
         # cyclic collector from rescanning them all again and again
-        if not gc.isenabled():
-            return self._compile_script(src, base, in_proc, tail, script, ctx)
-        gc.disable()
         try:
-            return self._compile_script(src, base, in_proc, tail, script, ctx)
+            if not gc.isenabled():
+                return self._compile_script(src, base, in_proc, tail, script, ctx)
+            gc.disable()
+            try:
+                return self._compile_script(src, base, in_proc, tail, script, ctx)
+            finally:
+                gc.enable()
         finally:
-            gc.enable()
+            self.nesting -= 1
+
+    def _nest(self):
+        """Enter a nested compilation; True (and not entered) past Tcl's
+        limit, which counts them with the evaluation levels: 5/4 of the
+        nesting limit (TclCompileScript)."""
+        self.nesting += 1
+        if self.interp.depth + self.nesting < self.interp.max_nesting * 5 // 4 + 6:
+            return False
+        self.nesting -= 1
+        self.too_deep = True
+        return True
 
     def _compile_script(self, src, base, in_proc, tail, script, ctx):
         if script is None:
@@ -305,7 +331,18 @@ class Compiler:
             return lambda f: p
         if type(p) is VarRef:
             return self.var_getter(p, ctx)
-        # command substitution, part of the same unit
+        # command substitution, part of the same unit; evaluated directly,
+        # a nested evaluation (cmdsub_direct) instead of a nested compilation
+        if ctx.in_proc == DIRECT:
+            return self._cmdsub(p, ctx)
+        if self._nest():
+            return _too_deep
+        try:
+            return self._cmdsub(p, ctx)
+        finally:
+            self.nesting -= 1
+
+    def _cmdsub(self, p, ctx):
         if p.commands is not None:
             # parsed with the enclosing source: its positions and lines are ctx's
             script, sub_ctx, line0 = Script(p.commands), ctx, ctx.base

@@ -23,7 +23,7 @@ def _inner_code(outer, name):
 
 RUNNERS = {c for c in (_inner_code(compile_mod._make_runner, "run"),
                        _inner_code(compile_mod._make_runner, "run1"),
-                       _inner_code(compile_mod.Compiler.part_getter, "cmdsub1"))
+                       _inner_code(compile_mod.Compiler._cmdsub, "cmdsub1"))
            if c is not None}
 # the code objects of the functions that run a proc/lambda body and that
 # source a file, registered by their module (rqs.tcl.cmd_proc), which

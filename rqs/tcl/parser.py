@@ -132,9 +132,10 @@ def _is_name_char(c):
 
 
 # Tcl refuses command substitutions nested deeper than 5/4 of its nesting
-# limit of 1000 ("too many nested compilations"); so does the parser, which
-# recurses once per level
-MAX_BRACKETS = 1250
+# limit of 1000 ("too many nested compilations"), counted with the scripts
+# around them and the evaluation levels (rqs.tcl.compile.Compiler._nest);
+# the parser, which recurses once per level, stops a little beyond
+MAX_BRACKETS = 1260
 
 
 def _close_brace(s, j, depth):
