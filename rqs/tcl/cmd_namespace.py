@@ -40,7 +40,11 @@ def _ns_eval(interp, a):
     script = to_str(a[2]) if len(a) == 3 else concat(a[2:])
     cur = interp.frame
     frame = Frame(ns.vars, ns, cur.level + 1, cur, False, ["namespace"] + list(a))
-    return interp.eval_in(script, frame, f'in namespace eval "{ns.name}" script')
+    try:
+        return interp.eval_in(script, frame, f'in namespace eval "{ns.name}" script')
+    finally:
+        if interp.assoc.get(_DYING):
+            _reap(interp)
 
 
 def _ns_inscope(interp, a):
@@ -64,6 +68,8 @@ def _ns_exists(interp, a):
 
 
 def _ns_delete(interp, a):
+    if interp.assoc.get(_DYING):
+        _reap(interp)
     found = []
     for x in a[1:]:         # every name is checked before any is deleted
         name = to_str(x)
@@ -73,8 +79,38 @@ def _ns_delete(interp, a):
                            join_list(["TCL", "LOOKUP", "NAMESPACE", name]))
         found.append(ns)
     for ns in found:
-        interp.delete_namespace(ns)
+        if ns is not interp.global_ns and _active(interp, ns):
+            # as Tcl's: a namespace a `namespace eval` is in dies when that ends;
+            # until then it is gone from its parent but keeps its contents
+            if ns.parent is not None and ns.parent.children.get(ns.tail()) is ns:
+                del ns.parent.children[ns.tail()]
+            interp.assoc.setdefault(_DYING, set()).add(ns)
+        else:
+            interp.delete_namespace(ns)
     return ""
+
+
+# namespaces deleted while a frame was in them: deleted when none is, at the
+# end of a namespace eval or the next namespace delete (not on the call path)
+_DYING = "rqs.tcl.namespace.dying"
+
+
+def _active(interp, ns):
+    """Whether a frame (namespace eval, a proc of it) is in ns (the global
+    frame does not count, as in Tcl)."""
+    f = interp.frame
+    while f is not None:
+        if f.ns is ns and f is not interp.global_frame:
+            return True
+        f = f.up
+    return False
+
+
+def _reap(interp):
+    dying = interp.assoc[_DYING]
+    for ns in [ns for ns in dying if not _active(interp, ns)]:
+        dying.discard(ns)
+        interp.delete_namespace(ns)
 
 
 def _ns_qualifiers(interp, a):

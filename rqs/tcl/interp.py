@@ -138,15 +138,17 @@ class Interp:
         if hook is not None:
             ns.ondelete = None
             hook()
-        for child in list(ns.children.values()):
-            self.delete_namespace(child)
         for cmd in list(ns.commands.values()):
             self.delete_command(cmd)
+        if ns.parent is not None and ns.parent.children.get(ns.tail()) is ns:
+            # then, as Tcl's TclTeardownNamespace: the children's delete traces
+            # cannot find it by name
+            del ns.parent.children[ns.tail()]
+        for child in list(ns.children.values()):
+            self.delete_namespace(child)
         namespace_deleted(self, ns)     # unset traces of its variables (rqs.tcl.trace)
         ns.vars.clear()
         ns.deleted = True
-        if ns.parent is not None:
-            ns.parent.children.pop(ns.tail(), None)
 
     # ================================================================ commands
     def lookup_command(self, name, ns=None):

@@ -277,14 +277,18 @@ def var_unset(interp, cell, name):
 
 def namespace_deleted(interp, ns):
     """interp.delete_namespace's hook: the unset traces of its variables;
-    a variable something still links to becomes a DeadVar."""
+    a variable something still links to becomes a DeadVar (unset, as Tcl's)."""
     for name, cell in list(ns.vars.items()):
+        if cell.ns is not ns:
+            continue        # a link to another variable (upvar, namespace upvar): only the link goes
         rec = RECORDS.get(cell)
         if rec is not None:
             _set_value(cell, None)
             _set_arr(cell, None)
             fire_unset(rec, cell, ns.qualify(name))
         if type(cell) is Var:
+            cell.value = None
+            cell.arr = None
             cell.__class__ = DeadVar
             DEAD[cell] = interp
 
@@ -294,7 +298,7 @@ DEAD = {}       # DeadVar -> its interpreter (to name it in errors)
 
 class DeadVar(Var):
     """A variable of a deleted namespace that an upvar/variable link still
-    refers to: it can still be read, and setting it is Tcl's error."""
+    refers to: it is unset, and setting it is Tcl's error."""
 
     __slots__ = ()
 
