@@ -12,6 +12,7 @@
 """
 
 import math
+import os
 import subprocess
 import sys
 from pathlib import Path
@@ -509,7 +510,7 @@ def test_sweep_file_errors_are_worded_as_tcls(tmp_path, command, message):
     assert str(err.value) == message.replace("{DIR}", str(tmp_path))
 
 
-# QA 2026-12-17 evening (engineer D1): docs/qa.md B26 (fixed), B29 open for its owner.
+# QA 2026-12-17 evening (engineer D1): docs/qa.md B26, B29, B31 (fixed).
 
 def _help_example(interp, command):
     import re
@@ -583,7 +584,6 @@ def test_volume_usage_names_the_form_begun(words, forms):
     assert interp.eval("volume byte 2 2 2") == "vol0"  # nothing made by the failure
 
 
-@pytest.mark.xfail(strict=True, reason="B29: package require does not read auto_path's pkgIndex.tcl")
 def test_package_require_finds_a_package_on_auto_path(tmp_path):
     (tmp_path / "lib" / "mypkg").mkdir(parents=True)
     (tmp_path / "lib" / "mypkg" / "mypkg.tcl").write_text(
@@ -595,3 +595,18 @@ lappend auto_path [file join [file dirname [info script]] lib]
 puts [package require mypkg]
 puts [mypkg::hello]
 """)
+
+
+def test_package_require_finds_a_package_on_tcllibpath(tmp_path):
+    # B29: init.tcl puts $env(TCLLIBPATH)'s directories on auto_path; tclsh is the truth
+    if tcl_diff.TCLSH is None:
+        pytest.skip("tclsh not installed")
+    (tmp_path / "lib" / "mypkg").mkdir(parents=True)
+    (tmp_path / "lib" / "mypkg" / "pkgIndex.tcl").write_text(
+        "package ifneeded mypkg 1.2 [list package provide mypkg 1.2]\n")
+    (tmp_path / "s.tcl").write_text("puts [package require mypkg]\nputs [lrange $auto_path 0 1]\n")
+    env = {**os.environ, "TCLLIBPATH": "lib {/no such}"}
+    runs = [subprocess.run(cmd + ["s.tcl"], cwd=tmp_path, capture_output=True, text=True, env=env)
+            for cmd in ([tcl_diff.TCLSH], [sys.executable, "-m", "rqs"])]
+    assert [(p.stdout, p.stderr, p.returncode) for p in runs][0] == \
+        [(p.stdout, p.stderr, p.returncode) for p in runs][1]

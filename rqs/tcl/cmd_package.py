@@ -10,6 +10,7 @@ patchlevel, so `package require Tcl 8.6` answers 8.6.13 as tclsh does.
 
 import re
 
+import rqs.tcl.interp_record as interp_record
 from rqs.tcl.cmdargs import get_index, wrong_args
 from rqs.tcl.errors import TclError
 from rqs.tcl.execute import BREAK, CONTINUE, Sig
@@ -81,7 +82,9 @@ class Packages:
         if interp.lookup_command("::oo::class") is not None:
             self.provided["TclOO"] = "1.1.0"
         self.ifneeded = {}          # name -> {version: script}
-        self.unknown = ""
+        # tclsh's handler reads the pkgIndex.tcl files on ::auto_path (rqs.tcl.library);
+        # a safe interpreter has none (no file access), as in tclsh
+        self.unknown = "" if interp_record.record(interp).safe else "::tclPkgUnknown"
         self.prefer = "stable"
 
 

@@ -17,7 +17,7 @@ from rqs.tcl.cmdargs import wrong_args
 from rqs.tcl.errors import TclError
 from rqs.tcl.state import Var
 from rqs.tcl.strmatch import string_match
-from rqs.tcl.values import make_list, to_index, to_str
+from rqs.tcl.values import make_list, to_index, to_list, to_str
 
 LIBRARY_DIR = os.path.dirname(os.path.abspath(__file__))
 
@@ -161,6 +161,83 @@ def cmd_tclLog(interp, argv):
     return ""
 
 
+# ---------------------------------------------------------------- tclPkgUnknown
+
+# Each pkgIndex.tcl is sourced with $dir its directory, as in tclPkgUnknown's frame.
+_SOURCE_INDEX = "{dir file} {source $file}"
+
+
+def _auto_path(interp):
+    c = interp.global_ns.vars.get("auto_path")
+    if c is None or c.value is None:
+        return None
+    return [to_str(d) for d in to_list(c.value)]
+
+
+def _source_index(interp, directory, path):
+    """Source one pkgIndex.tcl; True when it ran (its directory is then done).
+    Unreadable files and version conflicts are passed over silently, other
+    errors logged with tclLog: the rules of package.tcl's tclPkgUnknown."""
+    try:
+        interp.call_command(["apply", _SOURCE_INDEX, directory, path])
+    except TclError as e:
+        if to_str(e.errorcode).startswith("POSIX EACCES"):
+            return False
+        msg = str(e)
+        if "version conflict for package" not in msg:
+            interp.call_command(["tclLog", f"error reading package index file {path}: {msg}"])
+        return False
+    return True
+
+
+def cmd_tclPkgUnknown(interp, argv):
+    """tclPkgUnknown name ?args?: the default `package unknown` handler.  It
+    sources the pkgIndex.tcl of each ::auto_path directory (last first) and of
+    its subdirectories, once each, and then of the directories the index
+    scripts add to ::auto_path (Tcl's library/package.tcl)."""
+    if len(argv) < 2:
+        raise wrong_args("tclPkgUnknown name ?arg ...?")
+    old_path = _auto_path(interp)
+    if old_path is None:
+        return ""
+    use_path = list(old_path)
+    seen, done = set(), set()
+    safe = to_str(interp.call_command(["interp", "issafe"])) == "1"
+    while use_path:
+        d = use_path[-1]
+        if d in seen:
+            use_path.pop()
+            continue
+        seen.add(d)
+        try:
+            found = to_list(interp.call_command(
+                ["glob", "-directory", d, "-join", "-nocomplain", "*", "pkgIndex.tcl"]))
+        except TclError:
+            found = []
+        for f in map(to_str, found):
+            sub = os.path.dirname(f)
+            if sub not in done and _source_index(interp, sub, f):
+                done.add(sub)
+        if d not in done:
+            f = os.path.join(d, "pkgIndex.tcl")
+            if (safe or os.path.exists(f)) and _source_index(interp, d, f):
+                done.add(d)
+        use_path.pop()
+        # directories the index scripts put on ::auto_path are searched too
+        auto_path = _auto_path(interp) or []
+        index = 0
+        if len(old_path) == len(auto_path):
+            for new, old in zip(auto_path, old_path):
+                if new != old:
+                    break
+                index += 1
+        for new in auto_path[index:]:
+            if new not in seen and new not in use_path:
+                use_path.append(new)
+        old_path = auto_path
+    return ""
+
+
 # ---------------------------------------------------------------- words
 
 def _word_class(interp):
@@ -229,7 +306,7 @@ def cmd_tcl_startOfPreviousWord(interp, argv):
 COMMANDS = {
     "parray": cmd_parray, "auto_execok": cmd_auto_execok, "auto_qualify": cmd_auto_qualify,
     "auto_load": cmd_auto_load, "auto_import": cmd_auto_import, "auto_reset": cmd_auto_reset,
-    "tclLog": cmd_tclLog,
+    "tclLog": cmd_tclLog, "tclPkgUnknown": cmd_tclPkgUnknown,
     "tcl_wordBreakAfter": cmd_tcl_wordBreakAfter, "tcl_wordBreakBefore": cmd_tcl_wordBreakBefore,
     "tcl_endOfWord": cmd_tcl_endOfWord, "tcl_startOfNextWord": cmd_tcl_startOfNextWord,
     "tcl_startOfPreviousWord": cmd_tcl_startOfPreviousWord,
@@ -241,7 +318,13 @@ def install(interp):
     ::auto_path, ::tcl_pkgPath, ::auto_index (the commands come through
     COMMANDS)."""
     g = interp.global_ns.vars
-    for name, value in (("tcl_library", LIBRARY_DIR), ("auto_path", make_list([LIBRARY_DIR])),
+    # init.tcl's: the directories of $env(TCLLIBPATH) (a Tcl list), then the library's
+    try:
+        lib_path = [to_str(d) for d in to_list(os.environ.get("TCLLIBPATH", ""))]
+    except TclError:
+        lib_path = []
+    auto_path = make_list(lib_path + [LIBRARY_DIR])
+    for name, value in (("tcl_library", LIBRARY_DIR), ("auto_path", auto_path),
                         ("tcl_pkgPath", ""), ("auto_index", None)):
         if name not in g:
             cell = g[name] = Var(value)
