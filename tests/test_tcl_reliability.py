@@ -191,3 +191,62 @@ def test_error_variables_appear_with_the_first_error(tmp_path):
     same_as_tclsh("puts [info exists ::errorInfo][info exists ::errorCode]\n"
                   "catch {error x}\nputs [info exists ::errorInfo][info exists ::errorCode]\n",
                   tmp_path)
+
+
+# The hang classes of the long fuzz run (docs/qa.md "Fuzzing"): each once took
+# minutes (or seconds where tclsh takes none); now tclsh's outcome: stdout,
+# exit status and the first line of stderr, in a catch the message,
+# errorCode and errorInfo's first line.
+_SHOW = "puts [list $r $m $::errorCode [lindex [split $::errorInfo \\n] 0]]\n"
+
+
+def _nested(n, left, mid, right):
+    return left * n + mid + right * n
+
+
+_HANGS = {
+    "brackets 900 deep in catch": "set r [catch {" + _nested(900, "[", "list 1", "]") + "} m]\n" + _SHOW,
+    "brackets 1,000 deep at top level": _nested(1000, "[", "list 1", "]") + "\nputs no\n",
+    "brackets past the compile limit": "".join(
+        f"set r [catch {{{_nested(n, '[', 'list 1', ']')}}} m]\n" + _SHOW for n in (1253, 1254)),
+    "brackets past it in a proc": "".join(
+        f"proc p{n} {{}} {{{_nested(n, '[', 'list 1', ']')}}}\nset r [catch p{n} m]\n" + _SHOW
+        for n in (1251, 1252)),
+    "eval nested 2,000 deep": "set s {set a 1}\nfor {set i 0} {$i < 2000} {incr i} "
+                              "{set s [list eval $s]}\nset r [catch {eval $s} m]\n" + _SHOW,
+    "unknown handler calling unknown commands": "proc h {args} {nosuch2 {*}$args}\n"
+        "namespace unknown {h pre}\nset r [catch {nosuch 4} m]\n" + _SHOW,
+    "proc unknown calling unknown commands": "proc unknown {args} {nosuch2 {*}$args}\n"
+        "set r [catch {nosuch 4} m]\n" + _SHOW,
+    "lrepeat 100000000": "set l [lrepeat 100000000 0o777]\nputs [string range $l 0 20]\n"
+                         "lrepeat 10000000 x\nputs done\n",
+    "expr in expr 2,000 deep": "set s 1\nfor {set i 0} {$i < 2000} {incr i} "
+        "{set s \"\\[expr {$s+1}\\]\"}\nset r [catch {expr $s} m]\n" + _SHOW,
+    "if bodies past the compile limit": "".join(
+        f"proc p{n} {{}} {{{_nested(n, 'if 1 {', 'set a 1', '}')}}}\nset r [catch p{n} m]\n" + _SHOW
+        for n in (1251, 1252)),
+}
+
+
+@needs_tclsh
+@pytest.mark.parametrize("script", list(_HANGS.values()), ids=list(_HANGS))
+def test_former_hang(tmp_path, script):
+    out, err, rc = rqs(script, tmp_path, timeout=240)
+    assert rc >= 0, f"rqs killed by signal {-rc}"
+    assert b"Traceback" not in err and b"internal error" not in err + out, err.decode()[-2000:]
+    t_out, t_err, t_rc = tclsh(script, tmp_path)
+    assert (out.decode(), rc, err.decode().split("\n")[0]) == \
+        (t_out.decode(), t_rc, t_err.decode().split("\n")[0])
+
+
+@needs_tclsh
+def test_former_hang_dict_for_nested(tmp_path):
+    """dict for nested 2,000 deep, eval'd (once 94 s): the nesting limit at
+    once.  (tclsh counts the dict ensemble's dispatch as a level too and
+    stops at half rqs's depth, with an unrelated message.)"""
+    script = ("set s {set a 1}\nfor {set i 0} {$i < 2000} {incr i} "
+              "{set s [list dict for {k v} {a 1} $s]}\nset r [catch {eval $s} m]\n" + _SHOW)
+    out, err, rc = rqs(script, tmp_path, timeout=240)
+    assert (out.decode(), rc) == ("1 {too many nested evaluations (infinite loop?)} "
+                                  "{TCL LIMIT STACK} {too many nested evaluations "
+                                  "(infinite loop?)}\n", 0), err.decode()[-2000:]
