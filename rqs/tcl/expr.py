@@ -120,12 +120,55 @@ def compile_expr(compiler, src, base, in_proc, inline=False):
         g = _folded(_flat(ec, node), node, inline, survey)
     else:
         g = ec.comp(node)
-    if node[0] in ("num", "str", "var", "cmd", "quoted"):
-        # a lone operand: numeric strings are normalized
+    if node[0] in ("num", "str", "var", "cmd", "quoted") or \
+            (node[0] in ("?", "call") and _converts(node)):
+        # numeric strings are normalized (expr {"0x10"} is 16), where Tcl's
+        # compiler converts the result (see _converts)
         return lambda f: result_value(g(f))
     if survey.nan or node[0] == "?":
         return _nan_checked(g)
     return g
+
+
+_PASS = 2       # (_converts) an operand: the state it was entered with
+
+
+def _converts(root):
+    """Whether Tcl converts the result of expression `root` to a number
+    where it is one (INST_TRY_CVT_TO_NUMERIC; tclCompExpr.c
+    CompileExprTree's `convert`): the state starts at 1, an operator sets
+    0, a function call 1, an operand leaves it; a ?: starts its condition
+    at 1, its true branch from the condition's state, its false branch at
+    1, and ends at 1 if its true branch ended at 1, else where the false
+    one ended.  So `$c ? $a : 0` converts, `$c > 0 ? $a : -$a` passes $a on
+    as it is.  Without recursion: ?: chains may nest thousands deep."""
+    def state(node):
+        k = node[0]
+        if k == "?":
+            return memo[id(node)]
+        if k in ("un", "bin"):
+            return 0
+        if k == "call":
+            return 1
+        return _PASS
+
+    def after(node, entry):
+        s = state(node)
+        return entry if s == _PASS else s
+
+    memo = {}
+    stack = [(root, False)]
+    while stack:
+        node, done = stack.pop()
+        if node[0] != "?":
+            continue
+        if not done:
+            stack.append((node, True))
+            stack.extend((x, False) for x in node[1:] if x[0] == "?")
+            continue
+        c = after(node[1], 1)
+        memo[id(node)] = 1 if after(node[2], c) == 1 else after(node[3], 1)
+    return after(root, 1) == 1
 
 
 def compile_cond(compiler, src, base, in_proc, inline=False):
