@@ -162,8 +162,10 @@ def call_leaf(interp, fast, argv):
     count and no signal to expect: only errors to trace, as run_body does."""
     f = fast[3]
     code = f.proc.code
-    if f.up is not None or code is None or code.epoch != f.epoch or \
-            f.epoch != f.compiled[0] or len(argv) != f.argc:
+    if code is not f.code or f.up is not None or f.compiled[0] != f.epoch or \
+            len(argv) != f.argc:
+        if code is not None and code.epoch == f.epoch:
+            f.code = code               # compiled (by an ordinary call) in its epoch
         return run_body_method(interp, fast[0], 0, fast[1], argv, 2, fast[2])
     nsvars = f.nsvars
     for name, cell in f.shared:
@@ -172,10 +174,11 @@ def call_leaf(interp, fast, argv):
             _leaf_rebind(f)
             return run_body_method(interp, fast[0], 0, fast[1], argv, 2, fast[2])
     cells = f.cells
-    i = 2
-    for c in cells:
-        c.value = argv[i]
-        i += 1
+    if len(cells) == 1:
+        cells[0].value = argv[2]
+    else:
+        for c, v in zip(cells, argv[2:]):
+            c.value = v
     caller = interp.frame
     f.level = caller.level + 1
     f.up = caller

@@ -27,10 +27,11 @@ class LeafFrame(MethodFrame):
     """The frame a leaf method reuses: `cells` its parameters' variables in
     order, `shared` the (name, cell) pairs of the object's variables the
     body uses (cell None: not seen yet), `epoch` the compiler epoch its
-    body was judged in, `compiled` the compiler's epoch counter, `argc` the
-    length of a call's argv (object, method, the arguments)."""
+    body was judged in, `compiled` the compiler's epoch counter, `code` the
+    body's Unit of that epoch once compiled, `argc` the length of a call's
+    argv (object, method, the arguments)."""
 
-    __slots__ = ("cells", "shared", "epoch", "compiled", "nsvars", "argc")
+    __slots__ = ("cells", "shared", "epoch", "compiled", "code", "nsvars", "argc")
 
 
 def _plain(word, names):
@@ -104,5 +105,6 @@ def leaf_frame(ctx, m, declared):
     f.shared = [(nm, None) for nm in declared if nm in used and nm not in names]
     f.epoch = ep
     f.compiled = comp.epoch
+    f.code = None
     f.argc = len(names) + 2
     return f
