@@ -158,13 +158,30 @@ def gen_numbers(rng, _sources):
 NESTING_SIZES = [10, 50, 100, 200, 500, 900, 1000, 1100, 2000, 5000, 20000]
 
 
+# more forms, N the depth: scripts in scripts (the shared nesting limit) and
+# unknown handlers that recurse
+_NESTING_MORE = [
+    "set s {set a 1}; for {set i 0} {$i < N} {incr i} {set s [list namespace eval a $s]}; eval $s",
+    "set s {set a 1}; for {set i 0} {$i < N} {incr i} {set s [list if 1 $s]}; proc p {} $s; p",
+    "set s {set a 1}; for {set i 0} {$i < N} {incr i} {set s [list dict for {k v} {a 1} $s]}; eval $s",
+    "set s 1; for {set i 0} {$i < N} {incr i} {set s \"\\[expr {$s+1}\\]\""
+    "}; expr $s",
+    "set s x; for {set i 0} {$i < N} {incr i} {set s \"\\[subst {$s}\\]\"}; subst $s",
+    "proc s {n} {if {$n > 0} {subst {[s [expr {$n-1}]]}}}; s N",
+    "proc n {k} {if {$k > 0} {namespace eval ::a [list n [expr {$k-1}]]}}; n N",
+    "proc h {args} {nosuch2 {*}$args}; namespace unknown {h pre}; nosuch N",
+    "proc unknown {args} {nosuch2 {*}$args}; nosuch N",
+    "set s {set a 1}; for {set i 0} {$i < N} {incr i} {set s [list foreach x {1} $s]}; eval $s",
+    "set f {{f n} {if {$n > 0} {apply $f $f [expr {$n-1}]}}}; apply $f $f N",
+]
+
 # nesting script -> (form, depth): a form that hung at one depth hangs deeper too
 NESTING_FORMS = {}
 
 
 def gen_nesting(rng, _sources):
     n = rng.choice(NESTING_SIZES)
-    kind = rng.randrange(10)
+    kind = rng.randrange(len(_NESTING_MORE) + 10)
     if kind == 0:
         body = "[" * n + "list 1" + "]" * n
     elif kind == 1:
@@ -183,8 +200,10 @@ def gen_nesting(rng, _sources):
         body = "set s x; for {set i 0} {$i < " + str(min(n, 5000)) + "} {incr i} {set s [list $s]}; llength $s"
     elif kind == 8:
         body = "proc u {n} {if {$n > 0} {uplevel 1 [list u [expr {$n-1}]]}}; u " + str(n)
-    else:
+    elif kind == 9:
         body = "expr {" + "!" * n + "1}"
+    else:
+        body = _NESTING_MORE[kind - 10].replace("N", str(n))
     script = _catch(body, rng).encode() + b"\nputs done"
     NESTING_FORMS[script] = (kind, script.startswith(b"catch"), n)
     return script
