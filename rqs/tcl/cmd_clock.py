@@ -463,12 +463,16 @@ def run_after_events(interp, wait=False):
     with wait=True sleep until the earliest timer is due.  Returns how many ran."""
     q = _after_queue(interp)
     ran = 0
-    if wait and q.events:
+    files = _file_events(interp)        # file events (rqs.tcl.chan_events), when any
+    delay = 0
+    if wait and (q.events or files):
         timers = [e[1] for e in q.events.values() if e[0] == "timer"]
-        if timers and not any(e[0] == "idle" for e in q.events.values()):
-            delay = min(timers) - _time.monotonic()
-            if delay > 0:
-                _time.sleep(delay)
+        if not any(e[0] == "idle" for e in q.events.values()):
+            delay = max(min(timers) - _time.monotonic(), 0) if timers else None
+    if files:
+        ran += files.poll(interp, delay)
+    elif delay:
+        _time.sleep(delay)
     now = _time.monotonic()
     for name, (kind, due, script) in sorted(q.events.items(),
                                            key=lambda kv: int(kv[0][6:])):
@@ -482,6 +486,12 @@ def run_after_events(interp, wait=False):
                 background_error(interp, e)
             ran += 1
     return ran
+
+
+def _file_events(interp):
+    """The interpreter's file events if it waits on any (None: none)."""
+    fe = interp.assoc.get("rqs.tcl.file_events")
+    return fe if fe is not None and fe.active(interp) else None
 
 
 def queue_idle(interp, script):
@@ -518,7 +528,7 @@ def cmd_vwait(interp, argv):
             return ("array",)
     before = state()
     while True:
-        if not q.events:
+        if not q.events and _file_events(interp) is None:
             raise TclError(f'can\'t wait for variable "{name}": would wait forever',
                            "TCL EVENT NO_SOURCES")
         run_after_events(interp, wait=True)

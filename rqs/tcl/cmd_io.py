@@ -5,6 +5,7 @@ Channels are in rqs.tcl.channels.  Results and error messages follow tclsh
 8.6 on Linux (POSIX error texts in lower case, as Tcl_PosixError gives them).
 """
 
+import rqs.tcl.chan_events as chan_events
 import rqs.tcl.chan_pipe as chan_pipe
 from rqs.tcl.channels import (FileChannel, channel_table, get_channel, open_file, open_pipeline,
                               posix_message, posix_errorcode, python_encoding,
@@ -374,7 +375,7 @@ cmd_chan = make_ensemble("chan", {
     "blocked": _chan_blocked, "close": _same_as("close", cmd_close),
     "configure": _same_as("configure", cmd_fconfigure), "copy": _same_as("copy", cmd_fcopy),
     "create": _chan_unsupported("create"), "eof": _same_as("eof", cmd_eof),
-    "event": _chan_unsupported("event"), "flush": _same_as("flush", cmd_flush),
+    "event": chan_events.chan_event, "flush": _same_as("flush", cmd_flush),
     "gets": _same_as("gets", cmd_gets), "names": channel_names("chan names ?pattern?"),
     "pending": _chan_pending, "pipe": chan_pipe.chan_pipe, "pop": _chan_unsupported("pop"),
     "postevent": _chan_unsupported("postevent"), "push": _chan_unsupported("push"),
