@@ -153,7 +153,7 @@ class _Gen:
         a = self.value(node[2])
         t = self.temp()
         fn = self.param(A.UNOPS[op])
-        fast = f"-{a}" if op == "-" else f"0 if {a} else 1"
+        fast = {"-": f"-{a}", "+": a, "~": f"~{a}", "!": f"0 if {a} else 1"}[op]
         self.fast_else(self.int_test(a), fast, f"{fn}({a})", t)
         return t
 
