@@ -212,8 +212,8 @@ class _ExprParser:
                 raise _Fail('invalid character "$"', "BADCHAR", i, 1)
             return ("var", ref), j
         if c == "[":
-            j = p._bracket(i)
-            return ("cmd", CmdSub(s[i + 1:j], i + 1)), j + 1
+            cmds, j = p._bracket_commands(i)     # parsed once (rqs.tcl.parser.CmdSub)
+            return ("cmd", CmdSub(s[i + 1:j], i + 1, cmds)), j + 1
         if c == '"':
             try:
                 parts, j = p._parts(i + 1, False, quoted=True)
