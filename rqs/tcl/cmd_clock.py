@@ -279,8 +279,18 @@ def _clock_scan(interp, argv):
              "?-locale LOCALE? ?-timezone ZONE?")
     if len(argv) < 3:
         raise wrong_args(usage, "CLOCK wrongNumArgs")
-    opts = _clock_options(argv, 3, ["-base", "-format", "-gmt", "-locale", "-timezone"],
-                          usage)
+    if (len(argv) - 3) % 2:
+        raise wrong_args(usage, "CLOCK wrongNumArgs")
+    opts = {}
+    for k in range(3, len(argv), 2):
+        # clock.tcl's switch: any prefix of two letters or more, its own message
+        word = to_str(argv[k])
+        hits = [o for o in ("-base", "-format", "-gmt", "-locale", "-timezone")
+                if len(word) >= 2 and o.startswith(word)]
+        if not hits:
+            raise TclError(f'bad option "{word}", must be -base, -format, -gmt, -locale or '
+                           "-timezone", join_list(["CLOCK", "badOption", word]))
+        opts[hits[0]] = argv[k + 1]
     tz = _zone_from(opts)
     base = to_int(opts["-base"]) if "-base" in opts else int(_time.time())
     text = to_str(argv[2])

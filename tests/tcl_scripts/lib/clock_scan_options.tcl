@@ -1,0 +1,2 @@
+# clock scan options as clock.tcl reads them: prefixes, its own bad-option message (issue 18)
+foreach s {{clock scan 1 -bogus 0} {clock format 0 -bogus 1} {clock add 0 -bogus 1} {clock scan 1 -format} {clock scan 12:00 -b 0 -g 1} {clock scan 12:00 -base 0 -gm 1 -f %H:%M} {clock scan 1 - 0} {clock scan 1 -timezone :UTC -b 86400} {clock scan 1 -l C -b 0 -t :UTC}} {set o {}; catch $s m o; puts "$m | [expr {[dict exists $o -errorcode] ? [dict get $o -errorcode] : {-}}]"}
