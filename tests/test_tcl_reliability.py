@@ -250,3 +250,14 @@ def test_former_hang_dict_for_nested(tmp_path):
     assert (out.decode(), rc) == ("1 {too many nested evaluations (infinite loop?)} "
                                   "{TCL LIMIT STACK} {too many nested evaluations "
                                   "(infinite loop?)}\n", 0), err.decode()[-2000:]
+
+
+@needs_tclsh
+def test_long_braced_word_with_a_lone_surrogate(tmp_path):
+    """Found by the long fuzz run: a braced word of many brace runs holding
+    ED A0 80 (decoded as a lone surrogate) made the block scan's encoding
+    fail, an internal error."""
+    body = b"{a} \xed\xa0\x80 " * 60
+    script = b"proc p {} {" + body + b"}\nputs [string length [info body p]]\n" \
+        b"puts [string length [list x {" + body + b"}]]\n"
+    same_as_tclsh(script, tmp_path)

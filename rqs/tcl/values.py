@@ -427,7 +427,7 @@ def brace_levels(text, depth):
     try:
         a = np.frombuffer(text.encode("latin-1"), dtype=np.uint8)
     except UnicodeEncodeError:
-        a = np.frombuffer(text.encode("utf-32-le"), dtype=np.uint32)
+        a = np.frombuffer(text.encode("utf-32-le", "surrogatepass"), dtype=np.uint32)
     step = (a == 123).view(np.int8) - (a == 125).view(np.int8)
     level = np.cumsum(step, dtype=np.int64)
     level += depth
