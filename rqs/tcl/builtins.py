@@ -28,6 +28,7 @@ import rqs.tcl.cmd_string as cmd_string
 import rqs.tcl.cmd_timerate as cmd_timerate
 import rqs.tcl.cmd_trace as cmd_trace
 import rqs.tcl.chan_events as chan_events
+import rqs.tcl.cmd_socket as cmd_socket
 import rqs.tcl.cmd_var as cmd_var
 import rqs.tcl.cmd_zlib as cmd_zlib
 import rqs.tcl.compile_control as compile_control
@@ -42,7 +43,7 @@ import rqs.tcl.oo_define as oo_define
 FAMILIES = (cmd_var, cmd_control, cmd_proc, cmd_eval, cmd_info, cmd_namespace,
             cmd_string, cmd_format, cmd_binary, cmd_regexp, cmd_list, cmd_dict, cmd_io, cmd_file,
             cmd_exec, cmd_clock, coroutine, cmd_trace, cmd_timerate, cmd_interp, cmd_prefix,
-            cmd_package, library, cmd_zlib, chan_events)
+            cmd_package, library, cmd_zlib, chan_events, cmd_socket)
 
 # commands the compiler may compile inline (rqs.tcl.compile)
 INLINE = {name[len("compile_"):]: func

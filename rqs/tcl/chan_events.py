@@ -46,8 +46,10 @@ class FileEvents:
         reads, writes, ready = [], [], []
         for (chan, event), script in handlers.items():
             fd = _fileno(chan)
-            if fd is None or (event == "readable" and (chan.text or chan.at_eof)):
-                ready.append((chan, event))         # nothing to wait on, or buffered input
+            # nothing to wait on, or buffered input a read has not found short (Tcl's rule)
+            if fd is None or (event == "readable" and (
+                    chan.at_eof or (chan.text and not getattr(chan, "blocked", False)))):
+                ready.append((chan, event))
             elif fd is not None:
                 (reads if event == "readable" else writes).append(fd)
         for fd, _ in self.sources.values():
@@ -140,4 +142,14 @@ def chan_event(interp, argv):
     return _event(interp, argv, "chan event channelId event ?script?", 2)
 
 
-COMMANDS = {"fileevent": cmd_fileevent}
+def cmd_fblocked(interp, argv):
+    """fblocked channelId: whether the last input ran out of data (a non-blocking socket)."""
+    if len(argv) != 2:
+        raise wrong_args("fblocked channelId")
+    chan = get_channel(interp, to_str(argv[1]))
+    if not chan.readable:
+        raise TclError(f'channel "{chan.name}" wasn\'t opened for reading')
+    return 1 if getattr(chan, "blocked", False) else 0
+
+
+COMMANDS = {"fileevent": cmd_fileevent, "fblocked": cmd_fblocked}

@@ -255,12 +255,16 @@ def cmd_fconfigure(interp, argv):
     if len(argv) < 2:
         raise wrong_args("fconfigure channelId ?-option value ...?")
     chan = get_channel(interp, to_str(argv[1]))
+    # a channel kind's own read-only options (a socket's -peername ...: rqs.tcl.cmd_socket)
+    extra = chan.extra_options() if hasattr(chan, "extra_options") else {}
     if len(argv) == 2:
         out = []
         for opt in _FCONFIG_OPTIONS:
             out += [opt, _fconfigure_get(chan, opt)]
-        return make_list(out)
+        return make_list(out + [x for kv in extra.items() for x in kv])
     if len(argv) == 3:
+        if to_str(argv[2]) in extra:
+            return extra[to_str(argv[2])]
         return _fconfigure_get(chan, _fconfig_option(to_str(argv[2])))
     if len(argv) % 2:
         raise TclError(f'value for "{to_str(argv[-1])}" missing')
@@ -328,8 +332,8 @@ def channel_names(usage):
 def _chan_blocked(interp, argv):
     if len(argv) != 3:
         raise wrong_args("chan blocked channelId")
-    get_channel(interp, to_str(argv[2]))
-    return 0
+    chan = get_channel(interp, to_str(argv[2]))
+    return 1 if getattr(chan, "blocked", False) else 0     # (a non-blocking socket's read)
 
 
 def _chan_pending(interp, argv):
