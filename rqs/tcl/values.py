@@ -381,15 +381,17 @@ def split_list(s):
 _PLAIN = re.compile(r'[^ \t\n\v\f\r{}\[\]$\\";]*\Z')
 
 
-def quote_element(s, first=False):
-    """One list element as Tcl's TclScanElement/TclConvertElement quote it."""
+def quote_element(s, first=False, canonical=False):
+    """One list element as Tcl's TclScanElement/TclConvertElement quote it.
+    (canonical: s is the string of a list or dict, whose braces nest where
+    it has no backslash: every element in it is plain, braced or escaped.)"""
     if not s:
         return "{}"
     if _PLAIN.match(s):
         if s[0] == "#" and first:
             return "{" + s + "}"
         return s
-    return _quote_complex(s, first)
+    return _quote_complex(s, first, canonical)
 
 
 _CLOSE_RUN = re.compile(r"\}+")
@@ -434,11 +436,12 @@ def brace_levels(text, depth):
     return level
 
 
-def _quote_complex(s, first):
+def _quote_complex(s, first, canonical=False):
     if "\\" not in s:
         prefer_escape = "]" in s or '"' in s
         prefer_brace = _BRACE_CALLERS.search(s) is not None
-        return _quote_choice(s, first, not _braces_balanced(s), prefer_escape, prefer_brace,
+        balanced = canonical or _braces_balanced(s)
+        return _quote_choice(s, first, not balanced, prefer_escape, prefer_brace,
                              prefer_escape or prefer_brace)
     require_escape = False
     prefer_escape = False
@@ -525,7 +528,11 @@ def join_list(items):
     parts = []
     first = True
     for x in items:
-        parts.append(quote_element(to_str(x), first))
+        t = type(x)
+        if t is TclList or t is TclDict:    # (a list in a list: nested scripts)
+            parts.append(quote_element(x.string(), first, True))
+        else:
+            parts.append(quote_element(to_str(x), first))
         first = False
     return " ".join(parts)
 
