@@ -261,3 +261,13 @@ def test_long_braced_word_with_a_lone_surrogate(tmp_path):
     script = b"proc p {} {" + body + b"}\nputs [string length [info body p]]\n" \
         b"puts [string length [list x {" + body + b"}]]\n"
     same_as_tclsh(script, tmp_path)
+
+
+@needs_tclsh
+def test_file_name_with_a_lone_surrogate(tmp_path):
+    """Found by the long fuzz run: open of a name holding ED A0 80 was an
+    internal error (Python cannot encode the lone surrogate); tclsh uses
+    the bytes."""
+    script = (b'catch {open "x\xed\xa0\x80y"} m; puts $m\nset f [open "z\xed\xa0\x80" w]\n'
+              b'puts $f hi; close $f; puts [file exists "z\xed\xa0\x80"]\n')
+    same_as_tclsh(script, tmp_path)

@@ -104,7 +104,12 @@ def native_path(path):
         raise OSError(errno.EINVAL, "invalid argument", path)
     if path.startswith("~"):
         first, sep, rest = path.partition("/")
-        return _home_of(first) + sep + rest
+        path = _home_of(first) + sep + rest
+    try:
+        path.encode("utf-8", "surrogateescape")
+    except UnicodeEncodeError:
+        # a lone surrogate (ED A0 80 in the script): the name is its 3 bytes, as tclsh's
+        path = path.encode("utf-8", "surrogatepass").decode("utf-8", "surrogateescape")
     return path
 
 
