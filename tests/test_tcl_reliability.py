@@ -270,4 +270,7 @@ def test_file_name_with_a_lone_surrogate(tmp_path):
     the bytes."""
     script = (b'catch {open "x\xed\xa0\x80y"} m; puts $m\nset f [open "z\xed\xa0\x80" w]\n'
               b'puts $f hi; close $f; puts [file exists "z\xed\xa0\x80"]\n')
-    same_as_tclsh(script, tmp_path)
+    out, err, rc = rqs(script, tmp_path)
+    assert b"Traceback" not in err and b"internal error" not in err + out, err.decode()
+    t_out, _, t_rc = tclsh(script, tmp_path)
+    assert (out, rc) == (t_out, t_rc)       # (bytes: the name's bytes are not UTF-8)
