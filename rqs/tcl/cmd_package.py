@@ -82,9 +82,11 @@ class Packages:
         if interp.lookup_command("::oo::class") is not None:
             self.provided["TclOO"] = "1.1.0"
         self.ifneeded = {}          # name -> {version: script}
-        # tclsh's handler reads the pkgIndex.tcl files on ::auto_path (rqs.tcl.library);
-        # a safe interpreter has none (no file access), as in tclsh
-        self.unknown = "" if interp_record.record(interp).safe else "::tclPkgUnknown"
+        # tclsh's handler: Tcl modules on tcl::tm's paths (rqs.tcl.tcl_tm), then the
+        # pkgIndex.tcl files on ::auto_path (rqs.tcl.library); a safe interpreter has
+        # none (no file access), as in tclsh
+        self.unknown = ("" if interp_record.record(interp).safe
+                        else "::tcl::tm::UnknownHandler ::tclPkgUnknown")
         self.prefer = "stable"
 
 

@@ -13,6 +13,7 @@ The word helpers read the regular expressions ::tcl_wordchars and
 import os
 import re
 
+import rqs.tcl.tcl_tm as tcl_tm
 from rqs.tcl.cmdargs import wrong_args
 from rqs.tcl.errors import TclError
 from rqs.tcl.state import Var
@@ -310,6 +311,7 @@ COMMANDS = {
     "tcl_wordBreakAfter": cmd_tcl_wordBreakAfter, "tcl_wordBreakBefore": cmd_tcl_wordBreakBefore,
     "tcl_endOfWord": cmd_tcl_endOfWord, "tcl_startOfNextWord": cmd_tcl_startOfNextWord,
     "tcl_startOfPreviousWord": cmd_tcl_startOfPreviousWord,
+    **tcl_tm.COMMANDS,      # Tcl modules: tm.tcl's commands
 }
 
 
