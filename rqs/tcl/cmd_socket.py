@@ -22,7 +22,7 @@ from rqs.tcl.channels import (_DATA_LF, Channel, FileChannel, channel_table, pos
 from rqs.tcl.cmd_interp import background_error
 from rqs.tcl.cmdargs import get_index
 from rqs.tcl.errors import TclError
-from rqs.tcl.values import make_list, to_int, to_str
+from rqs.tcl.values import make_list, to_c_int, to_str
 
 USAGE = ('wrong # args: should be "socket ?-myaddr addr? ?-myport myport? ?-async? host port" '
          'or "socket -server command ?-myaddr addr? port"')
@@ -127,20 +127,35 @@ class ServerChannel(Channel):
 
 
 def _port(word):
-    try:
-        port = to_int(word)
-    except TclError:
-        port = None
-    if port is None or not 0 <= port <= 65535:
-        raise TclError(f'expected integer but got "{to_str(word)}"', "TCL VALUE NUMBER")
+    """A port number as TclSockGetPort reads it."""
+    port = to_c_int(word)
+    if port > 0xFFFF:
+        raise TclError("couldn't open socket: port number too high")
+    if port < 0:
+        raise TclError(f'expected integer but got "{to_str(word)}"', "TCL VALUE INTEGER")
     return port
 
 
 def _open_error(e):
-    if isinstance(e, socket.gaierror):
-        return TclError(f"couldn't open socket: {e.strerror}", "POSIX EHOSTUNREACH "
-                        "{host is unreachable}")
+    if isinstance(e, socket.gaierror):      # a name not found: Tcl's errorCode NONE
+        return TclError(f"couldn't open socket: {e.strerror}")
     return TclError(f"couldn't open socket: {posix_message(e)}", posix_errorcode(e))
+
+
+def _listen(myaddr, port):
+    """A listening TCP socket (Python's create_server rewords its errors)."""
+    family, kind, proto, _, address = socket.getaddrinfo(
+        myaddr or None, port, socket.AF_INET if not myaddr else socket.AF_UNSPEC,
+        socket.SOCK_STREAM, 0, socket.AI_PASSIVE)[0]
+    sock = socket.socket(family, kind, proto)
+    try:
+        sock.setsockopt(socket.SOL_SOCKET, socket.SO_REUSEADDR, 1)   # as Tcl does
+        sock.bind(address)
+        sock.listen(socket.SOMAXCONN)
+    except OSError:
+        sock.close()
+        raise
+    return sock
 
 
 def cmd_socket(interp, argv):
@@ -170,7 +185,7 @@ def cmd_socket(interp, argv):
     if server:
         port = _port(rest[0])
         try:
-            sock = socket.create_server((myaddr, port), reuse_port=False)
+            sock = _listen(myaddr, port)
         except OSError as e:
             raise _open_error(e) from None
         return table.add(ServerChannel(interp, sock, opts["-server"]))

@@ -57,5 +57,10 @@ puts [catch {socket -foo x y} e]$e
 puts [catch {socket -server x -async 0} e]$e
 puts [catch {socket 127.0.0.1} e]$e
 puts [catch {fconfigure $s -peername x} e]
+puts [catch {socket -server foo -myaddr 999.1.1.1 0} e]$e:$::errorCode
+puts [catch {socket -server foo -myaddr 1.2.3.4 0} e]$e:$::errorCode
+puts [catch {socket -server foo -myaddr 127.0.0.1 $port} e]$e:$::errorCode
+puts [catch {socket 127.0.0.1 99999} e]$e
+puts [catch {socket 127.0.0.1 x} e]$e:$::errorCode
 close $s
 puts [catch {socket 127.0.0.1 $port} e]$e:$::errorCode
