@@ -151,11 +151,11 @@ def _close_brace(s, j, depth):
         block = s[j:end]
         if "\\" in block:
             break
-        level = brace_levels(block, depth)
-        hits = np.flatnonzero(level == 0)
+        level = brace_levels(block)
+        hits = np.flatnonzero(level == -depth)
         if hits.size:
             return j + int(hits[0]), j, depth
-        depth = int(level[-1])
+        depth += int(level[-1])
         j = end
         size *= 4
     return -1, j, depth

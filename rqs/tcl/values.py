@@ -418,22 +418,20 @@ def _braces_balanced(s):
     # many runs: the rest at once, as an array
     if j >= len(s):
         return depth == 0
-    level = brace_levels(s[j:], depth)
-    return bool(level.min() >= 0 and level[-1] == 0)
+    level = brace_levels(s[j:])
+    return bool(level.min() >= -depth and level[-1] == -depth)
 
 
-def brace_levels(text, depth):
+def brace_levels(text):
     """The brace nesting after each character of text (no backslashes),
-    starting at `depth`: a numpy array, in a few passes at C speed."""
+    relative to its start: a numpy array, in a few passes at C speed."""
     import numpy as np
     try:
         a = np.frombuffer(text.encode("latin-1"), dtype=np.uint8)
     except UnicodeEncodeError:
         a = np.frombuffer(text.encode("utf-32-le", "surrogatepass"), dtype=np.uint32)
     step = (a == 123).view(np.int8) - (a == 125).view(np.int8)
-    level = np.cumsum(step, dtype=np.int64)
-    level += depth
-    return level
+    return np.cumsum(step, dtype=np.int32)      # (a str is shorter than 2**31)
 
 
 def _quote_complex(s, first, canonical=False):
