@@ -589,8 +589,10 @@ def compare(count, seed, limit=TIME_LIMIT, log=None, checkpoint=None):
                     del results[1]
                 if "timeout" in (results[0][1], results[1][1]) or results[1][1] == "hang":
                     timeouts += 1
-                # the worker keeps the last 4000 characters of stdout: compare those
-                same = results[0][0][-4000:] == results[1][0] and results[0][1] == results[1][1]
+                # the worker keeps the last 4000 characters of stdout: compare those;
+                # a script that runs past the limit under both has no output to compare
+                same = (results[0][0][-4000:] == results[1][0] and results[0][1] == results[1][1]
+                        or (results[0][1], results[1][1]) == ("timeout", "hang"))
                 if not same:
                     differ += 1
                     findings.append({"index": i, "source": path.name,
