@@ -39,6 +39,16 @@ def _empty_runner(f):
     return ""
 
 
+# code objects of the closures that run a unit's commands (info frame reads
+# their locals t0/l0 or texts/lines/i off the Python stack, rqs.tcl.info_frame)
+RUNNER_CODES = set()
+
+
+def _runner(fn):
+    RUNNER_CODES.add(fn.__code__)
+    return fn
+
+
 def _too_deep(f):
     # a script nested too deep compiles to this error, raised when it runs
     raise TclError("too many nested compilations (infinite loop?)", "TCL LIMIT STACK")
@@ -57,6 +67,9 @@ def _make_runner(cmds, texts, lines, interp, direct=False):
         c0 = cmds[0]
         t0 = texts[0]
         l0 = lines[0]
+        tail = getattr(c0, "tail_expr", None)
+        if tail is not None:
+            return _tail_expr_runner(c0, t0, l0, tail, interp)
 
         def run1(f):
             try:
@@ -72,7 +85,7 @@ def _make_runner(cmds, texts, lines, interp, direct=False):
                 # raised inside an inline-compiled command
                 return _inline_exception(interp, exc, t0, l0)
         run1.single = (c0, t0, l0)
-        return run1
+        return _runner(run1)
     cmds = tuple(cmds)
 
     def run(f):
@@ -103,7 +116,36 @@ def _make_runner(cmds, texts, lines, interp, direct=False):
         except Exception as exc:
             # raised inside an inline-compiled command
             return _inline_exception(interp, exc, texts[i], lines[i])
-    return run
+    return _runner(run)
+
+
+def _tail_expr_runner(c0, t0, l0, tail, interp):
+    """The runner of a body that is one `return [expr {...}]` (c0, made by
+    Compiler._tail_return): run1 and c0 in one closure, a Python call less
+    per proc call; c0 itself once `return` or `expr` is redefined."""
+    e, ti, li, EPOCH, ep = tail
+
+    def run1_expr(f):
+        try:
+            if EPOCH[0] == ep:
+                try:
+                    return e(f)
+                except TclError as err:
+                    if not err.logged:
+                        log_error(err, ti, li)      # as the [expr] command
+                    raise
+            r = c0(f)
+            if r is BREAK or r is CONTINUE:
+                interp.sig_cmd = (t0, l0)
+            return r
+        except TclError as err:
+            if not err.logged:
+                log_error(err, t0, l0)
+            raise
+        except Exception as exc:
+            return _inline_exception(interp, exc, t0, l0)
+    run1_expr.single = (c0, t0, l0)
+    return _runner(run1_expr)
 
 
 def _inline_exception(interp, exc, text, line):
@@ -263,6 +305,7 @@ class Compiler:
                     if not err.logged:
                         log_error(err, t0, l0)
                     raise
+            tail_expr.tail_expr = (e, t0, l0, EPOCH, ep)   # (_tail_expr_runner)
             return tail_expr
 
         def tail_return(f):
@@ -279,7 +322,10 @@ class Compiler:
         w.literal = InlineBody(bw.literal, runner)
         return self.generic_command(list(words[:-1]) + [w], ctx)
 
-    def compile_command(self, cmd, ctx):
+    def compile_command(self, cmd, ctx, sub=None):
+        """The closure of one command; with sub = (text, line), a command
+        substitution's only command: a normal call is then compiled to do
+        cmdsub1's work itself (Compiler.part_getter)."""
         words = cmd.words
         first = words[0]
         if ctx.in_proc is True and first.literal == "dict" and len(words) >= 4 and \
@@ -300,8 +346,8 @@ class Compiler:
                     fast = None         # the normal call reports any error at run time
                 if fast is not None:
                     return fast
-                return self.generic_command(words, ctx)
-        return self.generic_command(words, ctx)
+                return self.generic_command(words, ctx, sub)
+        return self.generic_command(words, ctx, sub)
 
     # -- words ----------------------------------------------------------
     def word_getter(self, w, ctx):
@@ -352,8 +398,10 @@ class Compiler:
             sub_ctx = Context(p.script, line0, ctx.in_proc)
         if len(script.commands) == 1 and script.error is None and ctx.in_proc != DIRECT:
             cmd = script.commands[0]
-            c0 = self.compile_command(cmd, sub_ctx)
             t0, l0 = cmd.text, line0 + cmd.line
+            c0 = self.compile_command(cmd, sub_ctx, (t0, l0))
+            if getattr(c0, "is_sub", False):
+                return c0
             interp = self.interp
 
             def cmdsub1(f):
@@ -469,7 +517,7 @@ class Compiler:
         return lambda f: "".join([to_str(g(f)) for g in gs])
 
     # -- generic invocation ----------------------------------------------
-    def generic_command(self, words, ctx):
+    def generic_command(self, words, ctx, sub=None):
         interp = self.interp
         lookup = interp.lookup_command
         unknown = interp.unknown
@@ -522,9 +570,10 @@ class Compiler:
             # plain $name words are read inline by the generated closure
             kinds = tuple("v" if _plain_var(w) else "g" for w in words)
             varnames = [w.parts[0].name if k == "v" else None for w, k in zip(words, kinds)]
-            factory = _call_factory(n, lit is not None, kinds)
+            factory = _call_factory(n, lit is not None, kinds, sub is not None)
+            t0, l0 = sub or (None, None)
             return factory(interp, lookup, unknown, CMD_EPOCH, site,
-                           lit, getters, varnames, interp.read_var)
+                           lit, getters, varnames, interp.read_var, t0, l0)
         return lambda f: call(f, [g(f) for g in getters])
 
 
@@ -538,7 +587,7 @@ _FACTORIES = {}
 # command as generic_command's call() does, through command_exception.
 _CALL_TEMPLATE = """
 def factory(interp, lookup, unknown, CMD_EPOCH, site, name0, getters, varnames,
-            read_var):
+            read_var, t0, l0):
     {unpack}
     {unpack_names}
     def run(f):
@@ -569,6 +618,51 @@ def factory(interp, lookup, unknown, CMD_EPOCH, site, name0, getters, varnames,
     return run
 """
 
+# The same for the only command of a command substitution [cmd ...]: the
+# call is cmdsub1's too (logs the command, a signal becomes an exception)
+_SUB_TEMPLATE = """
+def factory(interp, lookup, unknown, CMD_EPOCH, site, name0, getters, varnames,
+            read_var, t0, l0):
+    {unpack}
+    {unpack_names}
+    def cmdsub_call(f):
+        try:
+{reads}
+            argv = [{args}]
+            if site[0] == CMD_EPOCH[0] and site[1] is f.ns{namecheck}:
+                cmd = site[2]
+            else:
+                name = argv[0]
+                sname = name if name.__class__ is str else to_str(name)
+                cmd = lookup(sname, f.ns)
+                site[0] = CMD_EPOCH[0]
+                site[1] = f.ns
+                site[2] = cmd
+                site[3] = sname
+            if cmd is None:
+                r = unknown(argv)
+            else:
+                try:
+                    r = cmd.func(interp, argv)
+                except TclError:
+                    raise
+                except Exception as e:
+                    r = command_exception(interp, e, argv)
+        except TclError as e:
+            if not e.logged:
+                log_error(e, t0, l0)
+            raise
+        if r is None:
+            return ""
+        if r.__class__ is Sig:
+            if r is not RETURN:
+                interp.sig_cmd = (t0, l0)
+            raise signal_exception(interp, r)
+        return r
+    cmdsub_call.is_sub = True
+    return cmdsub_call
+"""
+
 
 def _plain_var(w):
     return (not w.expand and len(w.parts) == 1 and type(w.parts[0]) is VarRef
@@ -582,11 +676,11 @@ _READ_TEMPLATE = """        c = f.vars.get(n{i})
 """
 
 
-def _call_factory(n, literal_name, kinds):
+def _call_factory(n, literal_name, kinds, sub=False):
     """A closure factory for an n-word command (generated once per shape):
     the words are evaluated inline (plain variables read directly) and the
-    command lookup is cached."""
-    key = (n, literal_name, kinds)
+    command lookup is cached; with sub, a command substitution's."""
+    key = (n, literal_name, kinds, sub)
     fac = _FACTORIES.get(key)
     if fac is None:
         names = [f"g{i}" for i in range(n)]
@@ -604,14 +698,21 @@ def _call_factory(n, literal_name, kinds):
                 reads.append(f"        v{i} = g{i}(f)\n")
         unpack = ", ".join(names) + ", = getters"
         unpack_names = ", ".join(f"n{i}" for i in range(n)) + ", = varnames"
-        src = _CALL_TEMPLATE.format(unpack=unpack, unpack_names=unpack_names,
-                                    reads="".join(reads) or "        pass",
-                                    args=", ".join(args),
-                                    namecheck="" if literal_name else " and site[3] == argv[0]")
+        reads = "".join(reads) or "        pass\n"
+        if sub:
+            reads = "".join("    " + line + "\n" for line in reads.splitlines())
+        src = (_SUB_TEMPLATE if sub else _CALL_TEMPLATE).format(
+            unpack=unpack, unpack_names=unpack_names, reads=reads.rstrip("\n"),
+            args=", ".join(args),
+            namecheck="" if literal_name else " and site[3] == argv[0]")
         env = {"TclError": TclError, "command_exception": command_exception,
-               "to_str": to_str}
+               "to_str": to_str, "log_error": log_error, "Sig": Sig, "RETURN": RETURN,
+               "signal_exception": signal_exception}
         exec(src, env)
         fac = _FACTORIES[key] = env["factory"]
+        if sub:
+            RUNNER_CODES.update(c for c in fac.__code__.co_consts
+                                if getattr(c, "co_name", "") == "cmdsub_call")
     return fac
 
 

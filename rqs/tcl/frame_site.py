@@ -21,10 +21,10 @@ def _inner_code(outer, name):
     return None
 
 
-RUNNERS = {c for c in (_inner_code(compile_mod._make_runner, "run"),
-                       _inner_code(compile_mod._make_runner, "run1"),
-                       _inner_code(compile_mod.Compiler._cmdsub, "cmdsub1"))
-           if c is not None}
+# the runners compile.py registers (some are generated when first needed)
+RUNNERS = compile_mod.RUNNER_CODES
+RUNNERS.update(c for c in (_inner_code(compile_mod.Compiler._cmdsub, "cmdsub1"),)
+               if c is not None)
 # the code objects of the functions that run a proc/lambda body and that
 # source a file, registered by their module (rqs.tcl.cmd_proc), which
 # imports this one
