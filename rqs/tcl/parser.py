@@ -151,11 +151,12 @@ def _close_brace(s, j, depth):
         block = s[j:end]
         if "\\" in block:
             break
-        level = brace_levels(block)
+        where, level = brace_levels(block)
         hits = np.flatnonzero(level == -depth)
         if hits.size:
-            return j + int(hits[0]), j, depth
-        depth += int(level[-1])
+            return j + int(where[hits[0]]), j, depth
+        if level.size:
+            depth += int(level[-1])
         j = end
         size *= 4
     return -1, j, depth

@@ -418,20 +418,25 @@ def _braces_balanced(s):
     # many runs: the rest at once, as an array
     if j >= len(s):
         return depth == 0
-    level = brace_levels(s[j:])
+    _, level = brace_levels(s[j:])
+    if not level.size:
+        return depth == 0
     return bool(level.min() >= -depth and level[-1] == -depth)
 
 
 def brace_levels(text):
-    """The brace nesting after each character of text (no backslashes),
-    relative to its start: a numpy array, in a few passes at C speed."""
+    """(positions of the braces in text (which has no backslashes), the
+    nesting after each relative to text's start): numpy arrays, in a few
+    passes at C speed."""
     import numpy as np
     try:
         a = np.frombuffer(text.encode("latin-1"), dtype=np.uint8)
     except UnicodeEncodeError:
         a = np.frombuffer(text.encode("utf-32-le", "surrogatepass"), dtype=np.uint32)
-    step = (a == 123).view(np.int8) - (a == 125).view(np.int8)
-    return np.cumsum(step, dtype=np.int32)      # (a str is shorter than 2**31)
+    opens = a == 123
+    where = np.flatnonzero(opens | (a == 125))
+    step = opens[where].view(np.int8) * 2 - 1
+    return where, np.cumsum(step, dtype=np.int32)   # (a str is shorter than 2**31)
 
 
 def _quote_complex(s, first, canonical=False):
