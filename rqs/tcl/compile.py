@@ -322,10 +322,7 @@ class Compiler:
         w.literal = InlineBody(bw.literal, runner)
         return self.generic_command(list(words[:-1]) + [w], ctx)
 
-    def compile_command(self, cmd, ctx, sub=None):
-        """The closure of one command; with sub = (text, line), a command
-        substitution's only command: a normal call is then compiled to do
-        cmdsub1's work itself (Compiler.part_getter)."""
+    def compile_command(self, cmd, ctx):
         words = cmd.words
         first = words[0]
         if ctx.in_proc is True and first.literal == "dict" and len(words) >= 4 and \
@@ -346,8 +343,8 @@ class Compiler:
                     fast = None         # the normal call reports any error at run time
                 if fast is not None:
                     return fast
-                return self.generic_command(words, ctx, sub)
-        return self.generic_command(words, ctx, sub)
+                return self.generic_command(words, ctx)
+        return self.generic_command(words, ctx)
 
     # -- words ----------------------------------------------------------
     def word_getter(self, w, ctx):
@@ -398,10 +395,8 @@ class Compiler:
             sub_ctx = Context(p.script, line0, ctx.in_proc)
         if len(script.commands) == 1 and script.error is None and ctx.in_proc != DIRECT:
             cmd = script.commands[0]
+            c0 = self.compile_command(cmd, sub_ctx)
             t0, l0 = cmd.text, line0 + cmd.line
-            c0 = self.compile_command(cmd, sub_ctx, (t0, l0))
-            if getattr(c0, "is_sub", False):
-                return c0
             interp = self.interp
 
             def cmdsub1(f):
@@ -517,7 +512,7 @@ class Compiler:
         return lambda f: "".join([to_str(g(f)) for g in gs])
 
     # -- generic invocation ----------------------------------------------
-    def generic_command(self, words, ctx, sub=None):
+    def generic_command(self, words, ctx):
         interp = self.interp
         lookup = interp.lookup_command
         unknown = interp.unknown
@@ -570,10 +565,9 @@ class Compiler:
             # plain $name words are read inline by the generated closure
             kinds = tuple("v" if _plain_var(w) else "g" for w in words)
             varnames = [w.parts[0].name if k == "v" else None for w, k in zip(words, kinds)]
-            factory = _call_factory(n, lit is not None, kinds, sub is not None)
-            t0, l0 = sub or (None, None)
+            factory = _call_factory(n, lit is not None, kinds)
             return factory(interp, lookup, unknown, CMD_EPOCH, site,
-                           lit, getters, varnames, interp.read_var, t0, l0)
+                           lit, getters, varnames, interp.read_var)
         return lambda f: call(f, [g(f) for g in getters])
 
 
@@ -587,7 +581,7 @@ _FACTORIES = {}
 # command as generic_command's call() does, through command_exception.
 _CALL_TEMPLATE = """
 def factory(interp, lookup, unknown, CMD_EPOCH, site, name0, getters, varnames,
-            read_var, t0, l0):
+            read_var):
     {unpack}
     {unpack_names}
     def run(f):
@@ -618,51 +612,6 @@ def factory(interp, lookup, unknown, CMD_EPOCH, site, name0, getters, varnames,
     return run
 """
 
-# The same for the only command of a command substitution [cmd ...]: the
-# call is cmdsub1's too (logs the command, a signal becomes an exception)
-_SUB_TEMPLATE = """
-def factory(interp, lookup, unknown, CMD_EPOCH, site, name0, getters, varnames,
-            read_var, t0, l0):
-    {unpack}
-    {unpack_names}
-    def cmdsub_call(f):
-        try:
-{reads}
-            argv = [{args}]
-            if site[0] == CMD_EPOCH[0] and site[1] is f.ns{namecheck}:
-                cmd = site[2]
-            else:
-                name = argv[0]
-                sname = name if name.__class__ is str else to_str(name)
-                cmd = lookup(sname, f.ns)
-                site[0] = CMD_EPOCH[0]
-                site[1] = f.ns
-                site[2] = cmd
-                site[3] = sname
-            if cmd is None:
-                r = unknown(argv)
-            else:
-                try:
-                    r = cmd.func(interp, argv)
-                except TclError:
-                    raise
-                except Exception as e:
-                    r = command_exception(interp, e, argv)
-        except TclError as e:
-            if not e.logged:
-                log_error(e, t0, l0)
-            raise
-        if r is None:
-            return ""
-        if r.__class__ is Sig:
-            if r is not RETURN:
-                interp.sig_cmd = (t0, l0)
-            raise signal_exception(interp, r)
-        return r
-    cmdsub_call.is_sub = True
-    return cmdsub_call
-"""
-
 
 def _plain_var(w):
     return (not w.expand and len(w.parts) == 1 and type(w.parts[0]) is VarRef
@@ -676,11 +625,11 @@ _READ_TEMPLATE = """        c = f.vars.get(n{i})
 """
 
 
-def _call_factory(n, literal_name, kinds, sub=False):
+def _call_factory(n, literal_name, kinds):
     """A closure factory for an n-word command (generated once per shape):
     the words are evaluated inline (plain variables read directly) and the
-    command lookup is cached; with sub, a command substitution's."""
-    key = (n, literal_name, kinds, sub)
+    command lookup is cached."""
+    key = (n, literal_name, kinds)
     fac = _FACTORIES.get(key)
     if fac is None:
         names = [f"g{i}" for i in range(n)]
@@ -698,21 +647,14 @@ def _call_factory(n, literal_name, kinds, sub=False):
                 reads.append(f"        v{i} = g{i}(f)\n")
         unpack = ", ".join(names) + ", = getters"
         unpack_names = ", ".join(f"n{i}" for i in range(n)) + ", = varnames"
-        reads = "".join(reads) or "        pass\n"
-        if sub:
-            reads = "".join("    " + line + "\n" for line in reads.splitlines())
-        src = (_SUB_TEMPLATE if sub else _CALL_TEMPLATE).format(
-            unpack=unpack, unpack_names=unpack_names, reads=reads.rstrip("\n"),
-            args=", ".join(args),
-            namecheck="" if literal_name else " and site[3] == argv[0]")
+        src = _CALL_TEMPLATE.format(unpack=unpack, unpack_names=unpack_names,
+                                    reads="".join(reads) or "        pass",
+                                    args=", ".join(args),
+                                    namecheck="" if literal_name else " and site[3] == argv[0]")
         env = {"TclError": TclError, "command_exception": command_exception,
-               "to_str": to_str, "log_error": log_error, "Sig": Sig, "RETURN": RETURN,
-               "signal_exception": signal_exception}
+               "to_str": to_str}
         exec(src, env)
         fac = _FACTORIES[key] = env["factory"]
-        if sub:
-            RUNNER_CODES.update(c for c in fac.__code__.co_consts
-                                if getattr(c, "co_name", "") == "cmdsub_call")
     return fac
 
 
