@@ -13,6 +13,7 @@ import sys
 from rqs.tcl.cmd_var import cmd_append, cmd_lappend, incr_value
 from rqs.tcl.errors import TclError
 from rqs.tcl.execute import log_error
+from rqs.tcl.trace import set_result
 from rqs.tcl.values import TclList, parse_int, to_str
 
 
@@ -114,6 +115,9 @@ def compile_set(compiler, words, ctx, generic):
             v = g(f)
             c = f.vars.get(name)
             if c is not None and c.arr is None:
+                if c.traced:
+                    c.value = v
+                    return set_result(c)    # what its write traces left, as Tcl's set
                 c.value = v
                 return v
             return write_var(f, name, v)
@@ -136,6 +140,9 @@ def compile_set(compiler, words, ctx, generic):
         if c is not None:
             a = c.arr
             if a is not None:
+                if c.traced:
+                    a[i] = v
+                    return set_result(c, i)
                 a[i] = v
                 return v
         return write_var(f, name, v, i)
@@ -335,6 +342,9 @@ def _set_expr(EPOCH, generic, write_var, name, expr_parts):
             raise
         c = f.vars.get(name)
         if c is not None and c.arr is None:
+            if c.traced:
+                c.value = v
+                return set_result(c)
             c.value = v
             return v
         return write_var(f, name, v)

@@ -22,7 +22,7 @@ from rqs.tcl.errors import TCL_ERROR, TclBreak, TclContinue, TclError
 from rqs.tcl.execute import (BREAK, CONTINUE, RETURN, Sig, command_exception, log_error,
                              signal_exception)
 from rqs.tcl.state import ElemVar, EnvArray, Frame, Namespace, Command, Var, split_var
-from rqs.tcl.trace import namespace_deleted, var_unset
+from rqs.tcl.trace import namespace_deleted, set_result, var_unset
 from rqs.tcl.values import (TclDict, TclList, join_list, to_dict, to_list, to_str, make_list)
 
 MAX_NESTING = 1000
@@ -602,6 +602,9 @@ class Interp:
         if index is None:
             c = frame.vars.get(name)
             if c is not None and c.arr is None:
+                if c.traced:
+                    c.value = value
+                    return set_result(c)        # after its write traces, as Tcl's
                 c.value = value
                 return value
             n2, i2 = split_var(name)
@@ -611,6 +614,9 @@ class Interp:
             if c.arr is not None:
                 raise TclError(f'can\'t set "{name}": variable is array',
                                "TCL WRITE VARNAME")
+            if c.traced:
+                c.value = value
+                return set_result(c)
             c.value = value
             return value
         c = self.find_var(frame, name, True)
@@ -619,6 +625,9 @@ class Interp:
                            "TCL LOOKUP VARNAME")
         if c.arr is None:
             c.arr = {}
+        if c.traced:
+            c.arr[index] = value
+            return set_result(c, index)
         c.arr[index] = value
         return value
 

@@ -334,6 +334,13 @@ class DeadVar(Var):
                         "TCL WRITE VARNAME")
 
 
+def set_result(cell, index=None):
+    """What `set` returns after a traced variable's write traces ran: its
+    value then, or "" if they unset it (Tcl's TclPtrSetVarIdx)."""
+    v = raw_value(cell, index)
+    return "" if v is None else v
+
+
 def raw_value(cell, index=None):
     """A traced cell's value (element `index`) without running its traces."""
     if index is None:
