@@ -274,3 +274,12 @@ def test_file_name_with_a_lone_surrogate(tmp_path):
     assert b"Traceback" not in err and b"internal error" not in err + out, err.decode()
     t_out, _, t_rc = tclsh(script, tmp_path)
     assert (out, rc) == (t_out, t_rc)       # (bytes: the name's bytes are not UTF-8)
+
+
+@needs_tclsh
+def test_alias_name_with_a_lone_surrogate(tmp_path):
+    """Found by the long fuzz run: interp aliases with an alias named by
+    ED A0 80 was an internal error (its hash order encoded the name)."""
+    script = (b'interp create c\nc alias "\xed\xa0\x80" set\nc alias b set\n'
+              b'puts [llength [c aliases]]\nputs [llength [interp aliases c]]\n')
+    same_as_tclsh(script, tmp_path)

@@ -451,7 +451,7 @@ def _arr_stats(interp, argv):
 def _string_hash(key):
     """Tcl's string hash (tclHash.c): h = h*9 + byte, in 32 bits."""
     h = 0
-    for b in key.encode("utf-8"):
+    for b in key.encode("utf-8", "surrogatepass"):    # (a lone surrogate: its Tcl bytes)
         h = (h * 9 + b) & 0xFFFFFFFF
     return h
 

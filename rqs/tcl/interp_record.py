@@ -47,7 +47,7 @@ def tcl_hash_order(keys):
 
     def index(key):
         h = 0
-        for i, b in enumerate(key.encode("utf-8")):
+        for i, b in enumerate(key.encode("utf-8", "surrogatepass")):    # (Tcl's bytes)
             h = b if i == 0 else (h + (h << 3) + b) & 0xFFFFFFFF
         return h & mask
     count = 0
