@@ -9,6 +9,11 @@ microseconds.  The best of --repeat runs counts.  Prints each time, the
 ratio rqs/tclsh, and the geometric mean of the ratios (target: <= 5, none
 above 10, issue 16).  A benchmark that needs a command the interpreter
 lacks (oo::class, coroutine) is skipped with a note.  --inprocess runs rqs inside this Python process instead.
+
+A second table, GENERAL, times the same kinds of work in shapes that rqs's
+special paths (leaf procs and methods, generator coroutines, the counted
+loop around one `if`) do not take, with its own geometric mean: what
+ordinary code costs, beside what the benchmark shapes cost.
 """
 
 import argparse
@@ -119,8 +124,63 @@ run
 """,
 }
 
+# The same work in shapes that rqs's special paths do not take: a leaf proc
+# or method (rqs.tcl.proc_leaf, oo_leaf), a generator coroutine
+# (coroutine_gen) and the counted loop around one `if` (loop_gen) are
+# compiled specially, and four benchmarks above are such shapes.  These
+# show what ordinary code of the same kind costs; their geometric mean is
+# printed apart (issue 16's target is over the set above).
+GENERAL = {
+    "proc calls, two-command body (100k)": """
+proc add {a b} { set c [expr {$a + $b}]; return $c }
+proc run {} {
+    set s 0
+    for {set i 0} {$i < 100000} {incr i} { set s [add $s $i] }
+    return $s
+}
+run
+""",
+    "for-loop in proc, if/else body (1M)": """
+proc run {} {
+    set n 0
+    set m 0
+    for {set i 0} {$i < 1000000} {incr i} {
+        if {$i % 3 == 0} { incr n } else { incr m }
+    }
+    return $n
+}
+run
+""",
+    "TclOO method with an if (100k)": """
+oo::class create Acc {
+    variable n
+    constructor {} { set n 0 }
+    method add {k} { if {$k >= 0} { incr n $k } }
+}
+proc run {} {
+    set a [Acc new]
+    for {set i 0} {$i < 100000} {incr i} { $a add $i }
+    return [$a add 0]
+}
+run
+""",
+    "coroutine switch, body calls a proc (20k)": """
+proc step {i} { return [incr i] }
+proc gen {} { set i 0; while 1 { set i [step $i]; yield $i } }
+proc run {} {
+    coroutine g gen
+    set s 0
+    for {set i 0} {$i < 20000} {incr i} { incr s [g] }
+    return $s
+}
+run
+""",
+}
+
 # a benchmark whose commands an interpreter lacks is skipped, not failed
-REQUIRES = {"TclOO method call (100k)": "oo::class", "coroutine switch (20k)": "coroutine"}
+REQUIRES = {"TclOO method call (100k)": "oo::class", "coroutine switch (20k)": "coroutine",
+            "TclOO method with an if (100k)": "oo::class",
+            "coroutine switch, body calls a proc (20k)": "coroutine"}
 SKIP = "skipped"
 GUARD = 'if {[info commands %s] eq ""} { puts %s; exit }\n'
 
@@ -178,28 +238,38 @@ def main():
     root = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..")
     env_cmd = [sys.executable, "-m", "rqs"]
     os.environ["PYTHONPATH"] = root + os.pathsep + os.environ.get("PYTHONPATH", "")
-    ratios = []
-    print(f"{'benchmark':36s} {'tclsh s':>9s} {'rqs s':>9s} {'ratio':>7s}")
-    for name, text in BENCHMARKS.items():
-        if args.only and args.only not in name:
-            continue
-        text = script_text(name, text)
-        t_tcl = best([run_script([tclsh], text) for _ in range(args.repeat)])
-        if args.inprocess:
-            t_rqs = best([run_inprocess(text) for _ in range(args.repeat)])
-        else:
-            t_rqs = best([run_script(env_cmd, text) for _ in range(args.repeat)])
-        if t_rqs is None or t_tcl is None:
-            print(f"{name:36s} skipped: {REQUIRES[name]} is missing", flush=True)
-            continue
-        r = t_rqs / t_tcl
-        ratios.append(r)
-        print(f"{name:36s} {t_tcl:9.3f} {t_rqs:9.3f} {r:7.1f}", flush=True)
-    if ratios:
-        gm = math.exp(sum(math.log(r) for r in ratios) / len(ratios))
-        print(f"{'geometric mean':36s} {'':9s} {'':9s} {gm:7.1f}")
-        print(f"max ratio {max(ratios):.1f}")
+    print(f"{'benchmark':42s} {'tclsh s':>9s} {'rqs s':>9s} {'ratio':>7s}")
+    for title, table in (("", BENCHMARKS), ("general shapes (see GENERAL)", GENERAL)):
+        if title:
+            print(title)
+        ratios = []
+        for name, text in table.items():
+            if args.only and args.only not in name:
+                continue
+            r = compare(name, text, tclsh, env_cmd, args)
+            if r is not None:
+                ratios.append(r)
+        if ratios:
+            gm = math.exp(sum(math.log(r) for r in ratios) / len(ratios))
+            print(f"{'geometric mean':42s} {'':9s} {'':9s} {gm:7.1f}")
+            print(f"max ratio {max(ratios):.1f}")
 
+
+def compare(name, text, tclsh, env_cmd, args):
+    """Time one benchmark under tclsh and rqs; print and return the ratio
+    (None: skipped)."""
+    text = script_text(name, text)
+    t_tcl = best([run_script([tclsh], text) for _ in range(args.repeat)])
+    if args.inprocess:
+        t_rqs = best([run_inprocess(text) for _ in range(args.repeat)])
+    else:
+        t_rqs = best([run_script(env_cmd, text) for _ in range(args.repeat)])
+    if t_rqs is None or t_tcl is None:
+        print(f"{name:42s} skipped: {REQUIRES[name]} is missing", flush=True)
+        return None
+    r = t_rqs / t_tcl
+    print(f"{name:42s} {t_tcl:9.3f} {t_rqs:9.3f} {r:7.1f}", flush=True)
+    return r
 
 if __name__ == "__main__":
     main()
