@@ -54,7 +54,7 @@ def _too_deep(f):
     raise TclError("too many nested compilations (infinite loop?)", "TCL LIMIT STACK")
 
 
-def _make_runner(cmds, texts, lines, interp, direct=False):
+def _make_runner(cmds, texts, lines, interp, direct=False, tail=False):
     """The runner for a list of command closures.  With `direct` (Tcl_EvalEx,
     used for a file's top level) each command is a unit of its own, so every
     level of command substitution logs its command."""
@@ -86,6 +86,8 @@ def _make_runner(cmds, texts, lines, interp, direct=False):
                 return _inline_exception(interp, exc, t0, l0)
         run1.single = (c0, t0, l0)
         return _runner(run1)
+    if n == 2 and not direct and not any(hasattr(c, "syntax") for c in cmds):
+        return _runner(_two_runner(cmds, texts, lines, interp, tail))
     cmds = tuple(cmds)
 
     def run(f):
@@ -117,6 +119,68 @@ def _make_runner(cmds, texts, lines, interp, direct=False):
             # raised inside an inline-compiled command
             return _inline_exception(interp, exc, texts[i], lines[i])
     return _runner(run)
+
+
+def _two_runner(cmds, texts, lines, interp, tail):
+    """The runner of two commands (the commonest proc body), unrolled: the
+    generic loop's work less its bookkeeping.  `i` (with texts, lines) names
+    the running command for info frame, as in the generic runner.  In a proc
+    body (tail), a first command `if {c} {return $v}` whose clause is taken
+    yields the value itself, as the proc would (no return signal), and a
+    final `return [expr {...}]` is evaluated here (a Python call less)."""
+    c0, c1 = cmds
+    guard = getattr(c0, "guard_return", None) if tail else None
+    if guard is not None:
+        cond, name, g, bt, bl, EPOCH, ep = guard
+        read_var = interp.read_var
+    te = getattr(c1, "tail_expr", None)
+    if te is not None:
+        e1, t1, l1, EPOCH1, ep1 = te
+
+    def run2(f):
+        i = 0
+        try:
+            if guard is not None and EPOCH[0] == ep:
+                if cond(f):
+                    try:
+                        if name is not None:
+                            c = f.vars.get(name)
+                            if c is not None:
+                                v = c.value
+                                if v is not None:
+                                    return v
+                            return read_var(f, name)
+                        return g(f)
+                    except TclError as e:
+                        if not e.logged:
+                            log_error(e, bt, bl)    # as the return command
+                        raise
+            else:
+                r = c0(f)
+                if r.__class__ is Sig:
+                    if r is not RETURN:
+                        interp.sig_cmd = (texts[0], lines[0])
+                    return r
+            i = 1
+            if te is not None and EPOCH1[0] == ep1:
+                try:
+                    return e1(f)
+                except TclError as e:
+                    if not e.logged:
+                        log_error(e, t1, l1)        # as the [expr] command
+                    raise
+            r = c1(f)
+            if r.__class__ is Sig and r is not RETURN:
+                interp.sig_cmd = (texts[1], lines[1])
+            return r
+        except TclError as e:
+            if not e.logged:
+                log_error(e, texts[i], lines[i])
+            raise
+        except Exception as exc:
+            # raised inside an inline-compiled command
+            return _inline_exception(interp, exc, texts[i], lines[i])
+    return run2
 
 
 def _tail_expr_runner(c0, t0, l0, tail, interp):
@@ -283,7 +347,7 @@ class Compiler:
             cmds.append(parse_fail)
             texts.append(script.error_text)
             lines.append(base + script.error_line)
-        return _make_runner(cmds, texts, lines, self.interp, in_proc == DIRECT)
+        return _make_runner(cmds, texts, lines, self.interp, in_proc == DIRECT, tail)
 
     def _tail_return(self, word, ctx):
         g = self.word_getter(word, ctx)
@@ -458,6 +522,7 @@ class Compiler:
                     log_error(err, t0, l0)
                 raise
         cmdsub_expr.expr_parts = (e, t0, l0)
+        cmdsub_expr.expr_epoch = (EPOCH, ep)    # (_call_factory)
         return cmdsub_expr
 
     def var_getter(self, ref, ctx):
@@ -563,11 +628,16 @@ class Compiler:
         if n <= 6:
             lit = words[0].literal
             # plain $name words are read inline by the generated closure
-            kinds = tuple("v" if _plain_var(w) else "g" for w in words)
+            # and an [expr {...}] word is evaluated inline
+            kinds = tuple("v" if _plain_var(w) else
+                          "e" if hasattr(g, "expr_epoch") else "g"
+                          for w, g in zip(words, getters))
             varnames = [w.parts[0].name if k == "v" else None for w, k in zip(words, kinds)]
+            exprs = [g.expr_parts + g.expr_epoch[1:] if k == "e" else (None,) * 4
+                     for g, k in zip(getters, kinds)]
             factory = _call_factory(n, lit is not None, kinds)
             return factory(interp, lookup, unknown, CMD_EPOCH, site,
-                           lit, getters, varnames, interp.read_var)
+                           lit, getters, varnames, interp.read_var, exprs, self.epoch)
         return lambda f: call(f, [g(f) for g in getters])
 
 
@@ -581,9 +651,10 @@ _FACTORIES = {}
 # command as generic_command's call() does, through command_exception.
 _CALL_TEMPLATE = """
 def factory(interp, lookup, unknown, CMD_EPOCH, site, name0, getters, varnames,
-            read_var):
+            read_var, exprs, EPOCH):
     {unpack}
     {unpack_names}
+    {unpack_exprs}
     def run(f):
 {reads}
         argv = [{args}]
@@ -618,6 +689,17 @@ def _plain_var(w):
             and w.parts[0].index is None)
 
 
+_EXPR_TEMPLATE = """        if EPOCH[0] == ep{i}:
+            try:
+                v{i} = e{i}(f)
+            except TclError as err:
+                if not err.logged:
+                    log_error(err, t{i}, l{i})
+                raise
+        else:
+            v{i} = g{i}(f)
+"""
+
 _READ_TEMPLATE = """        c = f.vars.get(n{i})
         v{i} = c.value if c is not None else None
         if v{i} is None:
@@ -642,17 +724,23 @@ def _call_factory(n, literal_name, kinds):
             elif kinds[i] == "v":
                 args.append(f"v{i}")
                 reads.append(_READ_TEMPLATE.format(i=i))
+            elif kinds[i] == "e":
+                args.append(f"v{i}")
+                reads.append(_EXPR_TEMPLATE.format(i=i))
             else:
                 args.append(f"v{i}")
                 reads.append(f"        v{i} = g{i}(f)\n")
         unpack = ", ".join(names) + ", = getters"
         unpack_names = ", ".join(f"n{i}" for i in range(n)) + ", = varnames"
+        unpack_exprs = "".join(f"e{i}, t{i}, l{i}, ep{i} = exprs[{i}]; "
+                               for i in range(n) if kinds[i] == "e") or "pass"
         src = _CALL_TEMPLATE.format(unpack=unpack, unpack_names=unpack_names,
+                                    unpack_exprs=unpack_exprs,
                                     reads="".join(reads) or "        pass",
                                     args=", ".join(args),
                                     namecheck="" if literal_name else " and site[3] == argv[0]")
         env = {"TclError": TclError, "command_exception": command_exception,
-               "to_str": to_str}
+               "to_str": to_str, "log_error": log_error}
         exec(src, env)
         fac = _FACTORIES[key] = env["factory"]
     return fac

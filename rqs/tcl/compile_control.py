@@ -15,6 +15,7 @@ from rqs.tcl.cmd_control import catch_result, loop_var_error, parse_try, run_try
 from rqs.tcl.errors import TclControl, TclError
 from rqs.tcl.execute import BREAK, CONTINUE, RETURN, Sig, log_error, loop_exit, step_exit
 from rqs.tcl.loop_gen import counted_if_loop
+from rqs.tcl.parser import VarRef
 from rqs.tcl.state import Var
 from rqs.tcl.strmatch import string_match
 from rqs.tcl.values import TclList, parse_list, to_list, to_str
@@ -86,6 +87,10 @@ def compile_return(compiler, words, ctx, generic):
             return generic(f)
         interp.ret = ("" if g is None else g(f), 0, 1, None)
         return RETURN
+    if g is not None:
+        w = words[1]
+        plain = len(w.parts) == 1 and w.parts[0].__class__ is VarRef and w.parts[0].index is None
+        ret.ret_word = (w.parts[0].name if plain else None, g, ep)   # (compile_if)
     return ret
 
 
@@ -165,6 +170,10 @@ def compile_if(compiler, words, ctx, generic):
                     raise
             return ""
         if1_single.if_parts = (c0, bc, bt, bl)      # for a loop to call (_for_counted)
+        rw = getattr(bc, "ret_word", None)
+        if rw is not None and rw[2] == ep:
+            # `if {c} {return V}`: a proc body's runner returns V itself
+            if1_single.guard_return = (c0, rw[0], rw[1], bt, bl, EPOCH, ep)
         return if1_single
     if len(conds) == 1:
         c0, b0 = conds[0], bodies[0]
