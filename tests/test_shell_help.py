@@ -51,8 +51,14 @@ def test_every_registered_command_has_help_matching_its_usage(interp):
         entry = help.entry(name)
         shown = wrong_args(interp, name) or wrong_args(interp, name + JUNK)
         if shown is not None and '" or "' in shown:   # one synopsis per subcommand form
-            forms = [help.entry(" ".join(form.split()[:2])) for form in shown.split('" or "')]
-            assert [f and f.synopsis for f in forms] == shown.split('" or "'), name
+            shown_forms = shown.split('" or "')
+            forms = [help.entry(" ".join(form.split()[:2])) for form in shown_forms]
+            if not any(forms):   # one command of several forms (volume): its text has each
+                text = " ".join(" ".join(entry.text).split())
+                assert shown_forms[0] == entry.synopsis, name
+                assert all(form in text for form in shown_forms[1:]), name
+            else:
+                assert [f and f.synopsis for f in forms] == shown_forms, name
             compared += 1
         elif shown is not None:
             assert shown == entry.synopsis, name
