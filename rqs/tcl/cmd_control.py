@@ -467,7 +467,11 @@ def parse_return_options(args):
     opts = {}
     n = len(args)
     i = n - 1 if n % 2 else n
-    _merge_return_options(opts, [(to_str(args[k]), args[k + 1]) for k in range(0, i, 2)])
+    # `return -options X Y` alone is Tcl's runtime special case (TclCompileReturnCmd's
+    # INST_RETURN_STK), whose bad dictionary is 'expected dict'; every other form goes
+    # through TclMergeReturnOptions' 'bad -options value'
+    short = n == 3 and to_str(args[0]) == "-options"
+    _merge_return_options(opts, [(to_str(args[k]), args[k + 1]) for k in range(0, i, 2)], short)
     value = args[i] if i < n else ""
     # checked in TclMergeReturnOptions' order: -code, -level, -errorcode, -errorstack
     code = _code_value(opts.get("-code", 0))
@@ -485,7 +489,7 @@ def parse_return_options(args):
     return opts, code, level, value
 
 
-def _merge_return_options(opts, items):
+def _merge_return_options(opts, items, short=False):
     """Add return's option words to `opts`; an -options dictionary's
     entries count as options given there (its own -options too)."""
     for k, v in items:
@@ -495,8 +499,8 @@ def _merge_return_options(opts, items):
         try:
             d = to_dict(v)
         except TclError:
-            raise TclError(f'expected dict but got "{to_str(v)}"',
-                           "TCL RESULT ILLEGAL_OPTIONS") from None
+            what = "expected dict" if short else "bad -options value: expected dictionary"
+            raise TclError(f'{what} but got "{to_str(v)}"', "TCL RESULT ILLEGAL_OPTIONS") from None
         _merge_return_options(opts, list(d.items()))
 
 

@@ -7,3 +7,8 @@ foreach s {
 foreach s [list [list return -code rror -errorstack "{}a" x] [list return -errorstack "{}a" -code rror x] [list return -level -1 -errorstack "{}a" x] [list return -errorcode "{}a" -level x y] [list return -errorcode "{}a" -errorstack "{}b" y] [list return -errorstack "{}a" -errorcode "{}b" y] [list return -code bad -level -2 z] [list return -level -2 -code bad z]] {
   set o {}; catch $s m o; puts "$s -> $m | [expr {[dict exists $o -errorcode] ? [dict get $o -errorcode] : {-}}]"
 }
+# -options alone with a result is Tcl's runtime form ('expected dict'); every other form 'bad -options value'
+foreach s {{return -options foo} {return -options {a b c}} {return -options {a b c} z} {return -code error -options foo} {return -options foo -code error x}} {
+  catch $s m o; puts "$s -> $m | [dict get $o -errorcode]"
+}
+proc p {} {return -options foo}; catch p m; puts $m
