@@ -444,11 +444,14 @@ def tclsh_finishes(script, limit):
         with open(path, "wb") as f:
             f.write(script)
         try:
-            subprocess.run(["tclsh", path], cwd=d, capture_output=True, timeout=limit,
-                           preexec_fn=_limits)
+            p = subprocess.run(["tclsh", path], cwd=d, capture_output=True, timeout=limit,
+                               preexec_fn=_limits)
         except subprocess.TimeoutExpired:
             return False
-    return True
+    # a tclsh that panics because the memory limit stopped its allocations
+    # ('alloc: could not allocate ...', 'unable to alloc ...') was growing
+    # without end, not finishing: a hang it has too
+    return not (p.returncode < 0 and b"alloc" in p.stderr)
 
 
 def fuzz(count, seed, limit=TIME_LIMIT, classes=CLASSES, log=None, checkpoint=None):
