@@ -17,7 +17,8 @@ import bisect
 import re
 
 from rqs.tcl.errors import TclError
-from rqs.tcl.values import backslash_seq, brace_levels
+from rqs.tcl.values import backslash_seq
+from rqs.tcl.values_quote import brace_levels
 
 _SPACE = " \t\v\f\r"        # word separators (newline ends a command)
 # runs of characters with no special meaning inside a quoted / bare word
