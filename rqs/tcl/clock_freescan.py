@@ -13,6 +13,7 @@ import datetime
 import time as _time
 
 from rqs.tcl.errors import TclError
+from rqs.tcl.clock_zone import LOCALTIME, WideOffset
 
 # ---------------------------------------------------------------- tokens
 
@@ -514,7 +515,9 @@ def _offset(utc, tz):
     tzinfo, or None for the local zone)."""
     if isinstance(tz, int):
         return tz
-    if tz is None:
+    if isinstance(tz, WideOffset):
+        return tz.offset
+    if tz is None or tz is LOCALTIME:
         return _time.localtime(utc).tm_gmtoff
     if isinstance(tz, datetime.timezone):        # fixed: good for any year
         return int(tz.utcoffset(None).total_seconds())

@@ -4,7 +4,7 @@
 - `clock format clockval ?-format fmt? ?-gmt bool? ?-timezone zone? ?-locale l?`
   with Tcl's % codes in the C locale (a A b B c C d D e g G h H I j J k l m M n
   N p P Q r R s S t T u U V w W x X y Y z Z %, the E and O modifiers, %+);
-  zones: local, -gmt, `:UTC`/`UTC`/`GMT`, `+hhmm`/`-hhmm`, `:Area/City`.
+  zones by clock.tcl's rules (rqs.tcl.clock_zone).
 - `clock add clockval ?count unit ...? ?-gmt bool? ?-timezone zone?`
 - `clock scan`: free-form strings by Tcl's own date grammar (rqs.tcl.clock_freescan),
   `-format` with the numeric codes (see docs/tcl-library.md).
@@ -24,6 +24,7 @@ from rqs.tcl.values import (format_double, join_list, make_list, parse_int, to_b
                              to_int, to_str)
 from rqs.tcl.cmd_interp import background_error
 from rqs.tcl.clock_freescan import free_scan
+from rqs.tcl.clock_zone import LOCALTIME, WideOffset, zone
 from rqs.tcl.cmdargs import get_index, make_ensemble, wrong_args
 
 
@@ -34,42 +35,25 @@ _MONTHS = ["January", "February", "March", "April", "May", "June", "July", "Augu
            "September", "October", "November", "December"]
 
 
-def _zone(gmt, timezone):
-    """A tzinfo for the options (None means the local zone)."""
-    if gmt:
-        return datetime.timezone(datetime.timedelta(0), "GMT")
-    if timezone is None or timezone in (":localtime", ""):
-        return None
-    name = timezone
-    if name in (":UTC", "UTC", ":GMT", "GMT", ":Etc/UTC", "Z"):
-        return datetime.timezone(datetime.timedelta(0), name.lstrip(":").replace("Etc/", ""))
-    m = re.fullmatch(r"([+-])(\d\d):?(\d\d)(?::?(\d\d))?", name)
-    if m:
-        sign = -1 if m.group(1) == "-" else 1
-        delta = datetime.timedelta(hours=int(m.group(2)), minutes=int(m.group(3)),
-                                   seconds=int(m.group(4) or 0))
-        return datetime.timezone(sign * delta, name)
-    try:
-        import zoneinfo
-        return zoneinfo.ZoneInfo(name.lstrip(":"))
-    except Exception:
-        raise TclError(f'time zone "{timezone}" not found',
-                       f"CLOCK badTimeZone {timezone}") from None
-
-
 def _datetime(seconds, tz):
-    if tz is None:
+    if tz is None or tz is LOCALTIME:
         return datetime.datetime.fromtimestamp(seconds).astimezone()
+    if isinstance(tz, WideOffset):
+        # the wall time, in a zone that only names it
+        return datetime.datetime.fromtimestamp(
+            seconds + tz.offset, datetime.timezone(datetime.timedelta(0), tz.name))
     return datetime.datetime.fromtimestamp(seconds, tz)
 
 
-def _zone_name(dt):
+def _zone_name(dt, tz=None):
+    if tz is LOCALTIME:
+        return _offset(dt)
     name = dt.tzname()
-    return name if name else _offset(dt)
+    return name if name else _offset(dt, tz)
 
 
-def _offset(dt):
-    off = int(dt.utcoffset().total_seconds())
+def _offset(dt, tz=None):
+    off = tz.offset if isinstance(tz, WideOffset) else int(dt.utcoffset().total_seconds())
     sign = "-" if off < 0 else "+"
     off = abs(off)
     text = "%s%02d%02d" % (sign, off // 3600, off % 3600 // 60)
@@ -125,8 +109,8 @@ def clock_format(seconds, fmt, tz):
             "w": str(dt.isoweekday() % 7), "W": dt.strftime("%W"),
             "x": "%02d/%02d/%04d" % (dt.month, dt.day, dt.year),
             "X": "%02d:%02d:%02d" % (dt.hour, dt.minute, dt.second),
-            "y": "%02d" % (dt.year % 100), "Y": "%04d" % dt.year, "z": _offset(dt),
-            "Z": _zone_name(dt), "%": "%", "+": None,
+            "y": "%02d" % (dt.year % 100), "Y": "%04d" % dt.year, "z": _offset(dt, tz),
+            "Z": _zone_name(dt, tz), "%": "%", "+": None,
         }
         if code not in values:
             out.append("%" + code)
@@ -172,7 +156,7 @@ def _clock_options(argv, start, allowed, usage):
 def _zone_from(opts):
     gmt = to_bool(opts["-gmt"]) if "-gmt" in opts else False
     tz = to_str(opts["-timezone"]) if "-timezone" in opts else None
-    return _zone(gmt, tz)
+    return zone(gmt, tz)
 
 
 def _clock_format(interp, argv):
@@ -197,9 +181,13 @@ def _to_seconds(year, month, day, hour, minute, second, tz, text):
     year += (month - 1) // 12
     month = (month - 1) % 12 + 1
     try:
-        if tz is None:
+        if tz is None or tz is LOCALTIME:
             dt = datetime.datetime(year, month, day, hour, minute, second)
             return int(_time.mktime(dt.timetuple()))
+        if isinstance(tz, WideOffset):
+            dt = datetime.datetime(year, month, day, hour, minute, second,
+                                   tzinfo=datetime.timezone.utc)
+            return int(dt.timestamp()) - tz.offset
         dt = datetime.datetime(year, month, day, hour, minute, second, tzinfo=tz)
         return int(dt.timestamp())
     except (ValueError, OverflowError):
