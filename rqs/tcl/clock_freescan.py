@@ -13,7 +13,7 @@ import datetime
 import time as _time
 
 from rqs.tcl.errors import TclError
-from rqs.tcl.clock_zone import LOCALTIME, WideOffset
+from rqs.tcl.clock_zone import LOCALTIME, WideOffset, beyond_rules
 
 # ---------------------------------------------------------------- tokens
 
@@ -472,14 +472,17 @@ def oldscan(text, year, month, day):
 
 # ---------------------------------------------------------------- calendar
 
-_CHANGEOVER = 2361222           # 14 September 1752, Gregorian (clock.tcl's default)
+_CHANGEOVER = 2361222           # 14 September 1752: FreeScan's own dates
+# [clock add]'s, the C locale's GREGORIAN_CHANGE_DATE (15 October 1582); FreeScan's
+# relative items go through [clock add] and so use it too
+ADD_CHANGEOVER = 2299161
 _PRIOR = ([0, 31, 59, 90, 120, 151, 181, 212, 243, 273, 304, 334],
           [0, 31, 60, 91, 121, 152, 182, 213, 244, 274, 305, 335])
 _DAYS_IN = ([31, 28, 31, 30, 31, 30, 31, 31, 30, 31, 30, 31],
             [31, 29, 31, 30, 31, 30, 31, 31, 30, 31, 30, 31])
 
 
-def julian_day(year, month, day):
+def julian_day(year, month, day, changeover=_CHANGEOVER):
     """GetJulianDayFromEraYearMonthDay: the month reduced into the year, the
     day counted on from the month's first."""
     q, r = divmod(month - 1, 12)
@@ -489,14 +492,14 @@ def julian_day(year, month, day):
     # (C ints: the day number wraps at 32 bits as Tcl's does)
     jd = _int(1721425 + day + _PRIOR[_leap(year)][month - 1] + 365 * ym1 + ym1 // 4
               - ym1 // 100 + ym1 // 400)
-    if jd < _CHANGEOVER:
+    if jd < changeover:
         jd = _int(1721423 + day + _PRIOR[year % 4 == 0][month - 1] + 365 * ym1 + ym1 // 4)
     return jd
 
 
-def ymd(jd):
+def ymd(jd, changeover=_CHANGEOVER):
     """The (year, month, day) of a Julian day number, Julian before the changeover."""
-    if jd >= _CHANGEOVER:
+    if jd >= changeover:
         a = jd + 32044
         b = (4 * a + 3) // 146097
         c = a - 146097 * b // 4
@@ -521,7 +524,15 @@ def _offset(utc, tz):
         return _time.localtime(utc).tm_gmtoff
     if isinstance(tz, datetime.timezone):        # fixed: good for any year
         return int(tz.utcoffset(None).total_seconds())
+    fixed = beyond_rules(tz, utc)
+    if fixed is not tz:
+        return int(fixed.utcoffset(None).total_seconds())
+    # before datetime's years: before a zone's first entry, that entry holds
+    utc = max(utc, _Y1000)
     return int(datetime.datetime.fromtimestamp(utc, tz).utcoffset().total_seconds())
+
+
+_Y1000 = -30610224000           # 1000-01-01 UTC
 
 
 def local_seconds(utc, tz):
@@ -534,17 +545,22 @@ def to_utc(local, tz):
     return local - _offset(guess, tz)
 
 
-def add_months(utc, months, tz):
+def add_months(utc, months, tz, changeover=ADD_CHANGEOVER):
     """AddMonths: the same day and time of day, months on (the day clamped)."""
     local = local_seconds(utc, tz)
     jd, second_of_day = divmod(local, 86400)
-    year, month, day = ymd(jd + 2440588)
+    jd += 2440588
+    year, month, day = ymd(jd, changeover)
     q, r = divmod(month - 1 + months, 12)
-    year += q
+    # clock.tcl adds the years to the era's year: before 1 CE (a BCE year, counted
+    # backwards) they go the other way
+    year = year + q if year >= 1 else year - q
     month = r + 1
-    leap = _leap(year) if julian_day(year, month, 1) >= _CHANGEOVER else year % 4 == 0
+    # IsGregorianLeapYear, with the calendar of the date it started from
+    leap = year % 4 == 0 and (jd < changeover or year % 400 == 0 or year % 100 != 0)
     day = min(day, _DAYS_IN[leap][month - 1])
-    return to_utc((julian_day(year, month, day) - 2440588) * 86400 + second_of_day, tz)
+    return to_utc((julian_day(year, month, day, changeover) - 2440588) * 86400
+                  + second_of_day, tz)
 
 
 def add_days(utc, days, tz):

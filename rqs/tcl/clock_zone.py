@@ -69,11 +69,12 @@ def _zone_file(name):
         return None
 
 
-def zone(gmt, timezone):
-    """The zone that -gmt and -timezone name."""
+def zone(gmt, timezone, empty_is_local=True):
+    """The zone that -gmt and -timezone name (an empty name is the local zone
+    for clock format and scan; clock add looks for a file of that name)."""
     if gmt:
         return datetime.timezone(datetime.timedelta(0), "GMT")
-    if timezone is None or timezone == "":
+    if timezone is None or timezone == "" and empty_is_local:
         return None
     if timezone == ":localtime":
         return LOCALTIME
@@ -109,3 +110,17 @@ def zone(gmt, timezone):
                 else "TCL READ VARNAME")
         raise TclError(f"time zone {timezone} not found", code)
     return found
+
+
+_Y2100 = 4102444800             # 2100-01-01 UTC
+
+
+def beyond_rules(tz, utc):
+    """clock.tcl turns a zone file's closing rule into transitions up to 2099
+    only: from 2100 on the offset (and name) of the end of 2099 holds. tz,
+    else a fixed zone with that offset."""
+    if utc < _Y2100 or tz is None or isinstance(tz, (datetime.timezone, _LocalTime, WideOffset)):
+        return tz
+    last = datetime.datetime.fromtimestamp(_Y2100 - 1, tz)
+    return datetime.timezone(last.utcoffset(), last.tzname())
+

@@ -23,8 +23,8 @@ from rqs.tcl.errors import TclError, TclBreak, TclContinue
 from rqs.tcl.values import (format_double, join_list, make_list, parse_int, to_bool, to_c_int,
                              to_int, to_str)
 from rqs.tcl.cmd_interp import background_error
-from rqs.tcl.clock_freescan import free_scan
-from rqs.tcl.clock_zone import LOCALTIME, WideOffset, zone
+from rqs.tcl.clock_freescan import add_days, add_months, free_scan, to_utc
+from rqs.tcl.clock_zone import LOCALTIME, WideOffset, beyond_rules, zone
 from rqs.tcl.cmdargs import get_index, make_ensemble, wrong_args
 
 
@@ -42,7 +42,7 @@ def _datetime(seconds, tz):
         # the wall time, in a zone that only names it
         return datetime.datetime.fromtimestamp(
             seconds + tz.offset, datetime.timezone(datetime.timedelta(0), tz.name))
-    return datetime.datetime.fromtimestamp(seconds, tz)
+    return datetime.datetime.fromtimestamp(seconds, beyond_rules(tz, seconds))
 
 
 def _zone_name(dt, tz=None):
@@ -153,10 +153,10 @@ def _clock_options(argv, start, allowed, usage):
     return opts
 
 
-def _zone_from(opts):
+def _zone_from(opts, empty_is_local=True):
     gmt = to_bool(opts["-gmt"]) if "-gmt" in opts else False
     tz = to_str(opts["-timezone"]) if "-timezone" in opts else None
-    return zone(gmt, tz)
+    return zone(gmt, tz, empty_is_local)
 
 
 def _clock_format(interp, argv):
@@ -184,12 +184,10 @@ def _to_seconds(year, month, day, hour, minute, second, tz, text):
         if tz is None or tz is LOCALTIME:
             dt = datetime.datetime(year, month, day, hour, minute, second)
             return int(_time.mktime(dt.timetuple()))
-        if isinstance(tz, WideOffset):
-            dt = datetime.datetime(year, month, day, hour, minute, second,
-                                   tzinfo=datetime.timezone.utc)
-            return int(dt.timestamp()) - tz.offset
-        dt = datetime.datetime(year, month, day, hour, minute, second, tzinfo=tz)
-        return int(dt.timestamp())
+        # clock.tcl's ConvertLocalToUTC, as free-form scans do
+        local = datetime.datetime(year, month, day, hour, minute, second,
+                                  tzinfo=datetime.timezone.utc)
+        return to_utc(int(local.timestamp()), tz)
     except (ValueError, OverflowError):
         raise TclError(f'unable to convert date-time string "{text}": invalid date',
                        "CLOCK invalidDate") from None
@@ -292,34 +290,13 @@ def _clock_scan(interp, argv):
 _UNITS = {"second": "seconds", "seconds": "seconds", "minute": "minutes",
           "minutes": "minutes", "hour": "hours", "hours": "hours", "day": "days",
           "days": "days", "week": "weeks", "weeks": "weeks", "month": "months",
-          "months": "months", "year": "years", "years": "years",
-          "weekday": "weekdays", "weekdays": "weekdays"}
+          "months": "months", "year": "years", "years": "years"}
 
 
 def _is_count(word):
     """`string is integer -strict`, as clock.tcl tests a count."""
     n = parse_int(word)
     return n is not None and -0xFFFFFFFF <= n <= 0xFFFFFFFF
-
-
-def _add_weekdays(naive, count):
-    """naive plus count weekdays: single days up to the first weekday, then
-    whole weeks (5 weekdays on from a weekday are 7 days), then single days."""
-    step = 1 if count >= 0 else -1
-    left = abs(count)
-    while left:
-        naive += datetime.timedelta(days=step)
-        if naive.weekday() < 5:
-            left -= 1
-            break
-    weeks = left // 5
-    naive += datetime.timedelta(days=7 * weeks * step)
-    left -= 5 * weeks
-    while left:
-        naive += datetime.timedelta(days=step)
-        if naive.weekday() < 5:
-            left -= 1
-    return naive
 
 
 def _add_option(word):
@@ -360,26 +337,16 @@ def _clock_add(interp, argv):
                            f"CLOCK badUnit {unit}")
         pairs.append((count, _UNITS[unit]))
         rest = rest[2:]
-    tz = _zone_from(opts)
+    tz = _zone_from(opts, empty_is_local=False)
+    # clock.tcl's AddMonths and AddDays, on its calendar (C ints, Julian before
+    # the change date)
     for count, unit in pairs:
         if unit in ("seconds", "minutes", "hours"):
             seconds += count * {"seconds": 1, "minutes": 60, "hours": 3600}[unit]
-            continue
-        dt = _datetime(seconds, tz)
-        if unit in ("days", "weeks"):
-            dt = dt.replace(tzinfo=None) + datetime.timedelta(
-                days=count * (7 if unit == "weeks" else 1))
-        elif unit == "weekdays":
-            dt = _add_weekdays(dt.replace(tzinfo=None), count)
+        elif unit in ("days", "weeks"):
+            seconds = add_days(seconds, count * (7 if unit == "weeks" else 1), tz)
         else:
-            months = count * (12 if unit == "years" else 1)
-            total = dt.year * 12 + dt.month - 1 + months
-            year, month = divmod(total, 12)
-            month += 1
-            day = min(dt.day, calendar.monthrange(year, month)[1])
-            dt = dt.replace(tzinfo=None, year=year, month=month, day=day)
-        seconds = _to_seconds(dt.year, dt.month, dt.day, dt.hour, dt.minute, dt.second,
-                              tz, "")
+            seconds = add_months(seconds, count * (12 if unit == "years" else 1), tz)
     return seconds
 
 
