@@ -22,7 +22,9 @@ class DefineFrame(Frame):
     """The frame of a definition script: `target` is the object defined,
     `on_object` whether it is oo::objdefine (or `self` in oo::define)."""
 
-    __slots__ = ("target", "on_object", "single")      # single: "oo::define C" or None
+    # single: "oo::define C" in the one-command form (else None), typed: the
+    # definition command's name as written there (a prefix, say)
+    __slots__ = ("target", "on_object", "single", "typed")
 
 
 def _context(interp):
@@ -57,6 +59,7 @@ def define_script(interp, target, script, on_object, single_argv=None, head=None
     frame.target = target
     frame.on_object = on_object
     frame.single = head if single_argv is not None else None
+    frame.typed = None
     try:
         if single_argv is not None:
             interp.frame = frame
@@ -64,10 +67,11 @@ def define_script(interp, target, script, on_object, single_argv=None, head=None
                 name = to_str(single_argv[0])
                 cmd = _find_definer(interp, ns, name)
                 word = cmd.name
+                frame.typed = name
                 if head is not None and getattr(cmd.func, "oo_object", None) is not None:
-                    # a slot's wrong # args names the whole command, as tclsh's
-                    # ensemble-like rewriting of the one-command form does
-                    word = f"{head} {word}"
+                    # a slot's wrong # args names the whole command as written, as
+                    # tclsh's ensemble-like rewriting of the one-command form does
+                    word = f"{head} {name}"
                 return interp.invoke(cmd, [word] + list(single_argv[1:]))
             finally:
                 interp.frame = caller
@@ -128,10 +132,11 @@ def _head(argv):
 
 
 def _wrong(interp, usage):
-    """wrong # args; in the one-command form tclsh names the whole command."""
+    """wrong # args; in the one-command form tclsh names the whole command,
+    as it was written (`oo::define C met`, not `method`)."""
     f = interp.frame
     if f.__class__ is DefineFrame and f.single:
-        return wrong_args(f"{f.single} {usage}")
+        return wrong_args(f"{f.single} {f.typed} {usage.split(' ', 1)[1]}")
     return wrong_args(usage)
 
 
@@ -243,7 +248,8 @@ def d_self(interp, argv):
     target = f.target
     if len(argv) == 2:
         return define_script(interp, target, to_str(argv[1]), True)
-    head = f"{f.single} {to_str(argv[0])}" if f.single else None
+    # the words that named what follows: `oo::define C se` or, in a script, `self`
+    head = f"{f.single} {f.typed}" if f.single else to_str(argv[0])
     return define_script(interp, target, None, True, argv[1:], head)
 
 
