@@ -13,14 +13,28 @@ import sys
 from rqs.tcl.cmd_var import cmd_append, cmd_lappend, incr_value
 from rqs.tcl.errors import TclError
 from rqs.tcl.execute import log_error
+from rqs.tcl.state import Var
 from rqs.tcl.trace import set_result
 from rqs.tcl.values import TclList, parse_int, to_str
 
 
 _getrefcount = sys.getrefcount
+_new = object.__new__
 # the strings of small integers, the commonest array indices and dict keys
 # made by [expr]: looked up instead of formatted each time
 SMALL_INT_STR = tuple(str(i) for i in range(1024))
+
+
+def new_local(d, name, v):
+    """Make the proc local `name` with value v (what write_var's find_var
+    makes for a name a proc frame lacks) and return v: the compiled set,
+    append and lappend create a local without the general lookup."""
+    c = _new(Var)
+    c.value = v
+    c.arr = c.ns = None
+    c.links = 0
+    d[name] = c
+    return v
 
 
 def str_getter(compiler, parts, ctx):
@@ -113,13 +127,17 @@ def compile_set(compiler, words, ctx, generic):
             if EPOCH[0] != ep:
                 return generic(f)
             v = g(f)
-            c = f.vars.get(name)
-            if c is not None and c.arr is None:
-                if c.traced:
+            d = f.vars
+            c = d.get(name)
+            if c is not None:
+                if c.arr is None:
+                    if c.traced:
+                        c.value = v
+                        return set_result(c)    # what its write traces left, as Tcl's set
                     c.value = v
-                    return set_result(c)    # what its write traces left, as Tcl's set
-                c.value = v
-                return v
+                    return v
+            elif f.is_proc:
+                return new_local(d, name, v)
             return write_var(f, name, v)
         return set_
     name, ig = t[1], t[2]
@@ -280,7 +298,8 @@ def compile_append(compiler, words, ctx, generic):
         x = g(f)
         if x.__class__ is not str:
             x = to_str(x)
-        c = f.vars.get(name)
+        d = f.vars
+        c = d.get(name)
         if c is not None:
             v = c.value
             if v.__class__ is str:
@@ -289,6 +308,8 @@ def compile_append(compiler, words, ctx, generic):
                 v += x
                 c.value = v
                 return v
+        elif f.is_proc:
+            return new_local(d, name, x)
         # the value word is evaluated already: the command gets its value
         return cmd_append(interp, ["append", name, x])
     return append
@@ -311,13 +332,16 @@ def compile_lappend(compiler, words, ctx, generic):
         if EPOCH[0] != ep:
             return generic(f)
         x = g(f)
-        c = f.vars.get(name)
+        d = f.vars
+        c = d.get(name)
         if c is not None:
             v = c.value
             if v.__class__ is TclList and _getrefcount(v) <= 3:
                 v.items.append(x)
                 v._s = None
                 return v
+        elif f.is_proc:
+            return new_local(d, name, TclList([x]))
         return cmd_lappend(interp, ["lappend", name, x])
     return lappend
 
@@ -340,13 +364,17 @@ def _set_expr(EPOCH, generic, write_var, name, expr_parts):
             if not err.logged:
                 log_error(err, t0, l0)
             raise
-        c = f.vars.get(name)
-        if c is not None and c.arr is None:
-            if c.traced:
+        d = f.vars
+        c = d.get(name)
+        if c is not None:
+            if c.arr is None:
+                if c.traced:
+                    c.value = v
+                    return set_result(c)
                 c.value = v
-                return set_result(c)
-            c.value = v
-            return v
+                return v
+        elif f.is_proc:
+            return new_local(d, name, v)
         return write_var(f, name, v)
     return set_expr
 
@@ -364,12 +392,15 @@ def _lappend_expr(interp, EPOCH, generic, name, expr_parts):
             if not err.logged:
                 log_error(err, t0, l0)
             raise
-        c = f.vars.get(name)
+        d = f.vars
+        c = d.get(name)
         if c is not None:
             v = c.value
             if v.__class__ is TclList and _getrefcount(v) <= 3:
                 v.items.append(x)
                 v._s = None
                 return v
+        elif f.is_proc:
+            return new_local(d, name, TclList([x]))
         return cmd_lappend(interp, ["lappend", name, x])
     return lappend_expr

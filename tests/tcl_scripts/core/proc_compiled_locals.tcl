@@ -1,0 +1,50 @@
+# Locals a proc body creates with set/incr/append/lappend (compiled inline),
+# and what sees them: info locals/vars/exists, upvar/uplevel from callees,
+# traces, array vs scalar errors, unset, global and namespace links.
+proc mk {a b} { set c [expr {$a + $b}]; set d x; list [lsort [info locals]] $c $d }
+puts [mk 1 2]
+proc peek {} { uplevel 1 {set seen [info locals]}; upvar 1 c cc; set cc }
+proc viaup {} { set c 5; peek }
+puts [viaup]
+proc makeit {} { upvar 1 z zz; set zz made }
+proc callee_creates {} { makeit; set z }
+puts [callee_creates]
+proc arr_then_scalar {} { set a(1) x; set a 2 }
+puts [list [catch arr_then_scalar m] $m $::errorCode]
+proc scalar_then_elem {} { set a 1; set a(1) 2 }
+puts [list [catch scalar_then_elem m] $m $::errorCode]
+proc unset_then_set {} { set c 1; unset c; set r [info exists c]; set c 2; list $r $c [lsort [info locals]] }
+puts [unset_then_set]
+proc undef_read {} { set x 1; return $y }
+puts [list [catch undef_read m] $m]
+set g 10
+proc glob {} { global g; set g 11; set h 1; list $g [lsort [info locals]] }
+puts [list [glob] $g]
+namespace eval ns { variable v 1 }
+proc ns::p {} { variable v; set v 2; set w 3; list $v [lsort [info locals]] }
+puts [list [ns::p] $ns::v]
+proc traced {} {
+    set log {}
+    trace add variable t write [list apply {{args} {uplevel 1 {lappend log w}}}]
+    set t 1
+    set t [expr {$t + 1}]
+    list $t $log
+}
+puts [traced]
+proc trace_from_callee {} { tr; set q 1; set q 2; set ::qlog }
+proc tr {} { uplevel 1 {trace add variable q write {apply {{a b o} {lappend ::qlog $a}}}} }
+set qlog {}
+puts [trace_from_callee]
+proc lots {} { for {set i 0} {$i < 3} {incr i} { set x$i $i; set y [expr {$i * 2}] }; lsort [info locals] }
+puts [lots]
+proc recurse {n} { set loc $n; if {$n > 0} { recurse [expr {$n - 1}] }; set loc }
+puts [recurse 4]
+# at the top level and in namespace eval, set makes namespace variables
+set top 1
+namespace eval ns2 { set nv [expr {1 + 1}] }
+puts [list [info exists ::ns2::nv] [info exists ::nv]]
+proc lam {} { apply {{x} { set y [expr {$x * 3}]; list $y [info locals] }} 4 }
+puts [lam]
+proc coro_body {} { set c [expr {2 + 3}]; yield $c; set d 7; list $c $d [lsort [info locals]] }
+coroutine co coro_body
+puts [co]
