@@ -3,6 +3,7 @@
     rqs                      interactive shell (prompt `rqs> `) on a terminal;
                              a script piped on stdin runs in batch
     rqs FILE ?arg ...?       run FILE with argv0, argv, argc set as tclsh sets them
+    rqs -encoding NAME FILE ?arg ...?   the same, FILE read in encoding NAME
     rqs -c SCRIPT ?arg ...?  run one script
     rqs --safe ?--output DIR? ?--time-limit S? FILE ?arg ...?
                              run an untrusted FILE in a safe interpreter
@@ -22,7 +23,7 @@ PROMPT = "rqs> "
 CONTINUATION_PROMPT = "> "
 
 USAGE = """\
-usage: rqs [FILE [arg ...]]
+usage: rqs [-encoding NAME] [FILE [arg ...]]
        rqs -c SCRIPT [arg ...]
        rqs --safe [--output DIR] [--time-limit S] FILE [arg ...]
        rqs --version | --help
@@ -97,9 +98,10 @@ def _finish(interp, code):
     return code
 
 
-def run_file(path, args):
+def run_file(path, args, encoding=None):
     interp = make_interp(path, args)
-    return _run(interp, lambda: interp.eval_value_file(path))    # (its result is not printed: never build its string)
+    # (its result is not printed: never build its string)
+    return _run(interp, lambda: interp.eval_value_file(path, encoding))
 
 
 def run_safe_file(path, args, output=None, time_limit=None):
@@ -263,6 +265,8 @@ def main(argv=None):
             sys.stderr.write("rqs: -c needs a script\n" + USAGE)
             return 2
         return run_script(argv[1], argv[2:])
+    if len(argv) > 2 and argv[0] == "-encoding" and not argv[2].startswith("-"):
+        return run_file(argv[2], argv[3:], encoding=argv[1])    # tclsh's -encoding name fileName
     if argv:
         return run_file(argv[0], argv[1:])
     if sys.stdin.isatty():

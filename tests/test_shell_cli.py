@@ -52,6 +52,19 @@ def test_missing_script_file(tmp_path):
     assert (ours.stderr, ours.returncode) == (theirs.stderr, theirs.returncode)
 
 
+@needs_tclsh
+@pytest.mark.parametrize("encoding", ["iso8859-1", "utf-8", "bogus"])
+def test_encoding_option_like_tclsh(tmp_path, encoding):
+    """`tclsh -encoding NAME FILE ?arg ...?` reads FILE in NAME (QA B35)."""
+    path = tmp_path / "latin.tcl"
+    path.write_bytes('puts [string length "\u00e9t\u00e9"]\nputs "$argv0 $argv"\n'
+                     'error "\u00e9"\n'.encode("latin-1"))
+    ours = rqs("-encoding", encoding, "latin.tcl", "x", cwd=tmp_path)
+    theirs = run([TCLSH, "-encoding", encoding, "latin.tcl", "x"], cwd=tmp_path)
+    assert (ours.stdout, ours.stderr, ours.returncode) == \
+        (theirs.stdout, theirs.stderr, theirs.returncode)
+
+
 def test_dash_c_and_stdin():
     assert rqs("-c", "puts [expr {6 * 7}]").stdout == "42\n"
     piped = rqs(stdin="set x 5\nputs [incr x]\n")
