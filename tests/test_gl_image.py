@@ -1,5 +1,8 @@
 """glImage get and put: PPM/PGM/PNG files, subimages, raster position, zoom, unpack modes."""
 
+import shutil
+import subprocess
+
 import numpy as np
 import pytest
 
@@ -110,3 +113,16 @@ def test_get_refuses_a_name_whose_format_it_cannot_tell(interp, tmp_path):
     assert not (tmp_path / "out.xyz").exists()
     interp.eval(f"glImage get {tmp_path / 'plain'}")
     assert (tmp_path / "plain").read_bytes().startswith(b"P6")
+
+
+@pytest.mark.skipif(shutil.which("tclsh") is None, reason="tclsh not installed")
+def test_file_errors_give_tcls_reason(interp, tmp_path):
+    """A directory as the image file: the reason is Tcl's errno text, as tclsh's
+    `open DIR w` and rqs's other writers say it (QA B36: was Python's "Is a directory")."""
+    script = f'catch {{open {tmp_path} w}} r; puts [lindex [split $r :] end]'
+    reason = subprocess.run(["tclsh"], input=script, capture_output=True, text=True).stdout.strip()
+    assert reason == "illegal operation on a directory"
+    for command in (f"glImage get {tmp_path}", f"glImage put {tmp_path}"):
+        with pytest.raises(TclError) as err:
+            interp.eval(command)
+        assert str(err.value).endswith(f'image "{tmp_path}": {reason}')

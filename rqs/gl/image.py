@@ -25,6 +25,7 @@ from rqs.gl.session import pipeline, session
 from rqs.errors import FileFormatError
 from rqs.objects.fileio import read_bounded
 from rqs.objects.formats.atomic import atomic_path
+from rqs.tcl.channels import posix_message
 from rqs.tcl.errors import TclError
 from rqs.tcl.options import FLAG, INT, parse_options
 
@@ -92,7 +93,7 @@ def load_image(path):
         with open(path, "rb") as f:
             blob = read_bounded(f, path, "image")
     except OSError as err:
-        raise TclError(f'couldn\'t read image "{path}": {err.strerror or err}') from None
+        raise TclError(f'couldn\'t read image "{path}": {_reason(err)}') from None
     except FileFormatError as err:
         raise TclError(f'couldn\'t read image "{path}": {err.problem}') from None
     except ValueError:          # a NUL in the name
@@ -173,8 +174,13 @@ def _write(fn, path):
             fn(tmp)
     except OSError as err:
         cause = err.__cause__ if isinstance(err.__cause__, OSError) else err
-        raise TclError(f'couldn\'t write image "{path}": '
-                       f'{(cause.strerror or str(cause)).lower()}') from None
+        raise TclError(f'couldn\'t write image "{path}": {_reason(cause)}') from None
+
+
+def _reason(err):
+    """The system's reason as Tcl words it (EPERM: "not owner"), as the other file
+    commands say it; a refusal without an errno (rqs --safe's) keeps its text."""
+    return posix_message(err) if err.errno is not None else str(err)
 
 
 def _save(path, rgb, png):
