@@ -183,3 +183,18 @@ def test_unreadable_paths(tmp_path):
     (tmp_path / 'slice.dcm').write_bytes(b'')
     with pytest.raises(FileAccessError, match=r'slice.dcm: is a file, not a directory'):
         read_dicom(tmp_path / 'slice.dcm')
+
+
+@pytest.mark.parametrize('name', ['IM0001.dcm', 'IM0001'])
+def test_one_slice_of_a_series_names_its_directory(tmp_path, name):
+    """A clinician picks one slice of the series (QA B37): pydicom reads it as DICOM,
+    so the error says to give the directory, with or without the .dcm name."""
+    _series(tmp_path / 'ct', RNG.integers(0, 1000, (4, 5, 3)).astype(np.int16),
+            [(0, 0, z) for z in range(3)])
+    one = tmp_path / 'ct' / name
+    os.rename(tmp_path / 'ct' / 'IM0001', one)
+    import pydicom
+    assert pydicom.dcmread(str(one)).Rows == 4
+    with pytest.raises(FileFormatError, match=r'is one DICOM file .* its directory, "[^"]*ct"'):
+        read_volume(one)
+    assert read_volume(tmp_path / 'ct').data.shape == (3, 4, 5)   # slices, rows, columns

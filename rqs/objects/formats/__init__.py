@@ -57,10 +57,27 @@ def volume_format(path, fmt=None, writing=False):
     for ending, kind in _EXTENSIONS:
         if name.endswith(ending) and kind in known:
             return kind
+    if not writing and _one_dicom_file(path):
+        raise FileFormatError(path, 'is one DICOM file (a slice): a DICOM series is read from '
+                                    f'its directory, "{os.path.dirname(path) or "."}"')
     endings = ', '.join(e for e, k in _EXTENSIONS if k in known)
     raise FileFormatError(path, f'cannot tell the volume format from the name: use {endings}'
                                 + ('' if writing else ', a DICOM directory, or name the format '
                                    '(raw files need their shape and type)'))
+
+
+def _one_dicom_file(path):
+    """A DICOM file by its name or its preamble ("DICM" at byte 128): users pick a
+    slice of the series they mean."""
+    if not os.path.isfile(path):
+        return False
+    if str(path).lower().endswith(('.dcm', '.dicom', '.ima')):
+        return True
+    try:
+        with open(path, 'rb') as f:
+            return f.read(132)[128:] == b'DICM'
+    except (OSError, ValueError):
+        return False     # unreadable: the reader's own error says why
 
 
 def read_volume(path, fmt=None, **options):
