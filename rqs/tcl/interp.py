@@ -1,4 +1,5 @@
-"""The Tcl interpreter: the command table, variable access, evaluation.
+"""The Tcl interpreter: the command table, evaluation (variable access is
+rqs.tcl.interp_vars, a mixin of Interp).
 
 Scripts are parsed once and compiled to closures (rqs.tcl.compile); compiled
 scripts are cached by their source string, so a proc body or loop body is
@@ -21,36 +22,20 @@ import rqs.tcl.errorstack as errorstack
 from rqs.tcl.errors import TCL_ERROR, TclBreak, TclContinue, TclError
 from rqs.tcl.execute import (BREAK, CONTINUE, RETURN, Sig, command_exception, log_error,
                              signal_exception)
-from rqs.tcl.state import ElemVar, EnvArray, Frame, Namespace, Command, Var, split_var
-from rqs.tcl.trace import namespace_deleted, set_result, var_unset
-from rqs.tcl.values import (TclDict, TclList, join_list, to_dict, to_list, to_str, make_list)
+from rqs.tcl.interp_vars import VarAccess
+from rqs.tcl.state import EnvArray, Frame, Namespace, Command, Var
+from rqs.tcl.trace import namespace_deleted
+from rqs.tcl.values import TclDict, TclList, join_list, to_list, to_str, make_list
 
 MAX_NESTING = 1000
 
-
-def _missing(c, op, name):
-    """The errorCode of reading (op READ) or unsetting (UNSET) an undefined
-    variable: Tcl's TCL op VARNAME where the variable exists undefined (a
-    link's target, a declared namespace variable), TCL LOOKUP VARNAME name
-    where no variable has that name."""
-    if c is not None:
-        return f"TCL {op} VARNAME"
-    return join_list(["TCL", "LOOKUP", "VARNAME", name])
-
-
-def _missing_array(frame, c, name):
-    """...and of an element of an undefined array: without the name where the
-    array is a proc's local (Tcl's compiled local), with it otherwise."""
-    if c is not None and frame.is_proc and frame.vars.get(name) is c:
-        return "TCL LOOKUP VARNAME"
-    return join_list(["TCL", "LOOKUP", "VARNAME", name])
 
 # Each Tcl nesting level costs several Python frames; 1000 Tcl levels must fit.
 if sys.getrecursionlimit() < 60000:
     sys.setrecursionlimit(60000)
 
 
-class Interp:
+class Interp(VarAccess):
     """A Tcl 8.6 interpreter (pure Python)."""
 
     def __init__(self):
@@ -522,265 +507,6 @@ class Interp:
             e.errorinfo = to_str(opts["-errorinfo"])
             e.logged = True
         return e
-
-    # ================================================================ variables
-    def find_var(self, frame, name, create):
-        """The Var cell (rqs.tcl.state) for a scalar or array name (no
-        index) as seen from frame, created if `create`, else None."""
-        if "::" in name:
-            head, tail = self.split_qualified(name)
-            if head is None:
-                head = ""
-            ns = self.find_namespace(head, frame.ns, create=False)
-            c = None if ns is None else ns.vars.get(tail)   # ("a::" names the variable "")
-            if c is None and not name.startswith("::") and frame.ns is not self.global_ns:
-                # a relative qualified name is also looked up from the global namespace
-                alt = self.find_namespace(head, self.global_ns, create=False)
-                if alt is not None and (tail in alt.vars or ns is None):
-                    ns = alt
-                    c = alt.vars.get(tail)
-            if ns is None:
-                if not create:
-                    return None
-                raise TclError(f'can\'t set "{name}": parent namespace doesn\'t exist',
-                               to_str(make_list(["TCL", "LOOKUP", "VARNAME", name])))
-            if c is None and create:
-                c = ns.vars[tail] = Var()
-                c.ns = ns
-            self.qualified_access = (name, c)   # trace hook: the name1 traces report
-            return c
-        d = frame.vars
-        c = d.get(name)
-        if c is not None:
-            return c
-        if not frame.is_proc and frame.ns is not self.global_ns:
-            g = self.global_ns.vars.get(name)
-            if g is not None:
-                return g
-        if create:
-            c = d[name] = Var()
-            if not frame.is_proc:
-                c.ns = frame.ns
-        return c
-
-    def read_var(self, frame, name, index=None):
-        """Value of variable name (or element name(index)); tclsh's errors."""
-        if index is None:
-            c = frame.vars.get(name)
-            if c is not None:
-                v = c.value
-                if v is not None:
-                    return v
-            else:
-                c = self.find_var(frame, name, False)
-            if c is None or not c.defined():
-                n2, i2 = split_var(name)
-                if i2 is not None:
-                    return self.read_var(frame, n2, i2)
-                raise TclError(f'can\'t read "{name}": no such variable',
-                               _missing(c, "READ", name))
-            if c.arr is not None:
-                raise TclError(f'can\'t read "{name}": variable is array',
-                               "TCL READ VARNAME")
-            return c.value
-        c = self.find_var(frame, name, False)
-        if c is None or not c.defined():
-            raise TclError(f'can\'t read "{name}({index})": no such variable',
-                           _missing_array(frame, c, name))
-        arr = c.arr
-        if arr is None:
-            raise TclError(f'can\'t read "{name}({index})": variable isn\'t array',
-                           join_list(["TCL", "LOOKUP", "VARNAME", name]))
-        v = arr.get(index)
-        if v is None:
-            raise TclError(f'can\'t read "{name}({index})": no such element in array',
-                           "TCL READ VARNAME")
-        return v
-
-    def write_var(self, frame, name, value, index=None):
-        """Set variable name (or element name(index)) in frame; tclsh's errors."""
-        if index is None:
-            c = frame.vars.get(name)
-            if c is not None and c.arr is None:
-                if c.traced:
-                    c.value = value
-                    return set_result(c)        # after its write traces, as Tcl's
-                c.value = value
-                return value
-            n2, i2 = split_var(name)
-            if i2 is not None:
-                return self.write_var(frame, n2, value, i2)
-            c = self.find_var(frame, name, True)
-            if c.arr is not None:
-                raise TclError(f'can\'t set "{name}": variable is array',
-                               "TCL WRITE VARNAME")
-            if c.traced:
-                c.value = value
-                return set_result(c)
-            c.value = value
-            return value
-        c = self.find_var(frame, name, True)
-        if c.value is not None or c.__class__ is ElemVar:   # (a link to an element)
-            raise TclError(f'can\'t set "{name}({index})": variable isn\'t array',
-                           "TCL LOOKUP VARNAME")
-        if c.arr is None:
-            c.arr = {}
-        if c.traced:
-            c.arr[index] = value
-            return set_result(c, index)
-        c.arr[index] = value
-        return value
-
-    def unset_var_in(self, frame, name, index=None, nocomplain=False):
-        """unset name (or name(index)) in frame; tclsh's errors unless nocomplain."""
-        if index is None:
-            n2, i2 = split_var(name)
-            if i2 is not None:
-                return self.unset_var_in(frame, n2, i2, nocomplain)
-        c = self.find_var(frame, name, False)
-        if c is None or not c.defined():
-            if nocomplain:
-                return
-            full = name if index is None else f"{name}({index})"
-            raise TclError(f'can\'t unset "{full}": no such variable',
-                           _missing(c, "UNSET", name) if index is None
-                           else _missing_array(frame, c, name))
-        if index is None:
-            c.value = None
-            c.arr = None
-            d = frame.vars
-            if frame.is_proc:
-                # a link to a namespace variable stays (Tcl keeps it); the
-                # undefined variable goes when the proc returns (drop_links)
-                if d.get(name) is c and c.ns is None and not c.links:
-                    del d[name]     # (an upvar link stays too: setting it sets the target)
-            elif c.ns is not None and c.ns.vars.get(name) is c:
-                del c.ns.vars[name]
-            if c.traced:
-                var_unset(self, c, name)        # its unset traces (rqs.tcl.trace)
-            return
-        if c.arr is None:
-            if nocomplain:
-                return
-            raise TclError(f'can\'t unset "{name}({index})": variable isn\'t array',
-                           join_list(["TCL", "LOOKUP", "VARNAME", name]))
-        if index not in c.arr:
-            if nocomplain:
-                return
-            raise TclError(f'can\'t unset "{name}({index})": no such element in array',
-                           join_list(["TCL", "LOOKUP", "ELEMENT", index]))
-        del c.arr[index]
-
-    def var_exists_in(self, frame, name):
-        """info exists name (a scalar, an array or an element name(index))."""
-        n2, i2 = split_var(name)
-        c = self.find_var(frame, n2, False)
-        if c is None or not c.defined():
-            return False
-        if i2 is None:
-            return True
-        return c.arr is not None and i2 in c.arr
-
-    # -- public API --
-    def get_var(self, name):
-        """The string value of variable `name` at the current level."""
-        return to_str(self.read_var(self.frame, name))
-
-    def get_value(self, name):
-        """The value of variable `name` at the current level."""
-        return self.read_var(self.frame, name)
-
-    def set_var(self, name, value):
-        """Set variable `name` at the current level; returns the string."""
-        return to_str(self.write_var(self.frame, name, value))
-
-    def set_value(self, name, value):
-        """Set variable `name` at the current level; returns the value."""
-        return self.write_var(self.frame, name, value)
-
-    def unset_var(self, name):
-        """unset `name` at the current level."""
-        self.unset_var_in(self.frame, name)
-
-    def var_exists(self, name):
-        """info exists `name` at the current level."""
-        return self.var_exists_in(self.frame, name)
-
-    def update_list(self, name):
-        """The TclList held by variable `name`, unshared, for in-place change
-        (creates an empty list if the variable does not exist)."""
-        c = self.frame.vars.get(name)
-        if c is not None:
-            v = c.value
-            # referenced by the cell, v and getrefcount's argument only
-            if v.__class__ is TclList and sys.getrefcount(v) <= 3:
-                return v
-        return self._update(name, TclList, lambda v: TclList(list(to_list(v))))
-
-    def update_dict(self, name):
-        """The TclDict held by variable `name`, unshared, for in-place change."""
-        c = self.frame.vars.get(name)
-        if c is not None:
-            v = c.value
-            if v.__class__ is TclDict and sys.getrefcount(v) <= 3:
-                return v
-        return self._update(name, TclDict, lambda v: TclDict(dict(to_dict(v))))
-
-    def _update(self, name, cls, convert):
-        n2, idx = split_var(name)
-        frame = self.frame
-        c = self.find_var(frame, n2, True)
-        if idx is None:
-            if c.arr is not None:
-                raise TclError(f'can\'t set "{name}": variable is array', "TCL WRITE VARNAME")
-            v = c.value
-            if v is None:
-                v = c.value = cls([] if cls is TclList else {})
-                return v
-            if type(v) is cls and sys.getrefcount(v) <= 3:
-                return v
-            nv = convert(v)
-            c.value = nv
-            return nv
-        if c.value is not None:
-            raise TclError(f'can\'t set "{name}": variable isn\'t array', "TCL LOOKUP VARNAME")
-        if c.arr is None:
-            c.arr = {}
-        v = c.arr.get(idx)
-        if v is None:
-            v = c.arr[idx] = cls([] if cls is TclList else {})
-            return v
-        if type(v) is cls and sys.getrefcount(v) <= 3:
-            return v
-        nv = convert(v)
-        c.arr[idx] = nv
-        return nv
-
-    def level_frame(self, spec):
-        """The frame a level spec (N or #N) names, for uplevel/upvar."""
-        s = to_str(spec)
-        cur = self.frame
-        try:
-            if s.startswith("#"):
-                target = int(s[1:])
-                if target < 0 or not s[1:].isdigit():
-                    raise ValueError
-            else:
-                if not s.lstrip("-").isdigit():
-                    raise ValueError
-                n = int(s)
-                if n < 0:
-                    raise ValueError
-                target = cur.level - n
-        except ValueError:
-            raise TclError(f'bad level "{s}"', join_list(["TCL", "LOOKUP", "LEVEL", s]))
-        if target < 0 or target > cur.level:
-            raise TclError(f'bad level "{s}"', join_list(["TCL", "LOOKUP", "LEVEL", s]))
-        f = cur
-        while f.level > target:
-            f = f.up
-        return f
-
 
 def _user_name():
     """The effective user's login name, as tclsh reads it (getpwuid), or ""."""
