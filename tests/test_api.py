@@ -149,3 +149,30 @@ def test_from_array_agrees_with_the_shells_raw_volume(session, tmp_path):
     vertices, polygons, shape = session["from_array"]
     assert counts(results[-1]) == [vertices, polygons]
     assert shape == [40, 32, 24]
+
+
+@pytest.mark.parametrize("points", [np.zeros((4, 2)), np.zeros((3, 2)), [1.0, 2.0],
+                                    [[0, 0, "a"]], 3.0, np.zeros((2, 3, 2))])
+def test_points_that_are_not_xyz_are_input_errors(points):
+    """value/gradient/distance take (N, 3) points (docs/api.md): other shapes were
+    reshaped silently ((3, 2) became two points) or raised numpy's ValueError (QA B38)."""
+    import rqs
+
+    sphere = rqs.sphere(radius=0.8)
+    volume = rqs.Volume.from_function(sphere, (8, 8, 8), "float")
+    for evaluate in (sphere.value, sphere.gradient, sphere.distance, volume.value):
+        with pytest.raises(rqs.InputError, match=r"points must be"):
+            evaluate(points)
+    p = np.array([[0.1, -0.2, 0.3], [0.5, 0.5, 0.5]])        # the accepted forms: the formula's values
+    expected = (p ** 2).sum(axis=1) - 0.64
+    assert np.allclose(sphere.value(p), expected)
+    assert np.allclose(sphere.value(p[0]), expected[:1])
+    assert np.allclose(sphere.value(p.reshape(1, 2, 3)), expected)
+
+
+@pytest.mark.parametrize("function", [None, "sph0", 3])
+def test_sampling_something_that_is_not_a_function_is_an_input_error(function):
+    import rqs
+
+    with pytest.raises(rqs.InputError, match=r"must be a function or a volume, not"):
+        rqs.Volume.from_function(function, (8, 8, 8), "float")

@@ -38,8 +38,15 @@ DEFAULT_WORLD = ((-1.0, -1.0, -1.0), (1.0, 1.0, 1.0))
 
 
 def as_points(p):
-    """Any array of points as a contiguous (N, 3) float64 array."""
-    return np.ascontiguousarray(p, dtype=np.float64).reshape(-1, 3)
+    """Any array of points (last axis x, y, z) as a contiguous (N, 3) float64 array;
+    anything else is an InputError, never a silent reshape of other numbers."""
+    try:
+        a = np.ascontiguousarray(p, dtype=np.float64)
+    except (TypeError, ValueError):
+        raise InputError(f"points must be numbers, an (N, 3) array of x, y, z, not {p!r:.60}") from None
+    if a.ndim == 0 or a.shape[-1] != 3:
+        raise InputError(f"points must be an (N, 3) array of x, y, z, not one of shape {a.shape}")
+    return a.reshape(-1, 3)
 
 
 # ---------------------------------------------------------------- interval helpers

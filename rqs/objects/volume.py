@@ -28,6 +28,7 @@ import numpy as np
 from rqs.errors import FileFormatError, InputError, ParameterError
 from rqs.objects.arguments import triple
 from rqs.objects.base import RQSObject, number_text, points_text
+from rqs.objects.functions import as_points
 from rqs.objects.memory import available_memory  # noqa: F401  (also imported from here)
 from rqs.progress import report
 
@@ -206,6 +207,9 @@ class Volume(RQSObject):
             How an analytic function becomes bytes (see sample): RQS's downward
             scale from its own min and max, or Sec. 2.2 as printed.
         """
+        if not (hasattr(function, "value") and hasattr(function, "world")):
+            raise InputError(f"the function to sample must be a function or a volume, "
+                             f"not {type(function).__name__}")
         depth, height, width = _shape3(shape)
         vol = cls(dtype, width, height, depth, bad=bad)
         if world is not None:
@@ -401,7 +405,7 @@ class Volume(RQSObject):
         Σ over the 8 corners of f[k+c, j+b, i+a] · (a ? u : 1−u)(b ? v : 1−v)(c ? s : 1−s).
         """
         data = self.require_data()
-        p = np.ascontiguousarray(p, dtype=np.float64).reshape(-1, 3)
+        p = as_points(p)
         dims = np.array(self.shape)
         lo = self.world[0]
         span = self.world[1] - lo
