@@ -167,3 +167,27 @@ def test_generator_procs_run_as_python_generators():
              for name, args in argv.items()}
     assert taken == {"gen": True, "acc": True, "calls": True, "prints": False, "funcs": False,
                      "glob": False}
+
+
+def test_generator_bodies_may_call_procs_that_cannot_yield():
+    """A body calling a proc is a generator when that proc (and whatever it
+    calls) cannot reach a yield or other Tcl code; tcl_scripts/core/
+    coro_gen_calls.tcl compares what such coroutines do with tclsh."""
+    import rqs.tcl.coroutine_gen as coroutine_gen
+    interp = Interp()
+    interp.eval("""
+        proc step {i} { return [incr i] }
+        proc fact {n} { if {$n < 2} { return 1 }; set m [fact [expr {$n-1}]]; return [expr {$n * $m}] }
+        proc outer {i} { return [list [step $i] [fact 3]] }
+        proc yields {i} { yield $i; return $i }
+        proc viayield {i} { return [yields $i] }
+        proc prints {i} { puts $i; return $i }
+        proc calls {} { set i 0; while 1 { set i [step $i]; yield [outer $i] } }
+        proc deep {} { while 1 { yield [viayield 1] } }
+        proc out {} { while 1 { yield [prints 1] } }
+        proc unknown_cmd {} { while 1 { yield [nosuch 1] } }
+    """)
+    taken = {name: coroutine_gen.start(interp, interp.lookup_command(name), [name],
+                                       coroutine.cmd_yield) is not None
+             for name in ("calls", "deep", "out", "unknown_cmd")}
+    assert taken == {"calls": True, "deep": False, "out": False, "unknown_cmd": False}

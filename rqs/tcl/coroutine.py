@@ -147,19 +147,25 @@ class Coroutine:
         """resume() of a coroutine that runs as a generator here (value None
         to start it); resume_command inlines the common case.  Only the
         frame is switched: interp.depth and interp.coroutine are read by
-        commands its body does not call (Proc.call, yield, info coroutine),
-        and a Ctrl-C meanwhile goes to the thread that runs it, its
-        resumer's (Coroutine._wait).  A migration switches them all."""
+        commands its body does not call (yield, info coroutine), and a
+        Ctrl-C meanwhile goes to the thread that runs it, its resumer's
+        (Coroutine._wait); interp.depth counts one level more while it
+        runs, its proc's, on top of the resumer's (as Tcl counts a
+        coroutine's levels), for the procs it calls.  A migration switches
+        them all."""
         interp = self.interp
         saved = interp.frame
         interp.frame = self.frame
+        interp.depth += 1           # its proc's level, for the procs it calls
         try:
             if kill:
                 self.gen.close()
             else:
                 r = self.gen.send(value)
         except BaseException as e:
+            interp.depth -= 1
             return self.gen_stopped(saved, e)
+        interp.depth -= 1
         if kill:
             return self.gen_stopped(saved, None)
         interp.frame = saved
@@ -356,10 +362,13 @@ def cmd_coroutine(interp, argv):
             # resume it again (it is never running here)
             saved = interp.frame
             interp.frame = coro.frame
+            interp.depth += 1
             try:
                 r = gen.send(argv[1] if n == 2 else "")
             except BaseException as e:
+                interp.depth -= 1
                 return coro.gen_stopped(saved, e)
+            interp.depth -= 1
             interp.frame = saved
             if r is MIGRATE:
                 return coro.migrate()

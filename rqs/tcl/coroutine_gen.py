@@ -8,14 +8,21 @@ in that body is a Python `yield`, and resuming it is `gen.send(value)` on
 the resumer's own stack.  Such a body ("safe") has, at any depth of while,
 for and if with literal bodies and conditions:
   - `yield ?word?` and `set name [yield ?word?]`;
-  - set, incr, append, lappend of local scalars, expr, break, continue, and
-    while/for/if without yield made of those (compiled as usual);
+  - set, incr, append, lappend of local scalars, expr, break, continue,
+    return, and while/for/if without yield made of those (compiled as
+    usual);
   - words that are literals, local scalars, or the substitution of one of
     set/incr/append/lappend/expr; conditions and expressions that call no
-    function and substitute no command.
+    function and substitute no command;
+  - calls of procs that cannot yield: a proc whose body is made of the
+    commands above (without yield) and calls of such procs
+    (_Generator.yield_free); it runs as any proc call does, on the
+    resumer's stack, with the coroutine's frame as its caller's.
 No trace can be set on its variables (nothing else can reach its frame),
 and no Tcl code runs in it but these, as long as no command of those names
-is redefined (compiler.epoch) and `yield` is still the built-in.  If that
+is redefined (compiler.epoch, and each command's function checked by name
+and cmd_epoch: a proc redefined or traced, a built-in replaced) and
+`yield` is still the built-in.  If that
 changes while the coroutine lives, the generator asks (MIGRATE) to be run
 on a stack of its own from then on, and calls its commands normally there
 (rqs.tcl.coroutine then drives it on the greenlet or thread of the general
@@ -35,7 +42,7 @@ import rqs.tcl.cmd_format as cmd_format
 import rqs.tcl.cmd_list as cmd_list
 import rqs.tcl.expr as E
 from rqs.tcl.cmd_proc import Proc, cmd_apply, proc_signal
-from rqs.tcl.errors import TclError
+from rqs.tcl.errors import TclError, TclReturn
 from rqs.tcl.errorstack import note_call
 from rqs.tcl.execute import BREAK, CONTINUE, RETURN, Sig, command_exception, log_error
 from rqs.tcl.parser import CmdSub, Context, VarRef, parse_script
@@ -55,6 +62,14 @@ _PURE["format"] = cmd_format.COMMANDS["format"]
 _FUNC_CALL = re.compile(r"[A-Za-z0-9_]\s*\(")
 _TRUE = {"1", "true", "yes", "on"}
 _MAX_NESTING = 8        # Tcl loops/ifs nested in each other (Python allows 20 blocks)
+_MAX_CALL_DEPTH = 8     # procs judged inside each other (yield_free)
+
+
+class _NoCmd:
+    func = None
+
+
+_NO_CMD = _NoCmd()      # a site's command while its name finds none
 # compiled bodies by proc: (body, epoch, generator function or None)
 _cache = weakref.WeakKeyDictionary()
 # and of lambdas, by (body, namespace): (epoch, generator function or None)
@@ -139,13 +154,22 @@ def _start_lambda(interp, argv, yield_func):
 
 
 def result(interp, r, argv):
-    """The coroutine's result when its generator returned r (Proc.call's end)."""
+    """The coroutine's result when its generator returned r (Proc.call's
+    end, then what Coroutine._body does with a signal the proc passes on:
+    `return -code return` ends the coroutine with its value)."""
     if r.__class__ is Sig:
         if r is RETURN:
             ret = interp.ret
             if ret[1] == 0 and ret[2] == 1:
                 return ret[0]
-        return proc_signal(interp, r, argv)
+        r = proc_signal(interp, r, argv)
+        if r.__class__ is Sig:
+            try:
+                interp.signal_to_exception(r)
+            except TclReturn as e:
+                if e.return_code == 0 and e.level <= 1:
+                    return e.value
+                raise
     return "" if r is None else r
 
 
@@ -189,29 +213,65 @@ class _Generator:
                     "CMD_EPOCH": compiler.cmd_epoch}
         self.builtins = dict(_PURE, **{"yield": yield_func})
         self.sites = {}
-        self.needs = set()          # the built-ins the command being checked calls
+        self.needs = set()          # (name, ns) of the commands the command being checked calls
+        self.expect = {}            # (name, ns) -> the function it had when judged
+        self.judging = set()        # the procs yield_free is judging now
 
-    def site(self, name):
-        """The code that tells whether `name` seen from the body's namespace
-        still is the built-in (a cache by cmd_epoch, and its function)."""
-        code = self.sites.get(name)
+    def site(self, key):
+        """The code that tells whether command key = (name, namespace it is
+        called from) still is the function seen when the body was judged (a
+        cache by cmd_epoch of its Command, whose function is compared on
+        each test: an execution trace replaces it)."""
+        code = self.sites.get(key)
         if code is None:
-            builtin = self.builtins[name]
-            site = [-1, None]       # cmd_epoch, its function
-            interp, ns, cmd_epoch = self.interp, self.ns, self.c.cmd_epoch
+            name, ns = key
+            expect = self.expect[key]
+            site = [-1, _NO_CMD]    # cmd_epoch, its Command
+            interp, cmd_epoch = self.interp, self.c.cmd_epoch
 
             def ok():
                 cmd = interp.lookup_command(name, ns)
                 site[0] = cmd_epoch[0]
-                site[1] = None if cmd is None else cmd.func
-                return site[1] is builtin
-            s, f, k = self.add(site), self.add(ok), self.add(builtin)
-            code = self.sites[name] = f"({s}[0] == CMD_EPOCH[0] and {s}[1] is {k} or {f}())"
+                site[1] = _NO_CMD if cmd is None else cmd
+                return site[1].func is expect
+            s, f, k = self.add(site), self.add(ok), self.add(expect)
+            code = self.sites[key] = \
+                f"({s}[0] == CMD_EPOCH[0] and {s}[1].func is {k} or {f}())"
         return code
 
     def guard(self, needs):
         """The condition on which a command must go on a stack of its own."""
-        return " or ".join(["EPOCH[0] != ep"] + [f"not {self.site(n)}" for n in sorted(needs)])
+        keys = sorted(needs, key=lambda k: (k[0], k[1].name))
+        return " or ".join(["EPOCH[0] != ep"] + [f"not {self.site(k)}" for k in keys])
+
+    def need(self, name, func):
+        """The command being checked calls `name` (from self.ns), now `func`."""
+        key = (name, self.ns)
+        self.expect[key] = func
+        self.needs.add(key)
+
+    def yield_free(self, cmd):
+        """Whether Command cmd is a proc whose body cannot reach a yield (nor
+        any Tcl code but its own): made of what safe_plain accepts, `return`
+        and calls of such procs (a recursive call counts as one); the
+        built-ins and procs it calls go into self.needs."""
+        proc = cmd.proc
+        if cmd.traces is not None or proc is None or \
+                getattr(cmd.func, "__self__", None) is not proc:
+            return False
+        if proc in self.judging:
+            return True
+        if len(self.judging) >= _MAX_CALL_DEPTH:
+            return False
+        outer = self.ns
+        self.judging.add(proc)
+        self.ns = proc.ns
+        try:
+            s = parse_script(proc.body)
+            return s.error is None and all(self.safe_plain(c.words) for c in s.commands)
+        finally:
+            self.ns = outer
+            self.judging.discard(proc)
 
     def checked(self, check, *args):
         """check(*args), and the built-ins it found called."""
@@ -277,17 +337,24 @@ class _Generator:
             not _FUNC_CALL.search(src)
 
     def safe_simple(self, words):
-        """set/incr/append/lappend of a local scalar, expr {...}, or a _PURE
-        command."""
+        """set/incr/append/lappend of a local scalar, expr {...}, a _PURE
+        command or a call of a proc that cannot yield (yield_free)."""
         name = words[0].literal
         if name is None or name in self.c.shadowed or any(w.expand for w in words):
             return False
         if name in _PURE:
-            self.needs.add(name)
+            self.need(name, self.builtins[name])
             return all(self.safe_word(w) for w in words[1:])
         if name == "expr":
             return len(words) == 2 and self.safe_expr(words[1])
-        if name not in _VAR_CMDS or len(words) < 2 or not _local(words[1].literal):
+        if name not in _VAR_CMDS:
+            # a call of a proc that cannot yield runs here, as any command
+            cmd = self.interp.lookup_command(name, self.ns)
+            if cmd is None or not self.yield_free(cmd):
+                return False
+            self.need(name, cmd.func)
+            return all(self.safe_word(w) for w in words[1:])
+        if len(words) < 2 or not _local(words[1].literal):
             return False
         if name in ("set", "incr") and len(words) > 3:
             return False
@@ -295,7 +362,8 @@ class _Generator:
 
     def safe_plain(self, words):
         """A command compiled as usual that calls no other Tcl code: a
-        simple one, or a while/for/if of safe parts without yield."""
+        simple one, `return`, or a while/for/if of safe parts without
+        yield."""
         if self.safe_simple(words):
             return True
         name = words[0].literal
@@ -303,6 +371,8 @@ class _Generator:
             return False
         if name in ("break", "continue"):
             return len(words) == 1
+        if name == "return":
+            return all(self.safe_word(w) for w in words[1:])
         if name == "while" and len(words) == 3:
             return self.safe_expr(words[1]) and self.safe_script(words[2])
         if name == "for" and len(words) == 5:
@@ -347,7 +417,9 @@ class _Generator:
             ok, needs = self.checked(lambda: n == 1 or n == 2 and self.safe_word(words[1]))
             if not ok:
                 raise _Unsafe()
-            return self.gen_yield(words, ctx, None, words, text, line, ind, loop, needs)
+            self.need("yield", self.builtins["yield"])
+            return self.gen_yield(words, ctx, None, words, text, line, ind, loop,
+                                  needs | {("yield", self.ns)})
         if name == "set" and n == 3 and len(words[2].parts) == 1 and \
                 type(words[2].parts[0]) is CmdSub and _local(words[1].literal):
             sub = words[2].parts[0]
@@ -359,6 +431,8 @@ class _Generator:
                                          self.safe_word(yw[1]))
                 if not ok:
                     raise _Unsafe()
+                self.need("yield", self.builtins["yield"])
+                needs = needs | {("yield", self.ns)}
                 yctx = Context(sub.script, ctx.line_of(sub.pos) - 1, True)
                 return self.gen_yield(yw, yctx, words[1].literal, words, text, line, ind,
                                       loop, needs, ctx)
@@ -419,7 +493,7 @@ class _Generator:
         """`yield ?word?`, or `set var [yield ?word?]` (words: the whole command)."""
         generic = self.add(self.c.generic_command(words, ctx or yctx))
         self.emit(ind, "try:")
-        self.emit(ind + 1, f"if {self.guard(needs | {'yield'})}:")
+        self.emit(ind + 1, f"if {self.guard(needs)}:")
         self.emit(ind + 2, "yield MIGRATE")
         self.emit(ind + 2, f"r = {generic}(f)")
         self.emit(ind + 1, "else:")
