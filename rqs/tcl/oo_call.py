@@ -8,14 +8,16 @@ object's namespace that knows its call context, for `self`, `next` and
 `my` (rqs.tcl.oo_context).
 """
 
-from rqs.tcl.cmd_proc import Proc, _parse_params, run_body
+from rqs.tcl.cmd_proc import Proc, _parse_params, proc_signal
 from rqs.tcl.cmdargs import wrong_args
-from rqs.tcl.errors import TclError
+from rqs.tcl.compile import Unit
+from rqs.tcl.errors import TclControl, TclError
+from rqs.tcl.execute import RETURN, Sig
 from rqs.tcl.errorstack import note_call
 from rqs.tcl.oo_chain import get_context, method_names, unknown_chain
 from rqs.tcl.oo_model import Method, MethodFrame, is_public_name
 from rqs.tcl.state import Var, new_var
-from rqs.tcl.values import make_list, to_str
+from rqs.tcl.values import make_list, quote_element, to_str
 
 
 def call_method(interp, obj, name, argv, skip, public):
@@ -69,8 +71,8 @@ def call_usage(argv, skip):
 
 def method_usage(proc, argv, skip):
     parts = [call_usage(argv, skip)]
-    for nm, d in proc.fixed:
-        parts.append(nm if d is None else f"?{nm}?")
+    for nm, d in proc.fixed:        # quoted as Proc.usage quotes them
+        parts.append(quote_element(nm if d is None else f"?{nm}?", True))
     if proc.has_args:
         parts.append("?arg ...?")
     return " ".join(parts)
@@ -94,14 +96,24 @@ _new = object.__new__
 def run_body_method(interp, ctx, index, m, argv, skip, declared=None):
     """A method with a Tcl body: its arguments bound in a MethodFrame, the
     variables its declarer declares (`declared`, looked up when None)
-    linked there, then run as a proc body (rqs.tcl.cmd_proc.run_body)."""
+    linked there, then run as a proc body -- the protocol of
+    rqs.tcl.cmd_proc.run_body, kept inline here as Proc.call keeps it (a
+    Python call and a Var constructor call less per method call)."""
     proc = m.proc
+    code = proc.code
+    if code is None or code.epoch != proc.epoch[0]:
+        ep = proc.epoch[0]
+        code = proc.code = Unit(proc.compiler.compile_script(proc.body, 0, True, tail=True), ep)
     caller = interp.frame
     names = proc.simple_names
     n = len(argv) - skip
     if names is not None and n == len(names):
         if n == 1:
-            vars_ = {names[0]: new_var(argv[skip])}
+            a = _new(Var)
+            a.value = argv[skip]
+            a.arr = a.ns = None
+            a.links = 0
+            vars_ = {names[0]: a}
         elif n == 0:
             vars_ = {}
         else:
@@ -125,32 +137,135 @@ def run_body_method(interp, ctx, index, m, argv, skip, declared=None):
     frame.oo = (ctx, index)
     if declared is None:
         declared = m.declarer.c_variables if m.on_class else m.declarer.variables
-    if not declared:
-        return run_body(interp, proc, frame, argv, _method_where)
     # the declared variables are linked as `variable` links a name, and
-    # unlinked here rather than by Frame.drop_links (which would cost a
+    # unlinked below rather than by Frame.drop_links (which would cost a
     # third of the call), unless the body linked more names itself
-    nsvars = ns.vars
-    for name in declared:
-        if name not in vars_:
+    if declared:
+        nsvars = ns.vars
+        for name in declared:
+            if name not in vars_:
+                cell = nsvars.get(name)
+                if cell is None:
+                    cell = nsvars[name] = new_var(None)
+                    cell.ns = ns
+                vars_[name] = cell
+                cell.links += 1
+    depth = interp.depth = interp.depth + 1
+    if depth > interp.max_nesting:
+        interp.depth -= 1
+        if declared:
+            _unlink(vars_, declared, nsvars)
+        raise TclError("too many nested evaluations (infinite loop?)", "TCL LIMIT STACK")
+    interp.frame = frame
+    try:
+        r = code.run(frame)
+    except TclError as e:
+        e.errorinfo += f"\n    {_method_where(frame)} line {e.line})"
+        e.logged = False
+        note_call(e, argv)              # its error stack (rqs.tcl.errorstack)
+        raise
+    except TclControl as e:
+        r = interp.control_signal(e)
+    finally:
+        interp.frame = caller
+        interp.depth -= 1
+        if frame.links:
+            frame.drop_links()
+        elif declared:
+            _unlink(vars_, declared, nsvars)
+    if r.__class__ is Sig:
+        if r is RETURN:
+            ret = interp.ret
+            if ret[1] == 0 and ret[2] == 1:
+                return ret[0]
+        return proc_signal(interp, r, argv)
+    return r
+
+
+def call_cached(interp, fast, argv):
+    """run_body_method for a cache entry of the object command (see
+    oo_chain.get_context: `obj name arg...` where the chain starts with a
+    body method), with what it reads per call worked out once: the
+    context pair, the declared names that are no parameter, the argv
+    length that binds by position alone."""
+    ctx, m, declared, _, pair, proc, links, argc = fast
+    code = proc.code
+    if len(argv) != argc or code is None or code.epoch != proc.epoch[0]:
+        return run_body_method(interp, ctx, 0, m, argv, 2, declared)
+    caller = interp.frame
+    if argc == 3:
+        a = _new(Var)
+        a.value = argv[2]
+        a.arr = a.ns = None
+        a.links = 0
+        vars_ = {proc.simple_names[0]: a}
+    elif argc == 2:
+        vars_ = {}
+    else:
+        vars_ = {nm: new_var(v) for nm, v in zip(proc.simple_names, argv[2:])}
+    ns = ctx.obj.ns
+    frame = _new(MethodFrame)
+    frame.vars = vars_
+    frame.ns = ns
+    frame.level = caller.level + 1
+    frame.up = caller
+    frame.is_proc = True
+    frame.argv = argv
+    frame.proc = proc
+    frame.lam = None
+    frame.links = False
+    frame.oo = pair
+    if links:
+        nsvars = ns.vars
+        for name in links:
             cell = nsvars.get(name)
             if cell is None:
-                cell = nsvars[name] = Var()
+                cell = nsvars[name] = new_var(None)
                 cell.ns = ns
             vars_[name] = cell
             cell.links += 1
+    depth = interp.depth = interp.depth + 1
+    if depth > interp.max_nesting:
+        interp.depth -= 1
+        if links:
+            _unlink(vars_, links, nsvars)
+        raise TclError("too many nested evaluations (infinite loop?)", "TCL LIMIT STACK")
+    interp.frame = frame
     try:
-        return run_body(interp, proc, frame, argv, _method_where)
+        r = code.run(frame)
+    except TclError as e:
+        e.errorinfo += f"\n    {_method_where(frame)} line {e.line})"
+        e.logged = False
+        note_call(e, argv)
+        raise
+    except TclControl as e:
+        r = interp.control_signal(e)
     finally:
-        if not frame.links:
-            for name in declared:
-                cell = vars_.get(name)
-                # (a parameter of that name is a local: ns None, not linked)
-                if cell is not None and cell.ns is not None:
-                    cell.links -= 1
-                    if cell.links <= 0 and cell.value is None and cell.arr is None \
-                            and not cell.traced and nsvars.get(name) is cell:
-                        del nsvars[name]        # undefined and unlinked: gone, as in Tcl
+        interp.frame = caller
+        interp.depth -= 1
+        if frame.links:
+            frame.drop_links()
+        elif links:
+            _unlink(vars_, links, nsvars)
+    if r.__class__ is Sig:
+        if r is RETURN:
+            ret = interp.ret
+            if ret[1] == 0 and ret[2] == 1:
+                return ret[0]
+        return proc_signal(interp, r, argv)
+    return r
+
+
+def _unlink(vars_, declared, nsvars):
+    """The end of a method call's links to its declared variables."""
+    for name in declared:
+        cell = vars_.get(name)
+        # (a parameter of that name is a local: ns None, not linked)
+        if cell is not None and cell.ns is not None:
+            cell.links -= 1
+            if cell.links <= 0 and cell.value is None and cell.arr is None \
+                    and not cell.traced and nsvars.get(name) is cell:
+                del nsvars[name]        # undefined and unlinked: gone, as in Tcl
 
 
 def call_leaf(interp, fast, argv):
@@ -272,7 +387,7 @@ def object_command(obj, public=True):
             if fast is not None:
                 if fast[3] is not None:
                     return call_leaf(interp, fast, argv)
-                return run_body_method(interp, fast[0], 0, fast[1], argv, 2, fast[2])
+                return call_cached(interp, fast, argv)
         return call_method(interp, obj, name, argv, 2, public)
     objcmd.oo_object = obj if public else None
     return objcmd

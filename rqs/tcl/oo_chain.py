@@ -175,9 +175,22 @@ def get_context(obj, name, public):
             m, is_filter, _ = ctx.chain[0]
             if m.kind == "method" and not is_filter:
                 declared = m.declarer.c_variables if m.on_class else m.declarer.variables
-                (obj.fast if public else obj.fast_my)[name] = \
-                    (ctx, m, declared, leaf_frame(ctx, m, declared))
+                (obj.fast if public else obj.fast_my)[name] = _fast_entry(ctx, m, declared)
     return ctx
+
+
+def _fast_entry(ctx, m, declared):
+    """The object command's cache entry for a chain that starts with body
+    method m (rqs.tcl.oo_call.call_cached, call_leaf): (context, method,
+    declared variables, leaf frame or None, the frame's context pair, the
+    proc, the declared names to link (no parameter's, each once), the argv
+    length that binds by position alone or -1)."""
+    proc = m.proc
+    names = proc.simple_names or ()
+    links = tuple(nm for nm in dict.fromkeys(declared)
+                  if nm not in names and all(nm != p for p, _ in proc.params))
+    argc = len(names) + 2 if proc.simple_names is not None else -1
+    return (ctx, m, declared, leaf_frame(ctx, m, declared), (ctx, 0), proc, links, argc)
 
 
 def special_chain(obj, flags):
