@@ -15,7 +15,7 @@ from rqs.tcl.errorstack import note_call
 from rqs.tcl.execute import BREAK, RETURN, Sig, complete_return
 from rqs.tcl.proc_leaf import leaf_frame
 from rqs.tcl.state import Frame, Var, new_var
-from rqs.tcl.values import TclList, join_list, to_int, to_list, to_str
+from rqs.tcl.values import TclList, join_list, quote_element, to_int, to_list, to_str
 
 _new = object.__new__
 
@@ -118,9 +118,10 @@ class Proc:
         self.leaf = None            # the reused frame of a leaf body (rqs.tcl.proc_leaf)
 
     def usage(self, argv0):
-        parts = [join_list([argv0])]        # quoted as a list element, as Tcl does
+        # each word quoted as a list's first element (Tcl_WrongNumArgs: {#})
+        parts = [quote_element(argv0, True)]
         for nm, d in self.fixed:
-            parts.append(nm if d is None else f"?{nm}?")
+            parts.append(quote_element(nm if d is None else f"?{nm}?", True))
         if self.has_args:
             parts.append("?arg ...?")
         return " ".join(parts)
@@ -273,20 +274,24 @@ class Proc:
         e.logged = False
         note_call(e, argv)              # its error stack (rqs.tcl.errorstack)
 
-    def bind(self, argv):
-        """Local variables for a call with argv (defaults, args, arity errors)."""
+    def bind(self, argv, skip=1, usage=None):
+        """Local variables for a call whose arguments are argv[skip:]
+        (defaults, args, arity errors: `usage()` is the message's usage,
+        by default the proc's own): the one binding every caller shares
+        (Proc.call inlines the plain case, as TclOO's method call does)."""
         vars_ = {}
-        n = len(argv) - 1
+        n = len(argv) - skip
         fixed = self.fixed
         nf = len(fixed)
         if n < self.nreq or (n > nf and not self.has_args):
-            raise wrong_args(self.usage(to_str(argv[0])))
-        i = 1
+            raise wrong_args(usage() if usage is not None else self.usage(to_str(argv[0])))
+        i = skip
+        end = n + skip
         for nm, d in fixed:
-            vars_[nm] = Var(argv[i] if i <= n else d)
+            vars_[nm] = new_var(argv[i] if i < end else d)
             i += 1
         if self.has_args:
-            vars_["args"] = Var(TclList(list(argv[nf + 1:])) if n > nf else "")
+            vars_["args"] = new_var(TclList(list(argv[nf + skip:])) if n > nf else "")
         return vars_
 
 
@@ -294,6 +299,8 @@ def proc_signal(interp, r, argv):
     """What a proc (or apply) returns when its body ends with signal r."""
     if r is RETURN:
         value, code, level, opts = interp.ret
+        if code == 0 and level == 1:
+            return value                # a plain `return V`
         if code == "tailcall":
             return interp.call_command(value)
         level -= 1
@@ -315,22 +322,29 @@ def proc_signal(interp, r, argv):
 
 def run_body(interp, proc, frame, argv, where):
     """Run proc's body in `frame`, a new call frame its caller has made and
-    bound (a TclOO method's, rqs.tcl.oo_call): the protocol Proc.call follows
-    after binding, which Proc.call keeps inline (the hottest path there is).
-    `where(frame)` names the body in an error trace, e.g. '(class "C" method
-    "m"'; the line number is added to it."""
+    bound (a TclOO method's, rqs.tcl.oo_call).  `where(frame)` names the
+    body in an error trace, e.g. '(class "C" method "m"'; the line number
+    is added to it."""
     code = proc.code
     compiler = proc.compiler
     if code is None or code.epoch != compiler.epoch[0]:
         ep = compiler.epoch[0]
         code = proc.code = Unit(compiler.compile_script(proc.body, 0, True, tail=True), ep)
+    return run_frame(interp, code.run, frame, argv, where, argv)
+
+
+def run_frame(interp, run, frame, argv, where, sig_argv):
+    """Run a body's runner `run` in its new bound call frame: the protocol
+    Proc.call follows after binding, which Proc.call keeps inline (the
+    hottest path there is).  `where(frame)` starts the error trace's line;
+    sig_argv names the body in the error of a stray break/continue."""
     depth = interp.depth = interp.depth + 1
     if depth > interp.max_nesting:
         interp.depth -= 1
         raise TclError("too many nested evaluations (infinite loop?)", "TCL LIMIT STACK")
     interp.frame = frame
     try:
-        r = code.run(frame)
+        r = run(frame)
     except TclError as e:
         e.errorinfo += f"\n    {where(frame)} line {e.line})"
         e.logged = False
@@ -344,11 +358,7 @@ def run_body(interp, proc, frame, argv, where):
         if frame.links:
             frame.drop_links()
     if r.__class__ is Sig:
-        if r is RETURN:
-            ret = interp.ret
-            if ret[1] == 0 and ret[2] == 1:
-                return ret[0]
-        return proc_signal(interp, r, argv)
+        return proc_signal(interp, r, sig_argv)
     return r
 
 
@@ -356,8 +366,8 @@ def _parse_params(spec):
     params = []
     for p in to_list(spec):
         parts = to_list(p)
-        if not parts:
-            raise TclError('argument with no name', "TCL OPERATION PROC FORMALNAME")
+        if not parts or not to_str(parts[0]):
+            raise TclError('argument with no name', "TCL OPERATION PROC FORMALARGUMENTFORMAT")
         if len(parts) > 2:
             raise TclError(f'too many fields in argument specifier "{to_str(p)}"',
                            "TCL OPERATION PROC FORMALARGUMENTFORMAT")
@@ -376,7 +386,6 @@ def cmd_proc(interp, argv):
     if len(argv) != 4:
         raise wrong_args("proc name args body")
     name = to_str(argv[1])
-    params = _parse_params(argv[2])
     head, tail = interp.split_qualified(name)
     if head is None:
         ns = interp.frame.ns
@@ -385,6 +394,12 @@ def cmd_proc(interp, argv):
         if ns is None:
             raise TclError(f"can't create procedure \"{name}\": unknown namespace",
                            "TCL LOOKUP NAMESPACE " + head)
+    try:
+        params = _parse_params(argv[2])
+    except TclError as e:             # Tcl_ProcObjCmd's note on TclCreateProc's errors
+        e.errorinfo = f'{e.message}\n    (creating proc "{tail}")'
+        e.logged = False
+        raise
     proc = Proc(interp, tail, params, to_str(argv[3]), ns)
     if interp.script_file:
         # where the body is in its file, for info frame (B16)
@@ -415,7 +430,10 @@ def cmd_apply(interp, argv):
     if len(argv) < 2:
         raise wrong_args("apply lambdaExpr ?arg ...?")
     lam = argv[1]
-    parts = to_list(lam)
+    try:
+        parts = to_list(lam)
+    except TclError:
+        parts = ()                      # not a list: SetLambdaFromAny's own message
     if len(parts) not in (2, 3):
         raise TclError(f"can't interpret \"{to_str(lam)}\" as a lambda expression",
                        "TCL VALUE LAMBDA")
@@ -439,49 +457,31 @@ def cmd_apply(interp, argv):
 
 
 def _apply_call(interp, proc, argv, lam):
-    """Call a lambda: Proc.call's frame protocol, written again because
-    Proc.call keeps it inline (proc calls are the hottest path there is)."""
-    caller = interp.frame
-    n = len(argv) - 2
-    if n < proc.nreq or (n > len(proc.fixed) and not proc.has_args):
-        usage = proc.usage("lambdaExpr").replace("lambdaExpr", "apply lambdaExpr", 1)
-        raise wrong_args(usage)
-    vars_ = {}
-    i = 2
-    for nm, d in proc.fixed:
-        vars_[nm] = Var(argv[i] if i < len(argv) else d)
-        i += 1
-    if proc.has_args:
-        rest = list(argv[2 + len(proc.fixed):])
-        vars_["args"] = Var(TclList(rest) if rest else "")
-    frame = Frame(vars_, proc.ns, caller.level + 1, caller, True, argv, proc)
+    """Call a lambda: bound as a proc (Proc.bind), run as one (run_frame)
+    with its body compiled once per body text."""
+    vars_ = proc.bind(argv, 2, lambda: proc.usage("lambdaExpr").replace(
+        "lambdaExpr", "apply lambdaExpr", 1))
+    frame = Frame(vars_, proc.ns, interp.frame.level + 1, interp.frame, True, argv, proc)
     frame.lam = lam
-    code = interp.compiler.proc_body(proc.body)
-    interp.depth += 1
-    if interp.depth > interp.max_nesting:
-        interp.depth -= 1
-        raise TclError("too many nested evaluations (infinite loop?)", "TCL LIMIT STACK")
-    interp.frame = frame
-    try:
-        r = code(frame)
-    except TclError as e:
-        t = to_str(lam)
-        if len(t) > 40:
-            t = t[:40] + "..."
-        e.errorinfo += f'\n    (lambda term "{t}" line {e.line})'
-        e.logged = False
-        note_call(e, argv)
-        raise
-    except TclControl as e:
-        r = interp.control_signal(e)
-    finally:
-        interp.frame = caller
-        interp.depth -= 1
-        if frame.links:
-            frame.drop_links()
-    if r.__class__ is Sig:
-        return proc_signal(interp, r, ["apply"])
-    return r
+    return run_frame(interp, interp.compiler.proc_body(proc.body), frame, argv,
+                     _lambda_where, ["apply"])
+
+
+def _lambda_where(frame):
+    return f'(lambda term "{_lambda_text(frame.lam)}"'
+
+
+def _lambda_text(lam):
+    """The lambda as MakeLambdaError quotes it: 60 bytes of Tcl's UTF-8 (NUL
+    is C0 80 there), whole characters, then '...'."""
+    t = to_str(lam)
+    b = t.encode("utf-8", "surrogatepass").replace(b"\0", b"\xc0\x80")
+    if len(b) <= 60:
+        return t
+    k = 60
+    while k > 0 and b[k] & 0xC0 == 0x80:      # a character cut in two is left out
+        k -= 1
+    return b[:k].replace(b"\xc0\x80", b"\0").decode("utf-8", "surrogatepass") + "..."
 
 
 def cmd_rename(interp, argv):

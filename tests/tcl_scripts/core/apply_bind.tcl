@@ -1,0 +1,17 @@
+# Binding of proc and lambda arguments (defaults, args, arity errors) and the
+# lambda frame protocol: errors traced as lambda terms, upvar, nesting
+puts [apply {{a {b 2} args} {list $a $b $args}} 1]
+puts [apply {{a {b 2} args} {list $a $b $args}} 1 3 4 5]
+catch {apply {{a b} {}} 1} m; puts $m
+catch {apply {{a {b 1} args} {}}} m; puts $m
+catch {apply {{x} {error boom}} 1} m; puts $::errorInfo
+puts [apply {{x} {return -code ok [expr {$x*2}]}} 4]
+namespace eval foo {}
+puts [apply {{} {namespace current}} ]
+puts [apply {{} {namespace current} foo} ]
+proc p {{a 1} {b 2}} {list $a $b}
+puts [p] ; puts [p 5]; catch {p 1 2 3} m; puts $m
+proc q {args} {set args}
+puts [q]; puts [q 1 2]
+puts [list [apply {{x} { set y 1; upvar 1 z z; set z $x }} 9] $z]
+catch {apply {{} {apply {{} {error deep}}}}} m; puts $::errorInfo
