@@ -276,7 +276,7 @@ class Proc:
 
     def bind(self, argv, skip=1, usage=None):
         """Local variables for a call whose arguments are argv[skip:]
-        (defaults, args, arity errors: `usage()` is the message's usage,
+        (defaults, args, arity errors: `usage(proc)` is the message's usage,
         by default the proc's own): the one binding every caller shares
         (Proc.call inlines the plain case, as TclOO's method call does)."""
         vars_ = {}
@@ -284,7 +284,7 @@ class Proc:
         fixed = self.fixed
         nf = len(fixed)
         if n < self.nreq or (n > nf and not self.has_args):
-            raise wrong_args(usage() if usage is not None else self.usage(to_str(argv[0])))
+            raise wrong_args(usage(self) if usage is not None else self.usage(to_str(argv[0])))
         i = skip
         end = n + skip
         for nm, d in fixed:
@@ -459,12 +459,15 @@ def cmd_apply(interp, argv):
 def _apply_call(interp, proc, argv, lam):
     """Call a lambda: bound as a proc (Proc.bind), run as one (run_frame)
     with its body compiled once per body text."""
-    vars_ = proc.bind(argv, 2, lambda: proc.usage("lambdaExpr").replace(
-        "lambdaExpr", "apply lambdaExpr", 1))
+    vars_ = proc.bind(argv, 2, _lambda_usage)
     frame = Frame(vars_, proc.ns, interp.frame.level + 1, interp.frame, True, argv, proc)
     frame.lam = lam
     return run_frame(interp, interp.compiler.proc_body(proc.body), frame, argv,
                      _lambda_where, ["apply"])
+
+
+def _lambda_usage(proc):
+    return proc.usage("lambdaExpr").replace("lambdaExpr", "apply lambdaExpr", 1)
 
 
 def _lambda_where(frame):
