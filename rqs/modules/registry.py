@@ -2,8 +2,7 @@
 
 Handles count from 0 per prefix and are never reused in a session
 (design note 4).  Each handle is also a Tcl command, the object's widget
-command (rqs.modules.widgets), in the global namespace as Tcl_CreateObjCommand
-makes it; objDelete removes both, and so does deleting the command.
+command (rqs.modules.widgets); objDelete removes both.
 """
 
 from rqs.modules.widgets import widget_command
@@ -26,14 +25,7 @@ class Registry:
         self.objects[handle] = obj
         obj.handle = handle
         self.interp.register(handle, widget_command(obj))
-        # `rename vol0 {}` (or deleting its namespace) deletes the object with its
-        # command, as objDelete does and as a TclOO object goes
-        self.interp.lookup_command("::" + handle).ondelete = lambda: self._forget(handle, obj)
         return handle
-
-    def _forget(self, handle, obj):
-        if self.objects.get(handle) is obj:
-            del self.objects[handle]
 
     def get(self, handle):
         obj = self.objects.get(handle)
@@ -50,8 +42,8 @@ class Registry:
     def delete(self, handle):
         obj = self.get(handle)
         del self.objects[handle]
-        if self.interp.has_command("::" + handle):
-            self.interp.unregister("::" + handle)
+        if self.interp.has_command(handle):
+            self.interp.unregister(handle)
         return obj
 
     def handles(self):

@@ -38,6 +38,7 @@ class Limits:
         self.count = 0
         self.ticks = 0
         self.exceeded = False
+        self.depth = 0              # evals of this interpreter under way
 
     def active(self):
         return self.cmd_value is not None or self.time_limit is not None
@@ -45,7 +46,13 @@ class Limits:
     def run(self, func):
         old_profile = sys.getprofile()
         old_trace = sys.gettrace()
-        self.check()
+        if not self.depth:
+            # an exceeded limit holds to the end of the eval that exceeded it
+            self.exceeded = False
+        # Tcl checks before each command the limits whose granularity its ticker
+        # meets: a count limit (granularity 1) at once, a time limit (10) further
+        # on, so an expired time limit lets a one-command eval through
+        self.check(time_limit=False)
         hook = self._hook
 
         def rearm(frame, event, arg):
@@ -57,9 +64,11 @@ class Limits:
         old_thread_profile = threading.getprofile()
         threading.setprofile(hook)
         sys.setprofile(hook)
+        self.depth += 1
         try:
             return func()
         finally:
+            self.depth -= 1
             sys.setprofile(old_profile)
             sys.settrace(old_trace)
             threading.setprofile(old_thread_profile)
@@ -85,14 +94,14 @@ class Limits:
             self.exceeded = False
             sys.setprofile(self._hook)
 
-    def check(self):
+    def check(self, time_limit=True):
         """Raise Tcl's limit error when a limit is exceeded (after its
         handlers had their chance to raise it)."""
         if self.cmd_value is not None and self.count > self.cmd_value:
             self._call_handlers(self.cmd_handlers)
             if self.cmd_value is not None and self.count > self.cmd_value:
                 raise TclError("command count limit exceeded", "TCL LIMIT COMMANDS")
-        if self.time_limit is not None and time.time() >= self.time_limit:
+        if time_limit and self.time_limit is not None and time.time() >= self.time_limit:
             self._call_handlers(self.time_handlers)
             if self.time_limit is not None and time.time() >= self.time_limit:
                 raise TclError("time limit exceeded", "TCL LIMIT TIME")
