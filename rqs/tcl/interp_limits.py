@@ -50,9 +50,9 @@ class Limits:
             # an exceeded limit holds to the end of the eval that exceeded it
             self.exceeded = False
         # Tcl checks before each command the limits whose granularity its ticker
-        # meets: a count limit (granularity 1) at once, a time limit (10) further
-        # on, so an expired time limit lets a one-command eval through
-        self.check(time_limit=False)
+        # meets: one of granularity 1 at once, others further on (so an expired
+        # time limit of the default granularity, 10, lets a one-command eval through)
+        self.check(self.cmd_granularity == 1, self.time_granularity == 1)
         hook = self._hook
 
         def rearm(frame, event, arg):
@@ -94,10 +94,10 @@ class Limits:
             self.exceeded = False
             sys.setprofile(self._hook)
 
-    def check(self, time_limit=True):
+    def check(self, commands=True, time_limit=True):
         """Raise Tcl's limit error when a limit is exceeded (after its
         handlers had their chance to raise it)."""
-        if self.cmd_value is not None and self.count > self.cmd_value:
+        if commands and self.cmd_value is not None and self.count > self.cmd_value:
             self._call_handlers(self.cmd_handlers)
             if self.cmd_value is not None and self.count > self.cmd_value:
                 raise TclError("command count limit exceeded", "TCL LIMIT COMMANDS")
