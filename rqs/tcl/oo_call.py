@@ -263,8 +263,10 @@ def _unlink(vars_, declared, nsvars):
         # (a parameter of that name is a local: ns None, not linked)
         if cell is not None and cell.ns is not None:
             cell.links -= 1
-            if cell.links <= 0 and cell.value is None and cell.arr is None \
-                    and not cell.traced and nsvars.get(name) is cell:
+            # (a traced cell stays: its value is not read, which would run
+            # its read traces)
+            if cell.links <= 0 and not cell.traced and cell.value is None \
+                    and cell.arr is None and nsvars.get(name) is cell:
                 del nsvars[name]        # undefined and unlinked: gone, as in Tcl
 
 

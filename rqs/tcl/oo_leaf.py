@@ -1,7 +1,8 @@
 """Leaf methods: a method body that runs no command at all.
 
-A body such as `incr n $k` or `set total` (every command an inline-compiled
-incr, set or final return of the method's parameters, its declared
+A body such as `incr n $k`, `set total` or `if {$k >= 0} {incr n $k}`
+(every command an inline-compiled incr, set, if of conditions that call
+nothing, or final return, of the method's parameters, its declared
 variables and literals) calls nothing: while it runs no Tcl code runs, so
 nothing can see its frame (info level, uplevel, upvar, self) or keep a
 reference to it or its variables.  The object command then reuses one
@@ -11,16 +12,23 @@ variable on every call; the declared variables the body uses are checked
 to be the namespace's untraced cells on each call.
 
 Whether a body is a leaf holds for the compiled code of one epoch: once
-incr, set or return is redefined or traced the compiler's epoch changes
+incr, set, if or return is redefined or traced the compiler's epoch changes
 and the leaf frame is no longer used.
 """
+
+import re
 
 from rqs.tcl.oo_model import MethodFrame
 from rqs.tcl.parser import VarRef, parse_script
 from rqs.tcl.state import new_var
 from rqs.tcl.values import parse_int
 
-_INLINED = ("incr", "set", "return")
+_INLINED = ("incr", "set", "return", "if")
+# what a condition may hold and still run no command: no [command], no
+# function call or array element (a name or "$x" before "("), no backslash
+# or ${...} (whose name this check would not see); every $name is checked
+_NOT_LEAF = re.compile(r"[\[\\]|\$\{|[\w:]\s*\(")
+_VAR = re.compile(r"\$((?:[A-Za-z0-9_]|::)+)")
 
 
 class LeafFrame(MethodFrame):
@@ -46,37 +54,101 @@ def _plain(word, names):
 def _uses(body, names):
     """The variables of `names` that a leaf body uses, or None when the body
     is not a leaf."""
-    script = parse_script(body)
-    if script.error is not None or not script.commands:
-        return None
     used = set()
+    return used if _leaf_script(body, names, used, True) else None
+
+
+def _leaf_script(src, names, used, top):
+    """Whether script src runs no command (recording the variables it uses
+    in `used`): each command an inline incr or set of `names`, an `if` of
+    leaf conditions and bodies, and (top: the method's own body) a final
+    `return value`."""
+    script = parse_script(src)
+    if script.error is not None or not script.commands:
+        return False
     last = len(script.commands) - 1
     for k, cmd in enumerate(script.commands):
         words = cmd.words
         if any(w.expand for w in words):
-            return None
+            return False
         head = words[0].literal
         if head == "return":
             # only a final `return value` compiles inline (as the body's result)
-            if k != last or len(words) != 2 or not _plain(words[1], names) or \
+            if not top or k != last or len(words) != 2 or not _plain(words[1], names) or \
                     (words[1].literal or "").startswith("-"):
-                return None
+                return False
         elif head in ("incr", "set"):
             if len(words) not in (2, 3) or words[1].literal not in names:
-                return None
+                return False
             used.add(words[1].literal)
             if len(words) == 3:
                 w = words[2]
                 if not _plain(w, names):
-                    return None
+                    return False
                 if head == "incr" and w.literal is not None and parse_int(w.literal) is None:
-                    return None         # (not compiled inline)
+                    return False        # (not compiled inline)
+        elif head == "if":
+            clauses = _if_clauses(words)
+            if clauses is None:
+                return False
+            for cond, body in clauses:
+                if body.literal is None or not body.braced or \
+                        not _leaf_script(body.literal, names, used, False):
+                    return False
+                if cond is not None and not _leaf_expr(cond, names, used):
+                    return False
+            continue
         else:
-            return None
+            return False
         for w in words[1:]:
             if w.literal is None:
                 used.add(w.parts[0].name)
-    return used
+    return True
+
+
+def _leaf_expr(word, names, used):
+    """Whether a condition word is a braced expression that calls nothing:
+    no [command], function call or array element, every $name one of
+    `names` (recorded in `used`)."""
+    src = word.literal
+    if src is None or not word.braced or _NOT_LEAF.search(src):
+        return False
+    refs = _VAR.findall(src)
+    if src.count("$") != len(refs) or any(r not in names for r in refs):
+        return False
+    used.update(refs)
+    return True
+
+
+def _if_clauses(words):
+    """[(condition word or None for else, body word)] of an if command
+    (optional then, elseif, else as Tcl reads them), or None."""
+    n = len(words)
+    i = 1
+    clauses = []
+    while True:
+        if i >= n:
+            return None
+        c = words[i]
+        i += 1
+        if i < n and words[i].literal == "then":
+            i += 1
+        if i >= n:
+            return None
+        clauses.append((c, words[i]))
+        i += 1
+        if i >= n:
+            return clauses
+        kw = words[i].literal
+        if kw == "elseif":
+            i += 1
+            continue
+        if kw == "else":
+            i += 1
+        if i != n - 1:
+            return None
+        clauses.append((None, words[i]))
+        return clauses
 
 
 def leaf_frame(ctx, m, declared):
