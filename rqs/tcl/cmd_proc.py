@@ -430,6 +430,29 @@ def cmd_apply(interp, argv):
     if len(argv) < 2:
         raise wrong_args("apply lambdaExpr ?arg ...?")
     lam = argv[1]
+    # a lambda's Proc is kept by its text (as Tcl keeps it in the value's
+    # internal representation): parsed once, its namespace looked up anew
+    key = to_str(lam)
+    hit = interp.lambdas.get(key)
+    if hit is None:
+        hit = _parse_lambda(lam)
+    proc, nsname = hit[0], hit[1]
+    ns = interp.global_ns
+    if nsname is not None:
+        ns = interp.find_namespace(nsname, interp.global_ns)
+        if ns is None:
+            raise TclError(f'namespace "{nsname}" not found',
+                           join_list(["TCL", "LOOKUP", "NAMESPACE", nsname]))
+    if proc is None or proc.ns is not ns:
+        proc = Proc(interp, "lambda", hit[2], hit[3], ns)
+        if len(interp.lambdas) > 1000:
+            interp.lambdas.clear()
+        interp.lambdas[key] = (proc, nsname, hit[2], hit[3])
+    return _apply_call(interp, proc, argv, lam)
+
+
+def _parse_lambda(lam):
+    """(None, namespace name or None, params, body) of a lambda term."""
     try:
         parts = to_list(lam)
     except TclError:
@@ -443,17 +466,12 @@ def cmd_apply(interp, argv):
         e.errorinfo = f'{e.message}\n    (parsing lambda expression "{to_str(lam)}")'
         e.logged = False
         raise
-    ns = interp.global_ns
+    nsname = None
     if len(parts) == 3:
         nsname = to_str(parts[2])
         if not nsname.startswith("::"):
             nsname = "::" + nsname
-        ns = interp.find_namespace(nsname, interp.global_ns)
-        if ns is None:
-            raise TclError(f'namespace "{nsname}" not found',
-                           join_list(["TCL", "LOOKUP", "NAMESPACE", nsname]))
-    proc = Proc(interp, "lambda", params, to_str(parts[1]), ns)
-    return _apply_call(interp, proc, argv, lam)
+    return None, nsname, params, to_str(parts[1])
 
 
 def _apply_call(interp, proc, argv, lam):

@@ -53,6 +53,7 @@ class Interp(VarAccess):
         self.script_file = ""
         self.rand_seed = None
         self.sig_cmd = None             # (text, line) of the last break/continue
+        self.lambdas = {}               # apply's parsed lambdas by text (cmd_proc)
         self.compiler = Compiler(self, builtins.INLINE)
         self._installing = True
         builtins.install(self)
@@ -268,12 +269,13 @@ class Interp(VarAccess):
 
     # -- public API (docs/internals.md) --
     def register(self, name, func):
-        """Register a Python command taking argv as list[str]."""
-        self.add_command(name, func, strargs=True)
+        """Register a Python command taking argv as list[str]; an unqualified name
+        is global, whatever namespace is current, as Tcl_CreateObjCommand."""
+        self.add_command(_global_name(name), func, strargs=True)
 
     def register_value_command(self, name, func):
-        """Register a command taking argv as a list of values."""
-        self.add_command(name, func)
+        """Register a command taking argv as a list of values (global as register)."""
+        self.add_command(_global_name(name), func)
 
     def unregister(self, name):
         """Remove command `name` if it exists."""
@@ -547,3 +549,8 @@ def result_value(r):
     if isinstance(r, numbers.Real):
         return float(r)
     return str(r)
+
+
+def _global_name(name):
+    """`name` qualified from the global namespace unless it names a namespace itself."""
+    return name if "::" in name else "::" + name

@@ -15,3 +15,19 @@ proc q {args} {set args}
 puts [q]; puts [q 1 2]
 puts [list [apply {{x} { set y 1; upvar 1 z z; set z $x }} 9] $z]
 catch {apply {{} {apply {{} {error deep}}}}} m; puts $::errorInfo
+# the same lambda text again: its namespace looked up at each call
+namespace eval n1 { proc who {} { return n1 } }
+set L {{} {who} n1}
+puts [apply $L]
+namespace delete n1
+puts [list [catch {apply $L} m] $m]
+namespace eval n1 { proc who {} { return again } }
+puts [apply $L]
+interp create c
+c eval {namespace eval n1 {proc who {} {return child}}}
+puts [c eval [list apply $L]]
+interp delete c
+foreach k {1 2} { puts [list [catch {apply {{a::b} {}}} m] $m] }
+foreach k {1 2} { puts [list [catch {apply {{a} {} {} x}} m] $m] }
+proc rec {n} { apply {{n} { if {$n > 0} { rec [expr {$n - 1}] } else { info level } }} $n }
+puts [rec 3]
