@@ -1,6 +1,8 @@
 """Volumes: node-centred sampling, Sec. 2.2 quantization, trilinear values, units, limits."""
 
 import math
+import subprocess
+import sys
 
 import numpy as np
 import pytest
@@ -175,3 +177,30 @@ def test_single_node_axis():
     vol = Volume.from_array(np.arange(6, dtype=np.float32).reshape(1, 2, 3))
     assert vol.spacing == (1.0, 1.0, 0.0)
     np.testing.assert_allclose(vol.value([[1.5, 0.5, 0.0], [0, 0, 0.1]]), [3.0, vol.bad])
+
+
+def test_a_file_too_large_for_a_float_volume_is_refused_before_converting(tmp_path):
+    """A clinician's 400³ uint8 scan fits as bytes but not as float32 under the
+    process's memory limit: refused with the sizes, as the grid form (QA B40: it was
+    numpy's MemoryError, 'not enough memory', after the read)."""
+    raw = tmp_path / "scan.raw"
+    with open(raw, "wb") as f:
+        f.truncate(400 ** 3)                                # sparse: nothing written
+    script = f"""
+import resource, numpy as np, rqs
+from rqs.objects.formats import read_raw
+used = int(open("/proc/self/statm").read().split()[0]) * resource.getpagesize()
+resource.setrlimit(resource.RLIMIT_AS, (used + 200 * 2**20, resource.RLIM_INFINITY))
+data = read_raw({str(raw)!r}, (400, 400, 400), dtype="uint8", mmap=False)
+try:
+    rqs.Volume.from_volume_data(data, "float")
+except rqs.InputError as err:
+    print("refused:", err)
+print(rqs.Volume.from_volume_data(data, "byte").shape)
+"""
+    out = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True,
+                         timeout=120)
+    assert out.returncode == 0, out.stderr
+    need = 400 ** 3 * 4 / 2 ** 20                           # float32 samples, MiB
+    assert f"refused: a float volume of 400x400x400 needs about {need:.1f} MiB" in out.stdout
+    assert out.stdout.rstrip().endswith("(400, 400, 400)")

@@ -177,6 +177,8 @@ class Volume(RQSObject):
         if axes == "xyz":
             data = data.transpose(2, 1, 0)
         depth, height, width = data.shape
+        if data.dtype != DTYPES[dtype]:     # a converted copy: check the room first, as the grid form
+            check_dimensions(dtype, width, height, depth)
         vol = cls(dtype, width, height, depth, world=world, bad=bad,
                   data=data if data.dtype == DTYPES[dtype] else _exact_float32(data))
         vol.scale = None if scale is None else (float(scale[0]), float(scale[1]))
