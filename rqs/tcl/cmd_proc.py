@@ -280,15 +280,18 @@ class Proc:
         by default the proc's own): the one binding every caller shares
         (Proc.call inlines the plain case, as TclOO's method call does)."""
         vars_ = {}
-        n = len(argv) - skip
+        end = len(argv)
+        n = end - skip
         fixed = self.fixed
         nf = len(fixed)
         if n < self.nreq or (n > nf and not self.has_args):
             raise wrong_args(usage(self) if usage is not None else self.usage(to_str(argv[0])))
         i = skip
-        end = n + skip
         for nm, d in fixed:
-            vars_[nm] = new_var(argv[i] if i < end else d)
+            c = vars_[nm] = _new(Var)       # (new_var, inline)
+            c.value = argv[i] if i < end else d
+            c.arr = c.ns = None
+            c.links = 0
             i += 1
         if self.has_args:
             vars_["args"] = new_var(TclList(list(argv[nf + skip:])) if n > nf else "")

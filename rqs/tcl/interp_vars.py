@@ -270,25 +270,34 @@ class VarAccess:
 
     def level_frame(self, spec):
         """The frame a level spec (N or #N) names, for uplevel/upvar."""
-        s = to_str(spec)
+        s = spec if spec.__class__ is str else to_str(spec)
         cur = self.frame
-        try:
-            if s.startswith("#"):
-                target = int(s[1:])
-                if target < 0 or not s[1:].isdigit():
-                    raise ValueError
-            else:
-                if not s.lstrip("-").isdigit():
-                    raise ValueError
-                n = int(s)
-                if n < 0:
-                    raise ValueError
-                target = cur.level - n
-        except ValueError:
-            raise TclError(f'bad level "{s}"', join_list(["TCL", "LOOKUP", "LEVEL", s]))
-        if target < 0 or target > cur.level:
-            raise TclError(f'bad level "{s}"', join_list(["TCL", "LOOKUP", "LEVEL", s]))
+        if s == "1" and cur.level:
+            target = cur.level - 1          # the commonest: the caller's level
+        else:
+            target = _level_target(s, cur.level)
         f = cur
         while f.level > target:
             f = f.up
         return f
+
+
+def _level_target(s, level):
+    """The absolute level that spec s names from `level`; tclsh's error."""
+    try:
+        if s.startswith("#"):
+            target = int(s[1:])
+            if target < 0 or not s[1:].isdigit():
+                raise ValueError
+        else:
+            if not s.lstrip("-").isdigit():
+                raise ValueError
+            n = int(s)
+            if n < 0:
+                raise ValueError
+            target = level - n
+    except ValueError:
+        raise TclError(f'bad level "{s}"', join_list(["TCL", "LOOKUP", "LEVEL", s]))
+    if target < 0 or target > level:
+        raise TclError(f'bad level "{s}"', join_list(["TCL", "LOOKUP", "LEVEL", s]))
+    return target
