@@ -202,3 +202,32 @@ def test_an_empty_mesh_is_an_empty_polydata(tmp_path, writer, reader, name):
     writer(tmp_path / name, np.zeros((0, 3)), [], None, {'error': np.zeros(0)})
     poly = _read(getattr(vtk, reader)(), tmp_path / name)
     assert poly.GetNumberOfPoints() == 0 and poly.GetNumberOfPolys() == 0
+
+
+def test_a_surface_goes_to_trimesh_and_pyvista_whole(tmp_path):
+    """to_trimesh(surface) / to_pyvista(surface), as a notebook user writes them (QA B41:
+    both wanted vertices and faces, a TypeError): the same mesh and arrays VTK reads from
+    the .vtp that write_mesh writes, and the same area and volume by trimesh."""
+    pv = pytest.importorskip("pyvista")
+    trimesh = pytest.importorskip("trimesh")
+    import rqs
+    from rqs.objects.formats import to_pyvista, to_trimesh
+
+    sphere = rqs.sphere(radius=0.8)
+    surface = rqs.march(rqs.Volume.from_function(sphere, (20, 20, 20), "float"), -1.0, 0.0)
+    rqs.pdp_image(sphere, surface)
+    rqs.write_mesh(surface, tmp_path / "s.vtp")
+    written, ours = pv.read(tmp_path / "s.vtp"), to_pyvista(surface)
+    assert np.array_equal(ours.points, written.points)
+    assert np.array_equal(ours.faces, written.faces)
+    assert set(ours.point_data.keys()) == set(written.point_data.keys())
+    for name in written.point_data.keys():
+        assert np.allclose(ours.point_data[name], written.point_data[name])
+    tm = to_trimesh(surface)
+    rqs.write_mesh(surface, tmp_path / "s.stl")
+    peer = trimesh.load(tmp_path / "s.stl")
+    assert tm.is_watertight and np.isclose(tm.area, peer.area) and np.isclose(tm.volume, peer.volume)
+    loops = rqs.rawcon(rqs.Volume.from_function(sphere, (20, 20, 20), "float"), -1.0, 0.0)
+    assert to_pyvista(loops).n_lines == len(loops.loops)
+    with pytest.raises(rqs.InputError, match="takes a mesh surface"):
+        to_trimesh(surface.vertices)

@@ -5,6 +5,10 @@
     to_pyvista(vertices, faces, normals=None, point_data=None, lines=None) -> pyvista.PolyData
     from_pyvista(polydata)                                      -> MeshData
 
+`to_trimesh(surface)` and `to_pyvista(surface)` take a MeshSurface (rqs.march's
+result) whole: its normals and per-vertex data (error, band) as a .vtp would
+carry them, and for PyVista its contour loops as closed lines.
+
 trimesh holds triangles only: polygons are fanned from their first vertex. Point
 data travel as trimesh's vertex_attributes and PyVista's point_data; normals as
 trimesh's vertex_normals and PyVista's active point normals ("Normals").
@@ -12,12 +16,36 @@ trimesh's vertex_normals and PyVista's active point normals ("Normals").
 
 import numpy as np
 
+from rqs.errors import InputError
 from rqs.objects.formats.extras import require
 from rqs.objects.formats.meshdata import flat_cells, mesh_data
 
 
-def to_trimesh(vertices, faces, normals=None, point_data=None):
+def _surface_arrays(surface):
+    """A MeshSurface's (vertices, faces, normals, point data, closed loops), as the
+    VTK writers take them (rqs.objects.meshio; duck-typed: formats imports no surface)."""
+    n = len(surface.vertices)
+    data = {k: np.asarray(v) for k, v in surface.vertex_data.items() if np.shape(v)[:1] == (n,)}
+    if surface.vertex_band is not None:
+        data['band'] = surface.vertex_band
+    loops = [np.append(loop, loop[0]) for loop in surface.loops]
+    return surface.vertices, surface.faces, surface.normals, data, loops
+
+
+def _whole(vertices, faces, what):
+    if faces is not None:
+        return None
+    if not hasattr(vertices, 'faces') or not hasattr(vertices, 'vertex_data'):
+        raise InputError(f'{what} takes a mesh surface, or vertices and faces, '
+                         f'not {type(vertices).__name__} alone')
+    return _surface_arrays(vertices)
+
+
+def to_trimesh(vertices, faces=None, normals=None, point_data=None):
     trimesh = require('trimesh', 'to_trimesh')
+    whole = _whole(vertices, faces, 'to_trimesh')
+    if whole is not None:
+        vertices, faces, normals, point_data, _ = whole
     mesh = mesh_data(vertices, faces, normals, point_data)
     return trimesh.Trimesh(vertices=mesh.vertices.copy(), faces=mesh.triangles(),
                            vertex_normals=mesh.normals, process=False,
@@ -31,8 +59,11 @@ def from_trimesh(mesh):
                      {k: np.asarray(v) for k, v in mesh.vertex_attributes.items()})
 
 
-def to_pyvista(vertices, faces, normals=None, point_data=None, lines=None):
+def to_pyvista(vertices, faces=None, normals=None, point_data=None, lines=None):
     pyvista = require('pyvista', 'to_pyvista')
+    whole = _whole(vertices, faces, 'to_pyvista')
+    if whole is not None:
+        vertices, faces, normals, point_data, lines = whole
     mesh = mesh_data(vertices, faces, normals, point_data, lines)
     faces = flat_cells(mesh.connectivity, mesh.offsets) if len(mesh.offsets) else None
     lines = (flat_cells(mesh.line_connectivity, mesh.line_offsets) if len(mesh.line_offsets)
