@@ -47,7 +47,7 @@ FAMILIES = (cmd_var, cmd_control, cmd_proc, cmd_eval, cmd_info, cmd_namespace,
 
 # commands the compiler may compile inline (rqs.tcl.compile)
 INLINE = {name[len("compile_"):]: func
-          for module in (compile_vars, compile_control, compile_ensemble)
+          for module in (compile_vars, compile_control, compile_ensemble, cmd_regexp)
           for name, func in vars(module).items() if name.startswith("compile_")}
 
 

@@ -7,7 +7,7 @@ from rqs.tcl.errorstack import run_uplevel
 from rqs.tcl.execute import BREAK, CONTINUE, Sig
 from rqs.tcl.levels import get_frame
 from rqs.tcl.parser import ParseError, VarRef, _Parser
-from rqs.tcl.values import backslash_seq, concat, to_str
+from rqs.tcl.values import TclList, backslash_seq, concat, to_str
 
 
 def cmd_uplevel(interp, argv):
@@ -18,14 +18,21 @@ def cmd_uplevel(interp, argv):
     if not args:
         raise wrong_args("uplevel ?level? command ?arg ...?")
     script = to_str(args[0]) if len(args) == 1 else concat(args)
-    return run_uplevel(interp, script, target)     # eval_in, noting UP in an error stack
+    # eval_in, noting UP in an error stack
+    return run_uplevel(interp, script, target, _pure_list(args))
 
 
 def cmd_eval(interp, argv):
     if len(argv) < 2:
         raise wrong_args("eval arg ?arg ...?")
     script = to_str(argv[1]) if len(argv) == 2 else concat(argv[1:])
-    return interp.eval_in(script, interp.frame, '"eval" body')
+    return interp.eval_in(script, interp.frame, '"eval" body', _pure_list(argv[1:]))
+
+
+def _pure_list(args):
+    """A lone list value is one command that Tcl evaluates directly, not
+    compiled (TclEvalObjEx's canonical-list path): `uplevel 1 $args`."""
+    return len(args) == 1 and args[0].__class__ is TclList
 
 
 def subst(interp, s, backslashes=True, commands=True, variables=True):

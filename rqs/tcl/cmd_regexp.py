@@ -1,7 +1,9 @@
-"""The `regexp` and `regsub` commands over rqs.tcl.regex."""
+"""The `regexp` and `regsub` commands over rqs.tcl.regex, and the compiled
+form of `regexp` (which alone takes a prefix of -nocase)."""
 
-from rqs.tcl.cmdargs import get_switch, wrong_args
+from rqs.tcl.cmdargs import get_index, wrong_args
 from rqs.tcl.errors import TclError
+from rqs.tcl.parser import Word
 from rqs.tcl.regex import compile_regex
 from rqs.tcl.values import make_list, to_index, to_str
 
@@ -20,7 +22,8 @@ def _options(argv, names, usage, minimum):
         word = to_str(argv[i])
         if not word.startswith("-"):
             break
-        word = get_switch(word, names)
+        # Tcl_GetIndexFromObj(..., TCL_EXACT): no abbreviations at run time
+        word = get_index(word, names, exact=True)
         i += 1
         if word == "--":
             break
@@ -203,6 +206,33 @@ def cmd_regsub(interp, argv):
         interp.set_value(to_str(argv[i + 3]), result)
         return count
     return result
+
+
+def compile_regexp(compiler, words, ctx, generic):
+    """TclCompileRegexpCmd's shape, `regexp ?-nocase? ?--? RE STRING` with
+    literal switches, takes any prefix of -nocase of two characters or more
+    (the run-time command takes none): spell it out for the run-time call.
+    Any other shape is left to the plain call."""
+    if len(words) < 3:
+        return None
+    i, seen_last, nocase = 1, False, False
+    while i < len(words) - 2:
+        word = words[i].literal
+        if word == "--":
+            seen_last = True
+            i += 1
+            break
+        if word is None or len(word) < 2 or not "-nocase".startswith(word):
+            return None
+        nocase = True
+        i += 1
+    pattern = words[i].literal if i < len(words) else None
+    if len(words) - i != 2 or not nocase or (pattern is not None and
+                                             pattern.startswith("-") and not seen_last):
+        return None
+    spelled = [w if w.literal is None or w.literal == "--" or k == 0 or k >= i
+               else Word(["-nocase"], pos=w.pos) for k, w in enumerate(words)]
+    return compiler.generic_command(spelled, ctx)
 
 
 COMMANDS = {"regexp": cmd_regexp, "regsub": cmd_regsub}

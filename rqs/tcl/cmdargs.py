@@ -61,8 +61,8 @@ def get_index(word, names, what="option", exact=False, code=None):
 
 
 def get_switch(word, names):
-    """The rule of the commands Tcl compiles (regexp, regsub, string
-    compare/equal/match/map): a switch abbreviated to two characters or
+    """The rule of string compare/equal/match/map (strncmp over the word's
+    length, tclCmdMZ.c): a switch abbreviated to two characters or
     more that names one of `names`; anything else, ambiguous too, is a
     'bad option' error."""
     hits = prefix_matches(word, names) if len(word) > 1 else []

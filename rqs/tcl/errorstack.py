@@ -34,14 +34,15 @@ def _uplevels(interp):
     return interp.assoc.setdefault("errorstack.uplevels", [])
 
 
-def run_uplevel(interp, script, target):
-    """uplevel's evaluation of `script` in frame `target`: an error leaving
-    it notes `UP n` (n the levels it went up)."""
+def run_uplevel(interp, script, target, direct=False):
+    """uplevel's evaluation of `script` in frame `target` (direct: command
+    by command, not compiled): an error leaving it notes `UP n` (n the
+    levels it went up)."""
     caller = interp.frame
     ups = _uplevels(interp)
     ups.append((target, caller.level - target.level))
     try:
-        return interp.eval_in(script, target, '"uplevel" body')
+        return interp.eval_in(script, target, '"uplevel" body', direct)
     except TclError as e:
         if not getattr(e, "estack_fixed", False):
             _stack(e).extend(("UP", str(caller.level - target.level)))
