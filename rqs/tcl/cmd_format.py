@@ -246,7 +246,8 @@ def _parse_format(fmt):
             if i < n and fmt[i] == "l":
                 spec.size = "ll"
                 i += 1
-        if i >= n:
+        if i >= n or fmt[i] == "\0":
+            # Tcl's loop reads the format as a C string: a NUL ends it here
             spec.error = (_ENDED, "TCL FORMAT INCOMPLETE")
             break
         spec.conv = fmt[i]
