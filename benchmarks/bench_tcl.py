@@ -13,7 +13,10 @@ lacks (oo::class, coroutine) is skipped with a note.  --inprocess runs rqs insid
 A second table, GENERAL, times the same kinds of work in shapes that rqs's
 special paths (leaf procs and methods, generator coroutines, the counted
 loop around one `if`) do not take, with its own geometric mean: what
-ordinary code costs, beside what the benchmark shapes cost.
+ordinary code costs, beside what the benchmark shapes cost.  A third,
+PROGRAMS, times six small programs as people write them (word counts,
+recursion over lists, a class, regexp parsing, an array sieve, a
+serializer), with nothing in rqs made for their shapes.
 """
 
 import argparse
@@ -177,10 +180,135 @@ run
 """,
 }
 
+# Small programs as people write them (issue 16): nothing in them was
+# written for, or has a path compiled for, its shape; the honest measure of
+# what ordinary Tcl code costs under rqs.  Printed as a third table with its
+# own geometric mean.
+PROGRAMS = {
+    "word frequency (40k words, dict)": r"""
+proc words {n} {
+    set syl {ka lo mi ne ru so ta vi}
+    set out {}
+    set x 7
+    for {set i 0} {$i < $n} {incr i} {
+        set x [expr {($x * 1103515245 + 12345) % 2147483648}]
+        set w [lindex $syl [expr {$x % 8}]][lindex $syl [expr {($x >> 3) % 8}]]
+        lappend out $w
+    }
+    return $out
+}
+proc freq {text} {
+    set d [dict create]
+    foreach w $text { dict incr d $w }
+    set pairs {}
+    dict for {w c} $d { lappend pairs [list $w $c] }
+    return [lrange [lsort -integer -decreasing -index 1 $pairs] 0 4]
+}
+freq [words 40000]
+""",
+    "n-queens 7 (recursion, lists)": r"""
+proc safe {qs col} {
+    set row [llength $qs]
+    set r 0
+    foreach c $qs {
+        if {$c == $col || abs($c - $col) == $row - $r} { return 0 }
+        incr r
+    }
+    return 1
+}
+proc queens {n qs} {
+    if {[llength $qs] == $n} { return 1 }
+    set count 0
+    for {set c 0} {$c < $n} {incr c} {
+        if {[safe $qs $c]} {
+            incr count [queens $n [concat $qs $c]]
+        }
+    }
+    return $count
+}
+queens 7 {}
+""",
+    "RPN over a Stack class (36k tokens)": r"""
+oo::class create Stack {
+    variable items
+    constructor {} { set items {} }
+    method push {x} { lappend items $x; return [llength $items] }
+    method pop {} {
+        set x [lindex $items end]
+        set items [lrange $items 0 end-1]
+        return $x
+    }
+    method size {} { llength $items }
+}
+proc rpn {tokens} {
+    set s [Stack new]
+    foreach tok $tokens {
+        switch -- $tok {
+            + { $s push [expr {[$s pop] + [$s pop]}] }
+            * { $s push [expr {[$s pop] * [$s pop]}] }
+            default { $s push $tok }
+        }
+    }
+    set r [$s pop]
+    $s destroy
+    return $r
+}
+set toks {}
+for {set i 0} {$i < 3000} {incr i} { lappend toks $i [expr {$i % 5}] * + }
+set toks [linsert $toks 0 0]
+for {set k 0} {$k < 3} {incr k} { rpn $toks }
+""",
+    "parse key=value lines (20k, regexp)": r"""
+proc parse {text} {
+    set d {}
+    foreach line [split $text \n] {
+        if {[regexp {^\s*(\w+)\s*=\s*(.*)$} $line -> k v]} {
+            dict lappend d $k [string trim $v]
+        }
+    }
+    set out {}
+    foreach k [lsort [dict keys $d]] { append out [format "%-8s %d\n" $k [llength [dict get $d $k]]] }
+    return $out
+}
+set lines {}
+for {set i 0} {$i < 20000} {incr i} { lappend lines "key[expr {$i % 37}] = value $i" }
+set text [join $lines \n]
+parse $text
+""",
+    "sieve 60k (while, array)": r"""
+proc sieve {n} {
+    set i 2
+    while {$i * $i <= $n} {
+        if {![info exists composite($i)]} {
+            set j [expr {$i * $i}]
+            while {$j <= $n} { set composite($j) 1; incr j $i }
+        }
+        incr i
+    }
+    set count 0
+    for {set i 2} {$i <= $n} {incr i} { if {![info exists composite($i)]} { incr count } }
+    return $count
+}
+sieve 60000
+""",
+    "recursive serializer (lists, strings)": r"""
+proc tojson {v depth} {
+    if {$depth == 0} { return "\"[string map {\" \\\"} $v]\"" }
+    set parts {}
+    foreach e $v { lappend parts [tojson $e [expr {$depth - 1}]] }
+    return "\[[join $parts ,]\]"
+}
+set data {}
+for {set i 0} {$i < 30} {incr i} { set row {}; for {set j 0} {$j < 30} {incr j} { lappend row [list a$i b$j {c"d}] }; lappend data $row }
+for {set k 0} {$k < 3} {incr k} { tojson $data 3 }
+""",
+}
+
 # a benchmark whose commands an interpreter lacks is skipped, not failed
 REQUIRES = {"TclOO method call (100k)": "oo::class", "coroutine switch (20k)": "coroutine",
             "TclOO method with an if (100k)": "oo::class",
-            "coroutine switch, body calls a proc (20k)": "coroutine"}
+            "coroutine switch, body calls a proc (20k)": "coroutine",
+            "RPN over a Stack class (36k tokens)": "oo::class"}
 SKIP = "skipped"
 GUARD = 'if {[info commands %s] eq ""} { puts %s; exit }\n'
 
@@ -239,7 +367,8 @@ def main():
     env_cmd = [sys.executable, "-m", "rqs"]
     os.environ["PYTHONPATH"] = root + os.pathsep + os.environ.get("PYTHONPATH", "")
     print(f"{'benchmark':42s} {'tclsh s':>9s} {'rqs s':>9s} {'ratio':>7s}")
-    for title, table in (("", BENCHMARKS), ("general shapes (see GENERAL)", GENERAL)):
+    for title, table in (("", BENCHMARKS), ("general shapes (see GENERAL)", GENERAL),
+                         ("small programs (see PROGRAMS)", PROGRAMS)):
         if title:
             print(title)
         ratios = []
