@@ -5,8 +5,9 @@ no exec, open, file, socket, cd, exit, glob, pwd, source, load, encoding, env)
 that has the RQS commands, and a few checked aliases into the trusted parent,
 as Tcl's safe base gives a safe interpreter:
 
-  open     reads only the files named on the command line (and what is under
-           the output directory); writes only under the output directory
+  open     reads only the files named on the command line, the files directly
+           in a directory named there (a DICOM series) and what is under the
+           output directory; writes only under the output directory
   source   only those files
   file     the path arithmetic (join split tail dirname extension rootname
            nativename separator pathtype), the queries (exists isfile
@@ -62,13 +63,16 @@ class Policy:
 
     def __init__(self, readable=(), output=None):
         self.readable = {_real(p) for p in readable}
+        # a directory named (a DICOM series): the files directly in it
+        self.folders = {_real(p) for p in readable if os.path.isdir(p)}
         self.output = _real(output) if output else None
         self.system = _system_dirs()
         self.scratch = None         # the libraries' private temporary directory
 
     def may_read(self, path):
         real = _real(path)
-        return real in self.readable or self.may_write(path)
+        return real in self.readable or os.path.dirname(real) in self.folders or \
+            self.may_write(path)
 
     def may_write(self, path):
         return self.output is not None and _inside(_real(path), self.output)
@@ -184,7 +188,8 @@ def is_safe(interp):
 class SafeShell:
     """A trusted parent and the safe child an untrusted script runs in.
 
-    readable: the files the script may read (the command line's); output: the
+    readable: the files (and directories of files) the script may read (the
+    command line's); output: the
     directory it may write under (None: it writes nothing)."""
 
     def __init__(self, readable=(), output=None, argv0="rqs", args=(), time_limit=None):

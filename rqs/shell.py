@@ -109,7 +109,7 @@ def run_safe_file(path, args, output=None, time_limit=None):
     files its arguments name, and writes only under `output`."""
     from rqs.sandbox import SafeShell
 
-    readable = [path] + [a for a in args if os.path.isfile(a)]
+    readable = [path] + [a for a in args if os.path.isfile(a) or os.path.isdir(a)]
     shell = SafeShell(readable, output, argv0=path, args=args, time_limit=time_limit)
     try:
         return _run(shell, lambda: shell.eval_file(path))

@@ -85,6 +85,8 @@ def test_bad_files_are_errors_naming_the_file_and_leave_objects_alone(interp, tm
     assert 'bad.nii' in message and 'wrong magic' in message
     assert interp.eval(f'{vol} width') == '2'
     assert 'no such file' in error_of(interp, f'volume float -file {tmp_path / "none.nii"}')
+    assert 'no such file' in error_of(interp, f'volume float -file {tmp_path / "x.raw"}')
+    (tmp_path / 'x.raw').write_bytes(bytes(8))
     assert 'raw files need' in error_of(interp, f'volume float -file {tmp_path / "x.raw"}')
 
 

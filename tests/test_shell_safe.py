@@ -7,6 +7,7 @@ import subprocess
 import sys
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 from rqs.sandbox import SafeShell
@@ -154,3 +155,32 @@ def test_time_limit_stops_a_runaway_script(files):
     e = refused(sh, "proc spin {} {while 1 {catch {while 1 {}}}}; spin", "time limit exceeded")
     assert e.errorcode == "TCL LIMIT TIME"
     assert sh.eval("expr {2 + 2}") == "4"      # each eval gets its own time
+
+
+def test_a_dicom_series_named_on_the_command_line(tmp_path):
+    """A clinician's `rqs --safe study.rqs ct/`: the series directory's files are
+    readable (QA B42: an internal error with a Python traceback, the audit hook's
+    PermissionError out of pydicom); a directory not named is a Tcl error naming the
+    file, as every reader's refusal ('couldn't read file ...'), not a traceback."""
+    pytest.importorskip("pydicom")
+    from test_formats_dicom import _series
+
+    rng = np.random.default_rng(3)
+    named = _series(tmp_path / "ct", rng.integers(0, 1000, (6, 5, 4)).astype(np.int16),
+                    [(0, 0, 2 * z) for z in range(4)])
+    other = _series(tmp_path / "other", rng.integers(0, 1000, (6, 5, 4)).astype(np.int16),
+                    [(0, 0, 2 * z) for z in range(4)])
+    (tmp_path / "secret.nrrd").write_text("NRRD0004\n")
+    script = tmp_path / "study.rqs"
+    script.write_text("set v [volume float -file [lindex $argv 0]]\n"
+                      "puts [list [$v width] [$v height] [$v depth]]\n"
+                      f"puts [catch {{volume float -file {other}}} r]\nputs $r\n"
+                      f"volume float -file {tmp_path / 'secret.nrrd'}\n")
+    r = subprocess.run([sys.executable, "-m", "rqs", "--safe", str(script), named],
+                       capture_output=True, text=True, cwd=ROOT, timeout=120)
+    first = os.path.join(other, sorted(os.listdir(other))[0])
+    assert r.stdout.splitlines() == [
+        "5 6 4",                                          # columns, rows, slices as written
+        "1", f"couldn't read file \"{first}\": rqs --safe: reading '{first}' is not allowed"]
+    assert r.returncode == 1 and "Traceback" not in r.stderr
+    assert r.stderr.startswith(f'couldn\'t read file "{tmp_path / "secret.nrrd"}": rqs --safe')

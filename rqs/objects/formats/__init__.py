@@ -25,6 +25,7 @@ from rqs.errors import FileFormatError, InputError
 from rqs.objects.fileio import file_name
 from rqs.objects.formats.atomic import atomic_path, atomic_write
 from rqs.objects.formats.dicom import read_dicom
+from rqs.objects.formats.fileerrors import check_file
 from rqs.objects.formats.meshdata import MeshData, mesh_data
 from rqs.objects.formats.meshlibs import from_pyvista, from_trimesh, to_pyvista, to_trimesh
 from rqs.objects.formats.nifti import read_nifti, write_nifti
@@ -57,6 +58,8 @@ def volume_format(path, fmt=None, writing=False):
     for ending, kind in _EXTENSIONS:
         if name.endswith(ending) and kind in known:
             return kind
+    if not writing and not os.path.exists(path):
+        check_file(path)        # no such file: say that, not that its name has no format
     if not writing and _one_dicom_file(path):
         raise FileFormatError(path, 'is one DICOM file (a slice): a DICOM series is read from '
                                     f'its directory, "{os.path.dirname(path) or "."}"')

@@ -62,12 +62,12 @@ def _headers(pydicom, path):
         name = os.path.join(path, entry)
         if entry.startswith('.') or not os.path.isfile(name) or entry.upper() == 'DICOMDIR':
             continue
-        try:
-            ds = pydicom.dcmread(name, stop_before_pixels=True)
-        except pydicom.errors.InvalidDicomError:
-            skipped.append(entry)     # not DICOM at all: a README, a thumbnail, ...
-            continue
-        with reading(name, 'DICOM'):
+        with reading(name, 'DICOM'):      # (an unreadable file: rqs --safe's refusal too)
+            try:
+                ds = pydicom.dcmread(name, stop_before_pixels=True)
+            except pydicom.errors.InvalidDicomError:
+                skipped.append(entry)     # not DICOM at all: a README, a thumbnail, ...
+                continue
             if 'Rows' not in ds:
                 skipped.append(entry)     # a DICOM file with no image (a report, a DICOMDIR)
                 continue

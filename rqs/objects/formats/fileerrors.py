@@ -42,6 +42,8 @@ def reading(path, what):
             elsewhere = other and os.path.abspath(other) != os.path.abspath(path)
             where = f' ({other})' if elsewhere else ''
             raise FileAccessError(path, reason(err) + where, 'read file') from None
+        if isinstance(err, PermissionError):     # a refusal with no errno: rqs --safe's
+            raise FileAccessError(path, str(err), 'read file') from err
         text = str(err)
         if 'gzip' in text.lower() or 'compressed' in text.lower():
             raise FileFormatError(path, f'truncated or corrupt compressed data ({text})') from None
