@@ -46,8 +46,9 @@ from rqs.tcl.values import join_list, make_list, to_str
 
 try:
     import greenlet
+    from greenlet import getcurrent
 except ImportError:     # the thread hand-off below stands in
-    greenlet = None
+    greenlet = getcurrent = None
 
 # greenlets when there are (tests set it False to check the thread fallback)
 USE_GREENLET = greenlet is not None
@@ -107,28 +108,38 @@ class Coroutine:
                 return self.resume_gen(None, True)
             return self.resume_gen(message[1])
         interp = self.interp
-        saved = (interp.frame, interp.depth, interp.coroutine)
-        interp.frame, interp.depth, interp.coroutine = self.frame, self.depth, self
+        frame, depth, current = interp.frame, interp.depth, interp.coroutine
+        interp.frame = self.frame
+        interp.depth = self.depth
+        interp.coroutine = self
         self.inbox = message
         self.running = True
+        glet = self.glet
         try:
-            self._run()
+            if glet:                # a started greenlet (_run, inline)
+                self.resumer = getcurrent()
+                glet.switch()
+            else:
+                self._run()
         except _CannotStart as e:
-            interp.frame, interp.depth, interp.coroutine = saved
+            interp.frame, interp.depth, interp.coroutine = frame, depth, current
             self.running = False
             self._end()
             raise TclError(f"couldn't start coroutine: {e}") from None
         except BaseException:
             # a Ctrl-C (or no memory) in the hand-off itself, in the resumer:
             # the context is the resumer's again, an ended coroutine goes
-            interp.frame, interp.depth, interp.coroutine = saved
+            interp.frame, interp.depth, interp.coroutine = frame, depth, current
             self.running = False
             if self.outbox is not None and self.outbox[0] in ("done", "raise"):
                 self._end()
             raise
         self.running = False
-        self.frame, self.depth = interp.frame, interp.depth
-        interp.frame, interp.depth, interp.coroutine = saved
+        self.frame = interp.frame
+        self.depth = interp.depth
+        interp.frame = frame
+        interp.depth = depth
+        interp.coroutine = current
         kind, payload = self.outbox
         self.outbox = None
         if kind == "yield" or kind == "yieldto":
@@ -404,10 +415,13 @@ def _current(interp, what):
 
 
 def cmd_yield(interp, argv):
-    if len(argv) > 2:
+    n = len(argv)
+    if n > 2:
         raise wrong_args("yield ?returnValue?")
-    coro = _current(interp, "yield")
-    return coro.suspend("yield", argv[1] if len(argv) == 2 else "")
+    coro = interp.coroutine
+    if coro is None:
+        coro = _current(interp, "yield")        # (its error)
+    return coro.suspend("yield", argv[1] if n == 2 else "")
 
 
 def cmd_yieldto(interp, argv):
