@@ -267,12 +267,7 @@ class Proc:
 
     def error_trace(self, e, argv):
         """Error `e` leaves a call: the trace line naming the procedure."""
-        name = to_str(argv[0])
-        if len(name) > 60:
-            name = name[:60] + "..."
-        e.errorinfo += f'\n    (procedure "{name}" line {e.line})'
-        e.logged = False
-        note_call(e, argv)              # its error stack (rqs.tcl.errorstack)
+        proc_error(e, argv)
 
     def bind(self, argv, skip=1, usage=None):
         """Local variables for a call whose arguments are argv[skip:]
@@ -296,6 +291,18 @@ class Proc:
         if self.has_args:
             vars_["args"] = new_var(TclList(list(argv[nf + skip:])) if n > nf else "")
         return vars_
+
+
+def proc_error(e, argv):
+    """Error `e` leaves a proc body called with argv: the trace line naming
+    the procedure (tclsh cuts the name at 60 characters) and its error
+    stack (rqs.tcl.errorstack), for every caller that runs a proc body."""
+    name = to_str(argv[0])
+    if len(name) > 60:
+        name = name[:60] + "..."
+    e.errorinfo += f'\n    (procedure "{name}" line {e.line})'
+    e.logged = False
+    note_call(e, argv)
 
 
 def proc_signal(interp, r, argv):

@@ -146,6 +146,14 @@ class VarAccess:
     def unset_var_in(self, frame, name, index=None, nocomplain=False):
         """unset name (or name(index)) in frame; tclsh's errors unless nocomplain."""
         if index is None:
+            c = frame.vars.get(name)
+            if c is not None and frame.is_proc and c.ns is None and not c.links and \
+                    not c.traced and c.defined() and not name.endswith(")"):
+                # a proc's own plain local: what the general path below does
+                c.value = None
+                c.arr = None
+                del frame.vars[name]
+                return
             n2, i2 = split_var(name)
             if i2 is not None:
                 return self.unset_var_in(frame, n2, i2, nocomplain)
@@ -185,6 +193,9 @@ class VarAccess:
 
     def var_exists_in(self, frame, name):
         """info exists name (a scalar, an array or an element name(index))."""
+        c = frame.vars.get(name)
+        if c is not None and c.value is not None and not name.endswith(")"):
+            return True                 # a set scalar of the frame's own
         n2, i2 = split_var(name)
         c = self.find_var(frame, n2, False)
         if c is None or not c.defined():

@@ -48,3 +48,16 @@ puts [lam]
 proc coro_body {} { set c [expr {2 + 3}]; yield $c; set d 7; list $c $d [lsort [info locals]] }
 coroutine co coro_body
 puts [co]
+# unset and info exists of a proc's own locals, links, elements and traced ones
+proc unsets {} {
+    set a 1; unset a; set r [list [info exists a]]
+    set b(1) x; unset b(1); lappend r [info exists b] [info exists b(1)] [array size b]
+    global gu; set gu 1; unset gu; lappend r [info exists gu] [info exists ::gu]
+    upvar 1 outer o; unset o; lappend r [info exists o]
+    set t 1; trace add variable t unset {apply {{a b o} {lappend ::ulog $a $o}}}; unset t
+    lappend r [info exists t] [catch {unset t} m] $m
+    set e(x) 1; upvar 0 e(x) ex; unset ex; lappend r [array names e] [info exists ex]
+    set r
+}
+set outer 1; set ulog {}
+puts [unsets]; puts [list $ulog [info exists outer]]
