@@ -135,6 +135,10 @@ def _safe_main(argv):
     if not argv:
         sys.stderr.write("rqs: --safe needs a script file\n" + USAGE)
         return 2
+    if argv[0].startswith("-") and argv[0] != "-":     # -c, a misspelt option: not a file
+        sys.stderr.write(f"rqs: --safe takes --output DIR and --time-limit S, then a script "
+                         f"file, not \"{argv[0]}\"\n" + USAGE)
+        return 2
     return run_safe_file(argv[0], argv[1:], output, limit)
 
 

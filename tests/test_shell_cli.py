@@ -86,3 +86,13 @@ def test_startup_imports_no_numerics():
     )
     result = run([sys.executable, "-c", code])
     assert result.stdout == "ok\n[]\n", result.stderr
+
+
+@pytest.mark.parametrize("word", ["-c", "--outptu"])
+def test_safe_refuses_an_option_it_does_not_take_as_a_usage_error(tmp_path, word):
+    """`rqs --safe -c SCRIPT` said couldn't read file "-c" (QA B43): a usage error,
+    exit 2, as `rqs -c` without a script."""
+    result = rqs("--safe", word, "puts hi", cwd=tmp_path)
+    assert result.returncode == rqs("-c", cwd=tmp_path).returncode == 2
+    assert result.stderr.startswith(f'rqs: --safe takes --output DIR and --time-limit S, '
+                                    f'then a script file, not "{word}"\nusage: rqs')
