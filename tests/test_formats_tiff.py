@@ -65,6 +65,21 @@ def test_colour_and_unsupported_datatypes(tmp_path):
         read_tiff(tmp_path / 'flat.tif')
 
 
+def test_an_imagej_stack_written_without_axes_says_how_to_write_slices(tmp_path):
+    """tifffile.imwrite(imagej=True) of a 3-D array without axes: tifffile itself reads
+    the first axis as channels (QA B44: rqs said only 'has colour'); written with axes
+    ZYX, as the message advises, it reads as that stack."""
+    stack = RNG.integers(0, 1000, (6, 4, 5)).astype(np.uint16)
+    tifffile.imwrite(tmp_path / 'ch.tif', stack, imagej=True)
+    with tifffile.TiffFile(tmp_path / 'ch.tif') as tif:
+        assert tif.series[0].axes == 'CYX'
+    with pytest.raises(FileFormatError, match=r'ch.tif: has 6 channels and no slices .* '
+                                              r'write the stack with axes ZYX'):
+        read_tiff(tmp_path / 'ch.tif')
+    tifffile.imwrite(tmp_path / 'z.tif', stack, imagej=True, metadata={'axes': 'ZYX'})
+    assert np.array_equal(read_tiff(tmp_path / 'z.tif').data, stack)
+
+
 @pytest.mark.parametrize('compression', [None, 'zlib'])
 def test_truncated_data(tmp_path, compression):
     tifffile.imwrite(tmp_path / 'g.tif', RNG.integers(0, 1000, (4, 50, 60)).astype(np.uint16),

@@ -81,6 +81,14 @@ def _stack(path, data, axes):
     data = data.reshape([n for a, n in zip(axes, data.shape) if a in keep])
     axes = ''.join(keep)
     colour = [a for a in axes if a in 'SC']
+    if colour == ['C'] and 'Z' not in axes:
+        # tifffile.imwrite(imagej=True) of a 3-D array without axes makes its first axis
+        # channels: most often slices that were meant
+        n = data.shape[axes.index('C')]
+        raise FileFormatError(path, f'has {n} channels and no slices ({axes} axes, shape '
+                                    f'{data.shape}); rqs reads stacks of slices (ZYX): if the '
+                                    'channels are slices, write the stack with axes ZYX '
+                                    '(tifffile: metadata={"axes": "ZYX"})')
     if colour:
         raise FileFormatError(path, f'has colour ({axes} axes, shape {data.shape}); '
                                     'rqs reads scalar (grey) stacks')
