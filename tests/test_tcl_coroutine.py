@@ -171,8 +171,9 @@ def test_generator_procs_run_as_python_generators():
 
 def test_generator_bodies_may_call_procs_that_cannot_yield():
     """A body calling a proc is a generator when that proc (and whatever it
-    calls) cannot reach a yield or other Tcl code; tcl_scripts/core/
-    coro_gen_calls.tcl compares what such coroutines do with tclsh."""
+    calls) cannot reach a yield or other Tcl code, and a foreach of one
+    variable may hold a yield; tcl_scripts/core/coro_gen_calls.tcl and
+    coro_gen_foreach.tcl compare what such coroutines do with tclsh."""
     import rqs.tcl.coroutine_gen as coroutine_gen
     interp = Interp()
     interp.eval("""
@@ -186,8 +187,13 @@ def test_generator_bodies_may_call_procs_that_cannot_yield():
         proc deep {} { while 1 { yield [viayield 1] } }
         proc out {} { while 1 { yield [prints 1] } }
         proc unknown_cmd {} { while 1 { yield [nosuch 1] } }
+        proc each {} { foreach x [list 1 2] { foreach y {a b} { yield $x$y } } }
+        proc sums {} { foreach x {1 2} { yield [total $x 3] } }
+        proc total {args} { set s 0; foreach a $args { incr s $a }; return $s }
+        proc twovars {} { foreach {x y} {1 2} { yield $x } }
     """)
+    names = ("calls", "deep", "out", "unknown_cmd", "each", "sums", "twovars")
     taken = {name: coroutine_gen.start(interp, interp.lookup_command(name), [name],
-                                       coroutine.cmd_yield) is not None
-             for name in ("calls", "deep", "out", "unknown_cmd")}
-    assert taken == {"calls": True, "deep": False, "out": False, "unknown_cmd": False}
+                                       coroutine.cmd_yield) is not None for name in names}
+    assert taken == {"calls": True, "deep": False, "out": False, "unknown_cmd": False,
+                     "each": True, "sums": True, "twovars": False}

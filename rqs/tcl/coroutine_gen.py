@@ -6,11 +6,11 @@ coroutine whose command is a proc with a body made only of commands that
 cannot reach any other Tcl code runs as a Python generator instead: `yield`
 in that body is a Python `yield`, and resuming it is `gen.send(value)` on
 the resumer's own stack.  Such a body ("safe") has, at any depth of while,
-for and if with literal bodies and conditions:
+for, if and foreach (of one loop variable) with literal bodies and conditions:
   - `yield ?word?` and `set name [yield ?word?]`;
   - set, incr, append, lappend of local scalars, expr, break, continue,
-    return, and while/for/if without yield made of those (compiled as
-    usual);
+    return, and while/for/if/foreach without yield made of those (compiled
+    as usual);
   - words that are literals, local scalars, or the substitution of one of
     set/incr/append/lappend/expr; conditions and expressions that call no
     function and substitute no command;
@@ -207,6 +207,7 @@ class _Generator:
         self.ns = ns
         self.lines = []
         self.env = {"TclError": TclError, "Sig": Sig, "BREAK": BREAK, "CONTINUE": CONTINUE,
+                    "to_list": to_list,
                     "MIGRATE": MIGRATE, "log_error": log_error, "_exception": _exception,
                     "interp": self.interp,
                     "EPOCH": compiler.epoch, "ep": compiler.epoch[0],
@@ -378,6 +379,9 @@ class _Generator:
         if name == "for" and len(words) == 5:
             return self.safe_script(words[1]) and self.safe_expr(words[2]) and \
                 self.safe_script(words[3]) and self.safe_script(words[4])
+        if name == "foreach":
+            return _loop_var(words) is not None and self.safe_word(words[2]) and \
+                self.safe_script(words[3])
         if name == "if":
             clauses = _if_clauses(words)
             return clauses is not None and all(
@@ -453,6 +457,8 @@ class _Generator:
                                  ind, depth)
         if name == "if":
             return self.gen_if(words, ctx, text, line, ind, loop, depth)
+        if name == "foreach":
+            return self.gen_foreach(words, ctx, text, line, ind, depth)
         raise _Unsafe()
 
     def emit_try(self, ind, text, line):
@@ -565,6 +571,30 @@ class _Generator:
         self.emit(ind + 1, f"if not e.logged: log_error(e, {text!r}, {line})")
         self.emit(ind + 1, "raise")
 
+    def gen_foreach(self, words, ctx, text, line, ind, depth):
+        """`foreach name list body` (one local loop variable): a Python for
+        loop over the list, which is read once, as foreach does."""
+        var = _loop_var(words)
+        if var is None or words[3].literal is None:
+            raise _Unsafe()
+        ok, needs = self.checked(self.safe_word, words[2])
+        if not ok:
+            raise _Unsafe()
+        items = f"it{len(self.env)}"
+        getter = self.add(self.c.word_getter(words[2], ctx))
+        self.emit(ind, "try:")
+        self.emit(ind + 1, f"if {self.guard(needs)}: yield MIGRATE")
+        self.emit(ind + 1, f"for {items} in to_list({getter}(f)):")
+        self.emit(ind + 2, f"c = f.vars.get({var!r})")
+        self.emit(ind + 2, f"if c is not None and c.arr is None: c.value = {items}")
+        self.emit(ind + 2, f"else: interp.write_var(f, {var!r}, {items})")
+        self.emit_script(words[3].literal, ctx.line_of(words[3].pos) - 1, ind + 2, [],
+                         depth + 1)
+        self.emit(ind + 1, "r = ''")
+        self.emit(ind, "except TclError as e:")
+        self.emit(ind + 1, f"if not e.logged: log_error(e, {text!r}, {line})")
+        self.emit(ind + 1, "raise")
+
     def gen_if(self, words, ctx, text, line, ind, loop, depth):
         clauses = _if_clauses(words)
         if clauses is None or any(b.literal is None for _, b in clauses):
@@ -588,6 +618,21 @@ class _Generator:
 
 def _local(name):
     return name is not None and "::" not in name and "(" not in name
+
+
+def _loop_var(words):
+    """The loop variable of `foreach name list body` when it is one local
+    name, else None."""
+    if len(words) != 4 or words[1].literal is None:
+        return None
+    try:
+        names = to_list(words[1].literal)
+    except TclError:
+        return None
+    if len(names) != 1:
+        return None
+    name = to_str(names[0])
+    return name if _local(name) else None
 
 
 def _if_clauses(words):
