@@ -357,7 +357,11 @@ def _options_dict(d):
 
 
 def error_options(interp, e):
-    opts = {"-code": 1, "-level": 0}
+    # those of the return that raised it first (each key below that is among
+    # them keeps its place and takes its value, as Tcl_DictObjPut)
+    opts = dict(getattr(e, "return_opts", None) or ())
+    opts["-code"] = 1
+    opts["-level"] = 0
     opts["-errorstack"] = errorstack.final(interp, e)
     opts["-errorcode"] = e.errorcode
     opts["-errorinfo"] = e.errorinfo if e.errorinfo is not None else e.message
@@ -366,6 +370,27 @@ def error_options(interp, e):
     if during is not None:
         opts["-during"] = TclDict(dict(during))
     return opts
+
+
+def return_options(ropts, code, level):
+    """Tcl_GetReturnOptions for a return: its own options in their order, then
+    -code and -level (TclMergeReturnOptions took those two out)."""
+    opts = {k: v for k, v in (ropts or {}).items() if k not in ("-code", "-level")}
+    opts["-code"] = code
+    opts["-level"] = level
+    if code == 1 and "-errorcode" not in opts:
+        opts["-errorcode"] = "NONE"
+    return opts
+
+
+def ok_options(interp, value, code=0, consume=True):
+    """The options of an ok (break, continue) result: those of the return that
+    completed with this very value (Tcl keeps them with the result,
+    iPtr->returnOpts; a try that passes the outcome on leaves them there)."""
+    kept = interp.assoc.pop("return_opts", None) if consume else interp.assoc.get("return_opts")
+    if kept is not None and kept[0] is value:
+        return return_options(kept[1], code, 0)
+    return {"-code": code, "-level": 0}
 
 
 def catch_result(interp, f, r, rvar, ovar):
@@ -377,26 +402,18 @@ def catch_result(interp, f, r, rvar, ovar):
         value = r.message
         opts = error_options(interp, r)
     elif r.__class__ is Sig:
-        if r is BREAK:
-            code, value, opts = 3, interp.sig_value, {"-code": 3, "-level": 0}
-        elif r is CONTINUE:
-            code, value, opts = 4, interp.sig_value, {"-code": 4, "-level": 0}
+        if r is BREAK or r is CONTINUE:
+            code = 3 if r is BREAK else 4
+            value = interp.sig_value
+            opts = ok_options(interp, value, code)
         else:
             value, rcode, level, ropts = interp.ret
-            code = 2
-            opts = {"-code": rcode, "-level": level}
+            code = rcode if level == 0 else 2
             if ropts and "-errorstack" in ropts:
                 interp.assoc["errorstack"] = ropts["-errorstack"]   # as Tcl's return does
-            if ropts:
-                for k, v in ropts.items():
-                    if k not in ("-code", "-level"):
-                        opts[k] = v
-            if rcode == 1 and "-errorcode" not in opts:
-                opts["-errorcode"] = "NONE"
-            if level == 0:
-                code = rcode
+            opts = return_options(ropts, rcode, level)
     else:
-        code, value, opts = 0, r, {"-code": 0, "-level": 0}
+        code, value, opts = 0, r, ok_options(interp, r)
     # a variable that cannot be set gives set's own error, as in Tcl 8.6
     if rvar is not None:
         interp.write_var(f, rvar, value)
@@ -642,15 +659,12 @@ def _outcome(interp, r):
         interp.record_error(r)
         return 1, r.message, error_options(interp, r)
     if r.__class__ is Sig:
-        if r is BREAK:
-            return 3, interp.sig_value, {"-code": 3, "-level": 0}
-        if r is CONTINUE:
-            return 4, interp.sig_value, {"-code": 4, "-level": 0}
+        if r is BREAK or r is CONTINUE:
+            code = 3 if r is BREAK else 4
+            return code, interp.sig_value, ok_options(interp, interp.sig_value, code, False)
         value, rcode, level, ropts = interp.ret
-        opts = {"-code": rcode, "-level": level}
-        opts.update({k: v for k, v in (ropts or {}).items() if k not in ("-code", "-level")})
-        return rcode if level == 0 else 2, value, opts
-    return 0, r, {"-code": 0, "-level": 0}
+        return rcode if level == 0 else 2, value, return_options(ropts, rcode, level)
+    return 0, r, ok_options(interp, r, 0, False)
 
 
 COMMANDS = {

@@ -6,7 +6,10 @@ failing command, as execute.log_error saw it), then `CALL {proc args}` for
 each proc or lambda it leaves and `UP n` for each uplevel it leaves.  Where
 it is caught, the frame it was caught in adds its own entry (CALL for a
 proc, UP n inside an uplevel), as Tcl logs the failing command there too.
-An error made by `return -errorstack L` carries L as it is.
+An error made by `return -errorstack L` starts from L instead (the procs it
+then leaves add their CALLs as before, except a level-0 return's own proc
+when -errorinfo was given: it was logged already).  An uplevel that stays at
+its own level adds no UP, but in a proc that proc's CALL.
 
 Tcl's INNER entry names the bytecode instruction that failed; here it is
 the command's text.
@@ -24,8 +27,11 @@ def _stack(e):
 
 
 def note_call(e, argv):
-    """`e` leaves the proc (or lambda) called with argv."""
-    if getattr(e, "estack_fixed", False):
+    """`e` leaves the proc (or lambda) called with argv: its CALL, added where
+    Tcl logs the error in that frame (TclLogCommandInfo) -- so not for the
+    first frame an error made already logged (-errorinfo given) leaves."""
+    if getattr(e, "unlogged_frame", False):
+        e.unlogged_frame = False
         return
     _stack(e).extend(("CALL", make_list(list(argv))))
 
@@ -44,8 +50,11 @@ def run_uplevel(interp, script, target, direct=False):
     try:
         return interp.eval_in(script, target, '"uplevel" body', direct)
     except TclError as e:
-        if not getattr(e, "estack_fixed", False):
+        if caller.level != target.level:
             _stack(e).extend(("UP", str(caller.level - target.level)))
+        elif target.is_proc and target.argv is not None:
+            # as TclLogCommandInfo: no uplevel'd frame, so the proc's own CALL
+            _stack(e).extend(("CALL", make_list(list(target.argv))))
         raise
     finally:
         ups.pop()
@@ -54,7 +63,12 @@ def run_uplevel(interp, script, target, direct=False):
 def given(e, stack):
     """`e` comes from `return -code error -errorstack stack`."""
     e.estack = list(stack)
-    e.estack_fixed = True
+
+
+def already_logged(e):
+    """`e` comes from a return given -errorinfo: the frame it starts in logs
+    nothing (Tcl's ERR_ALREADY_LOGGED), so adds no CALL."""
+    e.unlogged_frame = True
 
 
 def final(interp, e):
@@ -65,13 +79,12 @@ def final(interp, e):
         interp.assoc["errorstack"] = done
         return done
     st = list(_stack(e))
-    if not getattr(e, "estack_fixed", False):
-        frame = interp.frame
-        ups = _uplevels(interp)
-        if ups and ups[-1][0] is frame:
-            st += ["UP", str(ups[-1][1])]
-        elif frame.is_proc and frame.argv is not None:
-            st += ["CALL", make_list(list(frame.argv))]
+    frame = interp.frame
+    ups = _uplevels(interp)
+    if ups and ups[-1][0] is frame and ups[-1][1]:
+        st += ["UP", str(ups[-1][1])]
+    elif frame.is_proc and frame.argv is not None:
+        st += ["CALL", make_list(list(frame.argv))]
     done = e.estack_final = make_list(st)
     interp.assoc["errorstack"] = done
     return done

@@ -8,6 +8,7 @@ TclContinue, TclReturn).  Errors are always TclError.
 
 import traceback
 
+import rqs.tcl.errorstack as errorstack
 from rqs.tcl.errors import TclBreak, TclContinue, TclControl, TclError, TclExit, TclReturn
 from rqs.tcl.values import to_str
 
@@ -127,11 +128,19 @@ def complete_return(interp, value, code, opts):
     error, the break/continue signal, a plain return for -code return,
     else the return signal with level 0 (a catch sees the code)."""
     if code == 0:
+        if opts:
+            # Tcl keeps them with the result: a catch of this value shows them
+            interp.assoc["return_opts"] = (value, opts)
         return value
     if code == 1:
-        raise interp.return_error(value, opts or {})
+        e = interp.return_error(value, opts or {})
+        if opts and "-errorinfo" in opts:
+            errorstack.already_logged(e)    # its frame logs it no more
+        raise e
     if code == 3 or code == 4:
         interp.sig_value = value        # `return -code break V`: catch sees V
+        if opts:
+            interp.assoc["return_opts"] = (value, opts)
         return BREAK if code == 3 else CONTINUE
     interp.ret = (value, 0, 1, opts) if code == 2 else (value, code, 0, opts)
     return RETURN

@@ -503,6 +503,8 @@ class Interp(VarAccess):
     def return_error(self, value, opts):
         """The TclError a `return -code error` becomes."""
         e = TclError(to_str(value), to_str(opts.get("-errorcode", "NONE")))
+        # catch's options start with return's own, in their order (iPtr->returnOpts)
+        e.return_opts = {k: v for k, v in opts.items() if k != "-code" and k != "-level"}
         if "-errorstack" in opts:
             errorstack.given(e, to_list(opts["-errorstack"]))
         if "-errorinfo" in opts:

@@ -18,6 +18,9 @@ def _transfer(parent, child, r, top=True):
     """What `interp eval` (top: Tcl_EvalObjEx at a top level, which completes
     a return) or an alias (the code as it is) gives its caller for the
     child's outcome `r`, then TclTransferResult."""
+    kept = child.assoc.pop("return_opts", None)
+    if kept is not None:
+        parent.assoc["return_opts"] = kept      # a completed return's options
     if r.__class__ is not Sig:
         return r
     if r is BREAK or r is CONTINUE:
