@@ -89,30 +89,56 @@ def _skip_space(s, i, n):
     return i
 
 
+def _utf(text):
+    """text in Tcl's own UTF-8, where bytes are counted: NUL is C0 80, a lone
+    surrogate (from invalid bytes) its three bytes."""
+    return text.encode("utf-8", "surrogatepass").replace(b"\0", b"\xc0\x80")
+
+
+def _text(b):
+    """A %.*s piece of Tcl's message (AppendPrintfToObjVA) back to a string:
+    only whole characters, so a character cut at either end of the byte
+    range is left out."""
+    n = len(b)
+    k = n - 1
+    while k > 0 and n - k < 4 and b[k] & 0xC0 == 0x80:
+        k -= 1
+    if n and n - k < _utf_length(b[k]):
+        b = b[:k]
+    k = 0
+    while k < min(len(b), 3) and b[k] & 0xC0 == 0x80:
+        k += 1
+    return b[k:].decode("utf-8", "rqs-tcl")     # (the handler rqs.tcl.channels registers)
+
+
+def _utf_length(lead):
+    return 2 if 0xC0 <= lead < 0xE0 else 3 if 0xE0 <= lead < 0xF0 else \
+        4 if 0xF0 <= lead < 0xF8 else 1
+
+
 def _excerpt(src, start, scanned, mark):
     """Tcl's quote of the expression around s[start:start+scanned], in
-    bytes of UTF-8 as tclsh counts them."""
-    b = src.encode("utf-8", "surrogatepass")
-    bs = len(src[:start].encode("utf-8", "surrogatepass"))
-    bn = len(src[start:start + scanned].encode("utf-8", "surrogatepass"))
+    bytes of UTF-8 as tclsh counts them, each piece cut to whole characters."""
+    b = _utf(src)
+    bs = len(_utf(src[:start]))
+    bn = len(_utf(src[start:start + scanned]))
     total = len(b)
     if bs < _LIMIT:
-        head = b[:bs]
+        head = _text(b[:bs])
     else:
-        head = b"..." + b[bs - (_LIMIT - 3):bs]
-    mid = b[bs:bs + bn] if bn < _LIMIT else b[bs:bs + _LIMIT - 3] + b"..."
+        head = "..." + _text(b[bs - (_LIMIT - 3):bs])
+    mid = _text(b[bs:bs + bn]) if bn < _LIMIT else _text(b[bs:bs + _LIMIT - 3]) + "..."
     rest = bs + bn
-    tail = b[rest:] if rest + _LIMIT > total else b[rest:rest + _LIMIT - 3] + b"..."
-    out = head + mid + (_MARK.encode() if mark else b"") + tail
-    return out.decode("utf-8", "ignore")
+    tail = _text(b[rest:]) if rest + _LIMIT > total else _text(b[rest:rest + _LIMIT - 3]) + "..."
+    return head + mid + (_MARK if mark else "") + tail
 
 
 def _short(text):
     """text as Tcl quotes a long word: 22 bytes and '...' past 24."""
-    b = text.encode("utf-8", "surrogatepass")
+    b = _utf(text)
     if len(b) < _LIMIT:
         return text
-    return b[:_LIMIT - 3].decode("utf-8", "ignore") + "..."
+    return _text(b[:_LIMIT - 3]) + "..."
 
 
 def parsing_context(src):
