@@ -111,7 +111,9 @@ class Proc:
         self.code = None
         self.compiler = interp.compiler
         self.epoch = interp.compiler.epoch
-        simple = not self.has_args and all(d is None for _, d in params)
+        # (a name given twice binds its first argument, as Tcl's: bind does it)
+        simple = not self.has_args and all(d is None for _, d in params) and \
+            len({nm for nm, _ in params}) == len(params)
         self.simple_names = tuple(nm for nm, _ in params) if simple else None
         # len(argv) of a call that binds by position alone (-1: never)
         self.argc = len(params) + 1 if simple else -1
@@ -197,7 +199,14 @@ class Proc:
             elif n == 1:
                 vars_ = {}
             else:
-                vars_ = {nm: new_var(v) for nm, v in zip(names, argv[1:])}
+                vars_ = {}
+                i = 1
+                for nm in names:
+                    a = vars_[nm] = _new(Var)   # (new_var, inline)
+                    a.value = argv[i]
+                    a.arr = a.ns = None
+                    a.links = 0
+                    i += 1
         else:
             vars_ = self.bind(argv)
         frame = _new(Frame)
@@ -283,6 +292,9 @@ class Proc:
             raise wrong_args(usage(self) if usage is not None else self.usage(to_str(argv[0])))
         i = skip
         for nm, d in fixed:
+            if nm in vars_:
+                i += 1                      # a name again: its first binding stands
+                continue
             c = vars_[nm] = _new(Var)       # (new_var, inline)
             c.value = argv[i] if i < end else d
             c.arr = c.ns = None

@@ -31,3 +31,18 @@ foreach k {1 2} { puts [list [catch {apply {{a::b} {}}} m] $m] }
 foreach k {1 2} { puts [list [catch {apply {{a} {} {} x}} m] $m] }
 proc rec {n} { apply {{n} { if {$n > 0} { rec [expr {$n - 1}] } else { info level } }} $n }
 puts [rec 3]
+# a parameter name given twice: its first argument stands
+proc d {a a} { set a }
+puts [d 1 2]
+proc d3 {a b a} { list $a $b }
+puts [d3 1 2 3]
+proc d5 {a b c a e} { list $a $e }
+puts [d5 1 2 3 4 5]
+proc dd {a {a 9}} { set a }
+puts [dd 1]; puts [dd 1 2]
+proc da {a args} { set a }
+puts [da 1 2]
+puts [apply {{x x} {set x}} 1 2]
+proc m {a b c d e} { list $e $d $c $b $a [lsort [info locals]] }
+puts [m 1 2 3 4 5]
+puts [list [catch {m 1 2 3 4} e] $e]
