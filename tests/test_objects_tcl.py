@@ -369,3 +369,51 @@ def test_library_errors_reach_the_shell_as_tcl_errors(interp, tmp_path):
     assert error_of(interp, f"volume byte 2 2 2 -vdf {tmp_path}/short.vdf") == \
         (f'VDF file "{tmp_path}/short.vdf" is too short for its header: '
          f'10 bytes, expected at least 128')
+
+
+@pytest.mark.skipif(__import__("shutil").which("tclsh") is None, reason="tclsh not installed")
+def test_object_commands_are_global_and_go_with_their_objects(interp):
+    """An object made in a namespace is a global command, as tclsh's C-made commands
+    (`interp create` there gives ::kid); deleting the command deletes the object, as
+    `rename kid {}` deletes the interpreter (QA B39: it was ::geo::sph0, unreachable
+    as sph0, and `rename vol0 {}` left the volume in the registry)."""
+    tcl = ("namespace eval geo {set h [interp create kid]}\n"
+           "puts [namespace which -command $geo::h]\nputs [info commands ::geo::*]\n"
+           "rename $geo::h {}\nputs [interp exists $geo::h]\n")
+    theirs = subprocess.run(["tclsh"], input=tcl, capture_output=True, text=True).stdout
+    assert theirs == "::kid\n\n0\n"
+    interp.eval("namespace eval geo {set h [fsphere -radius 0.8]}")
+    handle = interp.eval("set geo::h")
+    assert interp.eval(f"namespace which -command {handle}") == "::" + handle
+    assert interp.eval("info commands ::geo::*") == ""
+    assert interp.eval(f"{handle} radius") == "0.8"
+    interp.eval(f"proc mk {{}} {{volume float 8 8 8 -function {handle}}}")
+    vol = interp.eval("namespace eval geo {mk}")
+    assert interp.eval(f"namespace which -command {vol}") == "::" + vol
+    interp.eval(f"rename {vol} {{}}")
+    assert vol not in registry(interp).objects
+    with pytest.raises(TclError, match=f'object "{vol}" does not exist'):
+        interp.eval(f"objName {vol}")
+    interp.eval(f"rename {handle} ::geo::ball")       # moved into a namespace, then deleted with it
+    interp.eval("namespace delete geo")
+    assert handle not in registry(interp).objects
+    interp.eval("set s [fsphere]; objDelete $s")        # objDelete still removes both
+    assert interp.eval("info commands $s") == ""
+
+
+@pytest.mark.skipif(__import__("shutil").which("tclsh") is None, reason="tclsh not installed")
+def test_a_renamed_object_command_is_the_object(interp):
+    """After `rename sph0 ball`, `ball` is the object to the object commands too, as a
+    renamed TclOO object is to `info object` and `destroy` in tclsh (QA B47: objName,
+    objDelete and -function said 'object "ball" does not exist')."""
+    tcl = ("oo::object create o\nrename o p\nputs [info object isa object p]\n"
+           "p destroy\nputs [llength [info commands p]]\n")
+    assert subprocess.run(["tclsh"], input=tcl, capture_output=True, text=True).stdout == "1\n0\n"
+    handle = interp.eval("fsphere -radius 0.8")
+    interp.eval(f"rename {handle} ball")
+    assert interp.eval("objIsFunction ball") == "1" and interp.eval("objName ball") == "sphere"
+    vol = interp.eval("volume float 8 8 8 -function ball")
+    assert registry(interp).get(vol).data.shape == (8, 8, 8)
+    interp.eval("objDelete ball")
+    assert interp.eval("info commands ball") == "" and handle not in registry(interp).objects
+    assert interp.eval("objIsFunction nothing") == "0"

@@ -177,7 +177,7 @@ def widget_kind(interp, name):
     """The widget kind of a handle or raster path, or None."""
     from rqs.modules.registry import registry
 
-    obj = registry(interp).objects.get(name)
+    obj = registry(interp).find(name)
     if obj is not None:
         return obj.kind
     if name.startswith(".") and interp.has_command(name):

@@ -47,7 +47,7 @@ def _is_kind(kind):
     def command(interp, argv):
         if len(argv) != 2:
             raise _usage(argv, "objectName")
-        obj = registry(interp).objects.get(argv[1])
+        obj = registry(interp).find(argv[1])
         return "1" if obj is not None and obj.kind == kind else "0"
     return command
 
@@ -160,7 +160,7 @@ def _sampling_progress(interp, opts, dims):
 def cmd_stype(interp, argv):
     if len(argv) != 2:
         raise _usage(argv, "surfaceName")
-    obj = registry(interp).objects.get(argv[1])
+    obj = registry(interp).find(argv[1])
     if obj is None or obj.kind != "surface":
         return f"{argv[1]} is not a surface"
     return obj.name

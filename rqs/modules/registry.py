@@ -2,7 +2,8 @@
 
 Handles count from 0 per prefix and are never reused in a session
 (design note 4).  Each handle is also a Tcl command, the object's widget
-command (rqs.modules.widgets); objDelete removes both.
+command (rqs.modules.widgets), in the global namespace as Tcl_CreateObjCommand
+makes it; objDelete removes both, and so does deleting the command.
 """
 
 from rqs.modules.widgets import widget_command
@@ -15,6 +16,7 @@ class Registry:
     def __init__(self, interp):
         self.interp = interp
         self.objects = {}
+        self.commands = {}      # handle -> its Command (the same object after a rename)
         self.counters = {}
 
     def add(self, obj, prefix):
@@ -25,25 +27,44 @@ class Registry:
         self.objects[handle] = obj
         obj.handle = handle
         self.interp.register(handle, widget_command(obj))
+        cmd = self.commands[handle] = self.interp.lookup_command("::" + handle)
+        # `rename vol0 {}` (or deleting its namespace) deletes the object with its
+        # command, as objDelete does and as a TclOO object goes
+        cmd.ondelete = lambda: self._forget(handle, obj)
         return handle
 
+    def _forget(self, handle, obj):
+        if self.objects.get(handle) is obj:
+            del self.objects[handle]
+            del self.commands[handle]
+
+    def find(self, name):
+        """The object of handle `name`, or of the command `name` (`rename sph0 ball`), or None."""
+        obj = self.objects.get(name)
+        if obj is None and self.commands:
+            cmd = self.interp.lookup_command(name)
+            if cmd is not None:
+                obj = next((self.objects[h] for h, c in self.commands.items() if c is cmd), None)
+        return obj
+
     def get(self, handle):
-        obj = self.objects.get(handle)
+        obj = self.find(handle)
         if obj is None:
             raise TclError(f'object "{handle}" does not exist')
         return obj
 
     def get_kind(self, handle, kind, what):
-        obj = self.objects.get(handle)
+        obj = self.find(handle)
         if obj is None or obj.kind not in kind:
             raise TclError(f'"{handle}" is not {what}')
         return obj
 
     def delete(self, handle):
         obj = self.get(handle)
-        del self.objects[handle]
-        if self.interp.has_command(handle):
-            self.interp.unregister(handle)
+        cmd = self.commands.pop(obj.handle)
+        del self.objects[obj.handle]
+        if not cmd.deleted:
+            self.interp.delete_command(cmd)
         return obj
 
     def handles(self):
