@@ -44,7 +44,8 @@ import rqs.tcl.expr as E
 from rqs.tcl.cmd_proc import Proc, cmd_apply, proc_signal
 from rqs.tcl.errors import TclError, TclReturn
 from rqs.tcl.errorstack import note_call
-from rqs.tcl.execute import BREAK, CONTINUE, RETURN, Sig, command_exception, log_error
+from rqs.tcl.execute import (BREAK, CONTINUE, RETURN, Sig, command_exception, log_error,
+                             signal_exception)
 from rqs.tcl.parser import CmdSub, Context, VarRef, parse_script
 from rqs.tcl.state import Var, new_frame
 from rqs.tcl.values import to_list, to_str
@@ -183,6 +184,15 @@ def proc_error(e, argv):
     note_call(e, argv)
 
 
+def _signal(interp, sig, text, line):
+    """The exception for signal `sig` of a command substitution (as
+    compile's cmdsub1 raises it); the command around it makes it a signal
+    again (execute.command_exception)."""
+    if sig is not RETURN:
+        interp.sig_cmd = (text, line)
+    return signal_exception(interp, sig)
+
+
 def _exception(interp, exc, text, line):
     """A Python exception out of a compiled command, as compile's runners
     treat it (execute.command_exception), logged as that command."""
@@ -209,6 +219,7 @@ class _Generator:
         self.env = {"TclError": TclError, "Sig": Sig, "BREAK": BREAK, "CONTINUE": CONTINUE,
                     "to_list": to_list,
                     "MIGRATE": MIGRATE, "log_error": log_error, "_exception": _exception,
+                    "_signal": _signal,
                     "interp": self.interp,
                     "EPOCH": compiler.epoch, "ep": compiler.epoch[0],
                     "CMD_EPOCH": compiler.cmd_epoch}
@@ -527,6 +538,9 @@ class _Generator:
             self.emit(ind, "except TclError as e:")
             self.emit(ind + 1, f"if not e.logged: log_error(e, {cmd.text!r}, {base + cmd.line})")
             self.emit(ind + 1, "raise")
+            # a callee's break/continue/return code goes on as cmdsub1 sends it
+            self.emit(ind, f"if v.__class__ is Sig: raise _signal(interp, v, {cmd.text!r}, "
+                           f"{base + cmd.line})")
             return "v"
         return f"{self.add(self.c.word_getter(w, ctx))}(f)"
 

@@ -102,3 +102,16 @@ foreach opts {{-code break} {-code continue} {-code 5} {-code ok -level 0} {-cod
     dict unset o -errorinfo
     puts "r2 $opts: $c $m $o [info commands cr2]"
 }
+
+# a break, continue or error code from a callee in a yield's word and in set's
+proc code_at {i k c} { if {$i == $k} { return -code $c "at $i" }; return $i }
+foreach c {break continue error 5} {
+    proc r3 {c} { set i 0; while {$i < 5} { incr i; yield [code_at $i 2 $c] }; yield after; return end }
+    proc r4 {c} { set i 0; while {$i < 5} { incr i; set v [code_at $i 3 $c]; yield $v }; yield after; return end }
+    foreach g {r3 r4} {
+        set out {}
+        lappend out [catch {coroutine cr $g $c} m] $m
+        while {[info commands cr] ne ""} { lappend out [catch {cr} m] $m }
+        puts "$g $c: $out"
+    }
+}
