@@ -25,7 +25,9 @@ def cmd_if(interp, argv):
         if i >= n:
             raise TclError(f'wrong # args: no expression after "{to_str(argv[i - 1])}" argument',
                            "TCL WRONGARGS")
-        cond = argv[i]
+        # as Tcl's IfConditionCallback: the condition is tested before the
+        # words after it are looked at (its error comes before theirs)
+        true = chosen is None and _truth(interp, argv[i])
         i += 1
         if i < n and to_str(argv[i]) == "then":
             i += 1
@@ -34,7 +36,7 @@ def cmd_if(interp, argv):
                            "TCL WRONGARGS")
         body = argv[i]
         i += 1
-        if chosen is None and _truth(interp, cond):
+        if true:
             chosen = (body, None)
         if i >= n:
             break
