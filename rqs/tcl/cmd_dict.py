@@ -168,9 +168,10 @@ def _each_entry(interp, names, d, body, context):
 def _dict_filter(interp, argv):
     if len(argv) < 4:
         raise wrong_args("dict filter dictionary filterType ?arg ...?")
-    d = to_dict(argv[2])
+    # Tcl's order: the filter type, the script form's words, then the dictionary
     kind = get_index(to_str(argv[3]), ["key", "script", "value"], "filterType")
     if kind in ("key", "value"):
+        d = to_dict(argv[2])
         patterns = [to_str(p) for p in argv[4:]]
         out = {}
         for k, v in d.items():
@@ -182,6 +183,7 @@ def _dict_filter(interp, argv):
         raise wrong_args("dict filter dictionary script {keyVarName valueVarName} filterScript")
     out = {}
     names = _two_vars(argv[4], "filter")
+    d = to_dict(argv[2])
     for k, v, result in _each_entry(interp, names, d, argv[5], '"dict filter" script'):
         if result.__class__ is Sig:
             if result is CONTINUE:
