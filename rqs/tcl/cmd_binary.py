@@ -16,6 +16,7 @@ from rqs.tcl.errors import TclError
 
 _BIN_INT = {"c": (1, "<"), "s": (2, "<"), "S": (2, ">"), "t": (2, "<"), "i": (4, "<"),
             "I": (4, ">"), "n": (4, "<"), "w": (8, "<"), "W": (8, ">"), "m": (8, "<")}
+_FLT_MAX = _struct.unpack("<f", b"\xff\xff\x7f\x7f")[0]
 _BIN_FLOAT = {"f": "<f", "r": "<f", "R": ">f", "d": "<d", "q": "<d", "Q": ">d"}
 
 
@@ -163,14 +164,15 @@ def binary_format(fmt, args):
             for item in items:
                 if c in _BIN_INT:
                     size, order = _BIN_INT[c]
-                    number = values.to_int(item) & ((1 << (8 * size)) - 1)
+                    # (Tcl_GetWideIntFromObj: 64 bits at most, then cut to size)
+                    number = values.to_wide(item) & ((1 << (8 * size)) - 1)
                     put(number.to_bytes(size, "little" if order == "<" else "big"))
                 else:
                     number = values.to_double(item)
-                    try:
-                        put(_struct.pack(_BIN_FLOAT[c], number))
-                    except OverflowError:
-                        put(_struct.pack(_BIN_FLOAT[c], math.copysign(math.inf, number)))
+                    if _BIN_FLOAT[c][1] == "f" and abs(number) > _FLT_MAX:
+                        # FormatNumber: past the range of a float (Inf too) is +-FLT_MAX
+                        number = math.copysign(_FLT_MAX, number)
+                    put(_struct.pack(_BIN_FLOAT[c], number))
         elif c == "x":
             if count == "*":
                 count = 0

@@ -15,7 +15,7 @@ from rqs.tcl.oo_info import info_class, info_object
 from rqs.tcl.parser import is_complete
 from rqs.tcl.state import ElemVar
 from rqs.tcl.strmatch import string_match
-from rqs.tcl.values import join_list, make_list, parse_int, to_list, to_str
+from rqs.tcl.values import join_list, make_list, to_c_int, to_list, to_str
 
 
 def _glob_filter(names, pattern):
@@ -172,12 +172,10 @@ def _info_level(interp, a):
     if len(a) != 1:
         raise wrong_args("info level ?number?")
     s = to_str(a[0])
-    n = parse_int(s)
-    if n is None:       # (TclGetIntFromObj's other code, as tclsh's info level)
-        raise TclError(f'expected integer but got "{s}"', "TCL VALUE INTEGER")
+    n = to_c_int(s)     # TclGetIntFromObj: 'integer value too large' past 32 bits
     target = n if n > 0 else f.level + n
     if target <= 0 or target > f.level:
-        raise TclError(f'bad level "{s}"', join_list(["TCL", "LOOKUP", "LEVEL", s]))
+        raise TclError(f'bad level "{s}"', join_list(["TCL", "LOOKUP", "STACK_LEVEL", s]))
     fr = f
     while fr.level > target:
         fr = fr.up

@@ -11,7 +11,7 @@ import math
 from rqs.tcl.cmdargs import get_index, wrong_args
 from rqs.tcl.errors import TclError
 from rqs.tcl.values import (concat, TclList, to_str, to_list, make_list, to_int, to_double,
-                     to_index, join_list, to_c_int)
+                     to_index, join_list, to_c_int, to_wide)
 from rqs.tcl.regex import compile_regex
 from rqs.tcl.strmatch import string_match
 
@@ -324,10 +324,13 @@ def _real_key(v):
     return x
 
 
+_WIDE_MIN, _WIDE_MAX = -(1 << 63), (1 << 63) - 1
+
+
 def _sort_key(kind, nocase):
     """A key function mapping an element value to a comparable key."""
     if kind == "integer":
-        return to_int
+        return to_wide                  # (Tcl_GetWideIntFromObj: 64 bits, wrapped)
     if kind == "real":
         return _real_key
     if kind == "dictionary":
@@ -494,7 +497,8 @@ def cmd_lsort(interp, argv):
         if groups is None and not index and not unique and not want_indices:
             # the elements themselves sorted by their keys: the same stable
             # order as the index sort below, without the index lists
-            if kind == "integer" and all(x.__class__ is int for x in elements):
+            if kind == "integer" and all(x.__class__ is int and _WIDE_MIN <= x <= _WIDE_MAX
+                                         for x in elements):
                 return make_list(sorted(elements, reverse=decreasing))
             return make_list(sorted(elements, key=keyf, reverse=decreasing))
         keys = [keyf(k) for k in keys_src]

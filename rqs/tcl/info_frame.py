@@ -18,7 +18,7 @@ import sys
 
 import rqs.tcl.frame_site as site
 from rqs.tcl.errors import TclError
-from rqs.tcl.values import make_list, parse_int, to_str
+from rqs.tcl.values import make_list, to_c_int, to_str
 
 
 def _normalized(path):
@@ -85,9 +85,7 @@ def info_frame(interp, a):
     if not a:
         return len(fs)
     s = to_str(a[0])
-    n = parse_int(s)
-    if n is None:
-        raise TclError(f'expected integer but got "{s}"', "TCL VALUE NUMBER")
+    n = to_c_int(s)     # TclGetIntFromObj: 'integer value too large' past 32 bits
     k = n if n > 0 else len(fs) + n
     if k < 1 or k > len(fs):
         raise TclError(f'bad level "{s}"', "TCL LOOKUP LEVEL " + s)

@@ -527,6 +527,18 @@ def to_c_int(v):
     return ((n + 0x80000000) & 0xFFFFFFFF) - 0x80000000
 
 
+def to_wide(v):
+    """An integer as Tcl_GetWideIntFromObj reads it (lsort -integer, binary
+    format): up to 64 bits of magnitude, wrapped to a signed 64-bit int;
+    larger is an error."""
+    n = v if type(v) is int else parse_int(v if type(v) is str else to_str(v))
+    if n is None:
+        raise TclError(f'expected integer but got "{to_str(v)}"', "TCL VALUE NUMBER")
+    if not -0xFFFFFFFFFFFFFFFF <= n <= 0xFFFFFFFFFFFFFFFF:
+        raise too_large()
+    return ((n + (1 << 63)) & 0xFFFFFFFFFFFFFFFF) - (1 << 63)
+
+
 def to_double(v):
     t = type(v)
     if t is float:
