@@ -231,3 +231,37 @@ def test_a_surface_goes_to_trimesh_and_pyvista_whole(tmp_path):
     assert to_pyvista(loops).n_lines == len(loops.loops)
     with pytest.raises(rqs.InputError, match="takes a mesh surface"):
         to_trimesh(surface.vertices)
+
+
+@pytest.mark.parametrize('name', ['s.vtp', 's.vtk'])
+def test_vtk_meshes_read_back(tmp_path, name, capfd):
+    """meshread of a .vtp/.vtk (a model from Slicer or ParaView; QA B48: 'rqs writes .vtp
+    files but reads only PLY, OBJ and STL'): rqs's own file gives back its vertices,
+    faces, normals, error and band; a triangle-strip sphere made by PyVista has the area
+    PyVista gives it; a file VTK cannot read is a FileFormatError, not VTK's stderr."""
+    pv = pytest.importorskip('pyvista')
+    import rqs
+
+    sphere = rqs.sphere(radius=0.8)
+    volume = rqs.Volume.from_function(sphere, (16, 16, 16), 'float')
+    surface = rqs.march(volume, -1.0, 0.0)
+    rqs.pdp_image(sphere, surface)
+    rqs.write_mesh(surface, tmp_path / name)
+    back = rqs.read_mesh(tmp_path / name)
+    assert np.allclose(back.vertices, surface.vertices) and np.array_equal(back.faces, surface.faces)
+    assert np.allclose(back.normals, surface.normals)
+    assert np.allclose(back.vertex_data['error'], surface.vertex_data['error'])
+    assert np.array_equal(back.vertex_band, surface.vertex_band)
+    loops = rqs.rawcon(volume, -1.0, 0.0)
+    rqs.write_mesh(loops, tmp_path / ('l' + name))
+    assert [len(l) for l in rqs.read_mesh(tmp_path / ('l' + name)).loops] == \
+        [len(l) for l in loops.loops]
+    strips = pv.Sphere(radius=2.0).strip()
+    assert strips.n_strips > 0
+    strips.save(tmp_path / ('t' + name))
+    assert np.isclose(rqs.read_mesh(tmp_path / ('t' + name)).area(), strips.triangulate().area)
+    (tmp_path / ('bad' + name)).write_text('<VTKFile garbage')
+    capfd.readouterr()
+    with pytest.raises(rqs.FileFormatError, match=r'bad.*(holds no points|is malformed)'):
+        rqs.read_mesh(tmp_path / ('bad' + name))
+    assert capfd.readouterr().err == ''

@@ -281,8 +281,9 @@ splcontrol splineName patch#
     The 4 x 4 control polygon of one patch as a mesh.
     Result: a new mesh handle
     Example: splcontrol surf1 0
-meshread fileName ?-format ply|obj|stl?
-    Read a mesh from a PLY, OBJ or STL file (the format from the name unless given).
+meshread fileName ?-format ply|obj|stl|vtp|vtk?
+    Read a mesh from a PLY, OBJ or STL file, or VTK PolyData (.vtp, .vtk: a Slicer or
+    ParaView model, through PyVista); the format from the name unless given.
     Result: a new mesh handle
     Example: meshread bunny.ply
 meshwrite meshName fileName ?-format ply|obj|stl|vtp|vtk? ?-colormap NAME?
@@ -304,7 +305,7 @@ meshwrite meshName fileName ?-format ply|obj|stl|vtp|vtk? ?-colormap NAME?
     As mstats (meshes).
     Result: {vertices N} {polygons N} ...
     Example: surf0 stats
-<surface> write fileName ?-format ply|obj|stl?
+<surface> write fileName ?-format ply|obj|stl|vtp|vtk?
     As meshwrite (meshes).
     Result: empty
     Example: surf0 write sphere.obj

@@ -246,9 +246,9 @@ def cmd_splcontrol(interp, argv):
 
 
 def cmd_meshread(interp, argv):
-    """meshread fileName ?-format ply|obj|stl?: a new mesh surface from a file."""
+    """meshread fileName ?-format ply|obj|stl|vtp|vtk?: a new mesh surface from a file."""
     if len(argv) < 2:
-        raise _usage(argv, "fileName ?-format ply|obj|stl?")
+        raise _usage(argv, "fileName ?-format ply|obj|stl|vtp|vtk?")
     mesh = meshio.read_mesh(argv[1], mesh_format(argv, 2))
     return registry(interp).add(mesh, "surf")
 

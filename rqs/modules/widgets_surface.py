@@ -16,7 +16,7 @@ MESH_FORMAT = {"-format": choice(*meshio.FORMATS)}
 
 
 def mesh_format(args, start):
-    """The `?-format ply|obj|stl?` after position `start`, or None (the file's extension)."""
+    """The `?-format ply|obj|stl|vtp|vtk?` after position `start`, or None (the file's extension)."""
     return parse_options(args, MESH_FORMAT, start).get("-format")
 
 
@@ -51,9 +51,9 @@ def _stats(mesh, handle, args):
 
 
 def _write(mesh, handle, args):
-    """`surf0 write FILE ?-format ply|obj|stl?` (format from the extension by default)."""
+    """`surf0 write FILE ?-format ply|obj|stl|vtp|vtk?` (format from the extension by default)."""
     if not args:
-        raise TclError(f'wrong # args: should be "{handle} write fileName ?-format ply|obj|stl?"')
+        raise TclError(f'wrong # args: should be "{handle} write fileName ?-format ply|obj|stl|vtp|vtk?"')
     meshio.write_mesh(mesh, args[0], mesh_format(args, 1))
     return ""
 

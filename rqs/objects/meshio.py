@@ -15,9 +15,12 @@
     STL  binary: triangles only (quads are split, loops dropped), float32
          coordinates (so about 7 significant digits survive).  Reading accepts
          binary and ASCII and merges exactly equal vertices.
-    VTP, VTK  written only (rqs.objects.formats): VTK PolyData for ParaView, XML
-         or legacy, every per-vertex array (error, band, ...) as named point data,
-         normals as Normals, loops as closed polylines.
+    VTP, VTK  VTK PolyData for ParaView, XML or legacy, every per-vertex array
+         (error, band, ...) as named point data, normals as Normals, loops as
+         closed polylines (written by rqs.objects.formats).  Read through
+         PyVista (the pyvista extra): polygons, triangle strips as triangles,
+         polylines as loops, point data as vertex data (Slicer's and
+         ParaView's models).
 
 Errors name the file: FileAccessError (cannot open), FileFormatError
 (malformed content), InputError (unknown format) from rqs.errors.
@@ -28,7 +31,7 @@ import struct
 
 import numpy as np
 
-from rqs.errors import FileFormatError, InputError
+from rqs.errors import FileFormatError, InputError, RQSError
 from rqs.objects.fileio import file_name, system_errors
 from rqs.objects.surface import MeshSurface
 
@@ -72,15 +75,13 @@ def write_mesh(mesh, path, fmt=None, colors=None):
 
 def read_mesh(path, fmt=None):
     fmt = mesh_format(path, fmt)
-    if fmt in ("vtp", "vtk"):
-        raise InputError(f'rqs writes .{fmt} files (for ParaView) but reads only PLY, OBJ and STL: '
-                         f'cannot read "{path}"')
-    reader = {"ply": read_ply, "obj": read_obj, "stl": read_stl}[fmt]
+    reader = {"ply": read_ply, "obj": read_obj, "stl": read_stl, "vtp": read_vtk_polydata,
+              "vtk": read_vtk_polydata}[fmt]
     with system_errors("read mesh file", path):
         open(path, "rb").close()  # the system's reason for a missing file or a directory
         try:
             mesh = reader(path)
-        except (FileFormatError, OSError):
+        except (RQSError, OSError):     # a malformed file, a missing extra: said already
             raise
         except Exception as err:  # a malformed file the parsers reject in their own way
             raise _malformed(path, f"is malformed: {err}", "mesh file") from None
@@ -184,6 +185,42 @@ def _point_data(mesh):
     if mesh.vertex_band is not None:
         data["band"] = mesh.vertex_band
     return data
+
+
+def read_vtk_polydata(path):
+    """A .vtp or legacy .vtk PolyData file through PyVista (VTK's own readers)."""
+    from rqs.objects.formats.extras import require
+    from rqs.objects.formats.meshlibs import from_pyvista
+
+    pyvista = require("pyvista", "reading VTK meshes")
+    import vtk
+
+    # VTK's readers print their complaints (its warning window and its logger): the
+    # error below says what is wrong
+    warnings = vtk.vtkObject.GetGlobalWarningDisplay()
+    verbosity = vtk.vtkLogger.GetCurrentVerbosityCutoff()
+    vtk.vtkObject.GlobalWarningDisplayOff()
+    vtk.vtkLogger.SetStderrVerbosity(vtk.vtkLogger.VERBOSITY_OFF)
+    try:
+        poly = pyvista.read(path)
+    finally:
+        vtk.vtkObject.SetGlobalWarningDisplay(warnings)
+        vtk.vtkLogger.SetStderrVerbosity(verbosity)
+    if not isinstance(poly, pyvista.PolyData):
+        raise _malformed(path, f"holds a VTK {type(poly).__name__}, not PolyData (a surface)",
+                         "mesh file")
+    if poly.n_points == 0:
+        raise _malformed(path, "holds no points (not a readable VTK PolyData file?)", "mesh file")
+    if poly.n_strips:
+        poly = poly.triangulate()
+    mesh = from_pyvista(poly)
+    data = dict(mesh.point_data)
+    band = data.pop("band").astype(np.int8) if "band" in data else None
+    loops = [line[:-1] if len(line) > 2 and line[0] == line[-1] else line
+             for line in mesh.lines]
+    faces = _faces_from_lists(mesh.polygons, len(mesh.vertices), path)
+    return MeshSurface(mesh.vertices, faces, loops=loops, normals=mesh.normals,
+                       vertex_data=data, vertex_band=band)
 
 
 def write_vtp(mesh, path):
