@@ -44,114 +44,18 @@ translator relies on.
 """
 
 import re
-import unicodedata
 
 import rqs.tcl.regex_engine as regex_engine
 from rqs.tcl.errors import TclError
+from rqs.tcl.regex_classes import CLASS_NAMES, class_char, class_set, shorthand_body
 from rqs.tcl.regex_engine import (ANCHOR_BOTH, GROUPS_LIMIT_S, Expired, backtrack_limit,
                                    time_limit)
 
 _cache = {}
 
-_CLASS_NAMES = ("alnum", "alpha", "blank", "cntrl", "digit", "graph", "lower", "print",
-                "punct", "space", "upper", "xdigit")
-_class_sets = {}
-
-
-def _class_predicate(name):
-    cat = unicodedata.category
-    return {
-        "alnum": lambda c: cat(c)[0] == "L" or cat(c) == "Nd",
-        "alpha": lambda c: cat(c)[0] == "L",
-        "blank": lambda c: c in " \t",
-        "cntrl": lambda c: cat(c) in ("Cc", "Cf"),
-        "digit": lambda c: cat(c) == "Nd",
-        "graph": lambda c: cat(c)[0] in "LMNPS",
-        "lower": lambda c: cat(c) == "Ll",
-        "print": lambda c: cat(c)[0] in "LMNPS" or cat(c) == "Zs",
-        "punct": lambda c: cat(c)[0] == "P",
-        "space": lambda c: c.isspace(),
-        "upper": lambda c: cat(c) == "Lu",
-        "xdigit": lambda c: c in "0123456789abcdefABCDEF",
-    }[name]
-
-
-def _class_set(name, re2=False):
-    """The body of a Python character class for a POSIX class (BMP, as Tcl 8.6);
-    `re2`: spelled for RE2, whose \\d and \\s are ASCII only."""
-    if re2 and name in ("digit", "space"):
-        return _shorthand_body(name[0])
-    body = _class_sets.get(name)
-    if body is not None:
-        return body
-    if name == "digit":
-        body = r"\d"
-    elif name == "space":
-        body = r"\s"
-    elif name == "xdigit":
-        body = "0-9a-fA-F"
-    elif name == "blank":
-        body = r" \t"
-    else:
-        pred = _class_predicate(name)
-        parts = []
-        start = None
-        prev = None
-        for code in range(0x10000):
-            if 0xD800 <= code <= 0xDFFF:
-                ok = False
-            else:
-                ok = pred(chr(code))
-            if ok and start is None:
-                start = code
-            if not ok and start is not None:
-                parts.append((start, prev))
-                start = None
-            prev = code
-        if start is not None:
-            parts.append((start, 0xFFFF))
-        body = "".join(_class_char(chr(a)) if a == b else
-                       _class_char(chr(a)) + "-" + _class_char(chr(b)) for a, b in parts)
-    _class_sets[name] = body
-    return body
-
-
-_shorthands = {}
-
-
-def _shorthand_body(letter):
-    """Python's Unicode meaning of \\d, \\s or \\w as an explicit class body for RE2
-    (whose shorthands are ASCII), so both engines match the same characters."""
-    body = _shorthands.get(letter)
-    if body is None:
-        import numpy as np
-        codes = np.arange(0x110000, dtype="<u4")
-        every = np.concatenate((codes[:0xD800], codes[0xE000:])).tobytes().decode("utf-32-le")
-        parts = []
-        for run in re.finditer("\\" + letter + "+", every):   # Python's own answer
-            a, b = run.span()
-            for lo, hi in ((a, min(b, 0xD800)), (max(a, 0xD800), b)):   # around surrogates
-                if lo < hi:
-                    lo, hi = ord(every[lo]), ord(every[hi - 1])
-                    parts.append("\\x{%x}" % lo if lo == hi else "\\x{%x}-\\x{%x}" % (lo, hi))
-        body = _shorthands[letter] = "".join(parts)
-    return body
-
-
 class _NotRegular(Exception):
     """The pattern needs the backtracking engine (back-references, lookahead,
     word constraints): RE2 cannot take it."""
-
-
-def _class_char(c):
-    """A character escaped for use inside a Python character class."""
-    if c in "\\]^-[":
-        return "\\" + c
-    if c == "\n":
-        return "\\n"
-    if ord(c) < 32 or ord(c) == 127:
-        return "\\x%02x" % ord(c)
-    return c
 
 
 _REG_CODES = {
@@ -205,7 +109,7 @@ class _Translator:
         """\\d \\s \\w \\D \\S \\W outside brackets."""
         if not self.re2:
             return "\\" + c
-        return ("[^" if c.isupper() else "[") + _shorthand_body(c.lower()) + "]"
+        return ("[^" if c.isupper() else "[") + shorthand_body(c.lower()) + "]"
 
     def _needs_backtracking(self):
         if self.re2:
@@ -323,10 +227,10 @@ class _Translator:
                 name = p[self.i + 2:end]
                 self.i = end + 2
                 if kind == ":":
-                    if name not in _CLASS_NAMES:
+                    if name not in CLASS_NAMES:
                         raise _bad("invalid character class")
                     self.about.add("REG_ULOCALE")
-                    parts.append(_class_set(name, self.re2))
+                    parts.append(class_set(name, self.re2))
                     prev_char = None
                     continue
                 start_char = _collating_element(name)
@@ -338,7 +242,7 @@ class _Translator:
                 self.i += 1
                 if e in "dsw":
                     self.about.update(("REG_UNONPOSIX", "REG_ULOCALE"))
-                    parts.append(_shorthand_body(e) if self.re2 else "\\" + e)
+                    parts.append(shorthand_body(e) if self.re2 else "\\" + e)
                     prev_char = None
                     continue
                 if e in "DSW":
@@ -379,13 +283,13 @@ class _Translator:
                     self.i += 1
                 if ord(end_char) < ord(start_char):
                     raise _bad("invalid character range")
-                parts.append(_class_char(start_char) + "-" + _class_char(end_char))
+                parts.append(class_char(start_char) + "-" + class_char(end_char))
                 prev_char = "RANGE_END"
                 continue
             if start_char == "-" and prev_char == "RANGE_END" and \
                     self.i < self.n and p[self.i] != "]":
                 raise _bad("invalid character range")
-            parts.append(_class_char(start_char))
+            parts.append(class_char(start_char))
             prev_char = start_char
         if negate and self.linestop:
             parts.append("\\n")
