@@ -451,6 +451,13 @@ class _Generator:
                 yctx = Context(sub.script, ctx.line_of(sub.pos) - 1, True)
                 return self.gen_yield(yw, yctx, words[1].literal, words, text, line, ind,
                                       loop, needs, ctx)
+        if name == "set" and n == 3 and len(words[2].parts) == 1 and \
+                type(words[2].parts[0]) is CmdSub and _local(words[1].literal):
+            inner = parse_script(words[2].parts[0].script)
+            if inner.error is None and len(inner.commands) == 1:
+                ok, needs = self.checked(self.safe_simple, inner.commands[0].words)
+                if ok:
+                    return self.gen_set_sub(words, ctx, text, line, ind, loop, needs)
         if name in ("break", "continue") and n == 1:
             if loop is None:
                 raise _Unsafe()
@@ -519,6 +526,24 @@ class _Generator:
             self.emit(ind + 2, f"c = f.vars.get({var!r})")
             self.emit(ind + 2, "if c is not None and c.arr is None: c.value = r")
             self.emit(ind + 2, f"else: r = interp.write_var(f, {var!r}, r)")
+        self.emit_try(ind, text, line)
+        self.emit_sig(ind, loop, text, line)
+
+    def gen_set_sub(self, words, ctx, text, line, ind, loop, needs):
+        """`set name [cmd ...]` of a safe command: cmd called here and the
+        local set, as gen_yield sets one (two Python calls fewer than the
+        compiled set and its command substitution)."""
+        var = words[1].literal
+        generic = self.add(self.c.generic_command(words, ctx))
+        self.emit(ind, "try:")
+        self.emit(ind + 1, f"if {self.guard(needs)}:")
+        self.emit(ind + 2, "yield MIGRATE")
+        self.emit(ind + 2, f"r = {generic}(f)")
+        self.emit(ind + 1, "else:")
+        self.emit(ind + 2, f"r = {self.value([None, words[2]], ctx, ind + 2)}")
+        self.emit(ind + 2, f"c = f.vars.get({var!r})")
+        self.emit(ind + 2, "if c is not None and c.arr is None: c.value = r")
+        self.emit(ind + 2, f"else: r = interp.write_var(f, {var!r}, r)")
         self.emit_try(ind, text, line)
         self.emit_sig(ind, loop, text, line)
 
