@@ -6,6 +6,7 @@ interpreter's own (interp.read_var etc., as docs/tcl.md lists them), kept
 here so that interp.py holds the command table and evaluation.
 """
 
+import re
 import sys
 
 from rqs.tcl.errors import TclError
@@ -14,12 +15,12 @@ from rqs.tcl.trace import set_result, var_unset
 from rqs.tcl.values import TclDict, TclList, join_list, make_list, to_dict, to_list, to_str
 
 
-def _missing(c, op, name):
+def _missing(c, op, name, frame=None):
     """The errorCode of reading (op READ) or unsetting (UNSET) an undefined
     variable: Tcl's TCL op VARNAME where the variable exists undefined (a
-    link's target, a declared namespace variable), TCL LOOKUP VARNAME name
-    where no variable has that name."""
-    if c is not None:
+    link's target, a declared namespace variable, a proc's compiled local),
+    TCL LOOKUP VARNAME name where no variable has that name."""
+    if c is not None or frame is not None and _compiled_local(frame, name):
         return f"TCL {op} VARNAME"
     return join_list(["TCL", "LOOKUP", "VARNAME", name])
 
@@ -27,9 +28,31 @@ def _missing(c, op, name):
 def _missing_array(frame, c, name):
     """...and of an element of an undefined array: without the name where the
     array is a proc's local (Tcl's compiled local), with it otherwise."""
-    if c is not None and frame.is_proc and frame.vars.get(name) is c:
+    if c is not None and frame.is_proc and frame.vars.get(name) is c or \
+            c is None and _compiled_local(frame, name):
         return "TCL LOOKUP VARNAME"
     return join_list(["TCL", "LOOKUP", "VARNAME", name])
+
+
+# the names a proc body refers to literally ($name, ${name}, $name(...), the
+# variable word of set/incr/append/lappend/unset): Tcl's compiler gives each a
+# slot in the frame (a compiled local), which exists even while undefined
+_LOCAL_REFS = re.compile(r"\$(?:\{([^}]*)\}|(\w+))"
+                         r"|(?:^|[\s\[;{])(?:set|incr|append|lappend|unset)\s+(\w+)")
+_LOCALS = {}
+
+
+def _compiled_local(frame, name):
+    p = frame.proc if frame.is_proc else None
+    body = getattr(p, "body", None)
+    if type(body) is not str or "::" in name:
+        return False
+    names = _LOCALS.get(body)
+    if names is None:
+        if len(_LOCALS) > 2000:
+            _LOCALS.clear()
+        names = _LOCALS[body] = {a or b or c for a, b, c in _LOCAL_REFS.findall(body)}
+    return name in names
 
 
 class VarAccess:
@@ -90,7 +113,7 @@ class VarAccess:
                 if i2 is not None:
                     return self.read_var(frame, n2, i2)
                 raise TclError(f'can\'t read "{name}": no such variable',
-                               _missing(c, "READ", name))
+                               _missing(c, "READ", name, frame))
             if c.arr is not None:
                 raise TclError(f'can\'t read "{name}": variable is array',
                                "TCL READ VARNAME")
@@ -163,7 +186,7 @@ class VarAccess:
                 return
             full = name if index is None else f"{name}({index})"
             raise TclError(f'can\'t unset "{full}": no such variable',
-                           _missing(c, "UNSET", name) if index is None
+                           _missing(c, "UNSET", name, frame) if index is None
                            else _missing_array(frame, c, name))
         if index is None:
             c.value = None
