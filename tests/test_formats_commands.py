@@ -136,3 +136,27 @@ def test_meshwrite_vtp_vtk_and_ply_keep_the_error_image(interp, tmp_path):
     np.testing.assert_allclose(vertex['quality'], error, rtol=1e-6)
     again = interp.eval(f'meshread {tmp_path / "e.ply"}')
     np.testing.assert_allclose(registry(interp).get(again).vertex_data['error'], error, rtol=1e-6)
+
+
+def test_a_volume_says_its_files_frame_and_unit(interp, tmp_path):
+    """`vol0 space` / `vol0 units` (QA B45): the frame each file's own library names --
+    nibabel's axis codes for NIfTI, pynrrd's `space` field -- so that the mirrored worlds
+    of one scan read from DICOM (LPS) and from NIfTI (RAS) can be told apart."""
+    nrrd = pytest.importorskip('nrrd')
+    data = np.zeros((4, 5, 6), np.int16)
+    affine = np.diag([0.5, 0.5, 2.0, 1.0])
+    image = nib.Nifti1Image(data, affine)
+    image.header.set_xyzt_units('mm')
+    nib.save(image, tmp_path / 'a.nii')
+    nrrd.write(str(tmp_path / 'b.nrrd'), data, {'space': 'left-posterior-superior',
+                                                'space directions': np.eye(3)})
+    back = nib.load(tmp_path / 'a.nii')
+    assert ''.join(nib.aff2axcodes(back.affine)) == 'RAS'
+    assert back.header.get_xyzt_units()[0] == 'mm'
+    assert nrrd.read_header(str(tmp_path / 'b.nrrd'))['space'] == 'left-posterior-superior'
+    a = interp.eval(f'volume float -file {tmp_path / "a.nii"}')
+    b = interp.eval(f'volume float -file {tmp_path / "b.nrrd"}')
+    assert interp.eval(f'{a} space') == 'RAS' and interp.eval(f'{a} units') == 'mm'
+    assert interp.eval(f'{b} space') == 'LPS'
+    c = interp.eval('volume float 2 2 2')
+    assert interp.eval(f'{c} space') == '' and interp.eval(f'{c} units') == ''

@@ -196,6 +196,15 @@ volume type width height depth ?options?
     The spacing along z.
     Result: a number
     Example: vol0 voxelDepth
+<volume> units
+    The world box's length unit a file's header gave (mm, um, ...); empty otherwise.
+    Result: a unit or empty
+    Example: vol0 units
+<volume> space
+    The frame of a file's world coordinates: LPS (DICOM, most NRRD) or RAS (NIfTI),
+    whose x and y run opposite ways; empty for a function's or a raw file's volume.
+    Result: LPS, RAS or empty
+    Example: vol0 space
 <volume> world ?point point?
     Query or set the world box.
     Result: {x y z} {x y z}

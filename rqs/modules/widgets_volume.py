@@ -126,6 +126,10 @@ SUBCOMMANDS = {
     # {v0 v255}: the function values of byte levels 0 and 255 (v0 > v255 for RQS's
     # downward bytes, design note 6); empty if none.
     "scale": _query("scale", lambda v: "" if v.scale is None else _numbers(v.scale)),
+    # a file's length unit and world frame (DICOM's LPS, NIfTI's RAS): worlds of two
+    # frames are mirrored in x and y
+    "units": _query("units", lambda v: v.units),
+    "space": _query("space", lambda v: v.space),
     "bad": _bad, "world": _world, "value": _value, "create": _create,
     "clear": _action("clear", Volume.clear), "destroy": _action("destroy", Volume.destroy),
 }
