@@ -320,7 +320,7 @@ def dictionary_key(s):
 def _real_key(v):
     x = to_double(v)
     if math.isnan(x):
-        raise TclError("floating point value is Not a Number")
+        raise TclError("floating point value is Not a Number", "TCL VALUE DOUBLE NAN")
     return x
 
 
@@ -668,24 +668,14 @@ def _element_matcher(mode, kind, nocase, pattern):
         pat = to_str(pattern)
         return lambda v: string_match(pat, to_str(v), nocase)
     # exact or sorted-with--all/-not
+    # -integer and -real read the pattern and each element looked at as Tcl
+    # does (Tcl_GetWideIntFromObj, Tcl_GetDoubleFromObj): a bad one is an error
     if kind == "integer":
-        target = to_int(pattern)
-
-        def match_int(v):
-            try:
-                return to_int(v) == target
-            except TclError:
-                return False
-        return match_int
+        target = to_wide(pattern)
+        return lambda v: to_wide(v) == target
     if kind == "real":
-        target = to_double(pattern)
-
-        def match_real(v):
-            try:
-                return to_double(v) == target
-            except TclError:
-                return False
-        return match_real
+        target = _real_key(pattern)
+        return lambda v: _real_key(v) == target
     if kind == "dictionary":
         pat = to_str(pattern)
         return lambda v: dictionary_compare(to_str(v), pat) == 0

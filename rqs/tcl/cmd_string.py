@@ -244,7 +244,7 @@ def _compare_args(argv, name):
             if i + 1 >= len(argv) - 2:
                 raise wrong_args(usage)
             i += 1
-            length = to_int(argv[i])
+            length = to_c_int(argv[i])     # (TclGetIntFromObj: 32 bits)
         i += 1
     a, b = to_str(argv[-2]), to_str(argv[-1])
     if length is not None and length >= 0:
