@@ -135,6 +135,16 @@ def _safe_main(argv):
     if not argv:
         sys.stderr.write("rqs: --safe needs a script file\n" + USAGE)
         return 2
+    if output is not None:      # made at the start, not found missing after the work
+        try:
+            os.makedirs(output, exist_ok=True)
+        except OSError as exc:
+            from rqs.tcl.channels import posix_message
+
+            reason = ("it is a file, not a directory" if os.path.isfile(output)
+                      else posix_message(exc))
+            sys.stderr.write(f"rqs: cannot make the output directory \"{output}\": {reason}\n")
+            return 2
     if argv[0].startswith("-") and argv[0] != "-":     # -c, a misspelt option: not a file
         sys.stderr.write(f"rqs: --safe takes --output DIR and --time-limit S, then a script "
                          f"file, not \"{argv[0]}\"\n" + USAGE)

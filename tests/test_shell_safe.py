@@ -184,3 +184,19 @@ def test_a_dicom_series_named_on_the_command_line(tmp_path):
         "1", f"couldn't read file \"{first}\": rqs --safe: reading '{first}' is not allowed"]
     assert r.returncode == 1 and "Traceback" not in r.stderr
     assert r.stderr.startswith(f'couldn\'t read file "{tmp_path / "secret.nrrd"}": rqs --safe')
+
+
+def test_the_output_directory_is_made_at_the_start(tmp_path):
+    """`rqs --safe --output results/ study.rqs` (README's line) with no results/ yet: the
+    script's first write failed after its work (QA B49); now the directory is made, with
+    its parents, before the script runs, and a file in its place is a usage error, exit 2."""
+    script = tmp_path / "w.rqs"
+    script.write_text("set f [open $rqs_output/x.txt w]; puts $f hi; close $f\n")
+    out = tmp_path / "results" / "run1"
+    r = subprocess.run([sys.executable, "-m", "rqs", "--safe", "--output", str(out), str(script)],
+                       capture_output=True, text=True, cwd=ROOT, timeout=120)
+    assert (r.returncode, r.stderr) == (0, "") and (out / "x.txt").read_text() == "hi\n"
+    r = subprocess.run([sys.executable, "-m", "rqs", "--safe", "--output", str(script),
+                        str(script)], capture_output=True, text=True, cwd=ROOT, timeout=120)
+    assert r.returncode == 2 and r.stderr == (f'rqs: cannot make the output directory "{script}": '
+                                              "it is a file, not a directory\n")
