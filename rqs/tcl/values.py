@@ -224,7 +224,8 @@ def backslash_seq(s, i):
             k = k2
             if k == j + 1:
                 return c, j + 1
-        if 0xD800 <= val <= 0xDFFF:
+        if val > 0xFFFF or 0xD800 <= val <= 0xDFFF:
+            # Tcl 8.6 (TCL_UTF_MAX 3) has no character above U+FFFF
             val = 0xFFFD
         return chr(val), k
     if c == "\n":
