@@ -499,9 +499,12 @@ def parse_script(src, direct=False):
             start = i
             while start < n and (s[start] in _WS or s[start] == ";"):
                 start += 1
-            end = min(e.pos + 1, n)
-            if end > e.pos and (s[e.pos] >= "\x80" or s[e.pos] == "\0"):
-                end = e.pos     # (Tcl shows a byte past it: half a character, dropped)
+            # (up to the character Tcl points at, its parse term, and one
+            # byte past it: half a character, which is dropped)
+            t = e.term
+            end = min(t + 1, n)
+            if end > t and (s[t] >= "\x80" or s[t] == "\0"):
+                end = t
             text = s[start:end]
             return Script(cmds, e, text, s.count("\n", 0, start) + 1)
         if got is None:
