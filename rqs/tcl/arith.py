@@ -157,8 +157,9 @@ def op_pow(a, b):
             return a if b else 1
         if a == -1:
             return -1 if b % 2 else 1
-        # a result of over a billion bits: Tcl refuses it the same way
-        if b * (abs(a).bit_length() - 1) > 2 ** 30:
+        # an exponent past one mp_digit (2**28 - 1) Tcl refuses; so a result
+        # of over a billion bits here, which Tcl could not hold either
+        if b > 0x0FFFFFFF or b * (abs(a).bit_length() - 1) > 2 ** 30:
             raise TclError("exponent too large")     # no error code, as tclsh
         try:
             return a ** b

@@ -334,8 +334,10 @@ class _ExprCompiler:
         if op in ("&&", "||"):
             c = self.cond(node)
             return lambda f: 1 if c(f) else 0
-        if op == "**" and l[0] == "num" and len(l) > 2 and l[2] != str(l[1]):
+        if op == "**" and l[0] == "num" and len(l) > 2 and l[2] != str(l[1]) \
+                and l[2][0] in "0123456789.":
             # x ** 1 is x itself in Tcl, so a literal base keeps its spelling
+            # (not Inf and NaN, which are no literal of Tcl's)
             text = l[2]
             a = lambda f: text  # noqa: E731
         else:

@@ -288,8 +288,7 @@ class _ExprParser:
                     raise _Fail("missing operator at " + _MARK, "MISSING", i, 0, True)
                 if lex == "num":
                     v, text = value
-                    # Inf and NaN keep no spelling (see expr's ** of a literal)
-                    complete = ("num", v, text) if text[0] in "0123456789." else ("num", v)
+                    complete = ("num", v, text)
                     i += scanned
                 elif lex == "bool":
                     complete = ("str", value)
@@ -457,7 +456,15 @@ class _ExprParser:
             return ("un", lex[1], sub(node.right))
         if lex in ("!", "~"):
             return ("un", lex, sub(node.right))
+        if lex in _WORDOPS:
+            # string operators read a number literal as it is spelled (Tcl's
+            # literal keeps its text): 01 eq 1 is false
+            return ("bin", lex, _spelled(sub(node.left)), _spelled(sub(node.right)))
         return ("bin", lex, sub(node.left), sub(node.right))
+
+
+def _spelled(t):
+    return ("str", t[2]) if t[0] == "num" and len(t) > 2 else t
 
 
 def parse_expr(src):

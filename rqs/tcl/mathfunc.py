@@ -121,8 +121,15 @@ def f_round(args):
     if x != x or x in (math.inf, -math.inf):
         raise TclError("integer value too large to represent",
                        "ARITH IOVERFLOW {integer value too large to represent}")
-    r = math.floor(abs(x) + 0.5)
-    return int(r) if x >= 0 else -int(r)
+    # as Tcl's ExprRoundFunc: the integer part, one further out when the
+    # fraction is a half or more (x + 0.5 would round 0.49999999999999994 up)
+    frac, whole = math.modf(x)
+    r = int(whole)
+    if frac >= 0.5:
+        return r + 1
+    if frac <= -0.5:
+        return r - 1
+    return r
 
 
 def f_abs(args):
@@ -130,6 +137,22 @@ def f_abs(args):
     if x.__class__ is int:
         return -x if x < 0 else x
     return math.fabs(x)
+
+
+def _abs_cmd(interp, argv):
+    """::tcl::mathfunc::abs as a command: a value that is not negative
+    comes back as it was given (ExprAbsFunc's unChanged: " 0x10" stays)."""
+    if len(argv) != 2:
+        return call_func(interp, "abs", list(argv[1:]))
+    v = argv[1]
+    x = _numv(v)
+    if x.__class__ is int:
+        if x > 0 or (x == 0 and "-" not in to_str(v).split("0", 1)[0]):
+            return v
+        return -x
+    if x > 0 or (x == 0 and math.copysign(1.0, x) > 0):
+        return v
+    return -x
 
 
 def f_double(args):
@@ -360,6 +383,8 @@ DIRECT = {}
 def _make_func_cmd(name):
     def cmd(interp, argv):
         return call_func(interp, name, list(argv[1:]))
+    if name == "abs":
+        cmd = _abs_cmd
     DIRECT[cmd] = lambda interp, n, args, name=name: call_func(interp, name, args)
     return cmd
 
