@@ -387,9 +387,47 @@ def object_command(obj, public=True):
         if obj.chain_epoch == oo.epoch:
             fast = cache.get(name)
             if fast is not None:
-                if fast[3] is not None:
-                    return call_leaf(interp, fast, argv)
-                return call_cached(interp, fast, argv)
+                f = fast[3]
+                if f is None:
+                    return call_cached(interp, fast, argv)
+                # call_leaf's common case, inline: one argument at most, the
+                # frame free, its body's code of its epoch, one object
+                # variable or none, that cell the namespace's and untraced
+                code = f.proc.code
+                shared = f.shared
+                if code is f.code and f.up is None and f.compiled[0] == f.epoch and \
+                        len(argv) == f.argc and len(argv) < 4 and len(shared) < 2:
+                    nsvars = f.nsvars
+                    if shared:
+                        sname, cell = shared[0]
+                        c = nsvars.get(sname)
+                        if c is not cell or c.traced:
+                            return call_leaf(interp, fast, argv)
+                    cells = f.cells
+                    if cells:
+                        c = cells[0]
+                        c.value = argv[2]
+                    caller = interp.frame
+                    f.level = caller.level + 1
+                    f.up = caller
+                    f.argv = argv
+                    interp.frame = f
+                    try:
+                        return code.run(f)
+                    except TclError as e:
+                        e.errorinfo += f"\n    {_method_where(f)} line {e.line})"
+                        e.logged = False
+                        note_call(e, argv)
+                        raise
+                    finally:
+                        interp.frame = caller
+                        f.up = f.argv = None
+                        if cells:
+                            c.value = None
+                        if shared and cell.value is None and cell.arr is None and \
+                                cell.links <= 0 and nsvars.get(sname) is cell:
+                            del nsvars[sname]
+                return call_leaf(interp, fast, argv)
         return call_method(interp, obj, name, argv, 2, public)
     objcmd.oo_object = obj if public else None
     return objcmd
