@@ -8,6 +8,7 @@ import sys
 
 from rqs.tcl.cmdargs import get_index, make_ensemble, wrong_args
 from rqs.tcl.errors import TclError
+from rqs.tcl.hash_order import hash_order
 from rqs.tcl.regex import compile_regex
 from rqs.tcl.state import ElemVar, Var, split_var
 from rqs.tcl.strmatch import string_match
@@ -133,13 +134,14 @@ def _is_link(cell):
 
 
 def _bind(frame, local, cell, old):
-    """Store the link; a proc frame counts it, to drop it when the call ends."""
+    """Store the link and count it (a linked variable stays when unset, as
+    Tcl's referenced Var); a proc frame drops its links when the call ends."""
     frame.vars[local] = cell
     if frame.is_proc:
         frame.links = True
-        cell.links += 1
-        if old is not None and old.ns is not None:
-            old.links -= 1
+    cell.links += 1
+    if old is not None and old.ns is not None:
+        old.links -= 1
 
 
 def cmd_global(interp, argv):
@@ -207,7 +209,7 @@ def cmd_upvar(interp, argv):
                                "TCL UPVAR LOCAL_ELEMENT")
             if base.arr is None:
                 base.arr = {}       # a link to an element makes the array (as Tcl)
-            cell = ElemVar(base, idx)
+            cell = ElemVar(base, idx, local)
         else:
             cell = interp.find_var(target, other, True)
         if (target is f and local == other and "::" not in other) or (
@@ -352,7 +354,7 @@ def _arr_get(interp, argv):
         return ""
     pat = to_str(argv[3]) if len(argv) == 4 else None
     out = []
-    for k in _arr_filter(interp, c.arr.keys(), "-glob", pat):
+    for k in _arr_filter(interp, hash_order(c.arr), "-glob", pat):
         out.append(k)
         out.append(c.arr[k])
     return make_list(out)
@@ -372,7 +374,7 @@ def _arr_names(interp, argv):
     c = _array_cell(interp, name)
     if c is None or c.arr is None:
         return ""
-    return make_list(_arr_filter(interp, c.arr.keys(), mode, pat))
+    return make_list(_arr_filter(interp, hash_order(c.arr), mode, pat))
 
 
 def _arr_set(interp, argv):
@@ -496,7 +498,7 @@ def _arr_startsearch(interp, argv):
     # as Tcl: one more than the newest search still active on this array
     n = 1 + max((int(k.split("-", 2)[1]) for k in table), default=0)
     sid = f"s-{n}-{name}"
-    table[sid] = [list(c.arr.keys()), 0]
+    table[sid] = [hash_order(c.arr), 0, list(c.arr)]
     return sid
 
 
@@ -515,7 +517,7 @@ def _search(interp, argv, what):
         raise TclError(f'search identifier "{sid}" isn\'t for variable "{name}"', code)
     table = _searches(interp, c)
     st = table.get(sid)
-    if st is not None and st[0] != list(c.arr.keys()):
+    if st is not None and st[2] != list(c.arr):
         table.clear()           # an element was added or removed: Tcl ends every search
         st = None
     if st is None:
