@@ -193,13 +193,16 @@ def compile_incr(compiler, words, ctx, generic):
             def incr(f):
                 if EPOCH[0] != ep:
                     return generic(f)
-                c = f.vars.get(name)
+                d = f.vars
+                c = d.get(name)
                 if c is not None:
                     v = c.value
                     if v.__class__ is int:
                         v += k
                         c.value = v
                         return v
+                elif f.is_proc:
+                    return new_local(d, name, k)    # incr makes the variable (Tcl 8.5+)
                 return incr_value(interp, f, name, None, k)
             incr.incr_const = (name, k)     # a `for` step the loop may do itself
             return incr
@@ -208,13 +211,17 @@ def compile_incr(compiler, words, ctx, generic):
             if EPOCH[0] != ep:
                 return generic(f)
             k = ag(f)
-            c = f.vars.get(name)
-            if c is not None and k.__class__ is int:
-                v = c.value
-                if v.__class__ is int:
-                    v += k
-                    c.value = v
-                    return v
+            if k.__class__ is int:
+                d = f.vars
+                c = d.get(name)
+                if c is not None:
+                    v = c.value
+                    if v.__class__ is int:
+                        v += k
+                        c.value = v
+                        return v
+                elif f.is_proc:
+                    return new_local(d, name, k)
             return incr_value(interp, f, name, None, k)
         return incr_dyn
     name, ig = t[1], t[2]

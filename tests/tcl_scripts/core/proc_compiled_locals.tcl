@@ -61,3 +61,18 @@ proc unsets {} {
 }
 set outer 1; set ulog {}
 puts [unsets]; puts [list $ulog [info exists outer]]
+# incr makes a proc local that does not exist (literal, variable and bad amounts)
+proc incrs {k} {
+    incr a; incr b 5; incr c 0x10; incr d $k; incr e -3
+    set r [list $a $b $c $d $e [lsort [info locals]]]
+    lappend r [catch {incr f $k.5} m] $m [info exists f]
+    lappend r [catch {incr g x} m] $m [info exists g]
+    upvar 1 undefined_up u; incr u; lappend r $u
+    trace add variable t write {apply {{a b o} {lappend ::ilog $a}}}; incr t 2; lappend r $t
+    incr h([expr {1 + 1}]); lappend r [array get h]
+    set r
+}
+set ilog {}
+puts [incrs 7]; puts [list $ilog $undefined_up]
+proc incrloop {} { foreach x {1 2 3} { incr n $x; incr m }; list $n $m }
+puts [incrloop]
