@@ -15,7 +15,7 @@ from rqs.tcl.channels import channel_table, get_channel
 from rqs.tcl.cmd_interp import background_error
 from rqs.tcl.cmdargs import wrong_args
 from rqs.tcl.errors import TclError
-from rqs.tcl.values import to_str
+from rqs.tcl.values import join_list, to_str
 
 _ASSOC_KEY = "rqs.tcl.file_events"
 EVENTS = ("readable", "writable")
@@ -119,7 +119,8 @@ def _event(interp, argv, usage, skip):
     chan = get_channel(interp, to_str(args[0]))
     word = to_str(args[1])
     if word not in EVENTS:
-        raise TclError(f'bad event name "{word}": must be readable or writable')
+        raise TclError(f'bad event name "{word}": must be readable or writable',
+                       join_list(["TCL", "LOOKUP", "INDEX", "event name", word]))
     if not (chan.readable if word == "readable" else chan.writable):
         raise TclError(f"channel is not {word}")
     fe = file_events(interp)

@@ -15,7 +15,7 @@ from rqs.tcl.cmdargs import get_index, make_ensemble, prefix_matches, wrong_args
 from rqs.tcl.errors import TclError
 from rqs.tcl.paths import native_path
 from rqs.tcl.strmatch import string_match
-from rqs.tcl.values import join_list, make_list, str_list, to_bool, to_int, to_str, too_large
+from rqs.tcl.values import join_list, make_list, str_list, to_bool, to_c_int, to_int, to_str, too_large
 
 
 def cmd_puts(interp, argv):
@@ -96,7 +96,7 @@ def cmd_open(interp, argv):
         raise wrong_args("open fileName ?access? ?permissions?")
     path = to_str(argv[1])
     access = to_str(argv[2]) if len(argv) > 2 else "r"
-    perms = to_int(argv[3]) if len(argv) > 3 else 0o666
+    perms = to_c_int(argv[3]) if len(argv) > 3 else 0o666       # Tcl_GetInt
     if path.startswith("|"):
         return open_pipeline(interp, str_list(path[1:]), access, str_list)
     if "\0" in path:
@@ -190,7 +190,8 @@ _FCONFIG_OPTIONS = ["-blocking", "-buffering", "-buffersize", "-encoding", "-eof
                     "-translation"]
 
 
-def _fconfigure_get(chan, opt):
+def _fconfigure_get(chan, opt, alone=False):
+    """An option's value: in the listing of all, or `alone` (the one asked for)."""
     if opt == "-blocking":
         return 1 if chan.blocking else 0
     if opt == "-buffering":
@@ -201,7 +202,11 @@ def _fconfigure_get(chan, opt):
         return chan.encoding
     if opt == "-eofchar":
         v = chan.eofchar_value()
-        return make_list(v) if isinstance(v, list) else v
+        if isinstance(v, list):
+            return make_list(v)
+        # asked alone, one direction's is the list of its character ("{}" for none),
+        # as Tcl appends it to an empty result (TclGetChannelOption)
+        return make_list([v]) if alone else v
     v = chan.translation_value()
     return make_list(v) if isinstance(v, list) else v
 
@@ -209,13 +214,17 @@ def _fconfigure_get(chan, opt):
 def _fconfigure_set(chan, opt, value):
     s = to_str(value)
     if opt == "-blocking":
-        chan.blocking = to_bool(value)
+        try:
+            chan.blocking = to_bool(value)
+        except TclError as e:           # Tcl_GetBoolean's errorCode
+            e.errorcode = "TCL VALUE BOOLEAN"
+            raise
     elif opt == "-buffering":
         if s not in ("full", "line", "none"):
             raise TclError("bad value for -buffering: must be one of full, line, or none")
         chan.buffering = s
     elif opt == "-buffersize":
-        size = to_int(value)
+        size = to_c_int(value)          # Tcl_GetInt
         if 1 <= size <= 1 << 20:
             chan.buffersize = size
     elif opt == "-encoding":
@@ -265,7 +274,7 @@ def cmd_fconfigure(interp, argv):
     if len(argv) == 3:
         if to_str(argv[2]) in extra:
             return extra[to_str(argv[2])]
-        return _fconfigure_get(chan, _fconfig_option(to_str(argv[2])))
+        return _fconfigure_get(chan, _fconfig_option(to_str(argv[2])), True)
     if len(argv) % 2:
         raise TclError(f'value for "{to_str(argv[-1])}" missing')
     for k in range(2, len(argv), 2):
