@@ -15,7 +15,8 @@ from rqs.tcl.cmdargs import get_index, make_ensemble, prefix_matches, wrong_args
 from rqs.tcl.errors import TclError
 from rqs.tcl.paths import native_path
 from rqs.tcl.strmatch import string_match
-from rqs.tcl.values import join_list, make_list, str_list, to_bool, to_c_int, to_int, to_str, too_large
+from rqs.tcl.values import (join_list, make_list, str_list, to_bool, to_c_int, to_int, to_str,
+                             too_large)
 
 
 def cmd_puts(interp, argv):
