@@ -20,7 +20,7 @@ import sys
 
 from rqs.tcl.errors import TclError
 from rqs.tcl.state import ElemVar, Var, split_var
-from rqs.tcl.values import make_list, to_str
+from rqs.tcl.values import join_list, make_list, to_str
 
 _get_value = Var.value.__get__
 _set_value = Var.value.__set__
@@ -371,23 +371,32 @@ def array_op(interp, cell, name):
 
 # ---------------------------------------------------------------- adding
 def _locate(interp, name, create):
-    """(cell, index) for a trace on `name`; tclsh's errors."""
+    """(cell, index) for a trace on `name`; tclsh's errors (TclObjLookupVar's,
+    naming the variable's first part) where one is added (`create`), none
+    where one is looked for or removed ((None, index) then)."""
     n1, index = split_var(name)
     try:
         cell = interp.find_var(interp.frame, n1, create)
     except TclError:
         raise TclError(f'can\'t trace "{name}": parent namespace doesn\'t exist',
-                       "TCL LOOKUP VARNAME") from None
+                       _lookup_code(n1)) from None
     if cell is None:
         return None, index
     if type(cell) is ElemVar:
         if index is not None:
-            raise TclError(f'can\'t trace "{name}": variable isn\'t array',
-                           "TCL LOOKUP VARNAME")
+            if not create:
+                return None, index
+            raise TclError(f'can\'t trace "{name}": variable isn\'t array', _lookup_code(n1))
         return cell.cell, cell.key
     if index is not None and _get_value(cell) is not None:
-        raise TclError(f'can\'t trace "{name}": variable isn\'t array', "TCL LOOKUP VARNAME")
+        if not create:
+            return None, index
+        raise TclError(f'can\'t trace "{name}": variable isn\'t array', _lookup_code(n1))
     return cell, index
+
+
+def _lookup_code(n1):
+    return join_list(["TCL", "LOOKUP", "VARNAME", n1])
 
 
 def _owner(interp, cell):
