@@ -4,11 +4,10 @@ A binary string is a Tcl string whose characters are bytes (U+0000..U+00FF);
 a character beyond U+00FF contributes its low byte, as in Tcl.
 """
 
-import base64
 import math
-import binascii
 import struct as _struct
 
+import rqs.tcl.binary_codec as binary_codec
 import rqs.tcl.values as values
 from rqs.tcl.cmdargs import make_ensemble, wrong_args
 from rqs.tcl.errors import TclError
@@ -276,48 +275,6 @@ def binary_scan(data_str, fmt):
     return found
 
 
-def _binary_encode(argv):
-    kind = argv[2] if len(argv) > 2 else ""
-    if len(argv) < 4:
-        raise wrong_args(f"binary encode {kind or 'format'} ?-option value ...? data")
-    data = _to_bytes(values.to_str(argv[-1]))
-    if kind == "hex":
-        return data.hex()
-    if kind == "base64":
-        text = base64.b64encode(data).decode("ascii")
-        opts = [values.to_str(a) for a in argv[3:-1]]
-        maxlen, wrap = 0, "\n"
-        for k in range(0, len(opts) - 1, 2):
-            if opts[k] == "-maxlen":
-                maxlen = values.to_int(opts[k + 1])
-            elif opts[k] == "-wrapchar":
-                wrap = opts[k + 1]
-        if maxlen > 0:
-            text = wrap.join(text[k:k + maxlen] for k in range(0, len(text), maxlen))
-        return text
-    raise TclError(f'bad format "{kind}": must be base64, hex, or uuencode')
-
-
-def _binary_decode(argv):
-    kind = argv[2] if len(argv) > 2 else ""
-    if len(argv) < 4:
-        raise wrong_args(f"binary decode {kind or 'format'} ?-option value ...? data")
-    text = values.to_str(argv[-1])
-    strict = "-strict" in [values.to_str(a) for a in argv[3:-1]]
-    try:
-        if kind == "hex":
-            clean = text if strict else "".join(ch for ch in text if not ch.isspace())
-            if len(clean) % 2:
-                clean = clean[:-1]
-            return _from_bytes(bytes.fromhex(clean))
-        if kind == "base64":
-            clean = text if strict else "".join(ch for ch in text if not ch.isspace())
-            return _from_bytes(base64.b64decode(clean + "=" * (-len(clean) % 4)))
-    except (ValueError, binascii.Error):
-        raise TclError(f'invalid {kind} data', "TCL BINARY DECODE INVALID") from None
-    raise TclError(f'bad format "{kind}": must be base64, hex, or uuencode')
-
-
 def _binary_format_cmd(interp, argv):
     if len(argv) < 3:
         raise wrong_args("binary format formatString ?arg ...?")
@@ -339,8 +296,7 @@ def _binary_scan_cmd(interp, argv):
 
 
 cmd_binary = make_ensemble("binary", {
-    "decode": lambda interp, argv: _binary_decode([values.to_str(a) for a in argv]),
-    "encode": lambda interp, argv: _binary_encode([values.to_str(a) for a in argv]),
+    "decode": binary_codec.cmd_decode, "encode": binary_codec.cmd_encode,
     "format": _binary_format_cmd, "scan": _binary_scan_cmd,
 })
 
