@@ -96,6 +96,7 @@ class Coroutine:
         self.gen = None             # the generator while it runs on its resumer's stack
         self.body_gen = None        # the generator once it runs on a stack of its own
         self.sig_argv = None        # how the generator's signals are reported (proc_signal)
+        self.calls = False          # whether the generator calls procs (their levels count)
 
     def fullname(self):
         return self.cmd.fullname()
@@ -162,21 +163,25 @@ class Coroutine:
         Ctrl-C meanwhile goes to the thread that runs it, its resumer's
         (Coroutine._wait); interp.depth counts one level more while it
         runs, its proc's, on top of the resumer's (as Tcl counts a
-        coroutine's levels), for the procs it calls.  A migration switches
+        coroutine's levels), when it calls procs.  A migration switches
         them all."""
         interp = self.interp
         saved = interp.frame
         interp.frame = self.frame
-        interp.depth += 1           # its proc's level, for the procs it calls
+        calls = self.calls
+        if calls:
+            interp.depth += 1       # its proc's level, for the procs it calls
         try:
             if kill:
                 self.gen.close()
             else:
                 r = self.gen.send(value)
         except BaseException as e:
-            interp.depth -= 1
+            if calls:
+                interp.depth -= 1
             return self.gen_stopped(saved, e)
-        interp.depth -= 1
+        if calls:
+            interp.depth -= 1
         if kill:
             return self.gen_stopped(saved, None)
         interp.frame = saved
@@ -373,13 +378,10 @@ def cmd_coroutine(interp, argv):
             # resume it again (it is never running here)
             saved = interp.frame
             interp.frame = coro.frame
-            interp.depth += 1
             try:
                 r = gen.send(argv[1] if n == 2 else "")
             except BaseException as e:
-                interp.depth -= 1
                 return coro.gen_stopped(saved, e)
-            interp.depth -= 1
             interp.frame = saved
             if r is MIGRATE:
                 return coro.migrate()
@@ -395,13 +397,36 @@ def cmd_coroutine(interp, argv):
             value = argv[1] if len(argv) == 2 else ""
         return coro.resume(("value", value))
 
+    def resume_calling(interp, argv):
+        """resume_command of a generator that calls procs: its proc's level
+        counts while it runs (see resume_gen)."""
+        gen = coro.gen
+        n = len(argv)
+        if gen is not None and n < 3:
+            saved = interp.frame
+            interp.frame = coro.frame
+            interp.depth += 1
+            try:
+                r = gen.send(argv[1] if n == 2 else "")
+            except BaseException as e:
+                interp.depth -= 1
+                return coro.gen_stopped(saved, e)
+            interp.depth -= 1
+            interp.frame = saved
+            if r is MIGRATE:
+                return coro.migrate()
+            return r
+        return resume_command(interp, argv)
+
     cmd.func = resume_command
     cmd.ondelete = coro.on_delete
     if target is not None and coro.depth < interp.max_nesting:
         started = coroutine_gen.start(interp, target, coro.argv, cmd_yield)
         if started is not None:
-            coro.gen, coro.frame, coro.sig_argv = started
+            coro.gen, coro.frame, coro.sig_argv, coro.calls = started
             coro.depth += 1         # its proc's level, as Proc.call counts it
+            if coro.calls:
+                cmd.func = resume_calling
             return coro.resume_gen(None)
     return coro.resume(("value", ""))
 

@@ -60,6 +60,8 @@ _PURE = {name: cmd_list.COMMANDS[name] for name in (
     "list", "llength", "lindex", "lrange", "concat", "join", "split", "lrepeat", "lreverse",
     "linsert", "lreplace")}
 _PURE["format"] = cmd_format.COMMANDS["format"]
+# the commands of a safe body that never end with a signal (a proc may)
+_RESULT_ONLY = set(_PURE) | _VAR_CMDS | {"expr"}
 _FUNC_CALL = re.compile(r"[A-Za-z0-9_]\s*\(")
 _TRUE = {"1", "true", "yes", "on"}
 _MAX_NESTING = 8        # Tcl loops/ifs nested in each other (Python allows 20 blocks)
@@ -78,8 +80,8 @@ _lambdas = {}
 
 
 def start(interp, target, argv, yield_func):
-    """(generator, frame, argv for proc_signal) that runs command `target`
-    with argv, a proc or `apply` of a lambda; None where the body is not
+    """(generator, frame, argv for proc_signal, whether it calls procs) that
+    runs command `target` with argv, a proc or `apply` of a lambda; None where the body is not
     safe (or the command is traced, or argv is wrong: the normal call
     reports it)."""
     if target.traces is not None:
@@ -103,7 +105,7 @@ def start(interp, target, argv, yield_func):
         return None
     caller = interp.global_frame    # a coroutine's frames start at level #0
     frame = new_frame(vars_, proc.ns, caller.level + 1, caller, True, argv, proc)
-    return make(frame, argv, proc_error), frame, argv
+    return make(frame, argv, proc_error), frame, argv, make.calls
 
 
 def _start_lambda(interp, argv, yield_func):
@@ -151,7 +153,7 @@ def _start_lambda(interp, argv, yield_func):
         e.errorinfo += f'\n    (lambda term "{t}" line {e.line})'
         e.logged = False
         note_call(e, argv)
-    return make(frame, argv, lambda_error), frame, ["apply"]
+    return make(frame, argv, lambda_error), frame, ["apply"], make.calls
 
 
 def result(interp, r, argv):
@@ -228,6 +230,7 @@ class _Generator:
         self.needs = set()          # (name, ns) of the commands the command being checked calls
         self.expect = {}            # (name, ns) -> the function it had when judged
         self.judging = set()        # the procs yield_free is judging now
+        self.calls = False          # whether the body calls a proc
 
     def site(self, key):
         """The code that tells whether command key = (name, namespace it is
@@ -261,6 +264,8 @@ class _Generator:
         key = (name, self.ns)
         self.expect[key] = func
         self.needs.add(key)
+        if getattr(func, "__self__", None).__class__ is Proc:
+            self.calls = True
 
     def yield_free(self, cmd):
         """Whether Command cmd is a proc whose body cannot reach a yield (nor
@@ -316,7 +321,9 @@ class _Generator:
             exec("\n".join(code), self.env)
         except (SyntaxError, RecursionError, MemoryError):
             return None
-        return self.env["make"]
+        make = self.env["make"]
+        make.calls = self.calls
+        return make
 
     def add(self, obj):
         name = f"k{len(self.env)}"
@@ -563,9 +570,10 @@ class _Generator:
             self.emit(ind, "except TclError as e:")
             self.emit(ind + 1, f"if not e.logged: log_error(e, {cmd.text!r}, {base + cmd.line})")
             self.emit(ind + 1, "raise")
-            # a callee's break/continue/return code goes on as cmdsub1 sends it
-            self.emit(ind, f"if v.__class__ is Sig: raise _signal(interp, v, {cmd.text!r}, "
-                           f"{base + cmd.line})")
+            if cmd.words[0].literal not in _RESULT_ONLY:
+                # a callee's break/continue/return code goes on as cmdsub1 sends it
+                self.emit(ind, f"if v.__class__ is Sig: raise _signal(interp, v, {cmd.text!r}, "
+                               f"{base + cmd.line})")
             return "v"
         return f"{self.add(self.c.word_getter(w, ctx))}(f)"
 
