@@ -75,10 +75,14 @@ def _var_dict(interp, name, check=None):
     run on it), so an error leaves the variable exactly as it was, string
     form included, as in tclsh."""
     name = name if type(name) is str else to_str(name)
-    try:
-        value = interp.get_value(name)
-    except TclError:
-        value = None        # unset, or an array: update_dict reports it
+    f = interp.frame
+    if f.is_proc and name not in f.vars and "(" not in name and "::" not in name:
+        value = None        # a proc local not made yet (read_var would raise)
+    else:
+        try:
+            value = interp.get_value(name)
+        except TclError:
+            value = None    # unset, or an array: update_dict reports it
     if value is not None and (check is not None or type(value) is not TclDict):
         d = to_dict(value)
         if check is not None:

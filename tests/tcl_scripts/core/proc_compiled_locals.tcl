@@ -76,3 +76,14 @@ set ilog {}
 puts [incrs 7]; puts [list $ilog $undefined_up]
 proc incrloop {} { foreach x {1 2 3} { incr n $x; incr m }; list $n $m }
 puts [incrloop]
+# dict commands on a proc local that does not exist yet
+proc dicts {} {
+    dict set a k 1; dict lappend b k x y; dict incr c k 3; dict append e k s
+    set r [list $a $b $c $e [lsort [info locals]]]
+    dict set arr(x) k 2; lappend r [array get arr]
+    dict set ::gd k 3; lappend r $::gd
+    upvar 1 updict ud; dict set ud k 4; lappend r $ud
+    lappend r [catch {dict set s} m] $m [info exists s]
+    set r
+}
+puts [dicts]; puts $updict
