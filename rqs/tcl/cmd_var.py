@@ -9,6 +9,7 @@ import sys
 from rqs.tcl.cmdargs import get_index, make_ensemble, wrong_args
 from rqs.tcl.errors import TclError
 from rqs.tcl.hash_order import hash_order
+from rqs.tcl.interp_vars import not_array
 from rqs.tcl.regex import compile_regex
 from rqs.tcl.state import ElemVar, Var, split_var
 from rqs.tcl.strmatch import string_match
@@ -59,7 +60,7 @@ def cmd_append(interp, argv):
     if idx is None and c is not None and c.arr is not None:
         raise TclError(f'can\'t set "{name}": variable is array', "TCL WRITE VARNAME")
     if idx is not None and c is not None and c.arr is None and c.defined():
-        raise TclError(f'can\'t set "{name}": variable isn\'t array', "TCL LOOKUP VARNAME")
+        raise TclError(f'can\'t set "{name}": variable isn\'t array', not_array(f, n2))
     if c is not None and c.traced:
         # append runs no read traces, only write traces
         old = raw_value(c, idx)

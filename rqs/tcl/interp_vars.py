@@ -34,6 +34,14 @@ def _missing_array(frame, c, name):
     return join_list(["TCL", "LOOKUP", "VARNAME", name])
 
 
+def not_array(frame, name):
+    """The errorCode of an element of a scalar: without the name for a proc's
+    compiled local (TclLookupArrayElement), with it otherwise (TclObjLookupVar)."""
+    if _compiled_local(frame, name):
+        return "TCL LOOKUP VARNAME"
+    return join_list(["TCL", "LOOKUP", "VARNAME", name])
+
+
 # the names a proc body refers to literally ($name, ${name}, $name(...), the
 # variable word of set/incr/append/lappend/unset): Tcl's compiler gives each a
 # slot in the frame (a compiled local), which exists even while undefined
@@ -125,7 +133,7 @@ class VarAccess:
         arr = c.arr
         if arr is None:
             raise TclError(f'can\'t read "{name}({index})": variable isn\'t array',
-                           join_list(["TCL", "LOOKUP", "VARNAME", name]))
+                           not_array(frame, name))
         v = arr.get(index)
         if v is None:
             raise TclError(f'can\'t read "{name}({index})": no such element in array',
@@ -157,7 +165,7 @@ class VarAccess:
         c = self.find_var(frame, name, True)
         if c.value is not None or c.__class__ is ElemVar:   # (a link to an element)
             raise TclError(f'can\'t set "{name}({index})": variable isn\'t array',
-                           "TCL LOOKUP VARNAME")
+                           not_array(frame, name))
         if c.arr is None:
             c.arr = {}
         if c.traced:
@@ -206,7 +214,7 @@ class VarAccess:
             if nocomplain:
                 return
             raise TclError(f'can\'t unset "{name}({index})": variable isn\'t array',
-                           join_list(["TCL", "LOOKUP", "VARNAME", name]))
+                           not_array(frame, name))
         if index not in c.arr:
             if nocomplain:
                 return
@@ -289,7 +297,7 @@ class VarAccess:
             c.value = nv
             return nv
         if c.value is not None:
-            raise TclError(f'can\'t set "{name}": variable isn\'t array', "TCL LOOKUP VARNAME")
+            raise TclError(f'can\'t set "{name}": variable isn\'t array', not_array(frame, n2))
         if c.arr is None:
             c.arr = {}
         v = c.arr.get(idx)
