@@ -135,13 +135,14 @@ def _is_link(cell):
 
 
 def _bind(frame, local, cell, old):
-    """Store the link; a proc frame counts it, to drop it when the call ends."""
+    """Store the link and count it (a linked variable stays when unset, as
+    Tcl's referenced Var); a proc frame drops its links when the call ends."""
     frame.vars[local] = cell
     if frame.is_proc:
         frame.links = True
-        cell.links += 1
-        if old is not None and old.ns is not None:
-            old.links -= 1
+    cell.links += 1
+    if old is not None and old.ns is not None:
+        old.links -= 1
 
 
 def cmd_global(interp, argv):
@@ -209,7 +210,7 @@ def cmd_upvar(interp, argv):
                                "TCL UPVAR LOCAL_ELEMENT")
             if base.arr is None:
                 base.arr = {}       # a link to an element makes the array (as Tcl)
-            cell = ElemVar(base, idx)
+            cell = ElemVar(base, idx, local)
         else:
             cell = interp.find_var(target, other, True)
         if (target is f and local == other and "::" not in other) or (

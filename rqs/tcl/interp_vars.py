@@ -200,13 +200,17 @@ class VarAccess:
             c.value = None
             c.arr = None
             d = frame.vars
-            if frame.is_proc:
-                # a link to a namespace variable stays (Tcl keeps it); the
-                # undefined variable goes when the proc returns (drop_links)
-                if d.get(name) is c and c.ns is None and not c.links:
+            if frame.is_proc and c.ns is None:
+                if d.get(name) is c and not c.links:
                     del d[name]     # (an upvar link stays too: setting it sets the target)
-            elif c.ns is not None and c.ns.vars.get(name) is c:
-                del c.ns.vars[name]
+            elif c.ns is not None and not c.links:
+                # a namespace variable goes, by its tail, unless a link refers
+                # to it (Tcl keeps a referenced Var: setting it again sets
+                # the one the links see); one a proc links goes when the
+                # proc returns (drop_links)
+                key = name.rsplit("::", 1)[-1]
+                if c.ns.vars.get(key) is c:
+                    del c.ns.vars[key]
             if c.traced:
                 var_unset(self, c, name)        # its unset traces (rqs.tcl.trace)
             return

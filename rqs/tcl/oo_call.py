@@ -15,6 +15,7 @@ from rqs.tcl.errors import TclControl, TclError
 from rqs.tcl.execute import RETURN, Sig
 from rqs.tcl.errorstack import note_call
 from rqs.tcl.oo_chain import get_context, method_names, unknown_chain
+from rqs.tcl.oo_leaf import MISSING
 from rqs.tcl.oo_model import Method, MethodFrame, is_public_name
 from rqs.tcl.state import Var, new_var
 from rqs.tcl.values import make_list, quote_element, to_str
@@ -326,11 +327,12 @@ def _leaf_rebind(f):
     shared = []
     for name, _ in f.shared:
         c = nsvars.get(name)
-        shared.append((name, c))
         if c is None:
             f.vars.pop(name, None)
+            shared.append((name, MISSING))
         else:
             f.vars[name] = c
+            shared.append((name, c))
     f.shared = shared
 
 

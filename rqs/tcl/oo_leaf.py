@@ -31,6 +31,12 @@ _NOT_LEAF = re.compile(r"[\[\\]|\$\{|[\w:]\s*\(")
 _VAR = re.compile(r"\$((?:[A-Za-z0-9_]|::)+)")
 
 
+# the cell of a variable the namespace does not hold (yet): never any
+# namespace's, so the call path's `nsvars.get(name) is not cell` sees it
+# missing with no test for None there (unset leaves None)
+MISSING = new_var(None)
+
+
 class LeafFrame(MethodFrame):
     """The frame a leaf method reuses: `cells` its parameters' variables in
     order, `shared` the (name, cell) pairs of the object's variables the
@@ -174,7 +180,7 @@ def leaf_frame(ctx, m, declared):
     f.oo = (ctx, 0)
     f.cells = cells
     f.nsvars = ns.vars
-    f.shared = [(nm, None) for nm in declared if nm in used and nm not in names]
+    f.shared = [(nm, MISSING) for nm in declared if nm in used and nm not in names]
     f.epoch = ep
     f.compiled = comp.epoch
     f.code = None

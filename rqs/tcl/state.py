@@ -56,13 +56,19 @@ class EnvArray(dict):
 
 
 class ElemVar(Var):
-    """A variable linked by upvar to one element of an array variable."""
+    """A variable linked by upvar to one element of an array variable.
 
-    __slots__ = ("cell", "key")
+    It belongs to the array's element table (`elems`, the array's dict when
+    linked): once the array is unset, a new array of the same name is
+    another table, and the link is dangling, as Tcl's dead element."""
 
-    def __init__(self, cell, key):
+    __slots__ = ("cell", "key", "elems", "name")
+
+    def __init__(self, cell, key, name):
         self.cell = cell
         self.key = key
+        self.elems = cell.arr
+        self.name = name        # the link's name, for the dangling error
         self.arr = None
         self.ns = None
         self.links = 0
@@ -70,21 +76,20 @@ class ElemVar(Var):
     @property
     def value(self):
         a = self.cell.arr
-        return None if a is None else a.get(self.key)
+        return None if a is not self.elems else a.get(self.key)
 
     @value.setter
     def value(self, v):
-        c = self.cell
+        a = self.cell.arr
+        if a is not self.elems:
+            if v is None:
+                return
+            raise TclError(f'can\'t set "{self.name}": upvar refers to element in deleted '
+                           'array', "TCL WRITE VARNAME")
         if v is None:
-            if c.arr is not None:
-                c.arr.pop(self.key, None)
+            a.pop(self.key, None)
             return
-        if c.value is not None:
-            raise TclError(f'can\'t set "{self.key}": variable isn\'t array',
-                           "TCL LOOKUP VARNAME")
-        if c.arr is None:
-            c.arr = {}
-        c.arr[self.key] = v
+        a[self.key] = v
 
 
 class Namespace:
