@@ -7,6 +7,7 @@ import sys
 import rqs.tcl.errorstack as errorstack
 from rqs.tcl.cmdargs import make_ensemble, wrong_args
 from rqs.tcl.errors import TclError
+from rqs.tcl.hash_order import hash_order
 from rqs.tcl.info_frame import info_frame
 from rqs.tcl.library import info_library
 from rqs.tcl.mathfunc import FUNCS
@@ -72,13 +73,13 @@ def _info_commands(interp, a, procs_only=False):
         tns = interp.find_namespace(head or "::", ns)
         if tns is None:
             return ""
-        out = [tns.qualify(n) for n, c in tns.commands.items()
-               if (not procs_only or c.proc is not None) and string_match(tail, n)]
+        out = [tns.qualify(n) for n in hash_order(tns.commands)
+               if (not procs_only or tns.commands[n].proc is not None) and string_match(tail, n)]
         return make_list(out)
     names = []
     seen = set()
-    for n, c in ns.commands.items():
-        if not procs_only or c.proc is not None:
+    for n in hash_order(ns.commands):     # a Tcl hash table's order, table by table
+        if not procs_only or ns.commands[n].proc is not None:
             names.append(n)
             seen.add(n)
     if not procs_only:
@@ -86,7 +87,7 @@ def _info_commands(interp, a, procs_only=False):
         for other in [p for p in ns.path if not p.deleted] + [interp.global_ns]:
             if other is ns:
                 continue
-            for n in other.commands:
+            for n in hash_order(other.commands):
                 if n not in seen:
                     names.append(n)
                     seen.add(n)
@@ -108,7 +109,8 @@ def _info_exists(interp, a):
 def _info_globals(interp, a):
     if len(a) > 1:
         raise wrong_args("info globals ?pattern?")
-    names = _defined_vars(interp.global_ns.vars)
+    gvars = interp.global_ns.vars
+    names = [k for k in hash_order(gvars) if gvars[k].defined()]
     pat = to_str(a[0]) if a else None
     if pat is not None and pat.startswith("::"):
         pat = pat.lstrip(":")       # a qualified pattern names the global namespace
@@ -148,7 +150,7 @@ def _info_vars(interp, a):
         tns = interp.find_namespace(head or "::", f.ns)
         if tns is None:
             return ""
-        return make_list([tns.qualify(k) for k, c in tns.vars.items()
+        return make_list([tns.qualify(k) for k in hash_order(tns.vars)
                           if string_match(tail, k)])
     if f.is_proc:
         # as Tcl: a link (global, variable, upvar) is listed even when what it
@@ -156,10 +158,13 @@ def _info_vars(interp, a):
         names = [k for k, c in f.vars.items()
                  if c.defined() or c.ns is not None or _linked_from(f, c)]
     else:
-        names = [k for k, c in f.vars.items() if c.defined() or f.ns is not interp.global_ns]
+        names = [k for k in hash_order(f.vars)
+                 if f.vars[k].defined() or f.ns is not interp.global_ns]
         if f.ns is not interp.global_ns:
             # a namespace sees the global variables too
-            for k, c in interp.global_ns.vars.items():
+            gvars = interp.global_ns.vars
+            for k in hash_order(gvars):
+                c = gvars[k]
                 if c.defined() and k not in names:
                     names.append(k)
     return make_list(_glob_filter(names, pat))

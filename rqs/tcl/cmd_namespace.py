@@ -3,6 +3,7 @@
 from rqs.tcl.cmdargs import make_ensemble, wrong_args
 from rqs.tcl.ensemble import ns_ensemble
 from rqs.tcl.errors import TclError
+from rqs.tcl.hash_order import hash_order
 from rqs.tcl.state import Frame, Var
 from rqs.tcl.strmatch import string_match
 from rqs.tcl.values import concat, join_list, make_list, to_list, to_str
@@ -148,13 +149,13 @@ def _ns_children(interp, a):
         ns = interp.frame.ns
     else:
         ns = _ns_or_error(interp, to_str(a[1]))
-    names = [c.name for c in ns.children.values()]
+    names = [ns.children[k].name for k in hash_order(ns.children)]    # Tcl's hash order
     if len(a) == 3:
         pat = to_str(a[2])
         if not pat.startswith("::"):
             pat = ns.qualify(pat)
         names = [n for n in names if string_match(pat, n)]
-    return make_list(sorted(names))
+    return make_list(names)
 
 
 def _ns_code(interp, a):
