@@ -7,16 +7,13 @@ unit, so errors in them are reported against the unit's lines as tclsh
 does for compiled code.
 """
 
-import re
-
 import rqs.tcl.expr as E
 from rqs.tcl.arith import truth
 from rqs.tcl.cmd_control import catch_result, loop_var_error, parse_try, run_try
 from rqs.tcl.errors import TclControl, TclError
-from rqs.tcl.execute import BREAK, CONTINUE, RETURN, Sig, log_error, loop_exit, step_exit
-from rqs.tcl.loop_gen import counted_if_loop
+from rqs.tcl.execute import BREAK, CONTINUE, RETURN, Sig, log_error, loop_exit
+from rqs.tcl.loop_gen import for_loop, while_loop
 from rqs.tcl.parser import VarRef
-from rqs.tcl.state import Var
 from rqs.tcl.strmatch import string_match
 from rqs.tcl.values import TclList, parse_list, to_list, to_str
 
@@ -150,6 +147,12 @@ def compile_if(compiler, words, ctx, generic):
     conds = [_cond(compiler, c, ctx) for c, _ in clauses]
     bodies = [_body(compiler, b, ctx) for _, b in clauses]
     ebody = _body(compiler, els, ctx) if els is not None else None
+    fn = _if_closure(compiler, generic, conds, bodies, ebody)
+    fn.gen_if = (list(zip(conds, bodies)), ebody)      # for a loop to write inline (loop_gen)
+    return fn
+
+
+def _if_closure(compiler, generic, conds, bodies, ebody):
     EPOCH = compiler.epoch
     ep = EPOCH[0]
     # fast paths (the benchmarks' loops): a body of one command is called
@@ -169,7 +172,6 @@ def compile_if(compiler, words, ctx, generic):
                         log_error(e, bt, bl)
                     raise
             return ""
-        if1_single.if_parts = (c0, bc, bt, bl)      # for a loop to call (_for_counted)
         rw = getattr(bc, "ret_word", None)
         if rw is not None and rw[2] == ep:
             # `if {c} {return V}`: a proc body's runner returns V itself
@@ -210,227 +212,16 @@ def compile_if(compiler, words, ctx, generic):
 def compile_while(compiler, words, ctx, generic):
     if len(words) != 3 or words[1].literal is None or words[2].literal is None:
         return None     # a substituted condition is substituted once, by a normal call
-    cond = _cond(compiler, words[1], ctx)
-    body = _body(compiler, words[2], ctx)
-    interp = compiler.interp
-    EPOCH = compiler.epoch
-    ep = EPOCH[0]
-
-    single = getattr(body, "single", None)
-    if single is not None:      # fast path: see compile_if
-        bc, bt, bl = single
-
-        def while_single(f):
-            if EPOCH[0] != ep:
-                return generic(f)
-            while cond(f):
-                try:
-                    r = bc(f)
-                except TclError as e:
-                    if not e.logged:
-                        log_error(e, bt, bl)
-                    raise
-                except TclControl as e:
-                    r = interp.control_signal(e)
-                if r.__class__ is Sig and r is not CONTINUE:
-                    return loop_exit(r)
-                r = None
-            return ""
-        return while_single
-
-    def while_(f):
-        if EPOCH[0] != ep:
-            return generic(f)
-        while cond(f):
-            try:
-                r = body(f)
-            except TclControl as e:
-                r = interp.control_signal(e)
-            if r.__class__ is Sig and r is not CONTINUE:
-                return loop_exit(r)
-            r = None
-        return ""
-    return while_
+    return while_loop(compiler, generic, _cond(compiler, words[1], ctx),
+                      _body(compiler, words[2], ctx))
 
 
 def compile_for(compiler, words, ctx, generic):
     if len(words) != 5 or any(w.literal is None for w in words[1:]):
         return None
-    start = _body(compiler, words[1], ctx)
-    cond = _cond(compiler, words[2], ctx)
-    step = _body(compiler, words[3], ctx)
-    body = _body(compiler, words[4], ctx)
-    interp = compiler.interp
-    EPOCH = compiler.epoch
-    ep = EPOCH[0]
-
-    bsingle = getattr(body, "single", None)
-    ssingle = getattr(step, "single", None)
-    if ssingle is not None:
-        counted = _counted_loop(words[2].literal, ssingle[0])
-        if counted is not None:
-            return _for_counted(compiler, generic, start, cond, body, ssingle, counted)
-    if bsingle is not None and ssingle is not None:     # fast path: see compile_if
-        bc, bt, bl = bsingle
-        sc, st_, sl = ssingle
-
-        def for_single(f):
-            if EPOCH[0] != ep:
-                return generic(f)
-            r = start(f)
-            if r.__class__ is Sig:
-                return r
-            while cond(f):
-                try:
-                    r = bc(f)
-                except TclError as e:
-                    if not e.logged:
-                        log_error(e, bt, bl)
-                    raise
-                except TclControl as e:
-                    r = interp.control_signal(e)
-                if r.__class__ is Sig and r is not CONTINUE:
-                    return loop_exit(r)
-                r = None
-                try:
-                    r = sc(f)
-                except TclError as e:
-                    if not e.logged:
-                        log_error(e, st_, sl)
-                    raise
-                if r.__class__ is Sig:
-                    return step_exit(r)
-                r = None
-            return ""
-        return for_single
-
-    def for_(f):
-        if EPOCH[0] != ep:
-            return generic(f)
-        r = start(f)
-        if r.__class__ is Sig:
-            return r
-        while cond(f):
-            try:
-                r = body(f)
-            except TclControl as e:
-                r = interp.control_signal(e)
-            if r.__class__ is Sig and r is not CONTINUE:
-                return loop_exit(r)
-            r = None
-            r = step(f)
-            if r.__class__ is Sig:
-                return step_exit(r)
-            r = None
-        return ""
-    return for_
-
-
-_LESS_CONST = re.compile(r"\s*\$([A-Za-z_][A-Za-z0-9_]*)\s*<\s*(0|-?[1-9][0-9]*)\s*")
-
-
-def _counted_loop(cond_text, step):
-    """(var, limit, step var, amount) for the counted loop
-    `for {...} {$v < LIMIT} {incr w ?K?} body`, else None."""
-    m = _LESS_CONST.fullmatch(cond_text)
-    inc = getattr(step, "incr_const", None)
-    if m is None or inc is None:
-        return None
-    return m.group(1), int(m.group(2)), inc[0], inc[1]
-
-
-def _for_counted(compiler, generic, start, cond, body, ssingle, counted):
-    """A counted `for` loop (most loops are) with its condition and step
-    done here on plain integer variables, saving two calls per round; any
-    other case (a string, an unset or traced variable, a redefined
-    command) goes through the compiled condition and step as usual.  A body
-    of one command is called directly (see compile_if), and a body that is
-    one `if COND CMD` has its condition and command called from here."""
-    cname, limit, sname, amount = counted
-    bsingle = getattr(body, "single", None)
-    bc, bt, bl = bsingle if bsingle is not None else (body, None, None)
-    sc, st_, sl = ssingle
-    if_parts = getattr(bc, "if_parts", None)
-    ic, ib, ibt, ibl = if_parts if if_parts is not None else (None,) * 4
-    interp = compiler.interp
-    EPOCH = compiler.epoch
-    ep = EPOCH[0]
-    if if_parts is not None and bsingle is not None:
-        loop = counted_if_loop(interp, EPOCH, generic, start, cond, bsingle, ssingle,
-                               counted, if_parts)
-        if loop is not None:
-            return loop         # the same loop as below, its condition inline
-
-    same = cname == sname      # `for {...} {$i < N} {incr i}`: the step's value is tested
-
-    def for_counted(f):
-        if EPOCH[0] != ep:
-            return generic(f)
-        r = start(f)
-        if r.__class__ is Sig:
-            return r
-        d = f.vars
-        c = d.get(cname)
-        v = c.value if c is not None and c.__class__ is Var else None
-        if v.__class__ is int:
-            if not v < limit:
-                return ""
-        elif not cond(f):
-            return ""
-        while True:
-            try:
-                if ic is None or EPOCH[0] != ep:
-                    r = bc(f)
-                elif ic(f):         # the body's `if`, inline (as if1_single)
-                    try:
-                        r = ib(f)
-                    except TclError as e:
-                        if not e.logged:
-                            log_error(e, ibt, ibl)
-                        raise
-                else:
-                    r = ""
-            except TclError as e:
-                if bt is not None and not e.logged:
-                    log_error(e, bt, bl)
-                raise
-            except TclControl as e:
-                r = interp.control_signal(e)
-            if r.__class__ is Sig and r is not CONTINUE:
-                return loop_exit(r)
-            r = None
-            c = d.get(sname)
-            v = None
-            if c is not None and c.__class__ is Var and EPOCH[0] == ep:
-                v = c.value
-                if v.__class__ is int:
-                    v += amount
-                    c.value = v
-                    if same:
-                        # the condition reads the cell just written
-                        if v < limit:
-                            continue
-                        return ""
-                else:
-                    v = None
-            if v is None:
-                try:
-                    r = sc(f)
-                except TclError as e:
-                    if not e.logged:
-                        log_error(e, st_, sl)
-                    raise
-                if r.__class__ is Sig:
-                    return step_exit(r)
-                r = None
-            c = d.get(cname)
-            v = c.value if c is not None and c.__class__ is Var else None
-            if v.__class__ is int:
-                if not v < limit:
-                    return ""
-            elif not cond(f):
-                return ""
-    return for_counted
+    return for_loop(compiler, generic, _body(compiler, words[1], ctx),
+                    _cond(compiler, words[2], ctx), words[2].literal,
+                    _body(compiler, words[3], ctx), _body(compiler, words[4], ctx))
 
 
 def compile_lmap(compiler, words, ctx, generic):

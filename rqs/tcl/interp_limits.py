@@ -12,6 +12,7 @@ import sys
 import threading
 import time
 
+import rqs.tcl.loop_gen as loop_gen
 from rqs.tcl.cmdargs import get_index, wrong_args
 from rqs.tcl.errors import TclError
 from rqs.tcl.interp_record import _get_int, record
@@ -64,11 +65,13 @@ class Limits:
         old_thread_profile = threading.getprofile()
         threading.setprofile(hook)
         sys.setprofile(hook)
+        loop_gen.POLL[0] += 1       # generated loops call a counted tick() per command
         self.depth += 1
         try:
             return func()
         finally:
             self.depth -= 1
+            loop_gen.POLL[0] -= 1
             sys.setprofile(old_profile)
             sys.settrace(old_trace)
             threading.setprofile(old_thread_profile)
@@ -128,8 +131,9 @@ def _counts(code):
 def _counted_files():
     import rqs.tcl.compile as compile_mod
     import rqs.tcl.compile_control as compile_control
+    import rqs.tcl.compile_runners as compile_runners
     import rqs.tcl.compile_vars as compile_vars
-    for module in (compile_mod, compile_control, compile_vars):
+    for module in (compile_mod, compile_control, compile_runners, compile_vars, loop_gen):
         _COUNTED.add(module.__file__)
 
 
