@@ -30,6 +30,7 @@ def _options(argv, names, usage, minimum):
         if word == "-start":
             if i >= len(argv):
                 raise wrong_args(usage)
+            to_index(argv[i], 0)        # checked here, before the arguments are counted
             opts["start"] = argv[i]
             i += 1
         elif word == "-line":

@@ -37,3 +37,9 @@ puts [catch {eval regexp -no a A} m]$m
 # evaluated command by command (not compiled): the exact rule again
 puts [catch {regexp -no a A} m]$m
 if {[catch {set x [regexp -no b B]} m]} { puts "ERR $m" } else { puts $x }
+# -start's index is checked where it is read, before the arguments are counted
+t regsub -start a c d
+t regexp -start a c
+t regexp -start end+1x
+t regsub -start 99999999999999999999 a
+t regexp -start 1 -start x a b
