@@ -11,7 +11,7 @@ import math
 from rqs.tcl.cmdargs import get_index, wrong_args
 from rqs.tcl.errors import TclError
 from rqs.tcl.values import (concat, TclList, to_str, to_list, make_list, to_int, to_double,
-                     to_index, join_list, to_c_int, to_wide)
+                     to_index, index_spec, join_list, to_c_int, to_wide)
 from rqs.tcl.regex import compile_regex
 from rqs.tcl.strmatch import string_match
 
@@ -36,14 +36,16 @@ def cmd_llength(interp, argv):
 
 
 def index_path(value, indices):
-    """The element of `value` reached by the index list `indices` (lindex).
-    Every index is checked for syntax first, as tclsh does."""
-    for idx in indices:
-        to_index(idx, 0)
-    for idx in indices:
+    """The element of `value` reached by the index list `indices` (lindex,
+    as TclLindexFlat: each level's list parsed before its index is read; past
+    the end, the indices left are still checked)."""
+    for k, idx in enumerate(indices):
         items = to_list(value)
-        i = to_index(idx, len(items))
+        end, off = index_spec(idx)
+        i = len(items) - 1 + off if end else off
         if i < 0 or i >= len(items):
+            for rest in indices[k + 1:]:
+                index_spec(rest)
             return ""
         value = items[i]
     return value
@@ -51,19 +53,27 @@ def index_path(value, indices):
 
 def cmd_lindex(interp, argv):
     """lindex list ?index ...?"""
+    if len(argv) == 3:
+        # one word (TclLindexList): read as an index unless it is a list
+        # value already, else as a list of indices
+        idx = argv[2]
+        try:
+            if type(idx) is TclList:
+                raise TclError("")
+            end, off = index_spec(idx)
+        except TclError:
+            try:
+                path = to_list(idx)
+            except TclError:
+                path = [idx]        # not a list of indices: the error is the bad index
+            return index_path(argv[1], path)
+        items = to_list(argv[1])
+        i = len(items) - 1 + off if end else off
+        return items[i] if 0 <= i < len(items) else ""
     if len(argv) < 2:
         raise wrong_args("lindex list ?index ...?")
     if len(argv) == 2:
         return argv[1]
-    if len(argv) == 3:
-        idx = argv[2]
-        if type(idx) is int:
-            return index_path(argv[1], [idx])
-        try:
-            path = to_list(idx)
-        except TclError:
-            path = [idx]        # not a list of indices: the error is the bad index
-        return index_path(argv[1], path)
     return index_path(argv[1], argv[2:])
 
 

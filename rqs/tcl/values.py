@@ -609,9 +609,10 @@ get_bool = to_bool
 
 # ---------------------------------------------------------------- indices
 
-# ("e" and "en" alone are end too: Tcl 8.6 compares "end" to the prefix given)
+# ("e" and "en" alone are end too: Tcl 8.6 compares "end" to the prefix
+# given; no white space before or right after end, as around a number)
 _INDEX_RE = re.compile(
-    r"[ \t\n\v\f\r]*(?:(end|en?(?=[ \t\n\v\f\r]*\Z))|([+-]?[0-9a-fA-FxXoObB]+))"
+    r"(?:(end(?=[+-]|\Z)|en?\Z)|[ \t\n\v\f\r]*([+-]?[0-9a-fA-FxXoObB]+))"
     r"(?:([+-])([+-]?[0-9a-fA-FxXoObB]+))?[ \t\n\v\f\r]*\Z")
 
 
@@ -623,24 +624,50 @@ def to_index(v, length):
     t = type(v)
     if t is int:        # (a computed integer is taken as it is: the hot path)
         return v
-    s = v if t is str else to_str(v)
+    r = _index_cache.get(v) if t is str else None
+    if r is None:
+        r = index_spec(v)
+    if not r[0]:
+        return r[1]
+    i = length - 1 + r[1]
+    # (Tcl 8.6 adds in a C int: end+2147483647 wraps around)
+    return i if -0x80000000 <= i <= 0x7FFFFFFF else (i + 0x80000000) % 0x100000000 - 0x80000000
+
+
+# parsed indices by their text, as Tcl keeps an index's internal rep; bounded
+_index_cache = {}
+
+
+def index_spec(v):
+    """(from_end, offset) of Tcl index v: the index is offset, or length-1+offset
+    when from_end; a bad index raises Tcl's error."""
+    if type(v) is int:
+        return (False, v)
+    s = v if type(v) is str else to_str(v)
+    r = _index_cache.get(s)
+    if r is not None:
+        return r
     m = _INDEX_RE.match(s)
     if m is not None:
         end, base, op, off = m.groups()
-        if end:
-            b = length - 1
-        else:
-            b = parse_int(base)
-            if b is not None and not -0x80000000 <= b <= 0x7FFFFFFF:
-                b = _int32(b)
+        b = 0 if end else parse_int(base)
+        if b is not None and not end and not -0x80000000 <= b <= 0x7FFFFFFF:
+            b = _int32(b)
         if b is not None:
-            if op is None:
-                return b
-            o = parse_int(off)
-            if o is not None and not -0x80000000 <= o <= 0x7FFFFFFF:
-                o = _int32(o)
-            if o is not None:
-                return b + o if op == "+" else b - o
+            if op is not None:
+                o = parse_int(off)
+                if o is not None and not -0x80000000 <= o <= 0x7FFFFFFF:
+                    o = _int32(o)
+                if o is not None:   # (a C int sum, wrapped as in Tcl 8.6)
+                    b = ((b + o if op == "+" else b - o) + 0x80000000) % 0x100000000 - 0x80000000
+                else:
+                    b = None
+            if b is not None:
+                r = (bool(end), b)
+                if len(_index_cache) > 2000:
+                    _index_cache.clear()
+                _index_cache[s] = r
+                return r
     hint = s[4:] if s.startswith("end") and len(s) > 4 else s.split("+")[0]
     raise TclError(
         f'bad index "{s}": must be integer?[+-]integer? or end?[+-]integer?'
