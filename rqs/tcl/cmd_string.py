@@ -250,7 +250,7 @@ def _compare_args(argv, name):
     if length is not None and length >= 0:
         a, b = a[:length], b[:length]
     if nocase:
-        a, b = a.lower(), b.lower()
+        a, b = _lower(a), _lower(b)     # per character, as Tcl_UniCharToLower
     return a, b
 
 
@@ -461,23 +461,31 @@ def _case_command(name, convert):
     return command
 
 
-def _per_char(method):
+def _per_char(method, simple):
     """A case conversion mapping each character to one character, as Tcl's
-    Tcl_UniCharToUpper/Lower/Title do (no 'ß' -> 'SS' expansion)."""
+    Tcl_UniCharToUpper/Lower/Title do with UnicodeData's simple mappings (no
+    'ß' -> 'SS' expansion): where Python's full mapping has several
+    characters, `simple(c)` gives the one character."""
     def convert(s):
         if s.isascii():
             return method(s)
         out = []
         for c in s:
             m = method(c)
-            out.append(m if len(m) == 1 else c)
+            out.append(m if len(m) == 1 else simple(c))
         return "".join(out)
     return convert
 
 
-_upper = _per_char(str.upper)
-_lower = _per_char(str.lower)
-_title = _per_char(str.title)
+def _simple_upper(c):
+    # the Greek letters with ypogegrammeni: the simple uppercase is the titlecase letter
+    t = c.title()
+    return t if len(t) == 1 else c
+
+
+_upper = _per_char(str.upper, _simple_upper)
+_lower = _per_char(str.lower, lambda c: "i" if c == "\u0130" else c)
+_title = _per_char(str.title, lambda c: c)
 
 
 def _totitle(s):
