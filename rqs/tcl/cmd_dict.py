@@ -7,12 +7,14 @@ TclDict through `interp.update_dict` and mutate it in place, so 200,000
 `dict incr` calls on one variable take amortized O(1) each.
 """
 
+import sys
+
 from rqs.tcl.cmdargs import get_index, make_ensemble, wrong_args
 from rqs.tcl.errors import TclError
 from rqs.tcl.execute import CONTINUE, Sig, loop_exit
 from rqs.tcl.strmatch import string_match
-from rqs.tcl.values import (TclDict, to_str, to_list, make_dict, make_list, join_list, to_int,
-                            to_bool)
+from rqs.tcl.values import (TclDict, TclList, to_str, to_list, make_dict, make_list, join_list,
+                            to_int, to_bool)
 from rqs.tcl.values import to_dict as _values_to_dict
 
 
@@ -322,8 +324,15 @@ def _dict_lappend(interp, argv):
             to_list(d[key])
     td = _var_dict(interp, argv[2], check)
     old = td.d.get(key)
-    items = list(to_list(old)) if old is not None else []
-    td.d[key] = make_list(items + list(argv[4:]))
+    # a list only this dict holds grows in place (as Tcl appends to an
+    # unshared list); held by the entry, `old` and getrefcount's argument
+    if old.__class__ is TclList and sys.getrefcount(old) <= 3 and sys.getrefcount(old.items) <= 2:
+        old.items.extend(argv[4:])
+        old.invalidate()
+    else:
+        items = list(to_list(old)) if old is not None else []
+        items.extend(argv[4:])
+        td.d[key] = make_list(items)
     td.invalidate()
     return td
 

@@ -57,6 +57,9 @@ def cmd_lindex(interp, argv):
         # one word (TclLindexList): read as an index unless it is a list
         # value already, else as a list of indices
         idx = argv[2]
+        if type(idx) is int:        # (a computed index: the common case)
+            items = to_list(argv[1])
+            return items[idx] if 0 <= idx < len(items) else ""
         try:
             if type(idx) is TclList:
                 raise TclError("")
