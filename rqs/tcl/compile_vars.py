@@ -313,6 +313,9 @@ def compile_append(compiler, words, ctx, generic):
                 # drop the variable's reference so CPython can grow v in place
                 c.value = None
                 v += x
+                if c.traced:
+                    c.value = v
+                    return set_result(c)    # what its write traces left, as Tcl's
                 c.value = v
                 return v
         elif f.is_proc:
