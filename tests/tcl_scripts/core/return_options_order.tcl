@@ -2,14 +2,18 @@
 # -level (Tcl_GetReturnOptions over TclMergeReturnOptions' dict); an error's keys
 # after those, each given one keeping its place; a return completed at level 0
 # (or through interp eval) keeps its options with its value
+# an error's own keys come in an order of their own (which Tcl path set its
+# errorCode): here only which keys it has
+proc opts {code o} { if {$code == 1} { return [lsort [dict keys $o]] }; return $o }
 foreach s {{return - x} {return -a b -c d x} {return -code 0 - x} {return -level 0 -foo 1}
            {return -errorcode E -x 1 y} {return -options {-a 1 -code 0} z} {return -level 1 -q 2 w}
            {return -code error -zz 1 m} {return -level 0 -code break -foo 1 x}
            {return -level 0 -code 5 -foo 1 x} {return -level 0 -foo 1 x}} {
-  puts [list $s [catch $s m o] $m $o]
-  proc p2 {} "catch {$s} m o; return \$o"
-  puts [p2]
-  try $s on ok {m o} {puts "ok $o"} on return {m o} {puts "return $o"} on break {m o} {puts "break $o"} on error {m o} {puts "error [dict keys $o]"} on 5 {m o} {puts "5 $o"}
+  set c [catch $s m o]
+  puts [list $s $c $m [opts $c $o]]
+  proc p2 {} "list \[catch {$s} m o\] \$o"
+  puts [opts {*}[p2]]
+  try $s on ok {m o} {puts "ok $o"} on return {m o} {puts "return $o"} on break {m o} {puts "break $o"} on error {m o} {puts "error [lsort [dict keys $o]]"} on 5 {m o} {puts "5 $o"}
 }
 interp create a
 puts [list [catch {interp eval a {return - x}} m o] $m $o]
