@@ -350,6 +350,9 @@ def compile_lappend(compiler, words, ctx, generic):
                 v.items.append(x)
                 v._s = None
                 return v
+            if v == "" and v.__class__ is str and not c.traced:
+                v = c.value = TclList([x])   # (`set l {}` first: the list it makes)
+                return v
         elif f.is_proc:
             return new_local(d, name, TclList([x]))
         return cmd_lappend(interp, ["lappend", name, x])
@@ -409,6 +412,9 @@ def _lappend_expr(interp, EPOCH, generic, name, expr_parts):
             if v.__class__ is TclList and _getrefcount(v) <= 3:
                 v.items.append(x)
                 v._s = None
+                return v
+            if v == "" and v.__class__ is str and not c.traced:
+                v = c.value = TclList([x])   # (`set l {}` first: the list it makes)
                 return v
         elif f.is_proc:
             return new_local(d, name, TclList([x]))

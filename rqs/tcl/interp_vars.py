@@ -14,6 +14,8 @@ from rqs.tcl.state import ElemVar, Var, split_var
 from rqs.tcl.trace import set_result, var_unset
 from rqs.tcl.values import TclDict, TclList, join_list, make_list, to_dict, to_list, to_str
 
+_new = object.__new__
+
 
 def _missing(c, op, name, frame=None):
     """The errorCode of reading (op READ) or unsetting (UNSET) an undefined
@@ -149,6 +151,14 @@ class VarAccess:
                     c.value = value
                     return set_result(c)        # after its write traces, as Tcl's
                 c.value = value
+                return value
+            if c is None and frame.is_proc and name[-1:] != ")" and "::" not in name:
+                # a new plain proc local (foreach's or lassign's first write):
+                # the cell find_var makes, without the general lookup
+                c = frame.vars[name] = _new(Var)
+                c.value = value
+                c.arr = c.ns = None
+                c.links = 0
                 return value
             n2, i2 = split_var(name)
             if i2 is not None:

@@ -87,3 +87,30 @@ proc dicts {} {
     set r
 }
 puts [dicts]; puts $updict
+# lappend onto a local set to {} (the compiled lappend makes the list), and
+# the first write of a new local by foreach/lassign (write_var's new local)
+proc lapempty {} {
+    set p {}; lappend p a; lappend p b; set r [list $p]
+    set q ""; lappend q [expr {1 + 2}]; lappend r $q
+    set t {}; trace add variable t write {apply {{a b o} {lappend ::llog [set ::tv [uplevel 1 [list set $a]]]}}}
+    lappend t x; lappend r $t
+    global gl; set gl {}; lappend gl g1; lappend r $gl
+    set s " "; lappend s z; lappend r $s
+    set n {}; lappend n {a b}; lappend r [llength $n] $n
+    foreach fv {1 2} { lappend fl $fv }; lappend r $fv $fl
+    lassign {x y} la lb; lappend r $la $lb
+    foreach {f1 f2} {p q r} {}; lappend r $f1 $f2
+    lappend r [catch {foreach ::nons::v {1} {}} m] $m
+    lappend r [lsort [info locals]]
+}
+set llog {}
+puts [lapempty]; puts [list $llog $gl]
+proc lapelem {} { upvar 1 uparr(e) ue; set ue {}; lappend ue u1; set ue }
+puts [list [lapelem] [array get uparr]]
+proc lapdeep {v d} {
+    if {$d == 0} { return "<$v>" }
+    set parts {}
+    foreach e $v { lappend parts [lapdeep $e [expr {$d - 1}]] }
+    return "\[[join $parts ,]\]"
+}
+puts [lapdeep {{a b} {c {d e}}} 2]
