@@ -103,7 +103,14 @@ def _info_complete(interp, a):
 def _info_exists(interp, a):
     if len(a) != 1:
         raise wrong_args("info exists varName")
-    return 1 if interp.var_exists_in(interp.frame, to_str(a[0])) else 0
+    name = a[0] if a[0].__class__ is str else to_str(a[0])
+    if name[-1:] == ")":
+        # an element of an array the frame holds: its table looked at directly
+        k = name.find("(")
+        c = interp.frame.vars.get(name[:k]) if k > 0 else None
+        if c is not None and c.arr is not None:
+            return 1 if name[k + 1:-1] in c.arr else 0
+    return 1 if interp.var_exists_in(interp.frame, name) else 0
 
 
 def _info_globals(interp, a):
