@@ -246,7 +246,9 @@ class Interp(VarAccess):
             self.delete_command(cmd)
             return
         head, tail = self.split_qualified(new)
-        ns = self.frame.ns if head is None else self.find_namespace(head)
+        # (the target's namespaces are made, as TclRenameCommand asks
+        # TCL_CREATE_NS_IF_UNKNOWN)
+        ns = self.frame.ns if head is None else self.find_namespace(head, create=True)
         if ns is None:
             raise TclError(f"can't rename to \"{new}\": bad command name", "TCL VALUE COMMAND")
         if tail in ns.commands:
