@@ -443,6 +443,11 @@ def cmd_error(interp, argv):
     if len(argv) < 2 or len(argv) > 4:
         raise wrong_args("error message ?errorInfo? ?errorCode?")
     e = TclError(to_str(argv[1]), to_str(argv[3]) if len(argv) > 3 else "NONE")
+    # as Tcl's error command, the options it sets (so catch lists them first)
+    if len(argv) > 2:
+        e.return_opts = {"-errorinfo": argv[2]}
+        if len(argv) > 3:
+            e.return_opts["-errorcode"] = argv[3]
     if len(argv) > 2 and to_str(argv[2]) != "":
         e.errorinfo = to_str(argv[2])
         e.logged = True
@@ -456,7 +461,9 @@ def cmd_throw(interp, argv):
         raise wrong_args("throw type message")
     if not to_list(argv[1]):
         raise TclError("type must be non-empty list", "TCL OPERATION THROW BADEXCEPTION")
-    raise TclError(to_str(argv[2]), to_str(argv[1]))
+    e = TclError(to_str(argv[2]), to_str(argv[1]))
+    e.return_opts = {"-errorcode": argv[1]}     # throw is return -code error -errorcode
+    raise e
 
 
 _CODES = {"ok": 0, "error": 1, "return": 2, "break": 3, "continue": 4}
