@@ -15,8 +15,8 @@ main thread a timer ends a match after BACKTRACK_LIMIT_S seconds with a Tcl
 error instead of letting one `regexp` hang the shell.
 """
 
+import _signal      # (signal's own functions, without the module's enum conversions per call)
 import contextlib
-import signal
 import threading
 
 try:
@@ -137,21 +137,21 @@ def time_limit(seconds):
     """Raise Expired in the block after `seconds`, where a timer can be set (the
     main thread, SIGALRM not in use by anyone else); elsewhere only Ctrl-C stops it."""
     if threading.current_thread() is not threading.main_thread() or \
-            signal.getsignal(signal.SIGALRM) not in (signal.SIG_DFL, None) or \
-            signal.getitimer(signal.ITIMER_REAL)[0] > 0:
+            _signal.getsignal(_signal.SIGALRM) not in (_signal.SIG_DFL, None) or \
+            _signal.getitimer(_signal.ITIMER_REAL)[0] > 0:
         yield
         return
 
     def expire(signum, frame):
         raise Expired()
 
-    signal.signal(signal.SIGALRM, expire)
+    _signal.signal(_signal.SIGALRM, expire)
     try:
-        signal.setitimer(signal.ITIMER_REAL, seconds)
+        _signal.setitimer(_signal.ITIMER_REAL, seconds)
         yield
     finally:
-        signal.setitimer(signal.ITIMER_REAL, 0)
-        signal.signal(signal.SIGALRM, signal.SIG_DFL)
+        _signal.setitimer(_signal.ITIMER_REAL, 0)
+        _signal.signal(_signal.SIGALRM, _signal.SIG_DFL)
 
 
 @contextlib.contextmanager
