@@ -202,6 +202,10 @@ class Interp(VarAccess):
             # a redefined command keeps the imports of the old one (as Tcl)
             imports, old.imports = old.imports, []
             self.delete_command(old)
+            if ns.deleted:
+                # its delete trace deleted the namespace: made again, as
+                # Tcl_CreateObjCommand's TclEnsureNamespace
+                ns = self.find_namespace(ns.name, None, create=True)
         if strargs:
             # the public API's commands take strings; compiled code passes values
             user = func
@@ -364,11 +368,8 @@ class Interp(VarAccess):
         cmd = self.lookup_command("::unknown")
         if cmd is not None:
             return self.invoke(cmd, ["::unknown"] + list(argv))    # as tclsh names it
-        code = join_list(["TCL", "LOOKUP", "COMMAND", name])
-        e = TclError(f'invalid command name "{name}"', code)
-        # Tcl's library unknown raises it with `return -code error -errorcode ..`
-        e.return_opts = {"-errorcode": code}
-        raise e
+        raise TclError(f'invalid command name "{name}"',
+                       join_list(["TCL", "LOOKUP", "COMMAND", name]))
 
     def signal_to_exception(self, sig):
         """Raise the exception that carries signal `sig` through Python code."""
