@@ -20,8 +20,8 @@ import re
 import time as _time
 
 from rqs.tcl.errors import TclError, TclBreak, TclContinue
-from rqs.tcl.values import (format_double, join_list, make_list, parse_int, to_bool, to_c_int,
-                             to_int, to_str)
+from rqs.tcl.values import (_bool_word, format_double, join_list, make_list, parse_int, to_bool,
+                             to_c_int, to_int, to_str)
 from rqs.tcl.cmd_interp import background_error
 from rqs.tcl.clock_freescan import add_days, add_months, free_scan, to_utc
 from rqs.tcl.clock_zone import LOCALTIME, WideOffset, beyond_rules, zone
@@ -153,10 +153,21 @@ def _clock_options(argv, start, allowed, usage):
     return opts
 
 
-def _zone_from(opts, empty_is_local=True):
-    gmt = to_bool(opts["-gmt"]) if "-gmt" in opts else False
+def _zone_from(opts, empty_is_local=True, strict=False):
+    """The zone of the options; `strict`: -gmt checked as clock.tcl's scan and add
+    check it, `string is boolean -strict` (format, in C, takes any number)."""
+    gmt = _strict_bool(opts["-gmt"]) if strict and "-gmt" in opts else \
+        to_bool(opts["-gmt"]) if "-gmt" in opts else False
     tz = to_str(opts["-timezone"]) if "-timezone" in opts else None
     return zone(gmt, tz, empty_is_local)
+
+
+def _strict_bool(v):
+    s = to_str(v)
+    b = _bool_word(s) if s not in ("0", "1") else s == "1"
+    if b is None or s != s.strip():
+        raise TclError(f'expected boolean value but got "{s}"')
+    return b
 
 
 def _clock_format(interp, argv):
@@ -277,7 +288,7 @@ def _clock_scan(interp, argv):
             raise TclError(f'bad option "{word}", must be -base, -format, -gmt, -locale or '
                            "-timezone", join_list(["CLOCK", "badOption", word]))
         opts[hits[0]] = argv[k + 1]
-    tz = _zone_from(opts)
+    tz = _zone_from(opts, strict=True)
     base = to_int(opts["-base"]) if "-base" in opts else int(_time.time())
     text = to_str(argv[2])
     if "-format" in opts:
@@ -337,7 +348,7 @@ def _clock_add(interp, argv):
                            f"CLOCK badUnit {unit}")
         pairs.append((count, _UNITS[unit]))
         rest = rest[2:]
-    tz = _zone_from(opts, empty_is_local=False)
+    tz = _zone_from(opts, empty_is_local=False, strict=True)
     # clock.tcl's AddMonths and AddDays, on its calendar (C ints, Julian before
     # the change date)
     for count, unit in pairs:

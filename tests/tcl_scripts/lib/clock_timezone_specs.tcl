@@ -20,3 +20,11 @@ foreach z {+2400 -9930 +0530xyz EST5 <+03>-3 :localtime} {
   t clock add 1700000000 1 day 3 hours -timezone $z
   t clock format [clock add 1700000000 1 month -timezone $z] -format $f -timezone $z
 }
+# -gmt: clock format (C) takes any boolean value, numbers too; clock scan and add
+# (clock.tcl) only a boolean word or 0/1 (string is boolean -strict)
+foreach g {2 1e3081 0.0 yes on x} {
+  t clock format 0 -format %H -gmt $g
+  t clock scan 00:00 -base 0 -gmt $g
+  t clock scan 00 -format %H -base 0 -gmt $g
+  t clock add 0 1 day -gmt $g
+}
