@@ -103,14 +103,11 @@ def cmd_split(interp, argv):
         return make_list([])
     if not chars:
         return make_list(list(s))
-    out = []
-    start = 0
-    for i, c in enumerate(s):
-        if c in chars:
-            out.append(s[start:i])
-            start = i + 1
-    out.append(s[start:])
-    return make_list(out)
+    if len(chars) == 1:
+        return make_list(s.split(chars))
+    # every split character made the first one, then one split at C speed
+    c0 = chars[0]
+    return make_list(s.translate({ord(c): c0 for c in chars[1:]}).split(c0))
 
 
 # ---------------------------------------------------------------- ranges
