@@ -38,12 +38,19 @@ _MAX_DEPTH = 4      # `if` bodies written inline, one in another (Python's block
 _NONE = 1 << 30     # `i` while no body command runs
 _FACTORIES = {}
 _EXPR_NAME = re.compile(r"\b([pt])(\d+)\b")
-_LESS_CONST = re.compile(r"\s*\$([A-Za-z_][A-Za-z0-9_]*)\s*<\s*(0|-?[1-9][0-9]*)\s*")
+_LESS = re.compile(r"\s*\$([A-Za-z_][A-Za-z0-9_]*)\s*<\s*"
+                   r"(?:(0|-?[1-9][0-9]*)|\$([A-Za-z_][A-Za-z0-9_]*))\s*")
 
 
 def tick():
     """A step of Tcl evaluation for the limit hook to count (this module's
     functions count, rqs.tcl.interp_limits)."""
+
+
+def ticks(n):
+    """n steps (this call and n - 1 ticks)."""
+    for _ in range(n - 1):
+        tick()
 
 
 class _Gen:
@@ -56,6 +63,7 @@ class _Gen:
         self.texts = []         # commands written in, for errors and info frame
         self.cmd_lines = []
         self.nexpr = 0
+        self.inlined = 0        # inlined commands in a round (limit steps)
 
     def param(self, value):
         self.values.append(value)
@@ -135,8 +143,16 @@ class _Gen:
         self.sig_exit(ind + 1, top)
 
     def poll(self, ind):
-        self.emit(ind, "if POLL[0]:")
-        self.emit(ind + 1, "tick()")
+        """Count one more inlined command of the round (see round_poll)."""
+        self.inlined += 1
+
+    def round_poll(self, at, ind):
+        """At the round's start: with limits active, one counted step per
+        command inlined in the round (and one for the loop itself, whose
+        round may make no call at all: `while 1 {}`)."""
+        n = self.inlined + 1
+        self.lines[at:at] = ["    " * ind + "if POLL[0]:",
+                             "    " * (ind + 1) + ("tick()" if n == 1 else f"ticks({n})")]
 
     def inline_if(self, c, k, ind, depth, top):
         clauses, els = c.gen_if
@@ -204,11 +220,18 @@ class _Gen:
         """`return ""` when the loop's condition is false."""
         e = self.emit
         if counted is not None:
-            cname, limit = counted
+            cname, limit, by_var = counted
             e(ind, f"cell = d.get({self.param(cname)})")
             e(ind, "v = cell.value if cell is not None and cell.__class__ is Var else None")
-            e(ind, "if v.__class__ is int:")
-            e(ind + 1, f"if not v < {self.param(limit)}:")
+            if by_var:      # `$v < $w`: both plain integer cells
+                e(ind, f"cell = d.get({self.param(limit)})")
+                e(ind, "w = cell.value if cell is not None and cell.__class__ is Var else None")
+                e(ind, "if v.__class__ is int and w.__class__ is int:")
+                lim = "w"
+            else:
+                e(ind, "if v.__class__ is int:")
+                lim = self.param(limit)
+            e(ind + 1, f"if not v < {lim}:")
             e(ind + 2, "return \"\"")
             e(ind, f"elif not {self.param(cond)}(f):")
             e(ind + 1, "return \"\"")
@@ -222,6 +245,7 @@ class _Gen:
         e = self.emit
         single = getattr(step, "single", None)
         inc = getattr(single[0], "incr_const", None) if single is not None else None
+        same = False
         if inc is not None:
             name, amount = inc
             self.poll(ind)
@@ -230,7 +254,8 @@ class _Gen:
             e(ind, "if v.__class__ is int and EPOCH[0] == ep:")
             e(ind + 1, f"v += {self.param(amount)}")
             e(ind + 1, "cell.value = v")
-            if counted is not None and counted[0] == name:
+            same = counted is not None and counted[0] == name and not counted[2]
+            if same:
                 # the condition reads the cell just written
                 e(ind + 1, f"if v < {self.param(counted[1])}:")
                 e(ind + 2, "continue")
@@ -247,7 +272,7 @@ class _Gen:
             e(ind, f"r = {self.param(step)}(f)")
         e(ind, "if r.__class__ is Sig:")
         e(ind + 1, "return step_exit(r)")
-        if inc is not None and not (counted is not None and counted[0] == inc[0]):
+        if inc is not None and not same:
             ind -= 1
         self.test(cond, counted, ind)
 
@@ -263,7 +288,7 @@ class _Gen:
                    "CONTINUE": CONTINUE, "RETURN": RETURN, "log_error": log_error,
                    "loop_exit": loop_exit, "step_exit": step_exit,
                    "inline_exception": inline_exception, "shimmer": shimmer, "truth": truth,
-                   "POLL": POLL, "tick": tick}
+                   "POLL": POLL, "tick": tick, "ticks": ticks}
             exec(compile(src, f"<loop_gen {name}>", "exec"), env)
             fac = env["factory"]
             if len(_FACTORIES) > 2000:
@@ -277,9 +302,14 @@ class _Gen:
 
 
 def counted(cond_text):
-    """(var, limit) of a condition `$v < LIMIT`, else None."""
-    m = _LESS_CONST.fullmatch(cond_text)
-    return None if m is None else (m.group(1), int(m.group(2)))
+    """(var, limit, whether the limit is a variable's name) of a condition
+    `$v < LIMIT` or `$v < $w`, else None."""
+    m = _LESS.fullmatch(cond_text)
+    if m is None:
+        return None
+    if m.group(2) is not None:
+        return m.group(1), int(m.group(2)), False
+    return m.group(1), m.group(3), True
 
 
 def for_loop(compiler, generic, start, cond, cond_text, step, body):
@@ -296,13 +326,13 @@ def for_loop(compiler, generic, start, cond, cond_text, step, body):
     e(2, "d = f.vars")
     g.test(cond, cnt, 2)
     e(2, "while True:")
-    g.poll(3)           # (a round with no call: `for {} {1} {} {}`)
+    at = len(g.lines)
     e(3, "while True:")
     g.body(body, 4, 0, None)
     e(4, "break")
     e(3, f"i = {_NONE}")
-    e(3, "r = None")
     g.step(step, cnt, cond, 3)
+    g.round_poll(at, 3)
     return g.build("for_gen", compiler.interp, generic, start)
 
 
@@ -315,11 +345,11 @@ def while_loop(compiler, generic, cond, body):
     e(2, f"i = {_NONE}")
     e(2, "d = f.vars")
     e(2, "while True:")
-    g.poll(3)           # (a round with no call: `while 1 {}`)
+    at = len(g.lines)
     g.test(cond, None, 3)
     e(3, "while True:")
     g.body(body, 4, 0, None)
     e(4, "break")
     e(3, f"i = {_NONE}")
-    e(3, "r = None")
+    g.round_poll(at, 3)
     return g.build("while_gen", compiler.interp, generic, None)

@@ -84,3 +84,15 @@ c limit commands -value {}
 c limit time -seconds [expr {[clock seconds] + 1}] -granularity 1
 show {c eval {set i 0; while 1 { if {$i < 0} { incr x } }}}
 interp delete c
+proc bounds {} {
+    set n 4; set l {}
+    for {set i 0} {$i < $n} {incr i} { lappend l $i; if {$i == 1} { set n 3 } }
+    set n 2.5
+    for {set i 0} {$i < $n} {incr i} { lappend l f$i }
+    set n 0x3
+    for {set i 0} {$i < $n} {incr i} { lappend l h$i }
+    unset n
+    catch {for {set i 0} {$i < $n} {incr i} {}} m
+    return [list $l $m]
+}
+show bounds
