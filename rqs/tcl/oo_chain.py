@@ -181,7 +181,7 @@ def get_context(obj, name, public):
 
 def _fast_entry(ctx, m, declared):
     """The object command's cache entry for a chain that starts with body
-    method m (rqs.tcl.oo_call.call_cached, call_leaf): (context, method,
+    method m (rqs.tcl.oo_call.object_command, call_leaf): (context, method,
     declared variables, leaf frame or None, the frame's context pair, the
     proc, the declared names to link (no parameter's, each once), the argv
     length that binds by position alone or -1)."""
