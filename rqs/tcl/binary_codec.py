@@ -55,8 +55,8 @@ def _check_b64_len(n):
 
 
 def _encode_base64(argv):
-    maxlen, wrap = _encode_options(argv, "binary encode base64 ?-maxlen len? ?-wrapchar char? data",
-                                   0, _check_b64_len, lambda w: None)
+    usage = "binary encode base64 ?-maxlen len? ?-wrapchar char? data"
+    maxlen, wrap = _encode_options(argv, usage, 0, _check_b64_len, lambda w: None)
     data = _bytes(argv[-1])
     out = []
     for k in range(0, len(data), 3):
@@ -85,8 +85,8 @@ def _check_uu_wrap(wrap):
 
 
 def _encode_uu(argv):
-    maxlen, wrap = _encode_options(argv, "binary encode uuencode ?-maxlen len? ?-wrapchar char? data",
-                                   61, _check_uu_len, _check_uu_wrap)
+    usage = "binary encode uuencode ?-maxlen len? ?-wrapchar char? data"
+    maxlen, wrap = _encode_options(argv, usage, 61, _check_uu_len, _check_uu_wrap)
     data = _bytes(argv[-1])
     raw = (maxlen - 1) // 4 * 3         # whole groups of 3 bytes per line
     out = []
