@@ -201,6 +201,12 @@ def compile_incr(compiler, words, ctx, generic):
                         v += k
                         c.value = v
                         return v
+                    if v.__class__ is str and c.__class__ is Var:
+                        v = parse_int(v)        # (`set n 0`: a string; incr_value's parse)
+                        if v is not None:
+                            v += k
+                            c.value = v
+                            return v
                 elif f.is_proc:
                     return new_local(d, name, k)    # incr makes the variable (Tcl 8.5+)
                 return incr_value(interp, f, name, None, k)
@@ -211,6 +217,11 @@ def compile_incr(compiler, words, ctx, generic):
             if EPOCH[0] != ep:
                 return generic(f)
             k = ag(f)
+            if k.__class__ is str:
+                # a command's result (`incr n [f]`): the integer incr_value reads
+                n = parse_int(k)
+                if n is not None:
+                    k = n
             if k.__class__ is int:
                 d = f.vars
                 c = d.get(name)
@@ -220,6 +231,12 @@ def compile_incr(compiler, words, ctx, generic):
                         v += k
                         c.value = v
                         return v
+                    if v.__class__ is str and c.__class__ is Var:
+                        v = parse_int(v)
+                        if v is not None:
+                            v += k
+                            c.value = v
+                            return v
                 elif f.is_proc:
                     return new_local(d, name, k)
             return incr_value(interp, f, name, None, k)

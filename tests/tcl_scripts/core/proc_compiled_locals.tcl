@@ -114,3 +114,24 @@ proc lapdeep {v d} {
     return "\[[join $parts ,]\]"
 }
 puts [lapdeep {{a b} {c {d e}}} 2]
+# incr of a local holding a string (`set n 0`) and by a command's result
+proc val {x} { return $x }
+proc incrstr {} {
+    set r {}
+    foreach v {0 07 " 3 " 0x10 -5 0b11 0o7 99999999999999999999} {
+        set n $v; incr n; lappend r $n
+        set n $v; incr n [val 2]; lappend r $n
+    }
+    foreach a {1 " 2" 0x3 -1 0o10 12345678901234567890} { set n 5; incr n [val $a]; lappend r $n }
+    foreach {v a} {08 1 1.5 1 abc 1 1 08 1 1.5 1 abc 08 abc {} 1} {
+        set n $v; lappend r [catch {incr n [val $a]} m] $m $::errorCode $n
+        set n $v; lappend r [catch {incr n} m] $m
+    }
+    set t 4; trace add variable t write {apply {{a b o} {lappend ::tlog [uplevel 1 [list set $a]]}}}
+    incr t [val 3]; incr t; lappend r $t
+    global gi; set gi 10; incr gi [val 5]; incr gi; lappend r $gi
+    upvar 1 iarr(k) ie; set ie 7; incr ie [val 1]; incr ie; lappend r $ie
+    set r
+}
+set tlog {}
+puts [incrstr]; puts [list $tlog $gi [array get iarr]]
