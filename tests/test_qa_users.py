@@ -339,7 +339,6 @@ puts [interp target $i clock]
 """)
 
 
-@pytest.mark.xfail(strict=True, reason="B18: rqs has no load or unload to hide (socket is hidden since 5123939)")
 def test_a_safe_childs_hidden_commands(tmp_path):
     same_as_tclsh(tmp_path, "safe.tcl", """\
 set i [interp create -safe]

@@ -19,6 +19,7 @@ import rqs.tcl.cmd_info as cmd_info
 import rqs.tcl.cmd_interp as cmd_interp
 import rqs.tcl.cmd_io as cmd_io
 import rqs.tcl.cmd_list as cmd_list
+import rqs.tcl.cmd_load as cmd_load
 import rqs.tcl.cmd_namespace as cmd_namespace
 import rqs.tcl.cmd_package as cmd_package
 import rqs.tcl.cmd_prefix as cmd_prefix
@@ -43,7 +44,7 @@ import rqs.tcl.oo_define as oo_define
 FAMILIES = (cmd_var, cmd_control, cmd_proc, cmd_eval, cmd_info, cmd_namespace,
             cmd_string, cmd_format, cmd_binary, cmd_regexp, cmd_list, cmd_dict, cmd_io, cmd_file,
             cmd_exec, cmd_clock, coroutine, cmd_trace, cmd_timerate, cmd_interp, cmd_prefix,
-            cmd_package, library, cmd_zlib, chan_events, cmd_socket)
+            cmd_package, library, cmd_zlib, chan_events, cmd_socket, cmd_load)
 
 # commands the compiler may compile inline (rqs.tcl.compile)
 INLINE = {name[len("compile_"):]: func
