@@ -368,8 +368,11 @@ class Interp(VarAccess):
         cmd = self.lookup_command("::unknown")
         if cmd is not None:
             return self.invoke(cmd, ["::unknown"] + list(argv))    # as tclsh names it
-        raise TclError(f'invalid command name "{name}"',
-                       join_list(["TCL", "LOOKUP", "COMMAND", name]))
+        code = join_list(["TCL", "LOOKUP", "COMMAND", name])
+        e = TclError(f'invalid command name "{name}"', code)
+        # Tcl's library unknown raises it with `return -code error -errorcode ..`
+        e.return_opts = {"-errorcode": code}
+        raise e
 
     def signal_to_exception(self, sig):
         """Raise the exception that carries signal `sig` through Python code."""
