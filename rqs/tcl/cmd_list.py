@@ -118,13 +118,17 @@ def cmd_lrange(interp, argv):
         raise wrong_args("lrange list first last")
     items = to_list(argv[1])
     n = len(items)
-    first = max(to_index(argv[2], n), 0)
-    last = min(to_index(argv[3], n), n - 1)
+    first = to_index(argv[2], n)
+    last = to_index(argv[3], n)
+    if first < 0:
+        first = 0
+    if last >= n:
+        last = n - 1
     if first > last:
         return ""
     if first == 0 and last == n - 1:
-        return argv[1] if type(argv[1]) is TclList else make_list(list(items))
-    return make_list(items[first:last + 1])
+        return argv[1] if type(argv[1]) is TclList else TclList(list(items))
+    return TclList(items[first:last + 1])
 
 
 def cmd_linsert(interp, argv):
