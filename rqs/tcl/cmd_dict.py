@@ -13,8 +13,8 @@ from rqs.tcl.cmdargs import get_index, make_ensemble, wrong_args
 from rqs.tcl.errors import TclError
 from rqs.tcl.execute import CONTINUE, Sig, loop_exit
 from rqs.tcl.strmatch import string_match
-from rqs.tcl.values import (TclDict, TclList, to_str, to_list, make_dict, make_list, join_list,
-                            to_int, to_bool)
+from rqs.tcl.values import (TclDict, TclList, integer_error, to_str, to_list, make_dict, make_list,
+                            join_list, to_int, to_bool)
 from rqs.tcl.values import to_dict as _values_to_dict
 
 
@@ -221,6 +221,14 @@ def _dict_get(interp, argv):
     return _get_path(argv[2], argv[3:])
 
 
+def _existing_int(v):
+    """An integer for dict incr of a key the dict has: TclIncrObj's error."""
+    try:
+        return to_int(v)
+    except TclError:
+        raise integer_error(v) from None
+
+
 def _dict_incr(interp, argv):
     # The benchmark hot path, written out: the held value is checked before
     # the increment (tclsh's order) and before anything changes.
@@ -245,8 +253,13 @@ def _dict_incr(interp, argv):
         old = None
     del value               # no extra reference, so the dict can change in place
     if old is not None and old.__class__ is not int:
-        to_int(old)
-    amount = to_int(argv[4]) if n == 5 else 1
+        _existing_int(old)
+    if n < 5:
+        amount = 1
+    elif old is None:
+        amount = to_int(argv[4])        # TclParseNumber's error: TCL VALUE NUMBER
+    else:
+        amount = _existing_int(argv[4])
     td = interp.update_dict(name)
     d = td.d
     old = d.get(key)

@@ -14,7 +14,8 @@ from rqs.tcl.regex import compile_regex
 from rqs.tcl.state import ElemVar, Var, split_var
 from rqs.tcl.strmatch import string_match
 from rqs.tcl.trace import PRE_READ, array_op, raw_value, read_traces
-from rqs.tcl.values import (TclDict, TclList, join_list, make_list, parse_int, to_list, to_number,
+from rqs.tcl.values import (TclDict, TclList, integer_error, join_list, make_list, parse_int,
+                            to_list, to_number,
                             to_int, to_str)
 
 
@@ -266,9 +267,8 @@ def _incr_int(v):
     """to_int with incr's errorCode (Tcl's incr reports TCL VALUE INTEGER)."""
     try:
         return to_int(v)
-    except TclError as e:
-        e.errorcode = "TCL VALUE INTEGER"
-        raise
+    except TclError:
+        raise integer_error(v) from None
 
 
 def incr_value(interp, f, name, index, amount):

@@ -6,7 +6,7 @@ Also the path look-ups and error helpers every part of `interp` shares.
 """
 
 from rqs.tcl.errors import TclError
-from rqs.tcl.values import join_list, to_int, to_list, to_str
+from rqs.tcl.values import integer_error, join_list, to_int, to_list, to_str
 
 ASSOC_KEY = "rqs.tcl.interp"
 STD_CHANNELS = ("stdin", "stdout", "stderr")
@@ -117,8 +117,8 @@ def _child_error(interp, child, message, code):
 def _get_int(word):
     try:
         return to_int(word)
-    except TclError as e:
-        raise TclError(e.message, "TCL VALUE INTEGER") from None
+    except TclError:
+        raise integer_error(word) from None
 
 
 def _unsafe(message):

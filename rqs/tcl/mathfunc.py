@@ -12,7 +12,7 @@ import time
 import rqs.tcl.arith as E
 from rqs.tcl.cmdargs import wrong_args
 from rqs.tcl.errors import TclError
-from rqs.tcl.values import octal_hint, parse_number, to_bool, to_str
+from rqs.tcl.values import number_text, octal_hint, parse_number, to_bool, to_str
 
 def _wrong(name, few):
     return TclError(f'{"not enough" if few else "too many"} arguments for math function '
@@ -32,7 +32,7 @@ def _dbl(v):
             return math.inf if v > 0 else -math.inf
     r = parse_number(to_str(v))
     if r is None:
-        raise TclError(f'expected floating-point number but got "{to_str(v)}"'
+        raise TclError(f'expected floating-point number but got "{number_text(to_str(v))}"'
                        + octal_hint(to_str(v)), "TCL VALUE NUMBER")
     return _dbl(r)
 
@@ -52,7 +52,8 @@ def _numv(v, what="number"):
         return v
     r = parse_number(to_str(v))
     if r is None:
-        raise TclError(f'expected {what} but got "{to_str(v)}"' + octal_hint(to_str(v)),
+        raise TclError(f'expected {what} but got "{number_text(to_str(v))}"'
+                       + octal_hint(to_str(v)),
                        "TCL VALUE NUMBER")
     if r != r:
         raise E.not_a_number()
@@ -203,11 +204,16 @@ def _minmax(name, pick):
         if not args:
             raise TclError(f'not enough arguments to math function "{name}"',
                            "TCL WRONGARGS")
-        best = _numv(args[0], _FP)
-        for a in args[1:]:
-            v = _numv(a, _FP)
-            if pick(v, best):
-                best = v
+        try:
+            best = _numv(args[0], _FP)
+            for a in args[1:]:
+                v = _numv(a, _FP)
+                if pick(v, best):
+                    best = v
+        except TclError as e:
+            if e.errorcode == "TCL VALUE NUMBER":
+                e.errorcode = "NONE"        # tclsh's min and max leave no error code
+            raise
         return best
     return g
 
@@ -330,9 +336,10 @@ def f_rand(interp):
 
 
 def f_srand(interp, args):
-    v = _numv(args[0])
+    v = _numv(args[0], "integer")
     if v.__class__ is float:
-        raise TclError(f'expected integer but got "{to_str(args[0])}"', "TCL VALUE NUMBER")
+        raise TclError(f'expected integer but got "{number_text(to_str(args[0]))}"',
+                       "TCL VALUE NUMBER")
     s = v & 0x7FFFFFFF
     if s == 0 or s == 0x7FFFFFFF:
         s ^= _RAND_MASK

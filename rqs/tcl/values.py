@@ -500,6 +500,26 @@ def to_number(v):
     return parse_number(to_str(v))
 
 
+def number_text(s):
+    """A value as TclParseNumber's 'expected ... but got "s"' quotes it: 50
+    bytes of Tcl's UTF-8 at most, whole characters (Tcl_AppendLimitedToObj)."""
+    if len(s) <= 16:
+        return s
+    b = s.encode("utf-8", "surrogatepass").replace(b"\0", b"\xc0\x80")
+    if len(b) <= 50:
+        return s
+    k = 50
+    while k > 0 and b[k] & 0xC0 == 0x80:
+        k -= 1
+    return b[:k].replace(b"\xc0\x80", b"\0").decode("utf-8", "surrogatepass")
+
+
+def integer_error(v):
+    """Tcl_GetLongFromObj's own error (incr, dict incr of a key it has): the
+    whole value quoted, TCL VALUE INTEGER."""
+    return TclError(f'expected integer but got "{to_str(v)}"', "TCL VALUE INTEGER")
+
+
 def to_int(v):
     t = type(v)
     if t is int:
@@ -507,7 +527,7 @@ def to_int(v):
     s = v if t is str else to_str(v)
     r = parse_int(s)
     if r is None:
-        raise TclError(f'expected integer but got "{s}"', "TCL VALUE NUMBER")
+        raise TclError(f'expected integer but got "{number_text(s)}"', "TCL VALUE NUMBER")
     return r
 
 
@@ -534,7 +554,8 @@ def to_wide(v):
     larger is an error."""
     n = v if type(v) is int else parse_int(v if type(v) is str else to_str(v))
     if n is None:
-        raise TclError(f'expected integer but got "{to_str(v)}"', "TCL VALUE NUMBER")
+        raise TclError(f'expected integer but got "{number_text(to_str(v))}"',
+                       "TCL VALUE NUMBER")
     if not -0xFFFFFFFFFFFFFFFF <= n <= 0xFFFFFFFFFFFFFFFF:
         raise too_large()
     return ((n + (1 << 63)) & 0xFFFFFFFFFFFFFFFF) - (1 << 63)
@@ -549,7 +570,8 @@ def to_double(v):
     s = v if t is str else to_str(v)
     r = parse_number(s)
     if r is None:
-        raise TclError(f'expected floating-point number but got "{s}"{octal_hint(s)}',
+        raise TclError(f'expected floating-point number but got "{number_text(s)}"'
+                       f'{octal_hint(s)}',
                        "TCL VALUE NUMBER")
     try:
         return float(r)
@@ -592,9 +614,10 @@ def to_bool(v):
     r = parse_number(s)
     if r is not None:
         if r != r:
-            raise TclError(f'expected boolean value but got "{s}"', "TCL VALUE NUMBER")
+            raise TclError(f'expected boolean value but got "{number_text(s)}"',
+                           "TCL VALUE NUMBER")
         return r != 0
-    raise TclError(f'expected boolean value but got "{s}"', "TCL VALUE NUMBER")
+    raise TclError(f'expected boolean value but got "{number_text(s)}"', "TCL VALUE NUMBER")
 
 
 def is_true_string(s):
