@@ -101,6 +101,9 @@ class _Gen:
     def call(self, c, k, ind, top):
         """The command closure c called as a runner calls it."""
         e = self.emit
+        # (the last command's result let go first: a value it holds is shared,
+        # and lappend/dict incr on it would copy it: a loop quadratic)
+        e(ind, "r = None")
         e(ind, "try:")
         e(ind + 1, f"r = {self.param(c)}(f)")
         self.handlers(k, ind)
