@@ -135,3 +135,16 @@ proc incrstr {} {
 }
 set tlog {}
 puts [incrstr]; puts [list $tlog $gi [array get iarr]]
+# a one-command loop body changing its list or dict in place (the loop no
+# longer holds the last result), and values shared with other variables
+proc inplace {} {
+    set l {}; foreach x {1 2 3} { lappend l $x }
+    set keep $l; foreach x {4 5} { lappend l $x }
+    set d {}; foreach x {a b a} { dict incr d $x }
+    set dk $d; foreach x {a c} { dict incr d $x }
+    for {set i 0} {$i < 3} {incr i} { lappend f $i }
+    set n 0; while {$n < 2} { lappend w $n; incr n }
+    set y [lmap x {1 2} { lappend z $x }]
+    list $l $keep $d $dk $f $w $y $z
+}
+puts [inplace]
