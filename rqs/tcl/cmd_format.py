@@ -52,12 +52,9 @@ def _wrap(value, bits):
 
 
 def get_int32(value):
-    """Tcl_GetIntFromObj: an integer in (-2**32, 2**32), cast to C int."""
-    number = values.to_int(value)
-    if not -(1 << 32) < number < (1 << 32):
-        raise TclError("integer value too large to represent",
-                       "ARITH IOVERFLOW {integer value too large to represent}")
-    return _wrap(number, 32)
+    """Tcl_GetIntFromObj: an integer in (-2**32, 2**32), cast to C int (its
+    error quotes the whole value, TCL VALUE INTEGER)."""
+    return values.to_c_int(value)
 
 
 def _get_double(value):

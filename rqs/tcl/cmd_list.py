@@ -457,7 +457,7 @@ def cmd_lsort(interp, argv):
                 raise TclError('"-stride" option must be followed by stride length',
                                "TCL ARGUMENT MISSING")
             i += 1
-            stride = to_int(argv[i])
+            stride = to_c_int(argv[i])     # (TclGetIntFromObj)
             if stride < 2:
                 raise TclError("stride length must be at least 2",
                                "TCL OPERATION LSORT BADSTRIDE")

@@ -15,7 +15,7 @@ from rqs.tcl.errorstack import note_call
 from rqs.tcl.execute import BREAK, RETURN, Sig, complete_return
 from rqs.tcl.proc_leaf import leaf_frame
 from rqs.tcl.state import Frame, Var, new_var
-from rqs.tcl.values import TclList, join_list, quote_element, to_int, to_list, to_str
+from rqs.tcl.values import TclList, join_list, quote_element, to_c_int, to_list, to_str
 
 _new = object.__new__
 
@@ -79,7 +79,7 @@ def cmd_source(interp, argv):
 def cmd_exit(interp, argv):
     if len(argv) > 2:
         raise wrong_args("exit ?returnCode?")
-    code = to_int(argv[1]) if len(argv) == 2 else 0
+    code = to_c_int(argv[1]) if len(argv) == 2 else 0     # (TclGetIntFromObj)
     raise TclExit(code)
 
 

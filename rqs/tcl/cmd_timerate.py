@@ -15,7 +15,7 @@ import time
 from rqs.tcl.cmdargs import wrong_args
 from rqs.tcl.errors import TclError
 from rqs.tcl.execute import BREAK, CONTINUE, Sig
-from rqs.tcl.values import parse_int, parse_number, to_str
+from rqs.tcl.values import number_text, parse_int, parse_number, to_str
 
 USAGE = "timerate ?-direct? ?-calibrate? ?-overhead double? command ?time ?max-count??"
 
@@ -35,7 +35,7 @@ def _fmt(x, steps):
 def _int_arg(v):
     n = parse_int(to_str(v))
     if n is None:
-        raise TclError(f'expected integer but got "{to_str(v)}"', "TCL VALUE NUMBER")
+        raise TclError(f'expected integer but got "{number_text(to_str(v))}"', "TCL VALUE NUMBER")
     return n
 
 

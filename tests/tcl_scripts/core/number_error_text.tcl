@@ -18,3 +18,10 @@ foreach val [list $s $u $v $w abc] {
     puts "[string length $m] $m | [dict get $o -errorcode]"
   }
 }
+# Tcl_GetIntFromObj sites quote the whole value (TCL VALUE INTEGER)
+foreach val [list $s $u abc 4294967297 18446744073709551616] {
+  foreach c {{format %c $val} {format %*d $val 1} {format %.*f $val 1} {lsort -stride $val {a b}}} {
+    catch $c m o
+    puts "[string length $m] $m | [dict get $o -errorcode]"
+  }
+}
