@@ -208,6 +208,7 @@ def cmd_foreach(interp, argv):
         r = body(f)
         if r.__class__ is Sig and r is not CONTINUE:
             return loop_exit(r)
+        r = None    # (held, the body's last value is shared: lappend would copy it)
     return ""
 
 
@@ -224,6 +225,7 @@ def cmd_lmap(interp, argv):
             out.append(r)
         elif r is not CONTINUE:
             return loop_exit(r, make_list(out))
+        r = None
     return make_list(out)
 
 

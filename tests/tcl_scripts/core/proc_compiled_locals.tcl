@@ -148,3 +148,8 @@ proc inplace {} {
     list $l $keep $d $dk $f $w $y $z
 }
 puts [inplace]
+# the same at top level (foreach and lmap evaluated by their commands)
+set tl {}; foreach x {1 2 3} { lappend tl $x }; set tkeep $tl; foreach x {4} { lappend tl $x }
+set td {}; foreach x {a b a} { dict incr td $x }
+set ty [lmap x {1 2} { lappend tz $x }]
+puts [list $tl $tkeep $td $ty $tz]
