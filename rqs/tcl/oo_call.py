@@ -316,125 +316,125 @@ def object_command(obj, public=True):
             fast = cache.get(name)
             if fast is not None:
                 f = fast[3]
-                if f is None:
-                    # a body method: run_body_method with what it reads per
-                    # call worked out once per cache entry (oo_chain._fast_entry):
-                    # the context pair, the declared names that are no parameter,
-                    # the argv length that binds by position alone
-                    ctx, m, declared, _, pair, proc, links, argc = fast
-                    code = proc.code
-                    if len(argv) != argc or code is None or code.epoch != proc.epoch[0]:
-                        return run_body_method(interp, ctx, 0, m, argv, 2, declared)
-                    caller = interp.frame
-                    if argc == 3:
-                        a = _new(Var)
-                        a.value = argv[2]
-                        a.arr = a.ns = None
-                        a.links = 0
-                        vars_ = {proc.simple_names[0]: a}
-                    elif argc == 2:
-                        vars_ = {}
-                    else:
-                        vars_ = {nm: new_var(v) for nm, v in zip(proc.simple_names, argv[2:])}
-                    ns = ctx.obj.ns
-                    frame = _new(MethodFrame)
-                    frame.vars = vars_
-                    frame.ns = ns
-                    frame.level = caller.level + 1
-                    frame.up = caller
-                    frame.is_proc = True
-                    frame.argv = argv
-                    frame.proc = proc
-                    frame.lam = None
-                    frame.links = False
-                    frame.oo = pair
-                    cell = None
-                    if links:
-                        nsvars = ns.vars
-                        for vname in links:
-                            cell = nsvars.get(vname)
-                            if cell is None:
-                                cell = nsvars[vname] = new_var(None)
-                                cell.ns = ns
-                            vars_[vname] = cell
-                            cell.links += 1
-                        if len(links) > 1:
-                            cell = None     # (unlinked by _unlink)
-                    depth = interp.depth = interp.depth + 1
-                    if depth > interp.max_nesting:
-                        interp.depth -= 1
-                        if links:
-                            _unlink(vars_, links, nsvars)
-                        raise TclError("too many nested evaluations (infinite loop?)",
-                                       "TCL LIMIT STACK")
-                    interp.frame = frame
-                    try:
-                        r = code.run(frame)
-                    except TclError as e:
-                        e.errorinfo += f"\n    {_method_where(frame)} line {e.line})"
-                        e.logged = False
-                        note_call(e, argv)
-                        raise
-                    except TclControl as e:
-                        r = interp.control_signal(e)
-                    finally:
-                        interp.frame = caller
-                        interp.depth -= 1
-                        if frame.links:
-                            frame.drop_links()
-                        elif cell is not None and vars_.get(vname) is cell and cell.ns is not None:
-                            # _unlink's work for one declared name, inline (its common case)
-                            cell.links -= 1
-                            if cell.links <= 0 and not cell.traced and cell.value is None \
-                                    and cell.arr is None and nsvars.get(vname) is cell:
-                                del nsvars[vname]
-                        elif links:
-                            _unlink(vars_, links, nsvars)
-                    if r.__class__ is Sig:
-                        if r is RETURN:
-                            ret = interp.ret
-                            if ret[1] == 0 and ret[2] == 1:
-                                return ret[0]
-                        return proc_signal(interp, r, argv)
-                    return r
-                # call_leaf's common case, inline: one argument at most, the
-                # frame free, its body's code of its epoch, one object
-                # variable or none, that cell the namespace's and untraced
-                code = f.proc.code
-                shared = f.shared
-                if code is f.code and f.up is None and f.compiled[0] == f.epoch and \
-                        len(argv) == f.argc and len(argv) < 4 and len(shared) < 2:
-                    nsvars = f.nsvars
-                    if shared:
-                        sname, cell = shared[0]
-                        c = nsvars.get(sname)
-                        if c is not cell or c.traced:
-                            return call_leaf(interp, fast, argv)
-                    cells = f.cells
-                    if cells:
-                        c = cells[0]
-                        c.value = argv[2]
-                    caller = interp.frame
-                    f.level = caller.level + 1
-                    f.up = caller
-                    f.argv = argv
-                    interp.frame = f
-                    try:
-                        return code.run(f)
-                    except TclError as e:
-                        e.errorinfo += f"\n    {_method_where(f)} line {e.line})"
-                        e.logged = False
-                        note_call(e, argv)
-                        raise
-                    finally:
-                        interp.frame = caller
-                        f.up = f.argv = None
+                if f is not None:
+                    # call_leaf's common case, inline: one argument at most, the
+                    # frame free, its body's code of its epoch, one object
+                    # variable or none, that cell the namespace's and untraced
+                    code = f.proc.code
+                    shared = f.shared
+                    if code is f.code and f.up is None and f.compiled[0] == f.epoch and \
+                            len(argv) == f.argc and len(argv) < 4 and len(shared) < 2:
+                        nsvars = f.nsvars
+                        if shared:
+                            sname, cell = shared[0]
+                            c = nsvars.get(sname)
+                            if c is not cell or c.traced:
+                                return call_leaf(interp, fast, argv)
+                        cells = f.cells
                         if cells:
-                            c.value = None
-                        if shared and cell.value is None and cell.arr is None and \
-                                cell.links <= 0 and nsvars.get(sname) is cell:
-                            del nsvars[sname]
-                return call_leaf(interp, fast, argv)
+                            c = cells[0]
+                            c.value = argv[2]
+                        caller = interp.frame
+                        f.level = caller.level + 1
+                        f.up = caller
+                        f.argv = argv
+                        interp.frame = f
+                        try:
+                            return code.run(f)
+                        except TclError as e:
+                            e.errorinfo += f"\n    {_method_where(f)} line {e.line})"
+                            e.logged = False
+                            note_call(e, argv)
+                            raise
+                        finally:
+                            interp.frame = caller
+                            f.up = f.argv = None
+                            if cells:
+                                c.value = None
+                            if shared and cell.value is None and cell.arr is None and \
+                                    cell.links <= 0 and nsvars.get(sname) is cell:
+                                del nsvars[sname]
+                    return call_leaf(interp, fast, argv)
+                # a body method: run_body_method with what it reads per
+                # call worked out once per cache entry (oo_chain._fast_entry):
+                # the context pair, the declared names that are no parameter,
+                # the argv length that binds by position alone
+                ctx, m, declared, _, pair, proc, links, argc = fast
+                code = proc.code
+                if len(argv) != argc or code is None or code.epoch != proc.epoch[0]:
+                    return run_body_method(interp, ctx, 0, m, argv, 2, declared)
+                caller = interp.frame
+                if argc == 3:
+                    a = _new(Var)
+                    a.value = argv[2]
+                    a.arr = a.ns = None
+                    a.links = 0
+                    vars_ = {proc.simple_names[0]: a}
+                elif argc == 2:
+                    vars_ = {}
+                else:
+                    vars_ = {nm: new_var(v) for nm, v in zip(proc.simple_names, argv[2:])}
+                ns = ctx.obj.ns
+                frame = _new(MethodFrame)
+                frame.vars = vars_
+                frame.ns = ns
+                frame.level = caller.level + 1
+                frame.up = caller
+                frame.is_proc = True
+                frame.argv = argv
+                frame.proc = proc
+                frame.lam = None
+                frame.links = False
+                frame.oo = pair
+                cell = None
+                if links:
+                    nsvars = ns.vars
+                    for vname in links:
+                        cell = nsvars.get(vname)
+                        if cell is None:
+                            cell = nsvars[vname] = new_var(None)
+                            cell.ns = ns
+                        vars_[vname] = cell
+                        cell.links += 1
+                    if len(links) > 1:
+                        cell = None     # (unlinked by _unlink)
+                depth = interp.depth = interp.depth + 1
+                if depth > interp.max_nesting:
+                    interp.depth -= 1
+                    if links:
+                        _unlink(vars_, links, nsvars)
+                    raise TclError("too many nested evaluations (infinite loop?)",
+                                   "TCL LIMIT STACK")
+                interp.frame = frame
+                try:
+                    r = code.run(frame)
+                except TclError as e:
+                    e.errorinfo += f"\n    {_method_where(frame)} line {e.line})"
+                    e.logged = False
+                    note_call(e, argv)
+                    raise
+                except TclControl as e:
+                    r = interp.control_signal(e)
+                finally:
+                    interp.frame = caller
+                    interp.depth -= 1
+                    if frame.links:
+                        frame.drop_links()
+                    elif cell is not None and vars_.get(vname) is cell and cell.ns is not None:
+                        # _unlink's work for one declared name, inline (its common case)
+                        cell.links -= 1
+                        if cell.links <= 0 and not cell.traced and cell.value is None \
+                                and cell.arr is None and nsvars.get(vname) is cell:
+                            del nsvars[vname]
+                    elif links:
+                        _unlink(vars_, links, nsvars)
+                if r.__class__ is Sig:
+                    if r is RETURN:
+                        ret = interp.ret
+                        if ret[1] == 0 and ret[2] == 1:
+                            return ret[0]
+                    return proc_signal(interp, r, argv)
+                return r
         return call_method(interp, obj, name, argv, 2, public)
     objcmd.oo_object = obj if public else None
     return objcmd
