@@ -207,6 +207,7 @@ def _dict_for(interp, argv):
     for _, _, r in _each_entry(interp, names, to_dict(argv[3]), argv[4], '"dict for" body'):
         if r.__class__ is Sig and r is not CONTINUE:
             return loop_exit(r, None)
+        r = None    # (held, the body's last value is shared: lappend would copy it)
     return None
 
 

@@ -153,3 +153,7 @@ set tl {}; foreach x {1 2 3} { lappend tl $x }; set tkeep $tl; foreach x {4} { l
 set td {}; foreach x {a b a} { dict incr td $x }
 set ty [lmap x {1 2} { lappend tz $x }]
 puts [list $tl $tkeep $td $ty $tz]
+# dict for with a one-command body changing a list in place
+proc dforl {d} { set p {}; dict for {k v} $d { lappend p $k }; set keep $p; dict for {k v} {z 1} { lappend p $k }; list $p $keep }
+puts [dforl {a 1 b 2 c 3}]
+set dp {}; dict for {k v} {x 1 y 2} { lappend dp $k$v }; puts $dp
