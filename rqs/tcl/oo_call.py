@@ -359,7 +359,7 @@ def object_command(obj, public=True):
                 # call worked out once per cache entry (oo_chain._fast_entry):
                 # the context pair, the declared names that are no parameter,
                 # the argv length that binds by position alone
-                ctx, m, declared, _, pair, proc, links, argc = fast
+                ctx, m, declared, _, pair, proc, links, argc, vname = fast
                 code = proc.code
                 if len(argv) != argc or code is None or code.epoch != proc.epoch[0]:
                     return run_body_method(interp, ctx, 0, m, argv, 2, declared)
@@ -387,17 +387,23 @@ def object_command(obj, public=True):
                 frame.links = False
                 frame.oo = pair
                 cell = None
-                if links:
+                if vname is not None:       # one name to link, the common case
                     nsvars = ns.vars
-                    for vname in links:
-                        cell = nsvars.get(vname)
-                        if cell is None:
-                            cell = nsvars[vname] = new_var(None)
-                            cell.ns = ns
-                        vars_[vname] = cell
-                        cell.links += 1
-                    if len(links) > 1:
-                        cell = None     # (unlinked by _unlink)
+                    cell = nsvars.get(vname)
+                    if cell is None:
+                        cell = nsvars[vname] = new_var(None)
+                        cell.ns = ns
+                    vars_[vname] = cell
+                    cell.links += 1
+                elif links:                 # several (unlinked by _unlink)
+                    nsvars = ns.vars
+                    for nm in links:
+                        c = nsvars.get(nm)
+                        if c is None:
+                            c = nsvars[nm] = new_var(None)
+                            c.ns = ns
+                        vars_[nm] = c
+                        c.links += 1
                 depth = interp.depth = interp.depth + 1
                 if depth > interp.max_nesting:
                     interp.depth -= 1

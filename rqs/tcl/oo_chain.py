@@ -184,13 +184,14 @@ def _fast_entry(ctx, m, declared):
     method m (rqs.tcl.oo_call.object_command, call_leaf): (context, method,
     declared variables, leaf frame or None, the frame's context pair, the
     proc, the declared names to link (no parameter's, each once), the argv
-    length that binds by position alone or -1)."""
+    length that binds by position alone or -1, the one name to link or None)."""
     proc = m.proc
     names = proc.simple_names or ()
     links = tuple(nm for nm in dict.fromkeys(declared)
                   if nm not in names and all(nm != p for p, _ in proc.params))
     argc = len(names) + 2 if proc.simple_names is not None else -1
-    return (ctx, m, declared, leaf_frame(ctx, m, declared), (ctx, 0), proc, links, argc)
+    return (ctx, m, declared, leaf_frame(ctx, m, declared), (ctx, 0), proc, links, argc,
+            links[0] if len(links) == 1 else None)
 
 
 def special_chain(obj, flags):
