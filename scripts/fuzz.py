@@ -355,7 +355,8 @@ def _run_job(job, make_interp, Interp, TclError, TclExit):
         info = interp.get_var("::errorInfo") if interp.var_exists("::errorInfo") else ""
     except Exception:               # noqa: BLE001
         info = ""
-    return {"stdout": stdout.getvalue()[-4000:], "stderr": stderr.getvalue()[-4000:],
+    out = stdout.getvalue()
+    return {"stdout": out[-4000:], "cut": len(out) > 4000, "stderr": stderr.getvalue()[-4000:],
             "code": code, "escaped": escaped, "errorinfo": str(info)[-2000:]}
 
 
@@ -580,7 +581,8 @@ def compare(count, seed, limit=TIME_LIMIT, log=None, checkpoint=None):
                         # the bytes a process would write (a lone surrogate from invalid
                         # UTF-8 goes out as its 3 bytes), read as tclsh's output is
                         out = result["stdout"].encode("utf-8", "surrogatepass")
-                        results.append((out.decode("utf-8", "replace"), result["code"]))
+                        results.append((out.decode("utf-8", "replace"), result["code"],
+                                        result.get("cut", False)))
                     else:
                         results.append(("", status))
                 if len(results) == 2 and results[0][1] != "timeout":
@@ -592,9 +594,14 @@ def compare(count, seed, limit=TIME_LIMIT, log=None, checkpoint=None):
                     del results[1]
                 if "timeout" in (results[0][1], results[1][1]) or results[1][1] == "hang":
                     timeouts += 1
-                # the worker keeps the last 4000 characters of stdout: compare those;
-                # a script that runs past the limit under both has no output to compare
-                same = (results[0][0][-4000:] == results[1][0] and results[0][1] == results[1][1]
+                # the worker keeps the last 4000 characters of stdout (a lone surrogate is
+                # one of them, and 3 characters once written and read back): when it cut,
+                # compare what it kept with the end of tclsh's; a script that runs past the
+                # limit under both has no output to compare
+                t_out, q_out = results[0][0], results[1][0]
+                cut = len(results[1]) > 2 and results[1][2]
+                same_out = t_out.endswith(q_out) if cut else t_out == q_out
+                same = (same_out and results[0][1] == results[1][1]
                         or (results[0][1], results[1][1]) == ("timeout", "hang"))
                 if not same:
                     differ += 1
