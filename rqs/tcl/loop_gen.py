@@ -275,6 +275,7 @@ class _Gen:
             e(ind, f"r = {self.param(step)}(f)")
         e(ind, "if r.__class__ is Sig:")
         e(ind + 1, "return step_exit(r)")
+        e(ind, "r = None")     # (the step's value let go: see call)
         if inc is not None and not same:
             ind -= 1
         self.test(cond, counted, ind)
