@@ -12,7 +12,7 @@ from rqs.tcl.arith import truth
 from rqs.tcl.cmd_control import catch_result, loop_var_error, parse_try, run_try
 from rqs.tcl.errors import TclControl, TclError
 from rqs.tcl.execute import BREAK, CONTINUE, RETURN, Sig, log_error, loop_exit
-from rqs.tcl.loop_gen import for_loop, while_loop
+from rqs.tcl.loop_gen import for_loop, foreach_loop, while_loop
 from rqs.tcl.parser import VarRef
 from rqs.tcl.strmatch import string_match
 from rqs.tcl.values import TclList, parse_list, to_list, to_str
@@ -282,6 +282,8 @@ def compile_foreach(compiler, words, ctx, generic, kind="foreach"):
         except TclControl as e:
             return interp.control_signal(e)
 
+    if single and in_proc and not collect:
+        return foreach_loop(compiler, generic, varlists[0][0], lists[0], body)
     if single:
         name = varlists[0][0]
         lg = lists[0]

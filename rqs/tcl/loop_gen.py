@@ -32,6 +32,7 @@ from rqs.tcl.compile_runners import RUNNER_CODES, inline_exception
 from rqs.tcl.errors import TclControl, TclError
 from rqs.tcl.execute import CONTINUE, RETURN, Sig, log_error, loop_exit, step_exit
 from rqs.tcl.state import Var
+from rqs.tcl.values import to_list
 
 POLL = [0]          # > 0 while an interpreter with limits evaluates
 _MAX_DEPTH = 4      # `if` bodies written inline, one in another (Python's block limit)
@@ -292,7 +293,8 @@ class _Gen:
                    "CONTINUE": CONTINUE, "RETURN": RETURN, "log_error": log_error,
                    "loop_exit": loop_exit, "step_exit": step_exit,
                    "inline_exception": inline_exception, "shimmer": shimmer, "truth": truth,
-                   "POLL": POLL, "tick": tick, "ticks": ticks}
+                   "POLL": POLL, "tick": tick, "ticks": ticks,
+                   "to_list": to_list}
             exec(compile(src, f"<loop_gen {name}>", "exec"), env)
             fac = env["factory"]
             if len(_FACTORIES) > 2000:
@@ -357,3 +359,28 @@ def while_loop(compiler, generic, cond, body):
     e(3, f"i = {_NONE}")
     g.round_poll(at, 3)
     return g.build("while_gen", compiler.interp, generic, None)
+
+
+def foreach_loop(compiler, generic, name, items, body):
+    """The function of `foreach name LIST body` in a proc (one variable,
+    `items` the list word's getter), as compile_control's foreach1."""
+    g = _Gen(compiler)
+    e = g.emit
+    e(2, "if EPOCH[0] != ep:")
+    e(3, "return generic(f)")
+    e(2, f"i = {_NONE}")
+    e(2, "d = f.vars")
+    e(2, f"for item in to_list({g.param(items)}(f)):")
+    at = len(g.lines)
+    e(3, f"cell = d.get({g.param(name)})")
+    e(3, "if cell is not None and cell.arr is None:")
+    e(4, "cell.value = item")
+    e(3, "else:")
+    e(4, f"interp.write_var(f, {g.param(name)}, item)")
+    e(3, "while True:")
+    g.body(body, 4, 0, None)
+    e(4, "break")
+    e(3, f"i = {_NONE}")
+    g.round_poll(at, 3)
+    e(2, 'return ""')
+    return g.build("foreach_gen", compiler.interp, generic, None)

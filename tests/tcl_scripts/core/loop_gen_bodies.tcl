@@ -96,3 +96,22 @@ proc bounds {} {
     return [list $l $m]
 }
 show bounds
+proc each {l} {
+    set s 0; set out {}
+    foreach x $l {
+        if {$x % 2} { incr s $x } elseif {$x == 4} { continue } else { lappend out $x }
+        if {$x > 7} break
+        lappend out .
+    }
+    foreach y {} { error never }
+    foreach z {a b} {}
+    array set arr {}
+    catch {foreach arr {1 2} { set q 1 }} m1
+    set bad "a \{b"
+    catch {foreach w $bad { set q 1 }} m2
+    catch {foreach w {1 2 x 3} { set q [expr {$w + 1}] }} m3
+    return [list $s $out $x $z $m1 $m2 $m3 $::errorInfo]
+}
+show {each {1 2 3 4 5 6 8 9 10}}
+proc eachret {} { foreach x {1 2 3} { set y $x; if {$x == 2} { return r$x } }; return none }
+show eachret
