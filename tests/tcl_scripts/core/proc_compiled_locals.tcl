@@ -157,3 +157,6 @@ puts [list $tl $tkeep $td $ty $tz]
 proc dforl {d} { set p {}; dict for {k v} $d { lappend p $k }; set keep $p; dict for {k v} {z 1} { lappend p $k }; list $p $keep }
 puts [dforl {a 1 b 2 c 3}]
 set dp {}; dict for {k v} {x 1 y 2} { lappend dp $k$v }; puts $dp
+# a for step that changes a list in place
+proc forstep {} { set p {}; for {set i 0} {$i < 3} {lappend p [incr i]} {}; set keep $p; for {} {$i < 5} {lappend p [incr i]} {}; list $p $keep }
+puts [forstep]
