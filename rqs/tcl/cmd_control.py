@@ -453,6 +453,7 @@ def cmd_error(interp, argv):
     if len(argv) > 2 and to_str(argv[2]) != "":
         e.errorinfo = to_str(argv[2])
         e.logged = True
+        errorstack.already_logged(e)    # its frame logs it no more
         # already logged: its line is the interpreter's last error line, as Tcl's
         e.line = interp.assoc.get("errorline", 1)
     raise e

@@ -7,9 +7,14 @@ each proc or lambda it leaves and `UP n` for each uplevel it leaves.  Where
 it is caught, the frame it was caught in adds its own entry (CALL for a
 proc, UP n inside an uplevel), as Tcl logs the failing command there too.
 An error made by `return -errorstack L` starts from L instead (the procs it
-then leaves add their CALLs as before, except a level-0 return's own proc
-when -errorinfo was given: it was logged already).  An uplevel that stays at
-its own level adds no UP, but in a proc that proc's CALL.
+then leaves add their CALLs as before).  An error made already logged (a
+level-0 `return -code error` or `error` given a non-empty -errorinfo: Tcl's
+ERR_ALREADY_LOGGED) logs nothing in the frame it is raised in: no CALL or UP
+for that frame, and caught there its stack is L or, none given, the
+interpreter's last one as it is (Tcl resets the stack only when it logs);
+the next frame that logs it starts a fresh stack (INNER: its command).  An
+uplevel that stays at its own level adds no UP, but in a proc that proc's
+CALL.
 
 Tcl's INNER entry names the bytecode instruction that failed; here it is
 the command's text.
@@ -30,10 +35,26 @@ def note_call(e, argv):
     """`e` leaves the proc (or lambda) called with argv: its CALL, added where
     Tcl logs the error in that frame (TclLogCommandInfo) -- so not for the
     first frame an error made already logged (-errorinfo given) leaves."""
-    if getattr(e, "unlogged_frame", False):
-        e.unlogged_frame = False
-        return
-    _stack(e).extend(("CALL", make_list(list(argv))))
+    if not _left_unlogged(e):
+        _stack(e).extend(("CALL", make_list(list(argv))))
+
+
+def left_unit(e):
+    """`e` leaves a script evaluated as a unit of its own (eval, a catch or
+    if of a non-literal body, namespace eval): Tcl's bytecode ends there,
+    which ends an already-logged error's unlogged frame."""
+    _left_unlogged(e)
+
+
+def _left_unlogged(e):
+    """Whether `e` leaves the frame it was raised in already logged (which
+    logs nothing); the frames after it log it again."""
+    if not getattr(e, "unlogged_frame", False):
+        return False
+    e.unlogged_frame = False
+    if getattr(e, "estack", None) is None:
+        e.inner_pending = True      # the next command logged is its INNER
+    return True
 
 
 def _uplevels(interp):
@@ -48,9 +69,11 @@ def run_uplevel(interp, script, target, direct=False):
     ups = _uplevels(interp)
     ups.append((target, caller.level - target.level))
     try:
-        return interp.eval_in(script, target, '"uplevel" body', direct)
+        return interp.eval_in(script, target, '"uplevel" body', direct, False)
     except TclError as e:
-        if caller.level != target.level:
+        if _left_unlogged(e):
+            pass
+        elif caller.level != target.level:
             _stack(e).extend(("UP", str(caller.level - target.level)))
         elif target.is_proc and target.argv is not None:
             # as TclLogCommandInfo: no uplevel'd frame, so the proc's own CALL
@@ -66,9 +89,17 @@ def given(e, stack):
 
 
 def already_logged(e):
-    """`e` comes from a return given -errorinfo: the frame it starts in logs
-    nothing (Tcl's ERR_ALREADY_LOGGED), so adds no CALL."""
+    """`e` comes from a level-0 return (or error) given a non-empty
+    -errorinfo: the frame it starts in logs nothing (ERR_ALREADY_LOGGED)."""
     e.unlogged_frame = True
+
+
+def log_inner(e, text):
+    """The command `text` logs `e` in the frame after an unlogged one: Tcl's
+    stack reset there, so the command is its INNER."""
+    if getattr(e, "inner_pending", False):
+        e.inner_pending = False
+        e.inner = text
 
 
 def final(interp, e):
@@ -76,6 +107,13 @@ def final(interp, e):
     errorstack`)."""
     done = getattr(e, "estack_final", None)
     if done is not None:
+        interp.assoc["errorstack"] = done
+        return done
+    if getattr(e, "unlogged_frame", False):
+        # caught in the frame it was raised in, which logged nothing
+        st = getattr(e, "estack", None)
+        done = make_list(st) if st is not None else interp.assoc.get("errorstack", "")
+        e.estack_final = done
         interp.assoc["errorstack"] = done
         return done
     st = list(_stack(e))

@@ -58,6 +58,7 @@ def log_error(e, text, line):
             e.inner = t         # the INNER entry of its error stack (rqs.tcl.errorstack)
     else:
         e.errorinfo += f'\n    invoked from within\n"{t}"'
+        errorstack.log_inner(e, t)
     e.logged = True
     e.line = line
 
@@ -134,7 +135,7 @@ def complete_return(interp, value, code, opts):
         return value
     if code == 1:
         e = interp.return_error(value, opts or {})
-        if opts and "-errorinfo" in opts:
+        if opts and to_str(opts.get("-errorinfo", "")) != "":
             errorstack.already_logged(e)    # its frame logs it no more
         raise e
     if code == 3 or code == 4:

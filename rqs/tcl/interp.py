@@ -445,12 +445,16 @@ class Interp(VarAccess):
             self.depth -= 1
             self.frame = old
 
-    def eval_in(self, script, frame, context=None, direct=False):
+    def eval_in(self, script, frame, context=None, direct=False, unit_end=True):
         """Evaluate a script as a new unit in frame; returns value or signal.
-        On error appends "\\n    (CONTEXT line N)" when context is given."""
+        On error appends "\\n    (CONTEXT line N)" when context is given.
+        unit_end: the unit's end ends an already-logged error's unlogged
+        frame (rqs.tcl.errorstack; uplevel does that itself)."""
         try:
             return self.eval_unit(script, frame, direct)
         except TclError as e:
+            if unit_end:
+                errorstack.left_unit(e)
             if getattr(e, "at_entry", False):
                 e.at_entry = False  # the command that called eval_in is where it failed
             elif context is not None:
@@ -519,6 +523,10 @@ class Interp(VarAccess):
         if "-errorinfo" in opts:
             e.errorinfo = to_str(opts["-errorinfo"])
             e.logged = True
+            try:        # kept, as nothing logs it (TclProcessReturn)
+                e.line = int(to_str(opts.get("-errorline", e.line)))
+            except ValueError:
+                pass
         return e
 
 def _user_name():
