@@ -6,6 +6,7 @@ receiving side adds its own command to it).
 
 import sys
 
+from rqs.tcl.cmd_control import error_options
 from rqs.tcl.cmdargs import wrong_args
 from rqs.tcl.errors import TclError
 from rqs.tcl.execute import BREAK, CONTINUE, RETURN, Sig, complete_return
@@ -35,7 +36,14 @@ def _transfer(parent, child, r, top=True):
         parent.ret = (value, code, level, opts)
         return RETURN
     if code == 1:
-        e = parent.return_error(value, opts or {})
+        # the child's Tcl_GetReturnOptions: nothing logged it there, so its
+        # error stack as it was, its line, the value as its -errorinfo
+        given = {k: v for k, v in (opts or {}).items() if k != "-code" and k != "-level"}
+        given["-errorstack"] = child.assoc.get("errorstack", "")
+        given["-errorcode"] = given.get("-errorcode", "NONE")
+        given["-errorinfo"] = given.get("-errorinfo", value)
+        given["-errorline"] = given.get("-errorline", 1)
+        e = parent.return_error(value, given)
         e.logged = False
         raise e
     return complete_return(parent, value, code, opts)
@@ -61,7 +69,7 @@ def run_in(parent, child, run, top=True):
         if child is parent:
             raise
         child.record_error(e)
-        raise _from_child(e) from None
+        raise _from_child(e, error_options(child, e)) from None
     finally:
         rec.running -= 1
         if rec.running == 0:

@@ -96,12 +96,18 @@ def path_of(interp, ancestor):
     return names[::-1]
 
 
-def _from_child(e):
+def _from_child(e, opts=None):
     """An error of a child as its parent receives it (the trace kept, the
-    parent's command to be added)."""
+    parent's command to be added).  opts: the child's options for it, which
+    the parent takes as a return's (TclTransferResult): their order, the
+    error stack to go on from, the line."""
     out = TclError(e.message, e.errorcode)
     out.errorinfo = e.errorinfo
     out.logged = False
+    if opts is not None:
+        out.return_opts = {k: v for k, v in opts.items() if k != "-code" and k != "-level"}
+        out.estack = list(to_list(opts["-errorstack"]))
+        out.line = e.line
     return out
 
 
