@@ -40,6 +40,23 @@ def test_uncaught_error_prints_errorinfo_and_exits_1(tmp_path):
     assert result.returncode == 1 and "(procedure \"p\" line 2)" in result.stderr
 
 
+# a return at the main script's top level ends it as tclsh's level 0 does: its
+# code becomes the command's (QA B46); from a sourced file, the source command's
+TOP_LEVEL_RETURNS = [
+    "return", "return -code ok -level 0 x", "return -code error -errorcode {A B} boom",
+    "if 1 {\n  return -code error boom\n}", "return -code error -errorinfo custom boom",
+    "return -code break", "return -code continue", "return -code return x",
+    "return -code 5 x", "return -level 2 -code error zz"]
+
+
+@needs_tclsh
+@pytest.mark.parametrize("command", TOP_LEVEL_RETURNS)
+def test_top_level_return_like_tclsh(tmp_path, command):
+    same_as_tclsh(tmp_path, f"puts a\n{command}\nputs b\n")
+    (tmp_path / "inner.tcl").write_text(command + "\n")
+    same_as_tclsh(tmp_path, "puts a\nsource inner.tcl\nputs b\n")
+
+
 @needs_tclsh
 def test_exit_status(tmp_path):
     assert same_as_tclsh(tmp_path, "puts -nonewline bye\nexit 3\n").returncode == 3

@@ -20,8 +20,10 @@ from rqs.tcl.values import TclList, join_list, quote_element, to_c_int, to_list,
 _new = object.__new__
 
 
-def source_file(interp, path, encoding=None):
-    """Read and evaluate a script file; like tclsh, in the system encoding by default."""
+def source_file(interp, path, encoding=None, main=False):
+    """Read and evaluate a script file; like tclsh, in the system encoding by
+    default.  `main`: the main script, whose `return` its caller completes
+    (Interp._top_return) as tclsh completes one at the top level."""
 
     codec = python_codec(encoding or system_encoding())
     try:
@@ -57,10 +59,14 @@ def source_file(interp, path, encoding=None):
         r = interp.eval_in(text, interp.frame, f'file "{path}"', direct=True)
     finally:
         interp.script_file = old
-    if r.__class__ is Sig and r is RETURN:
+    if r.__class__ is Sig and r is RETURN and not main:
         value, code, level, opts = interp.ret
         if level <= 1:
-            return complete_return(interp, value, code, opts)
+            try:
+                return complete_return(interp, value, code, opts)
+            except TclError as e:
+                e.logged = False        # the source command logs it, as a proc's caller does
+                raise
         interp.ret = (value, code, level - 1, opts)
     return r
 

@@ -80,7 +80,9 @@ def make_runner(cmds, texts, lines, interp, direct=False, tail=False):
                 r = None
                 r = c(f)
                 if r.__class__ is Sig:
-                    if r is not RETURN:
+                    # (a file's top level: the main script's top level treats a
+                    # return as the command's result, Interp._top_return)
+                    if r is not RETURN or direct:
                         interp.sig_cmd = (texts[i], lines[i])
                     return r
                 i += 1

@@ -420,10 +420,38 @@ class Interp(VarAccess):
             if context:
                 e.errorinfo += f"\n    ({context} line {line})"
             raise e
+        if context:
+            return self._top_return(context)
         value, code, level, opts = self.ret
         if code == TCL_ERROR and level <= 1:
             raise self.return_error(value, opts)
         return value
+
+    def _top_return(self, context):
+        """A `return` at the main script's top level: as tclsh (TEOV_Exception
+        at level 0) the return's code becomes the result of the command that
+        returned, and any code but ok and error is an error of that command,
+        logged with its text and line."""
+        value, code, level, opts = self.ret
+        if level > 1:
+            code = 2                    # still a return: TCL_RETURN
+        if code == 0:
+            return value                # the script ends, as with a plain return
+        text, line = self.sig_cmd or ("return", 1)
+        if code == TCL_ERROR:
+            e = self.return_error(value, opts)
+            if e.logged:                # -errorinfo given: nothing more is logged
+                line = e.line
+        elif code == 3 or code == 4:
+            word = "break" if code == 3 else "continue"
+            e = TclError(f'invoked "{word}" outside of a loop', "TCL RESULT UNEXPECTED")
+        else:
+            e = TclError(f"command returned bad code: {code}",
+                         f"TCL UNEXPECTED_RESULT_CODE {code}")
+        if not e.logged:
+            log_error(e, text, line)
+        e.errorinfo += f"\n    ({context} line {line})"
+        raise e
 
     def eval_unit(self, script, frame, direct=False):
         """Evaluate `script` as its own evaluation unit in `frame` (direct:
@@ -493,7 +521,8 @@ class Interp(VarAccess):
 
     def eval_value_file(self, path, encoding=None):
         """eval_file returning the result value."""
-        return self._top_level(lambda: source_file(self, path, encoding), ["source", path],
+        return self._top_level(lambda: source_file(self, path, encoding, main=True),
+                               ["source", path],
                                f'file "{path}"')
 
     def record_error(self, e):
