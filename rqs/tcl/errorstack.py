@@ -14,7 +14,8 @@ for that frame, and caught there its stack is L or, none given, the
 interpreter's last one as it is (Tcl resets the stack only when it logs);
 the next frame that logs it starts a fresh stack (INNER: its command).  An
 uplevel that stays at its own level adds no UP, but in a proc that proc's
-CALL.
+CALL; so does any script run as a unit of its own (eval, a non-literal
+catch or if body): Tcl logs the error again where each bytecode unit ends.
 
 Tcl's INNER entry names the bytecode instruction that failed; here it is
 the command's text.
@@ -39,11 +40,30 @@ def note_call(e, argv):
         _stack(e).extend(("CALL", make_list(list(argv))))
 
 
-def left_unit(e):
+def left_unit(interp, e, frame):
     """`e` leaves a script evaluated as a unit of its own (eval, a catch or
-    if of a non-literal body, namespace eval): Tcl's bytecode ends there,
-    which ends an already-logged error's unlogged frame."""
-    _left_unlogged(e)
+    if of a non-literal body, namespace eval): Tcl's bytecode ends there and
+    the command that ran it logs the error again, in the same frame (its
+    CALL or UP once more) -- or, already logged, for the first time."""
+    if _left_unlogged(e):
+        return
+    if frame is not interp.frame and frame.argv:
+        # a namespace eval's frame: Tcl's CALL names its command
+        _stack(e).extend(("CALL", make_list(list(frame.argv))))
+    else:
+        _stack(e).extend(_frame_entry(interp))
+
+
+def _frame_entry(interp):
+    """What TclLogCommandInfo adds for the current frame: UP n inside an
+    uplevel, a proc's CALL, nothing at the top level."""
+    frame = interp.frame
+    ups = _uplevels(interp)
+    if ups and ups[-1][0] is frame and ups[-1][1]:
+        return ("UP", str(ups[-1][1]))
+    if frame.argv:      # a proc's, a lambda's, a namespace eval's frame
+        return ("CALL", make_list(list(frame.argv)))
+    return ()
 
 
 def _left_unlogged(e):
@@ -117,12 +137,7 @@ def final(interp, e):
         interp.assoc["errorstack"] = done
         return done
     st = list(_stack(e))
-    frame = interp.frame
-    ups = _uplevels(interp)
-    if ups and ups[-1][0] is frame and ups[-1][1]:
-        st += ["UP", str(ups[-1][1])]
-    elif frame.is_proc and frame.argv is not None:
-        st += ["CALL", make_list(list(frame.argv))]
+    st.extend(_frame_entry(interp))
     done = e.estack_final = make_list(st)
     interp.assoc["errorstack"] = done
     return done

@@ -482,7 +482,7 @@ class Interp(VarAccess):
             return self.eval_unit(script, frame, direct)
         except TclError as e:
             if unit_end:
-                errorstack.left_unit(e)
+                errorstack.left_unit(self, e, frame)
             if getattr(e, "at_entry", False):
                 e.at_entry = False  # the command that called eval_in is where it failed
             elif context is not None:
