@@ -209,7 +209,7 @@ def _parse_format(fmt):
                 spec.mixed = (_MIXED, "TCL FORMAT MIXEDSPECTYPES")
                 break
             got_xpg = True
-            spec.position = int(fmt[i:j]) - 1
+            spec.position = _c_int(_strtoul(fmt[i:j]) - 1)    # objIndex, as Tcl
             i = j + 1
         else:
             if got_xpg:
@@ -384,6 +384,18 @@ _INT_MIN, _INT_MAX = -(1 << 63), (1 << 63) - 1
 _SCAN_SPACE = " \t\n\v\f\r"
 
 
+def _strtoul(digits):
+    """strtoul of a run of digits: saturates at ULONG_MAX."""
+    return min(int(digits), 2**64 - 1)
+
+
+def _c_int(v):
+    """An unsigned long stored in a C int (its low 32 bits, signed): how a
+    huge %n$ index wraps or goes negative in Tcl."""
+    v &= 0xFFFFFFFF
+    return v - ((v & 0x80000000) << 1)
+
+
 def _scan_index_error(got_xpg):
     if got_xpg:
         return TclError('"%n$" argument index out of range', "TCL FORMAT INDEXRANGE")
@@ -456,7 +468,9 @@ def _parse_scan_format(fmt, num_vars):
             while j < n and fmt[j].isdigit():
                 j += 1
             if j < n and fmt[j] == "$":
-                position = int(fmt[i - 1:j])
+                # strtoul (saturating) into a C int, as ValidateFormat: a
+                # huge index wraps or goes negative, and is then out of range
+                position = _c_int(_strtoul(fmt[i - 1:j]))
                 i = j + 1
                 ch = fmt[i] if i < n else "\0"
                 i += 1
@@ -465,7 +479,7 @@ def _parse_scan_format(fmt, num_vars):
                 if got_seq:
                     raise _mixed_error()
                 got_xpg = True
-                if position == 0 or (num_vars and position > num_vars):
+                if position <= 0 or (num_vars and position > num_vars):
                     raise _scan_index_error(True)
                 index = position - 1
                 if not num_vars:
