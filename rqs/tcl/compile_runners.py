@@ -9,6 +9,7 @@ generates its own source (rqs.tcl.loop_gen) can run the commands itself.
 
 from rqs.tcl.errors import TclError
 from rqs.tcl.execute import BREAK, CONTINUE, RETURN, Sig, command_exception, log_error
+from rqs.tcl.values import make_list
 
 def _empty_runner(f):
     return ""
@@ -95,6 +96,12 @@ def make_runner(cmds, texts, lines, interp, direct=False, tail=False):
                     # around it, which logs it again as the command it is in
                     e.syntax = False
                     e.logged = False
+                    # its options as compiled in (INST_SYNTAX's, -errorstack
+                    # then after them), and its INNER: syntax msg options
+                    e.return_opts = {"-code": 1, "-level": 0, "-errorcode": e.errorcode,
+                                     "-errorinfo": e.errorinfo, "-errorline": lines[i]}
+                    e.inner = make_list(["syntax", e.message, make_list(
+                        [x for kv in e.return_opts.items() for x in kv])])
             if direct:
                 e.line = lines[i]
                 e.logged = False
