@@ -289,7 +289,7 @@ def _clock_scan(interp, argv):
                            "-timezone", join_list(["CLOCK", "badOption", word]))
         opts[hits[0]] = argv[k + 1]
     tz = _zone_from(opts, strict=True)
-    base = to_int(opts["-base"]) if "-base" in opts else int(_time.time())
+    base = _base(opts["-base"]) if "-base" in opts else int(_time.time())
     text = to_str(argv[2])
     if "-format" in opts:
         return _scan_format(text, to_str(opts["-format"]), base, tz)
@@ -302,6 +302,15 @@ _UNITS = {"second": "seconds", "seconds": "seconds", "minute": "minutes",
           "minutes": "minutes", "hour": "hours", "hours": "hours", "day": "days",
           "days": "days", "week": "weeks", "weeks": "weeks", "month": "months",
           "months": "months", "year": "years", "years": "years"}
+
+
+def _base(word):
+    """clock scan's -base: clock.tcl's `string is wide -strict` test and its
+    own error (errorCode NONE)."""
+    n = parse_int(word)
+    if n is None or not -2**63 <= n < 2**63:
+        raise TclError(f'expected integer but got "{to_str(word)}"', "NONE")
+    return n
 
 
 def _is_count(word):
