@@ -46,7 +46,7 @@ from rqs.tcl.errors import TclError, TclReturn
 from rqs.tcl.errorstack import note_call
 from rqs.tcl.execute import (BREAK, CONTINUE, RETURN, Sig, command_exception, log_error,
                              signal_exception)
-from rqs.tcl.parser import CmdSub, Context, VarRef, parse_script
+from rqs.tcl.parser import CmdSub, Context, VarRef, if_clauses, parse_script
 from rqs.tcl.state import Var, new_frame
 from rqs.tcl.values import to_list, to_str
 
@@ -401,7 +401,7 @@ class _Generator:
             return _loop_var(words) is not None and self.safe_word(words[2]) and \
                 self.safe_script(words[3])
         if name == "if":
-            clauses = _if_clauses(words)
+            clauses = if_clauses(words)
             return clauses is not None and all(
                 (c is None or self.safe_expr(c)) and self.safe_script(b) for c, b in clauses)
         return False
@@ -643,7 +643,7 @@ class _Generator:
         self.emit(ind + 1, "raise")
 
     def gen_if(self, words, ctx, text, line, ind, loop, depth):
-        clauses = _if_clauses(words)
+        clauses = if_clauses(words)
         if clauses is None or any(b.literal is None for _, b in clauses):
             raise _Unsafe()
         self.emit(ind, "try:")
@@ -680,33 +680,3 @@ def _loop_var(words):
         return None
     name = to_str(names[0])
     return name if _local(name) else None
-
-
-def _if_clauses(words):
-    """[(condition word or None for else, body word)] of an if command, or None."""
-    n = len(words)
-    i = 1
-    clauses = []
-    while True:
-        if i >= n:
-            return None
-        c = words[i]
-        i += 1
-        if i < n and words[i].literal == "then":
-            i += 1
-        if i >= n:
-            return None
-        clauses.append((c, words[i]))
-        i += 1
-        if i >= n:
-            return clauses
-        kw = words[i].literal
-        if kw == "elseif":
-            i += 1
-            continue
-        if kw == "else":
-            i += 1
-        if i != n - 1:
-            return None
-        clauses.append((None, words[i]))
-        return clauses

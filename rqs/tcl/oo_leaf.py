@@ -19,7 +19,7 @@ and the leaf frame is no longer used.
 import re
 
 from rqs.tcl.oo_model import MethodFrame
-from rqs.tcl.parser import VarRef, parse_script
+from rqs.tcl.parser import VarRef, if_clauses, parse_script
 from rqs.tcl.state import new_var
 from rqs.tcl.values import parse_int
 
@@ -94,7 +94,7 @@ def _leaf_script(src, names, used, top):
                 if head == "incr" and w.literal is not None and parse_int(w.literal) is None:
                     return False        # (not compiled inline)
         elif head == "if":
-            clauses = _if_clauses(words)
+            clauses = if_clauses(words)
             if clauses is None:
                 return False
             for cond, body in clauses:
@@ -124,37 +124,6 @@ def _leaf_expr(word, names, used):
         return False
     used.update(refs)
     return True
-
-
-def _if_clauses(words):
-    """[(condition word or None for else, body word)] of an if command
-    (optional then, elseif, else as Tcl reads them), or None."""
-    n = len(words)
-    i = 1
-    clauses = []
-    while True:
-        if i >= n:
-            return None
-        c = words[i]
-        i += 1
-        if i < n and words[i].literal == "then":
-            i += 1
-        if i >= n:
-            return None
-        clauses.append((c, words[i]))
-        i += 1
-        if i >= n:
-            return clauses
-        kw = words[i].literal
-        if kw == "elseif":
-            i += 1
-            continue
-        if kw == "else":
-            i += 1
-        if i != n - 1:
-            return None
-        clauses.append((None, words[i]))
-        return clauses
 
 
 def leaf_frame(ctx, m, declared):

@@ -586,6 +586,38 @@ def newlines(src):
     return out
 
 
+def if_clauses(words):
+    """[(condition word or None for else, body word)] of a parsed `if`
+    command's words (optional then, elseif, else as Tcl reads them), or None
+    when they are not such an if (the compiled fast paths' common reading)."""
+    n = len(words)
+    i = 1
+    clauses = []
+    while True:
+        if i >= n:
+            return None
+        c = words[i]
+        i += 1
+        if i < n and words[i].literal == "then":
+            i += 1
+        if i >= n:
+            return None
+        clauses.append((c, words[i]))
+        i += 1
+        if i >= n:
+            return clauses
+        kw = words[i].literal
+        if kw == "elseif":
+            i += 1
+            continue
+        if kw == "else":
+            i += 1
+        if i != n - 1:
+            return None
+        clauses.append((None, words[i]))
+        return clauses
+
+
 class Context:
     """Where the words being compiled come from, passed to every compile
     step: the newline offsets `nl` of their source text, the line `base`
