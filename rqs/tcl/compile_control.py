@@ -13,7 +13,7 @@ from rqs.tcl.cmd_control import catch_result, loop_var_error, parse_try, run_try
 from rqs.tcl.errors import TclControl, TclError
 from rqs.tcl.execute import BREAK, CONTINUE, RETURN, Sig, log_error, loop_exit
 from rqs.tcl.loop_gen import for_loop, foreach_loop, while_loop
-from rqs.tcl.parser import VarRef
+from rqs.tcl.parser import VarRef, if_clauses
 from rqs.tcl.strmatch import string_match
 from rqs.tcl.values import TclList, parse_list, to_list, to_str
 
@@ -108,37 +108,10 @@ def compile_expr(compiler, words, ctx, generic):
 
 
 def compile_if(compiler, words, ctx, generic):
-    n = len(words)
-    i = 1
-    clauses = []
-    els = None
-    while True:
-        if i >= n:
-            return None
-        cond = words[i]
-        i += 1
-        if i < n and words[i].literal == "then":
-            i += 1
-        if i >= n:
-            return None
-        clauses.append((cond, words[i]))
-        i += 1
-        if i >= n:
-            break
-        kw = words[i].literal
-        if kw == "elseif":
-            i += 1
-            continue
-        if kw == "else":
-            i += 1
-            if i != n - 1:
-                return None
-            els = words[i]
-            break
-        if i == n - 1 and kw is not None:
-            els = words[i]
-            break
+    clauses = if_clauses(words)
+    if clauses is None:
         return None
+    els = clauses.pop()[1] if clauses[-1][0] is None else None
     # a substituted condition or body is substituted before `if` runs (a
     # normal call), not when its clause is reached
     if any(c.literal is None or b.literal is None for c, b in clauses) or \
