@@ -61,15 +61,20 @@ def _guess_package(name):
     return re.match(r"[A-Za-z_]*", guess).group(0)
 
 
-def cmd_load(interp, argv):
-    usage = "load ?-global? ?-lazy? ?--? fileName ?packageName? ?interp?"
-    _, words = _split_switches(argv[1:], ["-global", "-lazy", "--"])
+def _arguments(interp, argv, switches, usage):
+    """The switches given, the file name and the package name of a load or
+    unload call, its word count and its interp (when named) checked."""
+    given, words = _split_switches(argv[1:], switches)
     if not 1 <= len(words) <= 3:
         raise wrong_args(usage)
     if len(words) == 3:
         get_interp(interp, words[2])
-    name = words[0]
-    package = words[1] if len(words) > 1 else ""
+    return given, words[0], words[1] if len(words) > 1 else ""
+
+
+def cmd_load(interp, argv):
+    _, name, package = _arguments(interp, argv, ["-global", "-lazy", "--"],
+                                  "load ?-global? ?-lazy? ?--? fileName ?packageName? ?interp?")
     if not name and not package:
         raise TclError("must specify either file name or package name",
                        "TCL OPERATION LOAD NOLIBRARY")
@@ -83,16 +88,10 @@ def cmd_load(interp, argv):
 
 
 def cmd_unload(interp, argv):
-    usage = "unload ?-switch ...? fileName ?packageName? ?interp?"
-    given, words = _split_switches(argv[1:], ["-nocomplain", "-keeplibrary", "--"])
-    if not 1 <= len(words) <= 3:
-        raise wrong_args(usage)
-    if len(words) == 3:
-        get_interp(interp, words[2])
+    given, name, package = _arguments(interp, argv, ["-nocomplain", "-keeplibrary", "--"],
+                                      "unload ?-switch ...? fileName ?packageName? ?interp?")
     if "-nocomplain" in given:
         return ""
-    name = words[0]
-    package = words[1] if len(words) > 1 else ""
     if not name and not package:
         raise TclError("must specify either file name or package name",
                        "TCL OPERATION UNLOAD NOLIBRARY")
